@@ -1,0 +1,39 @@
+# The Face Styler engine: no window-system code (GLFW and the swapchain live in viewer/).
+add_library(facestyler_engine STATIC
+  core/error.cpp
+  core/atomic_file.cpp
+  image/image_io.cpp
+  image/resample.cpp
+  image/compare.cpp
+  mesh/triangle_mesh.cpp
+  gpu/check.cpp
+  gpu/validation_log.cpp
+  gpu/instance.cpp
+  gpu/physical_device.cpp
+  gpu/device.cpp
+  gpu/memory.cpp
+  gpu/buffer.cpp
+  gpu/gpu_image.cpp
+  gpu/sync.cpp
+  gpu/sampler.cpp
+  gpu/command_pool.cpp
+  gpu/barrier.cpp
+  gpu/shader_module.cpp
+  gpu/descriptors.cpp
+  gpu/pipeline.cpp
+  gpu/query_pool.cpp
+  gpu/deletion_queue.cpp
+  gpu/frame_ring.cpp
+  gpu/context.cpp
+  gpu/upload.cpp
+  gpu/readback.cpp
+  render/offscreen_target.cpp
+  render/gpu_mesh.cpp
+  render/mesh_pipeline.cpp)
+target_include_directories(facestyler_engine PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/shaders/include)
+target_compile_definitions(facestyler_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_link_libraries(facestyler_engine
+  PUBLIC Vulkan::Vulkan glm::glm facestyler_shaders
+  PRIVATE PkgConfig::OpenImageIO facestyler_warnings)

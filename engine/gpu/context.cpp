@@ -1,0 +1,44 @@
+#include "gpu/context.h"
+
+#include "gpu/check.h"
+
+namespace facestyler::gpu {
+
+Context::Context(const ContextOptions& options) {
+  instance_ = std::make_unique<Instance>(options.instance);
+  try {
+    if (options.createSurface) surface_ = options.createSurface(instance_->get());
+    const PhysicalDeviceInfo physical = selectPhysicalDevice(
+        instance_->get(), deviceRequestFromEnvironment(options.device), options.deviceExtensions, surface_);
+    device_ = std::make_unique<Device>(physical, options.deviceExtensions);
+    pool_ = createCommandPool(device_->get(), device_->queueFamily(), VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
+    fence_ = createFence(device_->get(), false);
+  } catch (...) {
+    device_.reset();
+    if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
+    surface_ = VK_NULL_HANDLE;
+    throw;
+  }
+}
+
+Context::~Context() {
+  fence_.reset();
+  pool_.reset();
+  device_.reset();
+  if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
+}
+
+void Context::immediate(const std::function<void(VkCommandBuffer)>& record) {
+  FS_VK_CHECK(vkResetCommandPool(device_->get(), pool_.get(), 0));
+  VkCommandBuffer cmd = allocateCommandBuffer(device_->get(), pool_.get());
+  beginOneTime(cmd);
+  record(cmd);
+  end(cmd);
+  submit(device_->queue(), cmd, fence_.get());
+  waitFence(device_->get(), fence_.get());
+  VkFence fence = fence_.get();
+  FS_VK_CHECK(vkResetFences(device_->get(), 1, &fence));
+  vkFreeCommandBuffers(device_->get(), pool_.get(), 1, &cmd);
+}
+
+}  // namespace facestyler::gpu

@@ -1,0 +1,37 @@
+// Image files through OpenImageIO: every format OIIO reads (JPEG, PNG, PPM,
+// TIFF, EXR, TGA, BMP, GIF, HDR, ...). The header is checked before any pixel
+// is decoded, so a huge or hostile file is refused before it costs memory.
+#pragma once
+
+#include "image/image.h"
+
+#include <cstdint>
+#include <filesystem>
+
+namespace facestyler {
+
+struct ImageLimits {
+  int maxSide = 16384;                       // pixels on either side
+  std::uint64_t maxDecodedBytes = 1ull << 30;  // 1 GiB
+};
+
+struct ImageInfo {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  std::uint64_t decodedBytes = 0;  // as the file's own pixel type
+  bool floatingPoint = false;
+};
+
+// Opens the header only. Throws Error(Io/Format/Limit) naming the file.
+ImageInfo probeImage(const std::filesystem::path& path, const ImageLimits& limits = {});
+
+Image8 loadImage8(const std::filesystem::path& path, const ImageLimits& limits = {});
+ImageF loadImageF(const std::filesystem::path& path, const ImageLimits& limits = {});
+
+// Writes atomically; the format follows the extension. Formats without alpha
+// (PPM, JPEG) get RGB.
+void saveImage(const std::filesystem::path& path, const Image8& image);
+void saveImage(const std::filesystem::path& path, const ImageF& image);
+
+}  // namespace facestyler

@@ -1,0 +1,137 @@
+#include "image/resample.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace facestyler {
+namespace {
+
+struct Tap {
+  int index;
+  float weight;
+};
+
+// For each output coordinate, the source pixels it covers and their overlap.
+std::vector<std::vector<Tap>> boxTaps(int srcSize, int dstSize) {
+  std::vector<std::vector<Tap>> taps(static_cast<size_t>(dstSize));
+  const double scale = double(srcSize) / double(dstSize);
+  for (int o = 0; o < dstSize; ++o) {
+    const double lo = o * scale;
+    const double hi = (o + 1) * scale;
+    double total = 0.0;
+    for (int s = int(std::floor(lo)); s < int(std::ceil(hi)) && s < srcSize; ++s) {
+      const double overlap = std::min<double>(hi, s + 1) - std::max<double>(lo, s);
+      if (overlap > 1e-9) {
+        taps[size_t(o)].push_back({s, float(overlap)});
+        total += overlap;
+      }
+    }
+    for (Tap& t : taps[size_t(o)]) t.weight = float(t.weight / total);
+  }
+  return taps;
+}
+
+ImageF resizeLinear(const ImageF& src, int width, int height) {
+  if (width <= 0 || height <= 0 || width > src.width || height > src.height)
+    throw Error(ErrorKind::InvalidInput, "box filter can only shrink an image");
+  const auto tx = boxTaps(src.width, width);
+  const auto ty = boxTaps(src.height, height);
+  // Separable: rows first, then columns.
+  ImageF rows(width, src.height);
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < width; ++x) {
+      std::array<float, 4> acc{};
+      for (const Tap& t : tx[size_t(x)]) {
+        const float* p = src.at(t.index, y);
+        for (int c = 0; c < 4; ++c) acc[size_t(c)] += p[c] * t.weight;
+      }
+      std::copy(acc.begin(), acc.end(), rows.at(x, y));
+    }
+  ImageF out(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      std::array<float, 4> acc{};
+      for (const Tap& t : ty[size_t(y)]) {
+        const float* p = rows.at(x, t.index);
+        for (int c = 0; c < 4; ++c) acc[size_t(c)] += p[c] * t.weight;
+      }
+      std::copy(acc.begin(), acc.end(), out.at(x, y));
+    }
+  return out;
+}
+
+void fitSize(int w, int h, int maxSide, int& outW, int& outH) {
+  if (maxSide <= 0) throw Error(ErrorKind::InvalidInput, "maximum texture size must be positive");
+  const double s = double(maxSide) / double(std::max(w, h));
+  outW = std::clamp(int(std::lround(w * s)), 1, maxSide);
+  outH = std::clamp(int(std::lround(h * s)), 1, maxSide);
+}
+
+template <typename T>
+Image<T> mirror(const Image<T>& image) {
+  Image<T> out(image.width, image.height);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      std::copy_n(image.at(image.width - 1 - x, y), 4, out.at(x, y));
+  return out;
+}
+
+}  // namespace
+
+float srgbToLinear(std::uint8_t v) {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) {
+      const float c = float(i) / 255.0f;
+      t[size_t(i)] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+    }
+    return t;
+  }();
+  return table[v];
+}
+
+std::uint8_t linearToSrgb(float v) {
+  v = std::clamp(v, 0.0f, 1.0f);
+  const float c = v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+  return std::uint8_t(std::lround(c * 255.0f));
+}
+
+ImageF boxResize(const ImageF& image, int width, int height) {
+  if (width == image.width && height == image.height) return image;
+  return resizeLinear(image, width, height);
+}
+
+Image8 boxResize(const Image8& image, int width, int height) {
+  if (width == image.width && height == image.height) return image;
+  ImageF linear(image.width, image.height);
+  for (size_t i = 0; i < image.pixels.size(); ++i)
+    linear.pixels[i] = (i % 4 == 3) ? float(image.pixels[i]) / 255.0f : srgbToLinear(image.pixels[i]);
+  const ImageF small = resizeLinear(linear, width, height);
+  Image8 out(width, height);
+  for (size_t i = 0; i < small.pixels.size(); ++i)
+    out.pixels[i] = (i % 4 == 3) ? std::uint8_t(std::lround(std::clamp(small.pixels[i], 0.0f, 1.0f) * 255.0f))
+                                 : linearToSrgb(small.pixels[i]);
+  return out;
+}
+
+Image8 boxDownsample(const Image8& image, int maxSide) {
+  if (image.width <= maxSide && image.height <= maxSide) return image;
+  int w = 0, h = 0;
+  fitSize(image.width, image.height, maxSide, w, h);
+  return boxResize(image, w, h);
+}
+
+ImageF boxDownsample(const ImageF& image, int maxSide) {
+  if (image.width <= maxSide && image.height <= maxSide) return image;
+  int w = 0, h = 0;
+  fitSize(image.width, image.height, maxSide, w, h);
+  return boxResize(image, w, h);
+}
+
+Image8 mirrorHorizontal(const Image8& image) { return mirror(image); }
+ImageF mirrorHorizontal(const ImageF& image) { return mirror(image); }
+
+}  // namespace facestyler

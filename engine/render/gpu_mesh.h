@@ -1,0 +1,35 @@
+// A TriangleMesh uploaded once into device-local vertex and index buffers.
+#pragma once
+
+#include "gpu/buffer.h"
+#include "mesh/triangle_mesh.h"
+
+#include <vector>
+
+namespace facestyler::gpu {
+class Context;
+}
+
+namespace facestyler {
+
+class GpuMesh {
+public:
+  GpuMesh() = default;
+  GpuMesh(gpu::Context& ctx, const TriangleMesh& mesh);
+
+  void bind(VkCommandBuffer cmd) const;
+  void draw(VkCommandBuffer cmd) const;  // bind + drawIndexed
+  uint32_t indexCount() const { return indexCount_; }
+  explicit operator bool() const { return bool(vertices_); }
+
+  // Vertex layout of mesh.vert (position, normal, uv).
+  static std::vector<VkVertexInputBindingDescription> bindings();
+  static std::vector<VkVertexInputAttributeDescription> attributes();
+
+private:
+  gpu::Buffer vertices_;
+  gpu::Buffer indices_;
+  uint32_t indexCount_ = 0;
+};
+
+}  // namespace facestyler

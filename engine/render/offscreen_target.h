@@ -1,0 +1,45 @@
+// A colour + depth render target the engine owns and reads back: the headless
+// path for tests, bakes, previews and benchmarks.
+#pragma once
+
+#include "gpu/barrier.h"
+#include "gpu/gpu_image.h"
+#include "image/image.h"
+
+#include <glm/glm.hpp>
+
+namespace facestyler::gpu {
+class Context;
+}
+
+namespace facestyler {
+
+class OffscreenTarget {
+public:
+  OffscreenTarget(gpu::Context& ctx, uint32_t width, uint32_t height,
+                  VkFormat colorFormat = VK_FORMAT_R8G8B8A8_SRGB, VkFormat depthFormat = VK_FORMAT_D32_SFLOAT);
+
+  // Transitions, clears and begins dynamic rendering; sets viewport and scissor.
+  void begin(VkCommandBuffer cmd, const glm::vec4& clearColor, float clearDepth = 1.0f);
+  void end(VkCommandBuffer cmd);
+
+  const gpu::GpuImage& color() const { return color_; }
+  const gpu::GpuImage& depth() const { return depth_; }
+  VkExtent2D extent() const { return color_.extent(); }
+  // State of the colour image after end() (for readback).
+  const gpu::ImageState& colorState() const { return colorState_; }
+  const gpu::ImageState& depthState() const { return depthState_; }
+
+  Image8 readColor(gpu::Context& ctx) const;
+
+private:
+  gpu::GpuImage color_;
+  gpu::GpuImage depth_;
+  gpu::ImageState colorState_ = gpu::state::Undefined;
+  gpu::ImageState depthState_ = gpu::state::Undefined;
+};
+
+// Viewport (with y pointing up, the usual GL convention) and scissor for `extent`.
+void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
+
+}  // namespace facestyler

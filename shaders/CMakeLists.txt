@@ -1,0 +1,8 @@
+# GLSL is compiled at build time and embedded as SPIR-V (cmake/EmbedShaders.cmake).
+facestyler_embed_shaders(
+  TARGET facestyler_shaders
+  INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include
+  SOURCES
+    mesh.vert
+    mesh.frag
+    pattern.comp)

@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(FACESTYLER_TEST_ARTIFACTS ${CMAKE_BINARY_DIR}/test_artifacts)
+file(MAKE_DIRECTORY ${FACESTYLER_TEST_ARTIFACTS})
+
+# CPU-only unit tests.
+add_executable(facestyler_unit_tests
+  test_image_io.cpp
+  test_resample.cpp
+  test_atomic_file.cpp
+  test_deletion_queue.cpp)
+target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
+
+# GPU tests: lavapipe (or any device) with VK_LAYER_KHRONOS_validation on;
+# any validation message fails the test (see gpu_test.h).
+add_executable(facestyler_gpu_tests
+  gpu_test.cpp
+  test_gpu_core.cpp
+  golden.cpp
+  test_golden.cpp)
+target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+target_compile_definitions(facestyler_gpu_tests PRIVATE
+  FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  FACESTYLER_ARTIFACT_DIR="${FACESTYLER_TEST_ARTIFACTS}")
+gtest_discover_tests(facestyler_gpu_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+# The whole GPU suite again on one rasterizer thread, and with synchronization validation.
+add_test(NAME gpu_suite_lp_threads_1 COMMAND facestyler_gpu_tests)
+set_tests_properties(gpu_suite_lp_threads_1 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
+add_test(NAME gpu_suite_sync_validation COMMAND facestyler_gpu_tests)
+set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=2")
+
+# The command-line tool.
+add_test(NAME cli_info_names_device
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_names_device.sh $<TARGET_FILE:facestyler>)
+add_test(NAME cli_no_vulkan_device
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_vulkan_device.sh $<TARGET_FILE:facestyler>)

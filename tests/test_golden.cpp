@@ -1,0 +1,109 @@
+// Golden-image test: a textured, lit, depth-tested scene rendered offscreen.
+#include "golden.h"
+#include "gpu/sampler.h"
+#include "gpu/upload.h"
+#include "gpu_test.h"
+#include "image/image_io.h"
+#include "render/gpu_mesh.h"
+#include "render/mesh_pipeline.h"
+#include "render/offscreen_target.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+using namespace facestyler;
+using facestyler::test::GpuTest;
+
+namespace {
+
+Image8 checker(int size, int cells) {
+  Image8 img(size, size);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const bool on = ((x * cells / size) + (y * cells / size)) % 2 == 0;
+      uint8_t* p = img.at(x, y);
+      p[0] = on ? 230 : 40;
+      p[1] = uint8_t(on ? 200 : 60 + x * 120 / size);
+      p[2] = uint8_t(on ? 60 : 90 + y * 140 / size);
+      p[3] = 255;
+    }
+  return img;
+}
+
+// Two cubes, the nearer one overlapping the farther: depth testing decides
+// the overlap, texturing and lighting show on every face.
+Image8 renderScene(gpu::Context& ctx) {
+  OffscreenTarget target(ctx, 256, 192);
+  MeshPipeline pipeline(ctx);
+  const GpuMesh cube(ctx, makeCube(1.0f));
+  const gpu::GpuImage texture = gpu::uploadTexture(ctx, checker(64, 8));
+  const gpu::Sampler sampler = gpu::createLinearSampler(ctx.vkDevice());
+  const VkDescriptorSet set = pipeline.textureSet(texture.view(), sampler.get());
+
+  const glm::mat4 proj = glm::perspective(glm::radians(45.0f), 256.0f / 192.0f, 0.1f, 20.0f);
+  const glm::mat4 view = glm::lookAt(glm::vec3(0.0f, 0.8f, 4.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+  const std::array<glm::mat4, 2> models{
+      glm::rotate(glm::translate(glm::mat4(1), glm::vec3(-0.5f, 0.0f, -1.0f)), 0.6f, glm::vec3(0, 1, 0)),
+      glm::rotate(glm::rotate(glm::translate(glm::mat4(1), glm::vec3(0.45f, -0.1f, 0.3f)), 0.8f,
+                              glm::vec3(0, 1, 0)),
+                  0.4f, glm::vec3(1, 0, 0)),
+  };
+  ctx.immediate([&](VkCommandBuffer cmd) {
+    target.begin(cmd, glm::vec4(0.1f, 0.12f, 0.2f, 1.0f));
+    pipeline.bind(cmd, set);
+    for (const glm::mat4& model : models) {
+      shader_abi::MeshPush push{};
+      push.mvp = proj * view * model;
+      const glm::vec3 worldLight = glm::normalize(glm::vec3(0.4f, 0.7f, 0.6f));
+      push.lightDir = glm::vec4(glm::transpose(glm::mat3(model)) * worldLight, 0.25f);
+      push.tint = glm::vec4(1.0f);
+      pipeline.push(cmd, push);
+      cube.draw(cmd);
+    }
+    target.end(cmd);
+  });
+  return target.readColor(ctx);
+}
+
+}  // namespace
+
+class Golden : public GpuTest {};
+
+TEST_F(Golden, TexturedDepthTestedMeshMatchesGolden) {
+  const Image8 actual = renderScene(ctx());
+  EXPECT_TRUE(test::matchesGoldenFile(actual, "textured_mesh"));
+}
+
+TEST_F(Golden, RenderingIsDeterministic) {
+  const Image8 a = renderScene(ctx());
+  const Image8 b = renderScene(ctx());
+  EXPECT_EQ(a.pixels, b.pixels);
+}
+
+TEST_F(Golden, ComparisonRejectsADeliberatelyWrongImage) {
+  const Image8 actual = renderScene(ctx());
+  // Wrong image 1: a 12x12 block (0.29% of pixels) off by 3/255.
+  Image8 wrong = actual;
+  for (int y = 90; y < 102; ++y)
+    for (int x = 120; x < 132; ++x) wrong.at(x, y)[1] = uint8_t(std::min(255, wrong.at(x, y)[1] + 3));
+  EXPECT_FALSE(matchesGolden(compareImages(wrong, actual, test::kGoldenTolerance), test::kGoldenFraction));
+  // ... while 2/255 everywhere is within tolerance.
+  Image8 close = actual;
+  for (size_t i = 0; i < close.pixels.size(); ++i)
+    if (i % 4 != 3) close.pixels[i] = uint8_t(std::min(255, close.pixels[i] + 2));
+  EXPECT_TRUE(matchesGolden(compareImages(close, actual, test::kGoldenTolerance), test::kGoldenFraction));
+  // Wrong image 2: the scene mirrored.
+  Image8 mirrored = actual;
+  for (int y = 0; y < actual.height; ++y)
+    for (int x = 0; x < actual.width; ++x) std::copy_n(actual.at(actual.width - 1 - x, y), 4, mirrored.at(x, y));
+  EXPECT_FALSE(test::matchesGoldenFile(mirrored, "textured_mesh"));
+}
+
+TEST_F(Golden, DepthTestHidesTheFartherCube) {
+  const Image8 img = renderScene(ctx());
+  // The image is not just background, and the centre (where the cubes overlap) is lit cube.
+  int background = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) background += img.at(x, y)[2] == img.at(0, 0)[2];
+  EXPECT_LT(background, img.width * img.height * 9 / 10);
+  EXPECT_NE(img.at(128, 96)[0], img.at(0, 0)[0]);
+}

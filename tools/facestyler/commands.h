@@ -1,0 +1,25 @@
+// The facestyler subcommands. Each registers itself on the CLI11 app and
+// returns the process exit code when run.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace facestyler::cli {
+
+struct GlobalOptions {
+  std::string device;       // --device: index or part of the name
+  bool validation = false;  // --validate
+};
+
+// A registered subcommand and what runs it once parsed.
+struct Command {
+  CLI::App* sub = nullptr;
+  std::function<int()> run;
+};
+
+Command addInfoCommand(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace facestyler::cli

@@ -1,0 +1,37 @@
+// facestyler: the command-line front end of the Face Styler engine.
+#include "commands.h"
+#include "core/error.h"
+
+#include <cstdio>
+#include <vector>
+
+int main(int argc, char** argv) {
+  using namespace facestyler;
+  CLI::App app{"Face Styler: photographs -> animatable MPEG-4 talking head"};
+  app.require_subcommand(1);
+  cli::GlobalOptions global;
+  app.add_option("--device", global.device,
+                 "Vulkan device: index or part of its name (default: FACESTYLER_DEVICE, else the best GPU)");
+  app.add_flag("--validate", global.validation, "Enable VK_LAYER_KHRONOS_validation and report its messages");
+
+  const std::vector<cli::Command> commands{
+      cli::addInfoCommand(app, global),
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const cli::Command& command : commands)
+      if (command.sub->parsed()) return command.run();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "facestyler: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "facestyler: unexpected error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
