@@ -27,6 +27,7 @@ add_library(facestyler_engine STATIC
   gpu/context.cpp
   gpu/upload.cpp
   gpu/readback.cpp
+  render/render_pass.cpp
   render/offscreen_target.cpp
   render/gpu_mesh.cpp
   render/mesh_pipeline.cpp)

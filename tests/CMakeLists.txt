@@ -38,3 +38,13 @@ add_test(NAME cli_info_names_device
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_names_device.sh $<TARGET_FILE:facestyler>)
 add_test(NAME cli_no_vulkan_device
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_vulkan_device.sh $<TARGET_FILE:facestyler>)
+
+# The viewer in a real (virtual) X window: 300 frames with resize events,
+# validation on; any validation message makes it exit non-zero.
+if(TARGET facestyler-viewer)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME viewer_xvfb_300_frames_with_resizes
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:facestyler-viewer> --validate --frames 300 --resize-every 40
+            --width 640 --height 480)
+  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES TIMEOUT 300)
+endif()

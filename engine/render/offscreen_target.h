@@ -39,7 +39,4 @@ private:
   gpu::ImageState depthState_ = gpu::state::Undefined;
 };
 
-// Viewport (with y pointing up, the usual GL convention) and scissor for `extent`.
-void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
-
 }  // namespace facestyler

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs Face Styler's Debian 12 packages (when missing) and builds it into build/.
+# Usage: bash tools/setup.sh            (as root, or with sudo available)
+# Environment: BUILD_DIR (default build), CI=true turns warnings into errors.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers vulkan-tools
+  glslang-tools spirv-tools
+  libglfw3-dev libglm-dev libopenimageio-dev
+  libgtest-dev libcli11-dev nlohmann-json3-dev
+  libassimp-dev assimp-testmodels
+  libdlib-dev libdlib-data libblas-dev liblapack-dev
+  python-matplotlib-data
+  xvfb xauth view3dscene
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR="${BUILD_DIR:-build}"
+WERROR=OFF
+[ "${CI:-}" = "true" ] && WERROR=ON
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACESTYLER_WERROR="$WERROR"
+cmake --build "$BUILD_DIR" -j "$(nproc)"

@@ -1,0 +1,37 @@
+// The GLFW window: the only place that knows about the window system.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace facestyler::viewer {
+
+class Window {
+public:
+  Window(int width, int height, const std::string& title);
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  GLFWwindow* handle() const { return window_; }
+  bool shouldClose() const;
+  void poll() const;
+  void waitWhileMinimized() const;
+  VkExtent2D framebufferSize() const;
+  // Set by the framebuffer-size callback; cleared by the caller.
+  bool consumeResized();
+  void requestSize(int width, int height);
+
+  static std::vector<std::string> requiredInstanceExtensions();
+  VkSurfaceKHR createSurface(VkInstance instance) const;
+
+private:
+  GLFWwindow* window_ = nullptr;
+  bool resized_ = false;
+};
+
+}  // namespace facestyler::viewer
