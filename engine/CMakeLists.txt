@@ -38,3 +38,24 @@ target_compile_definitions(facestyler_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE 
 target_link_libraries(facestyler_engine
   PUBLIC Vulkan::Vulkan glm::glm facestyler_shaders
   PRIVATE PkgConfig::OpenImageIO facestyler_warnings)
+target_sources(facestyler_engine PRIVATE
+  fdp/feature_points.cpp
+  mesh/mesh_import.cpp
+  mesh/mesh_ops.cpp
+  head/makehuman.cpp
+  head/head_regions.cpp)
+find_package(assimp REQUIRED)
+target_link_libraries(facestyler_engine PRIVATE assimp::assimp)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_sources(facestyler_engine PRIVATE
+  calibration/rbf.cpp
+  calibration/calibrate.cpp)
+target_link_libraries(facestyler_engine PRIVATE Eigen3::Eigen)
+target_sources(facestyler_engine PRIVATE
+  project/text_reader.cpp
+  project/fsp.cpp
+  project/fdp_file.cpp)
+target_sources(facestyler_engine PRIVATE
+  bake/cylinder.cpp
+  bake/view_projection.cpp
+  bake/baker.cpp)

@@ -5,4 +5,12 @@ facestyler_embed_shaders(
   SOURCES
     mesh.vert
     mesh.frag
-    pattern.comp)
+    pattern.comp
+    depth.vert
+    depth.frag
+    bake.vert
+    bake.frag
+    pushpull_init.comp
+    pushpull_down.comp
+    pushpull_up.comp
+    encode_srgb.comp)

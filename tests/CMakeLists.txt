@@ -19,7 +19,8 @@ add_executable(facestyler_gpu_tests
   gpu_test.cpp
   test_gpu_core.cpp
   golden.cpp
-  test_golden.cpp)
+  test_golden.cpp
+  test_bake.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_compile_definitions(facestyler_gpu_tests PRIVATE
   FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

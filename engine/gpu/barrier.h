@@ -35,11 +35,19 @@ inline constexpr ImageState ShaderRead{
     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 inline constexpr ImageState ComputeWrite{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+inline constexpr ImageState ComputeReadWrite{
+    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+inline constexpr ImageState DepthRead{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 inline constexpr ImageState Present{VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
 }  // namespace state
 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const ImageState& from,
                   const ImageState& to);
+
+// Makes one compute dispatch's image writes visible to the next dispatch.
+void computeToComputeBarrier(VkCommandBuffer cmd);
 
 // Makes transfer writes to a buffer visible to `dstStage`/`dstAccess`.
 void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,

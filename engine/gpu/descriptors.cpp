@@ -38,8 +38,8 @@ VkDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorPool pool, Vk
 }
 
 void writeCombinedImageSampler(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view,
-                               VkSampler sampler, uint32_t arrayElement) {
-  VkDescriptorImageInfo image{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                               VkSampler sampler, uint32_t arrayElement, VkImageLayout layout) {
+  VkDescriptorImageInfo image{sampler, view, layout};
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   write.dstSet = set;
   write.dstBinding = binding;

@@ -24,7 +24,8 @@ VkDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorPool pool, Vk
 
 // Write helpers.
 void writeCombinedImageSampler(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view,
-                               VkSampler sampler, uint32_t arrayElement = 0);
+                               VkSampler sampler, uint32_t arrayElement = 0,
+                               VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 void writeStorageImage(VkDevice device, VkDescriptorSet set, uint32_t binding, VkImageView view);
 void writeBuffer(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
                  VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);

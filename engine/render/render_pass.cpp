@@ -43,6 +43,13 @@ void begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, cons
 
 }  // namespace
 
+void setImageViewport(VkCommandBuffer cmd, VkExtent2D extent) {
+  VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
   // Negative height flips y so clip-space +y is up (glm's convention).
   VkViewport viewport{0.0f, float(extent.height), float(extent.width), -float(extent.height), 0.0f, 1.0f};

@@ -21,6 +21,10 @@ void beginPass(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, 
 void beginPassLoad(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
                    float clearDepth = 1.0f);
 
+// Viewport in Vulkan's own orientation (clip y = -1 is the first row): for
+// passes whose clip coordinates are image coordinates (depth maps, bakes).
+void setImageViewport(VkCommandBuffer cmd, VkExtent2D extent);
+
 // Viewport (with y pointing up, the usual GL convention) and scissor for `extent`.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 

@@ -1,0 +1,44 @@
+// The cylinder the head is unrolled onto (thesis 4.3.4): vertical axis through
+// the head, u = angle (the face at u = 0.5, the person's left towards u = 1,
+// the seam at the back), v = height (0 at the top), depth = 1 - r / rMax so
+// the outermost surface (the nose tip) is nearest.
+#pragma once
+
+#include "mesh/triangle_mesh.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace facestyler {
+
+struct CylinderProjection {
+  glm::vec2 axis{0.0f};  // (x, z) of the vertical axis
+  float yTop = 1.0f;
+  float yBottom = 0.0f;
+  float radiusMax = 1.0f;
+
+  glm::vec3 project(const glm::vec3& p) const;  // (u, v, depth)
+  glm::vec2 uv(const glm::vec3& p) const { return glm::vec2(project(p)); }
+
+  // Fits the axis through the middle of the mesh and its extent with a margin.
+  static CylinderProjection fit(const TriangleMesh& mesh, float margin = 0.02f);
+};
+
+// A vertex of the mesh drawn into the cylinder map.
+struct CylinderVertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec3 cylinder;  // u, v, depth
+};
+static_assert(sizeof(CylinderVertex) == 36);
+
+// Triangle list of `mesh` on the cylinder. A triangle crossing the seam is
+// emitted twice, shifted by +-1 in u, so each copy is whole on one side.
+std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const CylinderProjection& cylinder);
+
+// `mesh` with uv = cylinder coordinates, vertices of seam triangles duplicated
+// so u runs past 1 instead of wrapping (sample with REPEAT in u).
+TriangleMesh withCylinderUvs(const TriangleMesh& mesh, const CylinderProjection& cylinder);
+
+}  // namespace facestyler

@@ -1,0 +1,56 @@
+#include "bake/view_projection.h"
+
+#include "core/error.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace facestyler {
+
+void viewBasis(const glm::vec3& cameraPos, glm::vec3& right, glm::vec3& up, glm::vec3& forward) {
+  forward = glm::normalize(cameraPos);
+  const glm::vec3 worldUp = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+  right = glm::normalize(glm::cross(worldUp, forward));
+  up = glm::cross(forward, right);
+}
+
+ViewProjection makeViewProjection(const View& view, int imageWidth, int imageHeight) {
+  if (imageWidth <= 0 || imageHeight <= 0) throw Error(ErrorKind::InvalidInput, "view \"" + view.name + "\": empty image");
+  if (glm::length(view.cameraPos) <= 0.0f || !std::isfinite(glm::length(view.cameraPos)))
+    throw Error(ErrorKind::InvalidInput, "view \"" + view.name + "\": camera position must be a non-zero direction");
+  if (view.imageScale.x == 0.0f || view.imageScale.y == 0.0f)
+    throw Error(ErrorKind::InvalidInput, "view \"" + view.name + "\": image scale must not be zero");
+  ViewProjection vp;
+  viewBasis(view.cameraPos, vp.right, vp.up, vp.forward);
+  const float aspect = float(imageWidth) / float(imageHeight);
+
+  glm::mat4 C(1.0f);  // (u, v) -> ((u - 0.5) * aspect, 0.5 - v)
+  C[0][0] = aspect;
+  C[1][1] = -1.0f;
+  C[3] = glm::vec4(-0.5f * aspect, 0.5f, 0.0f, 1.0f);
+  const glm::mat4 R = glm::rotate(glm::mat4(1.0f), glm::radians(view.imageRotate), glm::vec3(0, 0, 1));
+  const glm::mat4 S = glm::scale(glm::mat4(1.0f), glm::vec3(view.imageScale, 1.0f));
+  const glm::mat4 T = glm::translate(glm::mat4(1.0f), glm::vec3(view.imageTranslate, 0.0f));
+  glm::mat4 O(1.0f);
+  O[0] = glm::vec4(vp.right, 0.0f);
+  O[1] = glm::vec4(vp.up, 0.0f);
+  O[2] = glm::vec4(vp.forward, 0.0f);
+  vp.modelFromImage = O * T * S * R * C;
+  vp.imageFromModel = glm::inverse(vp.modelFromImage);
+  return vp;
+}
+
+glm::mat4 ViewProjection::depthClipFromModel(const glm::vec3& center, float radius) const {
+  // Clip x, y = 2 * (u, v) - 1 (Vulkan: y = -1 is the first row, v = 0 the image top);
+  // z = 0 at the nearest point of the bounding sphere, 1 at the farthest.
+  const float c = (imageFromModel * glm::vec4(center, 1.0f)).z;
+  glm::mat4 remap(1.0f);
+  remap[0][0] = 2.0f;
+  remap[1][1] = 2.0f;
+  remap[2][2] = -1.0f / (2.0f * radius);
+  remap[3] = glm::vec4(-1.0f, -1.0f, (c + radius) / (2.0f * radius), 1.0f);
+  return remap * imageFromModel;
+}
+
+}  // namespace facestyler

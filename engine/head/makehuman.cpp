@@ -1,0 +1,349 @@
+// Derives the generic head from the MakeHuman base mesh: cuts head and neck
+// from the body, welds UV seams, finds each FDP from the geometry (eyelid and
+// lip-line seams, the midline profile, the ears' extent) and labels regions.
+// Every rule is geometric, so the result is reproducible from the package.
+#include "core/error.h"
+#include "head/generic_head.h"
+#include "head/head_regions.h"
+#include "mesh/mesh_import.h"
+#include "mesh/mesh_ops.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace facestyler {
+namespace {
+
+struct Loop {
+  std::vector<glm::vec3> points;
+  Bounds bounds;
+};
+
+std::vector<Loop> seamLoops(const TriangleMesh& unwelded) {
+  std::vector<Loop> loops;
+  for (const auto& indices : boundaryLoops(unwelded)) {
+    Loop l;
+    for (uint32_t i : indices) {
+      l.points.push_back(unwelded.vertices[i].position);
+      l.bounds.add(unwelded.vertices[i].position);
+    }
+    loops.push_back(std::move(l));
+  }
+  return loops;
+}
+
+class Locator {
+public:
+  explicit Locator(const TriangleMesh& skin) : skin_(skin) {}
+
+  // The skin vertex nearest to `target` in (x, y) among front-facing vertices
+  // (normal.z > minNormalZ) in front of `minZ`.
+  int32_t nearestFront(glm::vec2 target, float minZ, float minNormalZ = 0.0f) const {
+    return best([&](const Vertex& v) {
+      if (v.position.z < minZ || v.normal.z < minNormalZ) return kInf;
+      return glm::length(glm::vec2(v.position) - target);
+    });
+  }
+  int32_t nearest(const glm::vec3& target) const {
+    return best([&](const Vertex& v) { return glm::length(v.position - target); });
+  }
+  // The vertex minimising `score` (kInf = excluded).
+  template <typename F>
+  int32_t best(F score) const {
+    int32_t index = -1;
+    float lowest = kInf;
+    for (size_t i = 0; i < skin_.vertices.size(); ++i) {
+      const float s = score(skin_.vertices[i]);
+      if (s < lowest) {
+        lowest = s;
+        index = int32_t(i);
+      }
+    }
+    if (index < 0) throw Error(ErrorKind::InvalidInput, "generic head: a feature point rule matched no vertex");
+    return index;
+  }
+  const glm::vec3& pos(int32_t i) const { return skin_.vertices[size_t(i)].position; }
+
+  static constexpr float kInf = std::numeric_limits<float>::infinity();
+
+private:
+  const TriangleMesh& skin_;
+};
+
+glm::vec3 extreme(const std::vector<glm::vec3>& pts, int axis, bool maximum) {
+  return *std::max_element(pts.begin(), pts.end(), [&](const glm::vec3& a, const glm::vec3& b) {
+    return maximum ? a[axis] < b[axis] : a[axis] > b[axis];
+  });
+}
+
+// Loop point nearest to x = targetX on the upper (or lower) side of `centerY`.
+glm::vec3 loopPointAt(const std::vector<glm::vec3>& pts, float targetX, float centerY, bool upper) {
+  glm::vec3 bestPoint = pts.front();
+  float bestD = Locator::kInf;
+  for (const glm::vec3& p : pts) {
+    if (upper ? p.y < centerY : p.y > centerY) continue;
+    const float d = std::abs(p.x - targetX);
+    if (d < bestD) {
+      bestD = d;
+      bestPoint = p;
+    }
+  }
+  return bestPoint;
+}
+
+}  // namespace
+
+GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
+  std::vector<ImportedMesh> meshes = importMeshes(path);
+  const ImportedMesh* body = nullptr;
+  const ImportedMesh* eyes = nullptr;
+  for (const ImportedMesh& m : meshes) {
+    std::string lower = m.name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (lower.find("eye") != std::string::npos) eyes = &m;
+    else if (!body || m.mesh.vertices.size() > body->mesh.vertices.size()) body = &m;
+  }
+  if (!body || !eyes) throwFileError(ErrorKind::Format, path.string(), "expected a body mesh and an eye mesh");
+
+  GenericHead head;
+  // Eyes: split the eye mesh by side.
+  head.leftEye = extractTriangles(eyes->mesh, [](const Vertex& v) { return v.position.x > 0.0f; });
+  head.rightEye = extractTriangles(eyes->mesh, [](const Vertex& v) { return v.position.x < 0.0f; });
+  if (head.leftEye.vertices.empty() || head.rightEye.vertices.empty())
+    throwFileError(ErrorKind::Format, path.string(), "eye mesh does not have a left and a right eye");
+  head.leftEyeCenter = boundsOf(head.leftEye).center();
+  head.rightEyeCenter = boundsOf(head.rightEye).center();
+  if (eyes->diffuseTexture) head.eyeTexture = *eyes->diffuseTexture;
+  const float eyeY = 0.5f * (head.leftEyeCenter.y + head.rightEyeCenter.y);
+
+  // Head and neck: everything above a neck cut well below the chin, nothing of the shoulders.
+  const float cutY = eyeY - 0.13f;
+  auto inHead = [&](const Vertex& v) { return v.position.y > cutY && std::abs(v.position.x) < 0.2f; };
+  const std::vector<Loop> seams = seamLoops(extractTriangles(body->mesh, inHead));
+  TriangleMesh welded = weldVertices(body->mesh, 1e-5f);
+  head.skin = extractTriangles(welded, inHead);
+  computeNormals(head.skin);
+  if (head.skin.triangleCount() > 10000)
+    throwFileError(ErrorKind::Limit, path.string(), "head has more than 10,000 triangles");
+
+  Locator at(head.skin);
+  // Outward winding: the nose tip's normal must point forward.
+  const int32_t probe = at.best([](const Vertex& v) { return -v.position.z; });
+  if (head.skin.vertices[size_t(probe)].normal.z < 0.0f) {
+    for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3) std::swap(head.skin.indices[t + 1], head.skin.indices[t + 2]);
+    computeNormals(head.skin);
+  }
+
+  auto set = [&](FdpId id, const glm::vec3& p, int32_t vertex) {
+    head.fdp[fdpIndex(id)] = p;
+    head.fdpVertex[fdpIndex(id)] = vertex;
+  };
+  auto setVertex = [&](FdpId id, int32_t vertex) { set(id, at.pos(vertex), vertex); };
+  auto setMirrored = [&](FdpId left, glm::vec2 targetLeft, float minZ, float minNormalZ = 0.0f) {
+    setVertex(left, at.nearestFront(targetLeft, minZ, minNormalZ));
+    setVertex(mirrorFdp(left), at.nearestFront({-targetLeft.x, targetLeft.y}, minZ, minNormalZ));
+  };
+
+  // --- Eyes (group 3) from the eyelid-margin seams around each eyeball.
+  const float eyeZ = head.leftEyeCenter.z;
+  for (int side = 0; side < 2; ++side) {
+    const glm::vec3 c = side == 0 ? head.leftEyeCenter : head.rightEyeCenter;
+    const Loop* lid = nullptr;
+    for (const Loop& l : seams) {
+      const glm::vec3 lc = l.bounds.center();
+      if (std::abs(lc.x - c.x) < 0.02f && std::abs(lc.y - c.y) < 0.02f && l.bounds.size().x > 0.01f) lid = &l;
+    }
+    if (!lid) throwFileError(ErrorKind::Format, path.string(), "no eyelid seam found");
+    const bool left = side == 0;
+    const glm::vec3 outer = extreme(lid->points, 0, left);
+    const glm::vec3 inner = extreme(lid->points, 0, !left);
+    const float midX = 0.5f * (outer.x + inner.x);
+    const float midY = lid->bounds.center().y;
+    const glm::vec3 upper = loopPointAt(lid->points, midX, midY, true);
+    const glm::vec3 lower = loopPointAt(lid->points, midX, midY, false);
+    const TriangleMesh& eye = left ? head.leftEye : head.rightEye;
+    const glm::vec3 pupil = std::max_element(eye.vertices.begin(), eye.vertices.end(), [](const Vertex& a, const Vertex& b) {
+                              return a.position.z < b.position.z;
+                            })->position;
+    const float opening = upper.y - lower.y;
+    const FdpId ids[] = {{3, 7}, {3, 11}, {3, 1}, {3, 3}, {3, 5}};
+    auto id = [&](FdpId l) { return left ? l : mirrorFdp(l); };
+    (void)ids;
+    set(id({3, 7}), outer, at.nearest(outer));
+    set(id({3, 11}), inner, at.nearest(inner));
+    set(id({3, 1}), upper, at.nearest(upper));
+    set(id({3, 3}), lower, at.nearest(lower));
+    set(id({3, 5}), pupil, kOffSurface);
+    setVertex(id({3, 13}), at.nearestFront({midX, upper.y + std::max(opening, 0.004f) * 0.8f}, eyeZ - 0.02f, 0.2f));
+    setVertex(id({3, 9}), at.nearestFront({midX, lower.y - std::max(opening, 0.004f) * 0.8f}, eyeZ - 0.02f, 0.2f));
+  }
+  const glm::vec3 p37 = head.point({3, 7}), p311 = head.point({3, 11});
+
+  // --- Midline profile: front-facing vertices on x = 0.
+  auto midline = [&](float yLo, float yHi, bool maxZ) {
+    return at.best([&](const Vertex& v) {
+      if (std::abs(v.position.x) > 0.002f || v.position.y < yLo || v.position.y > yHi || v.normal.z < -0.2f)
+        return Locator::kInf;
+      return maxZ ? -v.position.z : v.position.z;
+    });
+  };
+  // Lip line from its seam.
+  const Loop* mouth = nullptr;
+  for (const Loop& l : seams) {
+    const glm::vec3 lc = l.bounds.center();
+    if (std::abs(lc.x) < 0.005f && lc.y < eyeY - 0.04f && lc.y > eyeY - 0.1f && l.bounds.max.z > eyeZ &&
+        l.bounds.size().x > 0.02f && (!mouth || l.bounds.size().y < mouth->bounds.size().y))
+      mouth = &l;
+  }
+  if (!mouth) throwFileError(ErrorKind::Format, path.string(), "no lip-line seam found");
+  const float mouthY = mouth->bounds.center().y;
+  const glm::vec3 m83 = extreme(mouth->points, 0, true), m84 = extreme(mouth->points, 0, false);
+
+  const int32_t noseTip = midline(mouthY + 0.01f, eyeY, true);
+  setVertex({9, 3}, noseTip);
+  const glm::vec3 p93 = at.pos(noseTip);
+  const int32_t upperLip = midline(mouthY + 0.002f, mouthY + 0.02f, true);
+  setVertex({8, 1}, upperLip);
+  setVertex({9, 15}, midline(at.pos(upperLip).y, p93.y, false));  // subnasale: deepest point below the tip
+  const glm::vec3 p915 = head.point({9, 15});
+  const int32_t lowerLip = midline(mouthY - 0.02f, mouthY - 0.002f, true);
+  setVertex({8, 2}, lowerLip);
+  const glm::vec3 p81 = head.point({8, 1}), p82 = head.point({8, 2});
+  setVertex({2, 10}, midline(mouthY - 0.075f, p82.y - 0.015f, true));  // chin boss
+  const glm::vec3 p210 = head.point({2, 10});
+  setVertex({2, 1}, at.best([&](const Vertex& v) {  // lowest midline point of the chin
+    if (std::abs(v.position.x) > 0.002f || v.position.z < p210.z - 0.02f || v.position.y > p210.y) return Locator::kInf;
+    return v.position.y;
+  }));
+
+  // Lips (groups 2 and 8) from the lip line.
+  set({8, 3}, m83, at.nearest(m83));
+  set({8, 4}, m84, at.nearest(m84));
+  const glm::vec3 inner24 = loopPointAt(mouth->points, m83.x * 0.85f, mouthY, true);
+  const glm::vec3 inner25 = loopPointAt(mouth->points, m84.x * 0.85f, mouthY, true);
+  set({2, 4}, inner24, at.nearest(inner24));
+  set({2, 5}, inner25, at.nearest(inner25));
+  const glm::vec3 p22 = loopPointAt(mouth->points, 0.0f, mouthY, true);
+  const glm::vec3 p23 = loopPointAt(mouth->points, 0.0f, mouthY, false);
+  set({2, 2}, p22, at.nearest(p22));
+  set({2, 3}, p23, at.nearest(p23));
+  for (int s = 0; s < 2; ++s) {
+    const float cx = (s == 0 ? inner24.x : inner25.x) * 0.5f;
+    const glm::vec3 up = loopPointAt(mouth->points, cx, mouthY, true);
+    const glm::vec3 lo = loopPointAt(mouth->points, cx, mouthY, false);
+    set(s == 0 ? FdpId{2, 6} : FdpId{2, 7}, up, at.nearest(up));
+    set(s == 0 ? FdpId{2, 8} : FdpId{2, 9}, lo, at.nearest(lo));
+  }
+  const float lipZ = std::min(p81.z, p82.z) - 0.02f;
+  setMirrored({8, 5}, {m83.x * 0.5f, mouthY + (p81.y - mouthY) * 0.8f}, lipZ, 0.3f);
+  setMirrored({8, 7}, {m83.x * 0.5f, mouthY + (p82.y - mouthY) * 0.8f}, lipZ, 0.3f);
+  setMirrored({8, 10}, {m83.x * 0.25f, p81.y + 0.001f}, lipZ, 0.3f);
+
+  // Chin corners and jaw.
+  setMirrored({2, 11}, {(head.point({8, 7}).x + m83.x) * 0.5f, p210.y}, p210.z - 0.03f, 0.2f);
+
+  // --- Nose (group 9).
+  {
+    // The alar crease: along the horizontal profile at the wings' height, the
+    // first local minimum of z outwards from the midline.
+    const float wingY = p915.y + 0.3f * (p93.y - p915.y);
+    float creaseX = 0.015f;
+    float previousZ = Locator::kInf;
+    for (float x = 0.004f; x < 0.04f; x += 0.001f) {
+      const float z = at.pos(at.nearestFront({x, wingY}, p915.z - 0.03f)).z;
+      if (z > previousZ + 1e-4f && x > 0.008f) {
+        creaseX = x - 0.001f;
+        break;
+      }
+      previousZ = std::min(previousZ, z);
+    }
+    setMirrored({9, 1}, {creaseX, wingY}, p915.z - 0.03f);
+    setMirrored({9, 5}, {creaseX * 0.6f, p915.y + 0.002f}, p915.z - 0.02f);
+    setMirrored({9, 7}, {p311.x * 0.55f, eyeY - 0.004f}, eyeZ - 0.01f, 0.1f);
+    const float bumpY = 0.5f * (head.point({9, 6}).y + p93.y);
+    setVertex({9, 12}, midline(bumpY - 0.004f, bumpY + 0.004f, true));
+    setMirrored({9, 13}, {head.point({9, 7}).x * 0.7f, bumpY}, eyeZ - 0.01f, 0.1f);
+  }
+
+  // --- Eyebrows (group 4), cheeks (group 5).
+  setMirrored({4, 1}, {p311.x, eyeY + 0.017f}, eyeZ - 0.02f, 0.2f);
+  setMirrored({4, 5}, {p37.x + 0.004f, eyeY + 0.013f}, eyeZ - 0.04f, 0.0f);
+  setMirrored({4, 3}, {0.5f * (head.point({4, 1}).x + head.point({4, 5}).x), eyeY + 0.022f}, eyeZ - 0.03f, 0.2f);
+  setMirrored({5, 1}, {m83.x + 0.03f, m83.y}, eyeZ - 0.06f, 0.2f);
+  setMirrored({5, 3}, {0.5f * (head.point({3, 5}).x + p37.x), 0.5f * (p915.y + head.point({9, 12}).y)}, eyeZ - 0.05f, 0.2f);
+
+  // --- Ears (group 10): the parts of the head that stand out sideways.
+  {
+    const float yLo = p915.y - 0.03f, yHi = eyeY + 0.03f;
+    float skullHalfWidth = 0.0f;  // widest point of the skull above the ears
+    for (const Vertex& v : head.skin.vertices)
+      if (v.position.y > eyeY + 0.04f && v.position.y < eyeY + 0.06f)
+        skullHalfWidth = std::max(skullHalfWidth, std::abs(v.position.x));
+    for (int s = 0; s < 2; ++s) {
+      const float sign = s == 0 ? 1.0f : -1.0f;
+      auto isEar = [&](const Vertex& v) {
+        return sign * v.position.x > skullHalfWidth * 1.06f && v.position.y > yLo && v.position.y < yHi &&
+               v.position.z < eyeZ - 0.06f;
+      };
+      auto pick = [&](auto score) {
+        return at.best([&](const Vertex& v) { return isEar(v) ? score(v) : Locator::kInf; });
+      };
+      const int32_t top = pick([](const Vertex& v) { return -v.position.y; });
+      const int32_t bottom = pick([](const Vertex& v) { return v.position.y; });
+      const float midEarY = 0.5f * (at.pos(top).y + at.pos(bottom).y);
+      const int32_t back = pick([&](const Vertex& v) { return v.position.z + 4.0f * std::abs(v.position.y - midEarY); });
+      const int32_t frontTop = pick([&](const Vertex& v) {
+        return -v.position.z + 2.0f * std::abs(v.position.y - (at.pos(top).y - 0.012f));
+      });
+      const int32_t frontBottom = pick([&](const Vertex& v) {
+        return -v.position.z + 2.0f * std::abs(v.position.y - (at.pos(bottom).y + 0.008f));
+      });
+      auto id = [&](int leftIndex) { return s == 0 ? FdpId{10, uint8_t(leftIndex)} : FdpId{10, uint8_t(leftIndex + 1)}; };
+      setVertex(id(1), top);
+      setVertex(id(5), bottom);
+      setVertex(id(3), back);
+      setVertex(id(9), frontTop);
+      setVertex(id(7), frontBottom);
+    }
+  }
+  const glm::vec3 p105 = head.point({10, 5}), p103 = head.point({10, 3});
+  // Jaw corners: the outermost point of the lower face below the ear lobe.
+  for (int s = 0; s < 2; ++s) {
+    const float sign = s == 0 ? 1.0f : -1.0f;
+    const float y = p105.y - 0.03f;
+    setVertex(s == 0 ? FdpId{2, 13} : FdpId{2, 14}, at.best([&](const Vertex& v) {
+      if (std::abs(v.position.y - y) > 0.004f || v.position.z < p105.z - 0.005f || v.position.z > p105.z + 0.03f)
+        return Locator::kInf;
+      return -sign * v.position.x;
+    }));
+  }
+
+  // --- Skull (group 11).
+  setVertex({11, 4}, at.best([](const Vertex& v) { return std::abs(v.position.x) > 0.003f ? Locator::kInf : -v.position.y; }));
+  const glm::vec3 p114 = head.point({11, 4});
+  set({11, 5}, p114 + glm::vec3(0.0f, 0.012f, 0.0f), kOffSurface);
+  setVertex({11, 6}, at.best([&](const Vertex& v) {
+    if (std::abs(v.position.x) > 0.003f || std::abs(v.position.y - head.point({3, 5}).y) > 0.006f) return Locator::kInf;
+    return v.position.z;
+  }));
+  const float hairlineY = eyeY + 0.56f * (p114.y - eyeY);
+  setVertex({11, 1}, midline(hairlineY - 0.004f, hairlineY + 0.004f, true));
+  setMirrored({11, 3}, {head.point({4, 5}).x + 0.006f, hairlineY - 0.012f}, eyeZ - 0.05f, 0.1f);
+
+  // --- Inside the head: top of spine, teeth, tongue (off-surface, derived).
+  set({7, 1}, glm::vec3(0.0f, p105.y - 0.005f, p103.z + 0.025f), kOffSurface);
+  set({9, 8}, glm::vec3(0.0f, p22.y + 0.009f, p22.z - 0.007f), kOffSurface);
+  set({9, 10}, glm::vec3(0.0f, p22.y - 0.0005f, p22.z - 0.006f), kOffSurface);
+  set({9, 11}, glm::vec3(0.0f, p23.y - 0.0015f, p23.z - 0.007f), kOffSurface);
+  set({9, 9}, glm::vec3(0.0f, p23.y - 0.011f, p23.z - 0.009f), kOffSurface);
+  set({6, 1}, glm::vec3(0.0f, p23.y - 0.004f, p23.z - 0.014f), kOffSurface);
+  set({6, 2}, glm::vec3(0.0f, p23.y - 0.006f, p23.z - 0.04f), kOffSurface);
+  set({6, 3}, glm::vec3(0.016f, p23.y - 0.006f, p23.z - 0.04f), kOffSurface);
+  set({6, 4}, glm::vec3(-0.016f, p23.y - 0.006f, p23.z - 0.04f), kOffSurface);
+
+  head.region = labelRegions(head);
+  return head;
+}
+
+}  // namespace facestyler

@@ -1,0 +1,133 @@
+#include "mesh/mesh_import.h"
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "image/image_io.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <functional>
+#include <sstream>
+
+namespace facestyler {
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+std::optional<Image8> decodeEmbedded(const aiTexture* tex, const std::string& source) {
+  if (!tex) return std::nullopt;
+  if (tex->mHeight != 0) {  // raw ARGB8888 texels
+    Image8 img(int(tex->mWidth), int(tex->mHeight));
+    for (size_t i = 0; i < size_t(tex->mWidth) * tex->mHeight; ++i) {
+      const aiTexel& t = tex->pcData[i];
+      img.pixels[i * 4 + 0] = t.r;
+      img.pixels[i * 4 + 1] = t.g;
+      img.pixels[i * 4 + 2] = t.b;
+      img.pixels[i * 4 + 3] = t.a;
+    }
+    return img;
+  }
+  // Compressed (PNG/JPEG) bytes: decode from memory with OpenImageIO.
+  OIIO::Filesystem::IOMemReader reader(tex->pcData, tex->mWidth);
+  const std::string hint = std::string("embedded.") + (tex->achFormatHint[0] ? tex->achFormatHint : "png");
+  auto in = OIIO::ImageInput::open(hint, nullptr, &reader);
+  if (!in) throwFileError(ErrorKind::Format, source, "cannot decode embedded texture: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384)
+    throwFileError(ErrorKind::Limit, source, "embedded texture has an unacceptable size");
+  std::vector<uint8_t> raw(size_t(spec.width) * spec.height * size_t(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
+    throwFileError(ErrorKind::Format, source, "cannot decode embedded texture: " + in->geterror());
+  Image8 img(spec.width, spec.height);
+  for (size_t i = 0; i < size_t(spec.width) * spec.height; ++i)
+    for (int c = 0; c < 4; ++c) {
+      const int src = spec.nchannels >= 3 ? std::min(c, spec.nchannels - 1) : 0;
+      img.pixels[i * 4 + size_t(c)] =
+          c == 3 ? (spec.nchannels == 4 ? raw[i * 4 + 3] : 255) : raw[i * size_t(spec.nchannels) + size_t(src)];
+    }
+  return img;
+}
+
+}  // namespace
+
+std::vector<ImportedMesh> importMeshes(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throwFileError(ErrorKind::Io, name, "no such mesh file");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
+                aiProcess_SortByPType | aiProcess_FindDegenerates | aiProcess_ValidateDataStructure);
+  if (!scene || !scene->mRootNode)
+    throwFileError(ErrorKind::Format, name, std::string("cannot import mesh: ") + importer.GetErrorString());
+
+  std::vector<ImportedMesh> out;
+  std::function<void(const aiNode*, const aiMatrix4x4&)> walk = [&](const aiNode* node, const aiMatrix4x4& parent) {
+    const aiMatrix4x4 transform = parent * node->mTransformation;
+    aiMatrix3x3 normalMatrix(transform);
+    normalMatrix.Inverse().Transpose();
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+      const aiMesh* m = scene->mMeshes[node->mMeshes[i]];
+      if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+      ImportedMesh im;
+      im.name = m->mName.C_Str();
+      const aiMaterial* material = scene->mMaterials[m->mMaterialIndex];
+      aiString matName;
+      material->Get(AI_MATKEY_NAME, matName);
+      im.material = matName.C_Str();
+      aiString texPath;
+      if (material->GetTexture(aiTextureType_DIFFUSE, 0, &texPath) == AI_SUCCESS) {
+        if (const aiTexture* embedded = scene->GetEmbeddedTexture(texPath.C_Str()))
+          im.diffuseTexture = decodeEmbedded(embedded, name);
+        else if (std::filesystem::exists(path.parent_path() / texPath.C_Str()))
+          im.diffuseTexture = loadImage8(path.parent_path() / texPath.C_Str());
+      }
+      im.mesh.vertices.resize(m->mNumVertices);
+      for (unsigned v = 0; v < m->mNumVertices; ++v) {
+        const aiVector3D p = transform * m->mVertices[v];
+        Vertex& dst = im.mesh.vertices[v];
+        dst.position = {p.x, p.y, p.z};
+        if (m->HasNormals()) {
+          aiVector3D n = normalMatrix * m->mNormals[v];
+          n.Normalize();
+          dst.normal = {n.x, n.y, n.z};
+        }
+        if (m->HasTextureCoords(0)) dst.uv = {m->mTextureCoords[0][v].x, 1.0f - m->mTextureCoords[0][v].y};
+      }
+      for (unsigned f = 0; f < m->mNumFaces; ++f) {
+        if (m->mFaces[f].mNumIndices != 3) continue;
+        for (unsigned k = 0; k < 3; ++k) im.mesh.indices.push_back(m->mFaces[f].mIndices[k]);
+      }
+      out.push_back(std::move(im));
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) walk(node->mChildren[c], transform);
+  };
+  walk(scene->mRootNode, aiMatrix4x4());
+  if (out.empty()) throwFileError(ErrorKind::Format, name, "contains no triangle mesh");
+  return out;
+}
+
+void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& comment) {
+  std::ostringstream os;
+  os.precision(7);
+  if (!comment.empty()) os << "# " << comment << "\n";
+  for (const Vertex& v : mesh.vertices) os << "v " << v.position.x << ' ' << v.position.y << ' ' << v.position.z << '\n';
+  for (const Vertex& v : mesh.vertices) os << "vt " << v.uv.x << ' ' << 1.0f - v.uv.y << '\n';
+  for (const Vertex& v : mesh.vertices) os << "vn " << v.normal.x << ' ' << v.normal.y << ' ' << v.normal.z << '\n';
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    os << 'f';
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = mesh.indices[t + size_t(k)] + 1;
+      os << ' ' << i << '/' << i << '/' << i;
+    }
+    os << '\n';
+  }
+  writeFileAtomically(path, os.str());
+}
+
+}  // namespace facestyler

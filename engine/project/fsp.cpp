@@ -1,0 +1,120 @@
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "project/project.h"
+#include "project/text_reader.h"
+
+#include <cstdio>
+#include <set>
+
+namespace facestyler {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+glm::vec3 readVec3(TextReader& r) {
+  r.expectSymbol('{');
+  glm::vec3 v;
+  for (int i = 0; i < 3; ++i) v[i] = float(r.expectNumber());
+  r.expectSymbol('}');
+  return v;
+}
+
+glm::vec2 readVec2(TextReader& r) {
+  r.expectSymbol('{');
+  glm::vec2 v;
+  for (int i = 0; i < 2; ++i) v[i] = float(r.expectNumber());
+  r.expectSymbol('}');
+  return v;
+}
+
+}  // namespace
+
+Project parseFsp(std::string_view text, const std::string& fileName) {
+  TextReader r(text, fileName);
+  r.expectWord("FaceStyler");
+  const Token version = r.next();
+  if (version.kind != Token::Number || version.text != "1.0")
+    r.failAt(version.line, "unsupported FaceStyler version '" + version.text + "' (expected 1.0)");
+  Project project;
+  std::set<std::string> names;
+  while (!r.atEnd()) {
+    r.expectWord("View");
+    const int line = r.peek().line;
+    View view;
+    view.name = r.expectString();
+    if (view.name.empty()) r.failAt(line, "view name is empty");
+    if (!names.insert(view.name).second) r.failAt(line, "duplicate view \"" + view.name + "\"");
+    r.expectSymbol('=');
+    r.expectSymbol('{');
+    std::set<std::string> seen;
+    while (!r.acceptSymbol('}')) {
+      if (r.atEnd()) r.fail("view \"" + view.name + "\" is not closed with '}'");
+      const int keyLine = r.peek().line;
+      const std::string key = r.expectWord();
+      if (!seen.insert(key).second) r.failAt(keyLine, "duplicate key '" + key + "'");
+      r.expectSymbol('=');
+      if (key == "cameraPos") view.cameraPos = readVec3(r);
+      else if (key == "pan") view.pan = readVec3(r);
+      else if (key == "zoom") view.zoom = readVec3(r);
+      else if (key == "fdp") view.fdp = r.expectString();
+      else if (key == "image") view.image = r.expectString();
+      else if (key == "imageTranslate") view.imageTranslate = readVec2(r);
+      else if (key == "imageScale") view.imageScale = readVec2(r);
+      else if (key == "imageRotate") view.imageRotate = float(r.expectNumber());
+      else r.failAt(keyLine, "unknown view key '" + key + "'");
+    }
+    if (glm::length(view.cameraPos) <= 0.0f) r.failAt(line, "view \"" + view.name + "\": cameraPos must not be zero");
+    if (view.imageScale.x == 0.0f || view.imageScale.y == 0.0f)
+      r.failAt(line, "view \"" + view.name + "\": imageScale must not be zero");
+    if (!seen.count("fdp")) r.failAt(line, "view \"" + view.name + "\" has no fdp file");
+    project.views.push_back(std::move(view));
+  }
+  if (project.views.empty()) r.fail("project has no views");
+  return project;
+}
+
+Project readFsp(const std::filesystem::path& path) { return parseFsp(readTextFile(path.string()), path.string()); }
+
+std::string formatFsp(const Project& project) {
+  auto v3 = [](const glm::vec3& v) { return "{ " + num(v.x) + " " + num(v.y) + " " + num(v.z) + " }"; };
+  auto v2 = [](const glm::vec2& v) { return "{ " + num(v.x) + " " + num(v.y) + " }"; };
+  std::string s = "# Face Styler project (thesis Appendix C)\nFaceStyler 1.0\n";
+  for (const View& v : project.views) {
+    s += "\nView \"" + v.name + "\" =\n{\n";
+    s += "  cameraPos = " + v3(v.cameraPos) + "\n";
+    s += "  pan = " + v3(v.pan) + "\n";
+    s += "  zoom = " + v3(v.zoom) + "\n";
+    s += "  fdp = \"" + v.fdp + "\"\n";
+    if (v.image) {
+      s += "  image = \"" + *v.image + "\"\n";
+      s += "  imageTranslate = " + v2(v.imageTranslate) + "\n";
+      s += "  imageScale = " + v2(v.imageScale) + "\n";
+      s += "  imageRotate = " + num(v.imageRotate) + "\n";
+    } else if (v.imageTranslate != glm::vec2(0.0f) || v.imageScale != glm::vec2(1.0f) || v.imageRotate != 0.0f) {
+      s += "  imageTranslate = " + v2(v.imageTranslate) + "\n";
+      s += "  imageScale = " + v2(v.imageScale) + "\n";
+      s += "  imageRotate = " + num(v.imageRotate) + "\n";
+    }
+    s += "}\n";
+  }
+  return s;
+}
+
+void writeFsp(const std::filesystem::path& path, const Project& project) {
+  for (const View& v : project.views)
+    if (v.name.find('"') != std::string::npos || v.fdp.find('"') != std::string::npos ||
+        (v.image && v.image->find('"') != std::string::npos))
+      throwFileError(ErrorKind::InvalidInput, path.string(), "names and paths must not contain '\"'");
+  writeFileAtomically(path, formatFsp(project));
+}
+
+std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile, const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.is_absolute() ? p : projectFile.parent_path() / p;
+}
+
+}  // namespace facestyler

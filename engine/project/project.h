@@ -1,0 +1,56 @@
+// The Face Styler project (.fsp, thesis Appendix C) and the FDP file it points
+// to. A project holds any number of views: a photograph, where its camera was,
+// and how the image is aligned to the head.
+#pragma once
+
+#include "calibration/calibrate.h"
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace facestyler {
+
+struct View {
+  std::string name;
+  glm::vec3 cameraPos{0.0f, 0.0f, 1.0f};  // direction from the head towards the camera
+  glm::vec3 pan{0.0f};                    // editor camera translation (kept, not used by the bake)
+  glm::vec3 zoom{1.0f};                   // editor camera scale (kept, not used by the bake)
+  std::string fdp;                        // the FDP file, shared between views
+  std::optional<std::string> image;       // photograph; a view without one only guides editing
+  glm::vec2 imageTranslate{0.0f};         // model units, in the image plane
+  glm::vec2 imageScale{1.0f};             // model units per image height
+  float imageRotate = 0.0f;               // degrees, anticlockwise
+  bool operator==(const View&) const = default;
+};
+
+struct Project {
+  std::vector<View> views;
+  bool operator==(const Project&) const = default;
+};
+
+// Thesis Appendix C: "FaceStyler 1.0", then View "name" = { key = value ... }.
+// Throws Error(Format) naming file and line.
+Project readFsp(const std::filesystem::path& path);
+Project parseFsp(std::string_view text, const std::string& fileName);
+std::string formatFsp(const Project& project);
+void writeFsp(const std::filesystem::path& path, const Project& project);
+
+// Resolves a path written in a project relative to the project file.
+std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile, const std::string& path);
+
+// FDP file: "FDP 1.0", then one line per point: id x y z [u v].
+struct FdpFile {
+  FeaturePointSet points;
+  std::array<std::optional<glm::vec2>, kFaceFdpCount> faceUv{};
+  std::array<std::optional<glm::vec2>, kHairPointCount> hairUv{};
+};
+FdpFile readFdpFile(const std::filesystem::path& path);
+FdpFile parseFdpFile(std::string_view text, const std::string& fileName);
+std::string formatFdpFile(const FdpFile& file);
+void writeFdpFile(const std::filesystem::path& path, const FdpFile& file);
+
+}  // namespace facestyler

@@ -1,0 +1,3 @@
+#version 460
+// Depth-only pass: no colour output.
+void main() {}
