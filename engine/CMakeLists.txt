@@ -59,3 +59,12 @@ target_sources(facestyler_engine PRIVATE
   bake/cylinder.cpp
   bake/view_projection.cpp
   bake/baker.cpp)
+target_sources(facestyler_engine PRIVATE
+  hair/hair_mesh.cpp
+  hair/vrml.cpp)
+target_sources(facestyler_engine PRIVATE iris/iris.cpp)
+find_package(dlib REQUIRED)
+target_sources(facestyler_engine PRIVATE landmarks/face_landmarks.cpp landmarks/auto_place.cpp)
+target_link_libraries(facestyler_engine PRIVATE dlib::dlib)
+target_sources(facestyler_engine PRIVATE render/head_scene.cpp)
+target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp)

@@ -1,4 +1,9 @@
+find_package(nlohmann_json REQUIRED)
 add_executable(facestyler
   facestyler/main.cpp
-  facestyler/cmd_info.cpp)
-target_link_libraries(facestyler PRIVATE facestyler_engine CLI11::CLI11 facestyler_warnings)
+  facestyler/progress.cpp
+  facestyler/cmd_info.cpp
+  facestyler/cmd_commands.cpp
+  facestyler/cmd_reconstruct.cpp
+  facestyler/cmd_demo.cpp)
+target_link_libraries(facestyler PRIVATE facestyler_engine CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)

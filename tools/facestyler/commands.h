@@ -21,5 +21,8 @@ struct Command {
 };
 
 Command addInfoCommand(CLI::App& app, const GlobalOptions& global);
+Command addInitCommand(CLI::App& app, const GlobalOptions& global);
+Command addBakeCommand(CLI::App& app, const GlobalOptions& global);
+Command addDemoCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
 
   const std::vector<cli::Command> commands{
       cli::addInfoCommand(app, global),
+      cli::addInitCommand(app, global),
+      cli::addBakeCommand(app, global),
+      cli::addDemoCommand(app, global),
   };
 
   try {

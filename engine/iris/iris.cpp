@@ -1,0 +1,121 @@
+#include "iris/iris.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace facestyler {
+
+glm::vec4 sampleBilinear(const Image8& image, glm::vec2 pixel) {
+  const float x = std::clamp(pixel.x - 0.5f, 0.0f, float(image.width - 1));
+  const float y = std::clamp(pixel.y - 0.5f, 0.0f, float(image.height - 1));
+  const int x0 = int(x), y0 = int(y);
+  const int x1 = std::min(x0 + 1, image.width - 1), y1 = std::min(y0 + 1, image.height - 1);
+  const float fx = x - float(x0), fy = y - float(y0);
+  glm::vec4 out(0.0f);
+  for (int c = 0; c < 4; ++c) {
+    const float top = image.at(x0, y0)[c] * (1 - fx) + image.at(x1, y0)[c] * fx;
+    const float bottom = image.at(x0, y1)[c] * (1 - fx) + image.at(x1, y1)[c] * fx;
+    out[c] = top * (1 - fy) + bottom * fy;
+  }
+  return out;
+}
+
+namespace {
+
+// Parabola y(x) through three points (eyelid contour in image pixels).
+struct Lid {
+  float a, b, c;
+  static Lid through(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2) {
+    const double x0 = p0.x, x1 = p1.x, x2 = p2.x;
+    const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+    if (std::abs(d) < 1e-9) return {0.0f, 0.0f, p1.y};
+    const double A = (x2 * (p1.y - p0.y) + x1 * (p0.y - p2.y) + x0 * (p2.y - p1.y)) / d;
+    const double B = (x2 * x2 * (p0.y - p1.y) + x1 * x1 * (p2.y - p0.y) + x0 * x0 * (p1.y - p2.y)) / d;
+    const double C = (x1 * x2 * (x1 - x2) * p0.y + x2 * x0 * (x2 - x0) * p1.y + x0 * x1 * (x0 - x1) * p2.y) / d;
+    return {float(A), float(B), float(C)};
+  }
+  float operator()(float x) const { return (a * x + b) * x + c; }
+};
+
+}  // namespace
+
+IrisResult extractIris(const Image8& photo, const ViewProjection& front, const FeaturePointSet& points, int size) {
+  if (photo.empty()) throw Error(ErrorKind::InvalidInput, "iris: the front view has no photograph");
+  auto px = [&](FdpId id) {
+    const glm::vec2 uv = front.textureCoordinate(points.at(id));
+    return glm::vec2(uv.x * float(photo.width), uv.y * float(photo.height));
+  };
+  const glm::vec2 pupil = px({3, 5});
+  const glm::vec2 upper = px({3, 1}), lower = px({3, 3});
+  const glm::vec2 outer = px({3, 7}), inner = px({3, 11});
+  const float radius = 0.5f * glm::length(upper - lower);
+  if (!(radius >= 1.0f) || !std::isfinite(radius))
+    throw Error(ErrorKind::InvalidInput, "iris: the left eye's eyelids (3.1, 3.3) are less than 2 pixels apart");
+  const Lid upperLid = Lid::through(outer, upper, inner);  // image y grows downwards: upper lid has smaller y
+  const Lid lowerLid = Lid::through(outer, lower, inner);
+  const float xLo = std::min(outer.x, inner.x), xHi = std::max(outer.x, inner.x);
+  auto visible = [&](glm::vec2 p) {
+    return p.x > xLo && p.x < xHi && p.y > upperLid(p.x) && p.y < lowerLid(p.x) && p.x >= 0 && p.y >= 0 &&
+           p.x < float(photo.width) && p.y < float(photo.height);
+  };
+
+  // Sample the disc in polar rings; average the visible samples of each ring.
+  const int rings = std::max(8, size / 2), sectors = 256;
+  std::vector<glm::vec4> ringSum(size_t(rings), glm::vec4(0.0f));
+  std::vector<int> ringCount(size_t(rings), 0);
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < sectors; ++s) {
+      const float rho = (float(r) + 0.5f) / float(rings) * radius;
+      const float th = 2.0f * std::numbers::pi_v<float> * float(s) / float(sectors);
+      const glm::vec2 p = pupil + rho * glm::vec2(std::cos(th), std::sin(th));
+      if (!visible(p)) continue;
+      ringSum[size_t(r)] += sampleBilinear(photo, p);
+      ringCount[size_t(r)]++;
+    }
+  for (int r = 1; r < rings; ++r)  // rings hidden all round borrow from the ring inside
+    if (ringCount[size_t(r)] == 0 && ringCount[size_t(r - 1)] > 0) {
+      ringSum[size_t(r)] = ringSum[size_t(r - 1)] / float(ringCount[size_t(r - 1)]);
+      ringCount[size_t(r)] = 1;
+    }
+  for (int r = rings - 1; r-- > 0;)
+    if (ringCount[size_t(r)] == 0 && ringCount[size_t(r + 1)] > 0) {
+      ringSum[size_t(r)] = ringSum[size_t(r + 1)] / float(ringCount[size_t(r + 1)]);
+      ringCount[size_t(r)] = 1;
+    }
+
+  IrisResult result;
+  result.iris = Image8(size, size);
+  size_t seen = 0, inDisc = 0;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const glm::vec2 d((float(x) + 0.5f) / float(size) * 2.0f - 1.0f, (float(y) + 0.5f) / float(size) * 2.0f - 1.0f);
+      const float rho = std::min(glm::length(d), 1.0f);
+      const glm::vec2 p = pupil + d * radius;
+      glm::vec4 color;
+      const int ring = std::min(rings - 1, int(rho * float(rings)));
+      const glm::vec4 symmetric = ringCount[size_t(ring)] ? ringSum[size_t(ring)] / float(ringCount[size_t(ring)])
+                                                          : glm::vec4(90, 60, 40, 255);
+      if (glm::length(d) <= 1.0f) {
+        ++inDisc;
+        if (visible(p)) {
+          color = sampleBilinear(photo, p);
+          ++seen;
+        } else {
+          color = symmetric;
+        }
+      } else {
+        color = symmetric;  // corners: the iris rim continued
+      }
+      uint8_t* o = result.iris.at(x, y);
+      for (int c = 0; c < 3; ++c) o[c] = uint8_t(std::clamp(color[c] + 0.5f, 0.0f, 255.0f));
+      o[3] = 255;
+    }
+  result.visibleFraction = inDisc ? double(seen) / double(inDisc) : 0.0;
+  return result;
+}
+
+}  // namespace facestyler

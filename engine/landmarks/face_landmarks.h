@@ -1,0 +1,28 @@
+// Automatic FDP placement on a front photograph: dlib's frontal face detector
+// and its 68-point shape predictor (iBUG 300-W landmarks; the model in
+// Debian's libdlib-data, trained on data for non-commercial use).
+#pragma once
+
+#include "image/image.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <filesystem>
+#include <string_view>
+
+namespace facestyler {
+
+inline constexpr std::string_view kDlibPredictorPath = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
+
+struct FaceLandmarks {
+  std::array<glm::vec2, 68> points{};  // image pixels (x right, y down)
+  glm::vec4 box{0.0f};                 // detected face: left, top, right, bottom
+};
+
+// Throws Error(InvalidInput) naming `photoName` when no face or several faces are found,
+// Error(Io) when the predictor file is missing.
+FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoName,
+                                  const std::filesystem::path& predictor = kDlibPredictorPath);
+
+}  // namespace facestyler

@@ -1,0 +1,215 @@
+#include "pipeline/head_builder.h"
+
+#include "calibration/calibrate.h"
+#include "core/error.h"
+#include "gpu/context.h"
+#include "gpu/upload.h"
+#include "hair/hair_mesh.h"
+#include "image/image_io.h"
+#include "image/resample.h"
+#include "iris/iris.h"
+#include "mesh/mesh_import.h"
+
+#include <chrono>
+#include <unistd.h>
+
+namespace facestyler {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+void report(const BuildOptions& o, const std::string& stage, double f) {
+  if (o.progress) o.progress(stage, f);
+}
+
+FdpFile fdpOutputs(const GenericHead& head, const HairMesh& hair, const CylinderProjection& face,
+                   const CylinderProjection& hairCyl) {
+  FdpFile f;
+  for (size_t i = 0; i < kFaceFdpCount; ++i) {
+    f.points.face[i] = head.fdp[i];
+    f.faceUv[i] = face.uv(head.fdp[i]);
+  }
+  for (size_t i = 0; i < kHairPointCount; ++i) {
+    f.points.hair[i] = hair.points[i];
+    f.hairUv[i] = hairCyl.uv(hair.points[i]);
+  }
+  return f;
+}
+
+// Skin, eyes and hair for display, from a calibrated head.
+void assembleAssets(HeadBuild& b, const HairMesh& hair, const CylinderProjection& hairCyl) {
+  b.assets.skin = withCylinderUvs(b.head.skin, b.cylinder);
+  b.assets.hair = hairRenderMesh(hair, hairCyl);
+  b.assets.leftEye = b.head.leftEye;
+  b.assets.rightEye = b.head.rightEye;
+  b.assets.eyeTexture = b.head.eyeTexture;
+  b.hairVrml = {*b.assets.hair, "hair.png"};
+}
+
+}  // namespace
+
+HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& projectFile,
+                    const BuildOptions& options) {
+  const auto start = Clock::now();
+  HeadBuild b;
+  report(options, "load", 0.0);
+  const Project project = readFsp(projectFile);
+  const std::string fdpName = project.views.front().fdp;
+  for (const View& v : project.views)
+    if (v.fdp != fdpName)
+      throwFileError(ErrorKind::Format, projectFile.string(), "all views must share one FDP file (view \"" + v.name + "\")");
+  const FdpFile placed = readFdpFile(resolveProjectPath(projectFile, fdpName));
+
+  struct Photo {
+    const View* view;
+    Image8 pixels;
+  };
+  std::vector<Photo> photos;
+  const uint32_t maxSide = std::min(options.maxPhotoSize, ctx.device().limits().maxImageDimension2D);
+  for (const View& v : project.views) {
+    if (!v.image) continue;
+    Image8 img = loadImage8(resolveProjectPath(projectFile, *v.image));
+    photos.push_back({&v, boxDownsample(img, int(maxSide))});
+    report(options, "load", double(photos.size()) / double(project.views.size()));
+  }
+  if (photos.empty()) throwFileError(ErrorKind::InvalidInput, projectFile.string(), "no view has an image to bake");
+  b.views = photos.size();
+  b.timings.loadMs = msSince(start);
+
+  auto t = Clock::now();
+  report(options, "calibrate", 0.0);
+  CalibratedHead calibrated = calibrate(generic, placed.points);
+  b.head = std::move(calibrated.head);
+  b.cylinder = CylinderProjection::fit(b.head.skin);
+  std::array<glm::vec3, kHairPointCount> hairPoints{};
+  const bool hairPlaced = std::all_of(placed.points.hair.begin(), placed.points.hair.end(), [](auto& p) { return p.has_value(); });
+  if (hairPlaced) {
+    for (size_t i = 0; i < kHairPointCount; ++i) hairPoints[i] = *placed.points.hair[i];
+  } else {
+    hairPoints = fitHairHemisphere(b.head);
+  }
+  const HairMesh hair = buildHairMesh(hairPoints);
+  const CylinderProjection hairCyl = hairCylinder(hair, b.cylinder);
+  b.fdp = fdpOutputs(b.head, hair, b.cylinder, hairCyl);
+  assembleAssets(b, hair, hairCyl);
+  b.timings.calibrateMs = msSince(t);
+
+  t = Clock::now();
+  report(options, "bake", 0.0);
+  std::vector<gpu::GpuImage> textures;
+  std::vector<BakeView> bakeViews;
+  textures.reserve(photos.size());
+  for (const Photo& p : photos) {
+    textures.push_back(gpu::uploadTexture(ctx, p.pixels));
+    bakeViews.push_back({makeViewProjection(*p.view, p.pixels.width, p.pixels.height), &textures.back()});
+  }
+  Baker baker(ctx);
+  BakeSettings face;
+  face.size = options.faceMapSize;
+  BakeResult faceMap = baker.bake(b.head.skin, b.head.skin, b.cylinder, bakeViews, face);
+  report(options, "bake", 0.6);
+  TriangleMesh occluders = b.head.skin;
+  {
+    const auto base = uint32_t(occluders.vertices.size());
+    occluders.vertices.insert(occluders.vertices.end(), b.assets.hair->vertices.begin(), b.assets.hair->vertices.end());
+    for (uint32_t i : b.assets.hair->indices) occluders.indices.push_back(base + i);
+  }
+  BakeSettings hairSettings;
+  hairSettings.size = options.hairMapSize;
+  BakeResult hairMap = baker.bake(*b.assets.hair, occluders, hairCyl, bakeViews, hairSettings);
+  b.assets.faceMap = std::move(faceMap.map);
+  b.assets.hairMap = std::move(hairMap.map);
+  if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
+  b.timings.gpuBakeMs = msSince(t);
+
+  // Iris from the view that looks most directly at the face.
+  const Photo* front = &photos.front();
+  for (const Photo& p : photos)
+    if (glm::normalize(p.view->cameraPos).z > glm::normalize(front->view->cameraPos).z) front = &p;
+  const IrisResult iris = extractIris(front->pixels, makeViewProjection(*front->view, front->pixels.width, front->pixels.height),
+                                      calibrated.points, 256);
+  b.iris = iris.iris;
+  b.irisVisible = iris.visibleFraction;
+
+  if (options.previews) {
+    report(options, "preview", 0.0);
+    b.previewFront = renderHeadPreview(ctx, b.assets, 0.0f, options.previewSize);
+    b.previewThreeQuarter = renderHeadPreview(ctx, b.assets, 35.0f, options.previewSize);
+  }
+  report(options, "done", 1.0);
+  b.timings.totalMs = msSince(start);
+  return b;
+}
+
+std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std::filesystem::path& outDir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec) throwFileError(ErrorKind::Io, outDir.string(), "cannot create the output directory: " + ec.message());
+  const fs::path staging = outDir / (".staging-" + std::to_string(::getpid()));
+  fs::remove_all(staging, ec);
+  fs::create_directories(staging, ec);
+  if (ec) throwFileError(ErrorKind::Io, staging.string(), "cannot create: " + ec.message());
+  std::vector<std::string> names;
+  try {
+    auto image = [&](const std::string& name, const Image8& img) {
+      if (img.empty()) return;
+      saveImage(staging / name, img);
+      names.push_back(name);
+    };
+    writeFdpFile(staging / "face.fdp", b.fdp);
+    names.push_back("face.fdp");
+    image("face.png", b.assets.faceMap);
+    image("face.ppm", b.assets.faceMap);  // the classic engine loads only PPM
+    image("hair.png", b.assets.hairMap);
+    image("hair.ppm", b.assets.hairMap);
+    writeHairVrml(staging / "hair.wrl", b.hairVrml);
+    names.push_back("hair.wrl");
+    image("iris.png", b.iris);
+    image("iris.ppm", b.iris);
+    image("eyeball.png", b.head.eyeTexture);
+    image("eyeball.ppm", b.head.eyeTexture);
+    writeObj(staging / "head.obj", b.assets.skin, "Face Styler calibrated head; uv = face.png");
+    names.push_back("head.obj");
+    image("preview_front.png", b.previewFront);
+    image("preview_three_quarter.png", b.previewThreeQuarter);
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  std::vector<fs::path> written;
+  for (const std::string& n : names) {
+    fs::rename(staging / n, outDir / n, ec);
+    if (ec) {
+      fs::remove_all(staging, ec);
+      throwFileError(ErrorKind::Io, (outDir / n).string(), "cannot move into place: " + ec.message());
+    }
+    written.push_back(outDir / n);
+  }
+  fs::remove_all(staging, ec);
+  return written;
+}
+
+HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path& dir) {
+  HeadBuild b;
+  b.fdp = readFdpFile(dir / "face.fdp");
+  CalibratedHead calibrated = calibrate(generic, b.fdp.points);
+  b.head = std::move(calibrated.head);
+  b.cylinder = CylinderProjection::fit(b.head.skin);
+  b.assets.skin = withCylinderUvs(b.head.skin, b.cylinder);
+  b.assets.faceMap = loadImage8(dir / "face.png");
+  b.assets.leftEye = b.head.leftEye;
+  b.assets.rightEye = b.head.rightEye;
+  std::error_code ec;
+  b.assets.eyeTexture = std::filesystem::exists(dir / "eyeball.png", ec) ? loadImage8(dir / "eyeball.png") : b.head.eyeTexture;
+  if (std::filesystem::exists(dir / "hair.wrl", ec)) {
+    b.hairVrml = readHairVrml(dir / "hair.wrl");
+    b.assets.hair = b.hairVrml.mesh;
+    b.assets.hairMap = loadImage8(dir / b.hairVrml.textureUrl);
+  }
+  if (std::filesystem::exists(dir / "iris.png", ec)) b.iris = loadImage8(dir / "iris.png");
+  return b;
+}
+
+}  // namespace facestyler

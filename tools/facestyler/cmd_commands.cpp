@@ -1,0 +1,70 @@
+// Registration of init, bake and demo.
+#include "commands.h"
+#include "core/error.h"
+#include "gpu/context.h"
+#include "reconstruct.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace facestyler::cli {
+
+gpu::ContextOptions contextOptions(const GlobalOptions& g) {
+  gpu::ContextOptions o;
+  o.instance = gpu::instanceOptionsFromEnvironment({g.validation, false, {}});
+  o.device = g.device;
+  return o;
+}
+
+namespace {
+int validationExit(gpu::Context& ctx) {
+  if (!ctx.validationLog().count()) return 0;
+  for (const std::string& m : ctx.validationLog().messages()) std::fprintf(stderr, "[validation] %s\n", m.c_str());
+  return 2;
+}
+}  // namespace
+
+Command addInitCommand(CLI::App& app, const GlobalOptions&) {
+  auto request = std::make_shared<InitRequest>();
+  auto left = std::make_shared<std::string>(), right = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("init", "Create a project from photographs, placing the FDPs automatically");
+  sub->add_option("photo", request->front, "Front photograph (one face, looking at the camera)")->required();
+  sub->add_option("--left", *left, "Photograph of the person's left side");
+  sub->add_option("--right", *right, "Photograph of the person's right side");
+  sub->add_option("-o,--output", request->output, "Project file to write (.fsp)")->required();
+  return {sub, [request, left, right] {
+            if (!left->empty()) request->left = *left;
+            if (!right->empty()) request->right = *right;
+            initProject(*request);
+            return 0;
+          }};
+}
+
+Command addBakeCommand(CLI::App& app, const GlobalOptions& global) {
+  auto request = std::make_shared<BakeRequest>();
+  auto json = std::make_shared<bool>(false);
+  auto noPreview = std::make_shared<bool>(false);
+  CLI::App* sub = app.add_subcommand("bake", "Calibrate the head and bake face map, hair, iris and eyeball");
+  sub->add_option("project", request->project, "Project file (.fsp)")->required();
+  sub->add_option("-o,--output", request->output, "Output directory")->required();
+  sub->add_option("--size", request->faceMapSize, "Face map size (square)")->check(CLI::Range(64, 4096));
+  sub->add_option("--hair-size", request->hairMapSize, "Hair map size (square)")->check(CLI::Range(64, 4096));
+  sub->add_flag("--no-preview", *noPreview, "Skip the preview renders");
+  sub->add_flag("--json", *json, "Print a machine-readable summary on stdout");
+  return {sub, [&global, request, json, noPreview] {
+            request->previews = !*noPreview;
+            gpu::Context ctx(contextOptions(global));
+            const nlohmann::json summary = bakeProject(ctx, *request);
+            if (*json) {
+              std::cout << summary.dump(2) << "\n";
+            } else {
+              std::printf("baked %s into %s on %s: %zu files, %.0f ms\n", request->project.string().c_str(),
+                          request->output.string().c_str(), ctx.device().info().properties.deviceName,
+                          summary["files"].size(), summary["timings_ms"]["total"].get<double>());
+            }
+            return validationExit(ctx);
+          }};
+}
+
+}  // namespace facestyler::cli

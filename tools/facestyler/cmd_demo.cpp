@@ -1,0 +1,44 @@
+// facestyler demo: the embedded default, end to end with no manual step:
+// the Grace Hopper portrait (Debian's python-matplotlib-data) -> project -> baked head.
+#include "commands.h"
+#include "core/error.h"
+#include "gpu/context.h"
+#include "reconstruct.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace facestyler::cli {
+
+gpu::ContextOptions contextOptions(const GlobalOptions& g);
+
+namespace {
+constexpr const char* kDemoPhoto = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+}
+
+Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
+  auto dir = std::make_shared<std::string>("facestyler-demo");
+  auto photo = std::make_shared<std::string>(kDemoPhoto);
+  CLI::App* sub = app.add_subcommand("demo", "Build the demo head from the Grace Hopper portrait");
+  sub->add_option("-o,--output", *dir, "Directory for the demo project and head")->capture_default_str();
+  sub->add_option("--photo", *photo, "Front photograph to use instead")->capture_default_str();
+  return {sub, [&global, dir, photo] {
+            const std::filesystem::path root(*dir);
+            InitRequest init;
+            init.front = *photo;
+            init.output = root / "project" / "demo.fsp";
+            initProject(init);
+            gpu::Context ctx(contextOptions(global));
+            BakeRequest bake;
+            bake.project = init.output;
+            bake.output = root / "head";
+            const auto summary = bakeProject(ctx, bake);
+            std::printf("demo head: %s (face map, hair, iris, eyeball, previews) in %.0f ms on %s\n",
+                        bake.output.string().c_str(), summary["timings_ms"]["total"].get<double>(),
+                        ctx.device().info().properties.deviceName);
+            std::printf("look at %s/preview_front.png and preview_three_quarter.png\n", bake.output.string().c_str());
+            return ctx.validationLog().count() ? 2 : 0;
+          }};
+}
+
+}  // namespace facestyler::cli

@@ -1,0 +1,129 @@
+// facestyler init | bake | demo: photographs -> project -> baked head.
+#include "calibration/calibrate.h"
+#include "commands.h"
+#include "core/error.h"
+#include "gpu/context.h"
+#include "hair/hair_mesh.h"
+#include "image/image_io.h"
+#include "image/resample.h"
+#include "landmarks/auto_place.h"
+#include "pipeline/head_builder.h"
+#include "progress.h"
+#include "reconstruct.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+namespace facestyler::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string relativeTo(const fs::path& file, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(fs::absolute(file), fs::absolute(dir), ec);
+  return ec || rel.empty() ? fs::absolute(file).string() : rel.string();
+}
+
+
+}  // namespace
+
+void initProject(const InitRequest& request) {
+  const fs::path project = request.output;
+  if (project.extension() != ".fsp") throwFileError(ErrorKind::InvalidInput, project.string(), "project file must end in .fsp");
+  const fs::path dir = project.parent_path().empty() ? fs::path(".") : project.parent_path();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+
+  const GenericHead generic = loadMakeHumanHead();
+  const Image8 front = loadImage8(request.front);
+  const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string());
+  AutoPlacement placed = placeFromLandmarks(generic, landmarks, front.width, front.height);
+  const CalibratedHead calibrated = calibrate(generic, placed.points);  // proves the points are usable
+  const auto hair = fitHairHemisphere(calibrated.head);
+
+  FdpFile fdp;
+  fdp.points = calibrated.points;
+  for (size_t i = 0; i < kHairPointCount; ++i) fdp.points.hair[i] = hair[i];
+  const fs::path fdpPath = dir / (project.stem().string() + ".fdp");
+
+  Project p;
+  placed.front.fdp = fdpPath.filename().string();
+  placed.front.image = relativeTo(request.front, dir);
+  p.views.push_back(placed.front);
+
+  // Side views: same camera distance and height as the front; centred on the head.
+  const glm::vec3 center = 0.5f * (calibrated.points.at({10, 1}) + calibrated.points.at({10, 2}));
+  auto sideView = [&](const std::string& name, glm::vec3 cameraPos, const fs::path& image) {
+    View v = placed.front;
+    v.name = name;
+    v.cameraPos = cameraPos;
+    v.image = relativeTo(image, dir);
+    glm::vec3 right, up, forward;
+    viewBasis(cameraPos, right, up, forward);
+    v.imageTranslate = {glm::dot(center, right), placed.front.imageTranslate.y};
+    return v;
+  };
+  auto mirrored = [&](const fs::path& source, const std::string& side) {
+    const fs::path out = dir / (project.stem().string() + "_" + side + "_mirrored.png");
+    saveImage(out, mirrorHorizontal(loadImage8(source)));
+    return out;
+  };
+  std::optional<fs::path> left = request.left, right = request.right;
+  if (left && !right) right = mirrored(*left, "right");
+  if (right && !left) left = mirrored(*right, "left");
+  if (left) p.views.push_back(sideView("left", {1, 0, 0}, *left));
+  if (right) p.views.push_back(sideView("right", {-1, 0, 0}, *right));
+
+  writeFdpFile(fdpPath, fdp);
+  writeFsp(project, p);
+  std::printf("created %s (%zu view%s) and %s: 68 landmarks -> %zu feature points placed, the rest from the generic head\n",
+              project.string().c_str(), p.views.size(), p.views.size() == 1 ? "" : "s", fdpPath.string().c_str(),
+              landmarkToFdp().size());
+}
+
+nlohmann::json bakeProject(gpu::Context& ctx, const BakeRequest& request) {
+  ProgressBar bar;
+  BuildOptions options;
+  options.faceMapSize = request.faceMapSize;
+  options.hairMapSize = request.hairMapSize;
+  options.previews = request.previews;
+  options.progress = [&](const std::string& stage, double f) {
+    static const std::map<std::string, std::pair<double, double>> span = {
+        {"load", {0.0, 0.15}}, {"calibrate", {0.15, 0.25}}, {"bake", {0.25, 0.85}}, {"preview", {0.85, 0.97}}, {"done", {1.0, 1.0}}};
+    const auto it = span.find(stage);
+    const auto [a, z] = it == span.end() ? std::pair{0.0, 1.0} : it->second;
+    bar.update(stage, a + (z - a) * f);
+  };
+  const GenericHead generic = loadMakeHumanHead();
+  HeadBuild build = buildHead(ctx, generic, request.project, options);
+  const auto writeStart = std::chrono::steady_clock::now();
+  const std::vector<fs::path> files = writeHeadBuild(build, request.output);
+  build.timings.writeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count();
+  build.timings.totalMs += build.timings.writeMs;
+  bar.finish();
+
+  nlohmann::json j;
+  j["project"] = request.project.string();
+  j["output"] = request.output.string();
+  j["device"] = ctx.device().info().properties.deviceName;
+  j["views"] = build.views;
+  j["face_map"] = {{"size", request.faceMapSize}};
+  size_t seen = 0;
+  for (size_t i = 3; i < build.assets.faceMap.pixels.size(); i += 4) seen += build.assets.faceMap.pixels[i] == 255;
+  j["face_map"]["seen_fraction"] = double(seen) / double(build.assets.faceMap.pixels.size() / 4);
+  j["hair"] = {{"points", kHairPointCount}, {"triangles", build.assets.hair->triangleCount()}};
+  j["iris_visible_fraction"] = build.irisVisible;
+  j["triangles"] = build.head.skin.triangleCount();
+  j["timings_ms"] = {{"load", build.timings.loadMs},         {"calibrate", build.timings.calibrateMs},
+                     {"gpu_bake", build.timings.gpuBakeMs},  {"gpu_bake_device", build.timings.gpuBakeDeviceMs},
+                     {"write", build.timings.writeMs},       {"total", build.timings.totalMs}};
+  j["files"] = nlohmann::json::array();
+  for (const fs::path& f : files) j["files"].push_back(f.filename().string());
+  return j;
+}
+
+}  // namespace facestyler::cli

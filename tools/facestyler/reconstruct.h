@@ -1,0 +1,31 @@
+// The reconstruction commands' shared pieces (init, bake, demo).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+
+namespace facestyler::gpu {
+class Context;
+}
+
+namespace facestyler::cli {
+
+struct InitRequest {
+  std::filesystem::path front;
+  std::optional<std::filesystem::path> left, right;
+  std::filesystem::path output;
+};
+void initProject(const InitRequest& request);
+
+struct BakeRequest {
+  std::filesystem::path project;
+  std::filesystem::path output;
+  uint32_t faceMapSize = 2048;
+  uint32_t hairMapSize = 1024;
+  bool previews = true;
+};
+nlohmann::json bakeProject(gpu::Context& ctx, const BakeRequest& request);
+
+}  // namespace facestyler::cli
