@@ -9,7 +9,12 @@ add_executable(facestyler_unit_tests
   test_image_io.cpp
   test_resample.cpp
   test_atomic_file.cpp
-  test_deletion_queue.cpp)
+  test_deletion_queue.cpp
+  test_feature_points.cpp
+  test_generic_head.cpp
+  test_calibration.cpp
+  test_project_files.cpp
+  test_hair.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -49,3 +54,8 @@ if(TARGET facestyler-viewer)
             --width 640 --height 480)
   set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES TIMEOUT 300)
 endif()
+
+# gtest's EXPECT_* inside an unbraced if trips -Wdangling-else.
+foreach(t facestyler_unit_tests facestyler_gpu_tests)
+  target_compile_options(${t} PRIVATE -Wno-dangling-else)
+endforeach()
