@@ -58,6 +58,7 @@ target_sources(facestyler_engine PRIVATE
 target_sources(facestyler_engine PRIVATE
   bake/cylinder.cpp
   bake/view_projection.cpp
+  bake/view_weights.cpp
   bake/baker.cpp)
 target_sources(facestyler_engine PRIVATE
   hair/hair_mesh.cpp

@@ -10,7 +10,7 @@ facestyler_embed_shaders(
     depth.frag
     bake.vert
     bake.frag
-    pushpull_init.comp
+    pushpull_first.comp
     pushpull_down.comp
     pushpull_up.comp
-    encode_srgb.comp)
+    pushpull_final.comp)

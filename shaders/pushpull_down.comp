@@ -1,8 +1,8 @@
 #version 460
 // Push: average the covered texels of a 2x2 block (premultiplied by coverage).
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, rgba16f) uniform readonly image2D fine;
-layout(set = 0, binding = 1, rgba16f) uniform writeonly image2D coarse;
+layout(set = 0, binding = 0, rgba32f) uniform readonly image2D fine;
+layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D coarse;
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, imageSize(coarse)))) return;

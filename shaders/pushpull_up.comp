@@ -2,7 +2,7 @@
 // Pull: texels not fully covered take the (bilinear) coarser level's colour.
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform sampler2D coarse;
-layout(set = 0, binding = 1, rgba16f) uniform image2D fine;
+layout(set = 0, binding = 1, rgba32f) uniform image2D fine;
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = imageSize(fine);

@@ -25,7 +25,8 @@ add_executable(facestyler_gpu_tests
   test_gpu_core.cpp
   golden.cpp
   test_golden.cpp
-  test_bake.cpp)
+  test_bake.cpp
+  test_weights.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_compile_definitions(facestyler_gpu_tests PRIVATE
   FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -30,9 +30,16 @@ CylinderProjection CylinderProjection::fit(const TriangleMesh& mesh, float margi
   return c;
 }
 
-std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const CylinderProjection& cylinder) {
+std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const CylinderProjection& cylinder,
+                                               std::vector<uint32_t>* sources) {
   std::vector<CylinderVertex> out;
   out.reserve(mesh.indices.size() + 64);
+  if (sources) sources->clear();
+  auto emit = [&](const std::array<CylinderVertex, 3>& tri, size_t t) {
+    out.insert(out.end(), tri.begin(), tri.end());
+    if (sources)
+      for (int k = 0; k < 3; ++k) sources->push_back(mesh.indices[t + size_t(k)]);
+  };
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     std::array<CylinderVertex, 3> tri;
     float lo = 2.0f, hi = -1.0f;
@@ -43,14 +50,14 @@ std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const C
       hi = std::max(hi, tri[size_t(k)].cylinder.x);
     }
     if (hi - lo <= 0.5f) {
-      out.insert(out.end(), tri.begin(), tri.end());
+      emit(tri, t);
       continue;
     }
     for (CylinderVertex& v : tri)
       if (v.cylinder.x < 0.5f) v.cylinder.x += 1.0f;
-    out.insert(out.end(), tri.begin(), tri.end());
+    emit(tri, t);
     for (CylinderVertex& v : tri) v.cylinder.x -= 1.0f;
-    out.insert(out.end(), tri.begin(), tri.end());
+    emit(tri, t);
   }
   return out;
 }

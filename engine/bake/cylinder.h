@@ -35,7 +35,9 @@ static_assert(sizeof(CylinderVertex) == 36);
 
 // Triangle list of `mesh` on the cylinder. A triangle crossing the seam is
 // emitted twice, shifted by +-1 in u, so each copy is whole on one side.
-std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const CylinderProjection& cylinder);
+// `sources` (optional) receives, per output vertex, the index of its mesh vertex.
+std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const CylinderProjection& cylinder,
+                                               std::vector<uint32_t>* sources = nullptr);
 
 // `mesh` with uv = cylinder coordinates, vertices of seam triangles duplicated
 // so u runs past 1 instead of wrapping (sample with REPEAT in u).

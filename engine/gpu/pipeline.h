@@ -36,6 +36,7 @@ struct GraphicsPipelineDesc {
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   Blend blend = Blend::None;
+  std::vector<int32_t> fragmentConstants;  // specialization constants 0, 1, ... of the fragment shader
 };
 
 Pipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);

@@ -20,18 +20,8 @@ struct MeshPush {
   vec4 tint;      // multiplied with the texture; a = texture weight (0 = untextured)
 };
 
-// Per-view data of the bake (bake.frag), at most kBakeViewsPerPass per pass.
+// Views blended in one bake pass (bake.vert / bake.frag); more views take more passes.
 #define FS_BAKE_VIEWS_PER_PASS 8
-struct BakeViewData {
-  mat4 imageFromModel;  // model -> (u, v, depth towards the camera, 1); u, v in [0, 1]
-  mat4 clipFromModel;   // model -> the view's depth-map clip space
-  vec4 forward;         // unit direction towards the camera; w = depth-test bias (clip units)
-  vec4 params;          // x = image-edge falloff (uv units), y = facing exponent
-};
-struct BakeUniforms {
-  BakeViewData views[FS_BAKE_VIEWS_PER_PASS];
-  vec4 counts;  // x = views in this pass
-};
 
 // Push constants of the depth-only pipeline (depth.vert).
 struct DepthPush {
@@ -40,8 +30,6 @@ struct DepthPush {
 
 #ifdef __cplusplus
 static_assert(sizeof(MeshPush) == 96, "MeshPush must match the GLSL std430 layout");
-static_assert(sizeof(BakeViewData) == 160, "BakeViewData must match std140");
-static_assert(sizeof(BakeUniforms) == 160 * FS_BAKE_VIEWS_PER_PASS + 16, "BakeUniforms must match std140");
 static_assert(sizeof(DepthPush) == 64, "DepthPush must match std430");
 }  // namespace facestyler::shader_abi
 #endif

@@ -10,8 +10,6 @@ namespace facestyler::shader_abi {
 using glm::clamp;
 using glm::max;
 using glm::min;
-using glm::pow;
-using glm::smoothstep;
 using vec2 = glm::vec2;
 #define FS_INLINE inline
 #else
@@ -20,12 +18,12 @@ using vec2 = glm::vec2;
 
 // facing: cos of the angle between the surface normal and the direction to the camera.
 // uv: image coordinate in [0, 1]; edge: width of the fade-out at the image border.
-FS_INLINE float viewWeight(float facing, vec2 uv, float edge, float exponent) {
-  if (uv.x < 0.0f || uv.y < 0.0f || uv.x > 1.0f || uv.y > 1.0f) return 0.0f;
-  float f = pow(max(facing, 0.0f), exponent);
-  float b = smoothstep(0.0f, edge, uv.x) * smoothstep(0.0f, edge, 1.0f - uv.x) * smoothstep(0.0f, edge, uv.y) *
-            smoothstep(0.0f, edge, 1.0f - uv.y);
-  return f * b;
+// Weight = facing squared, faded out linearly towards the image border.
+FS_INLINE float viewWeight(float facing, vec2 uv, float edge) {
+  float f = max(facing, 0.0f);
+  vec2 border = min(uv, 1.0f - uv);  // distance to the nearest edge, per axis
+  float b = clamp(min(border.x, border.y) / edge, 0.0f, 1.0f);
+  return f * f * b;
 }
 
 #ifdef __cplusplus

@@ -24,5 +24,6 @@ Command addInfoCommand(CLI::App& app, const GlobalOptions& global);
 Command addInitCommand(CLI::App& app, const GlobalOptions& global);
 Command addBakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addDemoCommand(CLI::App& app, const GlobalOptions& global);
+Command addBenchBakeCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

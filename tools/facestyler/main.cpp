@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       cli::addInitCommand(app, global),
       cli::addBakeCommand(app, global),
       cli::addDemoCommand(app, global),
+      cli::addBenchBakeCommand(app, global),
   };
 
   try {

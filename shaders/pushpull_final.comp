@@ -1,0 +1,23 @@
+#version 460
+// Pull, last level, and encode: texels not fully seen take the coarser level's
+// (bilinear) colour; the result is written as 8-bit sRGB with alpha = seen.
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0, rgba32f) uniform readonly image2D accum;
+layout(set = 0, binding = 1) uniform sampler2D coarse;
+layout(set = 0, binding = 2, rgba8) uniform writeonly image2D outMap;
+layout(push_constant) uniform Push { float seenWeight; } pc;
+vec3 toSrgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 size = imageSize(outMap);
+  if (any(greaterThanEqual(p, size))) return;
+  vec4 t = imageLoad(accum, p);
+  float confidence = clamp(t.a / pc.seenWeight, 0.0, 1.0);
+  vec3 c = t.rgb;
+  if (confidence < 1.0)
+    c = c * confidence + textureLod(coarse, (vec2(p) + 0.5) / vec2(size), 0.0).rgb * (1.0 - confidence);
+  imageStore(outMap, p, vec4(toSrgb(c), t.a >= pc.seenWeight ? 1.0 : 0.0));
+}

@@ -1,0 +1,103 @@
+// Per-vertex, per-view weights from GPU depth maps, and the view projection.
+#include "bake/baker.h"
+#include "bake/view_projection.h"
+#include "bake/view_weights.h"
+#include "core/error.h"
+#include "gpu/upload.h"
+#include "gpu_test.h"
+#include "head/generic_head.h"
+#include "mesh/mesh_ops.h"
+
+using namespace facestyler;
+using facestyler::test::GpuTest;
+
+namespace {
+View sideView(const std::string& name, glm::vec3 cameraPos, const Bounds& b) {
+  View v;
+  v.name = name;
+  v.cameraPos = cameraPos;
+  glm::vec3 right, up, forward;
+  viewBasis(cameraPos, right, up, forward);
+  v.imageTranslate = {glm::dot(b.center(), right), glm::dot(b.center(), up)};
+  v.imageScale = glm::vec2(b.size().y * 1.1f);
+  return v;
+}
+}  // namespace
+
+TEST(ViewProjection, FrontViewMapsModelToImage) {
+  View v;
+  v.cameraPos = {0, 0, 5};
+  v.imageScale = {0.5f, 0.5f};     // the image is 0.5 model units high
+  v.imageTranslate = {0.1f, 1.5f}; // its centre lies at x = 0.1, y = 1.5
+  const ViewProjection p = makeViewProjection(v, 200, 100);  // aspect 2: 1.0 wide
+  EXPECT_LT(glm::length(p.textureCoordinate({0.1f, 1.5f, 0.3f}) - glm::vec2(0.5f, 0.5f)), 1e-6f);
+  EXPECT_LT(glm::length(p.textureCoordinate({0.6f, 1.75f, -2.0f}) - glm::vec2(1.0f, 0.0f)), 1e-6f);  // top right
+  EXPECT_NEAR(p.depth({0, 0, 0.3f}) - p.depth({0, 0, 0.1f}), 0.2f, 1e-6f);  // nearer the camera = larger
+  const glm::mat4 identity = p.modelFromImage * p.imageFromModel;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(identity[c][r], c == r ? 1.0f : 0.0f, 1e-6f);
+}
+
+TEST(ViewProjection, RotationAndSideViews) {
+  View v;
+  v.cameraPos = {1, 0, 0};  // the person's left: image right is the back of the head (-z)
+  v.imageScale = {1.0f, 1.0f};
+  const ViewProjection p = makeViewProjection(v, 100, 100);
+  EXPECT_GT(p.textureCoordinate({0, 0, -0.2f}).x, 0.5f);
+  v.imageRotate = 90.0f;
+  const ViewProjection q = makeViewProjection(v, 100, 100);
+  // Rotated 90 degrees anticlockwise, the image's right edge points up the head.
+  EXPECT_LT(glm::length(q.textureCoordinate({0, 0.2f, 0}) - glm::vec2(0.7f, 0.5f)), 1e-5f);
+  v.imageScale = {0.0f, 1.0f};
+  EXPECT_THROW(makeViewProjection(v, 100, 100), Error);
+}
+
+class Weights : public GpuTest {};
+
+TEST_F(Weights, FacingVisibilityAndBoundsDecideTheWeights) {
+  const GenericHead head = loadMakeHumanHead();
+  const Bounds b = boundsOf(head.skin);
+  const std::vector<View> views = {sideView("front", {0, 0, 1}, b), sideView("left", {1, 0, 0}, b),
+                                   sideView("right", {-1, 0, 0}, b)};
+  std::vector<ViewProjection> projections;
+  std::vector<BakeView> bakeViews;
+  for (const View& v : views) {
+    projections.push_back(makeViewProjection(v, 512, 512));
+    bakeViews.push_back({projections.back(), nullptr});
+  }
+  Baker baker(ctx());
+  const std::vector<DepthMap> maps = baker.renderDepthMaps(head.skin, bakeViews, 1024);
+  ASSERT_EQ(maps.size(), 3u);
+  const VertexWeights w = computeVertexWeights(head.skin, projections, maps, 0.02f, 0.004f);
+  ASSERT_EQ(w.weight.size(), head.skin.vertices.size() * 3);
+
+  // Every row sums to one (or is zero).
+  for (size_t v = 0; v < head.skin.vertices.size(); ++v) {
+    const float s = w.at(v, 0) + w.at(v, 1) + w.at(v, 2);
+    EXPECT_TRUE(std::abs(s - 1.0f) < 1e-5f || (s == 0.0f && w.total[v] == 0.0f)) << v;
+  }
+  // The nose tip belongs to the front view.
+  const size_t tip = size_t(head.fdpVertex[fdpIndex({9, 3})]);
+  EXPECT_GT(w.at(tip, 0), 0.9f);
+  // The side of the left nostril wing faces the left camera; the right camera cannot see it.
+  const size_t wing = size_t(head.fdpVertex[fdpIndex({9, 1})]);
+  EXPECT_EQ(w.at(wing, 2), 0.0f);
+  // Left ear: the left view; never the right one (hidden behind the head).
+  const size_t ear = size_t(head.fdpVertex[fdpIndex({10, 3})]);
+  EXPECT_GT(w.at(ear, 1), 0.5f);
+  EXPECT_EQ(w.at(ear, 2), 0.0f);
+  // A vertex on the left cheek that faces the right camera a little is still hidden from it.
+  size_t hiddenButFacing = 0;
+  for (size_t v = 0; v < head.skin.vertices.size(); ++v) {
+    const Vertex& x = head.skin.vertices[v];
+    if (x.position.x > 0.02f && glm::dot(x.normal, glm::vec3(-1, 0, 0)) > 0.3f && x.position.z > 0.08f &&
+        rawViewWeight(projections[2], x.position, x.normal, 0.02f) > 0.0f)
+      hiddenButFacing += w.at(v, 2) == 0.0f;
+  }
+  EXPECT_GT(hiddenButFacing, 0u) << "visibility never removed a weight";
+  // Outside the image: no weight.
+  View narrow = views[0];
+  narrow.imageScale = glm::vec2(0.02f);
+  const ViewProjection np = makeViewProjection(narrow, 512, 512);
+  EXPECT_EQ(rawViewWeight(np, head.point({11, 4}), glm::vec3(0, 0, 1), 0.02f), 0.0f);
+}
