@@ -43,7 +43,8 @@ target_sources(facestyler_engine PRIVATE
   mesh/mesh_import.cpp
   mesh/mesh_ops.cpp
   head/makehuman.cpp
-  head/head_regions.cpp)
+  head/head_regions.cpp
+  head/eye_texture.cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(facestyler_engine PRIVATE assimp::assimp)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -14,7 +14,8 @@ add_executable(facestyler_unit_tests
   test_generic_head.cpp
   test_calibration.cpp
   test_project_files.cpp
-  test_hair.cpp)
+  test_hair.cpp
+  test_landmarks.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -26,7 +27,8 @@ add_executable(facestyler_gpu_tests
   golden.cpp
   test_golden.cpp
   test_bake.cpp
-  test_weights.cpp)
+  test_weights.cpp
+  test_preview_golden.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_compile_definitions(facestyler_gpu_tests PRIVATE
   FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -60,3 +62,7 @@ endif()
 foreach(t facestyler_unit_tests facestyler_gpu_tests)
   target_compile_options(${t} PRIVATE -Wno-dangling-else)
 endforeach()
+
+add_test(NAME cli_init_bake_outputs_and_errors
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct.sh $<TARGET_FILE:facestyler>)
+set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES TIMEOUT 300)

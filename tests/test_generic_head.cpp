@@ -22,8 +22,8 @@ TEST(GenericHead, IsHeadAndNeckWithinTheTriangleBudget) {
   EXPECT_EQ(head().region.size(), head().skin.vertices.size());
   EXPECT_GT(head().leftEye.vertices.size(), 100u);
   EXPECT_FALSE(head().eyeTexture.empty());
-  // One open boundary only: the neck cut.
-  EXPECT_EQ(boundaryLoops(head().skin).size(), 1u);
+  // Open boundaries: the neck cut and the two eye openings.
+  EXPECT_EQ(boundaryLoops(head().skin).size(), 3u);
 }
 
 TEST(GenericHead, NoseTipIsTheMostForwardMidlinePoint) {

@@ -42,7 +42,7 @@ std::array<glm::vec3, kHairPointCount> fitHairHemisphere(const GenericHead& head
     const float t = float(slice - 20) / 6.0f;
     for (uint8_t strip : hairStrips(slice)) {
       const glm::vec3 dir = stripDirection(strip);
-      const float front = -dir.z;  // +1 at the face, -1 at the back
+      const float front = dir.z;  // +1 at the face, -1 at the back
       const float yBase = ySide + (yFront - ySide) * std::max(front, 0.0f) + (yBack - ySide) * std::max(-front, 0.0f);
       const float phiBase = std::asin(std::clamp((yBase - center.y) / ay, -0.9f, 0.95f));
       const float phi = phiBase + t * (0.5f * kPi - phiBase);

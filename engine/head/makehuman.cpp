@@ -4,6 +4,8 @@
 // Every rule is geometric, so the result is reproducible from the package.
 #include "core/error.h"
 #include "head/generic_head.h"
+#include "head/eye_texture.h"
+#include "head/eyelid_contour.h"
 #include "head/head_regions.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_ops.h"
@@ -114,7 +116,10 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
     throwFileError(ErrorKind::Format, path.string(), "eye mesh does not have a left and a right eye");
   head.leftEyeCenter = boundsOf(head.leftEye).center();
   head.rightEyeCenter = boundsOf(head.rightEye).center();
-  if (eyes->diffuseTexture) head.eyeTexture = *eyes->diffuseTexture;
+  mapEyeball(head.leftEye, head.leftEyeCenter);
+  mapEyeball(head.rightEye, head.rightEyeCenter);
+  if (!eyes->diffuseTexture) throwFileError(ErrorKind::Format, path.string(), "the eye mesh has no texture");
+  head.eyeTexture = eyeballFromMakeHuman(*eyes->diffuseTexture);
   const float eyeY = 0.5f * (head.leftEyeCenter.y + head.rightEyeCenter.y);
 
   // Head and neck: everything above a neck cut well below the chin, nothing of the shoulders.
@@ -179,6 +184,24 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
     setVertex(id({3, 9}), at.nearestFront({midX, lower.y - std::max(opening, 0.004f) * 0.8f}, eyeZ - 0.02f, 0.2f));
   }
   const glm::vec3 p37 = head.point({3, 7}), p311 = head.point({3, 11});
+
+  // Open the eyes: the base mesh closes each opening with a skin surface in
+  // front of the eyeball; drop the triangles inside the lid margins, in front
+  // of the eyeball's centre, so the eyeballs show and can turn.
+  for (int side = 0; side < 2; ++side) {
+    auto P2 = [&](FdpId id) { return glm::vec2(head.point(side == 0 ? id : mirrorFdp(id))); };
+    const EyeOpening opening(P2({3, 7}), P2({3, 1}), P2({3, 11}), P2({3, 3}));
+    const float centerZ = side == 0 ? head.leftEyeCenter.z : head.rightEyeCenter.z;
+    std::vector<uint32_t> kept;
+    for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3) {
+      const glm::vec3 m = (head.skin.vertices[head.skin.indices[t]].position +
+                           head.skin.vertices[head.skin.indices[t + 1]].position +
+                           head.skin.vertices[head.skin.indices[t + 2]].position) / 3.0f;
+      if (opening.contains(glm::vec2(m), 0.0003f) && m.z > centerZ) continue;
+      kept.insert(kept.end(), head.skin.indices.begin() + long(t), head.skin.indices.begin() + long(t) + 3);
+    }
+    head.skin.indices = std::move(kept);
+  }
 
   // --- Midline profile: front-facing vertices on x = 0.
   auto midline = [&](float yLo, float yHi, bool maxZ) {

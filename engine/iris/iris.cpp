@@ -1,6 +1,7 @@
 #include "iris/iris.h"
 
 #include "core/error.h"
+#include "head/eyelid_contour.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,25 +25,6 @@ glm::vec4 sampleBilinear(const Image8& image, glm::vec2 pixel) {
   return out;
 }
 
-namespace {
-
-// Parabola y(x) through three points (eyelid contour in image pixels).
-struct Lid {
-  float a, b, c;
-  static Lid through(glm::vec2 p0, glm::vec2 p1, glm::vec2 p2) {
-    const double x0 = p0.x, x1 = p1.x, x2 = p2.x;
-    const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
-    if (std::abs(d) < 1e-9) return {0.0f, 0.0f, p1.y};
-    const double A = (x2 * (p1.y - p0.y) + x1 * (p0.y - p2.y) + x0 * (p2.y - p1.y)) / d;
-    const double B = (x2 * x2 * (p0.y - p1.y) + x1 * x1 * (p2.y - p0.y) + x0 * x0 * (p1.y - p2.y)) / d;
-    const double C = (x1 * x2 * (x1 - x2) * p0.y + x2 * x0 * (x2 - x0) * p1.y + x0 * x1 * (x0 - x1) * p2.y) / d;
-    return {float(A), float(B), float(C)};
-  }
-  float operator()(float x) const { return (a * x + b) * x + c; }
-};
-
-}  // namespace
-
 IrisResult extractIris(const Image8& photo, const ViewProjection& front, const FeaturePointSet& points, int size) {
   if (photo.empty()) throw Error(ErrorKind::InvalidInput, "iris: the front view has no photograph");
   auto px = [&](FdpId id) {
@@ -55,12 +37,9 @@ IrisResult extractIris(const Image8& photo, const ViewProjection& front, const F
   const float radius = 0.5f * glm::length(upper - lower);
   if (!(radius >= 1.0f) || !std::isfinite(radius))
     throw Error(ErrorKind::InvalidInput, "iris: the left eye's eyelids (3.1, 3.3) are less than 2 pixels apart");
-  const Lid upperLid = Lid::through(outer, upper, inner);  // image y grows downwards: upper lid has smaller y
-  const Lid lowerLid = Lid::through(outer, lower, inner);
-  const float xLo = std::min(outer.x, inner.x), xHi = std::max(outer.x, inner.x);
+  const EyeOpening opening(outer, upper, inner, lower);
   auto visible = [&](glm::vec2 p) {
-    return p.x > xLo && p.x < xHi && p.y > upperLid(p.x) && p.y < lowerLid(p.x) && p.x >= 0 && p.y >= 0 &&
-           p.x < float(photo.width) && p.y < float(photo.height);
+    return opening.contains(p) && p.x >= 0 && p.y >= 0 && p.x < float(photo.width) && p.y < float(photo.height);
   };
 
   // Sample the disc in polar rings; average the visible samples of each ring.

@@ -5,6 +5,7 @@
 #include "gpu/context.h"
 #include "gpu/upload.h"
 #include "hair/hair_mesh.h"
+#include "head/eye_texture.h"
 #include "image/image_io.h"
 #include "image/resample.h"
 #include "iris/iris.h"
@@ -131,6 +132,7 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
                                       calibrated.points, 256);
   b.iris = iris.iris;
   b.irisVisible = iris.visibleFraction;
+  b.assets.eyeTexture = composeEye(b.head.eyeTexture, b.iris);
 
   if (options.previews) {
     report(options, "preview", 0.0);
@@ -208,7 +210,10 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
     b.assets.hair = b.hairVrml.mesh;
     b.assets.hairMap = loadImage8(dir / b.hairVrml.textureUrl);
   }
-  if (std::filesystem::exists(dir / "iris.png", ec)) b.iris = loadImage8(dir / "iris.png");
+  if (std::filesystem::exists(dir / "iris.png", ec)) {
+    b.iris = loadImage8(dir / "iris.png");
+    b.assets.eyeTexture = composeEye(b.assets.eyeTexture, b.iris);
+  }
   return b;
 }
 
