@@ -70,3 +70,16 @@ target_sources(facestyler_engine PRIVATE landmarks/face_landmarks.cpp landmarks/
 target_link_libraries(facestyler_engine PRIVATE dlib::dlib)
 target_sources(facestyler_engine PRIVATE render/head_scene.cpp)
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp)
+target_sources(facestyler_engine PRIVATE
+  fap/fap_table.cpp
+  fap/fap_file.cpp
+  fap/fapu.cpp
+  fap/high_level.cpp)
+target_sources(facestyler_engine PRIVATE animation/animation_rig.cpp)
+target_sources(facestyler_engine PRIVATE
+  render/environment.cpp
+  render/animated_head.cpp
+  render/talking_head.cpp)
+target_sources(facestyler_engine PRIVATE
+  pipeline/fap_clock.cpp
+  pipeline/headless_player.cpp)

@@ -13,4 +13,10 @@ facestyler_embed_shaders(
     pushpull_first.comp
     pushpull_down.comp
     pushpull_up.comp
-    pushpull_final.comp)
+    pushpull_final.comp
+    animated.vert
+    animated.frag
+    fullscreen.vert
+    background.frag
+    env_fit.comp
+    blur.comp)

@@ -6,5 +6,6 @@ add_executable(facestyler
   facestyler/cmd_commands.cpp
   facestyler/cmd_reconstruct.cpp
   facestyler/cmd_demo.cpp
-  facestyler/cmd_bench_bake.cpp)
+  facestyler/cmd_bench_bake.cpp
+  facestyler/cmd_play.cpp)
 target_link_libraries(facestyler PRIVATE facestyler_engine CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)

@@ -1,22 +1,33 @@
-// facestyler-viewer: the realtime window. GLFW + Vulkan swapchain; the engine
-// records the scene into each swapchain image.
+// facestyler-viewer: the talking head in a window. GLFW + Vulkan swapchain;
+// the engine records the scene (blurred environment, animated head, hair,
+// eyes) into each swapchain image.
+//
+// Keys: space pause, left/right single step, +/- speed, L loop, T textured,
+// E environment, B / shift-B blur, S screenshot, R reset camera, Esc quit.
+// Mouse: drag to orbit, wheel to zoom.
+#include "animation/animation_rig.h"
 #include "core/error.h"
+#include "fap/fap_file.h"
 #include "gpu/context.h"
 #include "gpu/frame_ring.h"
 #include "gpu/gpu_image.h"
-#include "gpu/sampler.h"
-#include "gpu/upload.h"
-#include "render/gpu_mesh.h"
-#include "render/mesh_pipeline.h"
+#include "gpu/readback.h"
+#include "image/image_io.h"
+#include "pipeline/fap_clock.h"
+#include "pipeline/head_builder.h"
+#include "pipeline/headless_player.h"
 #include "render/render_pass.h"
+#include "render/talking_head.h"
 #include "swapchain.h"
 #include "window.h"
 
 #include <CLI/CLI.hpp>
 #include <GLFW/glfw3.h>
-#include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -27,27 +38,31 @@ namespace {
 struct Options {
   int width = 1280;
   int height = 720;
-  long frames = 0;        // 0 = run until closed
-  int resizeEvery = 0;    // frames between synthetic resizes (tests)
+  long frames = 0;      // 0 = run until closed
+  int resizeEvery = 0;  // frames between synthetic resizes (tests)
+  std::string head = "facestyler-demo/head";
+  std::string fap;
+  std::string environment;
+  float blur = 8.0f;
+  float speed = 1.0f;
   std::string device;
   bool validation = false;
 };
 
-Image8 demoTexture() {
-  Image8 img(64, 64);
-  for (int y = 0; y < 64; ++y)
-    for (int x = 0; x < 64; ++x) {
-      const bool on = ((x / 8) + (y / 8)) % 2 == 0;
-      uint8_t* p = img.at(x, y);
-      p[0] = on ? 230 : 40;
-      p[1] = on ? 200 : 90;
-      p[2] = on ? 60 : 160;
-      p[3] = 255;
-    }
-  return img;
-}
+struct Input {
+  bool dragging = false;
+  double lastX = 0, lastY = 0;
+  double scroll = 0;
+  bool screenshot = false;
+};
 
 int run(const Options& options) {
+  const GenericHead generic = loadMakeHumanHead();
+  const HeadBuild build = loadHeadBuild(generic, options.head);
+  const AnimationRig rig = buildAnimationRig(build.head);
+  FapStream stream;
+  if (!options.fap.empty()) stream = readFap(options.fap);
+
   Window window(options.width, options.height, "Face Styler");
   gpu::ContextOptions ctxOptions;
   ctxOptions.instance = gpu::instanceOptionsFromEnvironment({options.validation, false, Window::requiredInstanceExtensions()});
@@ -58,78 +73,148 @@ int run(const Options& options) {
   ctx.validationLog().setEcho(true);
 
   auto swapchain = std::make_unique<Swapchain>(ctx, window.framebufferSize());
-  gpu::FrameRing frames(ctx.device(), 2);
+  constexpr uint32_t kInFlight = 2;
+  gpu::FrameRing frames(ctx.device(), kInFlight);
   std::vector<gpu::Semaphore> imageAvailable;
-  for (uint32_t i = 0; i < frames.framesInFlight(); ++i) imageAvailable.push_back(gpu::createSemaphore(ctx.vkDevice()));
-
+  for (uint32_t i = 0; i < kInFlight; ++i) imageAvailable.push_back(gpu::createSemaphore(ctx.vkDevice()));
   auto makeDepth = [&] {
     return gpu::GpuImage(ctx.device(), {swapchain->extent().width, swapchain->extent().height, VK_FORMAT_D32_SFLOAT,
                                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
   };
   gpu::GpuImage depth = makeDepth();
 
-  MeshPipelineOptions pipelineOptions;
-  pipelineOptions.colorFormat = swapchain->format();
-  MeshPipeline pipeline(ctx, pipelineOptions);
-  const GpuMesh cube(ctx, makeCube(1.0f));
-  const gpu::GpuImage texture = gpu::uploadTexture(ctx, demoTexture());
-  const gpu::Sampler sampler = gpu::createLinearSampler(ctx.vkDevice());
-  const VkDescriptorSet set = pipeline.textureSet(texture.view(), sampler.get());
+  TalkingHead scene(ctx, build.assets, rig, swapchain->format(), VK_FORMAT_D32_SFLOAT, kInFlight);
+  if (!options.environment.empty()) scene.environment().load(options.environment);
+  scene.environment().setBlurRadius(options.blur);
+  FapClock clock(stream.fps, stream.frames.size());
+  clock.setSpeed(options.speed);
+  FapSequencer sequencer(stream);
+
+  Input input;
+  glfwSetWindowUserPointer(window.handle(), &input);
+  glfwSetScrollCallback(window.handle(), [](GLFWwindow* w, double, double dy) {
+    static_cast<Input*>(glfwGetWindowUserPointer(w))->scroll += dy;
+  });
+  bool keyDown[GLFW_KEY_LAST + 1] = {};
+  auto pressed = [&](int key) {
+    const bool down = glfwGetKey(window.handle(), key) == GLFW_PRESS;
+    const bool edge = down && !keyDown[key];
+    keyDown[key] = down;
+    return edge;
+  };
+  VkExtent2D lastSize = window.framebufferSize();
+
+  auto recreate = [&] {
+    frames.waitAll();
+    window.waitWhileMinimized();
+    swapchain->recreate(window.framebufferSize());
+    depth = makeDepth();
+    lastSize = window.framebufferSize();
+  };
 
   const auto start = std::chrono::steady_clock::now();
-  auto lastTitle = start;
+  auto lastTick = start, lastTitle = start;
   long frame = 0, framesSinceTitle = 0;
   while (!window.shouldClose() && (options.frames == 0 || frame < options.frames)) {
     window.poll();
     if (options.resizeEvery && frame % options.resizeEvery == options.resizeEvery - 1)
       window.requestSize(frame / options.resizeEvery % 2 ? options.width : options.width / 2 + 37,
                          frame / options.resizeEvery % 2 ? options.height : options.height / 2 + 11);
-    if (window.consumeResized()) {
-      window.waitWhileMinimized();
-      swapchain->recreate(window.framebufferSize());
-      depth = makeDepth();
+    const VkExtent2D size = window.framebufferSize();
+    if (size.width != lastSize.width || size.height != lastSize.height) recreate();
+
+    // Input.
+    if (pressed(GLFW_KEY_ESCAPE)) break;
+    if (pressed(GLFW_KEY_SPACE)) clock.setPaused(!clock.paused());
+    if (pressed(GLFW_KEY_RIGHT)) clock.step(1);
+    if (pressed(GLFW_KEY_LEFT)) clock.step(-1);
+    if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) clock.setSpeed(clock.speed() * 1.25);
+    if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) clock.setSpeed(clock.speed() / 1.25);
+    if (pressed(GLFW_KEY_T)) scene.options().textured = !scene.options().textured;
+    if (pressed(GLFW_KEY_E)) scene.options().environment = !scene.options().environment;
+    if (pressed(GLFW_KEY_B)) {
+      const bool shift = glfwGetKey(window.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
+      scene.environment().setBlurRadius(scene.environment().blurRadius() + (shift ? -2.0f : 2.0f));
     }
+    if (pressed(GLFW_KEY_R)) scene.camera() = OrbitCamera{};
+    if (pressed(GLFW_KEY_S)) input.screenshot = true;
+    double mx = 0, my = 0;
+    glfwGetCursorPos(window.handle(), &mx, &my);
+    if (glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+      if (input.dragging) {
+        scene.camera().yaw -= float(mx - input.lastX) * 0.01f;
+        scene.camera().pitch = std::clamp(scene.camera().pitch + float(my - input.lastY) * 0.01f, -1.2f, 1.2f);
+      }
+      input.dragging = true;
+    } else {
+      input.dragging = false;
+    }
+    input.lastX = mx;
+    input.lastY = my;
+    if (input.scroll != 0.0) {
+      scene.camera().zoom = std::clamp(scene.camera().zoom * float(std::pow(1.1, input.scroll)), 0.3f, 5.0f);
+      input.scroll = 0.0;
+    }
+
+    const auto now = std::chrono::steady_clock::now();
+    clock.advance(std::chrono::duration<double>(now - lastTick).count());
+    lastTick = now;
+
     VkCommandBuffer cmd = frames.begin();
-    const VkSemaphore available = imageAvailable[frames.slot()].get();
+    const uint32_t slot = frames.slot();
+    const VkSemaphore available = imageAvailable[slot].get();
     const std::optional<uint32_t> image = swapchain->acquire(available);
     if (!image) {
-      gpu::end(cmd);  // nothing recorded; the slot is reused next frame
-      frames.waitAll();
-      window.waitWhileMinimized();
-      swapchain->recreate(window.framebufferSize());
-      depth = makeDepth();
+      gpu::end(cmd);
+      recreate();
       continue;
     }
+    scene.head().update(slot, sequencer.values(clock.frame()));
+    const VkExtent2D extent = swapchain->extent();
+    scene.prepare(cmd, extent);
     gpu::ImageState colorState = gpu::state::Undefined;
     gpu::ImageState depthState = gpu::state::Undefined;
-    const VkExtent2D extent = swapchain->extent();
     beginPass(cmd, extent, {swapchain->image(*image), swapchain->view(*image), &colorState},
-              {depth.get(), depth.view(), &depthState}, glm::vec4(0.08f, 0.1f, 0.16f, 1.0f));
-    const float t = std::chrono::duration<float>(std::chrono::steady_clock::now() - start).count();
-    const glm::mat4 proj = glm::perspective(glm::radians(45.0f), float(extent.width) / float(extent.height), 0.1f, 20.0f);
-    const glm::mat4 view = glm::lookAt(glm::vec3(0, 0.8f, 3.5f), glm::vec3(0), glm::vec3(0, 1, 0));
-    const glm::mat4 model = glm::rotate(glm::mat4(1), t, glm::vec3(0.3f, 1, 0.1f));
-    shader_abi::MeshPush push{};
-    push.mvp = proj * view * model;
-    push.lightDir = glm::vec4(glm::transpose(glm::mat3(model)) * glm::normalize(glm::vec3(0.4f, 0.7f, 0.6f)), 0.25f);
-    push.tint = glm::vec4(1.0f);
-    pipeline.bind(cmd, set);
-    pipeline.push(cmd, push);
-    cube.draw(cmd);
+              {depth.get(), depth.view(), &depthState}, glm::vec4(0.16f, 0.18f, 0.22f, 1.0f));
+    scene.draw(cmd, slot, extent);
     vkCmdEndRendering(cmd);
+    std::optional<gpu::Buffer> shot;
+    if (input.screenshot) {
+      shot.emplace(ctx.device(), VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                   gpu::MemoryUsage::Readback);
+      gpu::imageBarrier(cmd, swapchain->image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::TransferSrc);
+      VkBufferImageCopy region{};
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      region.imageExtent = {extent.width, extent.height, 1};
+      vkCmdCopyImageToBuffer(cmd, swapchain->image(*image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, shot->get(), 1, &region);
+      gpu::bufferBarrier(cmd, shot->get(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+      colorState = gpu::state::TransferSrc;
+    }
     gpu::imageBarrier(cmd, swapchain->image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
     frames.submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, swapchain->renderFinished(*image));
-    if (!swapchain->present(*image)) {
+    if (shot) {
       frames.waitAll();
-      swapchain->recreate(window.framebufferSize());
-      depth = makeDepth();
+      shot->invalidate();
+      Image8 pixels(int(extent.width), int(extent.height));
+      std::memcpy(pixels.pixels.data(), shot->mapped(), pixels.byteSize());
+      const bool bgra = swapchain->format() == VK_FORMAT_B8G8R8A8_SRGB || swapchain->format() == VK_FORMAT_B8G8R8A8_UNORM;
+      if (bgra)
+        for (size_t i = 0; i < pixels.pixels.size(); i += 4) std::swap(pixels.pixels[i], pixels.pixels[i + 2]);
+      const std::string name = "facestyler_screenshot_" + std::to_string(frame) + ".png";
+      saveImage(name, pixels);
+      std::printf("screenshot: %s\n", name.c_str());
+      input.screenshot = false;
     }
+    if (!swapchain->present(*image)) recreate();
     ++frame;
     ++framesSinceTitle;
-    const auto now = std::chrono::steady_clock::now();
     if (now - lastTitle > std::chrono::milliseconds(500)) {
       const double fps = double(framesSinceTitle) / std::chrono::duration<double>(now - lastTitle).count();
-      glfwSetWindowTitle(window.handle(), ("Face Styler - " + std::to_string(int(fps + 0.5)) + " fps").c_str());
+      char title[160];
+      std::snprintf(title, sizeof title, "Face Styler - %.0f fps - frame %zu/%zu%s - speed %.2fx", fps, clock.frame(),
+                    stream.frames.size(), clock.paused() ? " (paused)" : "", clock.speed());
+      glfwSetWindowTitle(window.handle(), title);
       lastTitle = now;
       framesSinceTitle = 0;
     }
@@ -137,8 +222,9 @@ int run(const Options& options) {
   frames.waitAll();
   ctx.device().waitIdle();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%ld frames in %.2f s (%.1f fps) on %s\n", frame, seconds, double(frame) / seconds,
-              ctx.device().info().properties.deviceName);
+  std::printf("%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s)\n", frame, seconds,
+              double(frame) / seconds, ctx.device().info().properties.deviceName,
+              static_cast<unsigned long long>(scene.environment().preparedCount()));
   return ctx.validationLog().count() ? 2 : 0;
 }
 
@@ -147,7 +233,12 @@ int run(const Options& options) {
 
 int main(int argc, char** argv) {
   facestyler::viewer::Options options;
-  CLI::App app{"Face Styler viewer"};
+  CLI::App app{"Face Styler viewer: plays MPEG-4 FAP animation on a baked head"};
+  app.add_option("--head", options.head, "Baked head directory (facestyler bake / demo)")->capture_default_str();
+  app.add_option("--fap", options.fap, "MPEG-4 FAP file to play (loops)");
+  app.add_option("--environment", options.environment, "Background image (any format OpenImageIO reads)");
+  app.add_option("--blur", options.blur, "Background blur radius in pixels")->check(CLI::Range(0.0f, 200.0f));
+  app.add_option("--speed", options.speed, "Playback speed factor")->check(CLI::Range(0.05f, 20.0f));
   app.add_option("--width", options.width, "Window width")->check(CLI::Range(64, 16384));
   app.add_option("--height", options.height, "Window height")->check(CLI::Range(64, 16384));
   app.add_option("--frames", options.frames, "Quit after this many frames (0 = run until closed)");

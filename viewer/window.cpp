@@ -21,10 +21,6 @@ Window::Window(int width, int height, const std::string& title) {
     glfwTerminate();
     throw Error(ErrorKind::NoVulkan, "cannot create a window");
   }
-  glfwSetWindowUserPointer(window_, this);
-  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) {
-    static_cast<Window*>(glfwGetWindowUserPointer(w))->resized_ = true;
-  });
 }
 
 Window::~Window() {
@@ -48,12 +44,6 @@ VkExtent2D Window::framebufferSize() const {
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
   return {uint32_t(w), uint32_t(h)};
-}
-
-bool Window::consumeResized() {
-  const bool r = resized_;
-  resized_ = false;
-  return r;
 }
 
 void Window::requestSize(int width, int height) { glfwSetWindowSize(window_, width, height); }

@@ -22,8 +22,6 @@ public:
   void poll() const;
   void waitWhileMinimized() const;
   VkExtent2D framebufferSize() const;
-  // Set by the framebuffer-size callback; cleared by the caller.
-  bool consumeResized();
   void requestSize(int width, int height);
 
   static std::vector<std::string> requiredInstanceExtensions();
@@ -31,7 +29,6 @@ public:
 
 private:
   GLFWwindow* window_ = nullptr;
-  bool resized_ = false;
 };
 
 }  // namespace facestyler::viewer

@@ -8,6 +8,7 @@
 namespace facestyler::shader_abi {
 using mat4 = glm::mat4;
 using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
 #endif
 
 // Push constants of the textured, lit mesh pipeline (mesh.vert / mesh.frag).
@@ -23,6 +24,40 @@ struct MeshPush {
 // Views blended in one bake pass (bake.vert / bake.frag); more views take more passes.
 #define FS_BAKE_VIEWS_PER_PASS 8
 
+// Animation (animated.vert). One rule per FAP: how its value moves a vertex.
+#define FS_RULE_OFF 0.0f
+#define FS_RULE_TRANSLATE 1.0f
+#define FS_RULE_ROTATE 2.0f
+struct FapRule {
+  vec4 direction;  // translate: unit direction; rotate: unit axis; w = FS_RULE_*
+  vec4 pivot;      // rotate: pivot; w = model units (translate) or radians (rotate) per FAP unit
+};
+struct RigUniforms {
+  FapRule rules[68];
+  vec4 headPivot;  // 7.1, the top of the spine
+  vec4 leftEye;    // eyeball centres; w = model units per ES (eye thrust)
+  vec4 rightEye;
+};
+struct FrameUniforms {
+  vec4 fap[17];  // the 68 FAP values, FAP n at [(n-1)/4][(n-1)%4]
+};
+struct VertexInfluences {
+  uvec4 fap[2];    // up to 8 FAP numbers (0 = none)
+  vec4 weight[2];
+  vec4 extra;      // x = how much head rotation (48-50) moves the vertex
+};
+// Which mesh animated.vert is drawing.
+#define FS_PART_SKIN 0u
+#define FS_PART_LEFT_EYE 1u
+#define FS_PART_RIGHT_EYE 2u
+#define FS_PART_HAIR 3u
+struct AnimatedPush {
+  mat4 viewProj;
+  vec4 lightDir;  // world space; w = ambient
+  vec4 tint;      // a = texture weight
+  uvec4 part;     // x = FS_PART_*
+};
+
 // Push constants of the depth-only pipeline (depth.vert).
 struct DepthPush {
   mat4 clipFromModel;
@@ -31,6 +66,10 @@ struct DepthPush {
 #ifdef __cplusplus
 static_assert(sizeof(MeshPush) == 96, "MeshPush must match the GLSL std430 layout");
 static_assert(sizeof(DepthPush) == 64, "DepthPush must match std430");
+static_assert(sizeof(FapRule) == 32 && sizeof(RigUniforms) == 68 * 32 + 48, "RigUniforms must match std140");
+static_assert(sizeof(FrameUniforms) == 272, "FrameUniforms must match std140");
+static_assert(sizeof(VertexInfluences) == 80, "VertexInfluences must match std430");
+static_assert(sizeof(AnimatedPush) == 112, "AnimatedPush must fit 128 bytes");
 }  // namespace facestyler::shader_abi
 #endif
 #endif

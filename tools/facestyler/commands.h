@@ -25,5 +25,6 @@ Command addInitCommand(CLI::App& app, const GlobalOptions& global);
 Command addBakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addDemoCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchBakeCommand(CLI::App& app, const GlobalOptions& global);
+Command addPlayCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

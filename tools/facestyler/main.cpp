@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       cli::addBakeCommand(app, global),
       cli::addDemoCommand(app, global),
       cli::addBenchBakeCommand(app, global),
+      cli::addPlayCommand(app, global),
   };
 
   try {

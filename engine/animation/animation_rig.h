@@ -1,0 +1,31 @@
+// Animation rules as data (MPEG-4 FAPs on the calibrated head): for every FAP
+// how it moves (direction, unit, pivot), and for every skin vertex which FAPs
+// move it and how much (smooth weights inside the FAP's region). The GPU
+// applies them each frame (animated.vert); the FAP values are all it needs.
+#pragma once
+
+#include "fap/fapu.h"
+#include "head/generic_head.h"
+#include "shader_abi.h"
+
+#include <vector>
+
+namespace facestyler {
+
+struct AnimationRig {
+  Fapu fapu;
+  shader_abi::RigUniforms uniforms{};
+  std::vector<shader_abi::VertexInfluences> influences;  // per skin vertex
+
+  // Influence weight of FAP `number` on skin vertex `v` (0 if none).
+  float weight(size_t v, int number) const;
+};
+
+// Builds the rig for a calibrated head; its neutral pose defines the FAPU.
+AnimationRig buildAnimationRig(const GenericHead& head);
+
+// The CPU twin of animated.vert for the skin: vertex positions under `values`
+// (tests and tools use it to check what the GPU draws).
+std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const std::array<float, 68>& values);
+
+}  // namespace facestyler

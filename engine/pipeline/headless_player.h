@@ -1,0 +1,50 @@
+// Plays a FAP stream on the talking head with no window: every frame rendered
+// offscreen, optionally read back (PNG frames, tests), or only measured
+// (benchmarks: frame time, CPU animation time, GPU time from timestamps).
+#pragma once
+
+#include "fap/fap_file.h"
+#include "render/talking_head.h"
+
+#include <functional>
+#include <vector>
+
+namespace facestyler::gpu {
+class Context;
+}
+
+namespace facestyler {
+
+struct PlayOptions {
+  uint32_t width = 1280, height = 720;
+  size_t frames = 0;        // 0 = the whole stream once; more loops it
+  bool readBack = false;    // hand every frame's image to `onFrame`
+  std::function<void(size_t frame, const Image8& image)> onFrame;
+};
+
+struct PlayStats {
+  std::vector<double> frameMs;  // wall time per frame (pipelined, two frames in flight)
+  std::vector<double> cpuMs;    // FAP expansion + upload per frame
+  std::vector<double> gpuMs;    // GPU time per frame (timestamps; empty where unsupported)
+  double totalSeconds = 0.0;
+};
+
+// The player's per-frame CPU work, shared with the viewer: the FAP values of
+// frame `index` of `stream` (frames are expanded in order; `state` carries
+// unmasked values between frames).
+class FapSequencer {
+public:
+  explicit FapSequencer(const FapStream& stream) : stream_(stream) {}
+  const FapValues& values(size_t index);  // cached per frame index
+
+private:
+  const FapStream& stream_;
+  FapValues state_{};
+  FapValues current_{};
+  size_t next_ = 0;
+  size_t currentIndex_ = size_t(-1);
+};
+
+PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& stream, const PlayOptions& options);
+
+}  // namespace facestyler

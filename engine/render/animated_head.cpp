@@ -1,0 +1,136 @@
+#include "render/animated_head.h"
+
+#include "core/error.h"
+#include "embedded_shaders.h"
+#include "gpu/context.h"
+#include "gpu/upload.h"
+#include "mesh/mesh_ops.h"
+
+#include <cstring>
+
+namespace facestyler {
+
+AnimatedHead::Texture AnimatedHead::makeTexture(const Image8& image, uint8_t grey) {
+  const Image8 pixels = image.empty() ? Image8(4, 4, grey) : image;
+  Texture t;
+  t.image = gpu::uploadTexture(ctx_, pixels);
+  t.staging = gpu::Buffer(ctx_.device(), pixels.byteSize(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUsage::Upload);
+  t.staging.write(std::as_bytes(std::span(pixels.pixels)));
+  t.set = gpu::allocateDescriptorSet(ctx_.vkDevice(), pool_.get(), textureLayout_.get());
+  gpu::writeCombinedImageSampler(ctx_.vkDevice(), t.set, 0, t.image.view(), sampler_.get());
+  return t;
+}
+
+AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, VkFormat colorFormat,
+                           VkFormat depthFormat, uint32_t framesInFlight)
+    : ctx_(ctx) {
+  if (rig.influences.size() != assets.skin.vertices.size() &&
+      rig.influences.size() > assets.skin.vertices.size())
+    throw Error(ErrorKind::InvalidInput, "animation rig does not match the head mesh");
+  const VkDevice dev = ctx.vkDevice();
+  sampler_ = gpu::createLinearSampler(dev, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  textureLayout_ = gpu::createDescriptorSetLayout(
+      dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
+  animationLayout_ = gpu::createDescriptorSetLayout(
+      dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+            {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+            {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
+  pool_ = gpu::createDescriptorPool(dev, 3 + framesInFlight,
+                                    {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3},
+                                     {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * framesInFlight},
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, framesInFlight}});
+  const VkDescriptorSetLayout sets[] = {textureLayout_.get(), animationLayout_.get()};
+  layout_ = gpu::createPipelineLayout(dev, sets, sizeof(shader_abi::AnimatedPush));
+  gpu::GraphicsPipelineDesc desc;
+  desc.vertexSpirv = shaders::animated_vert;
+  desc.fragmentSpirv = shaders::animated_frag;
+  desc.layout = layout_.get();
+  desc.vertexBindings = GpuMesh::bindings();
+  desc.vertexAttributes = GpuMesh::attributes();
+  desc.colorFormats = {colorFormat};
+  desc.depthFormat = depthFormat;
+  desc.cullMode = VK_CULL_MODE_NONE;
+  pipeline_ = gpu::createGraphicsPipeline(dev, desc);
+
+  skin_ = GpuMesh(ctx, assets.skin);
+  leftEye_ = GpuMesh(ctx, assets.leftEye);
+  rightEye_ = GpuMesh(ctx, assets.rightEye);
+  if (assets.hair) hair_ = GpuMesh(ctx, *assets.hair);
+  triangles_ = assets.skin.triangleCount() + assets.leftEye.triangleCount() + assets.rightEye.triangleCount() +
+               (assets.hair ? assets.hair->triangleCount() : 0);
+  face_ = makeTexture(assets.faceMap, 200);
+  hairTexture_ = makeTexture(assets.hairMap, 60);
+  eye_ = makeTexture(assets.eyeTexture, 240);
+
+  // The skin drawn with cylinder UVs may have seam duplicates past the rig's
+  // vertices: they take the influences of the vertex they copy.
+  std::vector<shader_abi::VertexInfluences> influences(assets.skin.vertices.size());
+  for (size_t v = 0; v < influences.size(); ++v) {
+    size_t source = v;
+    if (v >= rig.influences.size()) {
+      float best = 1e30f;
+      for (size_t w = 0; w < rig.influences.size(); ++w) {
+        const float d = glm::length(assets.skin.vertices[w].position - assets.skin.vertices[v].position);
+        if (d < best) {
+          best = d;
+          source = w;
+        }
+      }
+    }
+    influences[v] = rig.influences[source];
+  }
+  rigBuffer_ = gpu::uploadBuffer(ctx, std::as_bytes(std::span(&rig.uniforms, 1)), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  influenceBuffer_ = gpu::uploadBuffer(ctx, std::as_bytes(std::span(influences)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  for (uint32_t i = 0; i < framesInFlight; ++i) {
+    frameBuffers_.emplace_back(ctx.device(), sizeof(shader_abi::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                               gpu::MemoryUsage::Upload);
+    std::memset(frameBuffers_.back().mapped(), 0, sizeof(shader_abi::FrameUniforms));
+    VkDescriptorSet set = gpu::allocateDescriptorSet(dev, pool_.get(), animationLayout_.get());
+    gpu::writeBuffer(dev, set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, rigBuffer_.get());
+    gpu::writeBuffer(dev, set, 1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffers_.back().get());
+    gpu::writeBuffer(dev, set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, influenceBuffer_.get());
+    animationSets_.push_back(set);
+  }
+  const Bounds b = boundsOf(assets.skin);
+  center_ = b.center();
+  radius_ = 0.5f * glm::length(b.size());
+}
+
+void AnimatedHead::update(uint32_t slot, const FapValues& values) {
+  static_assert(sizeof(shader_abi::FrameUniforms) == sizeof(float) * 68);
+  frameBuffers_[slot % frameBuffers_.size()].write(std::as_bytes(std::span(values)));
+}
+
+void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
+  for (Texture* t : {&face_, &hairTexture_, &eye_})
+    gpu::recordImageUpload(cmd, t->staging, t->image, gpu::state::ShaderRead, gpu::state::ShaderRead);
+}
+
+void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured,
+                        bool withHair) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+  const VkDescriptorSet animation = animationSets_[slot % animationSets_.size()];
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 1, 1, &animation, 0, nullptr);
+  shader_abi::AnimatedPush push{};
+  push.viewProj = viewProj;
+  push.lightDir = glm::vec4(glm::normalize(glm::vec3(0.3f, 0.5f, 1.0f)), 0.45f);
+  push.tint = textured ? glm::vec4(1.0f) : glm::vec4(0.85f, 0.75f, 0.68f, 0.0f);
+  auto drawPart = [&](const Texture& t, const GpuMesh& mesh, uint32_t part) {
+    if (!mesh) return;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &t.set, 0, nullptr);
+    push.part = glm::uvec4(part, 0, 0, 0);
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
+                       &push);
+    mesh.draw(cmd);
+  };
+  drawPart(face_, skin_, FS_PART_SKIN);
+  drawPart(eye_, leftEye_, FS_PART_LEFT_EYE);
+  drawPart(eye_, rightEye_, FS_PART_RIGHT_EYE);
+  if (withHair) drawPart(hairTexture_, hair_, FS_PART_HAIR);
+}
+
+size_t AnimatedHead::triangleCount() const { return triangles_; }
+
+size_t AnimatedHead::textureBytes() const { return face_.staging.size() + hairTexture_.staging.size() + eye_.staging.size(); }
+
+}  // namespace facestyler

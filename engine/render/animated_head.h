@@ -1,0 +1,70 @@
+// The talking head on the GPU: skin, eyes and hair with their textures
+// (uploaded once), the animation rig (static buffers) and, per frame in
+// flight, a small uniform buffer of the 68 FAP values: the only per-frame upload.
+#pragma once
+
+#include "animation/animation_rig.h"
+#include "fap/high_level.h"
+#include "gpu/buffer.h"
+#include "gpu/descriptors.h"
+#include "gpu/gpu_image.h"
+#include "gpu/pipeline.h"
+#include "gpu/sampler.h"
+#include "render/gpu_mesh.h"
+#include "render/head_scene.h"
+
+#include <vector>
+
+namespace facestyler::gpu {
+class Context;
+}
+
+namespace facestyler {
+
+enum class TextureMode {
+  Cached,    // textures live on the GPU (this engine)
+  Standard,  // every texture re-uploaded each frame (the classic engine's bottleneck, for benchmarks)
+};
+
+class AnimatedHead {
+public:
+  AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, VkFormat colorFormat,
+               VkFormat depthFormat, uint32_t framesInFlight);
+
+  // Writes this frame slot's FAP values.
+  void update(uint32_t slot, const FapValues& values);
+  // Standard texture mode: records the re-upload of every texture (outside a pass).
+  void recordTextureUploads(VkCommandBuffer cmd);
+  // Inside a rendering pass.
+  void draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured, bool withHair = true) const;
+
+  glm::vec3 center() const { return center_; }
+  float radius() const { return radius_; }
+  size_t triangleCount() const;
+  size_t textureBytes() const;
+
+private:
+  struct Texture {
+    gpu::GpuImage image;
+    gpu::Buffer staging;  // kept for the standard mode's re-uploads
+    VkDescriptorSet set = VK_NULL_HANDLE;
+  };
+  Texture makeTexture(const Image8& image, uint8_t grey);
+
+  gpu::Context& ctx_;
+  gpu::Sampler sampler_;
+  gpu::DescriptorSetLayout textureLayout_, animationLayout_;
+  gpu::DescriptorPool pool_;
+  gpu::PipelineLayout layout_;
+  gpu::Pipeline pipeline_;
+  GpuMesh skin_, hair_, leftEye_, rightEye_;
+  Texture face_, hairTexture_, eye_;
+  gpu::Buffer rigBuffer_, influenceBuffer_;
+  std::vector<gpu::Buffer> frameBuffers_;
+  std::vector<VkDescriptorSet> animationSets_;
+  glm::vec3 center_{0.0f};
+  float radius_ = 1.0f;
+  size_t triangles_ = 0;
+};
+
+}  // namespace facestyler

@@ -1,0 +1,33 @@
+#include "render/talking_head.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace facestyler {
+
+glm::mat4 OrbitCamera::viewProj(float aspect, const glm::vec3& center, float radius) const {
+  const float distance = radius * 3.2f / std::max(zoom, 0.05f);
+  const glm::vec3 eye = center + distance * glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                                                      std::cos(yaw) * std::cos(pitch));
+  const glm::mat4 view = glm::lookAt(eye, center, glm::vec3(0, 1, 0));
+  const glm::mat4 proj = glm::perspective(glm::radians(fovDegrees), aspect, distance * 0.2f, distance * 4.0f);
+  return proj * view;
+}
+
+TalkingHead::TalkingHead(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, VkFormat colorFormat,
+                         VkFormat depthFormat, uint32_t framesInFlight)
+    : environment_(ctx, colorFormat, depthFormat), head_(ctx, assets, rig, colorFormat, depthFormat, framesInFlight) {}
+
+void TalkingHead::prepare(VkCommandBuffer cmd, VkExtent2D extent) {
+  if (options_.environment) environment_.prepare(cmd, extent);
+  if (options_.textures == TextureMode::Standard) head_.recordTextureUploads(cmd);
+}
+
+void TalkingHead::draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const {
+  if (options_.environment) environment_.draw(cmd);
+  const float aspect = float(extent.width) / float(std::max(extent.height, 1u));
+  head_.draw(cmd, slot, camera_.viewProj(aspect, head_.center(), head_.radius()), options_.textured, options_.hair);
+}
+
+}  // namespace facestyler

@@ -1,0 +1,49 @@
+// The whole scene the player shows: the blurred environment behind the
+// animated head (skin, eyes, hair), seen by an orbiting camera.
+#pragma once
+
+#include "render/animated_head.h"
+#include "render/environment.h"
+
+#include <memory>
+
+namespace facestyler {
+
+struct OrbitCamera {
+  float yaw = 0.0f;       // radians, positive: towards the person's left
+  float pitch = 0.05f;    // radians, positive: from above
+  float zoom = 1.0f;      // > 1 closer
+  float fovDegrees = 30.0f;
+  glm::mat4 viewProj(float aspect, const glm::vec3& center, float radius) const;
+};
+
+struct SceneOptions {
+  bool textured = true;
+  bool environment = true;  // draw the environment (when one is loaded)
+  bool hair = true;
+  TextureMode textures = TextureMode::Cached;
+};
+
+class TalkingHead {
+public:
+  TalkingHead(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, VkFormat colorFormat,
+              VkFormat depthFormat, uint32_t framesInFlight);
+
+  Environment& environment() { return environment_; }
+  AnimatedHead& head() { return head_; }
+  OrbitCamera& camera() { return camera_; }
+  SceneOptions& options() { return options_; }
+
+  // Outside a pass: the environment's (cached) blur, standard-mode texture uploads.
+  void prepare(VkCommandBuffer cmd, VkExtent2D extent);
+  // Inside a pass over colour + depth: background, then head.
+  void draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const;
+
+private:
+  Environment environment_;
+  AnimatedHead head_;
+  OrbitCamera camera_;
+  SceneOptions options_;
+};
+
+}  // namespace facestyler

@@ -1,0 +1,94 @@
+// facestyler play: a FAP stream on a baked head, headless: PNG frames or measurements.
+#include "animation/animation_rig.h"
+#include "commands.h"
+#include "core/error.h"
+#include "fap/fap_file.h"
+#include "gpu/context.h"
+#include "image/image_io.h"
+#include "pipeline/head_builder.h"
+#include "pipeline/headless_player.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+namespace facestyler::cli {
+
+gpu::ContextOptions contextOptions(const GlobalOptions& g);
+
+namespace {
+
+struct PlayArgs {
+  std::string head = "facestyler-demo/head";
+  std::string fap;
+  std::string output;
+  std::string environment;
+  float blur = 8.0f;
+  size_t frames = 0;
+  size_t every = 1;
+  uint32_t width = 1280, height = 720;
+  bool smooth = false;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int runPlay(const GlobalOptions& global, const PlayArgs& a) {
+  gpu::Context ctx(contextOptions(global));
+  const GenericHead generic = loadMakeHumanHead();
+  const HeadBuild build = loadHeadBuild(generic, a.head);
+  const AnimationRig rig = buildAnimationRig(build.head);
+  const FapStream stream = readFap(a.fap);
+  TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
+  scene.options().textured = !a.smooth;
+  if (!a.environment.empty()) {
+    scene.environment().load(a.environment);
+    scene.environment().setBlurRadius(a.blur);
+  }
+  PlayOptions options;
+  options.width = a.width;
+  options.height = a.height;
+  options.frames = a.frames;
+  size_t written = 0;
+  if (!a.output.empty()) {
+    std::filesystem::create_directories(a.output);
+    options.readBack = true;
+    options.onFrame = [&](size_t f, const Image8& image) {
+      if (f % a.every) return;
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05zu.png", f);
+      saveImage(std::filesystem::path(a.output) / name, image);
+      ++written;
+    };
+  }
+  const PlayStats stats = playHeadless(ctx, scene, stream, options);
+  const double frameMs = median(stats.frameMs);
+  std::printf("%zu frames of %s at %ux%u on %s: median %.2f ms/frame (%.1f fps), CPU animation %.3f ms, GPU %.2f ms%s\n",
+              stats.frameMs.size(), a.fap.c_str(), a.width, a.height, ctx.device().info().properties.deviceName,
+              frameMs, frameMs > 0 ? 1000.0 / frameMs : 0.0, median(stats.cpuMs), median(stats.gpuMs),
+              written ? (", " + std::to_string(written) + " PNG frames written").c_str() : "");
+  return ctx.validationLog().count() ? 2 : 0;
+}
+
+}  // namespace
+
+Command addPlayCommand(CLI::App& app, const GlobalOptions& global) {
+  auto a = std::make_shared<PlayArgs>();
+  CLI::App* sub = app.add_subcommand("play", "Play a FAP file on a baked head without a window (PNG frames or timing)");
+  sub->add_option("fap", a->fap, "MPEG-4 FAP file")->required();
+  sub->add_option("--head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();
+  sub->add_option("-o,--output", a->output, "Write PNG frames into this directory");
+  sub->add_option("--every", a->every, "Write every Nth frame")->check(CLI::Range(size_t(1), size_t(100000)));
+  sub->add_option("--frames", a->frames, "Frames to play (0 = the stream once; more loops it)");
+  sub->add_option("--width", a->width, "Width")->check(CLI::Range(16, 8192));
+  sub->add_option("--height", a->height, "Height")->check(CLI::Range(16, 8192));
+  sub->add_option("--environment", a->environment, "Background image");
+  sub->add_option("--blur", a->blur, "Background blur radius (pixels)")->check(CLI::Range(0.0f, 200.0f));
+  sub->add_flag("--smooth", a->smooth, "Untextured, smooth-shaded head");
+  return {sub, [&global, a] { return runPlay(global, *a); }};
+}
+
+}  // namespace facestyler::cli
