@@ -24,15 +24,18 @@ vec3 rotateAbout(vec3 v, vec3 axis, float angle) {
   return v * c + cross(axis, v) * s + axis * dot(axis, v) * (1.0 - c);
 }
 
-mat3 rotation(vec3 axis, float angle) {
-  return mat3(rotateAbout(vec3(1, 0, 0), axis, angle), rotateAbout(vec3(0, 1, 0), axis, angle),
-              rotateAbout(vec3(0, 0, 1), axis, angle));
+// Rz(roll) * Ry(yaw) * Rx(pitch), written out: six sines and cosines per vertex.
+mat3 eulerRotation(float pitch, float yaw, float roll) {
+  float cx = cos(pitch), sx = sin(pitch), cy = cos(yaw), sy = sin(yaw), cz = cos(roll), sz = sin(roll);
+  mat3 rx = mat3(1, 0, 0, 0, cx, sx, 0, -sx, cx);
+  mat3 ry = mat3(cy, 0, -sy, 0, 1, 0, sy, 0, cy);
+  mat3 rz = mat3(cz, sz, 0, -sz, cz, 0, 0, 0, 1);
+  return rz * ry * rx;
 }
 
 mat3 headRotation(float weight) {
   const float au = 1e-5;
-  return rotation(vec3(0, 0, 1), fapValue(50u) * au * weight) * rotation(vec3(0, 1, 0), fapValue(49u) * au * weight) *
-         rotation(vec3(1, 0, 0), fapValue(48u) * au * weight);
+  return eulerRotation(fapValue(48u) * au * weight, fapValue(49u) * au * weight, fapValue(50u) * au * weight);
 }
 
 void main() {
@@ -60,8 +63,7 @@ void main() {
     bool left = pc.part.x == FS_PART_LEFT_EYE;
     vec4 eye = left ? rig.leftEye : rig.rightEye;
     const float au = 1e-5;
-    mat3 turn = rotation(vec3(0, 1, 0), fapValue(left ? 23u : 24u) * au) *
-                rotation(vec3(1, 0, 0), fapValue(left ? 25u : 26u) * au);
+    mat3 turn = eulerRotation(fapValue(left ? 25u : 26u) * au, fapValue(left ? 23u : 24u) * au, 0.0);
     p = eye.xyz + turn * (p - eye.xyz) + vec3(0, 0, fapValue(left ? 27u : 28u) * eye.w);
     n = turn * n;
   }

@@ -171,11 +171,10 @@ int run(const Options& options) {
     }
     scene.head().update(slot, sequencer.values(clock.frame()));
     const VkExtent2D extent = swapchain->extent();
-    scene.prepare(cmd, extent);
     gpu::ImageState colorState = gpu::state::Undefined;
     gpu::ImageState depthState = gpu::state::Undefined;
-    beginPass(cmd, extent, {swapchain->image(*image), swapchain->view(*image), &colorState},
-              {depth.get(), depth.view(), &depthState}, glm::vec4(0.16f, 0.18f, 0.22f, 1.0f));
+    scene.begin(cmd, extent, {swapchain->image(*image), swapchain->view(*image), &colorState},
+                {depth.get(), depth.view(), &depthState}, glm::vec4(0.16f, 0.18f, 0.22f, 1.0f));
     scene.draw(cmd, slot, extent);
     vkCmdEndRendering(cmd);
     std::optional<gpu::Buffer> shot;

@@ -50,6 +50,10 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   desc.colorFormats = {colorFormat};
   desc.depthFormat = depthFormat;
   desc.cullMode = VK_CULL_MODE_NONE;
+  twoSided_ = gpu::createGraphicsPipeline(dev, desc);
+  // Counter-clockwise from outside (the y-up viewport keeps the GL convention).
+  desc.cullMode = VK_CULL_MODE_BACK_BIT;
+  desc.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   pipeline_ = gpu::createGraphicsPipeline(dev, desc);
 
   skin_ = GpuMesh(ctx, assets.skin);
@@ -108,7 +112,6 @@ void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
 
 void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured,
                         bool withHair) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
   const VkDescriptorSet animation = animationSets_[slot % animationSets_.size()];
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 1, 1, &animation, 0, nullptr);
   shader_abi::AnimatedPush push{};
@@ -117,16 +120,19 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
   push.tint = textured ? glm::vec4(1.0f) : glm::vec4(0.85f, 0.75f, 0.68f, 0.0f);
   auto drawPart = [&](const Texture& t, const GpuMesh& mesh, uint32_t part) {
     if (!mesh) return;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, part == FS_PART_HAIR ? twoSided_.get() : pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &t.set, 0, nullptr);
     push.part = glm::uvec4(part, 0, 0, 0);
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
                        &push);
     mesh.draw(cmd);
   };
+  // Nearest first, so early depth testing skips what they hide: hair over the
+  // skull, then the skin, then the eyes inside it.
+  if (withHair) drawPart(hairTexture_, hair_, FS_PART_HAIR);
   drawPart(face_, skin_, FS_PART_SKIN);
   drawPart(eye_, leftEye_, FS_PART_LEFT_EYE);
   drawPart(eye_, rightEye_, FS_PART_RIGHT_EYE);
-  if (withHair) drawPart(hairTexture_, hair_, FS_PART_HAIR);
 }
 
 size_t AnimatedHead::triangleCount() const { return triangles_; }

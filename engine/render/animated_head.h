@@ -56,7 +56,8 @@ private:
   gpu::DescriptorSetLayout textureLayout_, animationLayout_;
   gpu::DescriptorPool pool_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  gpu::Pipeline pipeline_;      // skin and eyes: back faces culled
+  gpu::Pipeline twoSided_;      // hair: seen from inside too
   GpuMesh skin_, hair_, leftEye_, rightEye_;
   Texture face_, hairTexture_, eye_;
   gpu::Buffer rigBuffer_, influenceBuffer_;

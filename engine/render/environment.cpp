@@ -7,6 +7,7 @@
 #include "gpu/upload.h"
 #include "image/image_io.h"
 #include "image/resample.h"
+#include "render/render_pass.h"
 
 #include <glm/glm.hpp>
 
@@ -15,7 +16,8 @@
 
 namespace facestyler {
 
-Environment::Environment(gpu::Context& ctx, VkFormat colorFormat, VkFormat depthFormat) : ctx_(ctx) {
+Environment::Environment(gpu::Context& ctx, VkFormat colorFormat, VkFormat /*depthFormat*/)
+    : ctx_(ctx), colorFormat_(colorFormat) {
   const VkDevice dev = ctx.vkDevice();
   linear_ = gpu::createLinearSampler(dev);
   sampleLayout_ = gpu::createDescriptorSetLayout(
@@ -34,10 +36,7 @@ Environment::Environment(gpu::Context& ctx, VkFormat colorFormat, VkFormat depth
   d.vertexSpirv = shaders::fullscreen_vert;
   d.fragmentSpirv = shaders::background_frag;
   d.layout = drawLayout_.get();
-  d.colorFormats = {colorFormat};
-  d.depthFormat = depthFormat;
-  d.depthTest = false;  // behind everything, and leaves the depth buffer alone
-  d.depthWrite = false;
+  d.colorFormats = {colorFormat};  // renders the cached background once per change; no depth
   drawPipeline_ = gpu::createGraphicsPipeline(dev, d);
   fitPipeline_ = gpu::createComputePipeline(dev, fitPipelineLayout_.get(), shaders::env_fit_comp);
   blurPipeline_ = gpu::createComputePipeline(dev, blurPipelineLayout_.get(), shaders::blur_comp);
@@ -55,6 +54,7 @@ void Environment::load(const std::filesystem::path& path) { setImage(loadImage8(
 void Environment::clear() {
   ctx_.device().waitIdle();
   source_ = {};
+  cached_ = {};
   fitted_ = {};
   scratch_ = {};
   drawSet_ = VK_NULL_HANDLE;
@@ -68,7 +68,8 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
   if (!source_ || viewport.width == 0 || viewport.height == 0) return false;
   // Half resolution: the blurred background is stretched by bilinear filtering (as the thesis did).
   const VkExtent2D size{std::max(1u, viewport.width / 2), std::max(1u, viewport.height / 2)};
-  if (!dirty_ && size.width == preparedFor_.width && size.height == preparedFor_.height && blur_ == preparedBlur_)
+  if (!dirty_ && viewport.width == preparedFor_.width && viewport.height == preparedFor_.height &&
+      blur_ == preparedBlur_)
     return false;
   const VkDevice dev = ctx_.vkDevice();
   // Images and descriptors for this size (the old ones may be in flight: wait once).
@@ -127,18 +128,36 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
     }
   }
   gpu::imageBarrier(cmd, fitted_.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ComputeReadWrite, gpu::state::FragmentRead);
-  preparedFor_ = size;
+  // Stretch (bilinear) to full size, once, into the target's format.
+  cached_ = gpu::GpuImage(ctx_.device(), {viewport.width, viewport.height, colorFormat_,
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+  gpu::ImageState cachedState = gpu::state::Undefined;
+  beginPass(cmd, viewport, {cached_.get(), cached_.view(), &cachedState}, {}, glm::vec4(0.0f));
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_.get());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_.get(), 0, 1, &drawSet_, 0, nullptr);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+  vkCmdEndRendering(cmd);
+  gpu::imageBarrier(cmd, cached_.get(), VK_IMAGE_ASPECT_COLOR_BIT, cachedState, gpu::state::TransferSrc);
+  preparedFor_ = viewport;
   preparedBlur_ = blur_;
   dirty_ = false;
   ++prepared_;
   return true;
 }
 
-void Environment::draw(VkCommandBuffer cmd) const {
-  if (!source_ || drawSet_ == VK_NULL_HANDLE) return;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_.get());
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_.get(), 0, 1, &drawSet_, 0, nullptr);
-  vkCmdDraw(cmd, 3, 1, 0, 0);
+bool Environment::copyTo(VkCommandBuffer cmd, VkImage target, gpu::ImageState& targetState) const {
+  if (!source_ || !cached_) return false;
+  gpu::ImageState discard = targetState;
+  discard.layout = VK_IMAGE_LAYOUT_UNDEFINED;  // fully overwritten
+  gpu::imageBarrier(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, discard, gpu::state::TransferDst);
+  VkImageCopy region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.extent = {cached_.desc().width, cached_.desc().height, 1};
+  vkCmdCopyImage(cmd, cached_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &region);
+  targetState = gpu::state::TransferDst;
+  return true;
 }
 
 }  // namespace facestyler

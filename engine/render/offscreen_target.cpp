@@ -10,7 +10,7 @@ OffscreenTarget::OffscreenTarget(gpu::Context& ctx, uint32_t width, uint32_t hei
                                  VkFormat depthFormat)
     : color_(ctx.device(), {width, height, colorFormat,
                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                VK_IMAGE_USAGE_SAMPLED_BIT}) {
+                                VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT}) {
   if (depthFormat != VK_FORMAT_UNDEFINED)
     depth_ = gpu::GpuImage(ctx.device(), {width, height, depthFormat,
                                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |

@@ -5,6 +5,7 @@
 #include "gpu/barrier.h"
 #include "gpu/gpu_image.h"
 #include "image/image.h"
+#include "render/render_pass.h"
 
 #include <glm/glm.hpp>
 
@@ -22,6 +23,9 @@ public:
   // Transitions, clears and begins dynamic rendering; sets viewport and scissor.
   void begin(VkCommandBuffer cmd, const glm::vec4& clearColor, float clearDepth = 1.0f);
   void end(VkCommandBuffer cmd);
+  // The attachments, for passes begun elsewhere (TalkingHead::begin).
+  Attachment colorAttachment() { return {color_.get(), color_.view(), &colorState_}; }
+  Attachment depthAttachment() { return {depth_.get(), depth_.view(), &depthState_}; }
 
   const gpu::GpuImage& color() const { return color_; }
   const gpu::GpuImage& depth() const { return depth_; }

@@ -19,13 +19,19 @@ TalkingHead::TalkingHead(gpu::Context& ctx, const HeadAssets& assets, const Anim
                          VkFormat depthFormat, uint32_t framesInFlight)
     : environment_(ctx, colorFormat, depthFormat), head_(ctx, assets, rig, colorFormat, depthFormat, framesInFlight) {}
 
-void TalkingHead::prepare(VkCommandBuffer cmd, VkExtent2D extent) {
-  if (options_.environment) environment_.prepare(cmd, extent);
+void TalkingHead::begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
+                        const glm::vec4& clearColor) {
   if (options_.textures == TextureMode::Standard) head_.recordTextureUploads(cmd);
+  bool background = false;
+  if (options_.environment) {
+    environment_.prepare(cmd, extent);
+    background = environment_.copyTo(cmd, color.image, *color.state);
+  }
+  if (background) beginPassLoad(cmd, extent, color, depth);
+  else beginPass(cmd, extent, color, depth, clearColor);
 }
 
 void TalkingHead::draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const {
-  if (options_.environment) environment_.draw(cmd);
   const float aspect = float(extent.width) / float(std::max(extent.height, 1u));
   head_.draw(cmd, slot, camera_.viewProj(aspect, head_.center(), head_.radius()), options_.textured, options_.hair);
 }

@@ -4,6 +4,7 @@
 
 #include "render/animated_head.h"
 #include "render/environment.h"
+#include "render/render_pass.h"
 
 #include <memory>
 
@@ -34,9 +35,12 @@ public:
   OrbitCamera& camera() { return camera_; }
   SceneOptions& options() { return options_; }
 
-  // Outside a pass: the environment's (cached) blur, standard-mode texture uploads.
-  void prepare(VkCommandBuffer cmd, VkExtent2D extent);
-  // Inside a pass over colour + depth: background, then head.
+  // Starts the frame's rendering pass over `color` + `depth`: the environment
+  // (blurred once, then copied each frame; the colour image needs TRANSFER_DST
+  // usage) or the clear colour behind; standard-mode texture uploads first.
+  void begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
+             const glm::vec4& clearColor);
+  // Inside the pass: the head.
   void draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const;
 
 private:

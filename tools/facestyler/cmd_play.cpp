@@ -28,6 +28,7 @@ struct PlayArgs {
   size_t every = 1;
   uint32_t width = 1280, height = 720;
   bool smooth = false;
+  float zoom = 1.0f;
 };
 
 double median(std::vector<double> v) {
@@ -44,6 +45,7 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   const FapStream stream = readFap(a.fap);
   TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
   scene.options().textured = !a.smooth;
+  scene.camera().zoom = a.zoom;
   if (!a.environment.empty()) {
     scene.environment().load(a.environment);
     scene.environment().setBlurRadius(a.blur);
@@ -88,6 +90,7 @@ Command addPlayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--environment", a->environment, "Background image");
   sub->add_option("--blur", a->blur, "Background blur radius (pixels)")->check(CLI::Range(0.0f, 200.0f));
   sub->add_flag("--smooth", a->smooth, "Untextured, smooth-shaded head");
+  sub->add_option("--zoom", a->zoom, "Camera zoom (1 = the head fills the height)")->check(CLI::Range(0.05f, 20.0f));
   return {sub, [&global, a] { return runPlay(global, *a); }};
 }
 
