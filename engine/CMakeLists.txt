@@ -83,3 +83,4 @@ target_sources(facestyler_engine PRIVATE
 target_sources(facestyler_engine PRIVATE
   pipeline/fap_clock.cpp
   pipeline/headless_player.cpp)
+target_sources(facestyler_engine PRIVATE embed/fae_api.cpp)

@@ -110,8 +110,19 @@ void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
     gpu::recordImageUpload(cmd, t->staging, t->image, gpu::state::ShaderRead, gpu::state::ShaderRead);
 }
 
+void AnimatedHead::setFaceMap(const Image8& image) {
+  ctx_.device().waitIdle();  // the old map may be in use
+  const VkDescriptorSet set = face_.set;
+  const Image8 pixels = image.empty() ? Image8(4, 4, 200) : image;
+  face_.image = gpu::uploadTexture(ctx_, pixels);
+  face_.staging = gpu::Buffer(ctx_.device(), pixels.byteSize(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUsage::Upload);
+  face_.staging.write(std::as_bytes(std::span(pixels.pixels)));
+  face_.set = set;
+  gpu::writeCombinedImageSampler(ctx_.vkDevice(), face_.set, 0, face_.image.view(), sampler_.get());
+}
+
 void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured,
-                        bool withHair) const {
+                        uint32_t parts) const {
   const VkDescriptorSet animation = animationSets_[slot % animationSets_.size()];
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 1, 1, &animation, 0, nullptr);
   shader_abi::AnimatedPush push{};
@@ -129,10 +140,12 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
   };
   // Nearest first, so early depth testing skips what they hide: hair over the
   // skull, then the skin, then the eyes inside it.
-  if (withHair) drawPart(hairTexture_, hair_, FS_PART_HAIR);
-  drawPart(face_, skin_, FS_PART_SKIN);
-  drawPart(eye_, leftEye_, FS_PART_LEFT_EYE);
-  drawPart(eye_, rightEye_, FS_PART_RIGHT_EYE);
+  if (parts & Hair) drawPart(hairTexture_, hair_, FS_PART_HAIR);
+  if (parts & Skin) drawPart(face_, skin_, FS_PART_SKIN);
+  if (parts & Eyes) {
+    drawPart(eye_, leftEye_, FS_PART_LEFT_EYE);
+    drawPart(eye_, rightEye_, FS_PART_RIGHT_EYE);
+  }
 }
 
 size_t AnimatedHead::triangleCount() const { return triangles_; }

@@ -35,8 +35,11 @@ public:
   void update(uint32_t slot, const FapValues& values);
   // Standard texture mode: records the re-upload of every texture (outside a pass).
   void recordTextureUploads(VkCommandBuffer cmd);
+  enum Part : uint32_t { Skin = 1, Eyes = 2, Hair = 4, All = 7 };
   // Inside a rendering pass.
-  void draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured, bool withHair = true) const;
+  void draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured, uint32_t parts = All) const;
+  // Replaces the face map (same GPU cache: uploaded once here, never per frame).
+  void setFaceMap(const Image8& image);
 
   glm::vec3 center() const { return center_; }
   float radius() const { return radius_; }
