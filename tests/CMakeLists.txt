@@ -15,8 +15,12 @@ add_executable(facestyler_unit_tests
   test_calibration.cpp
   test_project_files.cpp
   test_hair.cpp
-  test_landmarks.cpp)
+  test_landmarks.cpp
+  test_fap.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+# ../shared beside the checkout (CI lays it there too): the xface FAP files.
+get_filename_component(FACESTYLER_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+target_compile_definitions(facestyler_unit_tests PRIVATE FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}")
 gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
 
 # GPU tests: lavapipe (or any device) with VK_LAYER_KHRONOS_validation on;
@@ -28,18 +32,22 @@ add_executable(facestyler_gpu_tests
   test_golden.cpp
   test_bake.cpp
   test_weights.cpp
-  test_preview_golden.cpp)
+  test_preview_golden.cpp
+  test_talking_head.cpp
+  test_soak.cpp
+  test_fae_api.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_compile_definitions(facestyler_gpu_tests PRIVATE
+  FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}"
   FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FACESTYLER_ARTIFACT_DIR="${FACESTYLER_TEST_ARTIFACTS}")
 gtest_discover_tests(facestyler_gpu_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 # The whole GPU suite again on one rasterizer thread, and with synchronization validation.
-add_test(NAME gpu_suite_lp_threads_1 COMMAND facestyler_gpu_tests)
+add_test(NAME gpu_suite_lp_threads_1 COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
 set_tests_properties(gpu_suite_lp_threads_1 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
-add_test(NAME gpu_suite_sync_validation COMMAND facestyler_gpu_tests)
+add_test(NAME gpu_suite_sync_validation COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
 set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=2")
 
 # The command-line tool.
@@ -48,14 +56,28 @@ add_test(NAME cli_info_names_device
 add_test(NAME cli_no_vulkan_device
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_vulkan_device.sh $<TARGET_FILE:facestyler>)
 
-# The viewer in a real (virtual) X window: 300 frames with resize events,
-# validation on; any validation message makes it exit non-zero.
+# The README's main job builds the demo head the viewer and player tests use.
+set(FACESTYLER_TEST_DEMO ${CMAKE_BINARY_DIR}/test_demo)
+add_test(NAME demo_builds_the_default_head
+  COMMAND $<TARGET_FILE:facestyler> --validate demo -o ${FACESTYLER_TEST_DEMO})
+set_tests_properties(demo_builds_the_default_head PROPERTIES FIXTURES_SETUP demo_head TIMEOUT 300)
+
+add_test(NAME cli_play_writes_frames
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/play.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head
+          ${FACESTYLER_SHARED_DIR}/data/fap/xface)
+set_tests_properties(cli_play_writes_frames PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+
+# The viewer in a real (virtual) X window: 300 frames of a FAP file on the demo
+# head with its environment, resize events, validation on; any validation
+# message makes it exit non-zero.
 if(TARGET facestyler-viewer)
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME viewer_xvfb_300_frames_with_resizes
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:facestyler-viewer> --validate --frames 300 --resize-every 40
-            --width 640 --height 480)
-  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES TIMEOUT 300)
+            --width 640 --height 480 --head ${FACESTYLER_TEST_DEMO}/head
+            --fap ${FACESTYLER_SHARED_DIR}/data/fap/xface/joy.fap
+            --environment /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg)
+  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 
 # gtest's EXPECT_* inside an unbraced if trips -Wdangling-else.

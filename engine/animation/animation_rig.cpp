@@ -76,8 +76,9 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
   }
   // Jaw opening (3) rotates the lower face about the jaw joints, in front of the ear lobes.
   const glm::vec3 jawPivot(0.0f, 0.5f * (P(10, 7).y + P(10, 8).y) + 0.006f, 0.5f * (P(10, 7).z + P(10, 8).z) + 0.006f);
-  const float jawRadius = glm::length(glm::vec2(P(2, 1).y - jawPivot.y, P(2, 1).z - jawPivot.z));
-  rig.uniforms.rules[2] = {glm::vec4(1, 0, 0, FS_RULE_ROTATE), glm::vec4(jawPivot, u.MNS / jawRadius)};
+  // open_jaw is 2.1's downward motion: per radian the chin drops by its forward distance from the pivot.
+  const float jawLever = std::max(P(2, 1).z - jawPivot.z, 0.01f);
+  rig.uniforms.rules[2] = {glm::vec4(1, 0, 0, FS_RULE_ROTATE), glm::vec4(jawPivot, u.MNS / jawLever)};
   // Eyelids (19-22) rotate about the eyeball's centre, so they close over it.
   auto lid = [&](int number, const glm::vec3& eye, FdpId margin, float sign) {
     const glm::vec3 m = head.point(margin);

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# facestyler play: every xface file plays on the demo head headless; PNG frames
+# come out; a malformed FAP file is a clear error.
+set -u
+tool="$1"; head="$2"; xface="$3"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+for f in "$xface"/*.fap; do
+  out=$("$tool" --validate play "$f" --head "$head" --width 160 --height 120) || fail "play $f: $out"
+  grep -q "frames of" <<<"$out" || fail "no summary for $f"
+done
+"$tool" play "$xface/joy.fap" --head "$head" -o "$T/frames" --every 50 --width 200 --height 150 \
+  --environment /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg --blur 10 || fail "play with frames"
+[ "$(ls "$T/frames" | wc -l)" -eq 3 ] || fail "expected frames 0, 50, 100; got $(ls "$T/frames")"
+printf '2.1 bad 25 3\n0 0 1\n' > "$T/bad.fap"
+err=$("$tool" play "$T/bad.fap" --head "$head" 2>&1 >/dev/null) && fail "bad FAP accepted"
+grep -q 'bad.fap:2: mask line must have 68 flags' <<<"$err" || fail "unexpected error: $err"
+echo ok

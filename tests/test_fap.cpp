@@ -1,0 +1,217 @@
+#include "animation/animation_rig.h"
+#include "core/error.h"
+#include "fap/fap_file.h"
+#include "fap/fapu.h"
+#include "fap/high_level.h"
+#include "project/text_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+using namespace facestyler;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kXface = fs::path(FACESTYLER_SHARED_DIR) / "data/fap/xface";
+
+std::string formatError(const std::string& text, const FapLimits& limits = {}) {
+  try {
+    parseFap(text, "t.fap", limits);
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.kind() == ErrorKind::Format || e.kind() == ErrorKind::Limit) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an error for:\n" << text.substr(0, 200);
+  return {};
+}
+
+std::string mask(std::initializer_list<int> set) {
+  std::string m;
+  for (int k = 1; k <= 68; ++k) m += std::string(std::find(set.begin(), set.end(), k) != set.end() ? "1" : "0") + (k < 68 ? " " : "\n");
+  return m;
+}
+
+const GenericHead& generic() {
+  static const GenericHead h = loadMakeHumanHead();
+  return h;
+}
+}  // namespace
+
+TEST(FapFile, EveryXfaceFileLoadsWithItsStatedFrameCount) {
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(kXface)) {
+    if (entry.path().extension() != ".fap") continue;
+    ++files;
+    const std::string text = readTextFile(entry.path().string());
+    const std::string header = text.substr(0, text.find('\n'));
+    const size_t stated = std::stoul(header.substr(header.find_last_of(' ') + 1));
+    const FapStream s = readFap(entry.path());
+    EXPECT_EQ(s.frames.size(), stated) << entry.path();
+    EXPECT_DOUBLE_EQ(s.fps, 25.0);
+    EXPECT_EQ(s.frames.front().number, 0);
+    EXPECT_TRUE(s.frames[10].mask[2]) << "open_jaw is animated";
+  }
+  EXPECT_EQ(files, 8u);
+}
+
+TEST(FapFile, WritesWhatItReads) {
+  const FapStream joy = readFap(kXface / "joy.fap");
+  const FapStream back = parseFap(formatFap(joy), "joy2.fap");
+  ASSERT_EQ(back.frames.size(), joy.frames.size());
+  for (size_t i = 0; i < joy.frames.size(); ++i) {
+    EXPECT_EQ(back.frames[i].mask, joy.frames[i].mask);
+    EXPECT_EQ(back.frames[i].value, joy.frames[i].value);
+  }
+}
+
+TEST(FapFile, HighLevelFapsRoundTrip) {
+  FapStream s;
+  FapFrame f;
+  f.mask[0] = f.mask[1] = f.mask[2] = true;
+  f.viseme = {10, 1, 40, true};
+  f.expression = {1, 63, 6, 20, false, true};
+  f.value[2] = 120;
+  s.frames = {f, f};
+  s.frames[1].number = 1;
+  const FapStream back = parseFap(formatFap(s), "hl.fap");
+  EXPECT_EQ(back.frames[1].viseme.select1, 10);
+  EXPECT_EQ(back.frames[1].viseme.blend, 40);
+  EXPECT_EQ(back.frames[1].expression.select2, 6);
+  EXPECT_EQ(back.frames[1].expression.intensity2, 20);
+  EXPECT_EQ(back.frames[1].value[2], 120);
+}
+
+TEST(FapFile, AcceptsWhatIsUnambiguous) {
+  // Tabs, comments, blank lines, CRLF, frame numbers from 1, a value line with all 68 FAPs.
+  std::string text = "# made elsewhere\r\n2.1\tother producer\t30\t2\r\n\r\n";
+  text += mask({3, 19});
+  text += "1\t100\t-20\r\n# comment between frames\n";
+  text += mask({3});
+  text += "2";
+  for (int k = 0; k < 76; ++k) text += " " + std::to_string(k == 2 + 8 ? 55 : 0);  // FAP 3 sits after FAP 1's 4 and FAP 2's 6
+  text += "\n";
+  const FapStream s = parseFap(text, "other.fap");
+  ASSERT_EQ(s.frames.size(), 2u);
+  EXPECT_EQ(s.name, "other producer");
+  EXPECT_DOUBLE_EQ(s.fps, 30.0);
+  EXPECT_EQ(s.frames[0].value[18], -20);
+  EXPECT_EQ(s.frames[1].value[2], 55);
+}
+
+TEST(FapFile, MalformedFilesAreClearErrors) {
+  const std::string head = "2.1 t 25 2\n";
+  EXPECT_NE(formatError(head + mask({3}) + "0 10\n" + mask({3})).find("truncated"), std::string::npos);
+  EXPECT_NE(formatError(head + mask({3}) + "0 10\n").find("declares 2 frames"), std::string::npos);
+  EXPECT_NE(formatError(head + mask({3, 4}) + "0 10\n" + mask({3}) + "1 5\n").find("t.fap:3:"), std::string::npos);
+  EXPECT_NE(formatError(head + mask({3}) + "0 ten\n" + mask({3}) + "1 5\n").find("'ten'"), std::string::npos);
+  EXPECT_NE(formatError(head + "0 1 2\n0\n").find("68 flags"), std::string::npos);
+  formatError("2.1 t 25 99999999999\n");  // huge frame count: refused up front
+  formatError("2.1 t 0 1\n" + mask({}) + "0\n");      // zero fps
+  formatError("2.1 t 25 1.5\n");                       // fractional frame count
+  formatError("2.1 25 1\n");                           // header too short
+  formatError(head + std::string(67 * 2, '0') + "2\n0\n");
+  formatError(head + mask({3}) + "0 1e300\n" + mask({3}) + "1 0\n");  // out of range
+  formatError(head + mask({1}) + "0 15 0 0 0\n" + mask({}) + "1\n");  // viseme 15 does not exist
+  formatError("");
+  formatError("# only comments\n");
+  FapLimits small;
+  small.maxFrames = 1;
+  EXPECT_NE(formatError(head, small).find("limit"), std::string::npos);
+}
+
+TEST(FapFile, MutatedFilesNeverCrash) {
+  const std::string base = readTextFile((kXface / "pride.fap").string());
+  std::mt19937 rng(11);
+  const std::string alphabet = "0123456789 -\n\t#.x";
+  size_t parsed = 0, rejected = 0;
+  for (int i = 0; i < 300; ++i) {
+    std::string text = base;
+    for (int k = 0; k < 1 + int(rng() % 8); ++k) {
+      const size_t at = rng() % text.size();
+      switch (rng() % 3) {
+        case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
+        case 1: text.erase(at, 1 + rng() % 40); break;
+        default: text.insert(at, std::string(1 + rng() % 5, alphabet[rng() % alphabet.size()])); break;
+      }
+    }
+    try {
+      parseFap(text, "m.fap");
+      ++parsed;
+    } catch (const Error&) {
+      ++rejected;
+    }
+  }
+  EXPECT_EQ(parsed + rejected, 300u);
+  EXPECT_GT(rejected, 200u);
+}
+
+TEST(Fapu, ComesFromTheNeutralFace) {
+  const Fapu u = computeFapu(generic());
+  EXPECT_FLOAT_EQ(u.IRISD * 1024.0f, generic().point({3, 1}).y - generic().point({3, 3}).y);
+  EXPECT_FLOAT_EQ(u.ES * 1024.0f, generic().point({3, 5}).x - generic().point({3, 6}).x);
+  EXPECT_FLOAT_EQ(u.MW * 1024.0f, generic().point({8, 3}).x - generic().point({8, 4}).x);
+  EXPECT_GT(u.ENS, u.MNS);  // eyes to nose is longer than nose to mouth
+  EXPECT_FLOAT_EQ(Fapu::AU, 1e-5f);
+  EXPECT_GT(u.ES * 1024.0f, 0.04f);  // ~6 cm between the pupils
+  EXPECT_LT(u.ES * 1024.0f, 0.08f);
+}
+
+TEST(HighLevel, VisemesAndExpressionsExpandWithBlendAndIntensity) {
+  FapFrame f;
+  f.mask[0] = true;
+  f.viseme = {10, 14, 63, true};  // all A:
+  FapValues state{};
+  EXPECT_FLOAT_EQ(expandFrame(f, state)[2], visemeFaps(10)[2]);
+  f.viseme.blend = 0;  // all U
+  EXPECT_FLOAT_EQ(expandFrame(f, state)[5], visemeFaps(14)[5]);
+  f.mask[0] = false;
+  f.mask[1] = true;
+  f.expression = {1, 63, 0, 0, false, true};
+  EXPECT_FLOAT_EQ(expandFrame(f, state)[11], expressionFaps(1)[11]);  // joy raises the corner (FAP 12)
+  f.expression.intensity1 = 21;
+  EXPECT_NEAR(expandFrame(f, state)[11], expressionFaps(1)[11] / 3.0f, 1e-3f);
+  EXPECT_GT(expressionFaps(1)[11], 0.0f);
+  EXPECT_LT(expressionFaps(2)[11], 0.0f);  // sadness lowers it
+  EXPECT_GT(expressionFaps(6)[2], 0.0f);   // surprise opens the jaw
+  // Unmasked low-level FAPs keep their last value.
+  FapFrame a, b;
+  a.mask[18] = true;
+  a.value[18] = 500;
+  FapValues s{};
+  expandFrame(a, s);
+  EXPECT_FLOAT_EQ(expandFrame(b, s)[18], 500.0f);
+}
+
+TEST(AnimationRig, JawEyelidsAndHeadMoveTheRightVertices) {
+  const AnimationRig rig = buildAnimationRig(generic());
+  auto vertexOf = [&](FdpId id) { return size_t(generic().fdpVertex[fdpIndex(id)]); };
+  const size_t chin = vertexOf({2, 1}), brow = vertexOf({4, 3}), lid = vertexOf({3, 1}), nose = vertexOf({9, 3});
+  FapValues v{};
+  v[2] = 512;  // open_jaw
+  std::vector<glm::vec3> p = deformSkin(generic(), rig, v);
+  const float expected = 512.0f * rig.fapu.MNS;
+  EXPECT_NEAR(generic().skin.vertices[chin].position.y - p[chin].y, expected, 0.25f * expected);
+  EXPECT_LT(glm::length(p[brow] - generic().skin.vertices[brow].position), 1e-6f);
+  // A blink: the upper lid comes down by IRISD0, over the eyeball (same distance from its centre).
+  v = {};
+  v[18] = 1024;
+  p = deformSkin(generic(), rig, v);
+  const glm::vec3 before = generic().skin.vertices[lid].position;
+  EXPECT_NEAR(before.y - p[lid].y, rig.fapu.IRISD * 1024.0f, 0.3f * rig.fapu.IRISD * 1024.0f);
+  EXPECT_NEAR(glm::length(p[lid] - generic().leftEyeCenter), glm::length(before - generic().leftEyeCenter), 1e-5f);
+  EXPECT_LT(glm::length(p[nose] - generic().skin.vertices[nose].position), 1e-6f);
+  // Head yaw turns the nose to the person's left about 7.1; the bottom of the neck stays.
+  v = {};
+  v[48] = 20000;  // 0.2 rad
+  p = deformSkin(generic(), rig, v);
+  EXPECT_GT(p[nose].x, generic().skin.vertices[nose].position.x + 0.01f);
+  size_t lowest = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (generic().skin.vertices[i].position.y < generic().skin.vertices[lowest].position.y) lowest = i;
+  EXPECT_LT(glm::length(p[lowest] - generic().skin.vertices[lowest].position), 1e-4f);
+  // Every rig influence points at a real FAP.
+  for (const auto& inf : rig.influences)
+    for (int k = 0; k < 8; ++k) EXPECT_LE(inf.fap[k / 4][k % 4], 68u);
+}
