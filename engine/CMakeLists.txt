@@ -74,7 +74,8 @@ target_sources(facestyler_engine PRIVATE
   fap/fap_table.cpp
   fap/fap_file.cpp
   fap/fapu.cpp
-  fap/high_level.cpp)
+  fap/high_level.cpp
+  fap/synthetic_stream.cpp)
 target_sources(facestyler_engine PRIVATE animation/animation_rig.cpp)
 target_sources(facestyler_engine PRIVATE
   render/environment.cpp

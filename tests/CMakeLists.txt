@@ -88,3 +88,7 @@ endforeach()
 add_test(NAME cli_init_bake_outputs_and_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct.sh $<TARGET_FILE:facestyler>)
 set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli_bench_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
+set_tests_properties(cli_bench_smoke PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 600)

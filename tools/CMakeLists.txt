@@ -7,5 +7,10 @@ add_executable(facestyler
   facestyler/cmd_reconstruct.cpp
   facestyler/cmd_demo.cpp
   facestyler/cmd_bench_bake.cpp
-  facestyler/cmd_play.cpp)
+  facestyler/cmd_play.cpp
+  facestyler/cmd_bench.cpp
+  facestyler/bench/bench_frames.cpp
+  facestyler/bench/bench_bake.cpp
+  facestyler/bench/bench_report.cpp)
+target_include_directories(facestyler PRIVATE facestyler)
 target_link_libraries(facestyler PRIVATE facestyler_engine CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)

@@ -26,5 +26,6 @@ Command addBakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addDemoCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchBakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addPlayCommand(CLI::App& app, const GlobalOptions& global);
+Command addBenchCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

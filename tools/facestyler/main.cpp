@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       cli::addDemoCommand(app, global),
       cli::addBenchBakeCommand(app, global),
       cli::addPlayCommand(app, global),
+      cli::addBenchCommand(app, global),
   };
 
   try {

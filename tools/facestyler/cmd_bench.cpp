@@ -1,0 +1,123 @@
+// facestyler bench: frame rate by resolution and mode, and bake time by map
+// size and views, with the environment recorded; table, CSV, JSON and PNG.
+#include "bench/bench.h"
+#include "commands.h"
+#include "core/error.h"
+#include "gpu/context.h"
+#include "reconstruct.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace facestyler::cli {
+
+gpu::ContextOptions contextOptions(const GlobalOptions& g);
+
+namespace {
+
+struct BenchArgs {
+  std::string head;
+  std::string fap;
+  std::string output = "bench-results";
+  std::string environment = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+  size_t frames = 952;
+  std::string resolutions = "800x600,1024x768,1280x1024,1280x720,1920x1080";
+  std::string bakeSizes = "1024,2048,4096";
+  std::string bakeViews = "1,3,5";
+  bool noBake = false, noFrames = false;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+int runBench(const GlobalOptions& global, const BenchArgs& a) {
+  bench::Settings s;
+  s.output = a.output;
+  s.fap = a.fap;
+  s.environment = a.environment;
+  s.frames = a.frames;
+  for (const std::string& r : split(a.resolutions)) {
+    unsigned w = 0, h = 0;
+    if (std::sscanf(r.c_str(), "%ux%u", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+      throw Error(ErrorKind::InvalidInput, "bad resolution '" + r + "' (use WIDTHxHEIGHT)");
+    s.resolutions.push_back({w, h});
+  }
+  for (bool textured : {true, false})
+    for (bool cached : {true, false})
+      for (bool full : {true, false})
+        if (textured || cached) s.modes.push_back({textured, cached, full});
+  for (const std::string& v : split(a.bakeSizes)) s.bakeSizes.push_back(uint32_t(std::stoul(v)));
+  for (const std::string& v : split(a.bakeViews)) s.bakeViews.push_back(std::stoi(v));
+
+  gpu::Context ctx(contextOptions(global));
+  const nlohmann::json env = bench::environmentInfo(ctx);
+  std::printf("Face Styler bench on %s (%s), %s, Vulkan %s, LP_NUM_THREADS=%s, %u CPUs\n",
+              env["device"].get<std::string>().c_str(), env["device_type"].get<std::string>().c_str(),
+              env["driver"].get<std::string>().c_str(), env["vulkan"].get<std::string>().c_str(),
+              env["lp_num_threads"].get<std::string>().c_str(), env["cpu_count"].get<unsigned>());
+
+  // The demo head, built on first use.
+  s.head = a.head.empty() ? std::filesystem::path(a.output) / "demo" / "head" : std::filesystem::path(a.head);
+  if (!std::filesystem::exists(s.head / "face.fdp")) {
+    if (!a.head.empty()) throwFileError(ErrorKind::Io, (s.head / "face.fdp").string(), "no baked head here");
+    InitRequest init;
+    init.front = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+    init.output = std::filesystem::path(a.output) / "demo" / "project" / "demo.fsp";
+    initProject(init);
+    BakeRequest bake;
+    bake.project = init.output;
+    bake.output = s.head;
+    bakeProject(ctx, bake);
+  }
+  s.bakeProjectFdp = s.head / "face.fdp";
+
+  std::vector<bench::FrameCell> frames;
+  std::vector<bench::BakeCell> bakes;
+  if (!a.noFrames) {
+    std::printf("\nframes (%zu per cell, unthrottled, headless):\n", s.frames);
+    frames = bench::runFrameBench(ctx, s, [](const bench::FrameCell& c) {
+      std::printf("  %ux%u %-25s %7.1f fps (median %.2f ms)\n", c.resolution.width, c.resolution.height,
+                  c.mode.name().c_str(), c.fps(), c.medianMs);
+      std::fflush(stdout);
+    });
+  }
+  if (!a.noBake) {
+    std::printf("\nbake:\n");
+    bakes = bench::runBakeBench(ctx, s, [](const bench::BakeCell& c) {
+      std::printf("  %u^2 from %d view(s): %.0f ms\n", c.size, c.views, c.totalMs);
+      std::fflush(stdout);
+    });
+  }
+  std::printf("\n%s\n%s", bench::frameTable(frames).c_str(), bench::bakeTable(bakes).c_str());
+  bench::writeReports(s, env, frames, bakes);
+  std::printf("\nwrote %s/bench.csv, bench.json, bench.png\n", a.output.c_str());
+  return ctx.validationLog().count() ? 2 : 0;
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* sub = app.add_subcommand("bench", "Frame-rate and bake benchmark (the thesis's Tables 5-7, measured again)");
+  sub->add_option("--head", a->head, "Baked head (default: the demo head, built on first use)");
+  sub->add_option("--fap", a->fap, "FAP file to play (default: the built-in 952-frame talking stream)");
+  sub->add_option("-o,--output", a->output, "Directory for bench.csv, bench.json, bench.png")->capture_default_str();
+  sub->add_option("--environment", a->environment, "Background image of the full scene")->capture_default_str();
+  sub->add_option("--frames", a->frames, "Frames per cell")->check(CLI::Range(size_t(1), size_t(1000000)))->capture_default_str();
+  sub->add_option("--resolutions", a->resolutions, "Comma-separated WIDTHxHEIGHT list")->capture_default_str();
+  sub->add_option("--bake-sizes", a->bakeSizes, "Comma-separated map sizes")->capture_default_str();
+  sub->add_option("--bake-views", a->bakeViews, "Comma-separated view counts (1-5)")->capture_default_str();
+  sub->add_flag("--no-bake", a->noBake, "Skip the bake benchmark");
+  sub->add_flag("--no-frames", a->noFrames, "Skip the frame-rate benchmark");
+  return {sub, [&global, a] { return runBench(global, *a); }};
+}
+
+}  // namespace facestyler::cli
