@@ -48,7 +48,7 @@ void main() {
     for (int k = 0; k < 8; ++k) {
       uint f = inf.fap[k / 4][k % 4];
       float w = inf.weight[k / 4][k % 4];
-      if (f == 0u || w == 0.0) continue;
+      if (f == 0u) break;  // influences are sorted by weight: the rest are empty
       FapRule r = rig.rules[f - 1u];
       float amount = fapValue(f) * w * r.pivot.w;
       if (r.direction.w == FS_RULE_TRANSLATE) {

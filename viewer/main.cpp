@@ -8,6 +8,7 @@
 #include "animation/animation_rig.h"
 #include "core/error.h"
 #include "fap/fap_file.h"
+#include "fap/synthetic_stream.h"
 #include "gpu/context.h"
 #include "gpu/frame_ring.h"
 #include "gpu/gpu_image.h"
@@ -60,8 +61,8 @@ int run(const Options& options) {
   const GenericHead generic = loadMakeHumanHead();
   const HeadBuild build = loadHeadBuild(generic, options.head);
   const AnimationRig rig = buildAnimationRig(build.head);
-  FapStream stream;
-  if (!options.fap.empty()) stream = readFap(options.fap);
+  // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
+  const FapStream stream = options.fap.empty() ? syntheticTalkStream(952) : readFap(options.fap);
 
   Window window(options.width, options.height, "Face Styler");
   gpu::ContextOptions ctxOptions;
@@ -234,7 +235,7 @@ int main(int argc, char** argv) {
   facestyler::viewer::Options options;
   CLI::App app{"Face Styler viewer: plays MPEG-4 FAP animation on a baked head"};
   app.add_option("--head", options.head, "Baked head directory (facestyler bake / demo)")->capture_default_str();
-  app.add_option("--fap", options.fap, "MPEG-4 FAP file to play (loops)");
+  app.add_option("--fap", options.fap, "MPEG-4 FAP file to play, looped (default: a built-in talking stream)");
   app.add_option("--environment", options.environment, "Background image (any format OpenImageIO reads)");
   app.add_option("--blur", options.blur, "Background blur radius in pixels")->check(CLI::Range(0.0f, 200.0f));
   app.add_option("--speed", options.speed, "Playback speed factor")->check(CLI::Range(0.05f, 20.0f));

@@ -12,6 +12,7 @@
 #include "mesh/mesh_import.h"
 
 #include <chrono>
+#include <future>
 #include <unistd.h>
 
 namespace facestyler {
@@ -154,10 +155,11 @@ std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std:
   fs::create_directories(staging, ec);
   if (ec) throwFileError(ErrorKind::Io, staging.string(), "cannot create: " + ec.message());
   std::vector<std::string> names;
+  std::vector<std::future<void>> pending;  // image encodes run in parallel
   try {
     auto image = [&](const std::string& name, const Image8& img) {
       if (img.empty()) return;
-      saveImage(staging / name, img);
+      pending.push_back(std::async(std::launch::async, [&img, path = staging / name] { saveImage(path, img); }));
       names.push_back(name);
     };
     writeFdpFile(staging / "face.fdp", b.fdp);
@@ -176,7 +178,10 @@ std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std:
     names.push_back("head.obj");
     image("preview_front.png", b.previewFront);
     image("preview_three_quarter.png", b.previewThreeQuarter);
+    for (auto& p : pending) p.get();  // rethrows the first failure
   } catch (...) {
+    for (auto& p : pending)
+      if (p.valid()) p.wait();
     fs::remove_all(staging, ec);
     throw;
   }

@@ -3,6 +3,11 @@
 #include "commands.h"
 #include "core/error.h"
 #include "gpu/context.h"
+#include "animation/animation_rig.h"
+#include "fap/synthetic_stream.h"
+#include "image/image_io.h"
+#include "pipeline/head_builder.h"
+#include "pipeline/headless_player.h"
 #include "reconstruct.h"
 
 #include <cstdio>
@@ -36,7 +41,28 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             std::printf("demo head: %s (face map, hair, iris, eyeball, previews) in %.0f ms on %s\n",
                         bake.output.string().c_str(), summary["timings_ms"]["total"].get<double>(),
                         ctx.device().info().properties.deviceName);
-            std::printf("look at %s/preview_front.png and preview_three_quarter.png\n", bake.output.string().c_str());
+            // A few stills of it talking (the built-in stream: visemes, expressions, blinks).
+            const GenericHead generic = loadMakeHumanHead();
+            const HeadBuild head = loadHeadBuild(generic, bake.output);
+            TalkingHead scene(ctx, head.assets, buildAnimationRig(head.head), VK_FORMAT_R8G8B8A8_SRGB,
+                              VK_FORMAT_D32_SFLOAT, 2);
+            scene.environment().load(*photo);
+            scene.environment().setBlurRadius(12.0f);
+            const FapStream talk = syntheticTalkStream(120);
+            PlayOptions play;
+            play.width = 640;
+            play.height = 480;
+            play.readBack = true;
+            const std::filesystem::path stills = root / "animation";
+            std::filesystem::create_directories(stills);
+            play.onFrame = [&](size_t f, const Image8& image) {
+              if (f % 40 == 0) saveImage(stills / ("talking_" + std::to_string(f) + ".png"), image);
+            };
+            playHeadless(ctx, scene, talk, play);
+            std::printf("look at %s/preview_front.png, preview_three_quarter.png and %s/talking_*.png\n",
+                        bake.output.string().c_str(), stills.string().c_str());
+            std::printf("watch it: build/viewer/facestyler-viewer --head %s --environment %s\n",
+                        bake.output.string().c_str(), photo->c_str());
             return ctx.validationLog().count() ? 2 : 0;
           }};
 }
