@@ -17,6 +17,7 @@ layout(location = 0) in vec4 inUv[4];
 layout(location = 4) in vec4 inWeight[2];
 layout(location = 6) in float inCoverage;
 layout(location = 0) out vec4 outAccum;
+layout(push_constant) uniform Push { float seenWeight; } pc;
 
 #define FS_UV(i) ((i % 2) == 0 ? inUv[i / 2].xy : inUv[i / 2].zw)
 #define FS_VIEW(i) if (kViewCount > i) sum += texture(photos[i], FS_UV(i)).rgb * inWeight[i / 4][i % 4];
@@ -24,5 +25,6 @@ layout(location = 0) out vec4 outAccum;
 void main() {
   vec3 sum = vec3(0.0);
   FS_VIEW(0) FS_VIEW(1) FS_VIEW(2) FS_VIEW(3) FS_VIEW(4) FS_VIEW(5) FS_VIEW(6) FS_VIEW(7)
-  outAccum = vec4(sum, kFirstPass == 1 ? inCoverage : 0.0);
+  // Alpha: confidence, the coverage relative to "seen" (1 = seen).
+  outAccum = vec4(sum, kFirstPass == 1 ? clamp(inCoverage / pc.seenWeight, 0.0, 1.0) : 0.0);
 }

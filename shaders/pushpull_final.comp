@@ -2,7 +2,7 @@
 // Pull, last level, and encode: texels not fully seen take the coarser level's
 // (bilinear) colour; the result is written as 8-bit sRGB with alpha = seen.
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0, rgba32f) uniform readonly image2D accum;
+layout(set = 0, binding = 0) uniform sampler2D accum;  // (colour, confidence), sRGB8
 layout(set = 0, binding = 1) uniform sampler2D coarse;
 layout(set = 0, binding = 2, rgba8) uniform writeonly image2D outMap;
 layout(push_constant) uniform Push { float seenWeight; } pc;
@@ -14,10 +14,8 @@ void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = imageSize(outMap);
   if (any(greaterThanEqual(p, size))) return;
-  vec4 t = imageLoad(accum, p);
-  float confidence = clamp(t.a / pc.seenWeight, 0.0, 1.0);
+  vec4 t = texelFetch(accum, p, 0);
   vec3 c = t.rgb;
-  if (confidence < 1.0)
-    c = c * confidence + textureLod(coarse, (vec2(p) + 0.5) / vec2(size), 0.0).rgb * (1.0 - confidence);
-  imageStore(outMap, p, vec4(toSrgb(c), t.a >= pc.seenWeight ? 1.0 : 0.0));
+  if (t.a < 1.0) c = c * t.a + textureLod(coarse, (vec2(p) + 0.5) / vec2(size), 0.0).rgb * (1.0 - t.a);
+  imageStore(outMap, p, vec4(toSrgb(c), t.a >= 0.999 ? 1.0 : 0.0));
 }

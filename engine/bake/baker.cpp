@@ -19,7 +19,10 @@
 namespace facestyler {
 namespace {
 
-constexpr VkFormat kAccumFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+// The blend target: 8-bit sRGB (blending happens in linear light; a quarter of
+// the memory traffic of a float target), alpha = confidence (coverage / seen).
+constexpr VkFormat kAccumFormat = VK_FORMAT_R8G8B8A8_SRGB;
+constexpr VkFormat kLevelFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr uint32_t kViewsPerPass = FS_BAKE_VIEWS_PER_PASS;
 
@@ -92,7 +95,7 @@ Baker::Baker(gpu::Context& ctx) : ctx_(ctx) {
   photoLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, kViewsPerPass}});
   const VkDescriptorSetLayout photoSets[] = {photoLayout_.get()};
-  bakeLayout_ = gpu::createPipelineLayout(dev, photoSets, 0);
+  bakeLayout_ = gpu::createPipelineLayout(dev, photoSets, sizeof(float), VK_SHADER_STAGE_FRAGMENT_BIT);
   gpu::GraphicsPipelineDesc bake;
   bake.vertexSpirv = shaders::bake_vert;
   bake.layout = bakeLayout_.get();
@@ -125,20 +128,25 @@ Baker::Baker(gpu::Context& ctx) : ctx_(ctx) {
   twoImageLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
             {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
+  firstLayout_ = gpu::createDescriptorSetLayout(
+      dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+            {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   upLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
             {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   finalLayout_ = gpu::createDescriptorSetLayout(
-      dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+      dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
             {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
             {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   const VkDescriptorSetLayout two[] = {twoImageLayout_.get()};
   const VkDescriptorSetLayout up[] = {upLayout_.get()};
   const VkDescriptorSetLayout fin[] = {finalLayout_.get()};
+  const VkDescriptorSetLayout first[] = {firstLayout_.get()};
   twoImagePipelineLayout_ = gpu::createPipelineLayout(dev, two, sizeof(float), VK_SHADER_STAGE_COMPUTE_BIT);
   upPipelineLayout_ = gpu::createPipelineLayout(dev, up, 0);
   finalPipelineLayout_ = gpu::createPipelineLayout(dev, fin, sizeof(float), VK_SHADER_STAGE_COMPUTE_BIT);
-  firstPipeline_ = gpu::createComputePipeline(dev, twoImagePipelineLayout_.get(), shaders::pushpull_first_comp);
+  firstPipelineLayout_ = gpu::createPipelineLayout(dev, first, sizeof(float), VK_SHADER_STAGE_COMPUTE_BIT);
+  firstPipeline_ = gpu::createComputePipeline(dev, firstPipelineLayout_.get(), shaders::pushpull_first_comp);
   downPipeline_ = gpu::createComputePipeline(dev, twoImagePipelineLayout_.get(), shaders::pushpull_down_comp);
   upPipeline_ = gpu::createComputePipeline(dev, upPipelineLayout_.get(), shaders::pushpull_up_comp);
   finalPipeline_ = gpu::createComputePipeline(dev, finalPipelineLayout_.get(), shaders::pushpull_final_comp);
@@ -224,11 +232,11 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
 
   // Images: accumulation target, its depth, the push-pull pyramid (half size down to 1x1), the output.
   const gpu::GpuImage accum(ctx_.device(), {size, size, kAccumFormat,
-                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT});
+                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
   const gpu::GpuImage depth(ctx_.device(), {size, size, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
   std::vector<gpu::GpuImage> levels;
   for (uint32_t s = std::max(1u, size / 2);; s = std::max(1u, s / 2)) {
-    levels.emplace_back(ctx_.device(), gpu::ImageDesc{s, s, kAccumFormat,
+    levels.emplace_back(ctx_.device(), gpu::ImageDesc{s, s, kLevelFormat,
                                                       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
     if (s == 1) break;
   }
@@ -257,7 +265,9 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
     gpu::writeStorageImage(dev, set, 1, b.view());
     return set;
   };
-  const VkDescriptorSet firstSet = storagePair(accum, levels[0]);
+  const VkDescriptorSet firstSet = gpu::allocateDescriptorSet(dev, pool.get(), firstLayout_.get());
+  gpu::writeCombinedImageSampler(dev, firstSet, 0, accum.view(), linear_.get());
+  gpu::writeStorageImage(dev, firstSet, 1, levels[0].view());
   std::vector<VkDescriptorSet> downSets, upSets;
   for (uint32_t k = 0; k + 1 < levelCount; ++k) {
     downSets.push_back(storagePair(levels[k], levels[k + 1]));
@@ -267,7 +277,7 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
     upSets.push_back(up);
   }
   const VkDescriptorSet finalSet = gpu::allocateDescriptorSet(dev, pool.get(), finalLayout_.get());
-  gpu::writeStorageImage(dev, finalSet, 0, accum.view());
+  gpu::writeCombinedImageSampler(dev, finalSet, 0, accum.view(), linear_.get());
   gpu::writeCombinedImageSampler(dev, finalSet, 1, levels[0].view(), linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
   gpu::writeStorageImage(dev, finalSet, 2, output.view());
 
@@ -295,6 +305,7 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                         (p == 0 ? firstPass_ : laterPass_)[count - 1].get());
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bakeLayout_.get(), 0, 1, &photoSets[p], 0, nullptr);
+      vkCmdPushConstants(cmd, bakeLayout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(float), &settings.seenWeight);
       vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
       vkCmdDraw(cmd, uint32_t(unrolled.size()), 1, uint32_t(p * unrolled.size()), 0);
       vkCmdEndRendering(cmd);
@@ -303,7 +314,7 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
 
     // 3. Fill what no view saw: push down to 1x1, pull back up, encode to 8-bit sRGB.
     gpu::imageBarrier(cmd, accum.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
-                      gpu::state::ComputeReadWrite);
+                      gpu::state::ShaderRead);
     for (const gpu::GpuImage& level : levels)
       gpu::imageBarrier(cmd, level.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined,
                         gpu::state::ComputeReadWrite);
@@ -316,7 +327,7 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
       vkCmdDispatch(cmd, groups(extent), groups(extent), 1);
       gpu::computeToComputeBarrier(cmd);
     };
-    dispatch(firstPipeline_.get(), twoImagePipelineLayout_.get(), firstSet, levels[0].desc().width, true);
+    dispatch(firstPipeline_.get(), firstPipelineLayout_.get(), firstSet, levels[0].desc().width, true);
     for (uint32_t k = 0; k + 1 < levelCount; ++k)
       dispatch(downPipeline_.get(), twoImagePipelineLayout_.get(), downSets[k], levels[k + 1].desc().width, true);
     for (uint32_t k = levelCount - 1; k-- > 0;)

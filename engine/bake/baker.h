@@ -62,8 +62,9 @@ public:
 private:
   gpu::Context& ctx_;
   gpu::Sampler linear_;
-  gpu::DescriptorSetLayout photoLayout_, twoImageLayout_, upLayout_, finalLayout_;
-  gpu::PipelineLayout depthLayout_, bakeLayout_, twoImagePipelineLayout_, upPipelineLayout_, finalPipelineLayout_;
+  gpu::DescriptorSetLayout photoLayout_, twoImageLayout_, firstLayout_, upLayout_, finalLayout_;
+  gpu::PipelineLayout depthLayout_, bakeLayout_, twoImagePipelineLayout_, firstPipelineLayout_, upPipelineLayout_,
+      finalPipelineLayout_;
   gpu::Pipeline depthPipeline_, bakePrepass_;
   std::array<gpu::Pipeline, FS_BAKE_VIEWS_PER_PASS> firstPass_, laterPass_;  // by view count
   gpu::Pipeline firstPipeline_, downPipeline_, upPipeline_, finalPipeline_;
