@@ -44,14 +44,16 @@ target_sources(facestyler_engine PRIVATE
   mesh/mesh_ops.cpp
   head/makehuman.cpp
   head/head_regions.cpp
-  head/eye_texture.cpp)
+  head/eye_texture.cpp
+  head/head_semantics.cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(facestyler_engine PRIVATE assimp::assimp)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
 target_sources(facestyler_engine PRIVATE
   calibration/rbf.cpp
   calibration/calibrate.cpp)
-target_link_libraries(facestyler_engine PRIVATE Eigen3::Eigen)
+target_link_libraries(facestyler_engine PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_sources(facestyler_engine PRIVATE
   project/text_reader.cpp
   project/fsp.cpp

@@ -1,6 +1,12 @@
 // The generic head derived from the MakeHuman mesh, checked anatomically.
 #include "head/generic_head.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "mesh/mesh_import.h"
 #include "mesh/mesh_ops.h"
+
+#include <filesystem>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -117,4 +123,31 @@ TEST(GenericHead, EveryRegionIsLabelledAndLipsAreOrdered) {
 
 TEST(GenericHead, MissingFileIsAClearError) {
   EXPECT_THROW(loadMakeHumanHead("/nonexistent/human.zae"), std::exception);
+}
+
+TEST(GenericHead, AnotherHeadLoadsFromAMeshAndASemanticFile) {
+  // The MakeHuman head written out as OBJ + semantics, then read back like any other head.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("facestyler_head_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  writeObj(dir / "head.obj", {{"skin", &head().skin}, {"left_eye", &head().leftEye}, {"right_eye", &head().rightEye}});
+  writeSemantics(dir / "head.semantics.json", head());
+  const GenericHead other = loadGenericHead(dir / "head.obj", dir / "head.semantics.json");
+  EXPECT_EQ(other.skin.triangleCount(), head().skin.triangleCount());
+  for (size_t i = 0; i < kFaceFdpCount; ++i) {
+    EXPECT_LT(glm::length(other.fdp[i] - head().fdp[i]), 1e-5f) << toString(faceFdps()[i].id);
+    EXPECT_EQ(other.fdpVertex[i] >= 0, head().fdpVertex[i] >= 0) << toString(faceFdps()[i].id);
+  }
+  EXPECT_LT(glm::length(other.leftEyeCenter - head().leftEyeCenter), 1e-5f);
+  size_t jaw = 0;
+  for (Region r : other.region) jaw += r == Region::Jaw;
+  EXPECT_GT(jaw, 50u);
+  // A broken semantic file names itself.
+  writeFileAtomically(dir / "bad.json", "{\"format\": \"facestyler-head-semantics\", \"version\": 1, \"fdp\": {}}");
+  try {
+    loadGenericHead(dir / "head.obj", dir / "bad.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: feature point 2.1 is missing"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }

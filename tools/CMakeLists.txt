@@ -9,6 +9,7 @@ add_executable(facestyler
   facestyler/cmd_bench_bake.cpp
   facestyler/cmd_play.cpp
   facestyler/cmd_bench.cpp
+  facestyler/cmd_generic_head.cpp
   facestyler/bench/bench_frames.cpp
   facestyler/bench/bench_bake.cpp
   facestyler/bench/bench_report.cpp)

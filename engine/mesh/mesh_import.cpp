@@ -112,22 +112,32 @@ std::vector<ImportedMesh> importMeshes(const std::filesystem::path& path) {
   return out;
 }
 
-void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& comment) {
+void writeObj(const std::filesystem::path& path, const std::vector<std::pair<std::string, const TriangleMesh*>>& meshes,
+              const std::string& comment) {
   std::ostringstream os;
   os.precision(7);
   if (!comment.empty()) os << "# " << comment << "\n";
-  for (const Vertex& v : mesh.vertices) os << "v " << v.position.x << ' ' << v.position.y << ' ' << v.position.z << '\n';
-  for (const Vertex& v : mesh.vertices) os << "vt " << v.uv.x << ' ' << 1.0f - v.uv.y << '\n';
-  for (const Vertex& v : mesh.vertices) os << "vn " << v.normal.x << ' ' << v.normal.y << ' ' << v.normal.z << '\n';
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    os << 'f';
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t i = mesh.indices[t + size_t(k)] + 1;
-      os << ' ' << i << '/' << i << '/' << i;
+  size_t base = 1;
+  for (const auto& [name, mesh] : meshes) {
+    if (!name.empty()) os << "o " << name << "\n";
+    for (const Vertex& v : mesh->vertices) os << "v " << v.position.x << ' ' << v.position.y << ' ' << v.position.z << '\n';
+    for (const Vertex& v : mesh->vertices) os << "vt " << v.uv.x << ' ' << 1.0f - v.uv.y << '\n';
+    for (const Vertex& v : mesh->vertices) os << "vn " << v.normal.x << ' ' << v.normal.y << ' ' << v.normal.z << '\n';
+    for (size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+      os << 'f';
+      for (int k = 0; k < 3; ++k) {
+        const size_t i = mesh->indices[t + size_t(k)] + base;
+        os << ' ' << i << '/' << i << '/' << i;
+      }
+      os << '\n';
     }
-    os << '\n';
+    base += mesh->vertices.size();
   }
   writeFileAtomically(path, os.str());
+}
+
+void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& comment) {
+  writeObj(path, {{"", &mesh}}, comment);
 }
 
 }  // namespace facestyler

@@ -23,5 +23,8 @@ std::vector<ImportedMesh> importMeshes(const std::filesystem::path& path);
 
 // Writes a mesh as Wavefront OBJ (v, vt, vn, f), atomically.
 void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& comment = {});
+// Several named meshes as OBJ objects ("o name") in one file.
+void writeObj(const std::filesystem::path& path, const std::vector<std::pair<std::string, const TriangleMesh*>>& meshes,
+              const std::string& comment = {});
 
 }  // namespace facestyler

@@ -27,5 +27,6 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchBakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addPlayCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchCommand(CLI::App& app, const GlobalOptions& global);
+Command addGenericHeadCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

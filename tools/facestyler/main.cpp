@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       cli::addBenchBakeCommand(app, global),
       cli::addPlayCommand(app, global),
       cli::addBenchCommand(app, global),
+      cli::addGenericHeadCommand(app, global),
   };
 
   try {

@@ -1,0 +1,118 @@
+// Generic heads other than MakeHuman: any mesh assimp reads, plus a semantic
+// JSON file saying where each FDP lies (and, optionally, the regions).
+//
+// {
+//   "format": "facestyler-head-semantics", "version": 1,
+//   "fdp": { "2.1": [x, y, z], "9.3": [x, y, z], ... all 84 },
+//   "eye_centers": { "left": [x, y, z], "right": [x, y, z] }        (optional: from the eye meshes)
+// }
+// Regions are derived from the FDPs (head_regions.cpp), as for MakeHuman.
+// The skin is the largest mesh whose name does not contain "eye"; eyes are
+// meshes named *eye*, split into the person's left (+x) and right.
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "head/eye_texture.h"
+#include "head/generic_head.h"
+#include "head/head_regions.h"
+#include "mesh/mesh_import.h"
+#include "mesh/mesh_ops.h"
+#include "project/text_reader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace facestyler {
+namespace {
+
+glm::vec3 vec3Of(const nlohmann::json& j, const std::string& file, const std::string& what) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
+    throwFileError(ErrorKind::Format, file, what + " must be [x, y, z]");
+  const glm::vec3 v(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) throwFileError(ErrorKind::Format, file, what + " is not finite");
+  return v;
+}
+
+nlohmann::json jsonOf(const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+
+}  // namespace
+
+void writeSemantics(const std::filesystem::path& path, const GenericHead& head) {
+  nlohmann::json j;
+  j["format"] = "facestyler-head-semantics";
+  j["version"] = 1;
+  for (size_t i = 0; i < kFaceFdpCount; ++i) j["fdp"][toString(faceFdps()[i].id)] = jsonOf(head.fdp[i]);
+  j["eye_centers"] = {{"left", jsonOf(head.leftEyeCenter)}, {"right", jsonOf(head.rightEyeCenter)}};
+  writeFileAtomically(path, j.dump(1) + "\n");
+}
+
+GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::filesystem::path& semanticsPath) {
+  const std::string sem = semanticsPath.string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readTextFile(sem, 16u << 20));
+  } catch (const nlohmann::json::exception& e) {
+    throwFileError(ErrorKind::Format, sem, std::string("not valid JSON: ") + e.what());
+  }
+  if (j.value("format", "") != "facestyler-head-semantics" || j.value("version", 0) != 1)
+    throwFileError(ErrorKind::Format, sem, "expected \"format\": \"facestyler-head-semantics\", \"version\": 1");
+  if (!j.contains("fdp") || !j["fdp"].is_object()) throwFileError(ErrorKind::Format, sem, "no \"fdp\" object");
+
+  std::vector<ImportedMesh> meshes = importMeshes(meshPath);
+  GenericHead head;
+  TriangleMesh eyes;
+  const ImportedMesh* skin = nullptr;
+  for (const ImportedMesh& m : meshes) {
+    std::string lower = m.name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (lower.find("eye") != std::string::npos) {
+      const auto base = uint32_t(eyes.vertices.size());
+      eyes.vertices.insert(eyes.vertices.end(), m.mesh.vertices.begin(), m.mesh.vertices.end());
+      for (uint32_t i : m.mesh.indices) eyes.indices.push_back(base + i);
+      if (m.diffuseTexture && head.eyeTexture.empty()) head.eyeTexture = *m.diffuseTexture;
+    } else if (!skin || m.mesh.vertices.size() > skin->mesh.vertices.size()) {
+      skin = &m;
+    }
+  }
+  if (!skin) throwFileError(ErrorKind::Format, meshPath.string(), "no skin mesh (a mesh not named *eye*)");
+  head.skin = weldVertices(skin->mesh, 1e-6f);
+  computeNormals(head.skin);
+  head.leftEye = extractTriangles(eyes, [](const Vertex& v) { return v.position.x > 0.0f; });
+  head.rightEye = extractTriangles(eyes, [](const Vertex& v) { return v.position.x < 0.0f; });
+  if (head.leftEye.vertices.empty() || head.rightEye.vertices.empty())
+    throwFileError(ErrorKind::Format, meshPath.string(), "needs eye meshes (named *eye*) on both sides");
+  head.leftEyeCenter = boundsOf(head.leftEye).center();
+  head.rightEyeCenter = boundsOf(head.rightEye).center();
+  if (j.contains("eye_centers")) {
+    head.leftEyeCenter = vec3Of(j["eye_centers"]["left"], sem, "eye_centers.left");
+    head.rightEyeCenter = vec3Of(j["eye_centers"]["right"], sem, "eye_centers.right");
+  }
+  mapEyeball(head.leftEye, head.leftEyeCenter);
+  mapEyeball(head.rightEye, head.rightEyeCenter);
+  if (head.eyeTexture.empty()) head.eyeTexture = Image8(64, 64, 235);
+
+  // FDPs: each sits on the skin vertex at its position (or is off the surface: pupils, teeth, 7.1...).
+  const float size = glm::length(boundsOf(head.skin).size());
+  for (size_t i = 0; i < kFaceFdpCount; ++i) {
+    const std::string id = toString(faceFdps()[i].id);
+    if (!j["fdp"].contains(id)) throwFileError(ErrorKind::Format, sem, "feature point " + id + " is missing");
+    head.fdp[i] = vec3Of(j["fdp"][id], sem, "feature point " + id);
+    int32_t nearest = kOffSurface;
+    float best = 1e-4f * size;
+    for (size_t v = 0; v < head.skin.vertices.size(); ++v) {
+      const float d = glm::length(head.skin.vertices[v].position - head.fdp[i]);
+      if (d <= best) {
+        best = d;
+        nearest = int32_t(v);
+      }
+    }
+    head.fdpVertex[i] = nearest;
+  }
+  head.region = labelRegions(head);
+  if (head.skin.triangleCount() > 10000)
+    throwFileError(ErrorKind::Limit, meshPath.string(), "head has more than 10,000 triangles");
+  return head;
+}
+
+}  // namespace facestyler
