@@ -70,7 +70,7 @@ target_sources(facestyler_engine PRIVATE iris/iris.cpp)
 find_package(dlib REQUIRED)
 target_sources(facestyler_engine PRIVATE landmarks/face_landmarks.cpp landmarks/auto_place.cpp)
 target_link_libraries(facestyler_engine PRIVATE dlib::dlib)
-target_sources(facestyler_engine PRIVATE render/head_scene.cpp)
+target_sources(facestyler_engine PRIVATE render/head_preview.cpp)
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp)
 target_sources(facestyler_engine PRIVATE
   fap/fap_table.cpp

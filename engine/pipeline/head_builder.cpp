@@ -10,6 +10,7 @@
 #include "image/resample.h"
 #include "iris/iris.h"
 #include "mesh/mesh_import.h"
+#include "render/head_preview.h"
 
 #include <chrono>
 #include <future>
@@ -137,8 +138,9 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
 
   if (options.previews) {
     report(options, "preview", 0.0);
-    b.previewFront = renderHeadPreview(ctx, b.assets, 0.0f, options.previewSize);
-    b.previewThreeQuarter = renderHeadPreview(ctx, b.assets, 35.0f, options.previewSize);
+    const AnimationRig rig = buildAnimationRig(b.head);
+    b.previewFront = renderHeadPreview(ctx, b.assets, rig, 0.0f, options.previewSize);
+    b.previewThreeQuarter = renderHeadPreview(ctx, b.assets, rig, 35.0f, options.previewSize);
   }
   report(options, "done", 1.0);
   b.timings.totalMs = msSince(start);

@@ -8,7 +8,7 @@
 #include "hair/vrml.h"
 #include "head/generic_head.h"
 #include "project/project.h"
-#include "render/head_scene.h"
+#include "render/head_assets.h"
 
 #include <filesystem>
 #include <functional>

@@ -11,7 +11,7 @@
 #include "gpu/pipeline.h"
 #include "gpu/sampler.h"
 #include "render/gpu_mesh.h"
-#include "render/head_scene.h"
+#include "render/head_assets.h"
 
 #include <vector>
 
