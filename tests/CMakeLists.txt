@@ -18,8 +18,13 @@ add_executable(facestyler_unit_tests
   test_landmarks.cpp
   test_fap.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
-# ../shared beside the checkout (CI lays it there too): the xface FAP files.
+# The eight xface FAP files: from ../shared beside the checkout (CI lays it there),
+# else the copy in tests/data (same files, with their licence).
 get_filename_component(FACESTYLER_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+if(NOT EXISTS ${FACESTYLER_SHARED_DIR}/data/fap/xface/joy.fap)
+  set(FACESTYLER_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data/shared)
+endif()
+message(STATUS "xface FAP files: ${FACESTYLER_SHARED_DIR}/data/fap/xface")
 target_compile_definitions(facestyler_unit_tests PRIVATE FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}")
 gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
 
