@@ -5,6 +5,7 @@ add_library(facestyler_engine STATIC
   image/image_io.cpp
   image/resample.cpp
   image/compare.cpp
+  image/tiny_text.cpp
   mesh/triangle_mesh.cpp
   gpu/check.cpp
   gpu/validation_log.cpp

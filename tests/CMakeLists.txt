@@ -78,7 +78,7 @@ set_tests_properties(cli_play_writes_frames PROPERTIES FIXTURES_REQUIRED demo_he
 if(TARGET facestyler-viewer)
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME viewer_xvfb_300_frames_with_resizes
-    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:facestyler-viewer> --validate --frames 300 --resize-every 40
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:facestyler-viewer> --validate --frames 300 --resize-every 40 --screenshot-frame 250
             --width 640 --height 480 --head ${FACESTYLER_TEST_DEMO}/head
             --fap ${FACESTYLER_SHARED_DIR}/data/fap/xface/joy.fap
             --environment /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg)

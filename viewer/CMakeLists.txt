@@ -2,5 +2,6 @@ find_package(glfw3 REQUIRED)
 add_executable(facestyler-viewer
   main.cpp
   window.cpp
-  swapchain.cpp)
+  swapchain.cpp
+  fps_overlay.cpp)
 target_link_libraries(facestyler-viewer PRIVATE facestyler_engine glfw CLI11::CLI11 facestyler_warnings)

@@ -19,6 +19,7 @@
 #include "pipeline/headless_player.h"
 #include "render/render_pass.h"
 #include "render/talking_head.h"
+#include "fps_overlay.h"
 #include "swapchain.h"
 #include "window.h"
 
@@ -41,6 +42,7 @@ struct Options {
   int height = 720;
   long frames = 0;      // 0 = run until closed
   int resizeEvery = 0;  // frames between synthetic resizes (tests)
+  long screenshotFrame = -1;  // take a screenshot at this frame (tests), as the S key does
   std::string head = "facestyler-demo/head";
   std::string fap;
   std::string environment;
@@ -87,6 +89,7 @@ int run(const Options& options) {
   TalkingHead scene(ctx, build.assets, rig, swapchain->format(), VK_FORMAT_D32_SFLOAT, kInFlight);
   if (!options.environment.empty()) scene.environment().load(options.environment);
   scene.environment().setBlurRadius(options.blur);
+  FpsOverlay overlay(ctx, swapchain->format(), VK_FORMAT_D32_SFLOAT);
   FapClock clock(stream.fps, stream.frames.size());
   clock.setSpeed(options.speed);
   FapSequencer sequencer(stream);
@@ -138,7 +141,7 @@ int run(const Options& options) {
       scene.environment().setBlurRadius(scene.environment().blurRadius() + (shift ? -2.0f : 2.0f));
     }
     if (pressed(GLFW_KEY_R)) scene.camera() = OrbitCamera{};
-    if (pressed(GLFW_KEY_S)) input.screenshot = true;
+    if (pressed(GLFW_KEY_S) || frame == options.screenshotFrame) input.screenshot = true;
     double mx = 0, my = 0;
     glfwGetCursorPos(window.handle(), &mx, &my);
     if (glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
@@ -172,11 +175,13 @@ int run(const Options& options) {
     }
     scene.head().update(slot, sequencer.values(clock.frame()));
     const VkExtent2D extent = swapchain->extent();
+    overlay.recordUpload(cmd);
     gpu::ImageState colorState = gpu::state::Undefined;
     gpu::ImageState depthState = gpu::state::Undefined;
     scene.begin(cmd, extent, {swapchain->image(*image), swapchain->view(*image), &colorState},
                 {depth.get(), depth.view(), &depthState}, glm::vec4(0.16f, 0.18f, 0.22f, 1.0f));
     scene.draw(cmd, slot, extent);
+    overlay.draw(cmd, extent);
     vkCmdEndRendering(cmd);
     std::optional<gpu::Buffer> shot;
     if (input.screenshot) {
@@ -215,6 +220,7 @@ int run(const Options& options) {
       std::snprintf(title, sizeof title, "Face Styler - %.0f fps - frame %zu/%zu%s - speed %.2fx", fps, clock.frame(),
                     stream.frames.size(), clock.paused() ? " (paused)" : "", clock.speed());
       glfwSetWindowTitle(window.handle(), title);
+      overlay.setFps(fps);
       lastTitle = now;
       framesSinceTitle = 0;
     }
@@ -243,6 +249,7 @@ int main(int argc, char** argv) {
   app.add_option("--height", options.height, "Window height")->check(CLI::Range(64, 16384));
   app.add_option("--frames", options.frames, "Quit after this many frames (0 = run until closed)");
   app.add_option("--resize-every", options.resizeEvery, "Resize the window every N frames (testing)");
+  app.add_option("--screenshot-frame", options.screenshotFrame, "Save a screenshot at this frame (testing)");
   app.add_option("--device", options.device, "Vulkan device: index or part of its name");
   app.add_flag("--validate", options.validation, "Enable the Vulkan validation layer");
   CLI11_PARSE(app, argc, argv);

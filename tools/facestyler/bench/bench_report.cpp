@@ -2,6 +2,7 @@
 #include "core/atomic_file.h"
 #include "gpu/context.h"
 #include "image/image_io.h"
+#include "image/tiny_text.h"
 
 #include <algorithm>
 #include <array>
@@ -19,34 +20,8 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-// A 3x5 pixel font for the chart's numbers.
-const std::array<uint16_t, 13>& glyphs() {
-  // 15 bits, rows top to bottom, 3 bits a row (msb = left): 0-9, 'x', '.', '/'
-  static const std::array<uint16_t, 13> g = {0x7B6F, 0x2C97, 0x73E7, 0x73CF, 0x5BC9, 0x79CF, 0x79EF, 0x7249,
-                                             0x7BEF, 0x7BCF, 0x5AAD, 0x0002, 0x12A4};
-  return g;
-}
-
 void drawText(Image8& img, int x, int y, const std::string& text, int scale, std::array<uint8_t, 3> color) {
-  for (char ch : text) {
-    int index = -1;
-    if (ch >= '0' && ch <= '9') index = ch - '0';
-    else if (ch == 'x') index = 10;
-    else if (ch == '.') index = 11;
-    else if (ch == '/') index = 12;
-    if (index >= 0) {
-      const uint16_t bits = glyphs()[size_t(index)];
-      for (int r = 0; r < 5; ++r)
-        for (int c = 0; c < 3; ++c)
-          if (bits & (1 << (14 - (r * 3 + c))))
-            for (int dy = 0; dy < scale; ++dy)
-              for (int dx = 0; dx < scale; ++dx) {
-                const int px = x + c * scale + dx, py = y + r * scale + dy;
-                if (px >= 0 && py >= 0 && px < img.width && py < img.height) std::copy_n(color.data(), 3, img.at(px, py));
-              }
-    }
-    x += 4 * scale;
-  }
+  drawTinyText(img, x, y, text, scale, color);
 }
 
 void fillRect(Image8& img, int x0, int y0, int x1, int y1, std::array<uint8_t, 3> c) {
