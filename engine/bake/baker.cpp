@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 
 namespace facestyler {
@@ -115,12 +116,15 @@ Baker::Baker(gpu::Context& ctx) : ctx_(ctx) {
   bakePrepass_ = gpu::createGraphicsPipeline(dev, prepass);
   bake.fragmentSpirv = shaders::bake_frag;
   bake.colorFormats = {kAccumFormat};
-  bake.blend = gpu::Blend::Additive;  // passes of 8 views add up
   bake.depthCompare = VK_COMPARE_OP_EQUAL;
   bake.depthWrite = false;
   for (uint32_t n = 1; n <= kViewsPerPass; ++n) {
+    // The first pass writes each texel once (no blending: an sRGB blend costs a
+    // read, decode and encode per fragment); later passes of 8 views add to it.
+    bake.blend = gpu::Blend::None;
     bake.fragmentConstants = {int32_t(n), 1};
     firstPass_[n - 1] = gpu::createGraphicsPipeline(dev, bake);
+    bake.blend = gpu::Blend::Additive;
     bake.fragmentConstants = {int32_t(n), 0};
     laterPass_[n - 1] = gpu::createGraphicsPipeline(dev, bake);
   }
@@ -137,7 +141,14 @@ Baker::Baker(gpu::Context& ctx) : ctx_(ctx) {
   finalLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
             {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-            {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
+            {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+            {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}});
+  std::vector<float> table(1025);
+  for (size_t i = 0; i < table.size(); ++i) {
+    const double s = double(i) / 1024.0, c = s * s;  // indexed by sqrt(linear)
+    table[i] = float(c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+  }
+  srgbTable_ = gpu::uploadBuffer(ctx, std::as_bytes(std::span(table)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   const VkDescriptorSetLayout two[] = {twoImageLayout_.get()};
   const VkDescriptorSetLayout up[] = {upLayout_.get()};
   const VkDescriptorSetLayout fin[] = {finalLayout_.get()};
@@ -248,8 +259,9 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
   const uint32_t levelCount = uint32_t(levels.size());
   const gpu::DescriptorPool pool = gpu::createDescriptorPool(
       dev, passes + 2 * levelCount + 2,
-      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, passes * kViewsPerPass + levelCount + 1},
-       {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 4 * levelCount + 4}});
+      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, passes * kViewsPerPass + levelCount + 4},
+       {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 4 * levelCount + 4},
+       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}});
   std::vector<VkDescriptorSet> photoSets;
   for (uint32_t p = 0; p < passes; ++p) {
     VkDescriptorSet set = gpu::allocateDescriptorSet(dev, pool.get(), photoLayout_.get());
@@ -280,6 +292,7 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
   gpu::writeCombinedImageSampler(dev, finalSet, 0, accum.view(), linear_.get());
   gpu::writeCombinedImageSampler(dev, finalSet, 1, levels[0].view(), linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
   gpu::writeStorageImage(dev, finalSet, 2, output.view());
+  gpu::writeBuffer(dev, finalSet, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, srgbTable_.get());
 
   gpu::TimestampPool timer(ctx_.device(), 4);
   ctx_.immediate([&](VkCommandBuffer cmd) {

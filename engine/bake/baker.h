@@ -8,6 +8,7 @@
 #include "bake/cylinder.h"
 #include "bake/view_projection.h"
 #include "bake/view_weights.h"
+#include "gpu/buffer.h"
 #include "gpu/descriptors.h"
 #include "gpu/gpu_image.h"
 #include "gpu/pipeline.h"
@@ -62,6 +63,7 @@ public:
 private:
   gpu::Context& ctx_;
   gpu::Sampler linear_;
+  gpu::Buffer srgbTable_;  // sRGB encoding table for the final pass
   gpu::DescriptorSetLayout photoLayout_, twoImageLayout_, firstLayout_, upLayout_, finalLayout_;
   gpu::PipelineLayout depthLayout_, bakeLayout_, twoImagePipelineLayout_, firstPipelineLayout_, upPipelineLayout_,
       finalPipelineLayout_;
