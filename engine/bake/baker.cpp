@@ -243,7 +243,8 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
 
   // Images: accumulation target, its depth, the push-pull pyramid (half size down to 1x1), the output.
   const gpu::GpuImage accum(ctx_.device(), {size, size, kAccumFormat,
-                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
+                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                            VK_FORMAT_R8G8B8A8_UNORM});  // raw sRGB bytes for the final pass
   const gpu::GpuImage depth(ctx_.device(), {size, size, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
   std::vector<gpu::GpuImage> levels;
   for (uint32_t s = std::max(1u, size / 2);; s = std::max(1u, s / 2)) {
@@ -289,12 +290,12 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
     upSets.push_back(up);
   }
   const VkDescriptorSet finalSet = gpu::allocateDescriptorSet(dev, pool.get(), finalLayout_.get());
-  gpu::writeCombinedImageSampler(dev, finalSet, 0, accum.view(), linear_.get());
+  gpu::writeCombinedImageSampler(dev, finalSet, 0, accum.alternateView(), linear_.get());
   gpu::writeCombinedImageSampler(dev, finalSet, 1, levels[0].view(), linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
   gpu::writeStorageImage(dev, finalSet, 2, output.view());
   gpu::writeBuffer(dev, finalSet, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, srgbTable_.get());
 
-  gpu::TimestampPool timer(ctx_.device(), 4);
+  gpu::TimestampPool timer(ctx_.device(), 8);
   ctx_.immediate([&](VkCommandBuffer cmd) {
     timer.reset(cmd);
     timer.write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
@@ -306,6 +307,7 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdDraw(cmd, uint32_t(unrolled.size()), 1, 0, 0);
     vkCmdEndRendering(cmd);
+    timer.write(cmd, 4, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT);
     gpu::imageBarrier(cmd, accum.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ColorAttachment);
     for (uint32_t p = 0; p < passes; ++p) {
       if (p > 0)
@@ -341,10 +343,12 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
       gpu::computeToComputeBarrier(cmd);
     };
     dispatch(firstPipeline_.get(), firstPipelineLayout_.get(), firstSet, levels[0].desc().width, true);
+    timer.write(cmd, 5, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     for (uint32_t k = 0; k + 1 < levelCount; ++k)
       dispatch(downPipeline_.get(), twoImagePipelineLayout_.get(), downSets[k], levels[k + 1].desc().width, true);
     for (uint32_t k = levelCount - 1; k-- > 0;)
       dispatch(upPipeline_.get(), upPipelineLayout_.get(), upSets[k], levels[k].desc().width, false);
+    timer.write(cmd, 6, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     dispatch(finalPipeline_.get(), finalPipelineLayout_.get(), finalSet, size, true);
     timer.write(cmd, 2, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     gpu::recordReadback(cmd, output, gpu::state::ComputeReadWrite, readback);
@@ -354,9 +358,12 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
   const auto blendMs = timer.elapsedMs(0, 3);
   if (blendMs && depthMs >= 0.0) result.gpuMs = *blendMs + depthMs;
   if (std::getenv("FACESTYLER_BAKE_TIMING"))
-    std::fprintf(stderr, "bake %u: depth maps %.1f ms, blend %.1f ms, fill %.1f ms, readback %.1f ms (GPU)\n", size,
-                 depthMs, timer.elapsedMs(0, 1).value_or(-1), timer.elapsedMs(1, 2).value_or(-1),
-                 timer.elapsedMs(2, 3).value_or(-1));
+    std::fprintf(stderr,
+                 "bake %u (GPU ms): depth maps %.1f, pre-pass %.1f, blend %.1f, fill %.1f (first %.1f, pyramid %.1f, "
+                 "final %.1f), readback %.1f\n",
+                 size, depthMs, timer.elapsedMs(0, 4).value_or(-1), timer.elapsedMs(4, 1).value_or(-1),
+                 timer.elapsedMs(1, 2).value_or(-1), timer.elapsedMs(1, 5).value_or(-1), timer.elapsedMs(5, 6).value_or(-1),
+                 timer.elapsedMs(6, 2).value_or(-1), timer.elapsedMs(2, 3).value_or(-1));
   return result;
 }
 

@@ -48,6 +48,7 @@ GpuImage::GpuImage(const Device& device, const ImageDesc& desc) : desc_(desc) {
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  if (desc.alternateViewFormat != VK_FORMAT_UNDEFINED) info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
   VkImage image = VK_NULL_HANDLE;
   FS_VK_CHECK(vkCreateImage(device.get(), &info, nullptr, &image));
   image_ = DeviceHandle<VkImage, vkDestroyImage>(device.get(), image);
@@ -69,6 +70,11 @@ GpuImage::GpuImage(const Device& device, const ImageDesc& desc) : desc_(desc) {
   VkImageView view = VK_NULL_HANDLE;
   FS_VK_CHECK(vkCreateImageView(device.get(), &viewInfo, nullptr, &view));
   view_ = DeviceHandle<VkImageView, vkDestroyImageView>(device.get(), view);
+  if (desc.alternateViewFormat != VK_FORMAT_UNDEFINED) {
+    viewInfo.format = desc.alternateViewFormat;
+    FS_VK_CHECK(vkCreateImageView(device.get(), &viewInfo, nullptr, &view));
+    alternateView_ = DeviceHandle<VkImageView, vkDestroyImageView>(device.get(), view);
+  }
 }
 
 }  // namespace facestyler::gpu

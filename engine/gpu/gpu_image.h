@@ -11,6 +11,8 @@ struct ImageDesc {
   uint32_t height = 0;
   VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
   VkImageUsageFlags usage = 0;
+  // A second view in another (compatible) format, e.g. raw UNORM bytes of an sRGB image.
+  VkFormat alternateViewFormat = VK_FORMAT_UNDEFINED;
 };
 
 class GpuImage {
@@ -21,6 +23,7 @@ public:
 
   VkImage get() const { return image_.get(); }
   VkImageView view() const { return view_.get(); }
+  VkImageView alternateView() const { return alternateView_.get(); }
   const ImageDesc& desc() const { return desc_; }
   VkExtent2D extent() const { return {desc_.width, desc_.height}; }
   VkImageAspectFlags aspect() const;
@@ -32,6 +35,7 @@ private:
   DeviceMemory memory_;
   DeviceHandle<VkImage, vkDestroyImage> image_;
   DeviceHandle<VkImageView, vkDestroyImageView> view_;
+  DeviceHandle<VkImageView, vkDestroyImageView> alternateView_;
 };
 
 bool isDepthFormat(VkFormat format);
