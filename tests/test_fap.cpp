@@ -215,3 +215,27 @@ TEST(AnimationRig, JawEyelidsAndHeadMoveTheRightVertices) {
   for (const auto& inf : rig.influences)
     for (int k = 0; k < 8; ++k) EXPECT_LE(inf.fap[k / 4][k % 4], 68u);
 }
+
+#include "pipeline/fap_clock.h"
+
+TEST(FapClock, PlaysAtTheStreamRateWithSpeedPauseStepAndLoop) {
+  FapClock c(25.0, 100);
+  c.advance(1.0);
+  EXPECT_EQ(c.frame(), 25u);
+  c.setSpeed(2.0);
+  c.advance(0.5);
+  EXPECT_EQ(c.frame(), 50u);
+  c.setPaused(true);
+  c.advance(10.0);
+  EXPECT_EQ(c.frame(), 50u);
+  c.step(-51);
+  EXPECT_EQ(c.frame(), 99u);  // stepping wraps
+  c.setPaused(false);
+  c.setSpeed(1.0);
+  c.advance(0.2);
+  EXPECT_EQ(c.frame(), 4u);   // looped past the end
+  c.setLoop(false);
+  c.advance(100.0);
+  EXPECT_EQ(c.frame(), 99u);  // without looping it stays on the last frame
+  EXPECT_TRUE(c.finished());
+}

@@ -134,6 +134,7 @@ int run(const Options& options) {
     if (pressed(GLFW_KEY_LEFT)) clock.step(-1);
     if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) clock.setSpeed(clock.speed() * 1.25);
     if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) clock.setSpeed(clock.speed() / 1.25);
+    if (pressed(GLFW_KEY_L)) clock.setLoop(!clock.loop());  // off: stops on the last frame
     if (pressed(GLFW_KEY_T)) scene.options().textured = !scene.options().textured;
     if (pressed(GLFW_KEY_E)) scene.options().environment = !scene.options().environment;
     if (pressed(GLFW_KEY_B)) {

@@ -11,7 +11,11 @@ public:
   FapClock(double fps, size_t frames) : fps_(fps > 0 ? fps : 25.0), frames_(frames) {}
 
   void advance(double seconds);  // wall time since the last call
-  size_t frame() const { return frames_ ? size_t(position_) % frames_ : 0; }
+  size_t frame() const {
+    if (!frames_) return 0;
+    const auto f = size_t(position_);
+    return loop_ ? f % frames_ : (f < frames_ ? f : frames_ - 1);
+  }
   bool finished() const { return !loop_ && frames_ && position_ >= double(frames_); }
 
   void setSpeed(double s) { speed_ = s < 0.05 ? 0.05 : (s > 20.0 ? 20.0 : s); }
@@ -19,6 +23,7 @@ public:
   void setPaused(bool p) { paused_ = p; }
   bool paused() const { return paused_; }
   void setLoop(bool l) { loop_ = l; }
+  bool loop() const { return loop_; }
   void step(int frames);  // pauses and moves by whole frames
 
 private:
