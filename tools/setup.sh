@@ -10,9 +10,9 @@ PACKAGES=(
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers vulkan-tools
   glslang-tools spirv-tools
   libglfw3-dev libglm-dev libopenimageio-dev
-  libgtest-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libcli11-dev nlohmann-json3-dev libeigen3-dev
   libassimp-dev assimp-testmodels
-  libdlib-dev libdlib-data libblas-dev liblapack-dev
+  libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev
   python-matplotlib-data
   xvfb xauth view3dscene
 )
