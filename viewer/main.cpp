@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -60,6 +61,9 @@ struct Input {
 };
 
 int run(const Options& options) {
+  if (!std::filesystem::exists(std::filesystem::path(options.head) / "face.fdp"))
+    throw Error(ErrorKind::Io, options.head + ": no baked head here (face.fdp missing); make one with "
+                               "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
   const GenericHead generic = loadMakeHumanHead();
   const HeadBuild build = loadHeadBuild(generic, options.head);
   const AnimationRig rig = buildAnimationRig(build.head);

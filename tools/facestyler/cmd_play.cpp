@@ -38,6 +38,9 @@ double median(std::vector<double> v) {
 }
 
 int runPlay(const GlobalOptions& global, const PlayArgs& a) {
+  if (!std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
+    throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` "
+                               "or `facestyler bake`, or pass --head");
   gpu::Context ctx(contextOptions(global));
   const GenericHead generic = loadMakeHumanHead();
   const HeadBuild build = loadHeadBuild(generic, a.head);
