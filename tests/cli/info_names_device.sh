@@ -3,7 +3,7 @@
 # selects lavapipe by name and `--device 99` is a one-line error.
 set -u
 tool="$1"
-out=$("$tool" --device llvmpipe info) || { echo "info failed"; exit 1; }
+out=$("$tool" --validate --device llvmpipe info) || { echo "info failed (or validation messages)"; exit 1; }
 echo "$out"
 grep -q '^device: *llvmpipe' <<<"$out" || { echo "device line does not name llvmpipe"; exit 1; }
 for key in driver: vulkan: maxImageDimension2D: 'memory heaps:' 'queue families:' timestamps:; do

@@ -10,7 +10,7 @@ for f in "$xface"/*.fap; do
   out=$("$tool" --validate play "$f" --head "$head" --width 160 --height 120) || fail "play $f: $out"
   grep -q "frames of" <<<"$out" || fail "no summary for $f"
 done
-"$tool" play "$xface/joy.fap" --head "$head" -o "$T/frames" --every 50 --width 200 --height 150 \
+"$tool" --validate play "$xface/joy.fap" --head "$head" -o "$T/frames" --every 50 --width 200 --height 150 \
   --environment /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg --blur 10 || fail "play with frames"
 [ "$(ls "$T/frames" | wc -l)" -eq 3 ] || fail "expected frames 0, 50, 100; got $(ls "$T/frames")"
 printf '2.1 bad 25 3\n0 0 1\n' > "$T/bad.fap"
