@@ -41,17 +41,10 @@ Image8 referenceTexture(int size) {
 }
 
 View orthographicView(const std::string& name, glm::vec3 cameraPos, const Bounds& b) {
-  View v;
+  View v = viewCenteredOn(b.center(), cameraPos, std::max(b.size().x, std::max(b.size().y, b.size().z)) * 1.1f);
   v.name = name;
-  v.cameraPos = cameraPos;
   v.fdp = "reference.fdp";
   v.image = name + ".png";
-  glm::vec3 right, up, forward;
-  viewBasis(cameraPos, right, up, forward);
-  const glm::vec3 c = b.center();
-  v.imageTranslate = {glm::dot(c, right), glm::dot(c, up)};
-  const float extent = std::max(b.size().x, std::max(b.size().y, b.size().z)) * 1.1f;
-  v.imageScale = {extent, extent};
   return v;
 }
 

@@ -13,13 +13,8 @@ using facestyler::test::GpuTest;
 
 namespace {
 View sideView(const std::string& name, glm::vec3 cameraPos, const Bounds& b) {
-  View v;
+  View v = viewCenteredOn(b.center(), cameraPos, b.size().y * 1.1f);
   v.name = name;
-  v.cameraPos = cameraPos;
-  glm::vec3 right, up, forward;
-  viewBasis(cameraPos, right, up, forward);
-  v.imageTranslate = {glm::dot(b.center(), right), glm::dot(b.center(), up)};
-  v.imageScale = glm::vec2(b.size().y * 1.1f);
   return v;
 }
 }  // namespace

@@ -63,7 +63,7 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
   const Fapu& u = rig.fapu;
   Builder b{head, std::vector<std::map<int, float>>(head.skin.vertices.size())};
   auto P = [&](int g, int i) { return b.P(g, i); };
-  const float mw0 = u.MW * 1024.0f, es0 = u.ES * 1024.0f, irisd0 = u.IRISD * 1024.0f;
+  const float mw0 = u.MW * 1024.0f, es0 = u.ES * 1024.0f;
   const float mouthY = 0.5f * (P(2, 2).y + P(2, 3).y);
 
   // --- Rules: how each FAP moves what it moves.
@@ -179,7 +179,6 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
     const float t = std::clamp((y - neckBottom) / std::max(headY - neckBottom, 1e-4f), 0.0f, 1.0f);
     inf.extra.x = t * t * (3.0f - 2.0f * t);
   }
-  (void)irisd0;
   return rig;
 }
 

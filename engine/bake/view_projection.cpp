@@ -41,6 +41,16 @@ ViewProjection makeViewProjection(const View& view, int imageWidth, int imageHei
   return vp;
 }
 
+View viewCenteredOn(const glm::vec3& center, const glm::vec3& cameraPos, float imageHeight) {
+  View v;
+  v.cameraPos = cameraPos;
+  glm::vec3 right, up, forward;
+  viewBasis(cameraPos, right, up, forward);
+  v.imageTranslate = {glm::dot(center, right), glm::dot(center, up)};
+  v.imageScale = glm::vec2(imageHeight);
+  return v;
+}
+
 glm::mat4 ViewProjection::depthClipFromModel(const glm::vec3& center, float radius) const {
   // Clip x, y = 2 * (u, v) - 1 (Vulkan: y = -1 is the first row, v = 0 the image top);
   // z = 0 at the nearest point of the bounding sphere, 1 at the farthest.

@@ -30,6 +30,10 @@ struct ViewProjection {
 // Throws Error(InvalidInput) for a degenerate view (zero scale or camera direction).
 ViewProjection makeViewProjection(const View& view, int imageWidth, int imageHeight);
 
+// A view from `cameraPos` whose image is centred on `center` and `imageHeight`
+// model units high (synthetic and default views: tests, benchmarks).
+View viewCenteredOn(const glm::vec3& center, const glm::vec3& cameraPos, float imageHeight);
+
 // The O of V: right, up and forward for a camera at `cameraPos`
 // (up stays world +y unless the camera looks straight down or up).
 void viewBasis(const glm::vec3& cameraPos, glm::vec3& right, glm::vec3& up, glm::vec3& forward);

@@ -90,6 +90,13 @@ void rebuildHead(Session& s) {
   s.head = std::make_unique<AnimatedHead>(*s.ctx, assets, *s.rig, kColor, kDepth, 1);
 }
 
+// A new face map goes straight into the live head's GPU cache, or waits for its build.
+void replaceFaceMap(Session& s, Image8 map) {
+  s.faceMap = std::move(map);
+  if (s.head) s.head->setFaceMap(s.faceMap);
+  else s.headDirty = true;
+}
+
 void ensurePass(Session& s, VkCommandBuffer cmd) {
   if (s.inPass) return;
   if (s.backgroundCopied) beginPassLoad(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment());
@@ -208,9 +215,7 @@ int FS_FAE_LoadFace(const char* fileName) {
   return guarded([&] {
     if (!fileName) return fail("FS_FAE_LoadFace: no file name");
     Session& s = *session();
-    s.faceMap = loadImage8(fileName);
-    if (s.head) s.head->setFaceMap(s.faceMap);
-    else s.headDirty = true;
+    replaceFaceMap(s, loadImage8(fileName));
     return true;
   });
 }
@@ -243,9 +248,7 @@ int FS_FAE_SetTextureImage(const uint8_t* rgba, uint32_t width, uint32_t height)
     Session& s = *session();
     Image8 img{static_cast<int>(width), static_cast<int>(height)};
     std::memcpy(img.pixels.data(), rgba, img.byteSize());
-    s.faceMap = std::move(img);
-    if (s.head) s.head->setFaceMap(s.faceMap);
-    else s.headDirty = true;
+    replaceFaceMap(s, std::move(img));
     return true;
   });
 }

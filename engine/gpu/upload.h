@@ -28,9 +28,4 @@ GpuImage uploadTexture(Context& ctx, const ImageF& image, VkImageUsageFlags extr
 void recordImageUpload(VkCommandBuffer cmd, const Buffer& staging, const GpuImage& image, const ImageState& before,
                        const ImageState& after);
 
-template <typename T>
-std::span<const std::byte> asBytes(std::span<const T> values) {
-  return std::as_bytes(values);
-}
-
 }  // namespace facestyler::gpu

@@ -172,9 +172,7 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
                               return a.position.z < b.position.z;
                             })->position;
     const float opening = upper.y - lower.y;
-    const FdpId ids[] = {{3, 7}, {3, 11}, {3, 1}, {3, 3}, {3, 5}};
     auto id = [&](FdpId l) { return left ? l : mirrorFdp(l); };
-    (void)ids;
     set(id({3, 7}), outer, at.nearest(outer));
     set(id({3, 11}), inner, at.nearest(inner));
     set(id({3, 1}), upper, at.nearest(upper));

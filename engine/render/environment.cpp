@@ -51,15 +51,6 @@ void Environment::setImage(const Image8& image) {
 
 void Environment::load(const std::filesystem::path& path) { setImage(loadImage8(path)); }
 
-void Environment::clear() {
-  ctx_.device().waitIdle();
-  source_ = {};
-  cached_ = {};
-  fitted_ = {};
-  scratch_ = {};
-  drawSet_ = VK_NULL_HANDLE;
-}
-
 void Environment::setBlurRadius(float pixels) {
   blur_ = std::clamp(pixels, 0.0f, 200.0f);
 }

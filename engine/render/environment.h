@@ -26,7 +26,6 @@ public:
 
   void setImage(const Image8& image);   // uploads once (shrunk to 2048 at most)
   void load(const std::filesystem::path& path);  // throws Error naming the file
-  void clear();
   bool hasImage() const { return bool(source_); }
   // Blur radius in pixels of the output (0 = sharp).
   void setBlurRadius(float pixels);

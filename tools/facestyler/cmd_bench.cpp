@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "gpu/context.h"
+#include "head/generic_head.h"
 #include "reconstruct.h"
 
 #include <cstdio>
@@ -57,6 +58,8 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   for (const std::string& v : split(a.bakeSizes)) s.bakeSizes.push_back(uint32_t(std::stoul(v)));
   for (const std::string& v : split(a.bakeViews)) s.bakeViews.push_back(std::stoi(v));
 
+  const GenericHead generic = loadMakeHumanHead();
+  s.generic = &generic;
   gpu::Context ctx(contextOptions(global));
   const nlohmann::json env = bench::environmentInfo(ctx);
   std::printf("Face Styler bench on %s (%s), %s, Vulkan %s, LP_NUM_THREADS=%s, %u CPUs\n",
@@ -71,11 +74,11 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
     InitRequest init;
     init.front = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
     init.output = std::filesystem::path(a.output) / "demo" / "project" / "demo.fsp";
-    initProject(init);
+    initProject(generic, init);
     BakeRequest bake;
     bake.project = init.output;
     bake.output = s.head;
-    bakeProject(ctx, bake);
+    bakeProject(ctx, generic, bake);
   }
   s.bakeProjectFdp = s.head / "face.fdp";
 

@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "gpu/context.h"
+#include "head/generic_head.h"
 #include "reconstruct.h"
 
 #include <cstdio>
@@ -36,7 +37,7 @@ Command addInitCommand(CLI::App& app, const GlobalOptions&) {
   return {sub, [request, left, right] {
             if (!left->empty()) request->left = *left;
             if (!right->empty()) request->right = *right;
-            initProject(*request);
+            initProject(loadMakeHumanHead(), *request);
             return 0;
           }};
 }
@@ -55,7 +56,7 @@ Command addBakeCommand(CLI::App& app, const GlobalOptions& global) {
   return {sub, [&global, request, json, noPreview] {
             request->previews = !*noPreview;
             gpu::Context ctx(contextOptions(global));
-            const nlohmann::json summary = bakeProject(ctx, *request);
+            const nlohmann::json summary = bakeProject(ctx, loadMakeHumanHead(), *request);
             if (*json) {
               std::cout << summary.dump(2) << "\n";
             } else {

@@ -32,17 +32,17 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             InitRequest init;
             init.front = *photo;
             init.output = root / "project" / "demo.fsp";
-            initProject(init);
+            const GenericHead generic = loadMakeHumanHead();  // once, for every stage
+            initProject(generic, init);
             gpu::Context ctx(contextOptions(global));
             BakeRequest bake;
             bake.project = init.output;
             bake.output = root / "head";
-            const auto summary = bakeProject(ctx, bake);
+            const auto summary = bakeProject(ctx, generic, bake);
             std::printf("demo head: %s (face map, hair, iris, eyeball, previews) in %.0f ms on %s\n",
                         bake.output.string().c_str(), summary["timings_ms"]["total"].get<double>(),
                         ctx.device().info().properties.deviceName);
             // A few stills of it talking (the built-in stream: visemes, expressions, blinks).
-            const GenericHead generic = loadMakeHumanHead();
             const HeadBuild head = loadHeadBuild(generic, bake.output);
             TalkingHead scene(ctx, head.assets, buildAnimationRig(head.head), VK_FORMAT_R8G8B8A8_SRGB,
                               VK_FORMAT_D32_SFLOAT, 2);

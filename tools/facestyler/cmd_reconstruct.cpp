@@ -31,14 +31,13 @@ std::string relativeTo(const fs::path& file, const fs::path& dir) {
 
 }  // namespace
 
-void initProject(const InitRequest& request) {
+void initProject(const GenericHead& generic, const InitRequest& request) {
   const fs::path project = request.output;
   if (project.extension() != ".fsp") throwFileError(ErrorKind::InvalidInput, project.string(), "project file must end in .fsp");
   const fs::path dir = project.parent_path().empty() ? fs::path(".") : project.parent_path();
   std::error_code ec;
   fs::create_directories(dir, ec);
 
-  const GenericHead generic = loadMakeHumanHead();
   const Image8 front = loadImage8(request.front);
   const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string());
   AutoPlacement placed = placeFromLandmarks(generic, landmarks, front.width, front.height);
@@ -85,7 +84,7 @@ void initProject(const InitRequest& request) {
               landmarkToFdp().size());
 }
 
-nlohmann::json bakeProject(gpu::Context& ctx, const BakeRequest& request) {
+nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request) {
   ProgressBar bar;
   BuildOptions options;
   options.faceMapSize = request.faceMapSize;
@@ -98,7 +97,6 @@ nlohmann::json bakeProject(gpu::Context& ctx, const BakeRequest& request) {
     const auto [a, z] = it == span.end() ? std::pair{0.0, 1.0} : it->second;
     bar.update(stage, a + (z - a) * f);
   };
-  const GenericHead generic = loadMakeHumanHead();
   HeadBuild build = buildHead(ctx, generic, request.project, options);
   const auto writeStart = std::chrono::steady_clock::now();
   const std::vector<fs::path> files = writeHeadBuild(build, request.output);

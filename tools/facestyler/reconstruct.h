@@ -10,6 +10,10 @@ namespace facestyler::gpu {
 class Context;
 }
 
+namespace facestyler {
+struct GenericHead;
+}
+
 namespace facestyler::cli {
 
 struct InitRequest {
@@ -17,7 +21,7 @@ struct InitRequest {
   std::optional<std::filesystem::path> left, right;
   std::filesystem::path output;
 };
-void initProject(const InitRequest& request);
+void initProject(const GenericHead& generic, const InitRequest& request);
 
 struct BakeRequest {
   std::filesystem::path project;
@@ -26,6 +30,6 @@ struct BakeRequest {
   uint32_t hairMapSize = 1024;
   bool previews = true;
 };
-nlohmann::json bakeProject(gpu::Context& ctx, const BakeRequest& request);
+nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request);
 
 }  // namespace facestyler::cli

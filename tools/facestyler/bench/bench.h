@@ -11,6 +11,9 @@
 namespace facestyler::gpu {
 class Context;
 }
+namespace facestyler {
+struct GenericHead;
+}
 
 namespace facestyler::bench {
 
@@ -42,6 +45,7 @@ struct BakeCell {
 };
 
 struct Settings {
+  const GenericHead* generic = nullptr;  // loaded once by the command
   std::filesystem::path head;        // baked head directory
   std::filesystem::path fap;         // empty: the 952-frame bench stream
   std::filesystem::path environment; // background for full-scene cells

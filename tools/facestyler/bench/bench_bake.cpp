@@ -32,7 +32,7 @@ void writePhoto(const std::filesystem::path& path, unsigned seed) {
 std::vector<BakeCell> runBakeBench(gpu::Context& ctx, const Settings& s,
                                    const std::function<void(const BakeCell&)>& done) {
   namespace fs = std::filesystem;
-  const GenericHead generic = loadMakeHumanHead();
+  const GenericHead& generic = *s.generic;
   const FdpFile fdp = readFdpFile(s.bakeProjectFdp);
   const CalibratedHead calibrated = calibrate(generic, fdp.points);
   const Bounds b = boundsOf(calibrated.head.skin);
@@ -49,15 +49,10 @@ std::vector<BakeCell> runBakeBench(gpu::Context& ctx, const Settings& s,
     for (int views : s.bakeViews) {
       Project p;
       for (int i = 0; i < views; ++i) {
-        View v;
+        View v = viewCenteredOn(b.center(), cameras[i % 5], b.size().y * 1.3f);
         v.name = "view " + std::to_string(i);
-        v.cameraPos = cameras[i % 5];
         v.fdp = "bench.fdp";
         v.image = "view" + std::to_string(i % 5) + ".jpg";
-        glm::vec3 right, up, forward;
-        viewBasis(v.cameraPos, right, up, forward);
-        v.imageTranslate = {glm::dot(b.center(), right), glm::dot(b.center(), up)};
-        v.imageScale = glm::vec2(b.size().y * 1.3f);
         p.views.push_back(v);
       }
       const fs::path project = dir / ("bench_" + std::to_string(views) + ".fsp");

@@ -29,8 +29,7 @@ std::string FrameMode::name() const {
 
 std::vector<FrameCell> runFrameBench(gpu::Context& ctx, const Settings& s,
                                      const std::function<void(const FrameCell&)>& done) {
-  const GenericHead generic = loadMakeHumanHead();
-  const HeadBuild build = loadHeadBuild(generic, s.head);
+  const HeadBuild build = loadHeadBuild(*s.generic, s.head);
   const AnimationRig rig = buildAnimationRig(build.head);
   // The thesis measured with a 952-frame FAP file; by default a built-in talking stream of that length.
   const FapStream stream = s.fap.empty() ? syntheticTalkStream(952) : readFap(s.fap);
