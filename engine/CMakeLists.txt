@@ -63,6 +63,9 @@ target_sources(facestyler_engine PRIVATE
   bake/cylinder.cpp
   bake/view_projection.cpp
   bake/view_weights.cpp
+  bake/bake_geometry.cpp
+  bake/bake_pipelines.cpp
+  bake/push_pull.cpp
   bake/baker.cpp)
 target_sources(facestyler_engine PRIVATE
   hair/hair_mesh.cpp

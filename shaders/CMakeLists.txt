@@ -9,11 +9,11 @@ facestyler_embed_shaders(
     depth.vert
     depth.frag
     bake.vert
-    bake.frag
-    pushpull_first.comp
+    bake_accumulate.frag
+    bake_map.frag
+    bake_fill.frag
     pushpull_down.comp
     pushpull_up.comp
-    pushpull_final.comp
     animated.vert
     animated.frag
     fullscreen.vert

@@ -1,5 +1,9 @@
 #version 460
-// Push: average the covered texels of a 2x2 block (premultiplied by coverage).
+#extension GL_GOOGLE_include_directive : require
+#include "shader_abi.h"
+// Push: each coarse texel averages a block of fine ones weighted by their
+// confidence; its confidence is their sum, at most 1. Blocks of 4x4 keep the
+// pyramid short (each level is a dispatch and a barrier).
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D fine;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D coarse;
@@ -8,9 +12,9 @@ void main() {
   if (any(greaterThanEqual(p, imageSize(coarse)))) return;
   ivec2 fineSize = imageSize(fine);
   vec4 sum = vec4(0.0);
-  for (int y = 0; y < 2; ++y)
-    for (int x = 0; x < 2; ++x) {
-      ivec2 q = min(p * 2 + ivec2(x, y), fineSize - 1);
+  for (int y = 0; y < FS_PUSHPULL_FACTOR; ++y)
+    for (int x = 0; x < FS_PUSHPULL_FACTOR; ++x) {
+      ivec2 q = min(p * FS_PUSHPULL_FACTOR + ivec2(x, y), fineSize - 1);
       vec4 t = imageLoad(fine, q);
       sum += vec4(t.rgb * t.a, t.a);
     }

@@ -3,6 +3,7 @@
 // the bake must give back the reference's own cylinder map.
 #include "bake/baker.h"
 #include "bake/cylinder.h"
+#include "core/error.h"
 #include "gpu/sampler.h"
 #include "gpu/upload.h"
 #include "gpu_test.h"
@@ -50,67 +51,110 @@ View orthographicView(const std::string& name, glm::vec3 cameraPos, const Bounds
 
 }  // namespace
 
-class Bake : public GpuTest {};
+class Bake : public GpuTest {
+protected:
+  struct RoundTrip {
+    BakeResult result;
+    double psnr = 0.0, coverage = 0.0;
+  };
+
+  // Renders the reference head from `cameras` (orthographic, unlit), bakes
+  // those renders back, compares the map with the reference over the seen texels.
+  RoundTrip roundTrip(const std::vector<std::pair<std::string, glm::vec3>>& cameras, int photoSize,
+                      const std::string& tag) {
+    const GenericHead head = loadMakeHumanHead();
+    const CylinderProjection cylinder = CylinderProjection::fit(head.skin);
+    const TriangleMesh textured = withCylinderUvs(head.skin, cylinder);
+    const int mapSize = 1024;
+    const Image8 reference = referenceTexture(mapSize);
+
+    // Render the reference head: unlit, texture repeats across the seam.
+    MeshPipelineOptions options;
+    options.cullMode = VK_CULL_MODE_NONE;
+    MeshPipeline pipeline(ctx(), options);
+    const GpuMesh mesh(ctx(), textured);
+    const gpu::GpuImage texture = gpu::uploadTexture(ctx(), reference);
+    const gpu::Sampler repeat = gpu::createLinearSampler(ctx().vkDevice(), VK_SAMPLER_ADDRESS_MODE_REPEAT);
+    const VkDescriptorSet set = pipeline.textureSet(texture.view(), repeat.get());
+    const Bounds bounds = boundsOf(head.skin);
+
+    std::vector<gpu::GpuImage> photos;
+    std::vector<BakeView> bakeViews;
+    photos.reserve(cameras.size());
+    for (const auto& [name, position] : cameras) {
+      const View v = orthographicView(name, position, bounds);
+      const ViewProjection vp = makeViewProjection(v, photoSize, photoSize);
+      OffscreenTarget target(ctx(), photoSize, photoSize);
+      ctx().immediate([&](VkCommandBuffer cmd) {
+        target.begin(cmd, glm::vec4(0.0f));
+        pipeline.bind(cmd, set);
+        shader_abi::MeshPush push{};
+        const glm::mat4 flipY = glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1));  // target's viewport is y-up
+        push.mvp = flipY * vp.depthClipFromModel(bounds.center(), glm::length(bounds.size()));
+        push.lightDir = glm::vec4(0, 0, 1, 1.0f);  // ambient 1: unlit
+        push.tint = glm::vec4(1.0f);
+        pipeline.push(cmd, push);
+        mesh.draw(cmd);
+        target.end(cmd);
+      });
+      const Image8 photo = target.readColor(ctx());
+      if (cameras.size() <= 3) saveImage(test::artifactDir() / ("roundtrip_" + v.name + ".png"), photo);
+      photos.push_back(uploadBakePhoto(ctx(), photo));
+      bakeViews.push_back({vp, &photos.back()});
+    }
+
+    Baker baker(ctx());
+    BakeSettings settings;
+    settings.size = mapSize;
+    RoundTrip r;
+    r.result = baker.bake(head.skin, head.skin, cylinder, bakeViews, settings);
+    saveImage(test::artifactDir() / ("roundtrip_" + tag + "_baked.png"), r.result.map);
+    saveImage(test::artifactDir() / "roundtrip_reference.png", reference);
+
+    size_t seen = 0;
+    for (size_t i = 0; i < r.result.map.pixels.size(); i += 4) seen += r.result.map.pixels[i + 3] == 255;
+    r.coverage = double(seen) / double(mapSize * mapSize);
+    r.psnr = psnr(r.result.map, reference, &r.result.map);
+    std::printf("round trip (%s): PSNR %.2f dB over the %.1f%% of texels some view saw\n", tag.c_str(), r.psnr,
+                r.coverage * 100.0);
+    // Filled texels exist and hold colour (no holes).
+    for (size_t i = 0; i < r.result.map.pixels.size(); i += 4)
+      EXPECT_FALSE(r.result.map.pixels[i] == 0 && r.result.map.pixels[i + 1] == 0 && r.result.map.pixels[i + 2] == 0)
+          << "black texel at " << i / 4;
+    return r;
+  }
+};
 
 TEST_F(Bake, SyntheticRoundTripRecoversTheReferenceMap) {
+  const RoundTrip r = roundTrip({{"front", {0, 0, 1}}, {"left", {1, 0, 0}}, {"right", {-1, 0, 0}}}, 1024, "3 views");
+  EXPECT_GE(r.psnr, 30.0);
+  EXPECT_GT(r.coverage, 0.5);
+  EXPECT_EQ(r.result.accumulationPasses, 0u);  // three views: one pass, each triangle with the views that see it
+}
+
+// Eighteen views in a ring: every point faces nine of them, more than one
+// pass takes, so the map is accumulated over three passes and resolved.
+TEST_F(Bake, ManyViewsAccumulateOverSeveralPasses) {
+  std::vector<std::pair<std::string, glm::vec3>> cameras;
+  for (int i = 0; i < 18; ++i) {
+    const float a = float(i) * 20.0f * std::numbers::pi_v<float> / 180.0f;
+    cameras.push_back({"ring" + std::to_string(i), {std::sin(a), 0.0f, std::cos(a)}});
+  }
+  const RoundTrip r = roundTrip(cameras, 512, "18 views");
+  EXPECT_EQ(r.result.accumulationPasses, 3u);
+  EXPECT_GE(r.psnr, 30.0);
+  EXPECT_GT(r.coverage, 0.8);  // the ring sees all around the head
+}
+
+// The bake decodes the photographs itself: an sRGB-format image (which the
+// sampler would decode a second time) is refused, not silently darkened.
+TEST_F(Bake, RefusesPhotographsInAnotherFormat) {
   const GenericHead head = loadMakeHumanHead();
   const CylinderProjection cylinder = CylinderProjection::fit(head.skin);
-  const TriangleMesh textured = withCylinderUvs(head.skin, cylinder);
-  const int mapSize = 1024, photoSize = 1024;
-  const Image8 reference = referenceTexture(mapSize);
-
-  // Render the reference head: unlit, texture repeats across the seam.
-  MeshPipelineOptions options;
-  options.cullMode = VK_CULL_MODE_NONE;
-  MeshPipeline pipeline(ctx(), options);
-  const GpuMesh mesh(ctx(), textured);
-  const gpu::GpuImage texture = gpu::uploadTexture(ctx(), reference);
-  const gpu::Sampler repeat = gpu::createLinearSampler(ctx().vkDevice(), VK_SAMPLER_ADDRESS_MODE_REPEAT);
-  const VkDescriptorSet set = pipeline.textureSet(texture.view(), repeat.get());
-  const Bounds bounds = boundsOf(head.skin);
-
-  std::vector<View> views = {orthographicView("front", {0, 0, 1}, bounds), orthographicView("left", {1, 0, 0}, bounds),
-                             orthographicView("right", {-1, 0, 0}, bounds)};
-  std::vector<gpu::GpuImage> photos;
-  std::vector<BakeView> bakeViews;
-  for (const View& v : views) {
-    const ViewProjection vp = makeViewProjection(v, photoSize, photoSize);
-    OffscreenTarget target(ctx(), photoSize, photoSize);
-    ctx().immediate([&](VkCommandBuffer cmd) {
-      target.begin(cmd, glm::vec4(0.0f));
-      pipeline.bind(cmd, set);
-      shader_abi::MeshPush push{};
-      const glm::mat4 flipY = glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1));  // target's viewport is y-up
-      push.mvp = flipY * vp.depthClipFromModel(bounds.center(), glm::length(bounds.size()));
-      push.lightDir = glm::vec4(0, 0, 1, 1.0f);  // ambient 1: unlit
-      push.tint = glm::vec4(1.0f);
-      pipeline.push(cmd, push);
-      mesh.draw(cmd);
-      target.end(cmd);
-    });
-    const Image8 photo = target.readColor(ctx());
-    saveImage(test::artifactDir() / ("roundtrip_" + v.name + ".png"), photo);
-    photos.push_back(gpu::uploadTexture(ctx(), photo));
-    bakeViews.push_back({vp, nullptr});
-  }
-  for (size_t i = 0; i < photos.size(); ++i) bakeViews[i].photo = &photos[i];
-
+  const Image8 photo(64, 64);
+  const gpu::GpuImage srgb = gpu::uploadTexture(ctx(), photo);  // R8G8B8A8_SRGB
+  const View v = orthographicView("front", {0, 0, 1}, boundsOf(head.skin));
+  const std::vector<BakeView> views = {{makeViewProjection(v, 64, 64), &srgb}};
   Baker baker(ctx());
-  BakeSettings settings;
-  settings.size = mapSize;
-  const BakeResult result = baker.bake(head.skin, head.skin, cylinder, bakeViews, settings);
-  saveImage(test::artifactDir() / "roundtrip_baked.png", result.map);
-  saveImage(test::artifactDir() / "roundtrip_reference.png", reference);
-
-  size_t seen = 0;
-  for (size_t i = 0; i < result.map.pixels.size(); i += 4) seen += result.map.pixels[i + 3] == 255;
-  const double coverage = double(seen) / double(mapSize * mapSize);
-  const double db = psnr(result.map, reference, &result.map);
-  std::printf("round trip: PSNR %.2f dB over the %.1f%% of texels some view saw\n", db, coverage * 100.0);
-  EXPECT_GE(db, 30.0);
-  EXPECT_GT(coverage, 0.5);
-  // Filled texels exist and hold colour (no holes).
-  for (size_t i = 0; i < result.map.pixels.size(); i += 4)
-    ASSERT_FALSE(result.map.pixels[i] == 0 && result.map.pixels[i + 1] == 0 && result.map.pixels[i + 2] == 0)
-        << "black texel at " << i / 4;
+  EXPECT_THROW(baker.bake(head.skin, head.skin, cylinder, views, BakeSettings{}), Error);
 }

@@ -2,21 +2,25 @@
 // GPU, per-vertex per-view weights from it (view_weights.h), then the mesh
 // drawn unrolled onto its cylinder with every photograph projected and blended
 // by those weights, and the texels no view saw filled by push-pull.
-// Any number of views (8 per pass).
+//
+// One submission per map: a quarter-size pre-bake is filled by push-pull; the
+// full-size map is drawn once (outermost surface per texel from a depth
+// pre-pass), confident texels from the photographs alone, the others fading
+// into the filled pre-bake, uncovered texels from it; then read back.
+// Any number of views: up to 8 per pass, more go through a float accumulation.
 #pragma once
 
+#include "bake/bake_pipelines.h"
 #include "bake/cylinder.h"
+#include "bake/push_pull.h"
 #include "bake/view_projection.h"
 #include "bake/view_weights.h"
 #include "gpu/buffer.h"
-#include "gpu/descriptors.h"
 #include "gpu/gpu_image.h"
-#include "gpu/pipeline.h"
 #include "gpu/sampler.h"
 #include "image/image.h"
-#include "shader_abi.h"
 
-#include <array>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -29,12 +33,17 @@ namespace facestyler {
 
 struct BakeView {
   ViewProjection projection;
-  const gpu::GpuImage* photo = nullptr;  // sampled, in ShaderRead state
+  // Sampled, in ShaderRead state, format kBakePhotoFormat: the photograph's
+  // sRGB bytes as UNORM (uploadBakePhoto), decoded in the shader.
+  const gpu::GpuImage* photo = nullptr;
 };
+
+// Uploads a photograph for baking.
+gpu::GpuImage uploadBakePhoto(gpu::Context& ctx, const Image8& photo);
 
 struct BakeSettings {
   uint32_t size = 2048;          // map width and height
-  uint32_t depthMapSize = 1024;  // per-view visibility map
+  uint32_t depthMapSize = 512;   // per-view visibility map
   float edgeFalloff = 0.02f;     // uv width over which a photo fades out at its border
   float depthBias = 0.004f;      // visibility tolerance, in depth-map units
   float seenWeight = 0.07f;      // total raw weight for a texel to count as seen (~ a view within 75 degrees)
@@ -43,12 +52,16 @@ struct BakeSettings {
 struct BakeResult {
   Image8 map;  // sRGB colour; alpha 255 where some view saw the texel, 0 where filled
   VertexWeights weights;  // per vertex of the surface mesh
-  std::optional<double> gpuMs;  // depth maps + blend + fill + readback, from timestamps
+  std::optional<double> gpuMs;  // depth maps + pre-bake + map + readback, from timestamps
+  // 0: the map was drawn in one pass, each triangle with the views that see it;
+  // else the passes of 8 views it was accumulated in (some triangle had more).
+  uint32_t accumulationPasses = 0;
 };
 
 class Baker {
 public:
   explicit Baker(gpu::Context& ctx);
+  ~Baker();
 
   // Renders each view's depth map of `occluders` (clip from model: the
   // returned matrices) and reads them back.
@@ -61,15 +74,16 @@ public:
                   std::span<const BakeView> views, const BakeSettings& settings);
 
 private:
+  struct Targets;  // the images of one map size, kept for the next bake of that size
+  Targets& targetsFor(uint32_t size, bool accumulate);
+
   gpu::Context& ctx_;
   gpu::Sampler linear_;
-  gpu::Buffer srgbTable_;  // sRGB encoding table for the final pass
-  gpu::DescriptorSetLayout photoLayout_, twoImageLayout_, firstLayout_, upLayout_, finalLayout_;
-  gpu::PipelineLayout depthLayout_, bakeLayout_, twoImagePipelineLayout_, firstPipelineLayout_, upPipelineLayout_,
-      finalPipelineLayout_;
-  gpu::Pipeline depthPipeline_, bakePrepass_;
-  std::array<gpu::Pipeline, FS_BAKE_VIEWS_PER_PASS> firstPass_, laterPass_;  // by view count
-  gpu::Pipeline firstPipeline_, downPipeline_, upPipeline_, finalPipeline_;
+  gpu::PipelineLayout depthLayout_;
+  gpu::Pipeline depthPipeline_;
+  BakePipelines pipelines_;
+  PushPull pushPull_;
+  std::unique_ptr<Targets> targets_;
 };
 
 }  // namespace facestyler

@@ -104,7 +104,7 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   std::vector<BakeView> bakeViews;
   textures.reserve(photos.size());
   for (const Photo& p : photos) {
-    textures.push_back(gpu::uploadTexture(ctx, p.pixels));
+    textures.push_back(uploadBakePhoto(ctx, p.pixels));
     bakeViews.push_back({makeViewProjection(*p.view, p.pixels.width, p.pixels.height), &textures.back()});
   }
   Baker baker(ctx);

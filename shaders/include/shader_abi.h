@@ -21,8 +21,17 @@ struct MeshPush {
   vec4 tint;      // multiplied with the texture; a = texture weight (0 = untextured)
 };
 
-// Views blended in one bake pass (bake.vert / bake.frag); more views take more passes.
+// Views blended in one bake pass (bake.vert, bake_*.frag); more views take more passes.
 #define FS_BAKE_VIEWS_PER_PASS 8
+// Confidence from which a texel of the face map counts as seen (alpha 255).
+#define FS_BAKE_SEEN_CONFIDENCE 0.999
+// Push-pull: each pyramid level is this many times smaller than the one above.
+#define FS_PUSHPULL_FACTOR 4
+// Push constants of the bake's fragment shaders.
+struct BakePush {
+  float seenWeight;  // total raw view weight at which a texel is fully confident
+  float invMapSize;  // 1 / width of the target being drawn
+};
 
 // Animation (animated.vert). One rule per FAP: how its value moves a vertex.
 #define FS_RULE_OFF 0.0f
@@ -66,6 +75,7 @@ struct DepthPush {
 #ifdef __cplusplus
 static_assert(sizeof(MeshPush) == 96, "MeshPush must match the GLSL std430 layout");
 static_assert(sizeof(DepthPush) == 64, "DepthPush must match std430");
+static_assert(sizeof(BakePush) == 8, "BakePush must match std430");
 static_assert(sizeof(FapRule) == 32 && sizeof(RigUniforms) == 68 * 32 + 48, "RigUniforms must match std140");
 static_assert(sizeof(FrameUniforms) == 272, "FrameUniforms must match std140");
 static_assert(sizeof(VertexInfluences) == 80, "VertexInfluences must match std430");

@@ -44,7 +44,7 @@ int runBakeBench(const GlobalOptions& global, const BakeBenchArgs& a) {
   for (int i = 0; i < a.views; ++i) {
     const float angle = 2.0f * 3.14159265f * float(i) / float(std::max(a.views, 1)) * (a.views <= 3 ? 0.75f : 1.0f);
     const View v = viewCenteredOn(b.center(), {std::sin(angle), 0.0f, std::cos(angle)}, b.size().y * 1.2f);
-    photos.push_back(gpu::uploadTexture(ctx, noisePhoto(a.width, a.height, unsigned(i))));
+    photos.push_back(uploadBakePhoto(ctx, noisePhoto(a.width, a.height, unsigned(i))));
     views.push_back({makeViewProjection(v, a.width, a.height), &photos.back()});
   }
   Baker baker(ctx);

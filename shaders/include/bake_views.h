@@ -1,0 +1,42 @@
+// The projective blend shared by the bake's fragment shaders: every view of
+// the pass sampled at its interpolated texture coordinate and weighted by its
+// interpolated per-vertex weight (weights sum to one over all views).
+//
+// Photographs are sampled as raw sRGB bytes (UNORM) and decoded by squaring:
+// gamma 2 is within a few percent of sRGB's curve, and it makes the blend
+// linear-light while a single view's texel round-trips exactly (sqrt of its
+// square). Decoding in the sampler would cost lavapipe a table lookup per
+// fetched texel; this costs a multiply.
+#ifndef FACESTYLER_BAKE_VIEWS_H
+#define FACESTYLER_BAKE_VIEWS_H
+
+layout(set = 0, binding = 0) uniform sampler2D photos[FS_BAKE_VIEWS_PER_PASS];
+
+// Views in this pass, fixed when the pipeline is built: a software rasterizer
+// runs both sides of a branch, so unused views must not exist at all. Array
+// indices stay constant (variable ones need a feature lavapipe lacks).
+layout(constant_id = 0) const int kViewCount = 1;
+
+layout(location = 0) in vec4 inUv[4];      // views (0, 1), (2, 3), (4, 5), (6, 7)
+layout(location = 4) in vec4 inWeight[2];  // views 0-3, 4-7
+layout(location = 6) in float inCoverage;  // total raw weight of all views
+layout(push_constant) uniform Push { BakePush pc; };
+
+#define FS_UV(i) ((i % 2) == 0 ? inUv[i / 2].xy : inUv[i / 2].zw)
+#define FS_VIEW(i)                                          \
+  if (kViewCount > i) {                                     \
+    vec3 c = texture(photos[i], FS_UV(i)).rgb;              \
+    sum += c * c * inWeight[i / 4][i % 4];                  \
+  }
+
+// Linear-light colour blended from this pass's views.
+vec3 blendViews() {
+  vec3 sum = vec3(0.0);
+  FS_VIEW(0) FS_VIEW(1) FS_VIEW(2) FS_VIEW(3) FS_VIEW(4) FS_VIEW(5) FS_VIEW(6) FS_VIEW(7)
+  return sum;
+}
+
+// How sure the texel is, from the views' total weight: 1 = seen.
+float confidence() { return clamp(inCoverage / pc.seenWeight, 0.0, 1.0); }
+
+#endif
