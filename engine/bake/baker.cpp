@@ -42,10 +42,12 @@ constexpr gpu::ImageState kFilledRead{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE
                                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 
 // Colour and depth (cleared to the far plane) attachments, either optional.
-// The colour is cleared to 0, or left undefined where the draws write every texel.
+// The colour is cleared to 0, or left undefined where the draws write every
+// texel; the depth is kept only where it is read back.
 enum class Colour { Clear, Overwritten };
+enum class Depth { Discard, Keep };
 void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const gpu::GpuImage* color, const gpu::GpuImage* depth,
-                    Colour colour = Colour::Clear) {
+                    Colour colour = Colour::Clear, Depth keep = Depth::Discard) {
   VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   VkRenderingAttachmentInfo d{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -64,7 +66,7 @@ void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const gpu::GpuImage*
     d.imageView = depth->view();
     d.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     d.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    d.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    d.storeOp = keep == Depth::Keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     d.clearValue.depthStencil = {1.0f, 0};
     info.pDepthAttachment = &d;
   }
@@ -143,17 +145,7 @@ std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std:
     timer.reset(cmd);
     timer.write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
     gpu::imageBarrier(cmd, atlas.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined, gpu::state::DepthAttachment);
-    VkRenderingAttachmentInfo d{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    d.imageView = atlas.view();
-    d.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    d.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    d.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // read back
-    d.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, atlas.extent()};
-    info.layerCount = 1;
-    info.pDepthAttachment = &d;
-    vkCmdBeginRendering(cmd, &info);
+    beginRendering(cmd, atlas.extent(), nullptr, &atlas, Colour::Clear, Depth::Keep);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depthPipeline_.get());
     for (uint32_t i = 0; i < count; ++i) {
       const VkOffset2D at{int32_t((i % columns) * size), int32_t((i / columns) * size)};
