@@ -66,6 +66,21 @@ void expectNode(TextReader& r, std::string_view field, std::string_view type) {
   r.expectSymbol('{');
 }
 
+// `field Type { list [ numbers ] }`: the numbers and the line they start on.
+struct NumberNode {
+  std::vector<double> values;
+  int line = 0;
+};
+NumberNode readNumberNode(TextReader& r, std::string_view field, std::string_view type, std::string_view list) {
+  expectNode(r, field, type);
+  r.expectWord(list);
+  NumberNode node;
+  node.line = r.peek().line;
+  node.values = readNumberList(r);
+  r.expectSymbol('}');
+  return node;
+}
+
 }  // namespace
 
 VrmlHair parseHairVrml(std::string_view text, const std::string& fileName) {
@@ -86,23 +101,11 @@ VrmlHair parseHairVrml(std::string_view text, const std::string& fileName) {
   expectNode(r, "geometry", "IndexedFaceSet");
   r.expectWord("ccw");
   r.expectWord("FALSE");
-  expectNode(r, "coord", "Coordinate");
-  r.expectWord("point");
-  const int coordLine = r.peek().line;
-  const std::vector<double> coords = readNumberList(r);
-  r.expectSymbol('}');
+  const NumberNode coord = readNumberNode(r, "coord", "Coordinate", "point");
   r.expectWord("normalPerVertex");
   r.expectWord("TRUE");
-  expectNode(r, "normal", "Normal");
-  r.expectWord("vector");
-  const int normalLine = r.peek().line;
-  const std::vector<double> normals = readNumberList(r);
-  r.expectSymbol('}');
-  expectNode(r, "texCoord", "TextureCoordinate");
-  r.expectWord("point");
-  const int uvLine = r.peek().line;
-  const std::vector<double> uvs = readNumberList(r);
-  r.expectSymbol('}');
+  const NumberNode normal = readNumberNode(r, "normal", "Normal", "vector");
+  const NumberNode texCoord = readNumberNode(r, "texCoord", "TextureCoordinate", "point");
   r.expectWord("coordIndex");
   r.expectSymbol('[');
   std::vector<std::pair<long long, int>> indices;  // value, line
@@ -118,16 +121,19 @@ VrmlHair parseHairVrml(std::string_view text, const std::string& fileName) {
   r.expectSymbol('}');
   if (!r.atEnd()) r.fail("unexpected text after the Shape");
 
-  if (coords.size() % 3 != 0 || coords.empty()) r.failAt(coordLine, "Coordinate point needs x y z triples");
-  const size_t n = coords.size() / 3;
-  if (normals.size() != coords.size()) r.failAt(normalLine, "Normal vector needs one x y z per coordinate");
-  if (uvs.size() != n * 2) r.failAt(uvLine, "TextureCoordinate point needs one u v per coordinate");
+  const std::vector<double>& xyz = coord.values;
+  const std::vector<double>& nxyz = normal.values;
+  const std::vector<double>& uv = texCoord.values;
+  if (xyz.size() % 3 != 0 || xyz.empty()) r.failAt(coord.line, "Coordinate point needs x y z triples");
+  const size_t n = xyz.size() / 3;
+  if (nxyz.size() != xyz.size()) r.failAt(normal.line, "Normal vector needs one x y z per coordinate");
+  if (uv.size() != n * 2) r.failAt(texCoord.line, "TextureCoordinate point needs one u v per coordinate");
   hair.mesh.vertices.resize(n);
   for (size_t i = 0; i < n; ++i) {
     Vertex& v = hair.mesh.vertices[i];
-    v.position = {float(coords[3 * i]), float(coords[3 * i + 1]), float(coords[3 * i + 2])};
-    v.normal = {float(normals[3 * i]), float(normals[3 * i + 1]), float(normals[3 * i + 2])};
-    v.uv = {float(uvs[2 * i]), 1.0f - float(uvs[2 * i + 1])};
+    v.position = {float(xyz[3 * i]), float(xyz[3 * i + 1]), float(xyz[3 * i + 2])};
+    v.normal = {float(nxyz[3 * i]), float(nxyz[3 * i + 1]), float(nxyz[3 * i + 2])};
+    v.uv = {float(uv[2 * i]), 1.0f - float(uv[2 * i + 1])};
   }
   for (size_t k = 0; k < indices.size(); k += 4) {
     if (k + 3 >= indices.size() || indices[k + 3].first != -1)
