@@ -75,6 +75,10 @@ find_package(dlib REQUIRED)
 target_sources(facestyler_engine PRIVATE landmarks/face_landmarks.cpp landmarks/auto_place.cpp)
 target_link_libraries(facestyler_engine PRIVATE dlib::dlib)
 target_sources(facestyler_engine PRIVATE render/head_preview.cpp)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+target_sources(facestyler_engine PRIVATE segment/person_mask.cpp segment/person_colours.cpp)
+target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp)
 target_sources(facestyler_engine PRIVATE
   fap/fap_table.cpp

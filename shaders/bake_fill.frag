@@ -6,7 +6,7 @@
 // the bake's depth) take the filled pre-bake; with kResolve = 1 (more views
 // than one pass) every texel is resolved from the float accumulation.
 layout(set = 1, binding = 0) uniform sampler2D filled;  // pre-bake, holes filled: linear colour
-layout(set = 1, binding = 1) uniform sampler2D accum;   // (linear colour, confidence), map size
+layout(set = 1, binding = 1) uniform sampler2D accum;   // (linear colour x confidence, confidence), map size
 layout(constant_id = 0) const int kResolve = 0;
 layout(push_constant) uniform Push { BakePush pc; };
 layout(location = 0) out vec4 outMap;
@@ -17,5 +17,5 @@ void main() {
     return;
   }
   vec4 t = texelFetch(accum, ivec2(gl_FragCoord.xy), 0);
-  outMap = vec4(sqrt(mix(fill, t.rgb, t.a)), step(FS_BAKE_SEEN_CONFIDENCE, t.a));
+  outMap = vec4(sqrt(t.rgb + fill * (1.0 - t.a)), step(FS_BAKE_SEEN_CONFIDENCE, t.a));
 }

@@ -16,6 +16,7 @@ add_executable(facestyler_unit_tests
   test_project_files.cpp
   test_hair.cpp
   test_landmarks.cpp
+  test_segmentation.cpp
   test_fap.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 # The eight xface FAP files: from ../shared beside the checkout (CI lays it there),

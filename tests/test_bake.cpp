@@ -16,6 +16,7 @@
 #include "render/gpu_mesh.h"
 #include "render/mesh_pipeline.h"
 #include "render/offscreen_target.h"
+#include "segment/person_mask.h"
 
 #include <cmath>
 #include <numbers>
@@ -26,7 +27,9 @@ using facestyler::test::GpuTest;
 namespace {
 
 // Band-limited but busy: several sinusoids per channel, wavelengths 16-40 texels at 1024.
-Image8 referenceTexture(int size) {
+// With `greenFloor`, green never drops below 140: a texel that took a share of
+// a green-free background shows it, whatever the texture was there.
+Image8 referenceTexture(int size, bool greenFloor = false) {
   Image8 img(size, size);
   const float tau = 2.0f * std::numbers::pi_v<float>;
   for (int y = 0; y < size; ++y)
@@ -34,7 +37,8 @@ Image8 referenceTexture(int size) {
       const float u = float(x) / float(size), v = float(y) / float(size);
       uint8_t* p = img.at(x, y);
       p[0] = uint8_t(127.5f + 100.0f * std::sin(tau * (40.0f * u + 7.0f * v)));
-      p[1] = uint8_t(127.5f + 100.0f * std::sin(tau * (9.0f * u - 30.0f * v) + 1.0f));
+      p[1] = greenFloor ? uint8_t(190.0f + 50.0f * std::sin(tau * (9.0f * u - 30.0f * v) + 1.0f))
+                        : uint8_t(127.5f + 100.0f * std::sin(tau * (9.0f * u - 30.0f * v) + 1.0f));
       p[2] = uint8_t(127.5f + 60.0f * std::sin(tau * 25.0f * (u + v)) + 40.0f * std::cos(tau * 64.0f * u));
       p[3] = 255;
     }
@@ -49,24 +53,58 @@ View orthographicView(const std::string& name, glm::vec3 cameraPos, const Bounds
   return v;
 }
 
+// How the photographs are taken.
+struct Conditions {
+  float distance = 0.0f;    // perspective camera this far from the head (metres); 0 = orthographic
+  bool background = false;  // a textured magenta/red background behind the head (no green in it)
+  bool mask = false;        // the photographs come with person masks (their silhouettes)
+  float widen = 1.0f;       // the head baked onto is this much wider than the person photographed
+};
+
+// Background pattern: green-free, so a texel that took some of it loses green.
+void paintBackground(Image8& photo) {
+  for (int y = 0; y < photo.height; ++y)
+    for (int x = 0; x < photo.width; ++x) {
+      uint8_t* p = photo.at(x, y);
+      if (p[3] != 0) continue;
+      const bool check = ((x / 24) + (y / 24)) % 2 == 0;
+      p[0] = check ? 255 : 200;
+      p[1] = 0;
+      p[2] = check ? 255 : uint8_t(40 + (x * 7 + y * 3) % 60);
+      p[3] = 255;
+    }
+}
+
+// Seen texels below the green-floored texture's green: the background leaked
+// in (a quarter of the texel's colour, or more).
+double leakedFraction(const Image8& map) {
+  size_t seen = 0, leaked = 0;
+  for (size_t i = 0; i < map.pixels.size(); i += 4) {
+    if (map.pixels[i + 3] != 255) continue;
+    ++seen;
+    leaked += map.pixels[i + 1] < 120;
+  }
+  return seen ? double(leaked) / double(seen) : 0.0;
+}
+
 }  // namespace
 
 class Bake : public GpuTest {
 protected:
   struct RoundTrip {
     BakeResult result;
-    double psnr = 0.0, coverage = 0.0;
+    double psnr = 0.0, coverage = 0.0, leaked = 0.0;
   };
 
   // Renders the reference head from `cameras` (orthographic, unlit), bakes
   // those renders back, compares the map with the reference over the seen texels.
   RoundTrip roundTrip(const std::vector<std::pair<std::string, glm::vec3>>& cameras, int photoSize,
-                      const std::string& tag) {
+                      const std::string& tag, const Conditions& conditions = {}) {
     const GenericHead head = loadMakeHumanHead();
     const CylinderProjection cylinder = CylinderProjection::fit(head.skin);
     const TriangleMesh textured = withCylinderUvs(head.skin, cylinder);
     const int mapSize = 1024;
-    const Image8 reference = referenceTexture(mapSize);
+    const Image8 reference = referenceTexture(mapSize, conditions.background);
 
     // Render the reference head: unlit, texture repeats across the seam.
     MeshPipelineOptions options;
@@ -82,7 +120,12 @@ protected:
     std::vector<BakeView> bakeViews;
     photos.reserve(cameras.size());
     for (const auto& [name, position] : cameras) {
-      const View v = orthographicView(name, position, bounds);
+      View v = orthographicView(name, position, bounds);
+      if (conditions.distance > 0.0f) {
+        // The pinhole `distance` from the head's centre: D is measured from the image plane through the origin.
+        const float D = conditions.distance + glm::dot(bounds.center(), glm::normalize(position));
+        v.focalLength = D / v.imageScale.y;
+      }
       const ViewProjection vp = makeViewProjection(v, photoSize, photoSize);
       OffscreenTarget target(ctx(), photoSize, photoSize);
       ctx().immediate([&](VkCommandBuffer cmd) {
@@ -97,17 +140,32 @@ protected:
         mesh.draw(cmd);
         target.end(cmd);
       });
-      const Image8 photo = target.readColor(ctx());
-      if (cameras.size() <= 3) saveImage(test::artifactDir() / ("roundtrip_" + v.name + ".png"), photo);
+      Image8 photo = target.readColor(ctx());
+      Image8 silhouette = photo;  // what a segmentation would give: the head's pixels
+      for (size_t i = 0; i < silhouette.pixels.size(); i += 4) {
+        const uint8_t v8 = photo.pixels[i + 3] != 0 ? 255 : 0;
+        silhouette.pixels[i] = silhouette.pixels[i + 1] = silhouette.pixels[i + 2] = v8;
+        silhouette.pixels[i + 3] = 255;
+      }
+      // Photographs are opaque: the render's alpha is not a mask.
+      if (conditions.background) paintBackground(photo);
+      for (size_t i = 3; i < photo.pixels.size(); i += 4) photo.pixels[i] = 255;
+      if (conditions.mask) applyPersonMask(photo, silhouette);
+      if (cameras.size() <= 3) saveImage(test::artifactDir() / ("roundtrip_" + tag + "_" + v.name + ".png"), photo);
       photos.push_back(uploadBakePhoto(ctx(), photo));
-      bakeViews.push_back({vp, &photos.back()});
+      bakeViews.push_back({vp, &photos.back(), conditions.mask});
     }
 
     Baker baker(ctx());
     BakeSettings settings;
     settings.size = mapSize;
     RoundTrip r;
-    r.result = baker.bake(head.skin, head.skin, cylinder, bakeViews, settings);
+    TriangleMesh surface = head.skin;  // a generic head that differs from the person: wider, as a real one is
+    for (Vertex& vx : surface.vertices) {
+      const glm::vec3 c = bounds.center();
+      vx.position = c + (vx.position - c) * glm::vec3(conditions.widen, 1.0f, conditions.widen);
+    }
+    r.result = baker.bake(surface, surface, cylinder, bakeViews, settings);
     saveImage(test::artifactDir() / ("roundtrip_" + tag + "_baked.png"), r.result.map);
     saveImage(test::artifactDir() / "roundtrip_reference.png", reference);
 
@@ -115,8 +173,9 @@ protected:
     for (size_t i = 0; i < r.result.map.pixels.size(); i += 4) seen += r.result.map.pixels[i + 3] == 255;
     r.coverage = double(seen) / double(mapSize * mapSize);
     r.psnr = psnr(r.result.map, reference, &r.result.map);
-    std::printf("round trip (%s): PSNR %.2f dB over the %.1f%% of texels some view saw\n", tag.c_str(), r.psnr,
-                r.coverage * 100.0);
+    r.leaked = conditions.background ? leakedFraction(r.result.map) : 0.0;
+    std::printf("round trip (%s): PSNR %.2f dB over the %.1f%% of texels some view saw, %.3f%% of them background\n",
+                tag.c_str(), r.psnr, r.coverage * 100.0, r.leaked * 100.0);
     // Filled texels exist and hold colour (no holes).
     for (size_t i = 0; i < r.result.map.pixels.size(); i += 4)
       EXPECT_FALSE(r.result.map.pixels[i] == 0 && r.result.map.pixels[i + 1] == 0 && r.result.map.pixels[i + 2] == 0)
@@ -130,6 +189,32 @@ TEST_F(Bake, SyntheticRoundTripRecoversTheReferenceMap) {
   EXPECT_GE(r.psnr, 30.0);
   EXPECT_GT(r.coverage, 0.5);
   EXPECT_EQ(r.result.accumulationPasses, 0u);  // three views: one pass, each triangle with the views that see it
+}
+
+const std::vector<std::pair<std::string, glm::vec3>> kThreeViews = {
+    {"front", {0, 0, 1}}, {"left", {1, 0, 0}}, {"right", {-1, 0, 0}}};
+
+// A phone at arm's length: perspective photographs, baked with their focal length.
+TEST_F(Bake, PerspectivePhotographsAtHalfAMetreRoundTrip) {
+  Conditions c;
+  c.distance = 0.5f;
+  const RoundTrip r = roundTrip(kThreeViews, 1024, "perspective 0.5 m", c);
+  EXPECT_GE(r.psnr, 31.0);
+  EXPECT_GT(r.coverage, 0.45);
+}
+
+// Over a coloured, textured background: unmasked, the background reaches the
+// map at the silhouettes; with the person masks it does not.
+TEST_F(Bake, MasksKeepTheBackgroundOutOfTheMap) {
+  Conditions c;
+  c.background = true;
+  c.widen = 1.04f;
+  const RoundTrip unmasked = roundTrip(kThreeViews, 1024, "background, no mask", c);
+  c.mask = true;
+  const RoundTrip masked = roundTrip(kThreeViews, 1024, "background, masked", c);
+  EXPECT_GT(unmasked.leaked, 0.005) << "the test's leak measure must see an unmasked bake's background";
+  EXPECT_LE(masked.leaked, 0.005);
+  EXPECT_GT(masked.coverage, 0.4);
 }
 
 // Eighteen views in a ring: every point faces nine of them, more than one

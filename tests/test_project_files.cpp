@@ -31,6 +31,8 @@ Project sampleProject(int views) {
       v.imageTranslate = {0.0123456789f * float(i), -0.5f};
       v.imageScale = {0.3f, 0.31f};
       v.imageRotate = 2.5f * float(i);
+      if (i == 1) v.mask = "photos/p1_mask.png";
+      if (i == 3) v.focalLength = 1.75f;
     }
     p.views.push_back(v);
   }
@@ -142,4 +144,19 @@ TEST(FdpFile, MalformedLinesNameFileAndLine) {
   EXPECT_NE(formatError([] { parseFdpFile("9.3 0 1 2\n", "e.fdp"); }).find("header"), std::string::npos);
   EXPECT_NE(formatError([] { parseFdpFile("# only a comment\n", "f.fdp"); }).find("empty"), std::string::npos);
   formatError([] { parseFdpFile("FDP 1.0\n9.3 0 1e999 2\n", "g.fdp"); });
+}
+
+TEST(Fsp, MaskAndFocalLengthAreOptionalKeys) {
+  const std::string base = "FaceStyler 1.0\nView \"front\" = {\n fdp = \"a.fdp\"\n image = \"a.jpg\"\n";
+  const Project plain = parseFsp(base + "}\n", "plain.fsp");
+  EXPECT_FALSE(plain.views[0].mask);
+  EXPECT_FALSE(plain.views[0].focalLength);  // orthographic, as the thesis's projects
+  const Project both = parseFsp(base + " mask = \"a_mask.png\"\n focalLength = 2.5\n}\n", "both.fsp");
+  EXPECT_EQ(both.views[0].mask, "a_mask.png");
+  EXPECT_EQ(both.views[0].focalLength, 2.5f);
+  for (const char* bad : {"0", "-1.5"}) {
+    const std::string e = formatError([&] { parseFsp(base + " focalLength = " + bad + "\n}\n", "f.fsp"); });
+    EXPECT_NE(e.find("f.fsp:5:"), std::string::npos) << e;
+    EXPECT_NE(e.find("focalLength must be a positive"), std::string::npos) << e;
+  }
 }

@@ -96,3 +96,41 @@ TEST_F(Weights, FacingVisibilityAndBoundsDecideTheWeights) {
   const ViewProjection np = makeViewProjection(narrow, 512, 512);
   EXPECT_EQ(rawViewWeight(np, head.point({11, 4}), glm::vec3(0, 0, 1), 0.02f), 0.0f);
 }
+
+// A pinhole camera: points on one ray share a texture coordinate, the image
+// plane through the origin keeps the orthographic alignment, nearer points
+// are deeper, and the facing direction points at the pinhole.
+TEST(ViewProjection, PerspectiveCameraProjectsAlongRaysThroughThePinhole) {
+  View v = viewCenteredOn({0.0f, 1.5f, 0.0f}, {0.3f, 0.1f, 1.0f}, 0.3f);
+  v.imageRotate = 7.0f;
+  View persp = v;
+  persp.focalLength = 0.5f / 0.3f;  // the pinhole half a metre from the plane
+  const ViewProjection o = makeViewProjection(v, 640, 480), p = makeViewProjection(persp, 640, 480);
+  ASSERT_TRUE(p.perspective);
+  EXPECT_NEAR(p.cameraDistance, 0.5f, 1e-5f);
+  for (const glm::vec2 uv : {glm::vec2(0.5f), glm::vec2(0.1f, 0.8f), glm::vec2(0.9f, 0.05f)}) {
+    glm::vec3 origin, dir;
+    p.ray(uv, origin, dir);
+    EXPECT_LT(glm::length(origin - p.cameraCentre), 1e-6f);
+    for (float t : {0.3f, 0.5f, 0.7f})
+      EXPECT_LT(glm::length(p.textureCoordinate(origin + t * dir) - uv), 1e-4f) << t;
+    // On the plane through the origin both cameras agree.
+    const glm::vec3 onPlane(o.modelFromImage * glm::vec4(uv, 0.0f, 1.0f));
+    EXPECT_LT(glm::length(p.textureCoordinate(onPlane) - uv), 1e-4f);
+    EXPECT_GT(p.depth(origin + 0.3f * dir), p.depth(origin + 0.6f * dir));  // nearer the camera = larger
+  }
+  const glm::vec3 x(0.05f, 1.45f, 0.1f);
+  EXPECT_LT(glm::length(p.towardsCamera(x) - glm::normalize(p.cameraCentre - x)), 1e-6f);
+  EXPECT_LT(glm::length(o.towardsCamera(x) - o.forward), 1e-6f);
+  // Off the plane, perspective differs from orthographic: nearer points spread out.
+  const glm::vec3 nose = glm::vec3(o.modelFromImage * glm::vec4(0.7f, 0.5f, 0.0f, 1.0f)) + 0.1f * o.forward;
+  EXPECT_GT(p.textureCoordinate(nose).x, o.textureCoordinate(nose).x + 0.01f);
+  // The depth map's clip space holds the head; a camera inside it is refused.
+  const glm::vec4 clip = p.depthClipFromModel({0, 1.5f, 0}, 0.15f) * glm::vec4(0.0f, 1.5f, 0.0f, 1.0f);
+  EXPECT_GT(clip.z / clip.w, 0.0f);
+  EXPECT_LT(clip.z / clip.w, 1.0f);
+  EXPECT_THROW(p.depthClipFromModel({0, 1.5f, 0}, 0.6f), Error);
+  View bad = v;
+  bad.focalLength = -1.0f;
+  EXPECT_THROW(makeViewProjection(bad, 640, 480), Error);
+}

@@ -13,7 +13,8 @@ PACKAGES=(
   libgtest-dev libcli11-dev nlohmann-json3-dev libeigen3-dev
   libassimp-dev assimp-testmodels
   libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev
-  python-matplotlib-data
+  libopencv-dev
+  python-matplotlib-data python3-skimage
   xvfb xauth view3dscene
 )
 

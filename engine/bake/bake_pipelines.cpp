@@ -62,7 +62,7 @@ gpu::Pipeline BakePipelines::build(Kind kind, uint32_t views) const {
     case Kind::AccumulateLater:
       d.fragmentSpirv = shaders::bake_accumulate_frag;
       d.colorFormats = {kBakeAccumFormat};
-      d.fragmentConstants = {int32_t(views), kind == Kind::AccumulateFirst ? 1 : 0};
+      d.fragmentConstants = {int32_t(views)};
       // The first pass writes the outermost surface; later passes of 8 views add
       // to exactly that surface.
       if (kind == Kind::AccumulateLater) {

@@ -196,7 +196,9 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
   result.weights = computeVertexWeights(surface, projections, depthMaps, settings.edgeFalloff, settings.depthBias);
 
   // 2. The unrolled mesh: read once by the GPU, so straight from host memory.
-  const BakeGeometry geometry = buildBakeGeometry(surface, cylinder, projections, result.weights, settings.seenWeight);
+  BakeGeometry geometry = buildBakeGeometry(surface, cylinder, projections, result.weights, settings.seenWeight);
+  if (std::any_of(views.begin(), views.end(), [](const BakeView& v) { return v.masked; }))
+    for (BakeDraw& d : geometry.draws) d.fill = true;  // any texel may fall on the background
   const std::span<const std::byte> vertexBytes = std::as_bytes(std::span(geometry.vertices));
   const std::span<const std::byte> indexBytes = std::as_bytes(std::span(geometry.indices));
   gpu::Buffer vertexBuffer(ctx_.device(), std::max<size_t>(vertexBytes.size(), 1), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
@@ -284,7 +286,9 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
     accumulateInto(cmd, prebake, t.prebakeDepth);
     gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
                       gpu::state::ComputeReadWrite);
-    pushPull_.record(cmd, t.pyramid);
+    std::optional<glm::vec3> prior;
+    if (settings.fillColour) prior = *settings.fillColour * *settings.fillColour;  // gamma 2, as the blend
+    pushPull_.record(cmd, t.pyramid, prior);
     gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ComputeReadWrite, kFilledRead);
 
     // 5. The map: each view group drawn with its own photographs, or resolved

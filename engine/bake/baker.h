@@ -36,6 +36,10 @@ struct BakeView {
   // Sampled, in ShaderRead state, format kBakePhotoFormat: the photograph's
   // sRGB bytes as UNORM (uploadBakePhoto), decoded in the shader.
   const gpu::GpuImage* photo = nullptr;
+  // The photograph's alpha is a person mask (0 over the background, fading in
+  // at the silhouette): background pixels weigh nothing, and every texel that
+  // could meet one fades into the fill.
+  bool masked = false;
 };
 
 // Uploads a photograph for baking.
@@ -47,6 +51,9 @@ struct BakeSettings {
   float edgeFalloff = 0.02f;     // uv width over which a photo fades out at its border
   float depthBias = 0.004f;      // visibility tolerance, in depth-map units
   float seenWeight = 0.07f;      // total raw weight for a texel to count as seen (~ a view within 75 degrees)
+  // What no photograph saw fades into this colour (sRGB, 0-1: the person's
+  // skin or hair) instead of the average of what was seen.
+  std::optional<glm::vec3> fillColour;
 };
 
 struct BakeResult {

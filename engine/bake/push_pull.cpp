@@ -22,7 +22,7 @@ PushPull::PushPull(VkDevice device) {
   const VkDescriptorSetLayout push[] = {pushSet_.get()};
   const VkDescriptorSetLayout pull[] = {pullSet_.get()};
   pushLayout_ = gpu::createPipelineLayout(device, push, 0);
-  pullLayout_ = gpu::createPipelineLayout(device, pull, 0);
+  pullLayout_ = gpu::createPipelineLayout(device, pull, sizeof(shader_abi::PushPullPush), VK_SHADER_STAGE_COMPUTE_BIT);
   push_ = gpu::createComputePipeline(device, pushLayout_.get(), shaders::pushpull_down_comp);
   pull_ = gpu::createComputePipeline(device, pullLayout_.get(), shaders::pushpull_up_comp);
 }
@@ -53,7 +53,7 @@ PushPullPyramid PushPull::makePyramid(const gpu::Device& device, uint32_t size, 
   return p;
 }
 
-void PushPull::record(VkCommandBuffer cmd, const PushPullPyramid& p) const {
+void PushPull::record(VkCommandBuffer cmd, const PushPullPyramid& p, std::optional<glm::vec3> prior) const {
   for (size_t k = 1; k < p.levels.size(); ++k)
     gpu::imageBarrier(cmd, p.levels[k].get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined,
                       gpu::state::ComputeReadWrite);
@@ -65,7 +65,11 @@ void PushPull::record(VkCommandBuffer cmd, const PushPullPyramid& p) const {
   };
   const auto steps = uint32_t(p.push.size());
   for (uint32_t k = 0; k < steps; ++k) dispatch(push_.get(), pushLayout_.get(), p.push[k], p.levels[k + 1].desc().width);
-  for (uint32_t k = steps; k-- > 0;) dispatch(pull_.get(), pullLayout_.get(), p.pull[k], p.levels[k].desc().width);
+  for (uint32_t k = steps; k-- > 0;) {
+    const shader_abi::PushPullPush values{glm::vec4(prior.value_or(glm::vec3(0.0f)), prior && k + 1 == steps ? 1.0f : 0.0f)};
+    vkCmdPushConstants(cmd, pullLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(values), &values);
+    dispatch(pull_.get(), pullLayout_.get(), p.pull[k], p.levels[k].desc().width);
+  }
 }
 
 }  // namespace facestyler

@@ -9,6 +9,9 @@
 #include "gpu/pipeline.h"
 #include "gpu/sampler.h"
 
+#include <glm/glm.hpp>
+
+#include <optional>
 #include <vector>
 
 namespace facestyler {
@@ -26,8 +29,11 @@ public:
   // Level 0 is also a colour attachment, so a pre-bake can be drawn into it.
   PushPullPyramid makePyramid(const gpu::Device& device, uint32_t size, VkSampler linear) const;
 
-  // Records the fill. Level 0 must be in ComputeReadWrite (GENERAL); all levels stay there.
-  void record(VkCommandBuffer cmd, const PushPullPyramid& pyramid) const;
+  // Records the fill. Level 0 must be in ComputeReadWrite (GENERAL); all levels
+  // stay there. Levels hold premultiplied (colour x confidence, confidence).
+  // `prior` (linear colour), when given, stands for the coarsest level: what
+  // nothing saw fades into it.
+  void record(VkCommandBuffer cmd, const PushPullPyramid& pyramid, std::optional<glm::vec3> prior = {}) const;
 
 private:
   gpu::DescriptorSetLayout pushSet_, pullSet_;

@@ -15,7 +15,7 @@ float DepthMap::depthAt(glm::vec2 clip) const {
 }
 
 float rawViewWeight(const ViewProjection& view, const glm::vec3& p, const glm::vec3& n, float edgeFalloff) {
-  return shader_abi::viewWeight(glm::dot(n, view.forward), view.textureCoordinate(p), edgeFalloff);
+  return shader_abi::viewWeight(glm::dot(n, view.towardsCamera(p)), view.textureCoordinate(p), edgeFalloff);
 }
 
 VertexWeights computeVertexWeights(const TriangleMesh& mesh, std::span<const ViewProjection> views,
@@ -33,8 +33,8 @@ VertexWeights computeVertexWeights(const TriangleMesh& mesh, std::span<const Vie
       if (raw > 0.0f) {
         const glm::vec4 clip = depthMaps[i].clipFromModel * glm::vec4(p, 1.0f);
         // Hidden if the view's depth map holds a surface nearer than the vertex.
-        const float nearest = depthMaps[i].depthAt(glm::vec2(clip));
-        if (clip.z > nearest + depthBias) raw = 0.0f;
+        const float nearest = depthMaps[i].depthAt(glm::vec2(clip) / clip.w);
+        if (clip.z / clip.w > nearest + depthBias) raw = 0.0f;
       }
       w.weight[v * w.views + i] = raw;
       sum += raw;

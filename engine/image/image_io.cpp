@@ -45,6 +45,7 @@ std::unique_ptr<OIIO::ImageInput> openChecked(const std::filesystem::path& path,
   info.decodedBytes = std::uint64_t(spec.width) * std::uint64_t(spec.height) * std::uint64_t(spec.nchannels) *
                       std::uint64_t(std::max<size_t>(spec.format.size(), 1));
   info.floatingPoint = spec.format.is_floating_point();
+  info.focalLength35mm = std::max(0.0f, spec.get_float_attribute("Exif:FocalLengthIn35mmFilm", 0.0f));
   if (info.decodedBytes > limits.maxDecodedBytes)
     throwFileError(ErrorKind::Limit, name,
                    "image would decode to " + std::to_string(info.decodedBytes >> 20) + " MiB, more than " +

@@ -21,6 +21,7 @@ struct ImageInfo {
   int channels = 0;
   std::uint64_t decodedBytes = 0;  // as the file's own pixel type
   bool floatingPoint = false;
+  float focalLength35mm = 0.0f;  // EXIF FocalLengthIn35mmFilm, 0 if the file does not say
 };
 
 // Opens the header only. Throws Error(Io/Format/Limit) naming the file.

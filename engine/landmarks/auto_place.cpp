@@ -4,6 +4,11 @@
 #include "calibration/rbf.h"
 #include "core/error.h"
 
+#include <opencv2/calib3d.hpp>
+
+#include <algorithm>
+#include <cmath>
+
 namespace facestyler {
 
 const std::vector<LandmarkMapping>& landmarkToFdp() {
@@ -27,7 +32,59 @@ const std::vector<LandmarkMapping>& landmarkToFdp() {
   return table;
 }
 
-AutoPlacement placeFromLandmarks(const GenericHead& generic, const FaceLandmarks& lm, int width, int height) {
+namespace {
+
+struct RigidPose {
+  glm::mat3 R{1.0f};  // camera from model (OpenCV: x right, y down, z into the scene)
+  glm::vec3 t{0.0f};
+};
+
+RigidPose solvePose(const std::vector<glm::vec3>& model, const std::vector<glm::vec2>& image, double focalPx, int width,
+                    int height) {
+  // Solved for the points centred and scaled to unit size (the solvers'
+  // tolerances expect that): X_cam = R k (X - m) + t' gives t = t' / k - R m.
+  glm::dvec3 m(0.0);
+  for (const glm::vec3& p : model) m += glm::dvec3(p);
+  m /= double(model.size());
+  double spread = 0.0;
+  for (const glm::vec3& p : model) spread += glm::dot(glm::dvec3(p) - m, glm::dvec3(p) - m);
+  const double k = 1.0 / std::sqrt(std::max(spread / double(model.size()), 1e-12));
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> pixels;
+  for (size_t i = 0; i < model.size(); ++i) {
+    const glm::dvec3 q = (glm::dvec3(model[i]) - m) * k;
+    object.emplace_back(q.x, q.y, q.z);
+    pixels.emplace_back(image[i].x, image[i].y);
+  }
+  const cv::Matx33d K(focalPx, 0, 0.5 * width, 0, focalPx, 0.5 * height, 0, 0, 1);
+  cv::Mat rvec, tvec;
+  try {
+    bool solved = false;
+    try {
+      solved = cv::solvePnP(object, pixels, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_SQPNP);
+    } catch (const cv::Exception&) {  // SQPnP refuses nearly affine views (a long lens): EPnP takes them
+    }
+    if (!solved) solved = cv::solvePnP(object, pixels, K, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_EPNP);
+    if (!solved) throw Error(ErrorKind::InvalidInput, "no head pose explains the landmarks");
+    cv::solvePnPRefineLM(object, pixels, K, cv::noArray(), rvec, tvec);
+  } catch (const cv::Exception& e) {
+    throw Error(ErrorKind::InvalidInput, std::string("no head pose explains the landmarks: ") + e.what());
+  }
+  cv::Matx33d Rm;
+  cv::Rodrigues(rvec, Rm);
+  RigidPose pose;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) pose.R[c][r] = float(Rm(r, c));
+    pose.t[r] = float(tvec.at<double>(r));
+  }
+  pose.t = pose.t / float(k) - pose.R * glm::vec3(m);
+  return pose;
+}
+
+}  // namespace
+
+AutoPlacement placeFromLandmarks(const GenericHead& generic, const FaceLandmarks& lm, int width, int height,
+                                 std::optional<float> focalLength) {
   const auto& table = landmarkToFdp();
   std::vector<glm::vec2> image;  // pixels
   std::vector<glm::vec3> model;  // generic FDPs
@@ -37,39 +94,77 @@ AutoPlacement placeFromLandmarks(const GenericHead& generic, const FaceLandmarks
     image.push_back(p / float(m.landmarks.size()));
     model.push_back(generic.point(m.fdp));
   }
-  // Fit pixel = s * (x, -y) + t (uniform scale, no rotation) by least squares.
-  glm::dvec2 mi(0.0), mm(0.0);
-  for (size_t i = 0; i < image.size(); ++i) {
-    mi += glm::dvec2(image[i]);
-    mm += glm::dvec2(model[i].x, -model[i].y);
+  if (width <= 0 || height <= 0) throw Error(ErrorKind::InvalidInput, "landmarks: empty image");
+  if (focalLength && !(*focalLength > 0.0f)) throw Error(ErrorKind::InvalidInput, "focal length must be positive");
+  glm::vec2 lo = image.front(), hi = image.front();
+  for (const glm::vec2& p : image) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   }
-  mi /= double(image.size());
-  mm /= double(image.size());
-  double num = 0.0, den = 0.0;
-  for (size_t i = 0; i < image.size(); ++i) {
-    const glm::dvec2 a = glm::dvec2(model[i].x, -model[i].y) - mm, b = glm::dvec2(image[i]) - mi;
-    num += glm::dot(a, b);
-    den += glm::dot(a, a);
-  }
-  if (den <= 0.0 || num <= 0.0) throw Error(ErrorKind::InvalidInput, "landmarks are degenerate");
-  const double s = num / den;  // pixels per model unit
-  const glm::dvec2 t = mi - s * mm;
+  const float faceSize = glm::length(hi - lo);
+  if (!(faceSize > 4.0f)) throw Error(ErrorKind::InvalidInput, "landmarks are degenerate");
+
+  // Orthographic photographs are solved as seen through a long lens (weak perspective).
+  const double focalPx = double(focalLength.value_or(10.0f)) * double(height);
+  const RigidPose pose = solvePose(model, image, focalPx, width, height);
+  const glm::mat3 Rt = glm::transpose(pose.R);
+  const glm::vec3 camX = Rt * glm::vec3(1, 0, 0), camZ = Rt * glm::vec3(0, 0, 1);  // image right, viewing direction
+  const glm::vec3 centre = -(Rt * pose.t);  // the pinhole, in model space
 
   AutoPlacement out;
   View& v = out.front;
   v.name = "front";
-  v.cameraPos = {0.0f, 0.0f, 1.0f};
-  v.imageScale = glm::vec2(float(double(height) / s));  // model units per image height
-  v.imageTranslate = {float((0.5 * width - t.x) / s), float((t.y - 0.5 * height) / s)};
+  v.cameraPos = -camZ;
+  glm::vec3 right, up, forward;
+  viewBasis(v.cameraPos, right, up, forward);
+  const float theta = std::atan2(glm::dot(camX, up), glm::dot(camX, right));
+  v.imageRotate = glm::degrees(theta);
+  const float fHeights = float(focalPx / double(height));
+  if (focalLength) {
+    const float D = glm::dot(centre, forward);
+    v.focalLength = *focalLength;
+    v.imageScale = glm::vec2(D / fHeights);
+    v.imageTranslate = {glm::dot(centre, right), glm::dot(centre, up)};
+  } else {
+    // Scale at the face's depth; the face's centre stays where the fit put it.
+    glm::vec3 mean(0.0f);
+    for (const glm::vec3& p : model) mean += p;
+    mean /= float(model.size());
+    const glm::vec3 cam = pose.R * mean + pose.t;
+    const float s = cam.z / fHeights;
+    const glm::vec2 px = glm::vec2(float(focalPx) * cam.x / cam.z + 0.5f * float(width),
+                                   float(focalPx) * cam.y / cam.z + 0.5f * float(height));
+    const glm::vec2 c((px.x - 0.5f * float(width)) / float(height), (0.5f * float(height) - px.y) / float(height));
+    const glm::vec2 rotated(std::cos(theta) * c.x - std::sin(theta) * c.y, std::sin(theta) * c.x + std::cos(theta) * c.y);
+    v.imageScale = glm::vec2(s);
+    v.imageTranslate = glm::vec2(glm::dot(mean, right), glm::dot(mean, up)) - s * rotated;
+  }
   const ViewProjection vp = makeViewProjection(v, width, height);
+  const glm::vec3 cam = glm::normalize(v.cameraPos);
+  out.yawPitchRoll = {glm::degrees(std::atan2(cam.x, cam.z)), glm::degrees(std::asin(std::clamp(cam.y, -1.0f, 1.0f))),
+                      v.imageRotate};
+  double err = 0.0;
+  for (size_t i = 0; i < model.size(); ++i) {
+    const glm::vec2 px = vp.textureCoordinate(model[i]) * glm::vec2(float(width), float(height));
+    err += double(glm::dot(px - image[i], px - image[i]));
+  }
+  out.rmsPixels = float(std::sqrt(err / double(model.size())));
+  if (!(out.rmsPixels < 0.08f * faceSize))
+    throw Error(ErrorKind::InvalidInput, "no head pose explains the landmarks (rigid fit off by " +
+                                             std::to_string(int(out.rmsPixels)) + " pixels)");
+  if (std::abs(out.yawPitchRoll.x) > 55.0f || std::abs(out.yawPitchRoll.y) > 45.0f)
+    throw Error(ErrorKind::InvalidInput, "the head is turned too far for a front photograph (yaw " +
+                                             std::to_string(int(out.yawPitchRoll.x)) + ", pitch " +
+                                             std::to_string(int(out.yawPitchRoll.y)) +
+                                             " degrees); give a profile as --left or --right");
 
-  // Model-space targets: x, y back through the view, z from the generic head.
+  // Model-space targets: each landmark's FDP moved onto its ray, at the generic head's depth.
   std::vector<glm::vec3> controls, targets;
   for (size_t i = 0; i < table.size(); ++i) {
-    const glm::vec2 uv = image[i] / glm::vec2(float(width), float(height));
-    const glm::vec3 onPlane = glm::vec3(vp.modelFromImage * glm::vec4(uv, 0.0f, 1.0f));
+    glm::vec3 origin, dir;
+    vp.ray(image[i] / glm::vec2(float(width), float(height)), origin, dir);
     controls.push_back(model[i]);
-    targets.push_back(glm::vec3(onPlane.x, onPlane.y, model[i].z));
+    targets.push_back(origin + dir * glm::dot(model[i] - origin, dir));
   }
   // Everything else follows the face smoothly. Anchor the back of the head
   // (no landmark there) so the deformation stays local to the face.

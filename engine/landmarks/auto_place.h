@@ -21,11 +21,20 @@ struct LandmarkMapping {
 const std::vector<LandmarkMapping>& landmarkToFdp();
 
 struct AutoPlacement {
-  View front;               // cameraPos +z, image alignment fitted to the landmarks
+  View front;               // camera direction, roll and image alignment fitted to the landmarks
   FeaturePointSet points;   // all 84 face points (hair left empty)
+  glm::vec3 yawPitchRoll{0.0f};  // the head's pose in the photograph, degrees
+  float rmsPixels = 0.0f;        // landmark reprojection error of the rigid fit
 };
 
+// The head's pose and the camera from the landmarks: a rigid fit of the
+// generic head's FDPs to them (OpenCV solvePnP), for a pinhole camera of
+// `focalLength` image heights, or orthographic (then solved at a long focal
+// length and flattened). Each landmark's FDP is then moved onto its ray,
+// keeping the generic head's depth along it.
+// Throws Error(InvalidInput) when no pose explains the landmarks, or the head
+// is turned too far for a front view (profile).
 AutoPlacement placeFromLandmarks(const GenericHead& generic, const FaceLandmarks& landmarks, int imageWidth,
-                                 int imageHeight);
+                                 int imageHeight, std::optional<float> focalLength = {});
 
 }  // namespace facestyler

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string_view>
 
 namespace facestyler {
@@ -18,11 +19,14 @@ inline constexpr std::string_view kDlibPredictorPath = "/usr/share/dlib/shape_pr
 struct FaceLandmarks {
   std::array<glm::vec2, 68> points{};  // image pixels (x right, y down)
   glm::vec4 box{0.0f};                 // detected face: left, top, right, bottom
+  int face = 1, faces = 1;             // which face (numbered left to right from 1) of how many
 };
 
-// Throws Error(InvalidInput) naming `photoName` when no face or several faces are found,
-// Error(Io) when the predictor file is missing.
-FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoName,
+// Faces are numbered left to right from 1. With several faces, `face` picks
+// one; without it the largest is taken (`face`/`faces` in the result say which).
+// Throws Error(InvalidInput) naming `photoName` when no face is found or `face`
+// is out of range, Error(Io) when the predictor file is missing.
+FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoName, std::optional<int> face = {},
                                   const std::filesystem::path& predictor = kDlibPredictorPath);
 
 }  // namespace facestyler

@@ -11,6 +11,8 @@
 #include "iris/iris.h"
 #include "mesh/mesh_import.h"
 #include "render/head_preview.h"
+#include "segment/person_colours.h"
+#include "segment/person_mask.h"
 
 #include <chrono>
 #include <future>
@@ -66,14 +68,20 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
 
   struct Photo {
     const View* view;
-    Image8 pixels;
+    Image8 pixels;  // alpha: the person mask, when there is one
+    bool masked = false;
   };
   std::vector<Photo> photos;
   const uint32_t maxSide = std::min(options.maxPhotoSize, ctx.device().limits().maxImageDimension2D);
   for (const View& v : project.views) {
     if (!v.image) continue;
     Image8 img = loadImage8(resolveProjectPath(projectFile, *v.image));
-    photos.push_back({&v, boxDownsample(img, int(maxSide))});
+    bool masked = hasTransparency(img);  // a cut-out photograph carries its own mask
+    if (v.mask) {
+      applyPersonMask(img, loadPersonMask(resolveProjectPath(projectFile, *v.mask), img.width, img.height));
+      masked = true;
+    }
+    photos.push_back({&v, boxDownsample(img, int(maxSide)), masked});
     report(options, "load", double(photos.size()) / double(project.views.size()));
   }
   if (photos.empty()) throwFileError(ErrorKind::InvalidInput, projectFile.string(), "no view has an image to bake");
@@ -105,11 +113,18 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   textures.reserve(photos.size());
   for (const Photo& p : photos) {
     textures.push_back(uploadBakePhoto(ctx, p.pixels));
-    bakeViews.push_back({makeViewProjection(*p.view, p.pixels.width, p.pixels.height), &textures.back()});
+    bakeViews.push_back({makeViewProjection(*p.view, p.pixels.width, p.pixels.height), &textures.back(), p.masked});
   }
+  // The view that looks most directly at the face: the iris and the person's colours come from it.
+  size_t frontIndex = 0;
+  for (size_t i = 0; i < photos.size(); ++i)
+    if (glm::normalize(photos[i].view->cameraPos).z > glm::normalize(photos[frontIndex].view->cameraPos).z) frontIndex = i;
+  const Photo* front = &photos[frontIndex];
+  const PersonColours colours = samplePersonColours(front->pixels, bakeViews[frontIndex].projection, b.head);
   Baker baker(ctx);
   BakeSettings face;
   face.size = options.faceMapSize;
+  face.fillColour = colours.skin;
   BakeResult faceMap = baker.bake(b.head.skin, b.head.skin, b.cylinder, bakeViews, face);
   report(options, "bake", 0.6);
   TriangleMesh occluders = b.head.skin;
@@ -120,16 +135,13 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   }
   BakeSettings hairSettings;
   hairSettings.size = options.hairMapSize;
+  if (front->masked) hairSettings.fillColour = colours.hair;  // unmasked, "hair" pixels may be background
   BakeResult hairMap = baker.bake(*b.assets.hair, occluders, hairCyl, bakeViews, hairSettings);
   b.assets.faceMap = std::move(faceMap.map);
   b.assets.hairMap = std::move(hairMap.map);
   if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
   b.timings.gpuBakeMs = msSince(t);
 
-  // Iris from the view that looks most directly at the face.
-  const Photo* front = &photos.front();
-  for (const Photo& p : photos)
-    if (glm::normalize(p.view->cameraPos).z > glm::normalize(front->view->cameraPos).z) front = &p;
   const IrisResult iris = extractIris(front->pixels, makeViewProjection(*front->view, front->pixels.width, front->pixels.height),
                                       calibrated.points, 256);
   b.iris = iris.iris;

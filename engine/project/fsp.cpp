@@ -3,6 +3,7 @@
 #include "project/project.h"
 #include "project/text_reader.h"
 
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -65,6 +66,13 @@ Project parseFsp(std::string_view text, const std::string& fileName) {
       else if (key == "imageTranslate") view.imageTranslate = readVec2(r);
       else if (key == "imageScale") view.imageScale = readVec2(r);
       else if (key == "imageRotate") view.imageRotate = float(r.expectNumber());
+      else if (key == "mask") view.mask = r.expectString();
+      else if (key == "focalLength") {
+        const double f = r.expectNumber();
+        if (!(f > 0.0) || !std::isfinite(f))
+          r.failAt(keyLine, "view \"" + view.name + "\": focalLength must be a positive number of image heights");
+        view.focalLength = float(f);
+      }
       else r.failAt(keyLine, "unknown view key '" + key + "'");
     }
     if (glm::length(view.cameraPos) <= 0.0f) r.failAt(line, "view \"" + view.name + "\": cameraPos must not be zero");
@@ -94,6 +102,8 @@ std::string formatFsp(const Project& project) {
       s += "  imageTranslate = " + v2(v.imageTranslate) + "\n";
       s += "  imageScale = " + v2(v.imageScale) + "\n";
       s += "  imageRotate = " + num(v.imageRotate) + "\n";
+      if (v.mask) s += "  mask = \"" + *v.mask + "\"\n";
+      if (v.focalLength) s += "  focalLength = " + num(*v.focalLength) + "\n";
     } else if (v.imageTranslate != glm::vec2(0.0f) || v.imageScale != glm::vec2(1.0f) || v.imageRotate != 0.0f) {
       s += "  imageTranslate = " + v2(v.imageTranslate) + "\n";
       s += "  imageScale = " + v2(v.imageScale) + "\n";
@@ -107,7 +117,7 @@ std::string formatFsp(const Project& project) {
 void writeFsp(const std::filesystem::path& path, const Project& project) {
   for (const View& v : project.views)
     if (v.name.find('"') != std::string::npos || v.fdp.find('"') != std::string::npos ||
-        (v.image && v.image->find('"') != std::string::npos))
+        (v.image && v.image->find('"') != std::string::npos) || (v.mask && v.mask->find('"') != std::string::npos))
       throwFileError(ErrorKind::InvalidInput, path.string(), "names and paths must not contain '\"'");
   writeFileAtomically(path, formatFsp(project));
 }

@@ -24,6 +24,12 @@ struct View {
   glm::vec2 imageTranslate{0.0f};         // model units, in the image plane
   glm::vec2 imageScale{1.0f};             // model units per image height
   float imageRotate = 0.0f;               // degrees, anticlockwise
+  // Which pixels of the photograph are the person (grey image of the photo's
+  // size: 0 background, 255 person); none = every pixel may be used.
+  std::optional<std::string> mask;
+  // Perspective camera: focal length in image heights (focal length in pixels /
+  // image height); none = orthographic (the thesis's projection).
+  std::optional<float> focalLength;
   bool operator==(const View&) const = default;
 };
 

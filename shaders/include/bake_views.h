@@ -23,15 +23,20 @@ layout(location = 6) in float inCoverage;  // total raw weight of all views
 layout(push_constant) uniform Push { BakePush pc; };
 
 #define FS_UV(i) ((i % 2) == 0 ? inUv[i / 2].xy : inUv[i / 2].zw)
+// A photograph's alpha is the person mask (1 = person, fading to 0 at the
+// silhouette and over the background; 1 everywhere for unmasked photos).
 #define FS_VIEW(i)                                          \
   if (kViewCount > i) {                                     \
-    vec3 c = texture(photos[i], FS_UV(i)).rgb;              \
-    sum += c * c * inWeight[i / 4][i % 4];                  \
+    vec4 c = texture(photos[i], FS_UV(i));                  \
+    float w = inWeight[i / 4][i % 4] * c.a;                 \
+    sum += vec4(c.rgb * c.rgb * w, w);                      \
   }
 
-// Linear-light colour blended from this pass's views.
-vec3 blendViews() {
-  vec3 sum = vec3(0.0);
+// This pass's views blended: (linear-light colour x weight, weight). Without
+// masks the weight is the views' share of the texel (1 in one pass); masks
+// take the background's share away.
+vec4 blendViews() {
+  vec4 sum = vec4(0.0);
   FS_VIEW(0) FS_VIEW(1) FS_VIEW(2) FS_VIEW(3) FS_VIEW(4) FS_VIEW(5) FS_VIEW(6) FS_VIEW(7)
   return sum;
 }

@@ -27,6 +27,13 @@ struct MeshPush {
 #define FS_BAKE_SEEN_CONFIDENCE 0.999
 // Push-pull: each pyramid level is this many times smaller than the one above.
 #define FS_PUSHPULL_FACTOR 4
+// Push: a coarse texel is fully confident once this many of the 16 fine
+// texels below it are (fewer: it fades towards the coarser levels).
+#define FS_PUSHPULL_SATURATE 8.0
+// Push constants of the pull (pushpull_up.comp).
+struct PushPullPush {
+  vec4 prior;  // linear colour; w = 1 on the step from the coarsest level when a prior is given
+};
 // Push constants of the bake's fragment shaders.
 struct BakePush {
   float seenWeight;  // total raw view weight at which a texel is fully confident
@@ -75,6 +82,7 @@ struct DepthPush {
 #ifdef __cplusplus
 static_assert(sizeof(MeshPush) == 96, "MeshPush must match the GLSL std430 layout");
 static_assert(sizeof(DepthPush) == 64, "DepthPush must match std430");
+static_assert(sizeof(PushPullPush) == 16, "PushPullPush must match std430");
 static_assert(sizeof(BakePush) == 8, "BakePush must match std430");
 static_assert(sizeof(FapRule) == 32 && sizeof(RigUniforms) == 68 * 32 + 48, "RigUniforms must match std140");
 static_assert(sizeof(FrameUniforms) == 272, "FrameUniforms must match std140");

@@ -14,6 +14,8 @@ photo=/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg
 grep -q '^FaceStyler 1.0' "$T/p/demo.fsp" || fail "no FSP header"
 grep -q 'View "front"' "$T/p/demo.fsp" || fail "no front view"
 [ "$(grep -cE '^[0-9]+\.[0-9]+ ' "$T/p/demo.fdp")" -eq 185 ] || fail "FDP file should hold 84 + 101 points"
+grep -q 'mask = "demo_front_mask.png"' "$T/p/demo.fsp" || fail "the project does not reference the person mask"
+[ -s "$T/p/demo_front_mask.png" ] || fail "init did not write the person mask"
 
 "$tool" --validate bake "$T/p/demo.fsp" -o "$T/out" --size 512 --hair-size 256 --json > "$T/summary.json" \
   || fail "bake"
@@ -48,6 +50,28 @@ printf 'FaceStyler 1.0\nView "front" = {\n  fdp = "demo.fdp"\n  colour = 3\n}\n'
 err=$("$tool" bake "$T/p/bad.fsp" -o "$T/out2" 2>&1 >/dev/null) && fail "bad project accepted"
 grep -q 'bad.fsp:4: unknown view key' <<<"$err" || fail "unexpected error: $err"
 [ ! -e "$T/out2/face.png" ] || fail "output written for a bad project"
+
+# A mask of the wrong size, and a focal length <= 0, are one-line errors naming the file.
+sed 's/mask = "[^"]*"/mask = "..\/out\/iris.png"/' "$T/p/demo.fsp" > "$T/p/badmask.fsp"
+err=$("$tool" bake "$T/p/badmask.fsp" -o "$T/out3" 2>&1 >/dev/null) && fail "a mask of the wrong size was accepted"
+grep -q 'iris.png: mask is 256x256, its photograph 512x600' <<<"$err" || fail "unexpected error: $err"
+[ ! -e "$T/out3/face.png" ] || fail "output written for a bad mask"
+sed 's/^  imageRotate = \(.*\)$/  imageRotate = \1\n  focalLength = -2/' "$T/p/demo.fsp" > "$T/p/badfocal.fsp"
+err=$("$tool" bake "$T/p/badfocal.fsp" -o "$T/out3" 2>&1 >/dev/null) && fail "a negative focal length was accepted"
+grep -q 'badfocal.fsp:[0-9]*: view "front": focalLength must be a positive' <<<"$err" || fail "unexpected error: $err"
+
+# A group photo: the astronaut portrait also shows a badge the detector takes for a face;
+# the clear face is chosen and said, --face picks another, a face that is not there is an error.
+astronaut=/usr/lib/python3/dist-packages/skimage/data/astronaut.png
+if [ -e "$astronaut" ]; then
+  out=$("$tool" init "$astronaut" -o "$T/a/a.fsp") || fail "init of the astronaut portrait"
+  grep -q '2 faces found; using face 2' <<<"$out" || fail "the choice of face was not said: $out"
+  grep -q 'head turned' <<<"$out" || fail "the pose was not said: $out"
+  err=$("$tool" init "$astronaut" --face 3 -o "$T/a/b.fsp" 2>&1 >/dev/null) && fail "face 3 of 2 accepted"
+  grep -q 'face 3 asked for, but 2 faces were found' <<<"$err" || fail "unexpected error: $err"
+else
+  fail "$astronaut (Debian package python3-skimage) is not installed"
+fi
 
 # No face in the photograph.
 "$tool" init "$T/out/hair.png" -o "$T/q/none.fsp" 2> "$T/noface.err" && fail "init accepted a photo with no face"

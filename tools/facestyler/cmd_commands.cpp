@@ -34,7 +34,19 @@ Command addInitCommand(CLI::App& app, const GlobalOptions&) {
   sub->add_option("--left", *left, "Photograph of the person's left side");
   sub->add_option("--right", *right, "Photograph of the person's right side");
   sub->add_option("-o,--output", request->output, "Project file to write (.fsp)")->required();
-  return {sub, [request, left, right] {
+  auto face = std::make_shared<int>(0);
+  auto focal = std::make_shared<float>(0.0f);
+  auto noMask = std::make_shared<bool>(false);
+  sub->add_option("--face", *face, "In a group photo, which face (numbered left to right from 1; default: the largest)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--focal", *focal, "Focal length of the front camera, 35 mm equivalent, in mm (default: the photo's EXIF)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--orthographic", request->orthographic, "Treat the photographs as orthographic (ignore EXIF focal length)");
+  sub->add_flag("--no-mask", *noMask, "Do not segment the photographs (every pixel may reach the maps)");
+  return {sub, [request, left, right, face, focal, noMask] {
+            if (*face > 0) request->face = *face;
+            if (*focal > 0.0f) request->focal35mm = *focal;
+            request->segment = !*noMask;
             if (!left->empty()) request->left = *left;
             if (!right->empty()) request->right = *right;
             initProject(loadMakeHumanHead(), *request);

@@ -9,10 +9,13 @@
 #include "landmarks/auto_place.h"
 #include "pipeline/head_builder.h"
 #include "progress.h"
+#include "segment/person_mask.h"
 #include "reconstruct.h"
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -39,8 +42,26 @@ void initProject(const GenericHead& generic, const InitRequest& request) {
   fs::create_directories(dir, ec);
 
   const Image8 front = loadImage8(request.front);
-  const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string());
-  AutoPlacement placed = placeFromLandmarks(generic, landmarks, front.width, front.height);
+  const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string(), request.face);
+  if (landmarks.faces > 1)
+    std::printf("%s: %d faces found; using face %d (%s; numbered left to right, --face N picks another)\n",
+                request.front.string().c_str(), landmarks.faces, landmarks.face, request.face ? "asked for" : "the largest");
+  // The camera: a pinhole from the focal length (given, or the photo's EXIF), else orthographic.
+  std::optional<float> focal;
+  const float f35 = request.focal35mm.value_or(request.orthographic ? 0.0f : probeImage(request.front).focalLength35mm);
+  if (f35 > 0.0f) {
+    const float diagonal = std::hypot(float(front.width), float(front.height));
+    focal = f35 / 43.2666f * diagonal / float(front.height);  // 35 mm film: a 43.27 mm diagonal
+  }
+  AutoPlacement placed;
+  try {
+    placed = placeFromLandmarks(generic, landmarks, front.width, front.height, focal);
+  } catch (const Error& e) {
+    throwFileError(ErrorKind::InvalidInput, request.front.string(), e.what());
+  }
+  std::printf("%s: head turned %.0f, tilted %.0f, rolled %.0f degrees (landmarks fit to %.1f px); %s camera\n",
+              request.front.string().c_str(), placed.yawPitchRoll.x, placed.yawPitchRoll.y, placed.yawPitchRoll.z,
+              placed.rmsPixels, focal ? "perspective" : "orthographic");
   const CalibratedHead calibrated = calibrate(generic, placed.points);  // proves the points are usable
   const auto hair = fitHairHemisphere(calibrated.head);
 
@@ -54,12 +75,13 @@ void initProject(const GenericHead& generic, const InitRequest& request) {
   placed.front.image = relativeTo(request.front, dir);
   p.views.push_back(placed.front);
 
-  // Side views: same camera distance and height as the front; centred on the head.
+  // Side views: same camera distance and height as the front, upright; centred on the head.
   const glm::vec3 center = 0.5f * (calibrated.points.at({10, 1}) + calibrated.points.at({10, 2}));
   auto sideView = [&](const std::string& name, glm::vec3 cameraPos, const fs::path& image) {
     View v = placed.front;
     v.name = name;
     v.cameraPos = cameraPos;
+    v.imageRotate = 0.0f;
     v.image = relativeTo(image, dir);
     glm::vec3 right, up, forward;
     viewBasis(cameraPos, right, up, forward);
@@ -76,6 +98,30 @@ void initProject(const GenericHead& generic, const InitRequest& request) {
   if (right && !left) left = mirrored(*right, "left");
   if (left) p.views.push_back(sideView("left", {1, 0, 0}, *left));
   if (right) p.views.push_back(sideView("right", {-1, 0, 0}, *right));
+
+  // Person masks, one per view, beside the project.
+  if (request.segment) {
+    std::vector<glm::vec2> face(landmarks.points.begin(), landmarks.points.begin() + 27);  // jaw line and brows
+    for (View& v : p.views) {
+      const fs::path photoPath = v.name == "front" ? request.front : resolveProjectPath(project, *v.image);
+      const Image8 photo = v.name == "front" ? front : loadImage8(photoPath);
+      const auto t0 = std::chrono::steady_clock::now();
+      SegmentationSeeds seeds;
+      seeds.view = makeViewProjection(v, photo.width, photo.height);
+      seeds.head = &calibrated.head.skin;
+      if (v.name == "front") seeds.face = face;
+      try {
+        const Image8 mask = segmentPerson(photo, seeds, photoPath.string());
+        const fs::path maskPath = dir / (project.stem().string() + "_" + v.name + "_mask.png");
+        savePersonMask(maskPath, mask);
+        v.mask = maskPath.filename().string();
+        std::printf("%s: person mask %s (%.0f ms)\n", photoPath.string().c_str(), maskPath.string().c_str(),
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      } catch (const Error& e) {
+        std::fprintf(stderr, "warning: %s; view \"%s\" is used without a mask\n", e.what(), v.name.c_str());
+      }
+    }
+  }
 
   writeFdpFile(fdpPath, fdp);
   writeFsp(project, p);

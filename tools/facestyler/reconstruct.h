@@ -20,6 +20,10 @@ struct InitRequest {
   std::filesystem::path front;
   std::optional<std::filesystem::path> left, right;
   std::filesystem::path output;
+  std::optional<int> face;              // which face of a group photo (1 = leftmost); default the largest
+  std::optional<float> focal35mm;       // the front camera's focal length, 35 mm equivalent (default: EXIF)
+  bool orthographic = false;            // ignore EXIF: orthographic views (the thesis's)
+  bool segment = true;                  // write a person mask per view
 };
 void initProject(const GenericHead& generic, const InitRequest& request);
 

@@ -1,0 +1,115 @@
+// Person masks: GrabCut on the real Grace Hopper portrait (flag and sky behind
+// her), seeded by the placed head; mask files checked against their photograph.
+#include "calibration/calibrate.h"
+#include "core/error.h"
+#include "image/image_io.h"
+#include "landmarks/auto_place.h"
+#include "segment/person_colours.h"
+#include "segment/person_mask.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+
+using namespace facestyler;
+
+namespace {
+const char* kPhoto = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+
+struct Placed {
+  Image8 photo;
+  FaceLandmarks landmarks;
+  AutoPlacement placement;
+  CalibratedHead head;
+};
+const Placed& placed() {
+  static const Placed p = [] {
+    Placed r;
+    r.photo = loadImage8(kPhoto);
+    r.landmarks = detectFaceLandmarks(r.photo, kPhoto);
+    const GenericHead generic = loadMakeHumanHead();
+    r.placement = placeFromLandmarks(generic, r.landmarks, r.photo.width, r.photo.height);
+    r.head = calibrate(generic, r.placement.points);
+    return r;
+  }();
+  return p;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an error";
+  return {};
+}
+
+std::filesystem::path tmp(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "facestyler_segmentation_test";
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+}  // namespace
+
+TEST(Segmentation, FindsThePersonInFrontOfTheFlagAndTheSky) {
+  const Placed& p = placed();
+  SegmentationSeeds seeds;
+  seeds.view = makeViewProjection(p.placement.front, p.photo.width, p.photo.height);
+  seeds.head = &p.head.head.skin;
+  const std::vector<glm::vec2> face(p.landmarks.points.begin(), p.landmarks.points.begin() + 27);
+  seeds.face = face;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Image8 mask = segmentPerson(p.photo, seeds, kPhoto);
+  std::printf("segmentation of %dx%d: %.0f ms\n", p.photo.width, p.photo.height,
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  ASSERT_EQ(mask.width, p.photo.width);
+  ASSERT_EQ(mask.height, p.photo.height);
+  // Every landmark of the face is the person.
+  for (const glm::vec2& l : p.landmarks.points) EXPECT_TRUE(isPerson(mask.at(int(l.x), int(l.y)))) << l.x << "," << l.y;
+  // The flag (left), the sky (top right) and the corners are background.
+  auto fraction = [&](int x0, int y0, int x1, int y1) {
+    size_t on = 0, n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x, ++n) on += isPerson(mask.at(x, y));
+    return double(on) / double(n);
+  };
+  EXPECT_LT(fraction(0, 0, 100, 300), 0.02);     // the flag
+  EXPECT_LT(fraction(400, 0, 512, 250), 0.02);   // the sky
+  EXPECT_GT(fraction(200, 150, 320, 300), 0.98); // the face
+  // The cap above the forehead is part of the head's outline (hair or hat).
+  EXPECT_GT(fraction(220, 40, 300, 80), 0.9);
+
+  // In the bake's photograph: alpha 0 outside, 255 well inside, a band between.
+  Image8 photo = p.photo;
+  applyPersonMask(photo, mask, 0.02f);
+  EXPECT_EQ(photo.at(5, 5)[3], 0);
+  EXPECT_EQ(photo.at(260, 220)[3], 255);
+  EXPECT_TRUE(hasTransparency(photo));
+  EXPECT_FALSE(hasTransparency(p.photo));
+  // The person's colours: skin from the cheeks, not the background's blue.
+  const PersonColours colours = samplePersonColours(photo, seeds.view, p.head.head);
+  ASSERT_TRUE(colours.skin);
+  EXPECT_GT(colours.skin->r, colours.skin->b + 0.1f);
+  ASSERT_TRUE(colours.hair);
+}
+
+TEST(Segmentation, MaskFilesAreCheckedAgainstTheirPhotograph) {
+  Image8 mask(64, 48, 0);
+  for (size_t i = 3; i < mask.pixels.size(); i += 4) mask.pixels[i] = 255;
+  const auto empty = tmp("empty_mask.png");
+  savePersonMask(empty, mask);
+  EXPECT_NE(errorOf([&] { loadPersonMask(empty, 64, 48); }).find("empty_mask.png: mask is empty"), std::string::npos);
+  for (size_t i = 0; i < mask.pixels.size(); i += 4) mask.pixels[i] = mask.pixels[i + 1] = mask.pixels[i + 2] = 255;
+  const auto full = tmp("full_mask.png");
+  savePersonMask(full, mask);
+  EXPECT_NE(errorOf([&] { loadPersonMask(full, 64, 48); }).find("full_mask.png: mask is all foreground"),
+            std::string::npos);
+  mask.at(0, 0)[0] = 0;
+  savePersonMask(full, mask);
+  EXPECT_NO_THROW(loadPersonMask(full, 64, 48));
+  const std::string size = errorOf([&] { loadPersonMask(full, 640, 480); });
+  EXPECT_NE(size.find("full_mask.png: mask is 64x48, its photograph 640x480"), std::string::npos) << size;
+  EXPECT_NE(errorOf([&] { loadPersonMask(tmp("missing.png"), 64, 48); }).find("missing.png"), std::string::npos);
+}
