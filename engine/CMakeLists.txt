@@ -46,6 +46,7 @@ target_sources(facestyler_engine PRIVATE
   head/makehuman.cpp
   head/head_regions.cpp
   head/eye_texture.cpp
+  head/mouth.cpp
   head/head_semantics.cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(facestyler_engine PRIVATE assimp::assimp)

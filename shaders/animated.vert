@@ -42,13 +42,13 @@ void main() {
   vec3 p = inPosition;
   vec3 n = inNormal;
   float headWeight = 1.0;
-  if (pc.part.x == FS_PART_SKIN) {
-    VertexInfluences inf = influences[gl_VertexIndex];
+  if (pc.part.x == FS_PART_SKIN || pc.part.x == FS_PART_MOUTH) {
+    VertexInfluences inf = influences[pc.part.y + uint(gl_VertexIndex)];
     vec3 moved = vec3(0.0);
     for (int k = 0; k < 8; ++k) {
       uint f = inf.fap[k / 4][k % 4];
       float w = inf.weight[k / 4][k % 4];
-      if (f == 0u) break;  // influences are sorted by weight: the rest are empty
+      if (f == 0u) break;  // influences are packed from the first: the rest are empty
       FapRule r = rig.rules[f - 1u];
       float amount = fapValue(f) * w * r.pivot.w;
       if (r.direction.w == FS_RULE_TRANSLATE) {

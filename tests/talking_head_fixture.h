@@ -6,6 +6,7 @@
 #include "bake/cylinder.h"
 #include "gpu_test.h"
 #include "hair/hair_mesh.h"
+#include "head/mouth.h"
 #include "render/offscreen_target.h"
 #include "render/talking_head.h"
 
@@ -38,6 +39,8 @@ inline HeadAssets proceduralAssets(const GenericHead& head) {
   a.leftEye = head.leftEye;
   a.rightEye = head.rightEye;
   a.eyeTexture = head.eyeTexture;
+  a.mouth = buildMouthInterior(head).mesh;
+  a.mouthMap = mouthTexture();
   return a;
 }
 

@@ -3,6 +3,8 @@
 #include "fap/fap_file.h"
 #include "fap/fapu.h"
 #include "fap/high_level.h"
+#include "head/mouth.h"
+#include "mesh/mesh_ops.h"
 #include "project/text_reader.h"
 
 #include <gtest/gtest.h>
@@ -238,4 +240,107 @@ TEST(FapClock, PlaysAtTheStreamRateWithSpeedPauseStepAndLoop) {
   c.advance(100.0);
   EXPECT_EQ(c.frame(), 99u);  // without looping it stays on the last frame
   EXPECT_TRUE(c.finished());
+}
+
+// The mouth interior: teeth, cavity and tongue inside the lips; the jaw takes
+// the lower teeth and the tongue down, not the upper teeth; the tongue FAPs
+// move the tongue only.
+TEST(AnimationRig, MouthInteriorFollowsJawAndTongue) {
+  const GenericHead& head = generic();
+  const MouthInterior mouth = buildMouthInterior(head);
+  const AnimationRig rig = buildAnimationRig(head);
+  ASSERT_EQ(rig.mouthInfluences.size(), mouth.mesh.vertices.size());
+  ASSERT_EQ(mouth.part.size(), mouth.mesh.vertices.size());
+  size_t counts[4] = {};
+  const glm::vec3 l = head.point({8, 3}), r = head.point({8, 4});
+  const float lipZ = std::max(head.point({8, 1}).z, head.point({8, 2}).z);
+  for (size_t v = 0; v < mouth.mesh.vertices.size(); ++v) {
+    ++counts[size_t(mouth.part[v])];
+    const glm::vec3& p = mouth.mesh.vertices[v].position;
+    // Inside the mouth: behind the lips, within a little of the corners, near the lip line.
+    EXPECT_LT(p.z, lipZ) << v;
+    EXPECT_LT(std::abs(p.x), 1.3f * std::abs(l.x - r.x)) << v;
+    EXPECT_LT(std::abs(p.y - l.y), 0.04f) << v;
+  }
+  for (size_t k = 0; k < 4; ++k) EXPECT_GT(counts[k], 20u) << k;
+  auto centroid = [&](const std::vector<glm::vec3>& p, MouthPart part) {
+    glm::vec3 c(0.0f);
+    size_t n = 0;
+    for (size_t v = 0; v < p.size(); ++v)
+      if (mouth.part[v] == part) c += p[v], ++n;
+    return c / float(n);
+  };
+  std::vector<glm::vec3> rest;
+  for (const Vertex& vx : mouth.mesh.vertices) rest.push_back(vx.position);
+  FapValues v{};
+  v[2] = 1024;  // open_jaw
+  const std::vector<glm::vec3> open = deformMouth(mouth, rig, v);
+  const std::vector<glm::vec3> skin = deformSkin(head, rig, v);
+  const size_t chin = size_t(head.fdpVertex[fdpIndex({2, 1})]);
+  const float chinDrop = head.skin.vertices[chin].position.y - skin[chin].y;
+  EXPECT_GT(chinDrop, 0.01f);
+  EXPECT_NEAR(centroid(rest, MouthPart::LowerTeeth).y - centroid(open, MouthPart::LowerTeeth).y, chinDrop,
+              0.5f * chinDrop);  // the lower teeth ride on the jaw
+  EXPECT_GT(centroid(rest, MouthPart::Tongue).y - centroid(open, MouthPart::Tongue).y, 0.3f * chinDrop);
+  EXPECT_LT(glm::length(centroid(rest, MouthPart::UpperTeeth) - centroid(open, MouthPart::UpperTeeth)), 1e-6f);
+  // Raising the tongue tip lifts the front of the tongue more than its root, and nothing else.
+  v = {};
+  v[43] = 400;  // raise_tongue_tip
+  const std::vector<glm::vec3> raised = deformMouth(mouth, rig, v);
+  float tipLift = 0.0f, rootLift = 1.0f;
+  for (size_t i = 0; i < raised.size(); ++i) {
+    const float lift = raised[i].y - rest[i].y;
+    if (mouth.part[i] != MouthPart::Tongue) {
+      EXPECT_LT(std::abs(lift), 1e-7f) << i;
+    } else if (mouth.tongueTip[i] > 0.9f) {
+      tipLift = std::max(tipLift, lift);
+    } else if (mouth.tongueTip[i] < 0.05f) {
+      rootLift = std::min(rootLift, lift);
+    }
+  }
+  EXPECT_GT(tipLift, 0.5f * 400.0f * rig.fapu.MNS);
+  EXPECT_LT(rootLift, 0.1f * tipLift);
+  // Head yaw turns the mouth with the head.
+  v = {};
+  v[48] = 20000;
+  const std::vector<glm::vec3> turned = deformMouth(mouth, rig, v);
+  EXPECT_GT(centroid(turned, MouthPart::UpperTeeth).x, centroid(rest, MouthPart::UpperTeeth).x + 0.005f);
+}
+
+// The base mesh's lips are a slit whose two sides coincide (and a closed bag
+// behind them); the generic head keeps the sides apart and drops the bag, so
+// the mouth is one opening from corner to corner, and opening the jaw
+// stretches no skin across it.
+TEST(GenericHeadMouth, LipsOpenFromCornerToCorner) {
+  const GenericHead& head = generic();
+  const glm::vec3 l = head.point({8, 3}), r = head.point({8, 4});
+  const float lineY = 0.5f * (head.point({2, 2}).y + head.point({2, 3}).y);
+  size_t mouthLoops = 0;
+  for (const auto& loop : boundaryLoops(head.skin)) {
+    Bounds b;
+    for (uint32_t v : loop) b.add(head.skin.vertices[v].position);
+    if (std::abs(b.center().y - lineY) < 0.005f && b.size().x > 0.9f * std::abs(l.x - r.x)) ++mouthLoops;
+  }
+  EXPECT_EQ(mouthLoops, 1u);
+  const AnimationRig rig = buildAnimationRig(head);
+  FapValues v{};
+  v[2] = 1024;  // open_jaw
+  const std::vector<glm::vec3> open = deformSkin(head, rig, v);
+  float worst = 0.0f;
+  for (size_t t = 0; t < head.skin.indices.size(); t += 3) {
+    glm::vec3 m(0.0f);
+    for (size_t c = 0; c < 3; ++c) m += head.skin.vertices[head.skin.indices[t + c]].position / 3.0f;
+    if (std::abs(m.x) > std::abs(l.x - r.x) || std::abs(m.y - lineY) > 0.01f) continue;
+    for (size_t c = 0; c < 3; ++c) {
+      const uint32_t a = head.skin.indices[t + c], b = head.skin.indices[t + (c + 1) % 3];
+      const float rest = glm::length(head.skin.vertices[a].position - head.skin.vertices[b].position);
+      worst = std::max(worst, glm::length(open[a] - open[b]) - rest);
+    }
+  }
+  const size_t chin = size_t(head.fdpVertex[fdpIndex({2, 1})]);
+  const float drop = head.skin.vertices[chin].position.y - open[chin].y;
+  EXPECT_GT(drop, 0.01f);
+  // Skin across a sealed mouth stretches by the whole opening (more than the chin drops); the
+  // open mouth only stretches the lips towards their corners, as lips do.
+  EXPECT_LT(worst, 0.9f * drop) << "skin stretched across the mouth";
 }

@@ -28,8 +28,8 @@ TEST(GenericHead, IsHeadAndNeckWithinTheTriangleBudget) {
   EXPECT_EQ(head().region.size(), head().skin.vertices.size());
   EXPECT_GT(head().leftEye.vertices.size(), 100u);
   EXPECT_FALSE(head().eyeTexture.empty());
-  // Open boundaries: the neck cut and the two eye openings.
-  EXPECT_EQ(boundaryLoops(head().skin).size(), 3u);
+  // Open boundaries: the neck cut, the two eye openings and the mouth.
+  EXPECT_EQ(boundaryLoops(head().skin).size(), 4u);
 }
 
 TEST(GenericHead, NoseTipIsTheMostForwardMidlinePoint) {

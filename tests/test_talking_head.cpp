@@ -5,6 +5,8 @@
 #include "pipeline/headless_player.h"
 #include "talking_head_fixture.h"
 
+#include "fdp/feature_points.h"
+
 #include <filesystem>
 
 using namespace facestyler;
@@ -123,4 +125,28 @@ TEST_F(TalkingHeadTest, EnvironmentCoversWithoutStretching) {
   EXPECT_GT(img.at(int(kSize) - 10, 10)[1], 200);
   EXPECT_GT(img.at(10, int(kSize) / 2)[2], 200);  // the middle band is in the middle
   EXPECT_LT(img.at(10, 20)[2], 40);               // and thin: only ~5% of the height
+}
+
+// An open jaw shows the mouth interior between the lips: the dark-red cavity,
+// tongue or teeth, not skin stretched across it nor the background behind.
+// (The procedural face map never has red above twice its green.)
+TEST_F(TalkingHeadTest, OpenMouthShowsTheMouthInterior) {
+  FapValues open{};
+  open[2] = 1200;  // open_jaw
+  const std::vector<glm::vec3> skin = deformSkin(head(), rig(), open);
+  const glm::vec3 upper = head().point({2, 2});
+  const glm::vec3 lower = skin[size_t(head().fdpVertex[fdpIndex({2, 3})])];
+  ASSERT_GT(upper.y - lower.y, 0.008f) << "the jaw did not open the lips";
+  const Image8 frame = render(open);
+  saveImage(test::artifactDir() / "open_mouth.png", frame);
+  const glm::vec2 c = project(0.5f * (upper + lower));
+  size_t interior = 0, checked = 0;
+  for (int y = int(c.y) - 2; y <= int(c.y) + 2; ++y)
+    for (int x = int(c.x) - 6; x <= int(c.x) + 6; ++x, ++checked) {
+      const uint8_t* p = frame.at(x, y);
+      const bool darkRed = p[0] > 2 * p[1] && p[0] > p[2] + 10;  // cavity, tongue
+      const bool teeth = p[0] > 150 && p[1] > 140 && p[2] > 110 && std::abs(int(p[0]) - int(p[1])) < 30;
+      interior += darkRed || teeth;
+    }
+  EXPECT_GT(interior, checked / 2) << "at " << c.x << "," << c.y;
 }

@@ -89,10 +89,11 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
   lid(20, head.rightEyeCenter, {3, 2}, 1.0f);
   lid(21, head.leftEyeCenter, {3, 3}, -1.0f);
   lid(22, head.rightEyeCenter, {3, 4}, -1.0f);
-  // Rotations of eyeballs (23-26) and head (48-50) are applied whole in the shader; tongue
-  // (43-47) and pupils (29-30) have no geometry to move.
-  for (int n : {23, 24, 25, 26, 29, 30, 43, 44, 45, 46, 47, 48, 49, 50, 27, 28})
-    rig.uniforms.rules[size_t(n - 1)].direction.w = FS_RULE_OFF;
+  // Rotations of eyeballs (23-26) and head (48-50) are applied whole in the shader; pupils
+  // (29-30) have no geometry to move. The tongue (43-46 translate its tip or body) rolls
+  // (47) about its centre line.
+  for (int n : {23, 24, 25, 26, 29, 30, 48, 49, 50, 27, 28}) rig.uniforms.rules[size_t(n - 1)].direction.w = FS_RULE_OFF;
+  rig.uniforms.rules[46] = {glm::vec4(0, 0, 1, FS_RULE_ROTATE), glm::vec4(P(6, 2), u.AU)};
   rig.uniforms.headPivot = glm::vec4(P(7, 1), 0.0f);
   rig.uniforms.leftEye = glm::vec4(head.leftEyeCenter, u.ES);
   rig.uniforms.rightEye = glm::vec4(head.rightEyeCenter, u.ES);
@@ -133,8 +134,17 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
     const Region r = b.region(v);
     // Jaw: the lower face, fading through the cheeks and down the neck.
     float jaw = 0.0f;
-    if (r == R::Jaw || r == R::LowerLip) jaw = 1.0f;
-    else if (r == R::LeftCheek || r == R::RightCheek) jaw = std::clamp((mouthY - p.y) / 0.02f, 0.0f, 1.0f);
+    // The lower lip rides on the jaw, the upper lip not; towards the corners,
+    // where they meet, and beyond them both take the cheeks' weight by height.
+    const float belowMouth = std::clamp((mouthY - p.y) / 0.02f, 0.0f, 1.0f);
+    const float toCorner = std::min(glm::length(glm::vec2(p - P(8, 3))), glm::length(glm::vec2(p - P(8, 4))));
+    const float insideCorners = std::clamp((std::abs(P(8, 3).x) - std::abs(p.x)) / 0.006f, 0.0f, 1.0f);
+    const float alongLip = std::clamp(toCorner / (0.25f * mw0), 0.0f, 1.0f) * insideCorners;
+    if (r == R::Jaw)  // all of it below the lips; beside them, fading up to the corners' height as the cheeks do
+      jaw = std::max(belowMouth, 1.0f - std::clamp((std::abs(p.x) - std::abs(P(8, 3).x)) / 0.012f, 0.0f, 1.0f));
+    else if (r == R::LowerLip) jaw = belowMouth + (1.0f - belowMouth) * alongLip;
+    else if (r == R::UpperLip) jaw = belowMouth * (1.0f - alongLip);
+    else if (r == R::LeftCheek || r == R::RightCheek) jaw = belowMouth;
     else if (r == R::Neck && p.z > P(10, 5).z) jaw = std::clamp((p.y - (P(2, 1).y - 0.04f)) / 0.04f, 0.0f, 1.0f);
     b.set(3, v, jaw);
     b.set(14, v, jaw);
@@ -168,7 +178,11 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
     std::vector<std::pair<float, int>> list;
     for (const auto& [f, w] : b.raw[v])
       if (w > 0.01f) list.push_back({std::min(w, 1.0f), f});
-    std::sort(list.rbegin(), list.rend());
+    // Heaviest first; the jaw (3) always keeps its place, however light, so
+    // no vertex drops out of the jaw's motion where many lip FAPs overlap.
+    std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) {
+      return std::pair(x.second == 3, x.first) > std::pair(y.second == 3, y.first);
+    });
     shader_abi::VertexInfluences& inf = rig.influences[v];
     inf = {};
     for (size_t k = 0; k < std::min<size_t>(8, list.size()); ++k) {
@@ -179,40 +193,77 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
     const float t = std::clamp((y - neckBottom) / std::max(headY - neckBottom, 1e-4f), 0.0f, 1.0f);
     inf.extra.x = t * t * (3.0f - 2.0f * t);
   }
+
+  // The mouth interior: lower teeth, the cavity's floor and the tongue ride on
+  // the jaw; the tongue FAPs move the tongue, the tip FAPs its front most.
+  const MouthInterior mouth = buildMouthInterior(head);
+  rig.mouthInfluences.resize(mouth.mesh.vertices.size());
+  for (size_t v = 0; v < mouth.mesh.vertices.size(); ++v) {
+    std::vector<std::pair<int, float>> list;
+    if (mouth.jaw[v] > 0.0f)
+      for (int f : {3, 14, 15}) list.push_back({f, mouth.jaw[v]});
+    if (mouth.part[v] == MouthPart::Tongue) {
+      list.push_back({46, 1.0f});
+      list.push_back({47, 1.0f});
+      for (int f : {43, 44, 45})
+        if (mouth.tongueTip[v] > 0.01f) list.push_back({f, mouth.tongueTip[v]});
+    }
+    shader_abi::VertexInfluences& inf = rig.mouthInfluences[v];
+    inf = {};
+    for (size_t k = 0; k < std::min<size_t>(8, list.size()); ++k) {
+      inf.fap[k / 4][k % 4] = uint32_t(list[k].first);
+      inf.weight[k / 4][k % 4] = list[k].second;
+    }
+    inf.extra.x = 1.0f;  // the mouth turns with the head
+  }
   return rig;
 }
 
-std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const std::array<float, 68>& values) {
+namespace {
+
+glm::vec3 deformVertex(glm::vec3 p, const shader_abi::VertexInfluences& inf, const AnimationRig& rig,
+                       const std::array<float, 68>& values) {
   auto rotateAbout = [](glm::vec3 v, glm::vec3 axis, float a) {
     return v * std::cos(a) + glm::cross(axis, v) * std::sin(a) + axis * glm::dot(axis, v) * (1.0f - std::cos(a));
   };
   const float au = 1e-5f;
-  std::vector<glm::vec3> out(head.skin.vertices.size());
-  for (size_t v = 0; v < out.size(); ++v) {
-    glm::vec3 p = head.skin.vertices[v].position;
-    const auto& inf = rig.influences[v];
-    glm::vec3 moved(0.0f);
-    for (int k = 0; k < 8; ++k) {
-      const uint32_t f = inf.fap[k / 4][k % 4];
-      const float w = inf.weight[k / 4][k % 4];
-      if (f == 0 || w == 0.0f) continue;
-      const shader_abi::FapRule& r = rig.uniforms.rules[f - 1];
-      const float amount = values[f - 1] * w * r.pivot.w;
-      if (r.direction.w == FS_RULE_TRANSLATE) moved += glm::vec3(r.direction) * amount;
-      else if (r.direction.w == FS_RULE_ROTATE) {
-        const glm::vec3 d = p - glm::vec3(r.pivot);
-        moved += rotateAbout(d, glm::vec3(r.direction), amount) - d;
-      }
+  glm::vec3 moved(0.0f);
+  for (int k = 0; k < 8; ++k) {
+    const uint32_t f = inf.fap[k / 4][k % 4];
+    const float w = inf.weight[k / 4][k % 4];
+    if (f == 0 || w == 0.0f) continue;
+    const shader_abi::FapRule& r = rig.uniforms.rules[f - 1];
+    const float amount = values[f - 1] * w * r.pivot.w;
+    if (r.direction.w == FS_RULE_TRANSLATE) moved += glm::vec3(r.direction) * amount;
+    else if (r.direction.w == FS_RULE_ROTATE) {
+      const glm::vec3 d = p - glm::vec3(r.pivot);
+      moved += rotateAbout(d, glm::vec3(r.direction), amount) - d;
     }
-    p += moved;
-    const float hw = inf.extra.x;
-    const glm::vec3 pivot(rig.uniforms.headPivot);
-    glm::vec3 d = p - pivot;
-    d = rotateAbout(d, {1, 0, 0}, values[47] * au * hw);
-    d = rotateAbout(d, {0, 1, 0}, values[48] * au * hw);
-    d = rotateAbout(d, {0, 0, 1}, values[49] * au * hw);
-    out[v] = pivot + d;
   }
+  p += moved;
+  const float hw = inf.extra.x;
+  const glm::vec3 pivot(rig.uniforms.headPivot);
+  glm::vec3 d = p - pivot;
+  d = rotateAbout(d, {1, 0, 0}, values[47] * au * hw);
+  d = rotateAbout(d, {0, 1, 0}, values[48] * au * hw);
+  d = rotateAbout(d, {0, 0, 1}, values[49] * au * hw);
+  return pivot + d;
+}
+
+}  // namespace
+
+std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const std::array<float, 68>& values) {
+  std::vector<glm::vec3> out(head.skin.vertices.size());
+  for (size_t v = 0; v < out.size(); ++v) out[v] = deformVertex(head.skin.vertices[v].position, rig.influences[v], rig, values);
+  return out;
+}
+
+std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRig& rig, const std::array<float, 68>& values) {
+  if (mouth.mesh.vertices.size() != rig.mouthInfluences.size())
+    throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
+  std::vector<glm::vec3> out(mouth.mesh.vertices.size());
+  for (size_t v = 0; v < out.size(); ++v)
+    out[v] = deformVertex(mouth.mesh.vertices[v].position, rig.mouthInfluences[v], rig, values);
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "fap/fapu.h"
 #include "head/generic_head.h"
+#include "head/mouth.h"
 #include "shader_abi.h"
 
 #include <vector>
@@ -16,6 +17,7 @@ struct AnimationRig {
   Fapu fapu;
   shader_abi::RigUniforms uniforms{};
   std::vector<shader_abi::VertexInfluences> influences;  // per skin vertex
+  std::vector<shader_abi::VertexInfluences> mouthInfluences;  // per vertex of buildMouthInterior(head)
 
   // Influence weight of FAP `number` on skin vertex `v` (0 if none).
   float weight(size_t v, int number) const;
@@ -27,5 +29,7 @@ AnimationRig buildAnimationRig(const GenericHead& head);
 // The CPU twin of animated.vert for the skin: vertex positions under `values`
 // (tests and tools use it to check what the GPU draws).
 std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const std::array<float, 68>& values);
+// The same for the mouth interior (teeth, cavity, tongue).
+std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRig& rig, const std::array<float, 68>& values);
 
 }  // namespace facestyler

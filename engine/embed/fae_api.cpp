@@ -1,6 +1,7 @@
 // The C embedding API over the engine: one global session (as the thesis's
 // layer had), every entry point catching everything so no exception crosses C.
 #include "embed/fae_api.h"
+#include "head/mouth.h"
 
 #include "animation/animation_rig.h"
 #include "bake/cylinder.h"
@@ -82,6 +83,8 @@ void rebuildHead(Session& s) {
   assets.leftEye = s.calibrated->head.leftEye;
   assets.rightEye = s.calibrated->head.rightEye;
   assets.eyeTexture = s.calibrated->head.eyeTexture;
+  assets.mouth = buildMouthInterior(s.calibrated->head).mesh;
+  assets.mouthMap = mouthTexture();
   if (s.hair) {
     assets.hair = s.hair->mesh;
     assets.hairMap = s.hairMap;

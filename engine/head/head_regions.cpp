@@ -1,6 +1,9 @@
 #include "head/head_regions.h"
 
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 
 namespace facestyler {
 
@@ -11,6 +14,54 @@ std::string_view toString(Region r) {
       "lower_lip",   "jaw",          "left_ear",     "right_ear",     "neck"};
   return size_t(r) < kRegionCount ? names[size_t(r)] : "unknown";
 }
+
+namespace {
+
+// Upper or lower lip by the side of the mouth a vertex is on, not by its
+// height: each lip vertex takes the lip whose midpoint (8.1 or 8.2) is nearer
+// along the skin. The mouth is open (the lip line's sides are apart), so a path
+// from one lip to the other goes round a corner, and the lip line's curve, which
+// a horizontal cut misreads near the corners, is followed exactly.
+void relabelLipsBySide(const GenericHead& head, std::vector<Region>& region) {
+  const int32_t up = head.fdpVertex[fdpIndex({8, 1})], low = head.fdpVertex[fdpIndex({8, 2})];
+  if (up < 0 || low < 0) return;
+  auto isLip = [&](uint32_t v) { return region[v] == Region::UpperLip || region[v] == Region::LowerLip; };
+  std::vector<std::vector<uint32_t>> next(head.skin.vertices.size());
+  for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3)
+    for (size_t c = 0; c < 3; ++c) {
+      const uint32_t a = head.skin.indices[t + c], b = head.skin.indices[t + (c + 1) % 3];
+      if (isLip(a) && isLip(b)) {
+        next[a].push_back(b);
+        next[b].push_back(a);
+      }
+    }
+  std::vector<float> dist(head.skin.vertices.size(), std::numeric_limits<float>::infinity());
+  std::vector<Region> side(head.skin.vertices.size(), Region::Count);
+  using Item = std::pair<float, uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (auto [seed, r] : {std::pair{uint32_t(up), Region::UpperLip}, std::pair{uint32_t(low), Region::LowerLip}}) {
+    dist[seed] = 0.0f;
+    side[seed] = r;
+    queue.push({0.0f, seed});
+  }
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v]) continue;
+    for (uint32_t w : next[v]) {
+      const float nd = d + glm::length(head.skin.vertices[v].position - head.skin.vertices[w].position);
+      if (nd < dist[w]) {
+        dist[w] = nd;
+        side[w] = side[v];
+        queue.push({nd, w});
+      }
+    }
+  }
+  for (size_t v = 0; v < region.size(); ++v)
+    if (isLip(uint32_t(v)) && side[v] != Region::Count) region[v] = side[v];
+}
+
+}  // namespace
 
 std::vector<Region> labelRegions(const GenericHead& head) {
   auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
@@ -58,6 +109,7 @@ std::vector<Region> labelRegions(const GenericHead& head) {
       region[i] = Region::Forehead;
     }
   }
+  relabelLipsBySide(head, region);
   return region;
 }
 

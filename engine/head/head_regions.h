@@ -10,4 +10,5 @@ namespace facestyler {
 
 std::vector<Region> labelRegions(const GenericHead& head);
 
+
 }  // namespace facestyler

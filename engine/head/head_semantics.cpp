@@ -76,7 +76,29 @@ GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::fi
     }
   }
   if (!skin) throwFileError(ErrorKind::Format, meshPath.string(), "no skin mesh (a mesh not named *eye*)");
-  head.skin = weldVertices(skin->mesh, 1e-6f);
+  for (size_t i = 0; i < kFaceFdpCount; ++i) {
+    const std::string id = toString(faceFdps()[i].id);
+    if (!j["fdp"].contains(id)) throwFileError(ErrorKind::Format, sem, "feature point " + id + " is missing");
+    head.fdp[i] = vec3Of(j["fdp"][id], sem, "feature point " + id);
+  }
+  // Keep the lip line's two sides apart (an open mouth whose lips touch at rest).
+  std::vector<glm::vec3> lipLine;
+  {
+    const glm::vec3 l = head.point({8, 3}), r = head.point({8, 4});
+    const float cx = 0.5f * (l.x + r.x), mouthY = 0.5f * (head.point({2, 2}).y + head.point({2, 3}).y);
+    float thinnest = 1e30f;
+    for (const auto& loop : boundaryLoops(skin->mesh)) {
+      Bounds b;
+      for (uint32_t v : loop) b.add(skin->mesh.vertices[v].position);
+      if (std::abs(b.center().x - cx) < 0.005f && std::abs(b.center().y - mouthY) < 0.006f &&
+          b.size().x > 0.5f * std::abs(l.x - r.x) && b.size().y < thinnest) {
+        thinnest = b.size().y;
+        lipLine.clear();
+        for (uint32_t v : loop) lipLine.push_back(skin->mesh.vertices[v].position);
+      }
+    }
+  }
+  head.skin = weldVertices(skin->mesh, 1e-6f, nullptr, lipLine);
   computeNormals(head.skin);
   head.leftEye = extractTriangles(eyes, [](const Vertex& v) { return v.position.x > 0.0f; });
   head.rightEye = extractTriangles(eyes, [](const Vertex& v) { return v.position.x < 0.0f; });
@@ -95,9 +117,6 @@ GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::fi
   // FDPs: each sits on the skin vertex at its position (or is off the surface: pupils, teeth, 7.1...).
   const float size = glm::length(boundsOf(head.skin).size());
   for (size_t i = 0; i < kFaceFdpCount; ++i) {
-    const std::string id = toString(faceFdps()[i].id);
-    if (!j["fdp"].contains(id)) throwFileError(ErrorKind::Format, sem, "feature point " + id + " is missing");
-    head.fdp[i] = vec3Of(j["fdp"][id], sem, "feature point " + id);
     int32_t nearest = kOffSurface;
     float best = 1e-4f * size;
     for (size_t v = 0; v < head.skin.vertices.size(); ++v) {

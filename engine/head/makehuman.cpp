@@ -126,8 +126,38 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
   const float cutY = eyeY - 0.13f;
   auto inHead = [&](const Vertex& v) { return v.position.y > cutY && std::abs(v.position.x) < 0.2f; };
   const std::vector<Loop> seams = seamLoops(extractTriangles(body->mesh, inHead));
-  TriangleMesh welded = weldVertices(body->mesh, 1e-5f);
+  // The lip line: a seam loop across the mouth, thin in height (the base
+  // mesh's mouth is a slit whose two sides coincide). Its two sides are kept
+  // apart, so the jaw opens the mouth onto its interior.
+  const Loop* mouth = nullptr;
+  for (const Loop& l : seams) {
+    const glm::vec3 lc = l.bounds.center();
+    if (std::abs(lc.x) < 0.005f && lc.y < eyeY - 0.04f && lc.y > eyeY - 0.1f && l.bounds.max.z > head.leftEyeCenter.z &&
+        l.bounds.size().x > 0.02f && (!mouth || l.bounds.size().y < mouth->bounds.size().y))
+      mouth = &l;
+  }
+  if (!mouth) throwFileError(ErrorKind::Format, path.string(), "no lip-line seam found");
+  TriangleMesh welded = weldVertices(body->mesh, 1e-5f, nullptr, mouth->points);
   head.skin = extractTriangles(welded, inHead);
+  // The inside of the mouth (a closed bag behind the lips, now apart from
+  // them) goes: the mouth interior (mouth.h) takes its place.
+  keepLargestComponent(head.skin);
+  head.skin = extractTriangles(head.skin, [](const Vertex&) { return true; });  // compact the vertices
+  // A clean neck: the cut follows the triangles (a jagged edge); its boundary
+  // vertices go down to its lowest point, so the neck ends in one level ring.
+  {
+    const auto loops = boundaryLoops(head.skin);
+    const std::vector<uint32_t>* neck = nullptr;
+    float lowest = 1e30f;
+    for (const auto& loop : loops)
+      for (uint32_t v : loop)
+        if (head.skin.vertices[v].position.y < lowest) {
+          lowest = head.skin.vertices[v].position.y;
+          neck = &loop;
+        }
+    if (neck)
+      for (uint32_t v : *neck) head.skin.vertices[v].position.y = lowest;
+  }
   computeNormals(head.skin);
   if (head.skin.triangleCount() > 10000)
     throwFileError(ErrorKind::Limit, path.string(), "head has more than 10,000 triangles");
@@ -210,14 +240,6 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
     });
   };
   // Lip line from its seam.
-  const Loop* mouth = nullptr;
-  for (const Loop& l : seams) {
-    const glm::vec3 lc = l.bounds.center();
-    if (std::abs(lc.x) < 0.005f && lc.y < eyeY - 0.04f && lc.y > eyeY - 0.1f && l.bounds.max.z > eyeZ &&
-        l.bounds.size().x > 0.02f && (!mouth || l.bounds.size().y < mouth->bounds.size().y))
-      mouth = &l;
-  }
-  if (!mouth) throwFileError(ErrorKind::Format, path.string(), "no lip-line seam found");
   const float mouthY = mouth->bounds.center().y;
   const glm::vec3 m83 = extreme(mouth->points, 0, true), m84 = extreme(mouth->points, 0, false);
 

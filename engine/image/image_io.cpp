@@ -28,7 +28,11 @@ std::unique_ptr<OIIO::ImageInput> openChecked(const std::filesystem::path& path,
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throwFileError(ErrorKind::Io, name, "no such file");
   if (std::filesystem::is_directory(path, ec)) throwFileError(ErrorKind::Io, name, "is a directory");
-  auto in = OIIO::ImageInput::open(name);
+  // Colour as stored: no premultiplying by alpha on read (a face map's alpha
+  // says which texels were seen; its colour is valid everywhere).
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(name, &config);
   if (!in) throwFileError(ErrorKind::Format, name, "cannot read image: " + lastOiioError(nullptr));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)

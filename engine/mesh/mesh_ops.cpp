@@ -2,22 +2,32 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 namespace facestyler {
 
-TriangleMesh weldVertices(const TriangleMesh& mesh, float epsilon, std::vector<uint32_t>* remapOut) {
+TriangleMesh weldVertices(const TriangleMesh& mesh, float epsilon, std::vector<uint32_t>* remapOut,
+                          const std::vector<glm::vec3>& keepApart) {
   struct Key {
     long long x, y, z;
     bool operator<(const Key& o) const { return std::tie(x, y, z) < std::tie(o.x, o.y, o.z); }
   };
   const double inv = 1.0 / double(epsilon);
+  auto keyOf = [&](const glm::vec3& p) { return Key{std::llround(p.x * inv), std::llround(p.y * inv), std::llround(p.z * inv)}; };
+  std::set<Key> apart;
+  for (const glm::vec3& p : keepApart) apart.insert(keyOf(p));
   std::map<Key, uint32_t> seen;
   std::vector<uint32_t> remap(mesh.vertices.size());
   TriangleMesh out;
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const glm::vec3& p = mesh.vertices[i].position;
-    const Key k{std::llround(p.x * inv), std::llround(p.y * inv), std::llround(p.z * inv)};
+    const Key k = keyOf(p);
+    if (apart.count(k)) {
+      remap[i] = uint32_t(out.vertices.size());
+      out.vertices.push_back(mesh.vertices[i]);
+      continue;
+    }
     auto [it, inserted] = seen.try_emplace(k, uint32_t(out.vertices.size()));
     if (inserted) out.vertices.push_back(mesh.vertices[i]);
     remap[i] = it->second;
@@ -50,6 +60,32 @@ TriangleMesh extractTriangles(const TriangleMesh& mesh, const std::function<bool
   }
   if (keptOut) *keptOut = std::move(kept);
   return out;
+}
+
+size_t keepLargestComponent(TriangleMesh& mesh) {
+  std::vector<uint32_t> parent(mesh.vertices.size());
+  for (uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    for (size_t c = 1; c < 3; ++c) parent[find(mesh.indices[t + c])] = find(mesh.indices[t]);
+  std::unordered_map<uint32_t, size_t> triangles;
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) ++triangles[find(mesh.indices[t])];
+  uint32_t largest = 0;
+  size_t most = 0;
+  for (const auto& [root, n] : triangles)
+    if (n > most || (n == most && root < largest)) {
+      most = n;
+      largest = root;
+    }
+  std::vector<uint32_t> kept;
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    if (find(mesh.indices[t]) == largest) kept.insert(kept.end(), mesh.indices.begin() + long(t), mesh.indices.begin() + long(t) + 3);
+  const size_t dropped = (mesh.indices.size() - kept.size()) / 3;
+  mesh.indices = std::move(kept);
+  return dropped;
 }
 
 std::vector<std::vector<uint32_t>> boundaryLoops(const TriangleMesh& mesh) {

@@ -10,13 +10,20 @@ namespace facestyler {
 
 // Merges vertices closer than `epsilon` (UV seams split vertices that are one
 // point on the surface). Keeps the first vertex's UV; drops degenerate triangles.
-// `remap` (optional) receives old index -> new index.
-TriangleMesh weldVertices(const TriangleMesh& mesh, float epsilon, std::vector<uint32_t>* remap = nullptr);
+// `remap` (optional) receives old index -> new index. Vertices at one of the
+// `keepApart` positions are never merged (a slit whose two sides coincide:
+// the lip line of a closed mouth).
+TriangleMesh weldVertices(const TriangleMesh& mesh, float epsilon, std::vector<uint32_t>* remap = nullptr,
+                          const std::vector<glm::vec3>& keepApart = {});
 
 // Keeps triangles whose three vertices satisfy `keep`; compacts the vertices.
 // `kept` (optional) receives new index -> old index.
 TriangleMesh extractTriangles(const TriangleMesh& mesh, const std::function<bool(const Vertex&)>& keep,
                               std::vector<uint32_t>* kept = nullptr);
+
+// Drops every triangle not connected (through shared vertices) to the largest
+// connected part; returns how many were dropped. Vertices stay (unreferenced).
+size_t keepLargestComponent(TriangleMesh& mesh);
 
 // Closed loops of boundary edges (edges used by one triangle), each as vertex indices.
 std::vector<std::vector<uint32_t>> boundaryLoops(const TriangleMesh& mesh);

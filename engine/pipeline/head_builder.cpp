@@ -6,6 +6,7 @@
 #include "gpu/upload.h"
 #include "hair/hair_mesh.h"
 #include "head/eye_texture.h"
+#include "head/mouth.h"
 #include "image/image_io.h"
 #include "image/resample.h"
 #include "iris/iris.h"
@@ -49,6 +50,8 @@ void assembleAssets(HeadBuild& b, const HairMesh& hair, const CylinderProjection
   b.assets.leftEye = b.head.leftEye;
   b.assets.rightEye = b.head.rightEye;
   b.assets.eyeTexture = b.head.eyeTexture;
+  b.assets.mouth = buildMouthInterior(b.head).mesh;
+  b.assets.mouthMap = mouthTexture();
   b.hairVrml = {*b.assets.hair, "hair.png"};
 }
 
@@ -190,6 +193,11 @@ std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std:
     image("eyeball.ppm", b.head.eyeTexture);
     writeObj(staging / "head.obj", b.assets.skin, "Face Styler calibrated head; uv = face.png");
     names.push_back("head.obj");
+    if (b.assets.mouth) {
+      writeObj(staging / "mouth.obj", *b.assets.mouth, "Face Styler mouth interior (teeth, cavity, tongue); uv = mouth.png");
+      names.push_back("mouth.obj");
+      image("mouth.png", b.assets.mouthMap);
+    }
     image("preview_front.png", b.previewFront);
     image("preview_three_quarter.png", b.previewThreeQuarter);
     for (auto& p : pending) p.get();  // rethrows the first failure
@@ -222,6 +230,8 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   b.assets.faceMap = loadImage8(dir / "face.png");
   b.assets.leftEye = b.head.leftEye;
   b.assets.rightEye = b.head.rightEye;
+  b.assets.mouth = buildMouthInterior(b.head).mesh;  // derived from the FDPs, as the rig's
+  b.assets.mouthMap = mouthTexture();
   std::error_code ec;
   b.assets.eyeTexture = std::filesystem::exists(dir / "eyeball.png", ec) ? loadImage8(dir / "eyeball.png") : b.head.eyeTexture;
   if (std::filesystem::exists(dir / "hair.wrl", ec)) {

@@ -35,8 +35,8 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
       dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
             {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
             {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
-  pool_ = gpu::createDescriptorPool(dev, 3 + framesInFlight,
-                                    {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3},
+  pool_ = gpu::createDescriptorPool(dev, 4 + framesInFlight,
+                                    {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4},
                                      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * framesInFlight},
                                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, framesInFlight}});
   const VkDescriptorSetLayout sets[] = {textureLayout_.get(), animationLayout_.get()};
@@ -60,11 +60,17 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   leftEye_ = GpuMesh(ctx, assets.leftEye);
   rightEye_ = GpuMesh(ctx, assets.rightEye);
   if (assets.hair) hair_ = GpuMesh(ctx, *assets.hair);
+  if (assets.mouth) {
+    if (assets.mouth->vertices.size() != rig.mouthInfluences.size())
+      throw Error(ErrorKind::InvalidInput, "animation rig does not match the mouth mesh");
+    mouth_ = GpuMesh(ctx, *assets.mouth);
+  }
   triangles_ = assets.skin.triangleCount() + assets.leftEye.triangleCount() + assets.rightEye.triangleCount() +
-               (assets.hair ? assets.hair->triangleCount() : 0);
+               (assets.hair ? assets.hair->triangleCount() : 0) + (assets.mouth ? assets.mouth->triangleCount() : 0);
   face_ = makeTexture(assets.faceMap, 200);
   hairTexture_ = makeTexture(assets.hairMap, 60);
   eye_ = makeTexture(assets.eyeTexture, 240);
+  mouthTexture_ = makeTexture(assets.mouthMap, 90);
 
   // The skin drawn with cylinder UVs may have seam duplicates past the rig's
   // vertices: they take the influences of the vertex they copy.
@@ -83,6 +89,8 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
     }
     influences[v] = rig.influences[source];
   }
+  mouthInfluenceBase_ = uint32_t(influences.size());
+  if (assets.mouth) influences.insert(influences.end(), rig.mouthInfluences.begin(), rig.mouthInfluences.end());
   rigBuffer_ = gpu::uploadBuffer(ctx, std::as_bytes(std::span(&rig.uniforms, 1)), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   influenceBuffer_ = gpu::uploadBuffer(ctx, std::as_bytes(std::span(influences)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   for (uint32_t i = 0; i < framesInFlight; ++i) {
@@ -106,7 +114,7 @@ void AnimatedHead::update(uint32_t slot, const FapValues& values) {
 }
 
 void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
-  for (Texture* t : {&face_, &hairTexture_, &eye_})
+  for (Texture* t : {&face_, &hairTexture_, &eye_, &mouthTexture_})
     gpu::recordImageUpload(cmd, t->staging, t->image, gpu::state::ShaderRead, gpu::state::ShaderRead);
 }
 
@@ -131,9 +139,10 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
   push.tint = textured ? glm::vec4(1.0f) : glm::vec4(0.85f, 0.75f, 0.68f, 0.0f);
   auto drawPart = [&](const Texture& t, const GpuMesh& mesh, uint32_t part) {
     if (!mesh) return;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, part == FS_PART_HAIR ? twoSided_.get() : pipeline_.get());
+    const bool twoSided = part == FS_PART_HAIR || part == FS_PART_MOUTH;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, twoSided ? twoSided_.get() : pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &t.set, 0, nullptr);
-    push.part = glm::uvec4(part, 0, 0, 0);
+    push.part = glm::uvec4(part, part == FS_PART_MOUTH ? mouthInfluenceBase_ : 0u, 0, 0);
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
                        &push);
     mesh.draw(cmd);
@@ -146,10 +155,13 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
     drawPart(eye_, leftEye_, FS_PART_LEFT_EYE);
     drawPart(eye_, rightEye_, FS_PART_RIGHT_EYE);
   }
+  if (parts & Mouth) drawPart(mouthTexture_, mouth_, FS_PART_MOUTH);  // inside the skin: seen through the lips only
 }
 
 size_t AnimatedHead::triangleCount() const { return triangles_; }
 
-size_t AnimatedHead::textureBytes() const { return face_.staging.size() + hairTexture_.staging.size() + eye_.staging.size(); }
+size_t AnimatedHead::textureBytes() const {
+  return face_.staging.size() + hairTexture_.staging.size() + eye_.staging.size() + mouthTexture_.staging.size();
+}
 
 }  // namespace facestyler

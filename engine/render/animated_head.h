@@ -35,7 +35,7 @@ public:
   void update(uint32_t slot, const FapValues& values);
   // Standard texture mode: records the re-upload of every texture (outside a pass).
   void recordTextureUploads(VkCommandBuffer cmd);
-  enum Part : uint32_t { Skin = 1, Eyes = 2, Hair = 4, All = 7 };
+  enum Part : uint32_t { Skin = 1, Eyes = 2, Hair = 4, Mouth = 8, All = 15 };
   // Inside a rendering pass.
   void draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured, uint32_t parts = All) const;
   // Replaces the face map (same GPU cache: uploaded once here, never per frame).
@@ -61,8 +61,9 @@ private:
   gpu::PipelineLayout layout_;
   gpu::Pipeline pipeline_;      // skin and eyes: back faces culled
   gpu::Pipeline twoSided_;      // hair: seen from inside too
-  GpuMesh skin_, hair_, leftEye_, rightEye_;
-  Texture face_, hairTexture_, eye_;
+  GpuMesh skin_, hair_, leftEye_, rightEye_, mouth_;
+  Texture face_, hairTexture_, eye_, mouthTexture_;
+  uint32_t mouthInfluenceBase_ = 0;
   gpu::Buffer rigBuffer_, influenceBuffer_;
   std::vector<gpu::Buffer> frameBuffers_;
   std::vector<VkDescriptorSet> animationSets_;

@@ -16,6 +16,8 @@ struct HeadAssets {
   Image8 hairMap;
   TriangleMesh leftEye, rightEye;
   Image8 eyeTexture;
+  std::optional<TriangleMesh> mouth;  // teeth, cavity, tongue (buildMouthInterior), uv = mouthMap
+  Image8 mouthMap;
 };
 
 }  // namespace facestyler

@@ -67,11 +67,12 @@ struct VertexInfluences {
 #define FS_PART_LEFT_EYE 1u
 #define FS_PART_RIGHT_EYE 2u
 #define FS_PART_HAIR 3u
+#define FS_PART_MOUTH 4u  // deformed like the skin, by the influences from part.y on
 struct AnimatedPush {
   mat4 viewProj;
   vec4 lightDir;  // world space; w = ambient
   vec4 tint;      // a = texture weight
-  uvec4 part;     // x = FS_PART_*
+  uvec4 part;     // x = FS_PART_*, y = first influence of the mesh (skin 0, mouth after the skin)
 };
 
 // Push constants of the depth-only pipeline (depth.vert).
