@@ -41,8 +41,14 @@ add_executable(facestyler_gpu_tests
   test_preview_golden.cpp
   test_talking_head.cpp
   test_soak.cpp
-  test_fae_api.cpp)
+  test_fae_api.cpp
+  test_realism.cpp
+  ${PROJECT_SOURCE_DIR}/tools/facestyler/bench/realism.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+target_include_directories(facestyler_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/facestyler)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+target_include_directories(facestyler_gpu_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(facestyler_gpu_tests PRIVATE ${OpenCV_LIBS})
 target_compile_definitions(facestyler_gpu_tests PRIVATE
   FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}"
   FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -12,6 +12,11 @@ add_executable(facestyler
   facestyler/cmd_generic_head.cpp
   facestyler/bench/bench_frames.cpp
   facestyler/bench/bench_bake.cpp
-  facestyler/bench/bench_report.cpp)
+  facestyler/bench/bench_report.cpp
+  facestyler/cmd_bench_real.cpp
+  facestyler/bench/realism.cpp)
 target_include_directories(facestyler PRIVATE facestyler)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+target_include_directories(facestyler SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(facestyler PRIVATE ${OpenCV_LIBS})
 target_link_libraries(facestyler PRIVATE facestyler_engine CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)

@@ -18,13 +18,11 @@ gpu::ContextOptions contextOptions(const GlobalOptions& g) {
   return o;
 }
 
-namespace {
 int validationExit(gpu::Context& ctx) {
   if (!ctx.validationLog().count()) return 0;
   for (const std::string& m : ctx.validationLog().messages()) std::fprintf(stderr, "[validation] %s\n", m.c_str());
   return 2;
 }
-}  // namespace
 
 Command addInitCommand(CLI::App& app, const GlobalOptions&) {
   auto request = std::make_shared<InitRequest>();

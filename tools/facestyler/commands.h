@@ -7,6 +7,10 @@
 #include <functional>
 #include <string>
 
+namespace facestyler::gpu {
+class Context;
+}
+
 namespace facestyler::cli {
 
 struct GlobalOptions {
@@ -20,6 +24,10 @@ struct Command {
   std::function<int()> run;
 };
 
+// Exit code after a GPU command: 2 (and the messages on stderr) if the
+// validation layer reported anything, else 0.
+int validationExit(gpu::Context& ctx);
+
 Command addInfoCommand(CLI::App& app, const GlobalOptions& global);
 Command addInitCommand(CLI::App& app, const GlobalOptions& global);
 Command addBakeCommand(CLI::App& app, const GlobalOptions& global);
@@ -28,5 +36,6 @@ Command addBenchBakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addPlayCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchCommand(CLI::App& app, const GlobalOptions& global);
 Command addGenericHeadCommand(CLI::App& app, const GlobalOptions& global);
+Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       cli::addPlayCommand(app, global),
       cli::addBenchCommand(app, global),
       cli::addGenericHeadCommand(app, global),
+      cli::addBenchRealCommand(app, global),
   };
 
   try {

@@ -1,0 +1,36 @@
+// Reconstruction quality under real conditions (bench/realism.h): the floors
+// the benchmark reports, held by a test. A synthetic person (other proportions
+// and shape than the generic head, a skin-like texture) is photographed under
+// each condition, reconstructed by the whole pipeline, and compared from new
+// angles. PSNR at +-30 degrees over the pixels both renders cover.
+#include "bench/realism.h"
+#include "gpu_test.h"
+#include "head/generic_head.h"
+
+#include <map>
+
+using namespace facestyler;
+using facestyler::test::GpuTest;
+
+class Realism : public GpuTest {};
+
+TEST_F(Realism, NewViewsMeetTheFloorsUnderRealConditions) {
+  const GenericHead generic = loadMakeHumanHead();
+  std::map<std::string, bench::RealismResult> r;
+  for (const bench::RealismCondition& c : bench::standardConditions()) {
+    r[c.name] = bench::evaluateRealism(ctx(), generic, c, test::artifactDir() / "realism" / c.name);
+    std::printf("%-24s PSNR at +-30: %.2f dB, SSIM %.3f, leaked %.3f%% of %.1f%% seen texels\n", c.name.c_str(),
+                r[c.name].psnrAt30, r[c.name].ssimAt30, 100.0 * r[c.name].leakedFraction, 100.0 * r[c.name].seenFraction);
+    for (const bench::NovelView& v : r[c.name].views) {
+      EXPECT_GT(v.overlap, 0.9) << c.name << " yaw " << v.yaw << " pitch " << v.pitch;  // the shapes agree
+      EXPECT_GT(v.ssim, 0.6) << c.name << " yaw " << v.yaw << " pitch " << v.pitch;
+    }
+  }
+  EXPECT_GE(r["a_three_views"].psnrAt30, 33.0);
+  EXPECT_GE(r["b_one_front_view"].psnrAt30, 24.0);
+  EXPECT_GE(r["d_perspective_0.5m"].psnrAt30, 31.0);
+  EXPECT_GE(r["e_noise_1.5mm"].psnrAt30, 31.0);
+  EXPECT_LE(r["c_background_masked"].leakedFraction, 0.005);
+  // The leak measure sees a background: without masks it reaches the map.
+  EXPECT_GT(r["c_background_unmasked"].leakedFraction, 2.0 * r["c_background_masked"].leakedFraction + 0.002);
+}

@@ -1,0 +1,316 @@
+#include "bench/realism.h"
+
+#include "bake/cylinder.h"
+#include "bake/view_projection.h"
+#include "calibration/calibrate.h"
+#include "gpu/context.h"
+#include "gpu/sampler.h"
+#include "gpu/upload.h"
+#include "image/image_io.h"
+#include "mesh/mesh_ops.h"
+#include "pipeline/head_builder.h"
+#include "project/project.h"
+#include "render/gpu_mesh.h"
+#include "render/mesh_pipeline.h"
+#include "render/offscreen_target.h"
+#include "segment/person_mask.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace facestyler::bench {
+namespace {
+
+constexpr int kPhotoSize = 1024;
+constexpr int kViewSize = 384;
+constexpr float kTau = 2.0f * std::numbers::pi_v<float>;
+
+// The person photographed: other proportions than the generic head (a
+// narrower, longer, deeper face; nose, chin and mouth moved), plus a ±3 mm
+// shape change between the feature points that no FDP pins down.
+struct Person {
+  GenericHead head;
+  TriangleMesh textured;  // uv = its own cylinder map
+  Image8 texture;
+  FeaturePointSet truth;  // where its feature points are
+};
+
+// Skin-like: a skin tone with broad and fine variation. Green stays above 140,
+// so a texel that took a share of a green-free background shows it.
+Image8 skinTexture(int size) {
+  Image8 img(size, size);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const float u = float(x) / float(size), v = float(y) / float(size);
+      const float broad = std::sin(kTau * (3.0f * u + 2.0f * v)), fine = std::sin(kTau * (37.0f * u - 23.0f * v));
+      const float mid = std::sin(kTau * (11.0f * u + 13.0f * v) + 1.0f);
+      uint8_t* p = img.at(x, y);
+      p[0] = uint8_t(205.0f + 16.0f * broad + 12.0f * fine + 8.0f * mid);
+      p[1] = uint8_t(168.0f + 10.0f * broad + 9.0f * fine + 6.0f * mid);
+      p[2] = uint8_t(140.0f + 8.0f * broad + 10.0f * fine - 8.0f * mid);
+      p[3] = 255;
+    }
+  return img;
+}
+
+Person makePerson(const GenericHead& generic) {
+  const glm::vec3 c = boundsOf(generic.skin).center();
+  FeaturePointSet pts;
+  for (size_t i = 0; i < kFaceFdpCount; ++i) {
+    glm::vec3 p = c + (generic.fdp[i] - c) * glm::vec3(0.94f, 1.04f, 1.03f);
+    const FdpId id = faceFdps()[i].id;
+    if (id == FdpId{9, 3}) p.z += 0.003f;                        // a longer nose
+    if (id == FdpId{2, 1} || id == FdpId{2, 10}) p.y -= 0.003f;  // a longer chin
+    if (id == FdpId{8, 3}) p.x += 0.002f;                        // a wider mouth
+    if (id == FdpId{8, 4}) p.x -= 0.002f;
+    pts.face[i] = p;
+  }
+  Person person;
+  person.head = calibrate(generic, pts).head;
+  for (Vertex& v : person.head.skin.vertices) {
+    const glm::vec3 q = v.position - c;
+    v.position += glm::normalize(v.normal) * (0.003f * std::sin(25.0f * q.y + 1.0f) * std::cos(18.0f * q.x));
+  }
+  computeNormals(person.head.skin);
+  for (size_t i = 0; i < kFaceFdpCount; ++i)
+    person.truth.face[i] = person.head.fdpVertex[i] >= 0 ? person.head.skin.vertices[size_t(person.head.fdpVertex[i])].position
+                                                          : person.head.fdp[i];
+  person.textured = withCylinderUvs(person.head.skin, CylinderProjection::fit(person.head.skin));
+  person.texture = skinTexture(1024);
+  return person;
+}
+
+// A background that is busy and coloured, with no green.
+void paintBackground(Image8& photo) {
+  for (int y = 0; y < photo.height; ++y)
+    for (int x = 0; x < photo.width; ++x) {
+      uint8_t* p = photo.at(x, y);
+      if (p[3] != 0) {
+        p[3] = 255;
+        continue;
+      }
+      const bool check = ((x / 40) + (y / 40)) % 2 == 0;
+      p[0] = check ? 230 : uint8_t(90 + (x * 3 + y) % 80);
+      p[1] = 0;
+      p[2] = check ? uint8_t(60 + (y * 5) % 120) : 220;
+      p[3] = 255;
+    }
+}
+
+// Renders `mesh` with `texture`, unlit, as `view` sees it; background magenta.
+class Renderer {
+public:
+  explicit Renderer(gpu::Context& ctx) : ctx_(ctx), pipeline_(ctx, options()) {
+    sampler_ = gpu::createLinearSampler(ctx.vkDevice(), VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  }
+  Image8 render(const TriangleMesh& mesh, const Image8& texture, const ViewProjection& vp, const glm::vec3& centre,
+                float radius, int size, glm::vec4 clear) {
+    const GpuMesh gpuMesh(ctx_, mesh);
+    const gpu::GpuImage image = gpu::uploadTexture(ctx_, texture);
+    const VkDescriptorSet set = pipeline_.textureSet(image.view(), sampler_.get());
+    OffscreenTarget target(ctx_, uint32_t(size), uint32_t(size));
+    ctx_.immediate([&](VkCommandBuffer cmd) {
+      target.begin(cmd, clear);
+      pipeline_.bind(cmd, set);
+      shader_abi::MeshPush push{};
+      push.mvp = glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1)) * vp.depthClipFromModel(centre, radius);
+      push.lightDir = glm::vec4(0, 0, 1, 1.0f);  // ambient 1: unlit
+      push.tint = glm::vec4(1.0f);
+      pipeline_.push(cmd, push);
+      gpuMesh.draw(cmd);
+      target.end(cmd);
+    });
+    return target.readColor(ctx_);
+  }
+
+private:
+  static MeshPipelineOptions options() {
+    MeshPipelineOptions o;
+    o.cullMode = VK_CULL_MODE_NONE;
+    o.maxTextures = 64;
+    return o;
+  }
+  gpu::Context& ctx_;
+  MeshPipeline pipeline_;
+  gpu::Sampler sampler_;
+};
+
+bool isBackground(const uint8_t* p) { return p[0] == 255 && p[1] == 0 && p[2] == 255; }
+
+// PSNR and SSIM (luminance, Gaussian 11x11 window, sigma 1.5) over the
+// pixels both images cover, and the silhouettes' intersection over union.
+NovelView compare(const Image8& a, const Image8& b) {
+  NovelView out;
+  size_t both = 0, either = 0;
+  double se = 0.0;
+  cv::Mat ya(a.height, a.width, CV_32F), yb(a.height, a.width, CV_32F), mask(a.height, a.width, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const uint8_t *p = a.at(x, y), *q = b.at(x, y);
+      const bool fa = !isBackground(p), fb = !isBackground(q);
+      either += fa || fb;
+      ya.at<float>(y, x) = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
+      yb.at<float>(y, x) = 0.299f * q[0] + 0.587f * q[1] + 0.114f * q[2];
+      if (!(fa && fb)) continue;
+      ++both;
+      mask.at<uchar>(y, x) = 255;
+      for (int c = 0; c < 3; ++c) se += double((int(p[c]) - int(q[c])) * (int(p[c]) - int(q[c])));
+    }
+  out.overlap = either ? double(both) / double(either) : 0.0;
+  const double mse = both ? se / double(3 * both) : 0.0;
+  out.psnr = mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
+  cv::Mat ma, mb, saa, sbb, sab;
+  const cv::Size win(11, 11);
+  cv::GaussianBlur(ya, ma, win, 1.5);
+  cv::GaussianBlur(yb, mb, win, 1.5);
+  cv::GaussianBlur(ya.mul(ya), saa, win, 1.5);
+  cv::GaussianBlur(yb.mul(yb), sbb, win, 1.5);
+  cv::GaussianBlur(ya.mul(yb), sab, win, 1.5);
+  const double c1 = (0.01 * 255) * (0.01 * 255), c2 = (0.03 * 255) * (0.03 * 255);
+  double sum = 0.0;
+  cv::Mat inner;
+  cv::erode(mask, inner, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(11, 11)));  // windows inside both
+  size_t n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (!inner.at<uchar>(y, x)) continue;
+      const double mua = ma.at<float>(y, x), mub = mb.at<float>(y, x);
+      const double va = saa.at<float>(y, x) - mua * mua, vb = sbb.at<float>(y, x) - mub * mub;
+      const double cov = sab.at<float>(y, x) - mua * mub;
+      sum += ((2 * mua * mub + c1) * (2 * cov + c2)) / ((mua * mua + mub * mub + c1) * (va + vb + c2));
+      ++n;
+    }
+  out.ssim = n ? sum / double(n) : 0.0;
+  return out;
+}
+
+Image8 sideBySide(const Image8& a, const Image8& b) {
+  Image8 out(a.width + b.width, a.height);
+  for (int y = 0; y < a.height; ++y) {
+    std::copy_n(a.at(0, y), size_t(a.width) * 4, out.at(0, y));
+    std::copy_n(b.at(0, y), size_t(b.width) * 4, out.at(a.width, y));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<RealismCondition> standardConditions() {
+  std::vector<RealismCondition> c(7);
+  c[0].name = "a_three_views";
+  c[1].name = "b_one_front_view";
+  c[1].views = 1;
+  c[2].name = "c_background_masked";
+  c[2].background = true;
+  c[3].name = "c_background_unmasked";
+  c[3].background = true;
+  c[3].masks = false;
+  c[4].name = "d_perspective_0.5m";
+  c[4].distance = 0.5f;
+  c[5].name = "d_perspective_1.0m";
+  c[5].distance = 1.0f;
+  c[6].name = "e_noise_1.5mm";
+  c[6].noiseMm = 1.5f;
+  return c;
+}
+
+RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, const RealismCondition& condition,
+                              const std::filesystem::path& workDir, uint32_t mapSize) {
+  namespace fs = std::filesystem;
+  fs::create_directories(workDir);
+  RealismResult result;
+  result.condition = condition;
+  static const Person person = makePerson(generic);  // the same person for every condition
+  const Bounds bounds = boundsOf(person.head.skin);
+  const glm::vec3 centre = bounds.center();
+  const float radius = 0.5f * glm::length(bounds.size()) * 1.1f;
+  const float height = std::max(bounds.size().x, std::max(bounds.size().y, bounds.size().z)) * 1.15f;
+  Renderer renderer(ctx);
+
+  // The feature points as given: the person's, with noise.
+  FdpFile fdp;
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, condition.noiseMm * 1e-3f);
+  for (size_t i = 0; i < kFaceFdpCount; ++i) {
+    glm::vec3 p = *person.truth.face[i];
+    if (condition.noiseMm > 0.0f && faceFdps()[i].source == FdpSource::Placed) p += glm::vec3(noise(rng), noise(rng), noise(rng));
+    fdp.points.face[i] = p;
+  }
+  writeFdpFile(workDir / "person.fdp", fdp);
+  const CalibratedHead seededHead = calibrate(generic, fdp.points);  // what segmentation is seeded with, as in init
+
+  // The photographs.
+  Project project;
+  const std::vector<std::pair<std::string, glm::vec3>> cameras =
+      condition.views == 1 ? std::vector<std::pair<std::string, glm::vec3>>{{"front", {0, 0, 1}}}
+                           : std::vector<std::pair<std::string, glm::vec3>>{
+                                 {"front", {0, 0, 1}}, {"left", {1, 0, 0}}, {"right", {-1, 0, 0}}};
+  for (const auto& [name, dir] : cameras) {
+    View v = viewCenteredOn(centre, dir, height);
+    v.name = name;
+    v.fdp = "person.fdp";
+    v.image = name + ".png";
+    if (condition.distance > 0.0f) v.focalLength = (condition.distance + glm::dot(centre, dir)) / v.imageScale.y;
+    const ViewProjection vp = makeViewProjection(v, kPhotoSize, kPhotoSize);
+    Image8 photo = renderer.render(person.textured, person.texture, vp, centre, radius, kPhotoSize, glm::vec4(0.0f));
+    if (condition.background) paintBackground(photo);
+    for (size_t i = 0; i < photo.pixels.size(); i += 4)  // photographs are opaque; a plain background is dark grey
+      if (photo.pixels[i + 3] == 0) photo.pixels[i] = photo.pixels[i + 1] = photo.pixels[i + 2] = 24;
+      else photo.pixels[i + 3] = 255;
+    saveImage(workDir / *v.image, photo);
+    if (condition.masks) {
+      SegmentationSeeds seeds;
+      seeds.view = vp;
+      seeds.head = &seededHead.head.skin;
+      savePersonMask(workDir / (name + "_mask.png"), segmentPerson(photo, seeds, (workDir / *v.image).string()));
+      v.mask = name + "_mask.png";
+    }
+    project.views.push_back(v);
+  }
+  writeFsp(workDir / "person.fsp", project);
+
+  // The reconstruction, as `facestyler bake` runs it.
+  BuildOptions options;
+  options.faceMapSize = mapSize;
+  options.hairMapSize = 512;
+  options.previews = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const HeadBuild build = buildHead(ctx, generic, workDir / "person.fsp", options);
+  result.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  size_t seen = 0, leaked = 0;
+  const Image8& map = build.assets.faceMap;
+  for (size_t i = 0; i < map.pixels.size(); i += 4) {
+    if (map.pixels[i + 3] != 255) continue;
+    ++seen;
+    leaked += map.pixels[i + 1] < 120;  // the person's green never drops below 140
+  }
+  result.seenFraction = double(seen) / double(map.pixels.size() / 4);
+  result.leakedFraction = seen ? double(leaked) / double(seen) : 0.0;
+
+  // New angles: both heads unlit, skin only.
+  const glm::vec4 magenta(1.0f, 0.0f, 1.0f, 1.0f);
+  for (const auto& [yaw, pitch] : std::vector<std::pair<float, float>>{{0, 0}, {-30, 0}, {30, 0}, {-60, 0}, {60, 0}, {0, -20}, {0, 20}}) {
+    const float y = glm::radians(yaw), p = glm::radians(pitch);
+    const View v = viewCenteredOn(centre, {std::sin(y) * std::cos(p), std::sin(p), std::cos(y) * std::cos(p)}, height);
+    const ViewProjection vp = makeViewProjection(v, kViewSize, kViewSize);
+    const Image8 want = renderer.render(person.textured, person.texture, vp, centre, radius, kViewSize, magenta);
+    const Image8 got = renderer.render(build.assets.skin, build.assets.faceMap, vp, centre, radius, kViewSize, magenta);
+    NovelView nv = compare(want, got);
+    nv.yaw = yaw;
+    nv.pitch = pitch;
+    result.views.push_back(nv);
+    char name[64];
+    std::snprintf(name, sizeof name, "view_yaw%+.0f_pitch%+.0f.png", yaw, pitch);
+    saveImage(workDir / name, sideBySide(want, got));
+  }
+  result.psnrAt30 = 0.5 * (result.views[1].psnr + result.views[2].psnr);
+  result.ssimAt30 = 0.5 * (result.views[1].ssim + result.views[2].ssim);
+  return result;
+}
+
+}  // namespace facestyler::bench
