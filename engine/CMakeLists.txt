@@ -70,7 +70,8 @@ target_sources(facestyler_engine PRIVATE
   bake/baker.cpp)
 target_sources(facestyler_engine PRIVATE
   hair/hair_mesh.cpp
-  hair/vrml.cpp)
+  hair/vrml.cpp
+  hair/hair_fit.cpp)
 target_sources(facestyler_engine PRIVATE iris/iris.cpp)
 find_package(dlib REQUIRED)
 target_sources(facestyler_engine PRIVATE landmarks/face_landmarks.cpp landmarks/auto_place.cpp)

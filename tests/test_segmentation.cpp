@@ -6,6 +6,10 @@
 #include "landmarks/auto_place.h"
 #include "segment/person_colours.h"
 #include "segment/person_mask.h"
+#include "hair/hair_fit.h"
+#include "hair/hair_mesh.h"
+
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
@@ -112,4 +116,50 @@ TEST(Segmentation, MaskFilesAreCheckedAgainstTheirPhotograph) {
   const std::string size = errorOf([&] { loadPersonMask(full, 640, 480); });
   EXPECT_NE(size.find("full_mask.png: mask is 64x48, its photograph 640x480"), std::string::npos) << size;
   EXPECT_NE(errorOf([&] { loadPersonMask(tmp("missing.png"), 64, 48); }).find("missing.png"), std::string::npos);
+}
+
+// The hair mesh's outline in the front view follows the person's outline
+// (Grace Hopper's cap and hair): within a few pixels where the hemisphere
+// was off by many.
+TEST(HairFit, HairOutlineMeetsThePersonsOutline) {
+  const Placed& p = placed();
+  SegmentationSeeds seeds;
+  seeds.view = makeViewProjection(p.placement.front, p.photo.width, p.photo.height);
+  seeds.head = &p.head.head.skin;
+  const std::vector<glm::vec2> face(p.landmarks.points.begin(), p.landmarks.points.begin() + 27);
+  seeds.face = face;
+  const Image8 mask = segmentPerson(p.photo, seeds, kPhoto);
+  // The generic skull is wider and taller than her outline: pulled inside it first, as init does.
+  FeaturePointSet pulled = p.head.points;
+  EXPECT_GT(pullOutlinePointsInside(pulled, p.head.head, seeds.view, mask), 0);
+  const CalibratedHead head = calibrate(loadMakeHumanHead(), pulled);
+  for (FdpId id : {FdpId{11, 4}, FdpId{10, 1}, FdpId{10, 2}}) {
+    const glm::vec2 q = seeds.view.textureCoordinate(head.points.at(id)) * glm::vec2(float(p.photo.width), float(p.photo.height));
+    EXPECT_TRUE(isPerson(mask.at(int(q.x), int(q.y)))) << toString(id);
+  }
+  const auto hemisphere = fitHairHemisphere(head.head);
+  const HairFit fit = fitHairToSilhouette(hemisphere, head.head, seeds.view, mask);
+  ASSERT_GE(fit.directions, 12);
+  const glm::vec2 size(float(p.photo.width), float(p.photo.height));
+  auto P = [&](int g, int i) { return head.head.point({uint8_t(g), uint8_t(i)}); };
+  const glm::vec3 c3(0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y), 0.5f * (P(11, 1).z + P(11, 6).z));
+  const glm::vec2 c = seeds.view.textureCoordinate(c3) * size;
+  auto errors = [&](const std::array<glm::vec3, kHairPointCount>& pts) {
+    std::array<glm::vec2, kHairPointCount> proj{};
+    for (size_t i = 0; i < kHairPointCount; ++i) proj[i] = seeds.view.textureCoordinate(pts[i]) * size;
+    std::vector<float> e;
+    for (int k = 3; k <= 33; k += 3) {  // 15 to 165 degrees: above the ears
+      const float a = glm::radians(5.0f * float(k));
+      const float hair = hairOutlineRadius(proj, c, a), outline = maskOutlineRadius(mask, c, a, 0.5f * hair);
+      if (outline > 0.0f) e.push_back(std::abs(hair - outline));
+    }
+    std::sort(e.begin(), e.end());
+    return e.empty() ? 1e9f : e[e.size() / 2];
+  };
+  const float before = errors(hemisphere), after = errors(fit.points);
+  std::printf("hair outline vs the person's: median %.1f px before, %.1f px after\n", before, after);
+  EXPECT_LT(after, 4.0f);
+  EXPECT_LT(after, before);
+  // Hair stays outside the skin.
+  for (const glm::vec3& h : fit.points) EXPECT_GT(glm::length(h - c3), 0.05f);
 }

@@ -101,7 +101,7 @@ void saveAs(const std::filesystem::path& path, const Image<T>& image, OIIO::Type
     auto out = OIIO::ImageOutput::create(name);
     if (!out) throwFileError(ErrorKind::Io, name, "no image writer: " + lastOiioError(nullptr));
     OIIO::ImageSpec spec(image.width, image.height, nc, type);
-    spec.attribute("png:compressionLevel", 3);  // fast: maps are written on every bake
+    spec.attribute("png:compressionLevel", 1);  // fast: maps are written on every bake
     if (!out->open(tmp.string(), spec))
       throwFileError(ErrorKind::Io, name, "cannot open for writing: " + out->geterror());
     if (!out->write_image(type, packed.data()))

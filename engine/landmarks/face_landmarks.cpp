@@ -3,46 +3,98 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <future>
+#include <memory>
+#include <mutex>
 
 #include <dlib/image_processing.h>
 #include <dlib/image_processing/frontal_face_detector.h>
 
 namespace facestyler {
 
+namespace {
+
+dlib::array2d<unsigned char> greyOf(const Image8& photo, int step) {
+  // Every `step`-th pixel's block averaged (a box filter), luma weights.
+  const int w = photo.width / step, h = photo.height / step;
+  dlib::array2d<unsigned char> gray(h, w);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int sum = 0;
+      for (int dy = 0; dy < step; ++dy)
+        for (int dx = 0; dx < step; ++dx) {
+          const uint8_t* p = photo.at(x * step + dx, y * step + dy);
+          sum += 299 * p[0] + 587 * p[1] + 114 * p[2];
+        }
+      gray[y][x] = static_cast<unsigned char>(sum / (1000 * step * step));
+    }
+  return gray;
+}
+
+using Model = std::shared_ptr<const dlib::shape_predictor>;
+
+std::shared_future<Model> startLoading(const std::filesystem::path& predictorPath) {
+  return std::async(std::launch::async, [predictorPath] {
+           std::error_code ec;
+           if (!std::filesystem::is_regular_file(predictorPath, ec))
+             throwFileError(ErrorKind::Io, predictorPath.string(), "landmark model not found (Debian package libdlib-data)");
+           auto predictor = std::make_shared<dlib::shape_predictor>();
+           try {
+             dlib::deserialize(predictorPath.string()) >> *predictor;
+           } catch (const std::exception& e) {
+             throwFileError(ErrorKind::Format, predictorPath.string(), std::string("cannot read landmark model: ") + e.what());
+           }
+           return Model(std::move(predictor));
+         })
+      .share();
+}
+
+std::mutex preloadMutex;
+std::filesystem::path preloadedPath;
+std::shared_future<Model> preloaded;
+
+std::shared_future<Model> modelFor(const std::filesystem::path& predictorPath) {
+  std::lock_guard lock(preloadMutex);
+  if (preloaded.valid() && preloadedPath == predictorPath) return preloaded;
+  return startLoading(predictorPath);
+}
+
+}  // namespace
+
+void preloadLandmarkModel(const std::filesystem::path& predictorPath) {
+  std::lock_guard lock(preloadMutex);
+  if (preloaded.valid() && preloadedPath == predictorPath) return;
+  preloadedPath = predictorPath;
+  preloaded = startLoading(predictorPath);
+}
+
 FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoName, std::optional<int> face,
                                   const std::filesystem::path& predictorPath) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(predictorPath, ec))
-    throwFileError(ErrorKind::Io, predictorPath.string(), "landmark model not found (Debian package libdlib-data)");
-  dlib::shape_predictor predictor;
-  try {
-    dlib::deserialize(predictorPath.string()) >> predictor;
-  } catch (const std::exception& e) {
-    throwFileError(ErrorKind::Format, predictorPath.string(), std::string("cannot read landmark model: ") + e.what());
-  }
-  dlib::array2d<unsigned char> gray(photo.height, photo.width);
-  for (int y = 0; y < photo.height; ++y)
-    for (int x = 0; x < photo.width; ++x) {
-      const uint8_t* p = photo.at(x, y);
-      gray[y][x] = static_cast<unsigned char>((299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000);
-    }
+  // The 95 MB model loads (or was preloaded) while the detector looks for faces.
+  const std::shared_future<Model> loading = modelFor(predictorPath);
+  const dlib::array2d<unsigned char> gray = greyOf(photo, 1);
   dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
   std::vector<dlib::rect_detection> found;
-  detector(gray, found);
-  if (found.empty() && std::max(photo.width, photo.height) < 1200) {
-    dlib::pyramid_up(gray);  // small faces: try once at twice the size
-    detector(gray, found);
-    for (auto& f : found) f.rect = dlib::rectangle(f.rect.left() / 2, f.rect.top() / 2, f.rect.right() / 2, f.rect.bottom() / 2);
-    const auto& faces = found;
-    if (!faces.empty()) {
-      gray.set_size(photo.height, photo.width);
-      for (int y = 0; y < photo.height; ++y)
-        for (int x = 0; x < photo.width; ++x) {
-          const uint8_t* p = photo.at(x, y);
-          gray[y][x] = static_cast<unsigned char>((299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000);
-        }
-    }
+  // Photographs above 2000 pixels a side first at a reduced size (the
+  // detector's cost grows with the pixels; faces there are large), then at
+  // full size, then doubled for small faces. The model loads meanwhile.
+  const int step = std::max(1, (std::max(photo.width, photo.height) + 1999) / 2000);
+  if (step > 1) {
+    dlib::array2d<unsigned char> small = greyOf(photo, step);
+    detector(small, found);
+    for (auto& f : found)
+      f.rect = dlib::rectangle(f.rect.left() * step, f.rect.top() * step, (f.rect.right() + 1) * step - 1,
+                               (f.rect.bottom() + 1) * step - 1);
   }
+  if (found.empty()) detector(gray, found);
+  if (found.empty() && std::max(photo.width, photo.height) < 1200) {
+    dlib::array2d<unsigned char> doubled;
+    dlib::pyramid_up(gray, doubled, dlib::pyramid_down<2>());  // small faces: try once at twice the size
+    detector(doubled, found);
+    for (auto& f : found) f.rect = dlib::rectangle(f.rect.left() / 2, f.rect.top() / 2, f.rect.right() / 2, f.rect.bottom() / 2);
+  }
+  const Model model = loading.get();
+  const dlib::shape_predictor& predictor = *model;
   if (found.empty()) throwFileError(ErrorKind::InvalidInput, photoName, "no face found in the photograph");
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.rect.left() < b.rect.left(); });
   std::vector<dlib::rectangle> faces;

@@ -22,6 +22,10 @@ struct FaceLandmarks {
   int face = 1, faces = 1;             // which face (numbered left to right from 1) of how many
 };
 
+// Starts loading the landmark model in the background (it takes most of a
+// second); detectFaceLandmarks with the same path then waits for it.
+void preloadLandmarkModel(const std::filesystem::path& predictor = kDlibPredictorPath);
+
 // Faces are numbered left to right from 1. With several faces, `face` picks
 // one; without it the largest is taken (`face`/`faces` in the result say which).
 // Throws Error(InvalidInput) naming `photoName` when no face is found or `face`

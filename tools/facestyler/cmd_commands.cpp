@@ -3,9 +3,11 @@
 #include "core/error.h"
 #include "gpu/context.h"
 #include "head/generic_head.h"
+#include "landmarks/face_landmarks.h"
 #include "reconstruct.h"
 
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <memory>
 
@@ -47,6 +49,7 @@ Command addInitCommand(CLI::App& app, const GlobalOptions&) {
             request->segment = !*noMask;
             if (!left->empty()) request->left = *left;
             if (!right->empty()) request->right = *right;
+            preloadLandmarkModel();  // while the generic head loads
             initProject(loadMakeHumanHead(), *request);
             return 0;
           }};
@@ -65,8 +68,9 @@ Command addBakeCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--json", *json, "Print a machine-readable summary on stdout");
   return {sub, [&global, request, json, noPreview] {
             request->previews = !*noPreview;
+            auto generic = std::async(std::launch::async, [] { return loadMakeHumanHead(); });  // while Vulkan starts
             gpu::Context ctx(contextOptions(global));
-            const nlohmann::json summary = bakeProject(ctx, loadMakeHumanHead(), *request);
+            const nlohmann::json summary = bakeProject(ctx, generic.get(), *request);
             if (*json) {
               std::cout << summary.dump(2) << "\n";
             } else {

@@ -1,6 +1,7 @@
 // facestyler demo: the embedded default, end to end with no manual step:
 // the Grace Hopper portrait (Debian's python-matplotlib-data) -> project -> baked head.
 #include "commands.h"
+#include "landmarks/face_landmarks.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "animation/animation_rig.h"
@@ -32,6 +33,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             InitRequest init;
             init.front = *photo;
             init.output = root / "project" / "demo.fsp";
+            preloadLandmarkModel();  // while the generic head loads
             const GenericHead generic = loadMakeHumanHead();  // once, for every stage
             initProject(generic, init);
             gpu::Context ctx(contextOptions(global));

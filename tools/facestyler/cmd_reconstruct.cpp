@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "gpu/context.h"
+#include "hair/hair_fit.h"
 #include "hair/hair_mesh.h"
 #include "image/image_io.h"
 #include "image/resample.h"
@@ -62,8 +63,8 @@ void initProject(const GenericHead& generic, const InitRequest& request) {
   std::printf("%s: head turned %.0f, tilted %.0f, rolled %.0f degrees (landmarks fit to %.1f px); %s camera\n",
               request.front.string().c_str(), placed.yawPitchRoll.x, placed.yawPitchRoll.y, placed.yawPitchRoll.z,
               placed.rmsPixels, focal ? "perspective" : "orthographic");
-  const CalibratedHead calibrated = calibrate(generic, placed.points);  // proves the points are usable
-  const auto hair = fitHairHemisphere(calibrated.head);
+  CalibratedHead calibrated = calibrate(generic, placed.points);  // proves the points are usable
+  auto hair = fitHairHemisphere(calibrated.head);
 
   FdpFile fdp;
   fdp.points = calibrated.points;
@@ -115,6 +116,22 @@ void initProject(const GenericHead& generic, const InitRequest& request) {
         const fs::path maskPath = dir / (project.stem().string() + "_" + v.name + "_mask.png");
         savePersonMask(maskPath, mask);
         v.mask = maskPath.filename().string();
+        if (v.name == "front") {  // the skull inside the person's outline, the hair's outline on it
+          FeaturePointSet pulled = calibrated.points;
+          if (pullOutlinePointsInside(pulled, calibrated.head, seeds.view, mask) > 0) {
+            try {
+              calibrated = calibrate(generic, pulled);
+            } catch (const Error& e) {
+              std::fprintf(stderr, "warning: %s; the skull keeps the generic head's outline\n", e.what());
+            }
+          }
+          hair = fitHairHemisphere(calibrated.head);
+          const HairFit fit = fitHairToSilhouette(hair, calibrated.head, seeds.view, mask);
+          fdp.points.face = calibrated.points.face;
+          for (size_t i = 0; i < kHairPointCount; ++i) fdp.points.hair[i] = fit.points[i];
+          std::printf("%s: hair fitted to the outline in %d of 37 directions (volume x%.2f)\n",
+                      photoPath.string().c_str(), fit.directions, fit.meanScale);
+        }
         std::printf("%s: person mask %s (%.0f ms)\n", photoPath.string().c_str(), maskPath.string().c_str(),
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       } catch (const Error& e) {
