@@ -81,7 +81,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 target_sources(facestyler_engine PRIVATE segment/person_mask.cpp segment/person_colours.cpp)
 target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
-target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp)
+target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp)
 target_sources(facestyler_engine PRIVATE
   fap/fap_table.cpp
   fap/fap_file.cpp

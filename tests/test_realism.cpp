@@ -19,8 +19,9 @@ TEST_F(Realism, NewViewsMeetTheFloorsUnderRealConditions) {
   std::map<std::string, bench::RealismResult> r;
   for (const bench::RealismCondition& c : bench::standardConditions()) {
     r[c.name] = bench::evaluateRealism(ctx(), generic, c, test::artifactDir() / "realism" / c.name);
-    std::printf("%-24s PSNR at +-30: %.2f dB, SSIM %.3f, leaked %.3f%% of %.1f%% seen texels\n", c.name.c_str(),
-                r[c.name].psnrAt30, r[c.name].ssimAt30, 100.0 * r[c.name].leakedFraction, 100.0 * r[c.name].seenFraction);
+    std::printf("%-24s PSNR at +-30: %.2f dB, SSIM %.3f, leaked %.3f%% of %.1f%% seen texels (%.3f%% of all)\n",
+                c.name.c_str(), r[c.name].psnrAt30, r[c.name].ssimAt30, 100.0 * r[c.name].leakedFraction,
+                100.0 * r[c.name].seenFraction, 100.0 * r[c.name].leakedAnywhere);
     for (const bench::NovelView& v : r[c.name].views) {
       EXPECT_GT(v.overlap, 0.9) << c.name << " yaw " << v.yaw << " pitch " << v.pitch;  // the shapes agree
       EXPECT_GT(v.ssim, 0.6) << c.name << " yaw " << v.yaw << " pitch " << v.pitch;
@@ -31,6 +32,8 @@ TEST_F(Realism, NewViewsMeetTheFloorsUnderRealConditions) {
   EXPECT_GE(r["d_perspective_0.5m"].psnrAt30, 31.0);
   EXPECT_GE(r["e_noise_1.5mm"].psnrAt30, 31.0);
   EXPECT_LE(r["c_background_masked"].leakedFraction, 0.005);
-  // The leak measure sees a background: without masks it reaches the map.
-  EXPECT_GT(r["c_background_unmasked"].leakedFraction, 2.0 * r["c_background_masked"].leakedFraction + 0.002);
+  // The leak measure sees a background: without masks it reaches the map (the
+  // filled texels: grazing views fade into the fill, and unmasked, the fill
+  // takes the background in).
+  EXPECT_GT(r["c_background_unmasked"].leakedAnywhere, 2.0 * r["c_background_masked"].leakedAnywhere + 0.002);
 }

@@ -50,7 +50,7 @@ struct BakeSettings {
   uint32_t depthMapSize = 512;   // per-view visibility map
   float edgeFalloff = 0.02f;     // uv width over which a photo fades out at its border
   float depthBias = 0.004f;      // visibility tolerance, in depth-map units
-  float seenWeight = 0.07f;      // total raw weight for a texel to count as seen (~ a view within 75 degrees)
+  float seenWeight = 0.25f;      // total raw weight for a texel to count as seen (a view within 60 degrees); grazing views fade into the fill
   // What no photograph saw fades into this colour (sRGB, 0-1: the person's
   // skin or hair) instead of the average of what was seen.
   std::optional<glm::vec3> fillColour;

@@ -7,11 +7,11 @@
 namespace facestyler {
 
 Image8 renderHeadPreview(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, float yawDegrees,
-                         uint32_t size) {
+                         uint32_t size, const FapValues& values) {
   OffscreenTarget target(ctx, size, size);
   TalkingHead scene(ctx, assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 1);
   scene.camera().yaw = glm::radians(yawDegrees);
-  scene.head().update(0, FapValues{});
+  scene.head().update(0, values);
   ctx.immediate([&](VkCommandBuffer cmd) {
     scene.begin(cmd, target.extent(), target.colorAttachment(), target.depthAttachment(),
                 glm::vec4(0.18f, 0.2f, 0.24f, 1.0f));

@@ -1,8 +1,9 @@
-// Stills of a head at rest (bake previews): the animated head with all FAPs
-// zero, seen from `yawDegrees` towards the person's left (0 = front).
+// Stills of a head (bake previews): the animated head at rest (all FAPs zero)
+// or posed by `values`, seen from `yawDegrees` towards the person's left (0 = front).
 #pragma once
 
 #include "animation/animation_rig.h"
+#include "fap/high_level.h"
 #include "render/head_assets.h"
 
 namespace facestyler::gpu {
@@ -12,6 +13,6 @@ class Context;
 namespace facestyler {
 
 Image8 renderHeadPreview(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, float yawDegrees,
-                         uint32_t size);
+                         uint32_t size, const FapValues& values = {});
 
 }  // namespace facestyler

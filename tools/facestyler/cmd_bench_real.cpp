@@ -30,7 +30,7 @@ int runRealBench(const GlobalOptions& global, const RealArgs& a) {
               ctx.device().info().properties.deviceName);
   std::printf("%-24s %9s %9s %9s %9s %9s %9s %9s %8s %8s %8s\n", "condition", "yaw 0", "yaw -30", "yaw +30", "yaw -60",
               "yaw +60", "pitch -20", "pitch +20", "SSIM 30", "leaked", "build");
-  std::string csv = "condition,yaw,pitch,psnr_db,ssim,overlap,leaked_fraction,seen_fraction,build_ms\n";
+  std::string csv = "condition,yaw,pitch,psnr_db,ssim,overlap,leaked_fraction,leaked_anywhere,seen_fraction,build_ms\n";
   nlohmann::json json = nlohmann::json::array();
   for (const bench::RealismCondition& c : bench::standardConditions()) {
     const bench::RealismResult r = bench::evaluateRealism(ctx, generic, c, out / c.name, a.size);
@@ -39,14 +39,14 @@ int runRealBench(const GlobalOptions& global, const RealArgs& a) {
     for (const bench::NovelView& v : r.views) {
       std::printf(" %7.1fdB", v.psnr);
       char line[256];
-      std::snprintf(line, sizeof line, "%s,%.0f,%.0f,%.3f,%.4f,%.4f,%.6f,%.4f,%.0f\n", c.name.c_str(), v.yaw, v.pitch, v.psnr,
-                    v.ssim, v.overlap, r.leakedFraction, r.seenFraction, r.buildMs);
+      std::snprintf(line, sizeof line, "%s,%.0f,%.0f,%.3f,%.4f,%.4f,%.6f,%.6f,%.4f,%.0f\n", c.name.c_str(), v.yaw, v.pitch,
+                    v.psnr, v.ssim, v.overlap, r.leakedFraction, r.leakedAnywhere, r.seenFraction, r.buildMs);
       csv += line;
       views.push_back({{"yaw", v.yaw}, {"pitch", v.pitch}, {"psnr_db", v.psnr}, {"ssim", v.ssim}, {"overlap", v.overlap}});
     }
     std::printf(" %8.3f %7.2f%% %6.0fms\n", r.ssimAt30, 100.0 * r.leakedFraction, r.buildMs);
     json.push_back({{"condition", c.name}, {"psnr_at_30_db", r.psnrAt30}, {"ssim_at_30", r.ssimAt30},
-                    {"leaked_fraction", r.leakedFraction}, {"seen_fraction", r.seenFraction}, {"build_ms", r.buildMs},
+                    {"leaked_fraction", r.leakedFraction}, {"leaked_anywhere", r.leakedAnywhere}, {"seen_fraction", r.seenFraction}, {"build_ms", r.buildMs},
                     {"views", views}});
   }
   writeFileAtomically(out / "realism.csv", csv);

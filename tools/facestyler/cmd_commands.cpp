@@ -50,7 +50,7 @@ Command addInitCommand(CLI::App& app, const GlobalOptions&) {
             if (!left->empty()) request->left = *left;
             if (!right->empty()) request->right = *right;
             preloadLandmarkModel();  // while the generic head loads
-            initProject(loadMakeHumanHead(), *request);
+            printInitReport(initProject(loadMakeHumanHead(), *request));
             return 0;
           }};
 }

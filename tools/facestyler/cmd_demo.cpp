@@ -35,7 +35,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             init.output = root / "project" / "demo.fsp";
             preloadLandmarkModel();  // while the generic head loads
             const GenericHead generic = loadMakeHumanHead();  // once, for every stage
-            initProject(generic, init);
+            printInitReport(initProject(generic, init));
             gpu::Context ctx(contextOptions(global));
             BakeRequest bake;
             bake.project = init.output;

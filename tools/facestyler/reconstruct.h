@@ -1,6 +1,8 @@
 // The reconstruction commands' shared pieces (init, bake, demo).
 #pragma once
 
+#include "pipeline/project_init.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -16,16 +18,8 @@ struct GenericHead;
 
 namespace facestyler::cli {
 
-struct InitRequest {
-  std::filesystem::path front;
-  std::optional<std::filesystem::path> left, right;
-  std::filesystem::path output;
-  std::optional<int> face;              // which face of a group photo (1 = leftmost); default the largest
-  std::optional<float> focal35mm;       // the front camera's focal length, 35 mm equivalent (default: EXIF)
-  bool orthographic = false;            // ignore EXIF: orthographic views (the thesis's)
-  bool segment = true;                  // write a person mask per view
-};
-void initProject(const GenericHead& generic, const InitRequest& request);
+// Prints what init found and did (stdout) and its warnings (stderr).
+void printInitReport(const InitReport& report);
 
 struct BakeRequest {
   std::filesystem::path project;

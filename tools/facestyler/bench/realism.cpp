@@ -282,15 +282,18 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
   const auto t0 = std::chrono::steady_clock::now();
   const HeadBuild build = buildHead(ctx, generic, workDir / "person.fsp", options);
   result.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  size_t seen = 0, leaked = 0;
+  size_t seen = 0, leaked = 0, anywhere = 0;
   const Image8& map = build.assets.faceMap;
   for (size_t i = 0; i < map.pixels.size(); i += 4) {
+    const bool background = map.pixels[i + 1] < 120;  // the person's green never drops below 140
+    anywhere += background;
     if (map.pixels[i + 3] != 255) continue;
     ++seen;
-    leaked += map.pixels[i + 1] < 120;  // the person's green never drops below 140
+    leaked += background;
   }
   result.seenFraction = double(seen) / double(map.pixels.size() / 4);
   result.leakedFraction = seen ? double(leaked) / double(seen) : 0.0;
+  result.leakedAnywhere = double(anywhere) / double(map.pixels.size() / 4);
 
   // New angles: both heads unlit, skin only.
   const glm::vec4 magenta(1.0f, 0.0f, 1.0f, 1.0f);

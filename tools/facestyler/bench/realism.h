@@ -47,6 +47,7 @@ struct RealismResult {
   std::vector<NovelView> views;  // yaw 0, +-30, +-60; pitch +-20
   double psnrAt30 = 0.0, ssimAt30 = 0.0;  // mean of yaw -30 and +30
   double leakedFraction = 0.0;   // seen face-map texels holding background colour
+  double leakedAnywhere = 0.0;   // all face-map texels (seen or filled) holding background colour
   double seenFraction = 0.0;     // texels some photograph saw
   double buildMs = 0.0;
 };

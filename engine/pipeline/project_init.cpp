@@ -1,0 +1,153 @@
+#include "pipeline/project_init.h"
+
+#include "bake/view_projection.h"
+#include "calibration/calibrate.h"
+#include "core/error.h"
+#include "hair/hair_fit.h"
+#include "hair/hair_mesh.h"
+#include "image/image_io.h"
+#include "image/resample.h"
+#include "landmarks/auto_place.h"
+#include "segment/person_mask.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace facestyler {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string relativeTo(const fs::path& file, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(fs::absolute(file), fs::absolute(dir), ec);
+  return ec || rel.empty() ? fs::absolute(file).string() : rel.string();
+}
+
+}  // namespace
+
+InitReport initProject(const GenericHead& generic, const InitRequest& request) {
+  InitReport report;
+  auto say = [&](const char* format, auto... args) {
+    char line[1024];
+    std::snprintf(line, sizeof line, format, args...);
+    report.lines.push_back(line);
+  };
+  auto warn = [&](const std::string& w) { report.warnings.push_back(w); };
+  const fs::path project = request.output;
+  if (project.extension() != ".fsp") throwFileError(ErrorKind::InvalidInput, project.string(), "project file must end in .fsp");
+  const fs::path dir = project.parent_path().empty() ? fs::path(".") : project.parent_path();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+
+  const Image8 front = loadImage8(request.front);
+  const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string(), request.face);
+  if (landmarks.faces > 1)
+    say("%s: %d faces found; using face %d (%s; numbered left to right, --face N picks another)",
+                request.front.string().c_str(), landmarks.faces, landmarks.face, request.face ? "asked for" : "the largest");
+  // The camera: a pinhole from the focal length (given, or the photo's EXIF), else orthographic.
+  std::optional<float> focal;
+  const float f35 = request.focal35mm.value_or(request.orthographic ? 0.0f : probeImage(request.front).focalLength35mm);
+  if (f35 > 0.0f) {
+    const float diagonal = std::hypot(float(front.width), float(front.height));
+    focal = f35 / 43.2666f * diagonal / float(front.height);  // 35 mm film: a 43.27 mm diagonal
+  }
+  AutoPlacement placed;
+  try {
+    placed = placeFromLandmarks(generic, landmarks, front.width, front.height, focal);
+  } catch (const Error& e) {
+    throwFileError(ErrorKind::InvalidInput, request.front.string(), e.what());
+  }
+  say("%s: head turned %.0f, tilted %.0f, rolled %.0f degrees (landmarks fit to %.1f px); %s camera",
+              request.front.string().c_str(), placed.yawPitchRoll.x, placed.yawPitchRoll.y, placed.yawPitchRoll.z,
+              placed.rmsPixels, focal ? "perspective" : "orthographic");
+  CalibratedHead calibrated = calibrate(generic, placed.points);  // proves the points are usable
+  auto hair = fitHairHemisphere(calibrated.head);
+
+  FdpFile fdp;
+  fdp.points = calibrated.points;
+  for (size_t i = 0; i < kHairPointCount; ++i) fdp.points.hair[i] = hair[i];
+  const fs::path fdpPath = dir / (project.stem().string() + ".fdp");
+
+  Project p;
+  placed.front.fdp = fdpPath.filename().string();
+  placed.front.image = relativeTo(request.front, dir);
+  p.views.push_back(placed.front);
+
+  // Side views: same camera distance and height as the front, upright; centred on the head.
+  const glm::vec3 center = 0.5f * (calibrated.points.at({10, 1}) + calibrated.points.at({10, 2}));
+  auto sideView = [&](const std::string& name, glm::vec3 cameraPos, const fs::path& image) {
+    View v = placed.front;
+    v.name = name;
+    v.cameraPos = cameraPos;
+    v.imageRotate = 0.0f;
+    v.image = relativeTo(image, dir);
+    glm::vec3 right, up, forward;
+    viewBasis(cameraPos, right, up, forward);
+    v.imageTranslate = {glm::dot(center, right), placed.front.imageTranslate.y};
+    return v;
+  };
+  auto mirrored = [&](const fs::path& source, const std::string& side) {
+    const fs::path out = dir / (project.stem().string() + "_" + side + "_mirrored.png");
+    saveImage(out, mirrorHorizontal(loadImage8(source)));
+    return out;
+  };
+  std::optional<fs::path> left = request.left, right = request.right;
+  if (left && !right) right = mirrored(*left, "right");
+  if (right && !left) left = mirrored(*right, "left");
+  if (left) p.views.push_back(sideView("left", {1, 0, 0}, *left));
+  if (right) p.views.push_back(sideView("right", {-1, 0, 0}, *right));
+
+  // Person masks, one per view, beside the project.
+  if (request.segment) {
+    std::vector<glm::vec2> face(landmarks.points.begin(), landmarks.points.begin() + 27);  // jaw line and brows
+    for (View& v : p.views) {
+      const fs::path photoPath = v.name == "front" ? request.front : resolveProjectPath(project, *v.image);
+      const Image8 photo = v.name == "front" ? front : loadImage8(photoPath);
+      const auto t0 = std::chrono::steady_clock::now();
+      SegmentationSeeds seeds;
+      seeds.view = makeViewProjection(v, photo.width, photo.height);
+      seeds.head = &calibrated.head.skin;
+      if (v.name == "front") seeds.face = face;
+      try {
+        const Image8 mask = segmentPerson(photo, seeds, photoPath.string());
+        const fs::path maskPath = dir / (project.stem().string() + "_" + v.name + "_mask.png");
+        savePersonMask(maskPath, mask);
+        v.mask = maskPath.filename().string();
+        if (v.name == "front") {  // the skull inside the person's outline, the hair's outline on it
+          FeaturePointSet pulled = calibrated.points;
+          if (pullOutlinePointsInside(pulled, calibrated.head, seeds.view, mask) > 0) {
+            try {
+              calibrated = calibrate(generic, pulled);
+            } catch (const Error& e) {
+              warn(std::string(e.what()) + "; the skull keeps the generic head's outline");
+            }
+          }
+          hair = fitHairHemisphere(calibrated.head);
+          const HairFit fit = fitHairToSilhouette(hair, calibrated.head, seeds.view, mask);
+          fdp.points.face = calibrated.points.face;
+          for (size_t i = 0; i < kHairPointCount; ++i) fdp.points.hair[i] = fit.points[i];
+          say("%s: hair fitted to the outline in %d of 37 directions (volume x%.2f)",
+                      photoPath.string().c_str(), fit.directions, fit.meanScale);
+        }
+        say("%s: person mask %s (%.0f ms)", photoPath.string().c_str(), maskPath.string().c_str(),
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      } catch (const Error& e) {
+        warn(std::string(e.what()) + "; view \"" + v.name + "\" is used without a mask");
+      }
+    }
+  }
+
+  writeFdpFile(fdpPath, fdp);
+  writeFsp(project, p);
+  say("created %s (%zu view%s) and %s: 68 landmarks -> %zu feature points placed, the rest from the generic head",
+              project.string().c_str(), p.views.size(), p.views.size() == 1 ? "" : "s", fdpPath.string().c_str(),
+              landmarkToFdp().size());
+  report.project = p;
+  report.fdp = fdpPath;
+  return report;
+}
+
+}  // namespace facestyler
