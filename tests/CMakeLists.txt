@@ -44,6 +44,7 @@ add_executable(facestyler_gpu_tests
   test_fae_api.cpp
   test_realism.cpp
   test_real_photos.cpp
+  test_profile_align.cpp
   ${PROJECT_SOURCE_DIR}/tools/facestyler/bench/realism.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_include_directories(facestyler_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/facestyler)

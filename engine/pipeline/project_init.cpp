@@ -9,6 +9,7 @@
 #include "image/resample.h"
 #include "landmarks/auto_place.h"
 #include "segment/person_mask.h"
+#include "segment/profile_align.h"
 
 #include <chrono>
 #include <cmath>
@@ -112,7 +113,19 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
       seeds.head = &calibrated.head.skin;
       if (v.name == "front") seeds.face = face;
       try {
-        const Image8 mask = segmentPerson(photo, seeds, photoPath.string());
+        Image8 mask = segmentPerson(photo, seeds, photoPath.string());
+        if (v.name != "front") {  // a side view: aligned from its profile, then segmented again
+          const ProfileAlignment aligned = alignProfile(v, mask, calibrated.head);
+          if (aligned.aligned) {
+            v = aligned.view;
+            seeds.view = makeViewProjection(v, photo.width, photo.height);
+            mask = segmentPerson(photo, seeds, photoPath.string());
+            say("%s: aligned from its profile (moved %.0f, %.0f px)", photoPath.string().c_str(), aligned.shiftPixels.x,
+                aligned.shiftPixels.y);
+          } else {
+            warn(photoPath.string() + ": no profile found in its mask; the side view keeps the default alignment");
+          }
+        }
         const fs::path maskPath = dir / (project.stem().string() + "_" + v.name + "_mask.png");
         savePersonMask(maskPath, mask);
         v.mask = maskPath.filename().string();
