@@ -154,8 +154,10 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   if (options.previews) {
     report(options, "preview", 0.0);
     const AnimationRig rig = buildAnimationRig(b.head);
-    b.previewFront = renderHeadPreview(ctx, b.assets, rig, 0.0f, options.previewSize);
-    b.previewThreeQuarter = renderHeadPreview(ctx, b.assets, rig, 35.0f, options.previewSize);
+    const float yaws[] = {0.0f, 35.0f};
+    std::vector<Image8> stills = renderHeadPreviews(ctx, b.assets, rig, yaws, options.previewSize);
+    b.previewFront = std::move(stills[0]);
+    b.previewThreeQuarter = std::move(stills[1]);
   }
   report(options, "done", 1.0);
   b.timings.totalMs = msSince(start);

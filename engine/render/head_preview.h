@@ -6,6 +6,9 @@
 #include "fap/high_level.h"
 #include "render/head_assets.h"
 
+#include <span>
+#include <vector>
+
 namespace facestyler::gpu {
 class Context;
 }
@@ -14,5 +17,9 @@ namespace facestyler {
 
 Image8 renderHeadPreview(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, float yawDegrees,
                          uint32_t size, const FapValues& values = {});
+
+// Several stills at rest, one per yaw, from one scene (the pipelines are built once).
+std::vector<Image8> renderHeadPreviews(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig,
+                                       std::span<const float> yawDegrees, uint32_t size);
 
 }  // namespace facestyler
