@@ -66,6 +66,10 @@ TEST_F(ProfileAlign, SideViewsFindTheHeadFromTheirSilhouette) {
     ASSERT_TRUE(a.aligned) << truth.name;
     EXPECT_LT(glm::length(a.view.imageTranslate - truth.imageTranslate), 0.002f)
         << truth.name << ": off by " << 1000.0f * glm::length(a.view.imageTranslate - truth.imageTranslate) << " mm";
+    // Aligning again moves nothing.
+    const ProfileAlignment again = alignProfile(a.view, mask, head);
+    ASSERT_TRUE(again.aligned);
+    EXPECT_LT(glm::length(again.shiftPixels), 2.0f) << truth.name;
     // An empty silhouette aligns nothing.
     EXPECT_FALSE(alignProfile(start, Image8(w, h, 0), head).aligned);
   }

@@ -113,15 +113,22 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
       seeds.head = &calibrated.head.skin;
       if (v.name == "front") seeds.face = face;
       try {
+        const bool side = v.name != "front";
+        seeds.quick = side;  // a side view: a rough mask to align it from its profile, then the real one
         Image8 mask = segmentPerson(photo, seeds, photoPath.string());
-        if (v.name != "front") {  // a side view: aligned from its profile, then segmented again
+        if (side) {
+          seeds.quick = false;
           const ProfileAlignment aligned = alignProfile(v, mask, calibrated.head);
-          if (aligned.aligned) {
-            v = aligned.view;
-            seeds.view = makeViewProjection(v, photo.width, photo.height);
-            mask = segmentPerson(photo, seeds, photoPath.string());
-            say("%s: aligned from its profile (moved %.0f, %.0f px)", photoPath.string().c_str(), aligned.shiftPixels.x,
-                aligned.shiftPixels.y);
+          if (aligned.aligned) v = aligned.view;
+          seeds.view = makeViewProjection(v, photo.width, photo.height);
+          mask = segmentPerson(photo, seeds, photoPath.string());
+          if (aligned.aligned) {  // refined on the real mask
+            // (only a small correction: a large one means the rough mask misled the first step)
+            ProfileAlignment refined = alignProfile(v, mask, calibrated.head);
+            refined.aligned = refined.aligned && glm::length(refined.shiftPixels) < 0.25f * glm::length(aligned.shiftPixels) + 4.0f;
+            if (refined.aligned) v = refined.view;
+            const glm::vec2 moved = aligned.shiftPixels + (refined.aligned ? refined.shiftPixels : glm::vec2(0.0f));
+            say("%s: aligned from its profile (moved %.0f, %.0f px)", photoPath.string().c_str(), moved.x, moved.y);
           } else {
             warn(photoPath.string() + ": no profile found in its mask; the side view keeps the default alignment");
           }

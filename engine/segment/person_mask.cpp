@@ -48,7 +48,7 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   const int x1 = std::min(photo.width, int(float(headBox.x + headBox.width) / coarse + 2.0f * margin));
   const int y1 = std::min(photo.height, int(float(headBox.y + headBox.height) / coarse + 0.5f * margin));
   const cv::Rect roi(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0));
-  const float scale = std::min(1.0f, 300.0f / float(std::max(roi.width, roi.height)));
+  const float scale = std::min(1.0f, (seeds.quick ? 200.0f : 300.0f) / float(std::max(roi.width, roi.height)));
   const int sw = std::max(8, int(std::lround(float(roi.width) * scale)));
   const int sh = std::max(8, int(std::lround(float(roi.height) * scale)));
   cv::Mat small, bgr;
@@ -117,7 +117,7 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
 
   cv::Mat bgModel, fgModel;
   try {
-    cv::grabCut(bgr, mask, cv::Rect(), bgModel, fgModel, 3, cv::GC_INIT_WITH_MASK);
+    cv::grabCut(bgr, mask, cv::Rect(), bgModel, fgModel, seeds.quick ? 1 : 3, cv::GC_INIT_WITH_MASK);
   } catch (const cv::Exception& e) {
     throwFileError(ErrorKind::InvalidInput, photoName, std::string("segmentation failed: ") + e.what());
   }

@@ -29,6 +29,7 @@ struct SegmentationSeeds {
   const TriangleMesh* head = nullptr;  // calibrated skin (head and neck)
   // The inner face in this photograph (pixels), e.g. the landmarks' outline; empty: none.
   std::span<const glm::vec2> face;
+  bool quick = false;         // a rough mask (one iteration at 200 pixels), e.g. to align a view before the real one
   float hairMargin = 0.12f;   // hair may reach this fraction of the head's image height (with the neck) beyond it
 };
 
