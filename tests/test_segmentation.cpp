@@ -50,6 +50,20 @@ std::string errorOf(const std::function<void()>& f) {
   return {};
 }
 
+// The seeds `init` gives the front photograph.
+struct FrontSeeds {
+  std::vector<glm::vec2> face;
+  SegmentationSeeds seeds;
+};
+FrontSeeds frontSeeds(const Placed& p) {
+  FrontSeeds f;
+  f.face.assign(p.landmarks.points.begin(), p.landmarks.points.begin() + 27);
+  f.seeds.view = makeViewProjection(p.placement.front, p.photo.width, p.photo.height);
+  f.seeds.head = &p.head.head.skin;
+  f.seeds.face = f.face;
+  return f;
+}
+
 std::filesystem::path tmp(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "facestyler_segmentation_test";
   std::filesystem::create_directories(dir);
@@ -59,11 +73,8 @@ std::filesystem::path tmp(const std::string& name) {
 
 TEST(Segmentation, FindsThePersonInFrontOfTheFlagAndTheSky) {
   const Placed& p = placed();
-  SegmentationSeeds seeds;
-  seeds.view = makeViewProjection(p.placement.front, p.photo.width, p.photo.height);
-  seeds.head = &p.head.head.skin;
-  const std::vector<glm::vec2> face(p.landmarks.points.begin(), p.landmarks.points.begin() + 27);
-  seeds.face = face;
+  const FrontSeeds front = frontSeeds(p);
+  const SegmentationSeeds& seeds = front.seeds;
   const auto t0 = std::chrono::steady_clock::now();
   const Image8 mask = segmentPerson(p.photo, seeds, kPhoto);
   std::printf("segmentation of %dx%d: %.0f ms\n", p.photo.width, p.photo.height,
@@ -123,11 +134,8 @@ TEST(Segmentation, MaskFilesAreCheckedAgainstTheirPhotograph) {
 // was off by many.
 TEST(HairFit, HairOutlineMeetsThePersonsOutline) {
   const Placed& p = placed();
-  SegmentationSeeds seeds;
-  seeds.view = makeViewProjection(p.placement.front, p.photo.width, p.photo.height);
-  seeds.head = &p.head.head.skin;
-  const std::vector<glm::vec2> face(p.landmarks.points.begin(), p.landmarks.points.begin() + 27);
-  seeds.face = face;
+  const FrontSeeds front = frontSeeds(p);
+  const SegmentationSeeds& seeds = front.seeds;
   const Image8 mask = segmentPerson(p.photo, seeds, kPhoto);
   // The generic skull is wider and taller than her outline: pulled inside it first, as init does.
   FeaturePointSet pulled = p.head.points;

@@ -1,5 +1,6 @@
 #include "hair/hair_fit.h"
 
+#include "hair/hair_mesh.h"
 #include "segment/person_mask.h"
 
 #include <algorithm>
@@ -179,13 +180,7 @@ HairFit fitHairToSilhouette(const std::array<glm::vec3, kHairPointCount>& points
     glm::vec3 p = centre3 + plane * s + depth * depthScale;
     // Never inside the skin: out past the skull along the ray from the centre.
     const glm::vec3 ray = glm::normalize(p - centre3);
-    float skin = 0.0f;
-    for (const Vertex& v : head.skin.vertices) {
-      const glm::vec3 e = v.position - centre3;
-      const float along = glm::dot(e, ray);
-      if (along > 0.0f && glm::length(e - along * ray) < 0.012f) skin = std::max(skin, along);
-    }
-    fit.points[i] = centre3 + ray * std::max(glm::length(p - centre3), skin + 0.004f);
+    fit.points[i] = centre3 + ray * std::max(glm::length(p - centre3), skinExtentAlong(head.skin, centre3, ray) + 0.004f);
   }
   return fit;
 }

@@ -23,6 +23,16 @@ glm::vec3 stripDirection(int strip) {
 
 }  // namespace
 
+float skinExtentAlong(const TriangleMesh& skin, const glm::vec3& centre, const glm::vec3& ray) {
+  float extent = 0.0f;
+  for (const Vertex& v : skin.vertices) {
+    const glm::vec3 d = v.position - centre;
+    const float along = glm::dot(d, ray);
+    if (along > 0.0f && glm::length(d - along * ray) < 0.012f) extent = std::max(extent, along);
+  }
+  return extent;
+}
+
 std::array<glm::vec3, kHairPointCount> fitHairHemisphere(const GenericHead& head) {
   auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
   const glm::vec3 top = P(11, 5);
@@ -49,13 +59,7 @@ std::array<glm::vec3, kHairPointCount> fitHairHemisphere(const GenericHead& head
       glm::vec3 p = center + glm::vec3(ax * std::cos(phi) * dir.x, ay * std::sin(phi), az * std::cos(phi) * dir.z);
       // Never inside the skin: push out past the skull along the ray from the centre.
       const glm::vec3 ray = glm::normalize(p - center);
-      float skin = 0.0f;
-      for (const Vertex& v : head.skin.vertices) {
-        const glm::vec3 d = v.position - center;
-        const float along = glm::dot(d, ray);
-        if (along > 0.0f && glm::length(d - along * ray) < 0.012f) skin = std::max(skin, along);
-      }
-      const float r = std::max(glm::length(p - center), skin + 0.006f);
+      const float r = std::max(glm::length(p - center), skinExtentAlong(head.skin, center, ray) + 0.006f);
       points[n++] = center + ray * r;
     }
   }

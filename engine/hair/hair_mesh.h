@@ -23,6 +23,10 @@ struct HairMesh {
 // (hair thickness over the top of the skull); no point lies inside the skin.
 std::array<glm::vec3, kHairPointCount> fitHairHemisphere(const GenericHead& head);
 
+// How far the skin reaches along the unit `ray` from `centre` (its vertices
+// within a 12 mm tube round the ray): hair placed along the ray stays beyond it.
+float skinExtentAlong(const TriangleMesh& skin, const glm::vec3& centre, const glm::vec3& ray);
+
 // The ring-by-ring triangulation of the hair points: between two slices, a
 // zipper over the strips both keep (strip numbers line up); a fan to 26.1.
 // 180 triangles for the standard set.
