@@ -38,9 +38,9 @@ Command addInitCommand(CLI::App& app, const GlobalOptions&) {
   auto focal = std::make_shared<float>(0.0f);
   auto noMask = std::make_shared<bool>(false);
   sub->add_option("--face", *face, "In a group photo, which face (numbered left to right from 1; default: the largest)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--focal", *focal, "Focal length of the front camera, 35 mm equivalent, in mm (default: the photo's EXIF)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1.0f, 5000.0f));
   sub->add_flag("--orthographic", request->orthographic, "Treat the photographs as orthographic (ignore EXIF focal length)");
   sub->add_flag("--no-mask", *noMask, "Do not segment the photographs (every pixel may reach the maps)");
   return {sub, [request, left, right, face, focal, noMask] {
