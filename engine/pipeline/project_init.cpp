@@ -27,10 +27,28 @@ std::string relativeTo(const fs::path& file, const fs::path& dir) {
   return ec || rel.empty() ? fs::absolute(file).string() : rel.string();
 }
 
+// Files written on the way to a project: removed again unless the project is
+// written too, so a failed init leaves nothing behind.
+class WrittenFiles {
+public:
+  ~WrittenFiles() {
+    if (kept_) return;
+    std::error_code ec;
+    for (const fs::path& f : files_) fs::remove(f, ec);
+  }
+  void add(fs::path f) { files_.push_back(std::move(f)); }
+  void keep() { kept_ = true; }
+
+private:
+  std::vector<fs::path> files_;
+  bool kept_ = false;
+};
+
 }  // namespace
 
 InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   InitReport report;
+  WrittenFiles written;
   auto say = [&](const char* format, auto... args) {
     char line[1024];
     std::snprintf(line, sizeof line, format, args...);
@@ -93,6 +111,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   auto mirrored = [&](const fs::path& source, const std::string& side) {
     const fs::path out = dir / (project.stem().string() + "_" + side + "_mirrored.png");
     saveImage(out, mirrorHorizontal(loadImage8(source)));
+    written.add(out);
     return out;
   };
   std::optional<fs::path> left = request.left, right = request.right;
@@ -135,6 +154,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
         }
         const fs::path maskPath = dir / (project.stem().string() + "_" + v.name + "_mask.png");
         savePersonMask(maskPath, mask);
+        written.add(maskPath);
         v.mask = maskPath.filename().string();
         if (v.name == "front") {  // the skull inside the person's outline, the hair's outline on it
           FeaturePointSet pulled = calibrated.points;
@@ -161,7 +181,9 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   }
 
   writeFdpFile(fdpPath, fdp);
+  written.add(fdpPath);
   writeFsp(project, p);
+  written.keep();
   say("created %s (%zu view%s) and %s: 68 landmarks -> %zu feature points placed, the rest from the generic head",
               project.string().c_str(), p.views.size(), p.views.size() == 1 ? "" : "s", fdpPath.string().c_str(),
               landmarkToFdp().size());

@@ -73,6 +73,13 @@ else
   fail "$astronaut (Debian package python3-skimage) is not installed"
 fi
 
+# An init that fails at its last step (the project's name is taken by a folder) leaves
+# none of the files it wrote on the way (masks, FDP file).
+mkdir -p "$T/w/w.fsp"
+"$tool" init "$photo" -o "$T/w/w.fsp" > /dev/null 2> "$T/w.err" && fail "init wrote over a folder"
+[ ! -e "$T/w/w_front_mask.png" ] && [ ! -e "$T/w/w.fdp" ] || fail "a failed init left files: $(ls "$T/w")"
+grep -q 'w.fsp' "$T/w.err" || fail "unexpected error: $(cat "$T/w.err")"
+
 # No face in the photograph.
 "$tool" init "$T/out/hair.png" -o "$T/q/none.fsp" 2> "$T/noface.err" && fail "init accepted a photo with no face"
 grep -q 'no face found' "$T/noface.err" || fail "unexpected error: $(cat "$T/noface.err")"
