@@ -78,7 +78,7 @@ target_sources(facestyler_engine PRIVATE landmarks/face_landmarks.cpp landmarks/
 target_link_libraries(facestyler_engine PRIVATE dlib::dlib)
 target_sources(facestyler_engine PRIVATE render/head_preview.cpp)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
-target_sources(facestyler_engine PRIVATE segment/person_mask.cpp segment/person_colours.cpp segment/profile_align.cpp)
+target_sources(facestyler_engine PRIVATE segment/person_mask.cpp segment/person_colours.cpp segment/profile_align.cpp segment/head_raster.cpp)
 target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp)

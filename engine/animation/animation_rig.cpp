@@ -48,6 +48,17 @@ struct Builder {
   }
 };
 
+// Up to eight (FAP, weight) pairs, in the order given; the rest empty.
+shader_abi::VertexInfluences packInfluences(const std::vector<std::pair<int, float>>& list, float headWeight) {
+  shader_abi::VertexInfluences inf{};
+  for (size_t k = 0; k < std::min<size_t>(8, list.size()); ++k) {
+    inf.fap[k / 4][k % 4] = uint32_t(list[k].first);
+    inf.weight[k / 4][k % 4] = list[k].second;
+  }
+  inf.extra.x = headWeight;
+  return inf;
+}
+
 }  // namespace
 
 float AnimationRig::weight(size_t v, int number) const {
@@ -175,23 +186,17 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
 
   rig.influences.resize(b.raw.size());
   for (size_t v = 0; v < b.raw.size(); ++v) {
-    std::vector<std::pair<float, int>> list;
+    std::vector<std::pair<int, float>> list;
     for (const auto& [f, w] : b.raw[v])
-      if (w > 0.01f) list.push_back({std::min(w, 1.0f), f});
+      if (w > 0.01f) list.push_back({f, std::min(w, 1.0f)});
     // Heaviest first; the jaw (3) always keeps its place, however light, so
     // no vertex drops out of the jaw's motion where many lip FAPs overlap.
     std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) {
-      return std::pair(x.second == 3, x.first) > std::pair(y.second == 3, y.first);
+      return std::pair(x.first == 3, x.second) > std::pair(y.first == 3, y.second);
     });
-    shader_abi::VertexInfluences& inf = rig.influences[v];
-    inf = {};
-    for (size_t k = 0; k < std::min<size_t>(8, list.size()); ++k) {
-      inf.fap[k / 4][k % 4] = uint32_t(list[k].second);
-      inf.weight[k / 4][k % 4] = list[k].first;
-    }
     const float y = b.pos(v).y;
     const float t = std::clamp((y - neckBottom) / std::max(headY - neckBottom, 1e-4f), 0.0f, 1.0f);
-    inf.extra.x = t * t * (3.0f - 2.0f * t);
+    rig.influences[v] = packInfluences(list, t * t * (3.0f - 2.0f * t));
   }
 
   // The mouth interior: lower teeth, the cavity's floor and the tongue ride on
@@ -208,13 +213,7 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
       for (int f : {43, 44, 45})
         if (mouth.tongueTip[v] > 0.01f) list.push_back({f, mouth.tongueTip[v]});
     }
-    shader_abi::VertexInfluences& inf = rig.mouthInfluences[v];
-    inf = {};
-    for (size_t k = 0; k < std::min<size_t>(8, list.size()); ++k) {
-      inf.fap[k / 4][k % 4] = uint32_t(list[k].first);
-      inf.weight[k / 4][k % 4] = list[k].second;
-    }
-    inf.extra.x = 1.0f;  // the mouth turns with the head
+    rig.mouthInfluences[v] = packInfluences(list, 1.0f);  // the mouth turns with the head
   }
   return rig;
 }

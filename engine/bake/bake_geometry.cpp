@@ -25,7 +25,7 @@ struct Triangle {
 
 BakeGeometry buildBakeGeometry(const TriangleMesh& surface, const CylinderProjection& cylinder,
                                std::span<const ViewProjection> projections, const VertexWeights& weights,
-                               float seenWeight) {
+                               float seenWeight, bool masked) {
   std::vector<uint32_t> sources;
   const std::vector<CylinderVertex> unrolled = unrollOntoCylinder(surface, cylinder, &sources);
   const size_t triangleCount = unrolled.size() / 3;
@@ -82,7 +82,8 @@ BakeGeometry buildBakeGeometry(const TriangleMesh& surface, const CylinderProjec
       it = groupOf.emplace(views, uint32_t(groupViews.size())).first;
       groupViews.push_back(&it->first);
     }
-    triangles[t] = {seen == 3 ? Fully : any > 0 ? InPart : Unseen, it->second, depth, uint32_t(t)};
+    // With masked photographs no triangle is sure to be seen: any texel may fall on the background.
+    triangles[t] = {seen == 3 && !masked ? Fully : any > 0 ? InPart : Unseen, it->second, depth, uint32_t(t)};
   }
 
   BakeGeometry g;

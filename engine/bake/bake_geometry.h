@@ -9,7 +9,7 @@
 //   samples only the photographs that contribute to it (the weight of the
 //   others is zero at all three corners, so dropping them is exact). Groups:
 //   fully seen (no fill), seen in part (fading into the fill), unseen (fill
-//   only). Triangles come nearest first within a group, so the depth test
+//   only); with masked photographs nothing counts as fully seen. Triangles come nearest first within a group, so the depth test
 //   rejects the layers behind (lips, ears) before they are shaded.
 #pragma once
 
@@ -44,6 +44,6 @@ struct BakeGeometry {
 
 BakeGeometry buildBakeGeometry(const TriangleMesh& surface, const CylinderProjection& cylinder,
                                std::span<const ViewProjection> projections, const VertexWeights& weights,
-                               float seenWeight);
+                               float seenWeight, bool masked = false);
 
 }  // namespace facestyler

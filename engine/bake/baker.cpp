@@ -196,9 +196,8 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
   result.weights = computeVertexWeights(surface, projections, depthMaps, settings.edgeFalloff, settings.depthBias);
 
   // 2. The unrolled mesh: read once by the GPU, so straight from host memory.
-  BakeGeometry geometry = buildBakeGeometry(surface, cylinder, projections, result.weights, settings.seenWeight);
-  if (std::any_of(views.begin(), views.end(), [](const BakeView& v) { return v.masked; }))
-    for (BakeDraw& d : geometry.draws) d.fill = true;  // any texel may fall on the background
+  const bool masked = std::any_of(views.begin(), views.end(), [](const BakeView& v) { return v.masked; });
+  const BakeGeometry geometry = buildBakeGeometry(surface, cylinder, projections, result.weights, settings.seenWeight, masked);
   const std::span<const std::byte> vertexBytes = std::as_bytes(std::span(geometry.vertices));
   const std::span<const std::byte> indexBytes = std::as_bytes(std::span(geometry.indices));
   gpu::Buffer vertexBuffer(ctx_.device(), std::max<size_t>(vertexBytes.size(), 1), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,

@@ -1,5 +1,6 @@
 #include "segment/person_colours.h"
 
+#include "segment/head_raster.h"
 #include "segment/person_mask.h"
 
 #include <opencv2/imgproc.hpp>
@@ -24,15 +25,7 @@ PersonColours samplePersonColours(const Image8& photo, const ViewProjection& vie
   }, 16);
   // Hair: above the hairline, or beside the head above the eyes, and outside the skin's outline
   // (a bald head's skull reads as skin, not hair).
-  cv::Mat skin = cv::Mat::zeros(photo.height, photo.width, CV_8U);
-  std::vector<cv::Point> tri(3);
-  for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3) {
-    for (size_t c = 0; c < 3; ++c) {
-      const glm::vec2 p = view.textureCoordinate(head.skin.vertices[head.skin.indices[t + c]].position) * size;
-      tri[c] = cv::Point(int(std::lround(p.x)), int(std::lround(p.y)));
-    }
-    cv::fillConvexPoly(skin, tri, cv::Scalar(255));
-  }
+  const cv::Mat skin = segment_detail::rasterizeMesh(head.skin, view, size, cv::Size(photo.width, photo.height));
   const float hairline = px({11, 1}).y, eyeLine = eyes.y;
   const float faceLeft = std::min(px({3, 7}).x, px({3, 12}).x), faceRight = std::max(px({3, 7}).x, px({3, 12}).x);
   out.hair = medianColour(photo, [&](int x, int y) {

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "image/image_io.h"
+#include "segment/head_raster.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,20 +12,9 @@
 namespace facestyler {
 namespace {
 
-cv::Mat wrap(const Image8& img) { return cv::Mat(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.pixels.data())); }
+using segment_detail::rasterizeMesh;
 
-// Fills the head's projection into `mask` (at `scale` of the photograph).
-void fillProjectedHead(cv::Mat& mask, const SegmentationSeeds& s, float scale, uchar value) {
-  const float w = float(mask.cols) / scale, h = float(mask.rows) / scale;
-  std::vector<cv::Point> tri(3);
-  for (size_t t = 0; t + 2 < s.head->indices.size(); t += 3) {
-    for (size_t c = 0; c < 3; ++c) {
-      const glm::vec2 uv = s.view.textureCoordinate(s.head->vertices[s.head->indices[t + c]].position);
-      tri[c] = cv::Point(int(std::lround(uv.x * w * scale)), int(std::lround(uv.y * h * scale)));
-    }
-    cv::fillConvexPoly(mask, tri, cv::Scalar(value));
-  }
-}
+cv::Mat wrap(const Image8& img) { return cv::Mat(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.pixels.data())); }
 
 }  // namespace
 
@@ -35,8 +25,10 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   // colour models need no more; a megapixel photograph takes a fraction of a
   // second), and the silhouette is scaled back up.
   const float coarse = std::min(1.0f, 1024.0f / float(std::max(photo.width, photo.height)));
-  cv::Mat outline = cv::Mat::zeros(std::max(1, int(float(photo.height) * coarse)), std::max(1, int(float(photo.width) * coarse)), CV_8U);
-  fillProjectedHead(outline, seeds, coarse, 255);
+  const glm::vec2 photoSize(float(photo.width), float(photo.height));
+  const cv::Mat outline = rasterizeMesh(*seeds.head, seeds.view, photoSize,
+                                        cv::Size(std::max(1, int(photoSize.x * coarse)), std::max(1, int(photoSize.y * coarse))),
+                                        glm::vec2(0.0f), glm::vec2(coarse));
   if (cv::countNonZero(outline) == 0)
     throwFileError(ErrorKind::InvalidInput, photoName, "the head does not project into the photograph");
   const cv::Rect headBox = cv::boundingRect(outline);
@@ -55,26 +47,10 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   cv::resize(wrap(photo)(roi), small, cv::Size(sw, sh), 0, 0, cv::INTER_AREA);
   cv::cvtColor(small, bgr, cv::COLOR_RGBA2BGR);
 
-  // Seeds at the working size. The projected head (offset by the region).
-  SegmentationSeeds local = seeds;
-  glm::mat4 shift(1.0f);  // image uv of the photograph -> uv of the region
-  shift[0][0] = float(photo.width) / float(roi.width);
-  shift[1][1] = float(photo.height) / float(roi.height);
-  shift[3] = glm::vec4(-float(roi.x) / float(roi.width), -float(roi.y) / float(roi.height), 0.0f, 1.0f);
-  local.view.imageFromModel = shift * seeds.view.imageFromModel;
-  cv::Mat head = cv::Mat::zeros(sh, sw, CV_8U);
-  {
-    cv::Mat scaled = cv::Mat::zeros(sh, sw, CV_8U);
-    const float w = float(sw), h = float(sh);
-    std::vector<cv::Point> tri(3);
-    for (size_t t = 0; t + 2 < seeds.head->indices.size(); t += 3) {
-      for (size_t c = 0; c < 3; ++c) {
-        const glm::vec2 uv = local.view.textureCoordinate(seeds.head->vertices[seeds.head->indices[t + c]].position);
-        tri[c] = cv::Point(int(std::lround(uv.x * w)), int(std::lround(uv.y * h)));
-      }
-      cv::fillConvexPoly(head, tri, cv::Scalar(255));
-    }
-  }
+  // Seeds at the working size: the projected head, in the region.
+  const cv::Mat head = rasterizeMesh(*seeds.head, seeds.view, photoSize, cv::Size(sw, sh),
+                                     glm::vec2(float(roi.x), float(roi.y)),
+                                     glm::vec2(float(sw) / float(roi.width), float(sh) / float(roi.height)));
   const cv::Rect box = cv::boundingRect(head);
   const int m = std::max(2, int(std::lround(margin * scale)));
   auto disc = [](int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); };

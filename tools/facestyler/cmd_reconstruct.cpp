@@ -1,24 +1,16 @@
-// facestyler init | bake | demo: photographs -> project -> baked head.
-#include "calibration/calibrate.h"
+// facestyler init | bake | demo: photographs -> project -> baked head (the
+// commands' side: progress, printing, the JSON summary).
 #include "commands.h"
-#include "core/error.h"
 #include "gpu/context.h"
-#include "hair/hair_fit.h"
-#include "hair/hair_mesh.h"
-#include "image/image_io.h"
-#include "image/resample.h"
-#include "landmarks/auto_place.h"
 #include "pipeline/head_builder.h"
 #include "progress.h"
-#include "segment/person_mask.h"
 #include "reconstruct.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <iostream>
+#include <map>
 
 namespace facestyler::cli {
 

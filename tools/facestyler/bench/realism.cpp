@@ -225,7 +225,7 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
   fs::create_directories(workDir);
   RealismResult result;
   result.condition = condition;
-  static const Person person = makePerson(generic);  // the same person for every condition
+  const Person person = makePerson(generic);  // the same person for every condition (deterministic)
   const Bounds bounds = boundsOf(person.head.skin);
   const glm::vec3 centre = bounds.center();
   const float radius = 0.5f * glm::length(bounds.size()) * 1.1f;
