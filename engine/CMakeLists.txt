@@ -2,6 +2,10 @@
 add_library(facestyler_engine STATIC
   core/error.cpp
   core/atomic_file.cpp
+  core/durable_file.cpp
+  core/fault_injection.cpp
+  core/file_lock.cpp
+  core/output_set.cpp
   image/image_io.cpp
   image/resample.cpp
   image/compare.cpp

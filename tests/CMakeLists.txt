@@ -9,6 +9,7 @@ add_executable(facestyler_unit_tests
   test_image_io.cpp
   test_resample.cpp
   test_atomic_file.cpp
+  test_output_set.cpp
   test_deletion_queue.cpp
   test_feature_points.cpp
   test_generic_head.cpp
@@ -102,6 +103,10 @@ endforeach()
 add_test(NAME cli_init_bake_outputs_and_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct.sh $<TARGET_FILE:facestyler>)
 set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli_bake_output_switch_kill_concurrent_full_disk
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_output.sh $<TARGET_FILE:facestyler>)
+set_tests_properties(cli_bake_output_switch_kill_concurrent_full_disk PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli_bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)

@@ -55,3 +55,40 @@ TEST(AtomicFile, UnwritableDirectoryIsAnIoError) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/out.txt"), std::string::npos);
   }
 }
+
+TEST(AtomicFile, ABatchIsRenamedTogetherOrNotAtAll) {
+  const fs::path dir = fs::temp_directory_path() / ("facestyler_batch_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  writeFileAtomically(dir / "p.fdp", "old points");
+  writeFileAtomically(dir / "p.fsp", "old project");
+  {
+    FileBatch batch;  // destroyed uncommitted: as if a later step had failed
+    batch.write(dir / "p.fdp", [](const fs::path& tmp) { writeFileAtomically(tmp, "new points"); });
+    EXPECT_THROW(batch.write(dir / "p.fsp", [](const fs::path&) { throw Error(ErrorKind::Io, "disk on fire"); }), Error);
+  }
+  EXPECT_EQ(readAll(dir / "p.fdp"), "old points");
+  EXPECT_EQ(filesIn(dir), 2u) << "temporaries left behind";
+  {
+    FileBatch batch;  // a folder in the way of the last file: found before the first rename
+    fs::create_directories(dir / "q.fsp");
+    batch.write(dir / "p.fdp", [](const fs::path& tmp) { writeFileAtomically(tmp, "new points"); });
+    batch.write(dir / "q.fsp", [](const fs::path& tmp) { writeFileAtomically(tmp, "new project"); });
+    try {
+      batch.commit();
+      FAIL() << "a folder was written over";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("q.fsp: cannot write: a folder has this name"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(readAll(dir / "p.fdp"), "old points");
+  fs::remove(dir / "q.fsp");
+  FileBatch batch;
+  batch.write(dir / "p.fdp", [](const fs::path& tmp) { writeFileAtomically(tmp, "new points"); });
+  batch.write(dir / "p.fsp", [](const fs::path& tmp) { writeFileAtomically(tmp, "new project"); });
+  batch.commit();
+  EXPECT_EQ(readAll(dir / "p.fdp"), "new points");
+  EXPECT_EQ(readAll(dir / "p.fsp"), "new project");
+  EXPECT_EQ(filesIn(dir), 2u);
+  fs::remove_all(dir);
+}

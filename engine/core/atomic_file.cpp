@@ -1,13 +1,34 @@
 #include "core/atomic_file.h"
 
+#include "core/durable_file.h"
 #include "core/error.h"
+#include "core/fault_injection.h"
 
 #include <atomic>
-#include <fstream>
 #include <system_error>
 #include <unistd.h>
 
 namespace facestyler {
+namespace {
+
+template <typename Write>
+void viaTemporary(const std::filesystem::path& destination, Write&& write) {
+  const std::filesystem::path tmp = temporaryPathFor(destination);
+  try {
+    write(tmp);
+    faultPoint("rename", destination.string());
+    std::error_code ec;
+    std::filesystem::rename(tmp, destination, ec);
+    if (ec) throwFileError(ErrorKind::Io, destination.string(), "cannot rename into place: " + ec.message());
+    syncDirectory(destination.parent_path());
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
+  }
+}
+
+}  // namespace
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& destination) {
   static std::atomic<unsigned> counter{0};
@@ -19,27 +40,53 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& destination)
 
 void writeAtomically(const std::filesystem::path& destination,
                      const std::function<void(const std::filesystem::path&)>& write) {
+  viaTemporary(destination, [&](const std::filesystem::path& tmp) {
+    write(tmp);
+    syncFile(tmp, destination.string());
+  });
+}
+
+void writeBytesAtomically(const std::filesystem::path& destination, std::span<const std::byte> bytes) {
+  viaTemporary(destination, [&](const std::filesystem::path& tmp) { writeBytesDurably(tmp, bytes, destination.string()); });
+}
+
+void writeFileAtomically(const std::filesystem::path& destination, std::string_view contents) {
+  writeBytesAtomically(destination, std::as_bytes(std::span(contents.data(), contents.size())));
+}
+
+FileBatch::~FileBatch() {
+  std::error_code ignored;
+  for (const auto& f : files_) std::filesystem::remove(f.first, ignored);
+}
+
+void FileBatch::write(const std::filesystem::path& destination,
+                      const std::function<void(const std::filesystem::path&)>& write) {
   const std::filesystem::path tmp = temporaryPathFor(destination);
   try {
     write(tmp);
-    std::error_code ec;
-    std::filesystem::rename(tmp, destination, ec);
-    if (ec) throwFileError(ErrorKind::Io, destination.string(), "cannot rename into place: " + ec.message());
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
     throw;
   }
+  files_.emplace_back(tmp, destination);
 }
 
-void writeFileAtomically(const std::filesystem::path& destination, std::string_view contents) {
-  writeAtomically(destination, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throwFileError(ErrorKind::Io, destination.string(), "cannot open for writing");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) throwFileError(ErrorKind::Io, destination.string(), "write failed");
-  });
+void FileBatch::commit() {
+  // What would stop a rename part way (a name taken by a folder) is found before the first.
+  for (const auto& f : files_) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(std::filesystem::symlink_status(f.second, ec)))
+      throwFileError(ErrorKind::Io, f.second.string(), "cannot write: a folder has this name");
+  }
+  for (const auto& [tmp, destination] : files_) {
+    faultPoint("rename", destination.string());
+    std::error_code ec;
+    std::filesystem::rename(tmp, destination, ec);
+    if (ec) throwFileError(ErrorKind::Io, destination.string(), "cannot rename into place: " + ec.message());
+  }
+  for (const auto& f : files_) syncDirectory(f.second.parent_path());
+  files_.clear();
 }
 
 }  // namespace facestyler

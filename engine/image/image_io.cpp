@@ -3,10 +3,12 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <memory>
+#include <span>
 #include <string>
 
 namespace facestyler {
@@ -97,16 +99,32 @@ void saveAs(const std::filesystem::path& path, const Image<T>& image, OIIO::Type
   for (size_t i = 0; i < count; ++i)
     for (int c = 0; c < nc; ++c) packed[i * size_t(nc) + size_t(c)] = image.pixels[i * 4 + size_t(c)];
 
+  OIIO::ImageSpec spec(image.width, image.height, nc, type);
+  spec.attribute("png:compressionLevel", 1);  // fast: maps are written on every bake
+  spec.attribute("tiff:write_exif", 0);      // OIIO 2.4 with libtiff 4.5 fails on an empty Exif block
+  auto encode = [&](OIIO::ImageOutput& out, const std::string& target) {
+    if (!out.open(target, spec)) throwFileError(ErrorKind::Io, name, "cannot open for writing: " + out.geterror());
+    if (!out.write_image(type, packed.data())) throwFileError(ErrorKind::Io, name, "cannot write pixels: " + out.geterror());
+    if (!out.close() || out.has_error()) throwFileError(ErrorKind::Io, name, "cannot finish writing: " + out.geterror());
+  };
+  // The encoders whose memory output this project tests (TIFF's fails on its Exif block in OIIO 2.4).
+  const std::string format = probe->format_name();
+  if (probe->supports("ioproxy") && (format == "png" || format == "pnm" || format == "jpeg" || format == "bmp")) {
+    // Encode to memory, then write the bytes ourselves: every write(2) is
+    // checked (the encoders' own stdio writes are not, on a full disk).
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput proxy(encoded);
+    auto out = OIIO::ImageOutput::create(name, &proxy);
+    if (!out) throwFileError(ErrorKind::Io, name, "no image writer: " + lastOiioError(nullptr));
+    encode(*out, name);
+    out.reset();
+    writeBytesAtomically(path, std::as_bytes(std::span(encoded)));
+    return;
+  }
   writeAtomically(path, [&](const std::filesystem::path& tmp) {
     auto out = OIIO::ImageOutput::create(name);
     if (!out) throwFileError(ErrorKind::Io, name, "no image writer: " + lastOiioError(nullptr));
-    OIIO::ImageSpec spec(image.width, image.height, nc, type);
-    spec.attribute("png:compressionLevel", 1);  // fast: maps are written on every bake
-    if (!out->open(tmp.string(), spec))
-      throwFileError(ErrorKind::Io, name, "cannot open for writing: " + out->geterror());
-    if (!out->write_image(type, packed.data()))
-      throwFileError(ErrorKind::Io, name, "cannot write pixels: " + out->geterror());
-    if (!out->close()) throwFileError(ErrorKind::Io, name, "cannot finish writing: " + out->geterror());
+    encode(*out, tmp.string());
   });
 }
 

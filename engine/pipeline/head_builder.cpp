@@ -2,6 +2,7 @@
 
 #include "calibration/calibrate.h"
 #include "core/error.h"
+#include "core/output_set.h"
 #include "gpu/context.h"
 #include "gpu/upload.h"
 #include "hair/hair_mesh.h"
@@ -17,7 +18,6 @@
 
 #include <chrono>
 #include <future>
-#include <unistd.h>
 
 namespace facestyler {
 namespace {
@@ -164,65 +164,61 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   return b;
 }
 
-std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std::filesystem::path& outDir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (ec) throwFileError(ErrorKind::Io, outDir.string(), "cannot create the output directory: " + ec.message());
-  const fs::path staging = outDir / (".staging-" + std::to_string(::getpid()));
-  fs::remove_all(staging, ec);
-  fs::create_directories(staging, ec);
-  if (ec) throwFileError(ErrorKind::Io, staging.string(), "cannot create: " + ec.message());
-  std::vector<std::string> names;
-  std::vector<std::future<void>> pending;  // image encodes run in parallel
-  try {
-    auto image = [&](const std::string& name, const Image8& img) {
-      if (img.empty()) return;
-      pending.push_back(std::async(std::launch::async, [&img, path = staging / name] { saveImage(path, img); }));
-      names.push_back(name);
-    };
-    writeFdpFile(staging / "face.fdp", b.fdp);
-    names.push_back("face.fdp");
-    image("face.png", b.assets.faceMap);
-    image("face.ppm", b.assets.faceMap);  // the classic engine loads only PPM
-    image("hair.png", b.assets.hairMap);
-    image("hair.ppm", b.assets.hairMap);
-    writeHairVrml(staging / "hair.wrl", b.hairVrml);
-    names.push_back("hair.wrl");
-    image("iris.png", b.iris);
-    image("iris.ppm", b.iris);
-    image("eyeball.png", b.head.eyeTexture);
-    image("eyeball.ppm", b.head.eyeTexture);
-    writeObj(staging / "head.obj", b.assets.skin, "Face Styler calibrated head; uv = face.png");
-    names.push_back("head.obj");
-    if (b.assets.mouth) {
-      writeObj(staging / "mouth.obj", *b.assets.mouth, "Face Styler mouth interior (teeth, cavity, tongue); uv = mouth.png");
-      names.push_back("mouth.obj");
-      image("mouth.png", b.assets.mouthMap);
-    }
-    image("preview_front.png", b.previewFront);
-    image("preview_three_quarter.png", b.previewThreeQuarter);
-    for (auto& p : pending) p.get();  // rethrows the first failure
-  } catch (...) {
-    for (auto& p : pending)
-      if (p.valid()) p.wait();
-    fs::remove_all(staging, ec);
-    throw;
-  }
-  std::vector<fs::path> written;
-  for (const std::string& n : names) {
-    fs::rename(staging / n, outDir / n, ec);
-    if (ec) {
-      fs::remove_all(staging, ec);
-      throwFileError(ErrorKind::Io, (outDir / n).string(), "cannot move into place: " + ec.message());
-    }
-    written.push_back(outDir / n);
-  }
-  fs::remove_all(staging, ec);
-  return written;
+const std::vector<std::string>& headFileNames() {
+  static const std::vector<std::string> names = {
+      "face.fdp", "face.png", "face.ppm", "hair.png", "hair.ppm", "hair.wrl", "iris.png", "iris.ppm", "eyeball.png",
+      "eyeball.ppm", "head.obj", "mouth.obj", "mouth.png", "preview_front.png", "preview_three_quarter.png"};
+  return names;
 }
 
-HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path& dir) {
+std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std::filesystem::path& outDir,
+                                                  const std::function<void(const std::string&)>& note) {
+  OutputSetOptions options;
+  options.prefix = "bake";
+  options.knownNames = headFileNames();
+  options.note = note;
+  return publishOutputSet(outDir, options, [&](const std::filesystem::path& staging) {
+    std::vector<std::string> names;
+    std::vector<std::future<void>> pending;  // image encodes run in parallel
+    try {
+      auto image = [&](const std::string& name, const Image8& img) {
+        if (img.empty()) return;
+        pending.push_back(std::async(std::launch::async, [&img, path = staging / name] { saveImage(path, img); }));
+        names.push_back(name);
+      };
+      writeFdpFile(staging / "face.fdp", b.fdp);
+      names.push_back("face.fdp");
+      image("face.png", b.assets.faceMap);
+      image("face.ppm", b.assets.faceMap);  // the classic engine loads only PPM
+      image("hair.png", b.assets.hairMap);
+      image("hair.ppm", b.assets.hairMap);
+      writeHairVrml(staging / "hair.wrl", b.hairVrml);
+      names.push_back("hair.wrl");
+      image("iris.png", b.iris);
+      image("iris.ppm", b.iris);
+      image("eyeball.png", b.head.eyeTexture);
+      image("eyeball.ppm", b.head.eyeTexture);
+      writeObj(staging / "head.obj", b.assets.skin, "Face Styler calibrated head; uv = face.png");
+      names.push_back("head.obj");
+      if (b.assets.mouth) {
+        writeObj(staging / "mouth.obj", *b.assets.mouth, "Face Styler mouth interior (teeth, cavity, tongue); uv = mouth.png");
+        names.push_back("mouth.obj");
+        image("mouth.png", b.assets.mouthMap);
+      }
+      image("preview_front.png", b.previewFront);
+      image("preview_three_quarter.png", b.previewThreeQuarter);
+      for (auto& p : pending) p.get();  // rethrows the first failure
+    } catch (...) {
+      for (auto& p : pending)
+        if (p.valid()) p.wait();
+      throw;
+    }
+    return names;
+  });
+}
+
+HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path& headDir) {
+  const std::filesystem::path dir = resolveOutputSet(headDir);  // one set, even while a bake switches it
   HeadBuild b;
   b.fdp = readFdpFile(dir / "face.fdp");
   CalibratedHead calibrated = calibrate(generic, b.fdp.points);

@@ -50,12 +50,18 @@ struct HeadBuild {
 HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& projectFile,
                     const BuildOptions& options);
 
-// Writes the outputs into `outDir` (created if needed): face.fdp, face.ppm/.png,
-// hair.wrl + hair.png/.ppm, iris.ppm/.png, eyeball.ppm/.png, head.obj, preview_*.png.
-// Everything is staged first; nothing in `outDir` changes unless all succeed.
-std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& build, const std::filesystem::path& outDir);
+// Every file a baked head may hold.
+const std::vector<std::string>& headFileNames();
 
-// Loads what writeHeadBuild wrote, recalibrating the generic head from face.fdp
+// Writes the outputs into `outDir` (created if needed) as one output set
+// (core/output_set.h): face.fdp, face.ppm/.png, hair.wrl + hair.png/.ppm,
+// iris.ppm/.png, eyeball.ppm/.png, head.obj, mouth.obj/.png, preview_*.png.
+// Readers see the whole previous head until the whole new one replaces it in
+// one step; a second bake into `outDir` waits (after telling `note`).
+std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& build, const std::filesystem::path& outDir,
+                                                  const std::function<void(const std::string&)>& note = {});
+
+// Loads what writeHeadBuild wrote (the current set, resolved once), recalibrating the generic head from face.fdp
 // (as an MPEG-4 engine loads an FDP file onto its own model).
 HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path& dir);
 

@@ -2,6 +2,7 @@
 
 #include "bake/view_projection.h"
 #include "calibration/calibrate.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "hair/hair_fit.h"
 #include "hair/hair_mesh.h"
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace facestyler {
 
@@ -27,28 +29,12 @@ std::string relativeTo(const fs::path& file, const fs::path& dir) {
   return ec || rel.empty() ? fs::absolute(file).string() : rel.string();
 }
 
-// Files written on the way to a project: removed again unless the project is
-// written too, so a failed init leaves nothing behind.
-class WrittenFiles {
-public:
-  ~WrittenFiles() {
-    if (kept_) return;
-    std::error_code ec;
-    for (const fs::path& f : files_) fs::remove(f, ec);
-  }
-  void add(fs::path f) { files_.push_back(std::move(f)); }
-  void keep() { kept_ = true; }
-
-private:
-  std::vector<fs::path> files_;
-  bool kept_ = false;
-};
-
 }  // namespace
 
 InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   InitReport report;
-  WrittenFiles written;
+  FileBatch written;  // every file of the project, renamed into place at the end, the project last
+  std::map<fs::path, Image8> mirroredPhotos;  // written with the project; read from here until then
   auto say = [&](const char* format, auto... args) {
     char line[1024];
     std::snprintf(line, sizeof line, format, args...);
@@ -110,8 +96,8 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   };
   auto mirrored = [&](const fs::path& source, const std::string& side) {
     const fs::path out = dir / (project.stem().string() + "_" + side + "_mirrored.png");
-    saveImage(out, mirrorHorizontal(loadImage8(source)));
-    written.add(out);
+    const Image8& img = mirroredPhotos[fs::absolute(out).lexically_normal()] = mirrorHorizontal(loadImage8(source));
+    written.write(out, [&](const fs::path& tmp) { saveImage(tmp, img); });
     return out;
   };
   std::optional<fs::path> left = request.left, right = request.right;
@@ -125,7 +111,8 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
     std::vector<glm::vec2> face(landmarks.points.begin(), landmarks.points.begin() + 27);  // jaw line and brows
     for (View& v : p.views) {
       const fs::path photoPath = v.name == "front" ? request.front : resolveProjectPath(project, *v.image);
-      const Image8 photo = v.name == "front" ? front : loadImage8(photoPath);
+      const auto cached = mirroredPhotos.find(fs::absolute(photoPath).lexically_normal());
+      const Image8 photo = v.name == "front" ? front : cached != mirroredPhotos.end() ? cached->second : loadImage8(photoPath);
       const auto t0 = std::chrono::steady_clock::now();
       SegmentationSeeds seeds;
       seeds.view = makeViewProjection(v, photo.width, photo.height);
@@ -153,8 +140,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
           }
         }
         const fs::path maskPath = dir / (project.stem().string() + "_" + v.name + "_mask.png");
-        savePersonMask(maskPath, mask);
-        written.add(maskPath);
+        written.write(maskPath, [&](const fs::path& tmp) { savePersonMask(tmp, mask); });
         v.mask = maskPath.filename().string();
         if (v.name == "front") {  // the skull inside the person's outline, the hair's outline on it
           FeaturePointSet pulled = calibrated.points;
@@ -175,15 +161,15 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
         say("%s: person mask %s (%.0f ms)", photoPath.string().c_str(), maskPath.string().c_str(),
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       } catch (const Error& e) {
+        if (e.kind() == ErrorKind::Io) throw;  // the mask could not be written: not a segmentation problem
         warn(std::string(e.what()) + "; view \"" + v.name + "\" is used without a mask");
       }
     }
   }
 
-  writeFdpFile(fdpPath, fdp);
-  written.add(fdpPath);
-  writeFsp(project, p);
-  written.keep();
+  written.write(fdpPath, [&](const fs::path& tmp) { writeFdpFile(tmp, fdp); });
+  written.write(project, [&](const fs::path& tmp) { writeFsp(tmp, p); });
+  written.commit();
   say("created %s (%zu view%s) and %s: 68 landmarks -> %zu feature points placed, the rest from the generic head",
               project.string().c_str(), p.views.size(), p.views.size() == 1 ? "" : "s", fdpPath.string().c_str(),
               landmarkToFdp().size());

@@ -80,6 +80,15 @@ mkdir -p "$T/w/w.fsp"
 [ ! -e "$T/w/w_front_mask.png" ] && [ ! -e "$T/w/w.fdp" ] || fail "a failed init left files: $(ls "$T/w")"
 grep -q 'w.fsp' "$T/w.err" || fail "unexpected error: $(cat "$T/w.err")"
 
+# A second init over a project that fails on the way (an injected write failure)
+# leaves the first project's files as they were, and no temporaries.
+"$tool" init "$photo" -o "$T/r/r.fsp" > /dev/null || fail "init r"
+before=$(cd "$T/r" && md5sum r.fsp r.fdp r_front_mask.png)
+FACESTYLER_TEST_FAULT=fail@2 "$tool" init "$photo" -o "$T/r/r.fsp" > /dev/null 2> "$T/r.err" && fail "the injected failure was not reported"
+grep -q 'injected failure' "$T/r.err" || fail "unexpected error: $(cat "$T/r.err")"
+[ "$(cd "$T/r" && md5sum r.fsp r.fdp r_front_mask.png)" = "$before" ] || fail "a failed init changed the previous project"
+[ -z "$(ls -a "$T/r" | grep tmp-)" ] || fail "a failed init left temporaries: $(ls -a "$T/r")"
+
 # No face in the photograph.
 "$tool" init "$T/out/hair.png" -o "$T/q/none.fsp" 2> "$T/noface.err" && fail "init accepted a photo with no face"
 grep -q 'no face found' "$T/noface.err" || fail "unexpected error: $(cat "$T/noface.err")"

@@ -37,7 +37,8 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const 
   };
   HeadBuild build = buildHead(ctx, generic, request.project, options);
   const auto writeStart = std::chrono::steady_clock::now();
-  const std::vector<fs::path> files = writeHeadBuild(build, request.output);
+  const std::vector<fs::path> files =
+      writeHeadBuild(build, request.output, [](const std::string& note) { std::fprintf(stderr, "\n%s\n", note.c_str()); });
   build.timings.writeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count();
   build.timings.totalMs += build.timings.writeMs;
   bar.finish();
