@@ -101,3 +101,8 @@ target_sources(facestyler_engine PRIVATE
   pipeline/fap_clock.cpp
   pipeline/headless_player.cpp)
 target_sources(facestyler_engine PRIVATE embed/fae_api.cpp)
+# glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+target_sources(facestyler_engine PRIVATE export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp export/tinygltf_impl.cpp)
+target_include_directories(facestyler_engine SYSTEM PUBLIC ${TINYGLTF_INCLUDE_DIR})
+target_compile_definitions(facestyler_engine PUBLIC TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)

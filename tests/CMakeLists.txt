@@ -10,6 +10,7 @@ add_executable(facestyler_unit_tests
   test_resample.cpp
   test_atomic_file.cpp
   test_output_set.cpp
+  test_gltf_export.cpp
   test_deletion_queue.cpp
   test_feature_points.cpp
   test_generic_head.cpp
@@ -20,6 +21,8 @@ add_executable(facestyler_unit_tests
   test_segmentation.cpp
   test_fap.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+find_package(assimp REQUIRED)
+target_link_libraries(facestyler_unit_tests PRIVATE assimp::assimp)  # the glTF export's second reader
 # The eight xface FAP files: from ../shared beside the checkout (CI lays it there),
 # else the copy in tests/data (same files, with their licence).
 get_filename_component(FACESTYLER_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
@@ -107,6 +110,11 @@ set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES TIMEOUT 300)
 add_test(NAME cli_bake_output_switch_kill_concurrent_full_disk
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_output.sh $<TARGET_FILE:facestyler>)
 set_tests_properties(cli_bake_output_switch_kill_concurrent_full_disk PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli_export_gltf_validated
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head
+          ${FACESTYLER_SHARED_DIR}/data/fap/xface ${CMAKE_BINARY_DIR}/gltf-validator)
+set_tests_properties(cli_export_gltf_validated PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 
 add_test(NAME cli_bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)

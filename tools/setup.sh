@@ -13,10 +13,13 @@ PACKAGES=(
   libgtest-dev libcli11-dev nlohmann-json3-dev libeigen3-dev
   libassimp-dev assimp-testmodels
   libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev
-  libopencv-dev
+  libopencv-dev libtinygltf-dev nodejs
   python-matplotlib-data python3-skimage
   xvfb xauth view3dscene
 )
+
+# npm drives the glTF validator the tests run; a Node.js that bundles its own npm needs no package.
+command -v npm > /dev/null || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -31,6 +34,16 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 BUILD_DIR="${BUILD_DIR:-build}"
+
+# The Khronos glTF-Validator (a test oracle for `facestyler export`), pinned, into the build folder.
+VALIDATOR_VERSION=2.0.0-dev.3.10
+if [ "$(cat "$BUILD_DIR/gltf-validator/version" 2>/dev/null)" != "$VALIDATOR_VERSION" ]; then
+  echo "setup: installing gltf-validator $VALIDATOR_VERSION from npm"
+  mkdir -p "$BUILD_DIR/gltf-validator"
+  npm install --no-audit --no-fund --silent --prefix "$BUILD_DIR/gltf-validator" "gltf-validator@$VALIDATOR_VERSION"
+  echo "$VALIDATOR_VERSION" > "$BUILD_DIR/gltf-validator/version"
+fi
+
 WERROR=OFF
 [ "${CI:-}" = "true" ] && WERROR=ON
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACESTYLER_WERROR="$WERROR"

@@ -68,6 +68,23 @@ float AnimationRig::weight(size_t v, int number) const {
   return 0.0f;
 }
 
+std::vector<uint32_t> rigVertexOf(const TriangleMesh& skin, const AnimationRig& rig) {
+  std::vector<uint32_t> source(skin.vertices.size());
+  for (size_t v = 0; v < source.size(); ++v) {
+    source[v] = uint32_t(v);
+    if (v < rig.influences.size()) continue;
+    float best = 1e30f;
+    for (size_t w = 0; w < rig.influences.size(); ++w) {
+      const float d = glm::length(skin.vertices[w].position - skin.vertices[v].position);
+      if (d < best) {
+        best = d;
+        source[v] = uint32_t(w);
+      }
+    }
+  }
+  return source;
+}
+
 AnimationRig buildAnimationRig(const GenericHead& head) {
   AnimationRig rig;
   rig.fapu = computeFapu(head);

@@ -23,6 +23,10 @@ struct AnimationRig {
   float weight(size_t v, int number) const;
 };
 
+// For each vertex of a displayed skin (the head's skin plus seam duplicates
+// with shifted uvs, appended past its vertices): the rig vertex it copies.
+std::vector<uint32_t> rigVertexOf(const TriangleMesh& displayedSkin, const AnimationRig& rig);
+
 // Builds the rig for a calibrated head; its neutral pose defines the FAPU.
 AnimationRig buildAnimationRig(const GenericHead& head);
 

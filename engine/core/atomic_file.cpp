@@ -64,6 +64,14 @@ void FileBatch::write(const std::filesystem::path& destination,
   const std::filesystem::path tmp = temporaryPathFor(destination);
   try {
     write(tmp);
+  } catch (const Error& e) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    // Name the file the user asked for, not its temporary.
+    std::string message = e.what();
+    for (size_t at; (at = message.find(tmp.string())) != std::string::npos;)
+      message.replace(at, tmp.string().size(), destination.string());
+    throw Error(e.kind(), message);
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);

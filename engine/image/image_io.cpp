@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 #include <span>
 #include <string>
@@ -151,6 +152,29 @@ void saveImage(const std::filesystem::path& path, const Image8& image) {
 
 void saveImage(const std::filesystem::path& path, const ImageF& image) {
   saveAs(path, image, OIIO::TypeDesc::FLOAT);
+}
+
+std::vector<std::byte> encodeImage(const Image8& image, std::string_view format) {
+  if (format != "png" && format != "jpeg") throw Error(ErrorKind::InvalidInput, "cannot encode images as " + std::string(format));
+  if (image.empty()) throw Error(ErrorKind::InvalidInput, "refusing to encode an empty image");
+  const std::string name = format == "png" ? "image.png" : "image.jpg";
+  const int nc = format == "png" ? 4 : 3;
+  std::vector<std::uint8_t> packed(size_t(image.width) * size_t(image.height) * size_t(nc));
+  for (size_t i = 0; i < size_t(image.width) * size_t(image.height); ++i)
+    for (int c = 0; c < nc; ++c) packed[i * size_t(nc) + size_t(c)] = image.pixels[i * 4 + size_t(c)];
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput proxy(encoded);
+  auto out = OIIO::ImageOutput::create(name, &proxy);
+  if (!out) throw Error(ErrorKind::Io, "no " + std::string(format) + " encoder: " + lastOiioError(nullptr));
+  OIIO::ImageSpec spec(image.width, image.height, nc, OIIO::TypeDesc::UINT8);
+  spec.attribute("png:compressionLevel", 3);
+  spec.attribute("CompressionQuality", 90);
+  if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, packed.data()) || !out->close() || out->has_error())
+    throw Error(ErrorKind::Io, "cannot encode a " + std::string(format) + " image: " + out->geterror());
+  out.reset();
+  std::vector<std::byte> bytes(encoded.size());
+  std::memcpy(bytes.data(), encoded.data(), encoded.size());
+  return bytes;
 }
 
 }  // namespace facestyler

@@ -6,7 +6,10 @@
 #include "image/image.h"
 
 #include <cstdint>
+#include <cstddef>
 #include <filesystem>
+#include <string_view>
+#include <vector>
 
 namespace facestyler {
 
@@ -33,6 +36,8 @@ ImageF loadImageF(const std::filesystem::path& path, const ImageLimits& limits =
 // Writes atomically; the format follows the extension. Formats without alpha
 // (PPM, JPEG) get RGB.
 void saveImage(const std::filesystem::path& path, const Image8& image);
+// The bytes of `image` as a PNG or JPEG file (`format` "png" or "jpeg"; JPEG drops alpha).
+std::vector<std::byte> encodeImage(const Image8& image, std::string_view format);
 void saveImage(const std::filesystem::path& path, const ImageF& image);
 
 }  // namespace facestyler

@@ -74,21 +74,9 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
 
   // The skin drawn with cylinder UVs may have seam duplicates past the rig's
   // vertices: they take the influences of the vertex they copy.
+  const std::vector<uint32_t> source = rigVertexOf(assets.skin, rig);
   std::vector<shader_abi::VertexInfluences> influences(assets.skin.vertices.size());
-  for (size_t v = 0; v < influences.size(); ++v) {
-    size_t source = v;
-    if (v >= rig.influences.size()) {
-      float best = 1e30f;
-      for (size_t w = 0; w < rig.influences.size(); ++w) {
-        const float d = glm::length(assets.skin.vertices[w].position - assets.skin.vertices[v].position);
-        if (d < best) {
-          best = d;
-          source = w;
-        }
-      }
-    }
-    influences[v] = rig.influences[source];
-  }
+  for (size_t v = 0; v < influences.size(); ++v) influences[v] = rig.influences[source[v]];
   mouthInfluenceBase_ = uint32_t(influences.size());
   if (assets.mouth) influences.insert(influences.end(), rig.mouthInfluences.begin(), rig.mouthInfluences.end());
   rigBuffer_ = gpu::uploadBuffer(ctx, std::as_bytes(std::span(&rig.uniforms, 1)), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);

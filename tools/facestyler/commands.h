@@ -37,5 +37,6 @@ Command addPlayCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchCommand(CLI::App& app, const GlobalOptions& global);
 Command addGenericHeadCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global);
+Command addExportCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
       cli::addBenchCommand(app, global),
       cli::addGenericHeadCommand(app, global),
       cli::addBenchRealCommand(app, global),
+      cli::addExportCommand(app, global),
   };
 
   try {

@@ -1,0 +1,365 @@
+#include "export/head_gltf.h"
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "export/gltf_buffer.h"
+#include "export/head_morphs.h"
+#include "fap/high_level.h"
+#include "head/mouth.h"
+#include "image/image_io.h"
+#include "image/resample.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <future>
+#include <sstream>
+
+namespace facestyler {
+namespace {
+
+using gltf::BufferBuilder;
+
+// Rz(roll) Ry(yaw) Rx(pitch), as animated.vert composes them.
+glm::quat euler(float pitch, float yaw, float roll) {
+  return glm::angleAxis(roll, glm::vec3(0, 0, 1)) * glm::angleAxis(yaw, glm::vec3(0, 1, 0)) *
+         glm::angleAxis(pitch, glm::vec3(1, 0, 0));
+}
+
+struct Skeleton {
+  int neck = -1;
+  std::vector<int> head;  // head_0 ... head_N: node indices
+  int leftEye = -1, rightEye = -1;
+  std::vector<int> joints;  // the skin's joint list (node indices); head_k is joint k
+  int leftEyeJoint = 0, rightEyeJoint = 0;
+};
+
+std::vector<double> d3(glm::vec3 v) { return {v.x, v.y, v.z}; }
+
+int addNode(tinygltf::Model& m, const std::string& name) {
+  tinygltf::Node n;
+  n.name = name;
+  m.nodes.push_back(n);
+  return int(m.nodes.size() - 1);
+}
+
+Skeleton buildSkeleton(tinygltf::Model& m, BufferBuilder& buf, const AnimationRig& rig) {
+  Skeleton s;
+  const glm::vec3 pivot(rig.uniforms.headPivot), le(rig.uniforms.leftEye), re(rig.uniforms.rightEye);
+  s.neck = addNode(m, "neck");
+  std::vector<glm::mat4> inverseBind;
+  for (int k = 0; k <= kHeadTurnSteps; ++k) {
+    const int n = addNode(m, "head_" + std::to_string(k));
+    m.nodes[size_t(n)].translation = d3(pivot);
+    m.nodes[size_t(s.neck)].children.push_back(n);
+    s.head.push_back(n);
+    s.joints.push_back(n);
+    inverseBind.push_back(glm::translate(glm::mat4(1.0f), -pivot));
+  }
+  auto eye = [&](const std::string& name, glm::vec3 centre, int& node, int& joint) {
+    node = addNode(m, name);
+    m.nodes[size_t(node)].translation = d3(centre - pivot);
+    m.nodes[size_t(s.head.back())].children.push_back(node);
+    joint = int(s.joints.size());
+    s.joints.push_back(node);
+    inverseBind.push_back(glm::translate(glm::mat4(1.0f), -centre));
+  };
+  eye("eye_left", le, s.leftEye, s.leftEyeJoint);
+  eye("eye_right", re, s.rightEye, s.rightEyeJoint);
+  tinygltf::Skin skin;
+  skin.name = "head";
+  skin.joints = s.joints;
+  skin.skeleton = s.neck;
+  skin.inverseBindMatrices = buf.mat4(inverseBind);
+  m.skins.push_back(skin);
+  return s;
+}
+
+// Joints and weights of a vertex turning with the head by `w` (0..1).
+void headTurnWeights(float w, glm::u8vec4& j, glm::vec4& wt) {
+  const float s = std::clamp(w, 0.0f, 1.0f) * float(kHeadTurnSteps);
+  const int k0 = std::min(int(std::floor(s)), kHeadTurnSteps - 1);
+  const float t = s - float(k0);
+  j = glm::u8vec4(k0, k0 + 1, 0, 0);
+  wt = glm::vec4(1.0f - t, t, 0, 0);
+  if (t <= 0.0f) wt = glm::vec4(1, 0, 0, 0), j = glm::u8vec4(k0, 0, 0, 0);
+  if (t >= 1.0f) wt = glm::vec4(1, 0, 0, 0), j = glm::u8vec4(k0 + 1, 0, 0, 0);
+}
+
+// A map encoded (downscaled first, if asked) on its own thread.
+std::shared_future<std::vector<std::byte>> encodeLater(const Image8& img, const std::string& format, uint32_t maxSide) {
+  return std::async(std::launch::async, [&img, format, maxSide] {
+           const bool shrink = maxSide && uint32_t(std::max(img.width, img.height)) > maxSide;
+           return encodeImage(shrink ? boxDownsample(img, int(maxSide)) : img, format);
+         }).share();
+}
+
+int addImage(tinygltf::Model& m, BufferBuilder& buf, const std::string& name,
+             const std::shared_future<std::vector<std::byte>>& encoded, const std::string& format) {
+  tinygltf::Image image;
+  image.name = name;
+  image.mimeType = format == "jpeg" ? "image/jpeg" : "image/png";
+  image.bufferView = buf.view(encoded.get());
+  m.images.push_back(image);
+  tinygltf::Texture t;
+  t.source = int(m.images.size() - 1);
+  t.sampler = 0;
+  m.textures.push_back(t);
+  return int(m.textures.size() - 1);
+}
+
+int addMaterial(tinygltf::Model& m, const std::string& name, int texture, bool blend, bool doubleSided, double roughness) {
+  tinygltf::Material mat;
+  mat.name = name;
+  mat.pbrMetallicRoughness.baseColorTexture.index = texture;
+  mat.pbrMetallicRoughness.metallicFactor = 0.0;
+  mat.pbrMetallicRoughness.roughnessFactor = roughness;
+  mat.alphaMode = blend ? "BLEND" : "OPAQUE";
+  mat.doubleSided = doubleSided;
+  m.materials.push_back(mat);
+  return int(m.materials.size() - 1);
+}
+
+struct MeshPart {
+  std::string name;
+  const TriangleMesh* mesh = nullptr;
+  int material = -1;
+  std::vector<glm::u8vec4> joints;
+  std::vector<glm::vec4> weights;
+  const std::vector<MorphTarget>* targets = nullptr;
+};
+
+int addMesh(tinygltf::Model& m, BufferBuilder& buf, const MeshPart& part, int skin) {
+  const TriangleMesh& mesh = *part.mesh;
+  std::vector<glm::vec3> pos, nrm;
+  std::vector<glm::vec2> uv;
+  for (const Vertex& v : mesh.vertices) {
+    pos.push_back(v.position);
+    const float len = glm::length(v.normal);
+    nrm.push_back(len > 1e-6f ? v.normal / len : glm::vec3(0, 0, 1));
+    uv.push_back(v.uv);
+  }
+  tinygltf::Primitive p;
+  p.mode = TINYGLTF_MODE_TRIANGLES;
+  p.attributes["POSITION"] = buf.vec3(pos, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  p.attributes["NORMAL"] = buf.vec3(nrm);
+  p.attributes["TEXCOORD_0"] = buf.vec2(uv);
+  p.attributes["JOINTS_0"] = buf.joints(part.joints);
+  p.attributes["WEIGHTS_0"] = buf.vec4(part.weights);
+  p.indices = buf.indices(mesh.indices);
+  p.material = part.material;
+  tinygltf::Mesh gm;
+  gm.name = part.name;
+  if (part.targets) {
+    std::vector<tinygltf::Value> names;
+    for (const MorphTarget& t : *part.targets) {
+      p.targets.push_back({{"POSITION", buf.vec3(t.offsets, TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
+      gm.weights.push_back(0.0);
+      names.emplace_back(t.name);
+    }
+    tinygltf::Value::Object extras;
+    extras["targetNames"] = tinygltf::Value(names);
+    gm.extras = tinygltf::Value(extras);
+  }
+  gm.primitives.push_back(p);
+  m.meshes.push_back(gm);
+  const int node = addNode(m, part.name);
+  m.nodes[size_t(node)].mesh = int(m.meshes.size() - 1);
+  m.nodes[size_t(node)].skin = skin;
+  return node;
+}
+
+void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOptions& o, const AnimationRig& rig,
+                  const Skeleton& s, const std::vector<std::pair<int, const std::vector<MorphTarget>*>>& morphed) {
+  const FapStream& stream = *o.animation;
+  if (stream.frames.empty()) throw Error(ErrorKind::InvalidInput, "the FAP stream has no frames to export");
+  const double fps = stream.fps > 0.0 ? stream.fps : 25.0;
+  std::vector<FapValues> frames;
+  FapValues state{};
+  for (const FapFrame& f : stream.frames) frames.push_back(expandFrame(f, state));
+  std::vector<float> times(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) times[i] = float(double(i) / fps);
+  tinygltf::Animation anim;
+  anim.name = o.animationName;
+  const int input = buf.scalars(times, true);
+  auto channel = [&](int node, const std::string& path, int output) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = output;
+    sampler.interpolation = "LINEAR";
+    anim.samplers.push_back(sampler);
+    tinygltf::AnimationChannel c;
+    c.sampler = int(anim.samplers.size() - 1);
+    c.target_node = node;
+    c.target_path = path;
+    anim.channels.push_back(c);
+  };
+  for (const auto& [node, targets] : morphed) {
+    std::vector<float> weights;
+    for (const FapValues& v : frames) {
+      const std::vector<float> w = morphWeights(*targets, v);
+      weights.insert(weights.end(), w.begin(), w.end());
+    }
+    channel(node, "weights", buf.scalars(weights));
+  }
+  const float au = Fapu::AU;
+  for (int k = 1; k <= kHeadTurnSteps; ++k) {
+    std::vector<glm::vec4> q;
+    const float f = float(k) / float(kHeadTurnSteps);
+    for (const FapValues& v : frames) {
+      const glm::quat r = euler(v[47] * au * f, v[48] * au * f, v[49] * au * f);
+      q.emplace_back(r.x, r.y, r.z, r.w);
+    }
+    channel(s.head[size_t(k)], "rotation", buf.vec4(q, 0));
+  }
+  const glm::vec3 pivot(rig.uniforms.headPivot);
+  auto eye = [&](int node, bool left) {
+    const glm::vec4 e = left ? rig.uniforms.leftEye : rig.uniforms.rightEye;
+    std::vector<glm::vec4> q;
+    std::vector<glm::vec3> t;
+    for (const FapValues& v : frames) {
+      const glm::quat r = euler(v[left ? 24 : 25] * au, v[left ? 22 : 23] * au, 0.0f);
+      q.emplace_back(r.x, r.y, r.z, r.w);
+      t.push_back(glm::vec3(e) - pivot + glm::vec3(0, 0, v[left ? 26 : 27] * e.w));
+    }
+    channel(node, "rotation", buf.vec4(q, 0));
+    channel(node, "translation", buf.vec3(t, 0));
+  };
+  eye(s.leftEye, true);
+  eye(s.rightEye, false);
+  m.animations.push_back(anim);
+}
+
+}  // namespace
+
+GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& assets, const AnimationRig& rig,
+                                const GltfExportOptions& options, const std::filesystem::path& out) {
+  const std::string ext = out.extension().string();
+  if (ext != ".glb" && ext != ".gltf") throwFileError(ErrorKind::InvalidInput, out.string(), "the output must end in .glb or .gltf");
+  if (options.textureFormat != "png" && options.textureFormat != "jpeg")
+    throw Error(ErrorKind::InvalidInput, "--texture-format must be png or jpeg, not " + options.textureFormat);
+  if (assets.faceMap.empty()) throw Error(ErrorKind::InvalidInput, "the head has no face map to export");
+
+  const std::string& format = options.textureFormat;
+  const bool hasMouth = assets.mouth && !assets.mouthMap.empty(), hasHair = assets.hair && !assets.hairMap.empty();
+  const auto faceBytes = encodeLater(assets.faceMap, format, options.textureSize);
+  const auto eyeBytes = encodeLater(assets.eyeTexture, format, options.textureSize);
+  std::shared_future<std::vector<std::byte>> mouthBytes, hairBytes;
+  if (hasMouth) mouthBytes = encodeLater(assets.mouthMap, format, options.textureSize);
+  if (hasHair) hairBytes = encodeLater(assets.hairMap, "png", options.textureSize);
+
+  tinygltf::Model m;
+  m.asset.version = "2.0";
+  m.asset.generator = "Face Styler";
+  BufferBuilder buf(m);
+  tinygltf::Sampler sampler;
+  sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+  sampler.wrapS = TINYGLTF_TEXTURE_WRAP_REPEAT;  // the skin's uvs pass 1 across the seam
+  sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+  m.samplers.push_back(sampler);
+  const Skeleton s = buildSkeleton(m, buf, rig);
+  GltfExportReport report;
+  report.joints = s.joints.size();
+
+  // The skin: its targets from the rig (seam duplicates move as the vertex they copy).
+  const std::vector<uint32_t> source = rigVertexOf(assets.skin, rig);
+  std::vector<shader_abi::VertexInfluences> skinInfluences;
+  std::vector<glm::vec3> skinRest;
+  for (size_t v = 0; v < assets.skin.vertices.size(); ++v) {
+    skinInfluences.push_back(rig.influences[source[v]]);
+    skinRest.push_back(assets.skin.vertices[v].position);
+  }
+  const std::vector<MorphTarget> skinTargets = buildMorphTargets(skinRest, skinInfluences, rig, [&](const FapValues& values) {
+    const std::vector<glm::vec3> moved = deformSkin(head, rig, values);
+    std::vector<glm::vec3> all(source.size());
+    for (size_t v = 0; v < source.size(); ++v) all[v] = moved[source[v]] + (skinRest[v] - head.skin.vertices[source[v]].position);
+    return all;
+  });
+  MeshPart skinPart{"skin", &assets.skin, addMaterial(m, "skin", addImage(m, buf, "face", faceBytes, format), false, false, 0.6)};
+  for (const auto& inf : skinInfluences) {
+    skinPart.joints.emplace_back();
+    skinPart.weights.emplace_back();
+    headTurnWeights(inf.extra.x, skinPart.joints.back(), skinPart.weights.back());
+  }
+  skinPart.targets = &skinTargets;
+  std::vector<std::pair<int, const std::vector<MorphTarget>*>> morphed;
+  std::vector<int> roots = {s.neck};
+  roots.push_back(addMesh(m, buf, skinPart, 0));
+  morphed.push_back({roots.back(), &skinTargets});
+  report.skinTargets = skinTargets.size();
+  report.vertices += assets.skin.vertices.size();
+
+  std::vector<MorphTarget> mouthTargets;
+  if (hasMouth) {
+    const MouthInterior mouth = buildMouthInterior(head);
+    if (mouth.mesh.vertices.size() != assets.mouth->vertices.size() || rig.mouthInfluences.size() != mouth.mesh.vertices.size())
+      throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
+    std::vector<glm::vec3> rest;
+    for (const Vertex& v : mouth.mesh.vertices) rest.push_back(v.position);
+    mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig, [&](const FapValues& values) { return deformMouth(mouth, rig, values); });
+    MeshPart part{"mouth", &*assets.mouth, addMaterial(m, "mouth", addImage(m, buf, "mouth", mouthBytes, format), false, true, 0.4)};
+    for (size_t v = 0; v < rest.size(); ++v) {
+      part.joints.emplace_back();
+      part.weights.emplace_back();
+      headTurnWeights(rig.mouthInfluences[v].extra.x, part.joints.back(), part.weights.back());
+    }
+    part.targets = &mouthTargets;
+    roots.push_back(addMesh(m, buf, part, 0));
+    morphed.push_back({roots.back(), &mouthTargets});
+    report.mouthTargets = mouthTargets.size();
+    report.vertices += rest.size();
+  }
+  auto rigid = [&](const std::string& name, const TriangleMesh& mesh, int material, int joint) {
+    MeshPart part{name, &mesh, material};
+    part.joints.assign(mesh.vertices.size(), glm::u8vec4(uint8_t(joint), 0, 0, 0));
+    part.weights.assign(mesh.vertices.size(), glm::vec4(1, 0, 0, 0));
+    roots.push_back(addMesh(m, buf, part, 0));
+    report.vertices += mesh.vertices.size();
+  };
+  if (hasHair)
+    rigid("hair", *assets.hair, addMaterial(m, "hair", addImage(m, buf, "hair", hairBytes, "png"), true, true, 0.8),
+          kHeadTurnSteps);
+  const int eyeMaterial = addMaterial(m, "eye", addImage(m, buf, "eye", eyeBytes, format), false, false, 0.1);
+  rigid("eye_left_ball", assets.leftEye, eyeMaterial, s.leftEyeJoint);
+  rigid("eye_right_ball", assets.rightEye, eyeMaterial, s.rightEyeJoint);
+  report.meshes = m.meshes.size();
+
+  if (options.animation) {
+    addAnimation(m, buf, options, rig, s, morphed);
+    report.frames = options.animation->frames.size();
+  }
+  tinygltf::Scene scene;
+  scene.name = "Face Styler head";
+  scene.nodes = roots;
+  m.scenes.push_back(scene);
+  m.defaultScene = 0;
+
+  // Serialise: GLB in one file; .gltf with its buffer in NAME.bin beside it.
+  const bool binary = ext == ".glb";
+  const std::filesystem::path bin = std::filesystem::path(out).replace_extension(".bin");
+  std::vector<unsigned char> binData;
+  if (!binary) binData = std::move(m.buffers[0].data), m.buffers[0].data.clear();
+  tinygltf::TinyGLTF writer;
+  std::ostringstream stream;
+  if (!writer.WriteGltfSceneToStream(&m, stream, false, binary)) throwFileError(ErrorKind::Io, out.string(), "the glTF writer failed");
+  if (binary) {
+    writeFileAtomically(out, stream.str());
+    report.bytes = stream.str().size();
+    return report;
+  }
+  nlohmann::json doc = nlohmann::json::parse(stream.str());
+  doc["buffers"][0] = {{"byteLength", binData.size()}, {"uri", bin.filename().string()}};
+  const std::string text = doc.dump(1);
+  FileBatch batch;  // the .bin first, the .gltf that names it last
+  batch.write(bin, [&](const std::filesystem::path& tmp) { writeBytesAtomically(tmp, std::as_bytes(std::span(binData))); });
+  batch.write(out, [&](const std::filesystem::path& tmp) { writeFileAtomically(tmp, text); });
+  batch.commit();
+  report.bytes = text.size() + binData.size();
+  return report;
+}
+
+}  // namespace facestyler

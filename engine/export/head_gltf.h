@@ -1,0 +1,44 @@
+// The talking head as glTF 2.0 (.glb, or .gltf + .bin): skin, mouth, hair and
+// eyes with normals, uvs and metallic-roughness materials, the maps embedded;
+// morph targets for the FAPs (export/head_morphs.h); a skeleton for what
+// turns whole (the head about 7.1, the eyes about their centres); and, from a
+// FAP stream, an animation of morph weights and joint rotations.
+//
+// Skeleton: "neck" (the root, at the origin) holds head_0 ... head_8, all at
+// the head pivot; head_k is the head turned by k/8 of the frame's rotation
+// (FAPs 48-50), and a vertex turning with weight w (the neck fades from 1 to 0
+// towards its cut) is skinned to the two joints either side of 8w: the
+// engine's rotation by w x angle, to within r angle^2 / 512. head_8 holds
+// eye_left and eye_right at the eyeballs' centres (FAPs 23-28).
+#pragma once
+
+#include "animation/animation_rig.h"
+#include "fap/fap_file.h"
+#include "head/generic_head.h"
+#include "render/head_assets.h"
+
+#include <filesystem>
+#include <string>
+
+namespace facestyler {
+
+struct GltfExportOptions {
+  std::string textureFormat = "png";  // or "jpeg" (the hair map stays PNG: it needs its alpha)
+  uint32_t textureSize = 0;           // 0: the maps as baked; else their largest side at most this
+  const FapStream* animation = nullptr;
+  std::string animationName = "fap";
+};
+
+struct GltfExportReport {
+  size_t meshes = 0, vertices = 0, skinTargets = 0, mouthTargets = 0, joints = 0, frames = 0, bytes = 0;
+};
+
+// The number of head_k joints beyond head_0.
+inline constexpr int kHeadTurnSteps = 8;
+
+// Writes `out` (.glb or .gltf; with .gltf a .bin of the same stem beside it),
+// atomically.
+GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& assets, const AnimationRig& rig,
+                                const GltfExportOptions& options, const std::filesystem::path& out);
+
+}  // namespace facestyler

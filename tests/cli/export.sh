@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# facestyler export as a user runs it: the demo head as .glb (with an xface FAP
+# animation), as .gltf + .bin, with JPEG maps downscaled; every file passes the
+# Khronos glTF-Validator with no error and no warning; bad input is a one-line
+# error naming the file, and leaves no file behind.
+set -u
+tool="$1"; head="$2"; xface="$3"; validator="$4"; here="$(dirname "$0")"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+[ -d "$validator/node_modules/gltf-validator" ] || fail "the glTF validator is not installed in $validator (tools/setup.sh installs it)"
+validate() { node "$here/../gltf/validate.js" "$validator" "$1" > "$T/report" 2>&1 || fail "validator: $(cat "$T/report")"; tail -1 "$T/report"; }
+
+"$tool" export "$head" -o "$T/head.glb" --fap "$xface/joy.fap" > "$T/out" || fail "export .glb"
+cat "$T/out"
+grep -q '108 animation frames' "$T/out" || fail "the animation was not exported: $(cat "$T/out")"
+validate "$T/head.glb"
+size=$(stat -c %s "$T/head.glb")
+[ "$size" -le 20000000 ] || fail "the 2048² head with its morph targets is $size bytes (> 20 MB)"
+
+"$tool" export "$head" -o "$T/g/head.gltf" --fap "$xface/fear.fap" > /dev/null 2>&1 && fail "export into a missing folder succeeded"
+mkdir -p "$T/g"
+"$tool" export "$head" -o "$T/g/head.gltf" --fap "$xface/fear.fap" > /dev/null || fail "export .gltf"
+[ -s "$T/g/head.bin" ] || fail "no head.bin beside head.gltf"
+validate "$T/g/head.gltf"
+
+"$tool" export "$head" -o "$T/small.glb" --texture-format jpeg --texture-size 512 > /dev/null || fail "export jpeg"
+validate "$T/small.glb"
+[ "$(stat -c %s "$T/small.glb")" -lt "$size" ] || fail "downscaled JPEG maps did not make the file smaller"
+
+# Import too: the exported head (morph targets, skin) and its semantics load as a generic head.
+"$tool" export "$head" -o "$T/gh.glb" --semantics "$T/gh.semantics.json" > /dev/null || fail "export with --semantics"
+out=$("$tool" generic-head --mesh "$T/gh.glb" --semantics "$T/gh.semantics.json") || fail "the exported head does not load as a generic head"
+want=$("$tool" generic-head | grep -oE '[0-9]+ of 84 FDPs on the skin')
+grep -q "$want" <<<"$out" || fail "the exported head as a generic head: $out (the MakeHuman head: $want)"
+
+# Bad input.
+err=$("$tool" export "$T/nohead" -o "$T/x.glb" 2>&1) && fail "a missing head was exported"
+grep -q "nohead: no baked head here" <<<"$err" || fail "unexpected error: $err"
+printf 'not a fap file\n' > "$T/bad.fap"
+err=$("$tool" export "$head" -o "$T/x.glb" --fap "$T/bad.fap" 2>&1) && fail "a bad FAP file was accepted"
+grep -q "bad.fap" <<<"$err" || fail "the error does not name the FAP file: $err"
+[ "$(wc -l <<<"$err")" -eq 1 ] || fail "not a one-line error: $err"
+err=$("$tool" export "$head" -o "$T/x.obj" 2>&1) && fail "an .obj output was accepted"
+grep -q "x.obj: the output must end in .glb or .gltf" <<<"$err" || fail "unexpected error: $err"
+mkdir -p "$T/ro" && chmod 500 "$T/ro"
+if [ "$(id -u)" -ne 0 ]; then
+  err=$("$tool" export "$head" -o "$T/ro/x.glb" 2>&1) && fail "export into a read-only folder succeeded"
+  grep -q "ro/x.glb: cannot open for writing" <<<"$err" || fail "unexpected error: $err"
+fi
+mkdir -p "$T/taken.glb"
+err=$("$tool" export "$head" -o "$T/taken.glb" 2>&1) && fail "export over a folder succeeded"
+grep -q "taken.glb: cannot rename into place" <<<"$err" || fail "unexpected error: $err"
+[ -z "$(ls -a "$T" "$T/g" | grep -E 'tmp-')" ] || fail "temporaries left: $(ls -a "$T")"
+[ ! -e "$T/x.glb" ] || fail "a failed export left x.glb"
+echo "export: all checks passed"

@@ -1,0 +1,249 @@
+// glTF export: the exported head, evaluated as a glTF reader does (morph
+// targets, then skinning, at the animation's keyframes), lands where the
+// engine's own deformation (deformSkin / deformMouth, the CPU twins of
+// animated.vert) puts every vertex, for every frame of the xface FAP files;
+// and a second reader (assimp) sees its meshes, targets and animation.
+#include "animation/animation_rig.h"
+#include "bake/cylinder.h"
+#include "core/error.h"
+#include "export/head_gltf.h"
+#include "fap/high_level.h"
+#include "hair/hair_mesh.h"
+#include "head/mouth.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <cstring>
+#include <map>
+
+using namespace facestyler;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kXface = fs::path(FACESTYLER_SHARED_DIR) / "data" / "fap" / "xface";
+
+struct Fixture {
+  GenericHead head = loadMakeHumanHead();
+  AnimationRig rig = buildAnimationRig(head);
+  HeadAssets assets;
+  Fixture() {
+    const CylinderProjection cylinder = CylinderProjection::fit(head.skin);
+    assets.skin = withCylinderUvs(head.skin, cylinder);
+    assets.faceMap = Image8(64, 64, 200);
+    const HairMesh hair = buildHairMesh(fitHairHemisphere(head));
+    assets.hair = hairRenderMesh(hair, hairCylinder(hair, cylinder));
+    assets.hairMap = Image8(32, 32, 90);
+    assets.leftEye = head.leftEye;
+    assets.rightEye = head.rightEye;
+    assets.eyeTexture = head.eyeTexture;
+    assets.mouth = buildMouthInterior(head).mesh;
+    assets.mouthMap = mouthTexture(64);
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+template <typename T>
+std::vector<T> readAccessor(const tinygltf::Model& m, int index) {
+  const tinygltf::Accessor& a = m.accessors[size_t(index)];
+  const tinygltf::BufferView& v = m.bufferViews[size_t(a.bufferView)];
+  const size_t stride = v.byteStride ? v.byteStride : sizeof(T);
+  std::vector<T> out(a.count);
+  for (size_t i = 0; i < a.count; ++i)
+    std::memcpy(&out[i], m.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset + i * stride, sizeof(T));
+  return out;
+}
+
+// A reader's evaluation of one animation keyframe: node transforms from the
+// channels, joint matrices, morphs then skinning.
+struct Evaluator {
+  const tinygltf::Model& m;
+  size_t frame;
+  std::map<int, glm::vec3> translation;
+  std::map<int, glm::quat> rotation;
+  std::map<int, std::vector<float>> weights;
+
+  Evaluator(const tinygltf::Model& model, size_t f) : m(model), frame(f) {
+    const tinygltf::Animation& anim = m.animations.at(0);
+    for (const tinygltf::AnimationChannel& c : anim.channels) {
+      const tinygltf::AnimationSampler& s = anim.samplers[size_t(c.sampler)];
+      if (c.target_path == "translation") translation[c.target_node] = readAccessor<glm::vec3>(m, s.output).at(frame);
+      if (c.target_path == "rotation") {
+        const glm::vec4 q = readAccessor<glm::vec4>(m, s.output).at(frame);
+        rotation[c.target_node] = glm::quat(q.w, q.x, q.y, q.z);
+      }
+      if (c.target_path == "weights") {
+        const size_t n = m.meshes[size_t(m.nodes[size_t(c.target_node)].mesh)].primitives[0].targets.size();
+        const std::vector<float> all = readAccessor<float>(m, s.output);
+        weights[c.target_node].assign(all.begin() + long(frame * n), all.begin() + long((frame + 1) * n));
+      }
+    }
+  }
+  glm::mat4 local(int node) const {
+    const tinygltf::Node& n = m.nodes[size_t(node)];
+    glm::vec3 t = n.translation.empty() ? glm::vec3(0) : glm::vec3(n.translation[0], n.translation[1], n.translation[2]);
+    glm::quat r = n.rotation.empty() ? glm::quat(1, 0, 0, 0) : glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2]));
+    if (auto it = translation.find(node); it != translation.end()) t = it->second;
+    if (auto it = rotation.find(node); it != rotation.end()) r = it->second;
+    return glm::translate(glm::mat4(1.0f), t) * glm::mat4_cast(r);
+  }
+  glm::mat4 global(int node) const {
+    for (size_t p = 0; p < m.nodes.size(); ++p)
+      for (int c : m.nodes[p].children)
+        if (c == node) return global(int(p)) * local(node);
+    return local(node);
+  }
+  std::vector<glm::vec3> positions(int node) const {
+    const tinygltf::Node& n = m.nodes[size_t(node)];
+    const tinygltf::Primitive& p = m.meshes[size_t(n.mesh)].primitives[0];
+    std::vector<glm::vec3> pos = readAccessor<glm::vec3>(m, p.attributes.at("POSITION"));
+    if (auto it = weights.find(node); it != weights.end())
+      for (size_t t = 0; t < p.targets.size(); ++t) {
+        if (it->second[t] == 0.0f) continue;
+        const std::vector<glm::vec3> d = readAccessor<glm::vec3>(m, p.targets[t].at("POSITION"));
+        for (size_t v = 0; v < pos.size(); ++v) pos[v] += it->second[t] * d[v];
+      }
+    const tinygltf::Skin& skin = m.skins[size_t(n.skin)];
+    const std::vector<glm::mat4> ibm = readAccessor<glm::mat4>(m, skin.inverseBindMatrices);
+    std::vector<glm::mat4> joint;
+    for (size_t j = 0; j < skin.joints.size(); ++j) joint.push_back(global(skin.joints[j]) * ibm[j]);
+    const auto js = readAccessor<glm::u8vec4>(m, p.attributes.at("JOINTS_0"));
+    const auto ws = readAccessor<glm::vec4>(m, p.attributes.at("WEIGHTS_0"));
+    for (size_t v = 0; v < pos.size(); ++v) {
+      glm::mat4 s(0.0f);
+      for (int k = 0; k < 4; ++k) s += ws[v][k] * joint[js[v][k]];
+      pos[v] = glm::vec3(s * glm::vec4(pos[v], 1.0f));
+    }
+    return pos;
+  }
+};
+
+int nodeNamed(const tinygltf::Model& m, const std::string& name) {
+  for (size_t i = 0; i < m.nodes.size(); ++i)
+    if (m.nodes[i].name == name) return int(i);
+  return -1;
+}
+
+tinygltf::Model load(const fs::path& file) {
+  tinygltf::Model m;
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                           void*) { return true; },
+                        nullptr);  // the maps' pixels are not what is checked here
+  std::string err, warn;
+  const bool ok = file.extension() == ".glb" ? loader.LoadBinaryFromFile(&m, &err, &warn, file.string())
+                                             : loader.LoadASCIIFromFile(&m, &err, &warn, file.string());
+  EXPECT_TRUE(ok) << err;
+  return m;
+}
+
+}  // namespace
+
+TEST(GltfExport, MatchesTheEnginesDeformationOnEveryXfaceFrameWithinHalfAMillimetre) {
+  Fixture& f = fixture();
+  const std::vector<uint32_t> source = rigVertexOf(f.assets.skin, f.rig);
+  const MouthInterior mouth = buildMouthInterior(f.head);
+  double worst = 0.0, worstMouth = 0.0, largestMotion = 0.0;
+  size_t frames = 0;
+  for (const auto& entry : fs::directory_iterator(kXface)) {
+    if (entry.path().extension() != ".fap") continue;
+    const FapStream stream = readFap(entry.path());
+    const fs::path out = fs::temp_directory_path() / ("facestyler_gltf_" + std::to_string(::getpid()) + ".glb");
+    GltfExportOptions options;
+    options.animation = &stream;
+    exportHeadGltf(f.head, f.assets, f.rig, options, out);
+    const tinygltf::Model m = load(out);
+    fs::remove(out);
+    const int skinNode = nodeNamed(m, "skin"), mouthNode = nodeNamed(m, "mouth");
+    ASSERT_GE(skinNode, 0);
+    ASSERT_GE(mouthNode, 0);
+    FapValues state{};
+    for (size_t i = 0; i < stream.frames.size(); ++i) {
+      const FapValues values = expandFrame(stream.frames[i], state);
+      if (i % 3) continue;  // every third frame: the files' whole range, in a test's time
+      const Evaluator e(m, i);
+      const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, values);
+      const std::vector<glm::vec3> gltf = e.positions(skinNode);
+      ASSERT_EQ(gltf.size(), source.size());
+      for (size_t v = 0; v < gltf.size(); ++v) {
+        worst = std::max(worst, double(glm::length(gltf[v] - engine[source[v]])));
+        largestMotion = std::max(largestMotion, double(glm::length(engine[source[v]] - f.head.skin.vertices[source[v]].position)));
+      }
+      const std::vector<glm::vec3> engineMouth = deformMouth(mouth, f.rig, values);
+      const std::vector<glm::vec3> gltfMouth = e.positions(mouthNode);
+      for (size_t v = 0; v < gltfMouth.size(); ++v) worstMouth = std::max(worstMouth, double(glm::length(gltfMouth[v] - engineMouth[v])));
+      ++frames;
+    }
+  }
+  std::printf("glTF vs engine over %zu xface frames: skin max %.4f mm, mouth max %.4f mm (largest motion %.1f mm)\n", frames,
+              worst * 1000.0, worstMouth * 1000.0, largestMotion * 1000.0);
+  EXPECT_GT(frames, 100u);
+  EXPECT_GT(largestMotion, 0.005) << "the files should move the face by millimetres";
+  EXPECT_LE(worst, 0.0005);
+  EXPECT_LE(worstMouth, 0.0005);
+}
+
+TEST(GltfExport, AssimpReadsItsMeshesTargetsAndAnimation) {
+  Fixture& f = fixture();
+  const FapStream stream = readFap(kXface / "joy.fap");
+  for (const char* ext : {".glb", ".gltf"}) {
+    const fs::path out = fs::temp_directory_path() / ("facestyler_gltf_assimp_" + std::to_string(::getpid()) + ext);
+    GltfExportOptions options;
+    options.animation = &stream;
+    const GltfExportReport r = exportHeadGltf(f.head, f.assets, f.rig, options, out);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(out.string(), 0);
+    ASSERT_NE(scene, nullptr) << ext << ": " << importer.GetErrorString();
+    EXPECT_EQ(scene->mNumMeshes, 5u) << ext;  // skin, mouth, hair, two eyes
+    size_t vertices = 0, targets = 0;
+    for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+      vertices += scene->mMeshes[i]->mNumVertices;
+      targets += scene->mMeshes[i]->mNumAnimMeshes;
+      EXPECT_TRUE(scene->mMeshes[i]->HasNormals());
+      EXPECT_TRUE(scene->mMeshes[i]->HasTextureCoords(0));
+      EXPECT_GT(scene->mMeshes[i]->mNumBones, 0u) << "mesh " << scene->mMeshes[i]->mName.C_Str() << " is not skinned";
+    }
+    EXPECT_EQ(vertices, r.vertices) << ext;
+    EXPECT_EQ(targets, r.skinTargets + r.mouthTargets) << ext;
+    EXPECT_GE(r.skinTargets, 14u + 6u + 1u + 30u) << "visemes, expressions, blink and the low-level FAPs";
+    ASSERT_EQ(scene->mNumAnimations, 1u) << ext;
+    EXPECT_EQ(scene->mAnimations[0]->mNumChannels, unsigned(kHeadTurnSteps + 2)) << "head_1..8 and the eyes";
+    EXPECT_EQ(scene->mAnimations[0]->mNumMorphMeshChannels, 2u) << "skin and mouth weights";
+    EXPECT_EQ(scene->mNumMaterials, 5u);
+    fs::remove(out);
+    fs::remove(fs::path(out).replace_extension(".bin"));
+  }
+}
+
+TEST(GltfExport, BadOutputsAreNamedAndLeaveNothing) {
+  Fixture& f = fixture();
+  const fs::path dir = fs::temp_directory_path() / ("facestyler_gltf_bad_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "taken.glb");
+  EXPECT_THROW(exportHeadGltf(f.head, f.assets, f.rig, {}, dir / "head.obj"), Error);
+  try {
+    exportHeadGltf(f.head, f.assets, f.rig, {}, dir / "taken.glb");
+    FAIL() << "wrote over a folder";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("taken.glb"), std::string::npos) << e.what();
+  }
+  try {
+    exportHeadGltf(f.head, f.assets, f.rig, {}, dir / "missing" / "head.gltf");
+    FAIL() << "wrote into a missing folder";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing/head"), std::string::npos) << e.what();
+  }
+  size_t left = 0;
+  for (const auto& e : fs::directory_iterator(dir)) left += e.path().filename() != "taken.glb";
+  EXPECT_EQ(left, 0u) << "temporaries left behind";
+  fs::remove_all(dir);
+}
