@@ -19,6 +19,7 @@ find_package(PkgConfig REQUIRED)
 # Debian 12's OpenImageIO CMake package references tools from openimageio-tools;
 # pkg-config finds the library without them.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(PNG REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

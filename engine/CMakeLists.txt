@@ -7,6 +7,8 @@ add_library(facestyler_engine STATIC
   core/file_lock.cpp
   core/output_set.cpp
   image/image_io.cpp
+  image/png_codec.cpp
+  image/oiio_module.cpp
   image/resample.cpp
   image/compare.cpp
   image/tiny_text.cpp
@@ -42,7 +44,18 @@ target_include_directories(facestyler_engine PUBLIC
 target_compile_definitions(facestyler_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(facestyler_engine
   PUBLIC Vulkan::Vulkan glm::glm facestyler_shaders
-  PRIVATE PkgConfig::OpenImageIO facestyler_warnings)
+  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} facestyler_warnings)
+
+# OpenImageIO, in a module the engine opens on first use (image/oiio_module.h):
+# linked into every program, its ~260 libraries cost each start ~0.45 s.
+add_library(facestyler_oiio MODULE image/oiio_plugin.cpp core/error.cpp)
+target_include_directories(facestyler_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facestyler_oiio PRIVATE PkgConfig::OpenImageIO glm::glm facestyler_warnings)
+set_target_properties(facestyler_oiio PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+add_dependencies(facestyler_engine facestyler_oiio)
+target_compile_definitions(facestyler_engine PRIVATE FACESTYLER_IMAGE_MODULE_PATH="$<TARGET_FILE:facestyler_oiio>")
 target_sources(facestyler_engine PRIVATE
   fdp/feature_points.cpp
   mesh/mesh_import.cpp

@@ -7,6 +7,7 @@ file(MAKE_DIRECTORY ${FACESTYLER_TEST_ARTIFACTS})
 # CPU-only unit tests.
 add_executable(facestyler_unit_tests
   test_image_io.cpp
+  test_png_codec.cpp
   test_resample.cpp
   test_atomic_file.cpp
   test_output_set.cpp
@@ -21,6 +22,7 @@ add_executable(facestyler_unit_tests
   test_segmentation.cpp
   test_fap.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+target_link_libraries(facestyler_unit_tests PRIVATE PNG::PNG)  # writes every kind of PNG for the codec tests
 find_package(assimp REQUIRED)
 target_link_libraries(facestyler_unit_tests PRIVATE assimp::assimp)  # the glTF export's second reader
 # The eight xface FAP files: from ../shared beside the checkout (CI lays it there),

@@ -10,6 +10,8 @@
 #include "fap/high_level.h"
 #include "hair/hair_mesh.h"
 #include "head/mouth.h"
+#include "image/image_io.h"
+#include "image/png_codec.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -246,4 +248,47 @@ TEST(GltfExport, BadOutputsAreNamedAndLeaveNothing) {
   for (const auto& e : fs::directory_iterator(dir)) left += e.path().filename() != "taken.glb";
   EXPECT_EQ(left, 0u) << "temporaries left behind";
   fs::remove_all(dir);
+}
+
+// The baked PNG maps go in as they are when they go out as PNG at their own
+// size (no second encode), and are encoded again when a smaller size is asked.
+TEST(GltfExport, EmbedsTheBakedPngFilesAsTheyAreUnlessDownscaled) {
+  Fixture& f = fixture();
+  Image8 face(96, 64);
+  for (size_t i = 0; i < face.pixels.size(); ++i) face.pixels[i] = std::uint8_t(i * 13 % 256);
+  HeadAssets assets = f.assets;
+  assets.faceMap = face;
+  const std::vector<std::byte> facePng = encodePng(face, true, 1), hairPng = encodePng(assets.hairMap, true, 1);
+  auto faceImageBytes = [&](const GltfExportOptions& options) {
+    const fs::path out = fs::temp_directory_path() / ("facestyler_gltf_asis_" + std::to_string(::getpid()) + ".glb");
+    exportHeadGltf(f.head, assets, f.rig, options, out);
+    tinygltf::Model m;
+    tinygltf::TinyGLTF loader;
+    std::string err, warn;
+    loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                             void*) { return true; },  // the bytes, not pixels
+                          nullptr);
+    EXPECT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, out.string())) << err;
+    fs::remove(out);
+    std::map<std::string, std::vector<std::byte>> images;
+    for (const tinygltf::Image& im : m.images) {
+      const tinygltf::BufferView& v = m.bufferViews[size_t(im.bufferView)];
+      const auto* p = reinterpret_cast<const std::byte*>(m.buffers[size_t(v.buffer)].data.data() + v.byteOffset);
+      images[im.name].assign(p, p + v.byteLength);
+    }
+    return images;
+  };
+  GltfExportOptions options;
+  options.faceMapPng = &facePng;
+  options.hairMapPng = &hairPng;
+  auto images = faceImageBytes(options);
+  EXPECT_EQ(images["face"], facePng);
+  EXPECT_EQ(images["hair"], hairPng);
+  options.textureSize = 48;
+  images = faceImageBytes(options);
+  ASSERT_FALSE(images["face"].empty());
+  EXPECT_NE(images["face"], facePng);
+  const Image8 shrunk = decodeImage8(images["face"], "face");
+  EXPECT_EQ(shrunk.width, 48);
+  EXPECT_EQ(shrunk.height, 32);
 }

@@ -1,4 +1,5 @@
 #include "core/error.h"
+#include "expect_error.h"
 #include "image/image_io.h"
 
 #include <gtest/gtest.h>
@@ -34,16 +35,6 @@ void writeBytes(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
 }
 
-ErrorKind errorKindOf(const std::function<void()>& f, std::string* message = nullptr) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (message) *message = e.what();
-    return e.kind();
-  }
-  ADD_FAILURE() << "expected an Error";
-  return ErrorKind::Vulkan;
-}
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include "fap/high_level.h"
 #include "head/mouth.h"
 #include "image/image_io.h"
+#include "image/png_codec.h"
 #include "image/resample.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -89,10 +90,17 @@ void headTurnWeights(float w, glm::u8vec4& j, glm::vec4& wt) {
   if (t >= 1.0f) wt = glm::vec4(1, 0, 0, 0), j = glm::u8vec4(k0 + 1, 0, 0, 0);
 }
 
-// A map encoded (downscaled first, if asked) on its own thread.
-std::shared_future<std::vector<std::byte>> encodeLater(const Image8& img, const std::string& format, uint32_t maxSide) {
-  return std::async(std::launch::async, [&img, format, maxSide] {
-           const bool shrink = maxSide && uint32_t(std::max(img.width, img.height)) > maxSide;
+// A map encoded (downscaled first, if asked) on its own thread; or, when it
+// goes out as PNG at its own size and its PNG file is at hand, that file.
+std::shared_future<std::vector<std::byte>> encodeLater(const Image8& img, const std::string& format, uint32_t maxSide,
+                                                       const std::vector<std::byte>* png = nullptr) {
+  const bool shrink = maxSide && uint32_t(std::max(img.width, img.height)) > maxSide;
+  if (format == "png" && !shrink && png && hasPngSignature(*png)) {
+    std::promise<std::vector<std::byte>> asIs;
+    asIs.set_value(*png);
+    return asIs.get_future().share();
+  }
+  return std::async(std::launch::async, [&img, format, maxSide, shrink] {
            return encodeImage(shrink ? boxDownsample(img, int(maxSide)) : img, format);
          }).share();
 }
@@ -245,11 +253,11 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
 
   const std::string& format = options.textureFormat;
   const bool hasMouth = assets.mouth && !assets.mouthMap.empty(), hasHair = assets.hair && !assets.hairMap.empty();
-  const auto faceBytes = encodeLater(assets.faceMap, format, options.textureSize);
+  const auto faceBytes = encodeLater(assets.faceMap, format, options.textureSize, options.faceMapPng);
   const auto eyeBytes = encodeLater(assets.eyeTexture, format, options.textureSize);
   std::shared_future<std::vector<std::byte>> mouthBytes, hairBytes;
   if (hasMouth) mouthBytes = encodeLater(assets.mouthMap, format, options.textureSize);
-  if (hasHair) hairBytes = encodeLater(assets.hairMap, "png", options.textureSize);
+  if (hasHair) hairBytes = encodeLater(assets.hairMap, "png", options.textureSize, options.hairMapPng);
 
   tinygltf::Model m;
   m.asset.version = "2.0";

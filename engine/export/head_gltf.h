@@ -19,12 +19,18 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace facestyler {
 
 struct GltfExportOptions {
   std::string textureFormat = "png";  // or "jpeg" (the hair map stays PNG: it needs its alpha)
   uint32_t textureSize = 0;           // 0: the maps as baked; else their largest side at most this
+  // PNG files of assets.faceMap and assets.hairMap (HeadBuild keeps them):
+  // embedded as they are when that map goes out as PNG at its own size, which
+  // saves encoding it again.
+  const std::vector<std::byte>* faceMapPng = nullptr;
+  const std::vector<std::byte>* hairMapPng = nullptr;
   const FapStream* animation = nullptr;
   std::string animationName = "fap";
 };

@@ -2,178 +2,142 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "image/oiio_module.h"
+#include "image/png_codec.h"
 
 #include <algorithm>
-#include <cstring>
-#include <memory>
+#include <cctype>
+#include <fstream>
 #include <span>
 #include <string>
 
 namespace facestyler {
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
-
-std::string lastOiioError(const OIIO::ImageInput* in) {
-  std::string message = in ? in->geterror() : OIIO::geterror();
-  if (message.empty()) message = OIIO::geterror();
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  std::replace(message.begin(), message.end(), '\n', ' ');
-  return message.empty() ? std::string("unknown error") : message;
-}
-
-std::unique_ptr<OIIO::ImageInput> openChecked(const std::filesystem::path& path, const ImageLimits& limits,
-                                              ImageInfo& info) {
-  const std::string name = path.string();
+void checkIsFile(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throwFileError(ErrorKind::Io, name, "no such file");
-  if (std::filesystem::is_directory(path, ec)) throwFileError(ErrorKind::Io, name, "is a directory");
-  // Colour as stored: no premultiplying by alpha on read (a face map's alpha
-  // says which texels were seen; its colour is valid everywhere).
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(name, &config);
-  if (!in) throwFileError(ErrorKind::Format, name, "cannot read image: " + lastOiioError(nullptr));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throwFileError(ErrorKind::Format, name, "image has no pixels");
-  if (spec.depth > 1) throwFileError(ErrorKind::Format, name, "volume images are not supported");
-  if (spec.deep) throwFileError(ErrorKind::Format, name, "deep images are not supported");
-  if (spec.width > limits.maxSide || spec.height > limits.maxSide)
-    throwFileError(ErrorKind::Limit, name,
-                   "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       ", more than " + std::to_string(limits.maxSide) + " pixels on a side");
-  info.width = spec.width;
-  info.height = spec.height;
-  info.channels = spec.nchannels;
-  info.decodedBytes = std::uint64_t(spec.width) * std::uint64_t(spec.height) * std::uint64_t(spec.nchannels) *
-                      std::uint64_t(std::max<size_t>(spec.format.size(), 1));
-  info.floatingPoint = spec.format.is_floating_point();
-  info.focalLength35mm = std::max(0.0f, spec.get_float_attribute("Exif:FocalLengthIn35mmFilm", 0.0f));
-  if (info.decodedBytes > limits.maxDecodedBytes)
-    throwFileError(ErrorKind::Limit, name,
-                   "image would decode to " + std::to_string(info.decodedBytes >> 20) + " MiB, more than " +
-                       std::to_string(limits.maxDecodedBytes >> 20) + " MiB");
-  return in;
+  if (!std::filesystem::exists(path, ec)) throwFileError(ErrorKind::Io, path.string(), "no such file");
+  if (std::filesystem::is_directory(path, ec)) throwFileError(ErrorKind::Io, path.string(), "is a directory");
+}
+
+// PNG by its first bytes, whatever its name says.
+bool isPngFile(const std::filesystem::path& path) {
+  checkIsFile(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throwFileError(ErrorKind::Io, path.string(), "cannot open for reading");
+  std::byte head[8] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof(head));
+  return in.gcount() == sizeof(head) && hasPngSignature(head);
+}
+
+bool hasPngExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".png";
 }
 
 template <typename T>
-Image<T> loadAs(const std::filesystem::path& path, const ImageLimits& limits, OIIO::TypeDesc type, T opaque) {
-  ImageInfo info;
-  auto in = openChecked(path, limits, info);
-  const int nc = info.channels;
-  std::vector<T> raw(size_t(info.width) * size_t(info.height) * size_t(nc));
-  if (!in->read_image(0, 0, 0, nc, type, raw.data()))
-    throwFileError(ErrorKind::Format, path.string(), "cannot decode pixels: " + lastOiioError(in.get()));
-  in->close();
-  Image<T> image(info.width, info.height);
-  const size_t count = size_t(info.width) * size_t(info.height);
-  for (size_t i = 0; i < count; ++i) {
-    const T* src = raw.data() + i * size_t(nc);
-    T* dst = image.pixels.data() + i * 4;
-    if (nc == 1 || nc == 2) {
-      dst[0] = dst[1] = dst[2] = src[0];
-      dst[3] = nc == 2 ? src[1] : opaque;
-    } else {
-      dst[0] = src[0];
-      dst[1] = src[1];
-      dst[2] = src[2];
-      dst[3] = nc >= 4 ? src[3] : opaque;
-    }
-  }
-  return image;
+oiio::Pixels pixelsOf(const Image<T>& image) {
+  return {image.pixels.data(), image.width, image.height, std::is_same_v<T, float>};
 }
 
-template <typename T>
-void saveAs(const std::filesystem::path& path, const Image<T>& image, OIIO::TypeDesc type) {
+void saveThroughModule(const std::filesystem::path& path, const oiio::Pixels& pixels) {
   const std::string name = path.string();
-  if (image.empty()) throwFileError(ErrorKind::InvalidInput, name, "refusing to write an empty image");
-  auto probe = OIIO::ImageOutput::create(name);
-  if (!probe) throwFileError(ErrorKind::Io, name, "no image writer for this file type: " + lastOiioError(nullptr));
-  const bool alpha = probe->supports("alpha") != 0;
-  const int nc = alpha ? 4 : 3;
-  std::vector<T> packed(size_t(image.width) * size_t(image.height) * size_t(nc));
-  const size_t count = size_t(image.width) * size_t(image.height);
-  for (size_t i = 0; i < count; ++i)
-    for (int c = 0; c < nc; ++c) packed[i * size_t(nc) + size_t(c)] = image.pixels[i * 4 + size_t(c)];
-
-  OIIO::ImageSpec spec(image.width, image.height, nc, type);
-  spec.attribute("png:compressionLevel", 1);  // fast: maps are written on every bake
-  spec.attribute("tiff:write_exif", 0);      // OIIO 2.4 with libtiff 4.5 fails on an empty Exif block
-  auto encode = [&](OIIO::ImageOutput& out, const std::string& target) {
-    if (!out.open(target, spec)) throwFileError(ErrorKind::Io, name, "cannot open for writing: " + out.geterror());
-    if (!out.write_image(type, packed.data())) throwFileError(ErrorKind::Io, name, "cannot write pixels: " + out.geterror());
-    if (!out.close() || out.has_error()) throwFileError(ErrorKind::Io, name, "cannot finish writing: " + out.geterror());
-  };
-  // The encoders whose memory output this project tests (TIFF's fails on its Exif block in OIIO 2.4).
-  const std::string format = probe->format_name();
-  if (probe->supports("ioproxy") && (format == "png" || format == "pnm" || format == "jpeg" || format == "bmp")) {
+  const oiio::Api& api = oiio::api(name);
+  oiio::Failure failure;
+  if (api.encodesToMemory(name)) {
     // Encode to memory, then write the bytes ourselves: every write(2) is
     // checked (the encoders' own stdio writes are not, on a full disk).
-    std::vector<unsigned char> encoded;
-    OIIO::Filesystem::IOVecOutput proxy(encoded);
-    auto out = OIIO::ImageOutput::create(name, &proxy);
-    if (!out) throwFileError(ErrorKind::Io, name, "no image writer: " + lastOiioError(nullptr));
-    encode(*out, name);
-    out.reset();
-    writeBytesAtomically(path, std::as_bytes(std::span(encoded)));
+    std::vector<std::byte> bytes;
+    if (!api.encode(name, pixels, oiio::EncodeSettings{}, bytes, failure)) oiio::raise(failure);
+    writeBytesAtomically(path, bytes);
     return;
   }
   writeAtomically(path, [&](const std::filesystem::path& tmp) {
-    auto out = OIIO::ImageOutput::create(name);
-    if (!out) throwFileError(ErrorKind::Io, name, "no image writer: " + lastOiioError(nullptr));
-    encode(*out, tmp.string());
+    if (!api.writeFile(name, tmp.string(), pixels, failure)) oiio::raise(failure);
   });
 }
+
+constexpr int kBakePngLevel = 1;    // fast: maps are written on every bake
+constexpr int kExportPngLevel = 3;  // smaller, for files that travel
 
 }  // namespace
 
 ImageInfo probeImage(const std::filesystem::path& path, const ImageLimits& limits) {
+  const std::string name = path.string();
+  if (isPngFile(path)) {
+    const PngHeader h = readPngHeader(name, {}, limits);
+    if (!h.hasExif) return h.info;  // else OIIO reads the focal length from the Exif block
+  }
   ImageInfo info;
-  auto in = openChecked(path, limits, info);
-  in->close();
+  oiio::Failure failure;
+  if (!oiio::api(name).probe({name, {}}, limits, info, failure)) oiio::raise(failure);
   return info;
 }
 
 Image8 loadImage8(const std::filesystem::path& path, const ImageLimits& limits) {
-  return loadAs<std::uint8_t>(path, limits, OIIO::TypeDesc::UINT8, std::uint8_t(255));
+  const std::string name = path.string();
+  if (isPngFile(path)) return decodePng8(name, {}, limits);
+  Image8 image;
+  oiio::Failure failure;
+  if (!oiio::api(name).load8({name, {}}, limits, image, failure)) oiio::raise(failure);
+  return image;
 }
 
 ImageF loadImageF(const std::filesystem::path& path, const ImageLimits& limits) {
-  return loadAs<float>(path, limits, OIIO::TypeDesc::FLOAT, 1.0f);
+  const std::string name = path.string();
+  if (isPngFile(path)) return decodePngF(name, {}, limits);
+  ImageF image;
+  oiio::Failure failure;
+  if (!oiio::api(name).loadF({name, {}}, limits, image, failure)) oiio::raise(failure);
+  return image;
+}
+
+std::vector<std::byte> readImageFile(const std::filesystem::path& path, std::uint64_t maxBytes) {
+  checkIsFile(path);
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) throwFileError(ErrorKind::Io, path.string(), "cannot read: " + ec.message());
+  if (size > maxBytes)
+    throwFileError(ErrorKind::Limit, path.string(), "file is larger than " + std::to_string(maxBytes >> 20) + " MiB");
+  std::vector<std::byte> bytes(size);
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)) || in.gcount() != std::streamsize(size))
+    throwFileError(ErrorKind::Io, path.string(), "cannot read the whole file");
+  return bytes;
+}
+
+Image8 decodeImage8(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
+  if (bytes.empty()) throwFileError(ErrorKind::Format, name, "no image data");
+  if (hasPngSignature(bytes)) return decodePng8(name, bytes, limits);
+  Image8 image;
+  oiio::Failure failure;
+  if (!oiio::api(name).load8({name, bytes}, limits, image, failure)) oiio::raise(failure);
+  return image;
 }
 
 void saveImage(const std::filesystem::path& path, const Image8& image) {
-  saveAs(path, image, OIIO::TypeDesc::UINT8);
+  if (image.empty()) throwFileError(ErrorKind::InvalidInput, path.string(), "refusing to write an empty image");
+  if (hasPngExtension(path)) {
+    writeBytesAtomically(path, encodePng(image, true, kBakePngLevel));
+    return;
+  }
+  saveThroughModule(path, pixelsOf(image));
 }
 
 void saveImage(const std::filesystem::path& path, const ImageF& image) {
-  saveAs(path, image, OIIO::TypeDesc::FLOAT);
+  if (image.empty()) throwFileError(ErrorKind::InvalidInput, path.string(), "refusing to write an empty image");
+  saveThroughModule(path, pixelsOf(image));
 }
 
 std::vector<std::byte> encodeImage(const Image8& image, std::string_view format) {
   if (format != "png" && format != "jpeg") throw Error(ErrorKind::InvalidInput, "cannot encode images as " + std::string(format));
   if (image.empty()) throw Error(ErrorKind::InvalidInput, "refusing to encode an empty image");
-  const std::string name = format == "png" ? "image.png" : "image.jpg";
-  const int nc = format == "png" ? 4 : 3;
-  std::vector<std::uint8_t> packed(size_t(image.width) * size_t(image.height) * size_t(nc));
-  for (size_t i = 0; i < size_t(image.width) * size_t(image.height); ++i)
-    for (int c = 0; c < nc; ++c) packed[i * size_t(nc) + size_t(c)] = image.pixels[i * 4 + size_t(c)];
-  std::vector<unsigned char> encoded;
-  OIIO::Filesystem::IOVecOutput proxy(encoded);
-  auto out = OIIO::ImageOutput::create(name, &proxy);
-  if (!out) throw Error(ErrorKind::Io, "no " + std::string(format) + " encoder: " + lastOiioError(nullptr));
-  OIIO::ImageSpec spec(image.width, image.height, nc, OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", 3);
-  spec.attribute("CompressionQuality", 90);
-  if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, packed.data()) || !out->close() || out->has_error())
-    throw Error(ErrorKind::Io, "cannot encode a " + std::string(format) + " image: " + out->geterror());
-  out.reset();
-  std::vector<std::byte> bytes(encoded.size());
-  std::memcpy(bytes.data(), encoded.data(), encoded.size());
+  if (format == "png") return encodePng(image, true, kExportPngLevel);
+  std::vector<std::byte> bytes;
+  oiio::Failure failure;
+  if (!oiio::api("image.jpg").encode("image.jpg", pixelsOf(image), oiio::EncodeSettings{}, bytes, failure))
+    oiio::raise(failure);
   return bytes;
 }
 

@@ -1,6 +1,8 @@
-// Image files through OpenImageIO: every format OIIO reads (JPEG, PNG, PPM,
-// TIFF, EXR, TGA, BMP, GIF, HDR, ...). The header is checked before any pixel
-// is decoded, so a huge or hostile file is refused before it costs memory.
+// Image files: PNG through libpng (image/png_codec.h), every other format
+// OpenImageIO reads (JPEG, PPM, TIFF, EXR, TGA, BMP, GIF, HDR, ...) through
+// its module, loaded on first use (image/oiio_module.h). The header is checked
+// before any pixel is decoded, so a huge or hostile file is refused before it
+// costs memory.
 #pragma once
 
 #include "image/image.h"
@@ -8,6 +10,8 @@
 #include <cstdint>
 #include <cstddef>
 #include <filesystem>
+#include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -32,6 +36,12 @@ ImageInfo probeImage(const std::filesystem::path& path, const ImageLimits& limit
 
 Image8 loadImage8(const std::filesystem::path& path, const ImageLimits& limits = {});
 ImageF loadImageF(const std::filesystem::path& path, const ImageLimits& limits = {});
+// A whole image file as bytes (to decode with decodeImage8 and keep, or to
+// embed as it is). Throws Error(Io/Limit) naming it.
+std::vector<std::byte> readImageFile(const std::filesystem::path& path, std::uint64_t maxBytes = 1ull << 30);
+// An image held in memory (a texture embedded in a model file); `name` names it
+// in errors and, by its extension, gives the format when it is not PNG.
+Image8 decodeImage8(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits = {});
 
 // Writes atomically; the format follows the extension. Formats without alpha
 // (PPM, JPEG) get RGB.

@@ -8,16 +8,12 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <functional>
 #include <sstream>
 
 namespace facestyler {
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
 
 std::optional<Image8> decodeEmbedded(const aiTexture* tex, const std::string& source) {
   if (!tex) return std::nullopt;
@@ -32,25 +28,9 @@ std::optional<Image8> decodeEmbedded(const aiTexture* tex, const std::string& so
     }
     return img;
   }
-  // Compressed (PNG/JPEG) bytes: decode from memory with OpenImageIO.
-  OIIO::Filesystem::IOMemReader reader(tex->pcData, tex->mWidth);
-  const std::string hint = std::string("embedded.") + (tex->achFormatHint[0] ? tex->achFormatHint : "png");
-  auto in = OIIO::ImageInput::open(hint, nullptr, &reader);
-  if (!in) throwFileError(ErrorKind::Format, source, "cannot decode embedded texture: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384)
-    throwFileError(ErrorKind::Limit, source, "embedded texture has an unacceptable size");
-  std::vector<uint8_t> raw(size_t(spec.width) * spec.height * size_t(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
-    throwFileError(ErrorKind::Format, source, "cannot decode embedded texture: " + in->geterror());
-  Image8 img(spec.width, spec.height);
-  for (size_t i = 0; i < size_t(spec.width) * spec.height; ++i)
-    for (int c = 0; c < 4; ++c) {
-      const int src = spec.nchannels >= 3 ? std::min(c, spec.nchannels - 1) : 0;
-      img.pixels[i * 4 + size_t(c)] =
-          c == 3 ? (spec.nchannels == 4 ? raw[i * 4 + 3] : 255) : raw[i * size_t(spec.nchannels) + size_t(src)];
-    }
-  return img;
+  // Compressed (PNG/JPEG) bytes: decoded from memory; the name gives the format by its extension.
+  const std::string name = source + " (embedded texture)." + (tex->achFormatHint[0] ? tex->achFormatHint : "png");
+  return decodeImage8(std::as_bytes(std::span(reinterpret_cast<const unsigned char*>(tex->pcData), tex->mWidth)), name);
 }
 
 }  // namespace

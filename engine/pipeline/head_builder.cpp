@@ -225,7 +225,8 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   b.head = std::move(calibrated.head);
   b.cylinder = CylinderProjection::fit(b.head.skin);
   b.assets.skin = withCylinderUvs(b.head.skin, b.cylinder);
-  b.assets.faceMap = loadImage8(dir / "face.png");
+  b.faceMapFile = readImageFile(dir / "face.png");
+  b.assets.faceMap = decodeImage8(b.faceMapFile, (dir / "face.png").string());
   b.assets.leftEye = b.head.leftEye;
   b.assets.rightEye = b.head.rightEye;
   b.assets.mouth = buildMouthInterior(b.head).mesh;  // derived from the FDPs, as the rig's
@@ -235,7 +236,8 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   if (std::filesystem::exists(dir / "hair.wrl", ec)) {
     b.hairVrml = readHairVrml(dir / "hair.wrl");
     b.assets.hair = b.hairVrml.mesh;
-    b.assets.hairMap = loadImage8(dir / b.hairVrml.textureUrl);
+    b.hairMapFile = readImageFile(dir / b.hairVrml.textureUrl);
+    b.assets.hairMap = decodeImage8(b.hairMapFile, (dir / b.hairVrml.textureUrl).string());
   }
   if (std::filesystem::exists(dir / "iris.png", ec)) {
     b.iris = loadImage8(dir / "iris.png");

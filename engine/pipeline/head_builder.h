@@ -39,6 +39,9 @@ struct HeadBuild {
   CylinderProjection cylinder;
   FdpFile fdp;  // positions and texture coordinates
   HeadAssets assets;
+  // loadHeadBuild: face.png and the hair map as read (what assets.faceMap and
+  // assets.hairMap were decoded from), for exports that embed them as they are.
+  std::vector<std::byte> faceMapFile, hairMapFile;
   VrmlHair hairVrml;
   Image8 iris;
   double irisVisible = 0.0;

@@ -11,7 +11,9 @@ fail() { echo "FAIL: $*"; exit 1; }
 [ -d "$validator/node_modules/gltf-validator" ] || fail "the glTF validator is not installed in $validator (tools/setup.sh installs it)"
 validate() { node "$here/../gltf/validate.js" "$validator" "$1" > "$T/report" 2>&1 || fail "validator: $(cat "$T/report")"; tail -1 "$T/report"; }
 
-"$tool" export "$head" -o "$T/head.glb" --fap "$xface/joy.fap" > "$T/out" || fail "export .glb"
+# PNG maps in, PNG maps out: OpenImageIO's module is never needed (here it cannot be found).
+FACESTYLER_IMAGE_MODULE="$T/none.so" "$tool" export "$head" -o "$T/head.glb" --fap "$xface/joy.fap" > "$T/out" ||
+  fail "export .glb"
 cat "$T/out"
 grep -q '108 animation frames' "$T/out" || fail "the animation was not exported: $(cat "$T/out")"
 validate "$T/head.glb"
@@ -24,6 +26,11 @@ mkdir -p "$T/g"
 [ -s "$T/g/head.bin" ] || fail "no head.bin beside head.gltf"
 validate "$T/g/head.gltf"
 
+err=$(FACESTYLER_IMAGE_MODULE="$T/none.so" "$tool" export "$head" -o "$T/j.glb" --texture-format jpeg 2>&1) &&
+  fail "JPEG maps were written without the image module"
+grep -q "this image format needs OpenImageIO, whose module (libfacestyler_oiio.so) could not be loaded: $T/none.so: no such file" <<<"$err" ||
+  fail "unexpected error without the image module: $err"
+[ ! -e "$T/j.glb" ] || fail "a failed export left j.glb"
 "$tool" export "$head" -o "$T/small.glb" --texture-format jpeg --texture-size 512 > /dev/null || fail "export jpeg"
 validate "$T/small.glb"
 [ "$(stat -c %s "$T/small.glb")" -lt "$size" ] || fail "downscaled JPEG maps did not make the file smaller"

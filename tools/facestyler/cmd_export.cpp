@@ -37,6 +37,8 @@ int runExport(const ExportArgs& a) {
   GltfExportOptions options;
   options.textureFormat = a.textureFormat;
   options.textureSize = a.textureSize;
+  options.faceMapPng = &build.faceMapFile;
+  if (!build.hairMapFile.empty()) options.hairMapPng = &build.hairMapFile;
   if (stream) {
     options.animation = &*stream;
     options.animationName = std::filesystem::path(a.fap).stem().string();
