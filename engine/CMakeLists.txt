@@ -6,6 +6,8 @@ add_library(facestyler_engine STATIC
   core/fault_injection.cpp
   core/file_lock.cpp
   core/output_set.cpp
+  core/cache_dir.cpp
+  gpu/pipeline_cache.cpp
   image/image_io.cpp
   image/png_codec.cpp
   image/oiio_module.cpp
@@ -61,6 +63,7 @@ target_sources(facestyler_engine PRIVATE
   mesh/mesh_import.cpp
   mesh/mesh_ops.cpp
   head/makehuman.cpp
+  head/head_cache.cpp
   head/head_regions.cpp
   head/eye_texture.cpp
   head/mouth.cpp

@@ -8,6 +8,7 @@ file(MAKE_DIRECTORY ${FACESTYLER_TEST_ARTIFACTS})
 add_executable(facestyler_unit_tests
   test_image_io.cpp
   test_png_codec.cpp
+  test_head_cache.cpp
   test_resample.cpp
   test_atomic_file.cpp
   test_output_set.cpp

@@ -33,6 +33,7 @@ gpu::Context& GpuTest::ctx() {
     gpu::ContextOptions options;
     options.instance = gpu::instanceOptionsFromEnvironment({true, false, {}});
     options.instance.validation = true;
+    options.diskPipelineCache = false;  // tests of the disk cache make their own (test_gpu_core.cpp)
     context = std::make_unique<gpu::Context>(options);
     std::printf("GPU tests on %s, validation on%s\n", context->device().info().properties.deviceName,
                 options.instance.syncValidation ? " with synchronization validation" : "");

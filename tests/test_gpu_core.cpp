@@ -3,12 +3,15 @@
 #include "gpu/descriptors.h"
 #include "gpu/frame_ring.h"
 #include "gpu/pipeline.h"
+#include "gpu/pipeline_cache.h"
 #include "gpu/query_pool.h"
 #include "gpu/readback.h"
 #include "gpu/upload.h"
 #include "gpu_test.h"
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 using namespace facestyler;
 using namespace facestyler::gpu;
@@ -178,4 +181,73 @@ TEST_F(GpuCore, ValidationLayerReportsMisuse) {
     vkDestroySampler(ctx().vkDevice(), sampler, nullptr);
   EXPECT_GE(ctx().validationLog().count(), 1u);
   ctx().validationLog().clear();  // expected; must not fail this test
+}
+
+// The pipeline cache on disk: written when its owner is done, read back on the
+// next start when its header is this device's; a corrupt or foreign file, or
+// an unwritable folder, is a note and an empty cache, never a failure.
+TEST_F(GpuCore, PipelineCacheIsKeptOnDiskAndBadFilesAreNotes) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("facestyler_pcache_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  ::setenv("FACESTYLER_CACHE_DIR", dir.c_str(), 1);
+  std::vector<std::string> notes;
+  const CacheNote note = [&](const std::string& n) { notes.push_back(n); };
+  const VkDevice dev = ctx().vkDevice();
+  const std::filesystem::path file = dir / PipelineCache::fileName(ctx().device().info().properties);
+  DescriptorSetLayout setLayout =
+      createDescriptorSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
+  const VkDescriptorSetLayout layouts[] = {setLayout.get()};
+  PipelineLayout layout = createPipelineLayout(dev, layouts, 12, VK_SHADER_STAGE_COMPUTE_BIT);
+  {
+    PipelineCache cache(ctx().device(), true, note);
+    EXPECT_EQ(cache.loadedBytes(), 0u);
+    Pipeline p = createComputePipeline(dev, layout.get(), shaders::pattern_comp, cache.get());
+    EXPECT_NE(p.get(), VK_NULL_HANDLE);
+  }
+  ASSERT_TRUE(std::filesystem::is_regular_file(file)) << "the cache was not written";
+  const auto size = std::filesystem::file_size(file);
+  EXPECT_GE(size, sizeof(VkPipelineCacheHeaderVersionOne));
+  {
+    PipelineCache cache(ctx().device(), true, note);
+    EXPECT_EQ(cache.loadedBytes(), size) << "the cache written last time was not used";
+  }
+  EXPECT_TRUE(notes.empty()) << notes.front();
+
+  // Corrupt, then foreign (another driver build's UUID): ignored with a note.
+  { std::ofstream(file, std::ios::binary | std::ios::trunc) << "not a pipeline cache"; }
+  {
+    PipelineCache cache(ctx().device(), true, note);
+    EXPECT_EQ(cache.loadedBytes(), 0u);
+  }
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("shorter than a pipeline cache header"), std::string::npos) << notes[0];
+  VkPipelineCacheHeaderVersionOne header{};
+  {
+    std::ifstream in(file, std::ios::binary);
+    in.read(reinterpret_cast<char*>(&header), sizeof header);
+  }
+  ASSERT_EQ(header.headerVersion, VK_PIPELINE_CACHE_HEADER_VERSION_ONE) << "the note did not leave a fresh cache behind";
+  header.pipelineCacheUUID[0] ^= 0xff;
+  { std::ofstream(file, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(&header), sizeof header); }
+  notes.clear();
+  {
+    PipelineCache cache(ctx().device(), true, note);
+    EXPECT_EQ(cache.loadedBytes(), 0u);
+  }
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("made by another driver build"), std::string::npos) << notes[0];
+
+  // A folder that cannot be made: a note, and pipelines as before.
+  ::setenv("FACESTYLER_CACHE_DIR", (file / "sub").c_str(), 1);
+  notes.clear();
+  {
+    PipelineCache cache(ctx().device(), true, note);
+    Pipeline p = createComputePipeline(dev, layout.get(), shaders::pattern_comp, cache.get());
+    EXPECT_NE(p.get(), VK_NULL_HANDLE);
+  }
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("cannot keep a cache"), std::string::npos) << notes[0];
+  ::unsetenv("FACESTYLER_CACHE_DIR");
+  std::filesystem::remove_all(dir);
 }

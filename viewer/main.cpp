@@ -13,6 +13,7 @@
 #include "gpu/frame_ring.h"
 #include "gpu/gpu_image.h"
 #include "gpu/readback.h"
+#include "head/head_cache.h"
 #include "image/image_io.h"
 #include "pipeline/fap_clock.h"
 #include "pipeline/head_builder.h"
@@ -31,6 +32,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -60,15 +62,27 @@ struct Input {
   bool screenshot = false;
 };
 
+// When main began (the first frame's time is measured from it).
+const auto startedAt = std::chrono::steady_clock::now();
+
 int run(const Options& options) {
+  double firstFrame = 0.0;
   if (!std::filesystem::exists(std::filesystem::path(options.head) / "face.fdp"))
     throw Error(ErrorKind::Io, options.head + ": no baked head here (face.fdp missing); make one with "
                                "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
-  const GenericHead generic = loadMakeHumanHead();
-  const HeadBuild build = loadHeadBuild(generic, options.head);
-  const AnimationRig rig = buildAnimationRig(build.head);
   // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
   const FapStream stream = options.fap.empty() ? syntheticTalkStream(952) : readFap(options.fap);
+  // The head loads while the window and Vulkan start.
+  struct Loaded {
+    HeadBuild build;
+    AnimationRig rig;
+  };
+  std::future<Loaded> loading = std::async(std::launch::async, [&options] {
+    const auto note = [](const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); };
+    Loaded l{loadHeadBuild(loadMakeHumanHeadCached(kMakeHumanPath, note), options.head), {}};
+    l.rig = buildAnimationRig(l.build.head);
+    return l;
+  });
 
   Window window(options.width, options.height, "Face Styler");
   gpu::ContextOptions ctxOptions;
@@ -76,6 +90,7 @@ int run(const Options& options) {
   ctxOptions.device = options.device;
   ctxOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   ctxOptions.createSurface = [&](VkInstance instance) { return window.createSurface(instance); };
+  ctxOptions.note = [](const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); };
   gpu::Context ctx(ctxOptions);
   ctx.validationLog().setEcho(true);
 
@@ -90,7 +105,8 @@ int run(const Options& options) {
   };
   gpu::GpuImage depth = makeDepth();
 
-  TalkingHead scene(ctx, build.assets, rig, swapchain->format(), VK_FORMAT_D32_SFLOAT, kInFlight);
+  const Loaded loaded = loading.get();
+  TalkingHead scene(ctx, loaded.build.assets, loaded.rig, swapchain->format(), VK_FORMAT_D32_SFLOAT, kInFlight);
   if (!options.environment.empty()) scene.environment().load(options.environment);
   scene.environment().setBlurRadius(options.blur);
   FpsOverlay overlay(ctx, swapchain->format(), VK_FORMAT_D32_SFLOAT);
@@ -217,6 +233,7 @@ int run(const Options& options) {
       input.screenshot = false;
     }
     if (!swapchain->present(*image)) recreate();
+    if (frame == 0) firstFrame = std::chrono::duration<double>(std::chrono::steady_clock::now() - startedAt).count();
     ++frame;
     ++framesSinceTitle;
     if (now - lastTitle > std::chrono::milliseconds(500)) {
@@ -233,9 +250,10 @@ int run(const Options& options) {
   frames.waitAll();
   ctx.device().waitIdle();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s)\n", frame, seconds,
-              double(frame) / seconds, ctx.device().info().properties.deviceName,
-              static_cast<unsigned long long>(scene.environment().preparedCount()));
+  std::printf("%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s); first frame presented %.3f s after "
+              "start\n",
+              frame, seconds, double(frame) / seconds, ctx.device().info().properties.deviceName,
+              static_cast<unsigned long long>(scene.environment().preparedCount()), firstFrame);
   return ctx.validationLog().count() ? 2 : 0;
 }
 

@@ -7,7 +7,7 @@
 
 namespace facestyler {
 
-BakePipelines::BakePipelines(VkDevice device) : device_(device) {
+BakePipelines::BakePipelines(VkDevice device, VkPipelineCache cache) : device_(device), cache_(cache) {
   photoSet_ = gpu::createDescriptorSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                                        VK_SHADER_STAGE_FRAGMENT_BIT, FS_BAKE_VIEWS_PER_PASS}});
   fillSet_ = gpu::createDescriptorSetLayout(
@@ -46,7 +46,9 @@ gpu::Pipeline BakePipelines::build(Kind kind, uint32_t views) const {
     d.depthCompare = VK_COMPARE_OP_EQUAL;  // drawn at the far plane: the texels nothing covered
     d.depthWrite = false;
     if (kind == Kind::Resolve) d.depthFormat = VK_FORMAT_UNDEFINED;  // every texel
-    return gpu::createGraphicsPipeline(device_, d);
+    d.cache = cache_;
+    d.cache = cache_;
+  return gpu::createGraphicsPipeline(device_, d);
   }
   d.vertexSpirv = shaders::bake_vert;
   d.vertexBindings = {{0, sizeof(BakeVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -77,6 +79,7 @@ gpu::Pipeline BakePipelines::build(Kind kind, uint32_t views) const {
       d.fragmentConstants = {int32_t(views), kind == Kind::MapFill ? 1 : 0};
       break;
   }
+  d.cache = cache_;
   return gpu::createGraphicsPipeline(device_, d);
 }
 

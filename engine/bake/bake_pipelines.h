@@ -30,7 +30,7 @@ static_assert(sizeof(BakeVertex) == 112);
 
 class BakePipelines {
 public:
-  explicit BakePipelines(VkDevice device);
+  BakePipelines(VkDevice device, VkPipelineCache cache);
 
   // Set 0: the pass's photographs. Set 1: the filled pre-bake and the float accumulation.
   VkDescriptorSetLayout photoSetLayout() const { return photoSet_.get(); }
@@ -48,6 +48,7 @@ private:
   gpu::Pipeline build(Kind kind, uint32_t views) const;
 
   VkDevice device_;
+  VkPipelineCache cache_;
   gpu::DescriptorSetLayout photoSet_, fillSet_;
   gpu::PipelineLayout layout_;
   std::map<uint32_t, gpu::Pipeline> pipelines_;

@@ -83,7 +83,7 @@ gpu::GpuImage uploadBakePhoto(gpu::Context& ctx, const Image8& photo) {
   return gpu::uploadTexture(ctx, photo, kBakePhotoFormat);
 }
 
-Baker::Baker(gpu::Context& ctx) : ctx_(ctx), pipelines_(ctx.vkDevice()), pushPull_(ctx.vkDevice()) {
+Baker::Baker(gpu::Context& ctx) : ctx_(ctx), pipelines_(ctx.vkDevice(), ctx.pipelineCache()), pushPull_(ctx.vkDevice(), ctx.pipelineCache()) {
   const VkDevice dev = ctx.vkDevice();
   linear_ = gpu::createLinearSampler(dev);
   depthLayout_ = gpu::createPipelineLayout(dev, {}, sizeof(shader_abi::DepthPush), VK_SHADER_STAGE_VERTEX_BIT);
@@ -94,6 +94,7 @@ Baker::Baker(gpu::Context& ctx) : ctx_(ctx), pipelines_(ctx.vkDevice()), pushPul
   depth.vertexBindings = GpuMesh::bindings();
   depth.vertexAttributes = {GpuMesh::attributes()[0]};
   depth.depthFormat = kVisibilityDepthFormat;
+  depth.cache = ctx.pipelineCache();
   depthPipeline_ = gpu::createGraphicsPipeline(dev, depth);
 }
 

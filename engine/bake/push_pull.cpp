@@ -13,7 +13,7 @@ namespace {
 uint32_t groups(uint32_t n) { return (n + 7) / 8; }
 }  // namespace
 
-PushPull::PushPull(VkDevice device) {
+PushPull::PushPull(VkDevice device, VkPipelineCache cache) {
   pushSet_ = gpu::createDescriptorSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
                                                      {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   pullSet_ = gpu::createDescriptorSetLayout(
@@ -23,8 +23,8 @@ PushPull::PushPull(VkDevice device) {
   const VkDescriptorSetLayout pull[] = {pullSet_.get()};
   pushLayout_ = gpu::createPipelineLayout(device, push, 0);
   pullLayout_ = gpu::createPipelineLayout(device, pull, sizeof(shader_abi::PushPullPush), VK_SHADER_STAGE_COMPUTE_BIT);
-  push_ = gpu::createComputePipeline(device, pushLayout_.get(), shaders::pushpull_down_comp);
-  pull_ = gpu::createComputePipeline(device, pullLayout_.get(), shaders::pushpull_up_comp);
+  push_ = gpu::createComputePipeline(device, pushLayout_.get(), shaders::pushpull_down_comp, cache);
+  pull_ = gpu::createComputePipeline(device, pullLayout_.get(), shaders::pushpull_up_comp, cache);
 }
 
 PushPullPyramid PushPull::makePyramid(const gpu::Device& device, uint32_t size, VkSampler linear) const {

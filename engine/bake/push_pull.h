@@ -24,7 +24,7 @@ struct PushPullPyramid {
 
 class PushPull {
 public:
-  explicit PushPull(VkDevice device);
+  PushPull(VkDevice device, VkPipelineCache cache);
 
   // Level 0 is also a colour attachment, so a pre-bake can be drawn into it.
   PushPullPyramid makePyramid(const gpu::Device& device, uint32_t size, VkSampler linear) const;

@@ -11,6 +11,7 @@
 #include "gpu/readback.h"
 #include "hair/vrml.h"
 #include "head/generic_head.h"
+#include "head/head_cache.h"
 #include "image/image_io.h"
 #include "project/project.h"
 #include "render/animated_head.h"
@@ -123,7 +124,7 @@ int FS_FAE_Init(const FS_FAE_Config* config) {
     s.ctx = std::make_unique<gpu::Context>(options);
     s.target = std::make_unique<OffscreenTarget>(*s.ctx, config->width, config->height, kColor, kDepth);
     s.environment = std::make_unique<Environment>(*s.ctx, kColor, kDepth);
-    s.generic = loadMakeHumanHead();
+    s.generic = loadMakeHumanHeadCached();  // a cache that cannot be used is passed over silently
     return true;
   });
 }

@@ -11,9 +11,11 @@ Context::Context(const ContextOptions& options) {
     const PhysicalDeviceInfo physical = selectPhysicalDevice(
         instance_->get(), deviceRequestFromEnvironment(options.device), options.deviceExtensions, surface_);
     device_ = std::make_unique<Device>(physical, options.deviceExtensions);
+    pipelineCache_ = std::make_unique<PipelineCache>(*device_, options.diskPipelineCache, options.note);
     pool_ = createCommandPool(device_->get(), device_->queueFamily(), VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
     fence_ = createFence(device_->get(), false);
   } catch (...) {
+    pipelineCache_.reset();
     device_.reset();
     if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
     surface_ = VK_NULL_HANDLE;
@@ -24,6 +26,7 @@ Context::Context(const ContextOptions& options) {
 Context::~Context() {
   fence_.reset();
   pool_.reset();
+  pipelineCache_.reset();  // saved to disk
   device_.reset();
   if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
 }

@@ -7,6 +7,7 @@
 #include "gpu/command_pool.h"
 #include "gpu/device.h"
 #include "gpu/instance.h"
+#include "gpu/pipeline_cache.h"
 #include "gpu/sync.h"
 
 #include <functional>
@@ -22,6 +23,9 @@ struct ContextOptions {
   std::vector<std::string> deviceExtensions;
   // Creates the presentation surface once the instance exists (viewer only).
   std::function<VkSurfaceKHR(VkInstance)> createSurface;
+  // A pipeline cache kept on disk (gpu/pipeline_cache.h); its notes go to `note`.
+  bool diskPipelineCache = true;
+  CacheNote note;
 };
 
 class Context {
@@ -36,6 +40,9 @@ public:
   VkDevice vkDevice() const { return device_->get(); }
   VkSurfaceKHR surface() const { return surface_; }
   ValidationLog& validationLog() { return instance_->validationLog(); }
+  // For every pipeline this context's users create.
+  VkPipelineCache pipelineCache() const { return pipelineCache_->get(); }
+  const PipelineCache& pipelineCacheState() const { return *pipelineCache_; }
 
   // Records with `record`, submits, waits. For set-up work, not per frame.
   void immediate(const std::function<void(VkCommandBuffer)>& record);
@@ -44,6 +51,7 @@ private:
   std::unique_ptr<Instance> instance_;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   std::unique_ptr<Device> device_;
+  std::unique_ptr<PipelineCache> pipelineCache_;
   CommandPool pool_;
   Fence fence_;
 };

@@ -116,11 +116,12 @@ Pipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& des
   info.pDynamicState = &dynamic;
   info.layout = desc.layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  FS_VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+  FS_VK_CHECK(vkCreateGraphicsPipelines(device, desc.cache, 1, &info, nullptr, &pipeline));
   return Pipeline(device, pipeline);
 }
 
-Pipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, std::span<const uint32_t> spirv) {
+Pipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, std::span<const uint32_t> spirv,
+                               VkPipelineCache cache) {
   ShaderModule module = createShaderModule(device, spirv);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -129,7 +130,7 @@ Pipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, std::sp
   info.stage.pName = "main";
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  FS_VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+  FS_VK_CHECK(vkCreateComputePipelines(device, cache, 1, &info, nullptr, &pipeline));
   return Pipeline(device, pipeline);
 }
 

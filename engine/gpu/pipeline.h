@@ -37,9 +37,11 @@ struct GraphicsPipelineDesc {
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   Blend blend = Blend::None;
   std::vector<int32_t> fragmentConstants;  // specialization constants 0, 1, ... of the fragment shader
+  VkPipelineCache cache = VK_NULL_HANDLE;   // the context's (gpu::Context::pipelineCache)
 };
 
 Pipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);
-Pipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, std::span<const uint32_t> spirv);
+Pipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, std::span<const uint32_t> spirv,
+                               VkPipelineCache cache = VK_NULL_HANDLE);
 
 }  // namespace facestyler::gpu

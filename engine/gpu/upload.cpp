@@ -34,18 +34,23 @@ namespace {
 
 GpuImage uploadPixels(Context& ctx, std::span<const std::byte> bytes, int width, int height, VkFormat format,
                       VkImageUsageFlags extraUsage) {
+  Buffer staging(ctx.device(), bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload);
+  staging.write(bytes);
+  return uploadTexture(ctx, staging, width, height, format, extraUsage);
+}
+
+}  // namespace
+
+GpuImage uploadTexture(Context& ctx, const Buffer& staging, int width, int height, VkFormat format,
+                       VkImageUsageFlags extraUsage) {
   GpuImage image(ctx.device(), {uint32_t(width), uint32_t(height), format,
                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT | extraUsage});
-  Buffer staging(ctx.device(), bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload);
-  staging.write(bytes);
   ctx.immediate([&](VkCommandBuffer cmd) {
     recordImageUpload(cmd, staging, image, state::Undefined, state::ShaderRead);
   });
   return image;
 }
-
-}  // namespace
 
 GpuImage uploadTexture(Context& ctx, const Image8& image, VkFormat format, VkImageUsageFlags extraUsage) {
   return uploadPixels(ctx, std::as_bytes(std::span(image.pixels)), image.width, image.height, format, extraUsage);

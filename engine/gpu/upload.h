@@ -22,6 +22,9 @@ Buffer uploadBuffer(Context& ctx, std::span<const std::byte> bytes, VkBufferUsag
 GpuImage uploadTexture(Context& ctx, const Image8& image, VkFormat format = VK_FORMAT_R8G8B8A8_SRGB,
                        VkImageUsageFlags extraUsage = 0);
 GpuImage uploadTexture(Context& ctx, const ImageF& image, VkImageUsageFlags extraUsage = 0);
+// The same from texels already in a staging buffer (kept by the caller).
+GpuImage uploadTexture(Context& ctx, const Buffer& staging, int width, int height,
+                       VkFormat format = VK_FORMAT_R8G8B8A8_SRGB, VkImageUsageFlags extraUsage = 0);
 
 // Records a staging->image copy into `cmd` (per-frame re-uploads). `staging`
 // must hold the image's texels tightly packed; the image ends in `after`.

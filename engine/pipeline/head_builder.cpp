@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <future>
+#include <tuple>
 
 namespace facestyler {
 namespace {
@@ -221,12 +222,16 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   const std::filesystem::path dir = resolveOutputSet(headDir);  // one set, even while a bake switches it
   HeadBuild b;
   b.fdp = readFdpFile(dir / "face.fdp");
+  // The face map (the largest file) decodes on its own thread while the head is calibrated.
+  std::future<std::pair<std::vector<std::byte>, Image8>> face = std::async(std::launch::async, [&dir] {
+    std::vector<std::byte> file = readImageFile(dir / "face.png");
+    Image8 image = decodeImage8(file, (dir / "face.png").string());
+    return std::pair(std::move(file), std::move(image));
+  });
   CalibratedHead calibrated = calibrate(generic, b.fdp.points);
   b.head = std::move(calibrated.head);
   b.cylinder = CylinderProjection::fit(b.head.skin);
   b.assets.skin = withCylinderUvs(b.head.skin, b.cylinder);
-  b.faceMapFile = readImageFile(dir / "face.png");
-  b.assets.faceMap = decodeImage8(b.faceMapFile, (dir / "face.png").string());
   b.assets.leftEye = b.head.leftEye;
   b.assets.rightEye = b.head.rightEye;
   b.assets.mouth = buildMouthInterior(b.head).mesh;  // derived from the FDPs, as the rig's
@@ -243,6 +248,7 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
     b.iris = loadImage8(dir / "iris.png");
     b.assets.eyeTexture = composeEye(b.assets.eyeTexture, b.iris);
   }
+  std::tie(b.faceMapFile, b.assets.faceMap) = face.get();
   return b;
 }
 

@@ -10,12 +10,17 @@
 
 namespace facestyler {
 
-AnimatedHead::Texture AnimatedHead::makeTexture(const Image8& image, uint8_t grey) {
-  const Image8 pixels = image.empty() ? Image8(4, 4, grey) : image;
-  Texture t;
-  t.image = gpu::uploadTexture(ctx_, pixels);
+void AnimatedHead::fillTexture(Texture& t, const Image8& image, uint8_t grey) {
+  const Image8 placeholder = image.empty() ? Image8(4, 4, grey) : Image8{};
+  const Image8& pixels = image.empty() ? placeholder : image;
   t.staging = gpu::Buffer(ctx_.device(), pixels.byteSize(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUsage::Upload);
   t.staging.write(std::as_bytes(std::span(pixels.pixels)));
+  t.image = gpu::uploadTexture(ctx_, t.staging, pixels.width, pixels.height);
+}
+
+AnimatedHead::Texture AnimatedHead::makeTexture(const Image8& image, uint8_t grey) {
+  Texture t;
+  fillTexture(t, image, grey);
   t.set = gpu::allocateDescriptorSet(ctx_.vkDevice(), pool_.get(), textureLayout_.get());
   gpu::writeCombinedImageSampler(ctx_.vkDevice(), t.set, 0, t.image.view(), sampler_.get());
   return t;
@@ -50,6 +55,7 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   desc.colorFormats = {colorFormat};
   desc.depthFormat = depthFormat;
   desc.cullMode = VK_CULL_MODE_NONE;
+  desc.cache = ctx.pipelineCache();
   twoSided_ = gpu::createGraphicsPipeline(dev, desc);
   // Counter-clockwise from outside (the y-up viewport keeps the GL convention).
   desc.cullMode = VK_CULL_MODE_BACK_BIT;
@@ -108,12 +114,7 @@ void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
 
 void AnimatedHead::setFaceMap(const Image8& image) {
   ctx_.device().waitIdle();  // the old map may be in use
-  const VkDescriptorSet set = face_.set;
-  const Image8 pixels = image.empty() ? Image8(4, 4, 200) : image;
-  face_.image = gpu::uploadTexture(ctx_, pixels);
-  face_.staging = gpu::Buffer(ctx_.device(), pixels.byteSize(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUsage::Upload);
-  face_.staging.write(std::as_bytes(std::span(pixels.pixels)));
-  face_.set = set;
+  fillTexture(face_, image, 200);
   gpu::writeCombinedImageSampler(ctx_.vkDevice(), face_.set, 0, face_.image.view(), sampler_.get());
 }
 

@@ -53,6 +53,8 @@ private:
     VkDescriptorSet set = VK_NULL_HANDLE;
   };
   Texture makeTexture(const Image8& image, uint8_t grey);
+  // `image` (a grey square when it is empty) into t's kept staging buffer and a new image.
+  void fillTexture(Texture& t, const Image8& image, uint8_t grey);
 
   gpu::Context& ctx_;
   gpu::Sampler sampler_;

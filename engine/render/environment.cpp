@@ -37,9 +37,10 @@ Environment::Environment(gpu::Context& ctx, VkFormat colorFormat, VkFormat /*dep
   d.fragmentSpirv = shaders::background_frag;
   d.layout = drawLayout_.get();
   d.colorFormats = {colorFormat};  // renders the cached background once per change; no depth
+  d.cache = ctx.pipelineCache();
   drawPipeline_ = gpu::createGraphicsPipeline(dev, d);
-  fitPipeline_ = gpu::createComputePipeline(dev, fitPipelineLayout_.get(), shaders::env_fit_comp);
-  blurPipeline_ = gpu::createComputePipeline(dev, blurPipelineLayout_.get(), shaders::blur_comp);
+  fitPipeline_ = gpu::createComputePipeline(dev, fitPipelineLayout_.get(), shaders::env_fit_comp, ctx.pipelineCache());
+  blurPipeline_ = gpu::createComputePipeline(dev, blurPipelineLayout_.get(), shaders::blur_comp, ctx.pipelineCache());
 }
 
 void Environment::setImage(const Image8& image) {

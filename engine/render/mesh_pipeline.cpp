@@ -24,6 +24,7 @@ MeshPipeline::MeshPipeline(gpu::Context& ctx, const MeshPipelineOptions& options
   desc.depthWrite = options.depthWrite;
   desc.cullMode = options.cullMode;
   desc.blend = options.blend;
+  desc.cache = ctx.pipelineCache();
   pipeline_ = gpu::createGraphicsPipeline(device_, desc);
 }
 

@@ -58,7 +58,7 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   for (const std::string& v : split(a.bakeSizes)) s.bakeSizes.push_back(uint32_t(std::stoul(v)));
   for (const std::string& v : split(a.bakeViews)) s.bakeViews.push_back(std::stoi(v));
 
-  const GenericHead generic = loadMakeHumanHead();
+  const GenericHead generic = makeHumanHead();
   s.generic = &generic;
   gpu::Context ctx(contextOptions(global));
   const nlohmann::json env = bench::environmentInfo(ctx);

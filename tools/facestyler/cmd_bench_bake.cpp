@@ -35,7 +35,7 @@ Image8 noisePhoto(int w, int h, unsigned seed) {
 
 int runBakeBench(const GlobalOptions& global, const BakeBenchArgs& a) {
   gpu::Context ctx(contextOptions(global));
-  const GenericHead head = loadMakeHumanHead();
+  const GenericHead head = makeHumanHead();
   const CylinderProjection cylinder = CylinderProjection::fit(head.skin);
   const Bounds b = boundsOf(head.skin);
   std::vector<gpu::GpuImage> photos;

@@ -24,7 +24,7 @@ struct RealArgs {
 
 int runRealBench(const GlobalOptions& global, const RealArgs& a) {
   gpu::Context ctx(contextOptions(global));
-  const GenericHead generic = loadMakeHumanHead();
+  const GenericHead generic = makeHumanHead();
   const std::filesystem::path out(a.output);
   std::printf("synthetic round trip under real conditions, %ux%u face map, on %s\n", a.size, a.size,
               ctx.device().info().properties.deviceName);

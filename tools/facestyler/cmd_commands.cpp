@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "gpu/context.h"
 #include "head/generic_head.h"
+#include "head/head_cache.h"
 #include "landmarks/face_landmarks.h"
 #include "reconstruct.h"
 
@@ -17,8 +18,13 @@ gpu::ContextOptions contextOptions(const GlobalOptions& g) {
   gpu::ContextOptions o;
   o.instance = gpu::instanceOptionsFromEnvironment({g.validation, false, {}});
   o.device = g.device;
+  o.note = printNote;
   return o;
 }
+
+void printNote(const std::string& note) { std::fprintf(stderr, "facestyler: note: %s\n", note.c_str()); }
+
+GenericHead makeHumanHead() { return loadMakeHumanHeadCached(kMakeHumanPath, printNote); }
 
 int validationExit(gpu::Context& ctx) {
   if (!ctx.validationLog().count()) return 0;
@@ -50,7 +56,7 @@ Command addInitCommand(CLI::App& app, const GlobalOptions&) {
             if (!left->empty()) request->left = *left;
             if (!right->empty()) request->right = *right;
             preloadLandmarkModel();  // while the generic head loads
-            printInitReport(initProject(loadMakeHumanHead(), *request));
+            printInitReport(initProject(makeHumanHead(), *request));
             return 0;
           }};
 }
@@ -68,7 +74,7 @@ Command addBakeCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--json", *json, "Print a machine-readable summary on stdout");
   return {sub, [&global, request, json, noPreview] {
             request->previews = !*noPreview;
-            auto generic = std::async(std::launch::async, [] { return loadMakeHumanHead(); });  // while Vulkan starts
+            auto generic = std::async(std::launch::async, [] { return makeHumanHead(); });  // while Vulkan starts
             gpu::Context ctx(contextOptions(global));
             const nlohmann::json summary = bakeProject(ctx, generic.get(), *request);
             if (*json) {

@@ -34,7 +34,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             init.front = *photo;
             init.output = root / "project" / "demo.fsp";
             preloadLandmarkModel();  // while the generic head loads
-            const GenericHead generic = loadMakeHumanHead();  // once, for every stage
+            const GenericHead generic = makeHumanHead();  // once, for every stage
             printInitReport(initProject(generic, init));
             gpu::Context ctx(contextOptions(global));
             BakeRequest bake;

@@ -31,7 +31,7 @@ int runExport(const ExportArgs& a) {
     throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` or `facestyler bake`");
   std::optional<FapStream> stream;
   if (!a.fap.empty()) stream = readFap(a.fap);  // before any work: a bad file fails at once
-  const GenericHead generic = loadMakeHumanHead();
+  const GenericHead generic = makeHumanHead();
   const HeadBuild build = loadHeadBuild(generic, a.head);
   const AnimationRig rig = buildAnimationRig(build.head);
   GltfExportOptions options;

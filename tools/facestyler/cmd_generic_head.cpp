@@ -18,7 +18,7 @@ Command addGenericHeadCommand(CLI::App& app, const GlobalOptions&) {
   sub->add_option("--mesh", *mesh, "Check this head mesh (with --semantics)");
   sub->add_option("--semantics", *semantics, "Its semantic JSON file");
   return {sub, [exportDir, mesh, semantics] {
-            const GenericHead head = mesh->empty() ? loadMakeHumanHead() : loadGenericHead(*mesh, *semantics);
+            const GenericHead head = mesh->empty() ? makeHumanHead() : loadGenericHead(*mesh, *semantics);
             if (!exportDir->empty()) {
               std::filesystem::create_directories(*exportDir);
               const std::filesystem::path dir(*exportDir);

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <memory>
 
 namespace facestyler::cli {
@@ -41,11 +42,21 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   if (!std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
     throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` "
                                "or `facestyler bake`, or pass --head");
+  const FapStream stream = readFap(a.fap);  // a bad file fails before any work
+  // The head loads while Vulkan starts.
+  struct Loaded {
+    HeadBuild build;
+    AnimationRig rig;
+  };
+  std::future<Loaded> loading = std::async(std::launch::async, [&a] {
+    Loaded l{loadHeadBuild(makeHumanHead(), a.head), {}};
+    l.rig = buildAnimationRig(l.build.head);
+    return l;
+  });
   gpu::Context ctx(contextOptions(global));
-  const GenericHead generic = loadMakeHumanHead();
-  const HeadBuild build = loadHeadBuild(generic, a.head);
-  const AnimationRig rig = buildAnimationRig(build.head);
-  const FapStream stream = readFap(a.fap);
+  const Loaded loaded = loading.get();
+  const HeadBuild& build = loaded.build;
+  const AnimationRig& rig = loaded.rig;
   TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
   scene.options().textured = !a.smooth;
   scene.camera().zoom = a.zoom;

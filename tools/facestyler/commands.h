@@ -2,6 +2,8 @@
 // returns the process exit code when run.
 #pragma once
 
+#include "head/generic_head.h"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -23,6 +25,11 @@ struct Command {
   CLI::App* sub = nullptr;
   std::function<int()> run;
 };
+
+// "facestyler: note: ..." on stderr.
+void printNote(const std::string& note);
+// The MakeHuman head, through its cache (head/head_cache.h); notes to stderr.
+GenericHead makeHumanHead();
 
 // Exit code after a GPU command: 2 (and the messages on stderr) if the
 // validation layer reported anything, else 0.
