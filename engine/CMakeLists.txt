@@ -7,6 +7,7 @@ add_library(facestyler_engine STATIC
   core/file_lock.cpp
   core/output_set.cpp
   core/cache_dir.cpp
+  core/input_file.cpp
   gpu/pipeline_cache.cpp
   image/image_io.cpp
   image/png_codec.cpp

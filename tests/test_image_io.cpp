@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/stat.h>
+
 using namespace facestyler;
 namespace fs = std::filesystem;
 
@@ -143,4 +145,20 @@ TEST(ImageIo, FailedSaveKeepsThePreviousFile) {
   EXPECT_THROW(saveImage(p, Image8{}), Error);  // empty image: refused
   EXPECT_EQ(fs::file_size(p), before);
   EXPECT_EQ(loadImage8(p).width, 10);
+}
+
+// A FIFO would block an open for reading forever and a device never ends:
+// both are refused before anything opens them.
+TEST(ImageIo, FifosAndDevicesAreRefusedWithoutOpening) {
+  const fs::path fifo = tempDir() / "photo_fifo.jpg";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string msg;
+  EXPECT_EQ(errorKindOf([&] { loadImage8(fifo); }, &msg), ErrorKind::Io);
+  EXPECT_NE(msg.find("photo_fifo.jpg: is not a regular file (a FIFO, device or socket)"), std::string::npos) << msg;
+  EXPECT_EQ(errorKindOf([&] { probeImage(fifo); }), ErrorKind::Io);
+  EXPECT_EQ(errorKindOf([&] { readImageFile(fifo); }), ErrorKind::Io);
+  EXPECT_EQ(errorKindOf([&] { loadImage8("/dev/zero"); }, &msg), ErrorKind::Io);
+  EXPECT_NE(msg.find("/dev/zero: is not a regular file"), std::string::npos) << msg;
+  fs::remove(fifo);
 }

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "image/oiio_module.h"
 #include "image/png_codec.h"
 
@@ -14,15 +15,10 @@
 namespace facestyler {
 namespace {
 
-void checkIsFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throwFileError(ErrorKind::Io, path.string(), "no such file");
-  if (std::filesystem::is_directory(path, ec)) throwFileError(ErrorKind::Io, path.string(), "is a directory");
-}
 
 // PNG by its first bytes, whatever its name says.
 bool isPngFile(const std::filesystem::path& path) {
-  checkIsFile(path);
+  checkInputFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throwFileError(ErrorKind::Io, path.string(), "cannot open for reading");
   std::byte head[8] = {};
@@ -94,7 +90,7 @@ ImageF loadImageF(const std::filesystem::path& path, const ImageLimits& limits) 
 }
 
 std::vector<std::byte> readImageFile(const std::filesystem::path& path, std::uint64_t maxBytes) {
-  checkIsFile(path);
+  checkInputFile(path);
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path, ec);
   if (ec) throwFileError(ErrorKind::Io, path.string(), "cannot read: " + ec.message());

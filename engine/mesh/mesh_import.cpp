@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "image/image_io.h"
 
 #include <assimp/Importer.hpp>
@@ -38,7 +39,7 @@ std::optional<Image8> decodeEmbedded(const aiTexture* tex, const std::string& so
 std::vector<ImportedMesh> importMeshes(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throwFileError(ErrorKind::Io, name, "no such mesh file");
+  checkInputFile(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |

@@ -1,6 +1,7 @@
 #include "project/text_reader.h"
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 #include <cctype>
 #include <cmath>
@@ -112,7 +113,7 @@ std::string TextReader::expectString() {
 
 std::string readTextFile(const std::string& path, size_t maxBytes) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throwFileError(ErrorKind::Io, path, "no such file");
+  checkInputFile(path);
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throwFileError(ErrorKind::Io, path, "cannot read: " + ec.message());
   if (size > maxBytes) throwFileError(ErrorKind::Limit, path, "file is larger than " + std::to_string(maxBytes >> 20) + " MiB");

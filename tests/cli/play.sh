@@ -16,4 +16,15 @@ done
 printf '2.1 bad 25 3\n0 0 1\n' > "$T/bad.fap"
 err=$("$tool" play "$T/bad.fap" --head "$head" 2>&1 >/dev/null) && fail "bad FAP accepted"
 grep -q 'bad.fap:2: mask line must have 68 flags' <<<"$err" || fail "unexpected error: $err"
+# Not regular files (a FIFO would block an open for ever, a device never ends): refused at once.
+mkfifo "$T/pipe.fap"
+err=$(timeout 30 "$tool" play "$T/pipe.fap" --head "$head" 2>&1 >/dev/null) && fail "a FIFO was played"
+grep -q 'pipe.fap: is not a regular file (a FIFO, device or socket)' <<<"$err" || fail "unexpected error: $err"
+err=$(timeout 30 "$tool" play "$xface/joy.fap" --head "$head" --frames 1 --environment /dev/zero 2>&1 >/dev/null) &&
+  fail "/dev/zero was an environment"
+grep -q '/dev/zero: is not a regular file' <<<"$err" || fail "unexpected error: $err"
+mkdir -p "$T/fifohead"
+cp -rL "$head/face.fdp" "$T/fifohead/" && mkfifo "$T/fifohead/face.png"
+err=$(timeout 30 "$tool" play "$xface/joy.fap" --head "$T/fifohead" --frames 1 2>&1 >/dev/null) && fail "a FIFO face map was read"
+grep -q 'face.png: is not a regular file' <<<"$err" || fail "unexpected error: $err"
 echo ok
