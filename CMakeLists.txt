@@ -20,6 +20,8 @@ find_package(PkgConfig REQUIRED)
 # pkg-config finds the library without them.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+pkg_check_modules(LibExif REQUIRED IMPORTED_TARGET libexif)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

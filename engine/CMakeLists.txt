@@ -11,6 +11,8 @@ add_library(facestyler_engine STATIC
   gpu/pipeline_cache.cpp
   image/image_io.cpp
   image/png_codec.cpp
+  image/jpeg_codec.cpp
+  image/orientation.cpp
   image/oiio_module.cpp
   image/resample.cpp
   image/compare.cpp
@@ -47,7 +49,7 @@ target_include_directories(facestyler_engine PUBLIC
 target_compile_definitions(facestyler_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(facestyler_engine
   PUBLIC Vulkan::Vulkan glm::glm facestyler_shaders
-  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} facestyler_warnings)
+  PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS} facestyler_warnings)
 
 # OpenImageIO, in a module the engine opens on first use (image/oiio_module.h):
 # linked into every program, its ~260 libraries cost each start ~0.45 s.

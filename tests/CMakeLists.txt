@@ -8,6 +8,7 @@ file(MAKE_DIRECTORY ${FACESTYLER_TEST_ARTIFACTS})
 add_executable(facestyler_unit_tests
   test_image_io.cpp
   test_png_codec.cpp
+  test_jpeg_codec.cpp
   test_head_cache.cpp
   test_resample.cpp
   test_atomic_file.cpp
@@ -23,7 +24,7 @@ add_executable(facestyler_unit_tests
   test_segmentation.cpp
   test_fap.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
-target_link_libraries(facestyler_unit_tests PRIVATE PNG::PNG)  # writes every kind of PNG for the codec tests
+target_link_libraries(facestyler_unit_tests PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif)  # write every kind of PNG and JPEG for the codec tests
 find_package(assimp REQUIRED)
 target_link_libraries(facestyler_unit_tests PRIVATE assimp::assimp)  # the glTF export's second reader
 # The eight xface FAP files: from ../shared beside the checkout (CI lays it there),

@@ -111,10 +111,11 @@ Image<T> oracle(const fs::path& path) {
   oiio::Failure failure;
   const oiio::Api& api = oiio::api(path.string());
   bool ok = false;
+  ImageInfo info;
   if constexpr (std::is_same_v<T, float>)
-    ok = api.loadF({path.string(), {}}, ImageLimits{}, image, failure);
+    ok = api.loadF({path.string(), {}}, ImageLimits{}, image, info, failure);
   else
-    ok = api.load8({path.string(), {}}, ImageLimits{}, image, failure);
+    ok = api.load8({path.string(), {}}, ImageLimits{}, image, info, failure);
   EXPECT_TRUE(ok) << failure.message;
   return image;
 }

@@ -9,7 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers vulkan-tools
   glslang-tools spirv-tools
-  libglfw3-dev libglm-dev libopenimageio-dev libpng-dev
+  libglfw3-dev libglm-dev libopenimageio-dev libpng-dev libexif-dev
   libgtest-dev libcli11-dev nlohmann-json3-dev libeigen3-dev
   libassimp-dev assimp-testmodels
   libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev

@@ -4,10 +4,13 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "image/oiio_module.h"
+#include "image/jpeg_codec.h"
+#include "image/orientation.h"
 #include "image/png_codec.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <fstream>
 #include <span>
 #include <string>
@@ -15,21 +18,33 @@
 namespace facestyler {
 namespace {
 
+enum class Codec { Png, Jpeg, Other };
 
-// PNG by its first bytes, whatever its name says.
-bool isPngFile(const std::filesystem::path& path) {
+Codec codecOf(std::span<const std::byte> head) {
+  if (hasPngSignature(head)) return Codec::Png;
+  if (hasJpegSignature(head)) return Codec::Jpeg;
+  return Codec::Other;
+}
+
+// The codec by the file's first bytes, whatever its name says.
+Codec codecOfFile(const std::filesystem::path& path) {
   checkInputFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throwFileError(ErrorKind::Io, path.string(), "cannot open for reading");
   std::byte head[8] = {};
   in.read(reinterpret_cast<char*>(head), sizeof(head));
-  return in.gcount() == sizeof(head) && hasPngSignature(head);
+  return codecOf(std::span(head, size_t(in.gcount())));
 }
 
-bool hasPngExtension(const std::filesystem::path& path) {
+std::string lowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".png";
+  return ext;
+}
+
+ImageInfo upright(ImageInfo info) {
+  if (swapsSides(info.orientation)) std::swap(info.width, info.height);
+  return info;
 }
 
 template <typename T>
@@ -54,6 +69,32 @@ void saveThroughModule(const std::filesystem::path& path, const oiio::Pixels& pi
   });
 }
 
+// Binary PPM (P6): a text header and the RGB bytes, no coding at all; the
+// FAE's own format for maps, written on every bake.
+std::vector<std::byte> ppmBytes(const Image8& image) {
+  const std::string header = "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
+  std::vector<std::byte> bytes(header.size() + size_t(image.width) * size_t(image.height) * 3);
+  std::memcpy(bytes.data(), header.data(), header.size());
+  std::byte* out = bytes.data() + header.size();
+  const size_t count = size_t(image.width) * size_t(image.height);
+  for (size_t i = 0; i < count; ++i) std::memcpy(out + i * 3, image.pixels.data() + i * 4, 3);
+  return bytes;
+}
+
+// 8-bit pixels from `source` (a file, or bytes when not empty), upright.
+Image8 load8(const std::string& name, std::span<const std::byte> bytes, Codec codec, const ImageLimits& limits) {
+  if (codec == Codec::Png) return decodePng8(name, bytes, limits);
+  if (codec == Codec::Jpeg) {
+    const JpegHeader h = readJpegHeader(name, bytes, limits);
+    if (h.decodable) return applyOrientation(decodeJpeg8(name, bytes, limits), h.info.orientation);
+  }
+  Image8 image;
+  ImageInfo info;
+  oiio::Failure failure;
+  if (!oiio::api(name).load8({name, bytes}, limits, image, info, failure)) oiio::raise(failure);
+  return applyOrientation(std::move(image), info.orientation);
+}
+
 constexpr int kBakePngLevel = 1;    // fast: maps are written on every bake
 constexpr int kExportPngLevel = 3;  // smaller, for files that travel
 
@@ -61,32 +102,41 @@ constexpr int kExportPngLevel = 3;  // smaller, for files that travel
 
 ImageInfo probeImage(const std::filesystem::path& path, const ImageLimits& limits) {
   const std::string name = path.string();
-  if (isPngFile(path)) {
+  const Codec codec = codecOfFile(path);
+  if (codec == Codec::Png) {
     const PngHeader h = readPngHeader(name, {}, limits);
-    if (!h.hasExif) return h.info;  // else OIIO reads the focal length from the Exif block
+    if (!h.hasExif) return h.info;  // else OIIO reads the Exif block
+  }
+  if (codec == Codec::Jpeg) {
+    const JpegHeader h = readJpegHeader(name, {}, limits);
+    if (h.decodable) return upright(h.info);
   }
   ImageInfo info;
   oiio::Failure failure;
   if (!oiio::api(name).probe({name, {}}, limits, info, failure)) oiio::raise(failure);
-  return info;
+  return upright(info);
 }
 
 Image8 loadImage8(const std::filesystem::path& path, const ImageLimits& limits) {
-  const std::string name = path.string();
-  if (isPngFile(path)) return decodePng8(name, {}, limits);
-  Image8 image;
-  oiio::Failure failure;
-  if (!oiio::api(name).load8({name, {}}, limits, image, failure)) oiio::raise(failure);
-  return image;
+  const Codec codec = codecOfFile(path);
+  return load8(path.string(), {}, codec, limits);
 }
 
 ImageF loadImageF(const std::filesystem::path& path, const ImageLimits& limits) {
   const std::string name = path.string();
-  if (isPngFile(path)) return decodePngF(name, {}, limits);
+  const Codec codec = codecOfFile(path);
+  if (codec == Codec::Png) return decodePngF(name, {}, limits);
+  if (codec == Codec::Jpeg && readJpegHeader(name, {}, limits).decodable) {
+    const Image8 image = load8(name, {}, codec, limits);
+    ImageF f(image.width, image.height);
+    for (size_t i = 0; i < image.pixels.size(); ++i) f.pixels[i] = float(image.pixels[i]) / 255.0f;
+    return f;
+  }
   ImageF image;
+  ImageInfo info;
   oiio::Failure failure;
-  if (!oiio::api(name).loadF({name, {}}, limits, image, failure)) oiio::raise(failure);
-  return image;
+  if (!oiio::api(name).loadF({name, {}}, limits, image, info, failure)) oiio::raise(failure);
+  return applyOrientation(std::move(image), info.orientation);
 }
 
 std::vector<std::byte> readImageFile(const std::filesystem::path& path, std::uint64_t maxBytes) {
@@ -105,17 +155,18 @@ std::vector<std::byte> readImageFile(const std::filesystem::path& path, std::uin
 
 Image8 decodeImage8(std::span<const std::byte> bytes, const std::string& name, const ImageLimits& limits) {
   if (bytes.empty()) throwFileError(ErrorKind::Format, name, "no image data");
-  if (hasPngSignature(bytes)) return decodePng8(name, bytes, limits);
-  Image8 image;
-  oiio::Failure failure;
-  if (!oiio::api(name).load8({name, bytes}, limits, image, failure)) oiio::raise(failure);
-  return image;
+  return load8(name, bytes, codecOf(bytes), limits);
 }
 
 void saveImage(const std::filesystem::path& path, const Image8& image) {
   if (image.empty()) throwFileError(ErrorKind::InvalidInput, path.string(), "refusing to write an empty image");
-  if (hasPngExtension(path)) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".png") {
     writeBytesAtomically(path, encodePng(image, true, kBakePngLevel));
+    return;
+  }
+  if (ext == ".ppm") {
+    writeBytesAtomically(path, ppmBytes(image));
     return;
   }
   saveThroughModule(path, pixelsOf(image));

@@ -1,6 +1,8 @@
-// Image files: PNG through libpng (image/png_codec.h), every other format
-// OpenImageIO reads (JPEG, PPM, TIFF, EXR, TGA, BMP, GIF, HDR, ...) through
-// its module, loaded on first use (image/oiio_module.h). The header is checked
+// Image files: PNG through libpng (image/png_codec.h), JPEG through
+// libjpeg-turbo (image/jpeg_codec.h), every other format OpenImageIO reads
+// (PPM, TIFF, EXR, TGA, BMP, GIF, HDR, CMYK JPEG, ...) through its module,
+// loaded on first use (image/oiio_module.h). Images come back upright: an
+// Exif orientation (a phone's portrait) is applied as they load. The header is checked
 // before any pixel is decoded, so a huge or hostile file is refused before it
 // costs memory.
 #pragma once
@@ -29,6 +31,7 @@ struct ImageInfo {
   std::uint64_t decodedBytes = 0;  // as the file's own pixel type
   bool floatingPoint = false;
   float focalLength35mm = 0.0f;  // EXIF FocalLengthIn35mmFilm, 0 if the file does not say
+  int orientation = 1;           // EXIF Orientation (image/orientation.h); width and height are upright
 };
 
 // Opens the header only. Throws Error(Io/Format/Limit) naming the file.

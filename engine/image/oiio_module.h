@@ -21,7 +21,7 @@
 
 namespace facestyler::oiio {
 
-inline constexpr int kApiVersion = 1;
+inline constexpr int kApiVersion = 2;
 
 // A failure inside the module; `message` already names the file.
 struct Failure {
@@ -50,9 +50,10 @@ struct EncodeSettings {
 
 struct Api {
   int version = kApiVersion;
-  bool (*probe)(const Source&, const ImageLimits&, ImageInfo&, Failure&);
-  bool (*load8)(const Source&, const ImageLimits&, Image8&, Failure&);
-  bool (*loadF)(const Source&, const ImageLimits&, ImageF&, Failure&);
+  bool (*probe)(const Source&, const ImageLimits&, ImageInfo&, Failure&);  // sides as stored
+  // Pixels as stored; `info` says the orientation (its sides as stored too).
+  bool (*load8)(const Source&, const ImageLimits&, Image8&, ImageInfo& info, Failure&);
+  bool (*loadF)(const Source&, const ImageLimits&, ImageF&, ImageInfo& info, Failure&);
   // Formats whose encoder writes to memory (PNG, PNM, JPEG, BMP): the bytes,
   // which the engine writes with every write checked.
   bool (*encodesToMemory)(const std::string& name);

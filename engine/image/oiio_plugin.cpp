@@ -78,6 +78,8 @@ Opened openChecked(const Source& source, const ImageLimits& limits) {
                       std::uint64_t(std::max<size_t>(spec.format.size(), 1));
   info.floatingPoint = spec.format.is_floating_point();
   info.focalLength35mm = std::max(0.0f, spec.get_float_attribute("Exif:FocalLengthIn35mmFilm", 0.0f));
+  info.orientation = spec.get_int_attribute("Orientation", 1);
+  if (info.orientation < 1 || info.orientation > 8) info.orientation = 1;
   if (info.decodedBytes > limits.maxDecodedBytes)
     throwFileError(ErrorKind::Limit, name,
                    "image would decode to " + std::to_string(info.decodedBytes >> 20) + " MiB, more than " +
@@ -86,8 +88,9 @@ Opened openChecked(const Source& source, const ImageLimits& limits) {
 }
 
 template <typename T>
-Image<T> loadAs(const Source& source, const ImageLimits& limits, OIIO::TypeDesc type, T opaque) {
+Image<T> loadAs(const Source& source, const ImageLimits& limits, OIIO::TypeDesc type, T opaque, ImageInfo& info) {
   Opened o = openChecked(source, limits);
+  info = o.info;
   const int nc = o.info.channels;
   std::vector<T> raw(size_t(o.info.width) * size_t(o.info.height) * size_t(nc));
   if (!o.in->read_image(0, 0, 0, nc, type, raw.data()))
@@ -137,12 +140,13 @@ bool probe(const Source& source, const ImageLimits& limits, ImageInfo& info, Fai
   });
 }
 
-bool load8(const Source& source, const ImageLimits& limits, Image8& image, Failure& failure) {
-  return guarded(failure, [&] { image = loadAs<std::uint8_t>(source, limits, OIIO::TypeDesc::UINT8, std::uint8_t(255)); });
+bool load8(const Source& source, const ImageLimits& limits, Image8& image, ImageInfo& info, Failure& failure) {
+  return guarded(failure,
+                 [&] { image = loadAs<std::uint8_t>(source, limits, OIIO::TypeDesc::UINT8, std::uint8_t(255), info); });
 }
 
-bool loadF(const Source& source, const ImageLimits& limits, ImageF& image, Failure& failure) {
-  return guarded(failure, [&] { image = loadAs<float>(source, limits, OIIO::TypeDesc::FLOAT, 1.0f); });
+bool loadF(const Source& source, const ImageLimits& limits, ImageF& image, ImageInfo& info, Failure& failure) {
+  return guarded(failure, [&] { image = loadAs<float>(source, limits, OIIO::TypeDesc::FLOAT, 1.0f, info); });
 }
 
 bool encodesToMemory(const std::string& name) {

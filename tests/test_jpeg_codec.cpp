@@ -1,0 +1,219 @@
+// The JPEG path (libjpeg-turbo + libexif directly) against OpenImageIO (through
+// the image module) as the oracle: the same pixels for baseline, progressive,
+// grey and subsampled files, the same Exif orientation and focal length; CMYK
+// left to OpenImageIO; photos come back upright; a truncated file is an error.
+#include "core/error.h"
+#include "expect_error.h"
+#include "image/image_io.h"
+#include "image/jpeg_codec.h"
+#include "image/oiio_module.h"
+#include "image/orientation.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <jpeglib.h>
+#include <libexif/exif-data.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace facestyler;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tempDir() {
+  fs::path dir = fs::temp_directory_path() / ("facestyler_jpeg_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Four flat quadrants (red, green, blue, white: top-left, top-right, bottom-left,
+// bottom-right) with a gentle texture, so both pixels and turns can be checked.
+std::uint8_t sample(int x, int y, int c, int w, int h) {
+  static const int colours[4][3] = {{220, 30, 30}, {30, 200, 40}, {40, 50, 210}, {235, 235, 235}};
+  const int q = (y >= h / 2 ? 2 : 0) + (x >= w / 2 ? 1 : 0);
+  return std::uint8_t(std::clamp(colours[q][c] + ((x * 3 + y * 5) % 9) - 4, 0, 255));
+}
+
+// The Exif block (APP1 payload) with an orientation and a 35 mm focal length.
+std::vector<unsigned char> exifBlock(int orientation, int focal35) {
+  ExifData* exif = exif_data_new();
+  exif_data_set_byte_order(exif, EXIF_BYTE_ORDER_MOTOROLA);
+  auto put = [&](ExifIfd ifd, ExifTag tag, int value) {
+    ExifEntry* e = exif_entry_new();
+    exif_content_add_entry(exif->ifd[ifd], e);
+    exif_entry_initialize(e, tag);
+    exif_set_short(e->data, EXIF_BYTE_ORDER_MOTOROLA, ExifShort(value));
+    exif_entry_unref(e);
+  };
+  put(EXIF_IFD_0, EXIF_TAG_ORIENTATION, orientation);
+  put(EXIF_IFD_EXIF, EXIF_TAG_FOCAL_LENGTH_IN_35MM_FILM, focal35);
+  unsigned char* data = nullptr;
+  unsigned int size = 0;
+  exif_data_save_data(exif, &data, &size);
+  std::vector<unsigned char> out(data, data + size);
+  std::free(data);
+  exif_data_unref(exif);
+  return out;
+}
+
+struct JpegSpec {
+  int width = 64, height = 48;
+  J_COLOR_SPACE space = JCS_RGB;  // or JCS_GRAYSCALE, JCS_CMYK
+  bool progressive = false;
+  bool fullChroma = false;  // 4:4:4 instead of libjpeg's 4:2:0
+  std::vector<unsigned char> exif;
+};
+
+void writeJpeg(const fs::path& path, const JpegSpec& s) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  jpeg_compress_struct c{};
+  jpeg_error_mgr err{};
+  c.err = jpeg_std_error(&err);
+  jpeg_create_compress(&c);
+  jpeg_stdio_dest(&c, f);
+  c.image_width = JDIMENSION(s.width);
+  c.image_height = JDIMENSION(s.height);
+  c.input_components = s.space == JCS_GRAYSCALE ? 1 : s.space == JCS_CMYK ? 4 : 3;
+  c.in_color_space = s.space;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, 92, TRUE);
+  if (s.progressive) jpeg_simple_progression(&c);
+  if (s.fullChroma)
+    for (int i = 0; i < c.num_components; ++i) c.comp_info[i].h_samp_factor = c.comp_info[i].v_samp_factor = 1;
+  jpeg_start_compress(&c, TRUE);
+  if (!s.exif.empty()) jpeg_write_marker(&c, JPEG_APP0 + 1, s.exif.data(), unsigned(s.exif.size()));
+  std::vector<unsigned char> row(size_t(s.width) * size_t(c.input_components));
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x)
+      for (int k = 0; k < c.input_components; ++k)
+        row[size_t(x * c.input_components + k)] = s.space == JCS_CMYK ? std::uint8_t(255 - sample(x, y, k % 3, s.width, s.height))
+                                                                      : sample(x, y, k, s.width, s.height);
+    JSAMPROW r = row.data();
+    jpeg_write_scanlines(&c, &r, 1);
+  }
+  jpeg_finish_compress(&c);
+  jpeg_destroy_compress(&c);
+  std::fclose(f);
+}
+
+struct Oracle {
+  Image8 image;  // as stored
+  ImageInfo info;
+};
+
+Oracle oracle(const fs::path& path) {
+  Oracle o;
+  oiio::Failure failure;
+  EXPECT_TRUE(oiio::api(path.string()).load8({path.string(), {}}, ImageLimits{}, o.image, o.info, failure)) << failure.message;
+  return o;
+}
+
+}  // namespace
+
+TEST(Orientation, TurnsEachExifCaseUpright) {
+  // Stored 3x2: a b c / d e f. Upright layouts per EXIF 2.3.
+  Image8 stored(3, 2);
+  for (int i = 0; i < 6; ++i) stored.pixels[size_t(i) * 4] = std::uint8_t('a' + i);
+  const char* expected[9] = {"", "abc/def", "cba/fed", "fed/cba", "def/abc", "ad/be/cf", "da/eb/fc", "fc/eb/da", "cf/be/ad"};
+  for (int o = 1; o <= 8; ++o) {
+    const Image8 up = applyOrientation(stored, o);
+    std::string got;
+    for (int y = 0; y < up.height; ++y) {
+      if (y) got += '/';
+      for (int x = 0; x < up.width; ++x) got += char(up.at(x, y)[0]);
+    }
+    EXPECT_EQ(got, expected[o]) << "orientation " << o;
+  }
+}
+
+class JpegVariant : public ::testing::TestWithParam<int> {};
+
+TEST_P(JpegVariant, DecodesAsOpenImageIoDoes) {
+  JpegSpec spec;
+  switch (GetParam()) {
+    case 0: break;                                          // baseline 4:2:0
+    case 1: spec.progressive = true; break;                 // progressive
+    case 2: spec.space = JCS_GRAYSCALE; break;              // grey
+    case 3: spec.fullChroma = true; spec.width = 61; break;  // 4:4:4, odd width
+    case 4: spec.progressive = true; spec.height = 37; break;
+  }
+  const fs::path p = tempDir() / ("variant" + std::to_string(GetParam()) + ".jpg");
+  writeJpeg(p, spec);
+  ASSERT_TRUE(readJpegHeader(p.string(), {}, {}).decodable);
+  const Image8 mine = loadImage8(p);
+  const Oracle theirs = oracle(p);
+  ASSERT_EQ(mine.width, spec.width);
+  ASSERT_EQ(mine.height, spec.height);
+  EXPECT_EQ(mine.pixels, theirs.image.pixels) << "variant " << GetParam();
+  EXPECT_GT(int(mine.at(2, 2)[0]) - int(mine.at(spec.width - 3, 2)[0]), GetParam() == 2 ? 10 : 100) << "the quadrants";
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, JpegVariant, ::testing::Range(0, 5));
+
+TEST(JpegCodec, TheGraceHopperPortraitMatchesToo) {
+  const fs::path hopper = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+  const Image8 mine = loadImage8(hopper);
+  const Oracle theirs = oracle(hopper);
+  EXPECT_EQ(mine.width, 512);
+  EXPECT_EQ(mine.height, 600);
+  EXPECT_EQ(mine.pixels, theirs.image.pixels);
+}
+
+TEST(JpegCodec, ExifOrientationAndFocalLengthAsOpenImageIoReadsThem) {
+  for (int o = 1; o <= 8; ++o) {
+    JpegSpec spec;
+    spec.exif = exifBlock(o, 26 + o);
+    const fs::path p = tempDir() / ("oriented" + std::to_string(o) + ".jpg");
+    writeJpeg(p, spec);
+    const ImageInfo info = probeImage(p);
+    EXPECT_EQ(info.orientation, o);
+    EXPECT_FLOAT_EQ(info.focalLength35mm, float(26 + o));
+    EXPECT_EQ(info.width, swapsSides(o) ? 48 : 64);
+    const Oracle theirs = oracle(p);
+    EXPECT_EQ(theirs.info.orientation, o) << "OpenImageIO reads another orientation";
+    EXPECT_FLOAT_EQ(theirs.info.focalLength35mm, float(26 + o));
+    // Loaded upright: the stored pixels turned, and the red quadrant where the turn puts it.
+    const Image8 up = loadImage8(p);
+    EXPECT_EQ(up.pixels, applyOrientation(theirs.image, o).pixels) << o;
+    const int redAt[9] = {0, 0, 1, 3, 2, 0, 1, 3, 2};  // quadrant (0 TL, 1 TR, 2 BL, 3 BR) the stored TL goes to
+    const int q = redAt[o];
+    const std::uint8_t* px = up.at(q & 1 ? up.width - 4 : 3, q & 2 ? up.height - 4 : 3);
+    EXPECT_GT(px[0], 180) << "orientation " << o;
+    EXPECT_LT(px[1], 80) << "orientation " << o;
+  }
+}
+
+TEST(JpegCodec, CmykGoesToOpenImageIo) {
+  JpegSpec spec;
+  spec.space = JCS_CMYK;
+  const fs::path p = tempDir() / "cmyk.jpg";
+  writeJpeg(p, spec);
+  EXPECT_FALSE(readJpegHeader(p.string(), {}, {}).decodable);
+  const Image8 img = loadImage8(p);
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.height, 48);
+  EXPECT_EQ(img.pixels, oracle(p).image.pixels);
+}
+
+TEST(JpegCodec, TruncatedOrDamagedIsAnErrorNamingTheFile) {
+  JpegSpec spec;
+  spec.width = 256;
+  spec.height = 256;
+  const fs::path good = tempDir() / "whole.jpg";
+  writeJpeg(good, spec);
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const fs::path cut = tempDir() / "cut.jpg";
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  std::string msg;
+  EXPECT_EQ(errorKindOf([&] { loadImage8(cut); }, &msg), ErrorKind::Format);
+  EXPECT_NE(msg.find("cut.jpg: the JPEG data ends early"), std::string::npos) << msg;
+  const fs::path headerOnly = tempDir() / "header_only.jpg";
+  std::ofstream(headerOnly, std::ios::binary) << bytes.substr(0, 40);
+  EXPECT_EQ(errorKindOf([&] { loadImage8(headerOnly); }, &msg), ErrorKind::Format);
+  EXPECT_NE(msg.find("header_only.jpg"), std::string::npos) << msg;
+}
