@@ -8,6 +8,9 @@
 #include "image/jpeg_codec.h"
 #include "image/oiio_module.h"
 #include "image/orientation.h"
+#include "landmarks/face_landmarks.h"
+#include "pipeline/project_init.h"
+#include "project/project.h"
 
 #include <gtest/gtest.h>
 
@@ -65,6 +68,7 @@ struct JpegSpec {
   bool progressive = false;
   bool fullChroma = false;  // 4:4:4 instead of libjpeg's 4:2:0
   std::vector<unsigned char> exif;
+  const Image8* pixels = nullptr;  // RGB from these instead of the quadrants
 };
 
 void writeJpeg(const fs::path& path, const JpegSpec& s) {
@@ -90,8 +94,10 @@ void writeJpeg(const fs::path& path, const JpegSpec& s) {
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x)
       for (int k = 0; k < c.input_components; ++k)
-        row[size_t(x * c.input_components + k)] = s.space == JCS_CMYK ? std::uint8_t(255 - sample(x, y, k % 3, s.width, s.height))
-                                                                      : sample(x, y, k, s.width, s.height);
+        row[size_t(x * c.input_components + k)] =
+            s.pixels                ? s.pixels->at(x, y)[k]
+            : s.space == JCS_CMYK ? std::uint8_t(255 - sample(x, y, k % 3, s.width, s.height))
+                                  : sample(x, y, k, s.width, s.height);
     JSAMPROW r = row.data();
     jpeg_write_scanlines(&c, &r, 1);
   }
@@ -216,4 +222,40 @@ TEST(JpegCodec, TruncatedOrDamagedIsAnErrorNamingTheFile) {
   std::ofstream(headerOnly, std::ios::binary) << bytes.substr(0, 40);
   EXPECT_EQ(errorKindOf([&] { loadImage8(headerOnly); }, &msg), ErrorKind::Format);
   EXPECT_NE(msg.find("header_only.jpg"), std::string::npos) << msg;
+}
+
+// A phone held upright stores its portrait sideways and says so in Exif (6):
+// init places the same feature points as on those pixels turned upright by
+// hand (OpenImageIO's decoding of the stored pixels, turned, saved as PNG).
+TEST(JpegCodec, ASidewaysPhonePortraitInitsLikeTheUprightOne) {
+  preloadLandmarkModel();
+  const Image8 upright = loadImage8("/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg");
+  const Image8 sideways = applyOrientation(upright, 8);  // what the camera stored: turned a quarter anticlockwise
+  const fs::path dir = tempDir() / "sideways";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  JpegSpec side{sideways.width, sideways.height, JCS_RGB, false, true, exifBlock(6, 28), &sideways};
+  writeJpeg(dir / "sideways.jpg", side);
+  saveImage(dir / "upright.png", applyOrientation(oracle(dir / "sideways.jpg").image, 6));
+  ASSERT_EQ(probeImage(dir / "sideways.jpg").width, upright.width);
+  const GenericHead generic = loadMakeHumanHead();
+  auto placed = [&](const char* photo) {
+    InitRequest r;
+    r.front = dir / photo;
+    r.output = dir / (std::string(photo) + ".d") / "p.fsp";
+    r.segment = false;
+    r.focal35mm = 28.0f;
+    return readFdpFile(initProject(generic, r).fdp).points;
+  };
+  const FeaturePointSet a = placed("upright.png"), b = placed("sideways.jpg");
+  size_t compared = 0;
+  float worst = 0.0f;
+  for (size_t i = 0; i < a.face.size(); ++i) {
+    ASSERT_EQ(a.face[i].has_value(), b.face[i].has_value()) << i;
+    if (!a.face[i]) continue;
+    worst = std::max(worst, glm::length(*a.face[i] - *b.face[i]));
+    ++compared;
+  }
+  EXPECT_GT(compared, 60u);
+  EXPECT_LT(worst, 1e-6f) << "an FDP moved " << worst * 1000 << " mm between the upright and the sideways photo";
 }
