@@ -13,6 +13,7 @@ add_library(facestyler_engine STATIC
   image/png_codec.cpp
   image/jpeg_codec.cpp
   image/orientation.cpp
+  image/image_limits.cpp
   image/oiio_module.cpp
   image/resample.cpp
   image/compare.cpp
@@ -53,7 +54,7 @@ target_link_libraries(facestyler_engine
 
 # OpenImageIO, in a module the engine opens on first use (image/oiio_module.h):
 # linked into every program, its ~260 libraries cost each start ~0.45 s.
-add_library(facestyler_oiio MODULE image/oiio_plugin.cpp core/error.cpp)
+add_library(facestyler_oiio MODULE image/oiio_plugin.cpp image/image_limits.cpp core/error.cpp)
 target_include_directories(facestyler_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facestyler_oiio PRIVATE PkgConfig::OpenImageIO glm::glm facestyler_warnings)
 set_target_properties(facestyler_oiio PROPERTIES
@@ -104,7 +105,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 target_sources(facestyler_engine PRIVATE segment/person_mask.cpp segment/person_colours.cpp segment/profile_align.cpp segment/head_raster.cpp)
 target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
-target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp)
+target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp)
 target_sources(facestyler_engine PRIVATE
   fap/fap_table.cpp
   fap/fap_file.cpp

@@ -13,11 +13,11 @@
 #include "gpu/frame_ring.h"
 #include "gpu/gpu_image.h"
 #include "gpu/readback.h"
-#include "head/head_cache.h"
 #include "image/image_io.h"
 #include "pipeline/fap_clock.h"
 #include "pipeline/head_builder.h"
 #include "pipeline/headless_player.h"
+#include "pipeline/playable_head.h"
 #include "render/render_pass.h"
 #include "render/talking_head.h"
 #include "fps_overlay.h"
@@ -32,7 +32,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <future>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -72,17 +71,8 @@ int run(const Options& options) {
                                "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
   // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
   const FapStream stream = options.fap.empty() ? syntheticTalkStream(952) : readFap(options.fap);
-  // The head loads while the window and Vulkan start.
-  struct Loaded {
-    HeadBuild build;
-    AnimationRig rig;
-  };
-  std::future<Loaded> loading = std::async(std::launch::async, [&options] {
-    const auto note = [](const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); };
-    Loaded l{loadHeadBuild(loadMakeHumanHeadCached(kMakeHumanPath, note), options.head), {}};
-    l.rig = buildAnimationRig(l.build.head);
-    return l;
-  });
+  const auto note = [](const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); };
+  std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // while the window and Vulkan start
 
   Window window(options.width, options.height, "Face Styler");
   gpu::ContextOptions ctxOptions;
@@ -90,7 +80,7 @@ int run(const Options& options) {
   ctxOptions.device = options.device;
   ctxOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   ctxOptions.createSurface = [&](VkInstance instance) { return window.createSurface(instance); };
-  ctxOptions.note = [](const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); };
+  ctxOptions.note = note;
   gpu::Context ctx(ctxOptions);
   ctx.validationLog().setEcho(true);
 
@@ -105,7 +95,7 @@ int run(const Options& options) {
   };
   gpu::GpuImage depth = makeDepth();
 
-  const Loaded loaded = loading.get();
+  const PlayableHead loaded = loading.get();
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, swapchain->format(), VK_FORMAT_D32_SFLOAT, kInFlight);
   if (!options.environment.empty()) scene.environment().load(options.environment);
   scene.environment().setBlurRadius(options.blur);

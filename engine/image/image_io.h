@@ -34,6 +34,11 @@ struct ImageInfo {
   int orientation = 1;           // EXIF Orientation (image/orientation.h); width and height are upright
 };
 
+// Refuses an image of these sides and decoded size before its pixels are
+// read: Error(Format) for no pixels, Error(Limit) naming the limit.
+void checkImageLimits(const std::string& name, std::uint64_t width, std::uint64_t height, std::uint64_t decodedBytes,
+                      const ImageLimits& limits);
+
 // Opens the header only. Throws Error(Io/Format/Limit) naming the file.
 ImageInfo probeImage(const std::filesystem::path& path, const ImageLimits& limits = {});
 

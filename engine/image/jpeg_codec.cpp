@@ -107,15 +107,7 @@ class Reader {
     h.info.decodedBytes = std::uint64_t(c_.image_width) * c_.image_height * std::uint64_t(c_.num_components);
     h.decodable = c_.jpeg_color_space == JCS_GRAYSCALE || c_.jpeg_color_space == JCS_YCbCr || c_.jpeg_color_space == JCS_RGB;
     readExif(c_, h.info);
-    if (c_.image_width == 0 || c_.image_height == 0) throwFileError(ErrorKind::Format, name_, "image has no pixels");
-    if (int(c_.image_width) > limits.maxSide || int(c_.image_height) > limits.maxSide)
-      throwFileError(ErrorKind::Limit, name_,
-                     "image is " + std::to_string(c_.image_width) + "x" + std::to_string(c_.image_height) +
-                         ", more than " + std::to_string(limits.maxSide) + " pixels on a side");
-    if (h.info.decodedBytes > limits.maxDecodedBytes)
-      throwFileError(ErrorKind::Limit, name_,
-                     "image would decode to " + std::to_string(h.info.decodedBytes >> 20) + " MiB, more than " +
-                         std::to_string(limits.maxDecodedBytes >> 20) + " MiB");
+    checkImageLimits(name_, c_.image_width, c_.image_height, h.info.decodedBytes, limits);
     return h;
   }
 

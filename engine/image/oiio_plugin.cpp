@@ -63,13 +63,9 @@ Opened openChecked(const Source& source, const ImageLimits& limits) {
   if (!o.in) throwFileError(ErrorKind::Format, name, "cannot read image: " + lastError(nullptr));
   const OIIO::ImageSpec& spec = o.in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throwFileError(ErrorKind::Format, name, "image has no pixels");
+    throwFileError(ErrorKind::Format, name, "image has no pixels");  // (negative sides cannot reach the check below)
   if (spec.depth > 1) throwFileError(ErrorKind::Format, name, "volume images are not supported");
   if (spec.deep) throwFileError(ErrorKind::Format, name, "deep images are not supported");
-  if (spec.width > limits.maxSide || spec.height > limits.maxSide)
-    throwFileError(ErrorKind::Limit, name,
-                   "image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", more than " +
-                       std::to_string(limits.maxSide) + " pixels on a side");
   ImageInfo& info = o.info;
   info.width = spec.width;
   info.height = spec.height;
@@ -80,10 +76,7 @@ Opened openChecked(const Source& source, const ImageLimits& limits) {
   info.focalLength35mm = std::max(0.0f, spec.get_float_attribute("Exif:FocalLengthIn35mmFilm", 0.0f));
   info.orientation = spec.get_int_attribute("Orientation", 1);
   if (info.orientation < 1 || info.orientation > 8) info.orientation = 1;
-  if (info.decodedBytes > limits.maxDecodedBytes)
-    throwFileError(ErrorKind::Limit, name,
-                   "image would decode to " + std::to_string(info.decodedBytes >> 20) + " MiB, more than " +
-                       std::to_string(limits.maxDecodedBytes >> 20) + " MiB");
+  checkImageLimits(name, std::uint64_t(spec.width), std::uint64_t(spec.height), info.decodedBytes, limits);
   return o;
 }
 

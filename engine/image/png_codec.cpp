@@ -147,15 +147,7 @@ class Reader {
 #ifdef PNG_eXIf_SUPPORTED
     h.hasExif = png_get_valid(s_.png, s_.info, PNG_INFO_eXIf) != 0;
 #endif
-    if (w == 0 || ht == 0) throwFileError(ErrorKind::Format, name_, "image has no pixels");
-    if (w > png_uint_32(limits.maxSide) || ht > png_uint_32(limits.maxSide))
-      throwFileError(ErrorKind::Limit, name_,
-                     "image is " + std::to_string(w) + "x" + std::to_string(ht) + ", more than " +
-                         std::to_string(limits.maxSide) + " pixels on a side");
-    if (h.info.decodedBytes > limits.maxDecodedBytes)
-      throwFileError(ErrorKind::Limit, name_,
-                     "image would decode to " + std::to_string(h.info.decodedBytes >> 20) + " MiB, more than " +
-                         std::to_string(limits.maxDecodedBytes >> 20) + " MiB");
+    checkImageLimits(name_, w, ht, h.info.decodedBytes, limits);
     return h;
   }
 

@@ -8,6 +8,7 @@
 #include "fap/synthetic_stream.h"
 #include "image/image_io.h"
 #include "pipeline/head_builder.h"
+#include "pipeline/playable_head.h"
 #include "pipeline/headless_player.h"
 #include "reconstruct.h"
 
@@ -45,8 +46,8 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
                         bake.output.string().c_str(), summary["timings_ms"]["total"].get<double>(),
                         ctx.device().info().properties.deviceName);
             // A few stills of it talking (the built-in stream: visemes, expressions, blinks).
-            const HeadBuild head = loadHeadBuild(generic, bake.output);
-            TalkingHead scene(ctx, head.assets, buildAnimationRig(head.head), VK_FORMAT_R8G8B8A8_SRGB,
+            const PlayableHead head = loadPlayableHead(generic, bake.output);
+            TalkingHead scene(ctx, head.build.assets, head.rig, VK_FORMAT_R8G8B8A8_SRGB,
                               VK_FORMAT_D32_SFLOAT, 2);
             scene.environment().load(*photo);
             scene.environment().setBlurRadius(12.0f);

@@ -6,7 +6,7 @@
 #include "export/head_gltf.h"
 #include "fap/fap_file.h"
 #include "head/generic_head.h"
-#include "pipeline/head_builder.h"
+#include "pipeline/playable_head.h"
 
 #include <chrono>
 #include <cstdio>
@@ -31,9 +31,9 @@ int runExport(const ExportArgs& a) {
     throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` or `facestyler bake`");
   std::optional<FapStream> stream;
   if (!a.fap.empty()) stream = readFap(a.fap);  // before any work: a bad file fails at once
-  const GenericHead generic = makeHumanHead();
-  const HeadBuild build = loadHeadBuild(generic, a.head);
-  const AnimationRig rig = buildAnimationRig(build.head);
+  const PlayableHead loaded = loadPlayableHead(makeHumanHead(), a.head);
+  const HeadBuild& build = loaded.build;
+  const AnimationRig& rig = loaded.rig;
   GltfExportOptions options;
   options.textureFormat = a.textureFormat;
   options.textureSize = a.textureSize;

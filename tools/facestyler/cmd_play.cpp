@@ -6,11 +6,11 @@
 #include "gpu/context.h"
 #include "image/image_io.h"
 #include "pipeline/head_builder.h"
+#include "pipeline/playable_head.h"
 #include "pipeline/headless_player.h"
 
 #include <algorithm>
 #include <cstdio>
-#include <future>
 #include <memory>
 
 namespace facestyler::cli {
@@ -43,18 +43,9 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
     throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` "
                                "or `facestyler bake`, or pass --head");
   const FapStream stream = readFap(a.fap);  // a bad file fails before any work
-  // The head loads while Vulkan starts.
-  struct Loaded {
-    HeadBuild build;
-    AnimationRig rig;
-  };
-  std::future<Loaded> loading = std::async(std::launch::async, [&a] {
-    Loaded l{loadHeadBuild(makeHumanHead(), a.head), {}};
-    l.rig = buildAnimationRig(l.build.head);
-    return l;
-  });
+  std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, printNote);  // while Vulkan starts
   gpu::Context ctx(contextOptions(global));
-  const Loaded loaded = loading.get();
+  const PlayableHead loaded = loading.get();
   const HeadBuild& build = loaded.build;
   const AnimationRig& rig = loaded.rig;
   TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);

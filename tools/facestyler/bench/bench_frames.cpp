@@ -5,6 +5,7 @@
 #include "fap/synthetic_stream.h"
 #include "gpu/context.h"
 #include "pipeline/head_builder.h"
+#include "pipeline/playable_head.h"
 #include "pipeline/headless_player.h"
 
 #include <algorithm>
@@ -29,8 +30,9 @@ std::string FrameMode::name() const {
 
 std::vector<FrameCell> runFrameBench(gpu::Context& ctx, const Settings& s,
                                      const std::function<void(const FrameCell&)>& done) {
-  const HeadBuild build = loadHeadBuild(*s.generic, s.head);
-  const AnimationRig rig = buildAnimationRig(build.head);
+  const PlayableHead loaded = loadPlayableHead(*s.generic, s.head);
+  const HeadBuild& build = loaded.build;
+  const AnimationRig& rig = loaded.rig;
   // The thesis measured with a 952-frame FAP file; by default a built-in talking stream of that length.
   const FapStream stream = s.fap.empty() ? syntheticTalkStream(952) : readFap(s.fap);
   std::vector<FrameCell> cells;

@@ -1,0 +1,28 @@
+// A baked head, ready to play: what the viewer, play, export, bench and demo
+// all need from a head directory (the calibrated head, its assets with the
+// iris in the eyes, and the animation rig), loaded one way.
+#pragma once
+
+#include "animation/animation_rig.h"
+#include "core/cache_dir.h"
+#include "head/generic_head.h"
+#include "pipeline/head_builder.h"
+
+#include <filesystem>
+#include <future>
+
+namespace facestyler {
+
+struct PlayableHead {
+  HeadBuild build;
+  AnimationRig rig;
+};
+
+PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem::path& headDir);
+
+// The MakeHuman head through its cache (notes to `note`), then the baked head,
+// on a thread of its own: a program starts Vulkan meanwhile and waits on the
+// future when it needs the head (errors come out of get()).
+std::future<PlayableHead> loadPlayableHeadAsync(std::filesystem::path headDir, CacheNote note = {});
+
+}  // namespace facestyler
