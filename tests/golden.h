@@ -2,7 +2,8 @@
 // no channel off by more than 2/255 on at least 99.9% of pixels. On failure the
 // actual and diff images are written to the build's test_artifacts/. With
 // FACESTYLER_UPDATE_GOLDEN=1 the golden is (re)written instead: the approve
-// step (tools/approve-golden.sh).
+// step is to rerun the failing tests so, then review the new PNGs in `git diff`
+// before committing them.
 #pragma once
 
 #include "image/compare.h"

@@ -30,8 +30,9 @@ Image8 checker(int size, int cells) {
 }
 
 // Two cubes, the nearer one overlapping the farther: depth testing decides
-// the overlap, texturing and lighting show on every face.
-Image8 renderScene(gpu::Context& ctx) {
+// the overlap, texturing and lighting show on every face. `cubes`: which to
+// draw, in that order (0 the farther, 1 the nearer).
+Image8 renderScene(gpu::Context& ctx, std::vector<int> cubes = {0, 1}) {
   OffscreenTarget target(ctx, 256, 192);
   MeshPipeline pipeline(ctx);
   const GpuMesh cube(ctx, makeCube(1.0f));
@@ -50,7 +51,8 @@ Image8 renderScene(gpu::Context& ctx) {
   ctx.immediate([&](VkCommandBuffer cmd) {
     target.begin(cmd, glm::vec4(0.1f, 0.12f, 0.2f, 1.0f));
     pipeline.bind(cmd, set);
-    for (const glm::mat4& model : models) {
+    for (const int c : cubes) {
+      const glm::mat4& model = models[size_t(c)];
       shader_abi::MeshPush push{};
       push.mvp = proj * view * model;
       const glm::vec3 worldLight = glm::normalize(glm::vec3(0.4f, 0.7f, 0.6f));
@@ -95,15 +97,29 @@ TEST_F(Golden, ComparisonRejectsADeliberatelyWrongImage) {
   Image8 mirrored = actual;
   for (int y = 0; y < actual.height; ++y)
     for (int x = 0; x < actual.width; ++x) std::copy_n(actual.at(actual.width - 1 - x, y), 4, mirrored.at(x, y));
-  EXPECT_FALSE(test::matchesGoldenFile(mirrored, "textured_mesh"));
+  // (Compared with the golden file itself: FACESTYLER_UPDATE_GOLDEN=1 must never save this one.)
+  const Image8 golden = loadImage8(test::goldenDir() / "textured_mesh.png");
+  EXPECT_FALSE(matchesGolden(compareImages(mirrored, golden, test::kGoldenTolerance), test::kGoldenFraction));
 }
 
+// The nearer cube drawn first, the farther after it: wherever the nearer one
+// covers a pixel, the depth test keeps it (without the test the farther cube
+// would overwrite the overlap).
 TEST_F(Golden, DepthTestHidesTheFartherCube) {
-  const Image8 img = renderScene(ctx());
-  // The image is not just background, and the centre (where the cubes overlap) is lit cube.
-  int background = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) background += img.at(x, y)[2] == img.at(0, 0)[2];
-  EXPECT_LT(background, img.width * img.height * 9 / 10);
-  EXPECT_NE(img.at(128, 96)[0], img.at(0, 0)[0]);
+  const Image8 both = renderScene(ctx(), {1, 0});
+  const Image8 nearOnly = renderScene(ctx(), {1});
+  const Image8 farOnly = renderScene(ctx(), {0});
+  const Image8 empty = renderScene(ctx(), {});
+  size_t overlap = 0, nearPixels = 0;
+  for (int y = 0; y < both.height; ++y)
+    for (int x = 0; x < both.width; ++x) {
+      const bool nearHere = !std::equal(nearOnly.at(x, y), nearOnly.at(x, y) + 3, empty.at(x, y));
+      const bool farHere = !std::equal(farOnly.at(x, y), farOnly.at(x, y) + 3, empty.at(x, y));
+      if (!nearHere) continue;
+      ++nearPixels;
+      overlap += farHere && !std::equal(farOnly.at(x, y), farOnly.at(x, y) + 3, nearOnly.at(x, y));
+      ASSERT_TRUE(std::equal(both.at(x, y), both.at(x, y) + 4, nearOnly.at(x, y))) << "at " << x << "," << y;
+    }
+  EXPECT_GT(nearPixels, size_t(both.width * both.height / 10));
+  EXPECT_GT(overlap, 500u) << "the cubes do not overlap enough to test occlusion";
 }

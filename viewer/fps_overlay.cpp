@@ -49,7 +49,7 @@ void FpsOverlay::recordUpload(VkCommandBuffer cmd) {
 }
 
 void FpsOverlay::draw(VkCommandBuffer cmd, VkExtent2D extent) const {
-  // Pixel space, y up (the scene's viewport); the plate 3x its texel size in the top-left corner.
+  // Pixel space, y up (the scene's viewport); the plate twice its texel size in the top-left corner.
   const float w = float(extent.width), h = float(extent.height);
   const glm::mat4 ortho = glm::ortho(0.0f, w, 0.0f, h, -1.0f, 1.0f);
   const float sx = kWidth * 2.0f, sy = kHeight * 2.0f;

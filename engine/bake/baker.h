@@ -3,10 +3,12 @@
 // drawn unrolled onto its cylinder with every photograph projected and blended
 // by those weights, and the texels no view saw filled by push-pull.
 //
-// One submission per map: a quarter-size pre-bake is filled by push-pull; the
-// full-size map is drawn once (outermost surface per texel from a depth
-// pre-pass), confident texels from the photographs alone, the others fading
-// into the filled pre-bake, uncovered texels from it; then read back.
+// One submission per map: an eighth-size pre-bake is filled by push-pull; the
+// full-size map is drawn once (the outermost surface of each texel wins by the
+// depth test, the triangles drawn nearest first so hidden ones are rejected
+// early; no depth pre-pass), confident texels from the photographs alone, the
+// others fading into the filled pre-bake, uncovered texels from it; then read
+// back.
 // Any number of views: up to 8 per pass, more go through a float accumulation.
 #pragma once
 

@@ -14,8 +14,6 @@
 
 namespace facestyler::cli {
 
-gpu::ContextOptions contextOptions(const GlobalOptions& g);
-
 namespace {
 
 struct BenchArgs {

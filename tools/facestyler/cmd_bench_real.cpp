@@ -13,8 +13,6 @@
 
 namespace facestyler::cli {
 
-gpu::ContextOptions contextOptions(const GlobalOptions& g);
-
 namespace {
 
 struct RealArgs {

@@ -17,8 +17,6 @@
 
 namespace facestyler::cli {
 
-gpu::ContextOptions contextOptions(const GlobalOptions& g);
-
 namespace {
 constexpr const char* kDemoPhoto = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
 }

@@ -7,6 +7,7 @@
 #include "image/image_io.h"
 #include "pipeline/head_builder.h"
 #include "pipeline/playable_head.h"
+#include "statistics.h"
 #include "pipeline/headless_player.h"
 
 #include <algorithm>
@@ -14,8 +15,6 @@
 #include <memory>
 
 namespace facestyler::cli {
-
-gpu::ContextOptions contextOptions(const GlobalOptions& g);
 
 namespace {
 
@@ -32,11 +31,6 @@ struct PlayArgs {
   float zoom = 1.0f;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   if (!std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))

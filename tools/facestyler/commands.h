@@ -11,6 +11,7 @@
 
 namespace facestyler::gpu {
 class Context;
+struct ContextOptions;
 }
 
 namespace facestyler::cli {
@@ -25,6 +26,9 @@ struct Command {
   CLI::App* sub = nullptr;
   std::function<int()> run;
 };
+
+// The Vulkan context every GPU command makes: --device, --validate, notes to stderr.
+gpu::ContextOptions contextOptions(const GlobalOptions& g);
 
 // "facestyler: note: ..." on stderr.
 void printNote(const std::string& note);

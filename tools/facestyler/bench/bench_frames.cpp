@@ -6,22 +6,15 @@
 #include "gpu/context.h"
 #include "pipeline/head_builder.h"
 #include "pipeline/playable_head.h"
+#include "statistics.h"
 #include "pipeline/headless_player.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace facestyler::bench {
-namespace {
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, size_t(std::lround(p * double(v.size() - 1))));
-  return v[i];
-}
-
-}  // namespace
+using cli::percentile;
 
 std::string FrameMode::name() const {
   return std::string(textured ? "textured" : "smooth") + (textured ? (cached ? "/cached" : "/standard") : "") +
