@@ -100,6 +100,10 @@ if(TARGET facestyler-viewer)
             --fap ${FACESTYLER_SHARED_DIR}/data/fap/xface/joy.fap
             --environment /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg)
   set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  add_test(NAME viewer_window_bench_smoke
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/window_bench.sh ${XVFB_RUN} $<TARGET_FILE:facestyler-viewer>
+            ${FACESTYLER_TEST_DEMO}/head)
+  set_tests_properties(viewer_window_bench_smoke PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 
 # gtest's EXPECT_* inside an unbraced if trips -Wdangling-else.

@@ -6,6 +6,7 @@
 // E environment, B / shift-B blur, S screenshot, R reset camera, Esc quit.
 // Mouse: drag to orbit, wheel to zoom.
 #include "animation/animation_rig.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "fap/synthetic_stream.h"
@@ -23,6 +24,7 @@
 #include "fps_overlay.h"
 #include "swapchain.h"
 #include "window.h"
+#include "window_bench.h"
 
 #include <CLI/CLI.hpp>
 #include <GLFW/glfw3.h>
@@ -45,6 +47,9 @@ struct Options {
   long frames = 0;      // 0 = run until closed
   int resizeEvery = 0;  // frames between synthetic resizes (tests)
   long screenshotFrame = -1;  // take a screenshot at this frame (tests), as the S key does
+  std::vector<VkExtent2D> bench;  // --bench: measure these window sizes, then quit
+  long benchFrames = 300;
+  std::string benchJson;
   std::string head = "facestyler-demo/head";
   std::string fap;
   std::string environment;
@@ -126,6 +131,39 @@ int run(const Options& options) {
     lastSize = window.framebufferSize();
   };
 
+  const glm::vec4 background(0.16f, 0.18f, 0.22f, 1.0f);
+  // Records the frame's rendering into the acquired image: the scene, or (the
+  // present-only ceiling of the bench) just a clear. Ends outside the pass.
+  auto recordFrame = [&](VkCommandBuffer cmd, uint32_t slot, uint32_t image, bool withScene, gpu::ImageState& colorState) {
+    const VkExtent2D extent = swapchain->extent();
+    const Attachment color{swapchain->image(image), swapchain->view(image), &colorState};
+    if (withScene) {
+      gpu::ImageState depthState = gpu::state::Undefined;
+      overlay.recordUpload(cmd);
+      scene.begin(cmd, extent, color, {depth.get(), depth.view(), &depthState}, background);
+      scene.draw(cmd, slot, extent);
+      overlay.draw(cmd, extent);
+    } else {
+      beginPass(cmd, extent, color, {}, background);
+    }
+    vkCmdEndRendering(cmd);
+  };
+  if (!options.bench.empty()) {
+    WindowBenchHooks hooks{recreate, recordFrame,
+                           [&](uint32_t slot, size_t f) { scene.head().update(slot, sequencer.values(f % stream.frames.size())); }};
+    const auto rows = runWindowBench(window, *swapchain, frames, imageAvailable, options.bench, options.benchFrames, hooks);
+    const VkPresentModeKHR mode = swapchain->presentMode();
+    const std::string modeName = mode == VK_PRESENT_MODE_IMMEDIATE_KHR ? "immediate"
+                                 : mode == VK_PRESENT_MODE_MAILBOX_KHR ? "mailbox"
+                                                                       : "fifo";
+    if (!options.benchJson.empty())
+      writeFileAtomically(options.benchJson, windowBenchJson(rows, ctx.device().info().properties.deviceName, modeName,
+                                                             swapchain->imageCount(), options.benchFrames));
+    frames.waitAll();
+    ctx.device().waitIdle();
+    return ctx.validationLog().count() ? 2 : 0;
+  }
+
   const auto start = std::chrono::steady_clock::now();
   auto lastTick = start, lastTitle = start;
   long frame = 0, framesSinceTitle = 0;
@@ -186,14 +224,8 @@ int run(const Options& options) {
     }
     scene.head().update(slot, sequencer.values(clock.frame()));
     const VkExtent2D extent = swapchain->extent();
-    overlay.recordUpload(cmd);
     gpu::ImageState colorState = gpu::state::Undefined;
-    gpu::ImageState depthState = gpu::state::Undefined;
-    scene.begin(cmd, extent, {swapchain->image(*image), swapchain->view(*image), &colorState},
-                {depth.get(), depth.view(), &depthState}, glm::vec4(0.16f, 0.18f, 0.22f, 1.0f));
-    scene.draw(cmd, slot, extent);
-    overlay.draw(cmd, extent);
-    vkCmdEndRendering(cmd);
+    recordFrame(cmd, slot, *image, true, colorState);
     std::optional<gpu::Buffer> shot;
     if (input.screenshot) {
       shot.emplace(ctx.device(), VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -264,9 +296,27 @@ int main(int argc, char** argv) {
   app.add_option("--resize-every", options.resizeEvery, "Resize the window every N frames (testing)");
   app.add_option("--screenshot-frame", options.screenshotFrame, "Save a screenshot at this frame (testing)");
   app.add_option("--device", options.device, "Vulkan device: index or part of its name");
+  std::string bench;
+  app.add_option("--bench", bench,
+                 "Measure the windowed frame rate and the display's present-only ceiling at these window sizes "
+                 "(e.g. 800x600,1280x720), then quit");
+  app.add_option("--bench-frames", options.benchFrames, "Frames per measurement")->check(CLI::Range(10L, 100000L));
+  app.add_option("--bench-json", options.benchJson, "Also write the measurements here as JSON");
   app.add_flag("--validate", options.validation, "Enable the Vulkan validation layer");
   CLI11_PARSE(app, argc, argv);
   try {
+    // WxH,WxH,...
+    for (size_t at = 0; !bench.empty() && at <= bench.size();) {
+      const size_t end = std::min(bench.find(',', at), bench.size());
+      const std::string cell = bench.substr(at, end - at);
+      unsigned w = 0, h = 0;
+      char extra = 0;
+      if (std::sscanf(cell.c_str(), "%ux%u%c", &w, &h, &extra) != 2 || w < 64 || h < 64 || w > 16384 || h > 16384)
+        throw facestyler::Error(facestyler::ErrorKind::InvalidInput,
+                                "--bench: '" + cell + "' is not a window size WIDTHxHEIGHT (64 to 16384 each)");
+      options.bench.push_back({w, h});
+      at = end + 1;
+    }
     return facestyler::viewer::run(options);
   } catch (const facestyler::Error& e) {
     std::fprintf(stderr, "facestyler-viewer: %s\n", e.what());

@@ -5,6 +5,8 @@
 #include "gpu/context.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <string>
 
 namespace facestyler::viewer {
 
@@ -73,6 +75,15 @@ void Swapchain::build(VkExtent2D size, VkSwapchainKHR old) {
   for (VkPresentModeKHR m : modes)
     if (m == VK_PRESENT_MODE_MAILBOX_KHR || (m == VK_PRESENT_MODE_IMMEDIATE_KHR && info.presentMode != VK_PRESENT_MODE_MAILBOX_KHR))
       info.presentMode = m;
+  // FACESTYLER_PRESENT_MODE=immediate|mailbox|fifo picks one the surface offers (benchmarks).
+  if (const char* want = std::getenv("FACESTYLER_PRESENT_MODE")) {
+    const std::string w = want;
+    const VkPresentModeKHR m = w == "immediate" ? VK_PRESENT_MODE_IMMEDIATE_KHR
+                               : w == "mailbox" ? VK_PRESENT_MODE_MAILBOX_KHR
+                                                : VK_PRESENT_MODE_FIFO_KHR;
+    if (std::find(modes.begin(), modes.end(), m) != modes.end()) info.presentMode = m;
+  }
+  presentMode_ = info.presentMode;
   info.clipped = VK_TRUE;
   info.oldSwapchain = old;
   FS_VK_CHECK(vkCreateSwapchainKHR(ctx_.vkDevice(), &info, nullptr, &swapchain_));

@@ -38,6 +38,7 @@ public:
   // Signalled by the frame that renders image i, waited on by its present.
   VkSemaphore renderFinished(uint32_t i) const { return renderFinished_[i].get(); }
   uint32_t imageCount() const { return uint32_t(images_.size()); }
+  VkPresentModeKHR presentMode() const { return presentMode_; }
 
 private:
   void build(VkExtent2D size, VkSwapchainKHR old);
@@ -46,6 +47,7 @@ private:
   gpu::Context& ctx_;
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
+  VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;
   VkExtent2D extent_{};
   std::vector<VkImage> images_;
   std::vector<gpu::DeviceHandle<VkImageView, vkDestroyImageView>> views_;
