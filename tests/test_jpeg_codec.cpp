@@ -8,6 +8,7 @@
 #include "image/jpeg_codec.h"
 #include "image/oiio_module.h"
 #include "image/orientation.h"
+#include "image/resample.h"
 #include "landmarks/face_landmarks.h"
 #include "pipeline/project_init.h"
 #include "project/project.h"
@@ -258,4 +259,30 @@ TEST(JpegCodec, ASidewaysPhonePortraitInitsLikeTheUprightOne) {
   }
   EXPECT_GT(compared, 60u);
   EXPECT_LT(worst, 1e-6f) << "an FDP moved " << worst * 1000 << " mm between the upright and the sideways photo";
+}
+
+// A JPEG much larger than the caller needs decodes at 1/2, 1/4 or 1/8 of its
+// size (never below what is needed), close to the whole image box-filtered.
+TEST(JpegCodec, ALargePhotoDecodesSmallerWhenLessIsEnough) {
+  JpegSpec spec;
+  spec.width = 1600;
+  spec.height = 1200;
+  const fs::path p = tempDir() / "large.jpg";
+  writeJpeg(p, spec);
+  const Image8 full = loadImage8(p);
+  ASSERT_EQ(full.width, 1600);
+  ImageLimits enough;
+  enough.enoughSide = 300;
+  const Image8 quarter = loadImage8(p, enough);
+  EXPECT_EQ(quarter.width, 400);  // 1/8 would be 200 < 300
+  EXPECT_EQ(quarter.height, 300);
+  const Image8 reference = boxDownsample(full, 400);
+  ASSERT_EQ(reference.pixels.size(), quarter.pixels.size());
+  double err = 0;
+  for (size_t i = 0; i < quarter.pixels.size(); ++i) err += std::abs(int(quarter.pixels[i]) - int(reference.pixels[i]));
+  EXPECT_LT(err / double(quarter.pixels.size()), 4.0);
+  enough.enoughSide = 1000;
+  EXPECT_EQ(loadImage8(p, enough).width, 1600) << "1/2 would be 800 < 1000";
+  enough.enoughSide = 150;
+  EXPECT_EQ(loadImage8(p, enough).width, 200);
 }

@@ -20,8 +20,13 @@
 namespace facestyler {
 
 struct ImageLimits {
-  int maxSide = 16384;                       // pixels on either side
+  int maxSide = 16384;                       // pixels on either side (as stored)
   std::uint64_t maxDecodedBytes = 1ull << 30;  // 1 GiB
+  // The caller needs no more than this many pixels on the longer side (0: all
+  // of them): a JPEG at least twice as large decodes at 1/2, 1/4 or 1/8 of its
+  // size (in the DCT, so neither the time nor the memory of the full image is
+  // spent), never below this. Other formats decode whole.
+  int enoughSide = 0;
 };
 
 struct ImageInfo {

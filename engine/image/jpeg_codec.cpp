@@ -8,6 +8,7 @@
 #include <jerror.h>
 #include <libexif/exif-data.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstring>
 #include <memory>
@@ -47,9 +48,18 @@ bool readHeader(jpeg_decompress_struct& c, ErrorManager& e) {
   return true;
 }
 
-bool decodeRows(jpeg_decompress_struct& c, ErrorManager& e, unsigned char* to, size_t stride) {
+// The output size at 1/denominator scale.
+bool outputSize(jpeg_decompress_struct& c, ErrorManager& e, unsigned denominator) {
   if (setjmp(e.jump)) return false;
   c.out_color_space = JCS_EXT_RGBA;
+  c.scale_num = 1;
+  c.scale_denom = denominator;
+  jpeg_calc_output_dimensions(&c);
+  return true;
+}
+
+bool decodeRows(jpeg_decompress_struct& c, ErrorManager& e, unsigned char* to, size_t stride) {
+  if (setjmp(e.jump)) return false;
   jpeg_start_decompress(&c);
   while (c.output_scanline < c.output_height) {
     JSAMPROW row = to + size_t(c.output_scanline) * stride;
@@ -111,10 +121,17 @@ class Reader {
     return h;
   }
 
-  void pixels(Image8& image) {
+  // The pixels at the smallest of 1, 1/2, 1/4, 1/8 scale that keeps `enoughSide` on the longer side.
+  Image8 pixels(int enoughSide) {
+    unsigned denominator = 1;
+    const unsigned longer = std::max(c_.image_width, c_.image_height);
+    while (enoughSide > 0 && denominator < 8 && longer / (denominator * 2) >= unsigned(enoughSide)) denominator *= 2;
+    if (!outputSize(c_, e_, denominator)) throwFileError(ErrorKind::Format, name_, std::string("cannot decode pixels: ") + e_.message);
+    Image8 image(int(c_.output_width), int(c_.output_height));
     if (!decodeRows(c_, e_, image.pixels.data(), size_t(image.width) * 4))
       throwFileError(ErrorKind::Format, name_, std::string("cannot decode pixels: ") + e_.message);
     if (e_.endedEarly) throwFileError(ErrorKind::Format, name_, "the JPEG data ends early (a truncated file)");
+    return image;
   }
 
  private:
@@ -139,9 +156,7 @@ Image8 decodeJpeg8(const std::string& name, std::span<const std::byte> bytes, co
   Reader r(name, bytes);
   const JpegHeader h = r.header(limits);
   if (!h.decodable) throwFileError(ErrorKind::Format, name, "a CMYK or YCCK JPEG (read through OpenImageIO)");
-  Image8 image(h.info.width, h.info.height);
-  r.pixels(image);
-  return image;
+  return r.pixels(limits.enoughSide);
 }
 
 }  // namespace facestyler

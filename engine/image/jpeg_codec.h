@@ -25,7 +25,8 @@ struct JpegHeader {
 // `name` names the file in errors; `bytes` (when not empty) is its contents,
 // else the file at `name` is read. Throws Error(Io/Format/Limit).
 JpegHeader readJpegHeader(const std::string& name, std::span<const std::byte> bytes, const ImageLimits& limits);
-// Pixels as stored, RGBA with alpha 255. A file that ends early is an error.
+// Pixels as stored, RGBA with alpha 255, at 1/2, 1/4 or 1/8 scale when
+// limits.enoughSide allows. A file that ends early is an error.
 Image8 decodeJpeg8(const std::string& name, std::span<const std::byte> bytes, const ImageLimits& limits);
 
 }  // namespace facestyler

@@ -106,14 +106,35 @@ ImageF boxResize(const ImageF& image, int width, int height) {
 
 Image8 boxResize(const Image8& image, int width, int height) {
   if (width == image.width && height == image.height) return image;
-  ImageF linear(image.width, image.height);
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    linear.pixels[i] = (i % 4 == 3) ? float(image.pixels[i]) / 255.0f : srgbToLinear(image.pixels[i]);
-  const ImageF small = resizeLinear(linear, width, height);
+  if (width <= 0 || height <= 0 || width > image.width || height > image.height)
+    throw Error(ErrorKind::InvalidInput, "box filter can only shrink an image");
+  // As resizeLinear (rows first, then columns; the same sums in the same
+  // order), one output row at a time: the source is made linear a row at a
+  // time, never as a whole float copy (4x its bytes).
+  std::array<float, 256> toLinear{};
+  for (int v = 0; v < 256; ++v) toLinear[size_t(v)] = srgbToLinear(std::uint8_t(v));
+  const auto tx = boxTaps(image.width, width);
+  const auto ty = boxTaps(image.height, height);
+  std::vector<float> rowBuffer(size_t(width) * 4), acc(size_t(width) * 4);
   Image8 out(width, height);
-  for (size_t i = 0; i < small.pixels.size(); ++i)
-    out.pixels[i] = (i % 4 == 3) ? std::uint8_t(std::lround(std::clamp(small.pixels[i], 0.0f, 1.0f) * 255.0f))
-                                 : linearToSrgb(small.pixels[i]);
+  for (int y = 0; y < height; ++y) {
+    std::fill(acc.begin(), acc.end(), 0.0f);
+    for (const Tap& r : ty[size_t(y)]) {
+      for (int x = 0; x < width; ++x) {
+        std::array<float, 4> sum{};
+        for (const Tap& t : tx[size_t(x)]) {
+          const std::uint8_t* p = image.at(t.index, r.index);
+          for (int c = 0; c < 3; ++c) sum[size_t(c)] += toLinear[p[c]] * t.weight;
+          sum[3] += float(p[3]) / 255.0f * t.weight;
+        }
+        std::copy(sum.begin(), sum.end(), rowBuffer.begin() + std::ptrdiff_t(x) * 4);
+      }
+      for (size_t i = 0; i < acc.size(); ++i) acc[i] += rowBuffer[i] * r.weight;
+    }
+    std::uint8_t* o = out.at(0, y);
+    for (size_t i = 0; i < acc.size(); ++i)
+      o[i] = (i % 4 == 3) ? std::uint8_t(std::lround(std::clamp(acc[i], 0.0f, 1.0f) * 255.0f)) : linearToSrgb(acc[i]);
+  }
   return out;
 }
 

@@ -79,10 +79,17 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   const uint32_t maxSide = std::min(options.maxPhotoSize, ctx.device().limits().maxImageDimension2D);
   for (const View& v : project.views) {
     if (!v.image) continue;
-    Image8 img = loadImage8(resolveProjectPath(projectFile, *v.image));
+    const std::filesystem::path photoPath = resolveProjectPath(projectFile, *v.image);
+    ImageLimits enough;
+    enough.enoughSide = int(maxSide);  // a huge JPEG decodes at a fraction of its size
+    Image8 img = loadImage8(photoPath, enough);
     bool masked = hasTransparency(img);  // a cut-out photograph carries its own mask
     if (v.mask) {
-      applyPersonMask(img, loadPersonMask(resolveProjectPath(projectFile, *v.mask), img.width, img.height));
+      // The mask has the photograph's own size; it follows a photograph decoded smaller.
+      const ImageInfo stored = probeImage(photoPath);
+      Image8 mask = loadPersonMask(resolveProjectPath(projectFile, *v.mask), stored.width, stored.height);
+      if (mask.width != img.width || mask.height != img.height) mask = boxResize(mask, img.width, img.height);
+      applyPersonMask(img, mask);
       masked = true;
     }
     photos.push_back({&v, boxDownsample(img, int(maxSide)), masked});

@@ -50,7 +50,11 @@ void Environment::setImage(const Image8& image) {
   dirty_ = true;
 }
 
-void Environment::load(const std::filesystem::path& path) { setImage(loadImage8(path)); }
+void Environment::load(const std::filesystem::path& path) {
+  ImageLimits enough;
+  enough.enoughSide = 2048;  // setImage keeps no more
+  setImage(loadImage8(path, enough));
+}
 
 void Environment::setBlurRadius(float pixels) {
   blur_ = std::clamp(pixels, 0.0f, 200.0f);
