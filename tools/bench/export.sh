@@ -8,6 +8,7 @@ here="$(cd "$(dirname "$0")/../.." && pwd)"
 tool="${FACESTYLER:-$here/build/tools/facestyler}"
 head="${1:-facestyler-demo/head}"; runs="${2:-9}"; shift $(( $# > 2 ? 2 : $# ))
 fap="$here/../shared/data/fap/xface/joy.fap"
+[ -f "$fap" ] || fap="$here/tests/data/shared/data/fap/xface/joy.fap"  # the copy in the tree
 args=(); [ -f "$fap" ] && args+=(--fap "$fap")
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 times=()

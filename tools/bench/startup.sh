@@ -11,6 +11,7 @@ tool="${FACESTYLER:-$here/build/tools/facestyler}"
 viewer="${FACESTYLER_VIEWER:-$here/build/viewer/facestyler-viewer}"
 head="${1:-facestyler-demo/head}"; runs="${2:-7}"
 fap="$here/../shared/data/fap/xface/joy.fap"
+[ -f "$fap" ] || fap="$here/tests/data/shared/data/fap/xface/joy.fap"  # the copy in the tree
 [ -f "$fap" ] || { echo "startup: no FAP file at $fap"; exit 1; }
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$T/xdg}"; mkdir -p "$XDG_RUNTIME_DIR"

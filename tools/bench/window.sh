@@ -13,6 +13,7 @@ head="${1:-facestyler-demo/head}"; frames="${2:-300}"
 sizes="${3:-800x600,1024x768,1280x1024,1280x720,1920x1080}"
 env_image=/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg
 fap="$here/../shared/data/fap/xface/joy.fap"
+[ -f "$fap" ] || fap="$here/tests/data/shared/data/fap/xface/joy.fap"  # the copy in the tree
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$T/xdg}"; mkdir -p "$XDG_RUNTIME_DIR"
 display=(); [ -n "${DISPLAY:-}" ] || display=(xvfb-run -a -s "-screen 0 1920x1200x24")

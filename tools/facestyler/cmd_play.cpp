@@ -66,10 +66,13 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
     };
   }
   const PlayStats stats = playHeadless(ctx, scene, stream, options);
-  const double frameMs = median(stats.frameMs);
-  std::printf("%zu frames of %s at %ux%u on %s: median %.2f ms/frame (%.1f fps), CPU animation %.3f ms, GPU %.2f ms%s\n",
+  // Submit-to-submit intervals show the rate once frames overlap in flight; a
+  // handful of frames is timed whole (the first ones only record and submit).
+  const double frameMs = stats.frameMs.size() >= 10 ? median(stats.frameMs)
+                                                    : stats.totalSeconds * 1000.0 / double(std::max<size_t>(stats.frameMs.size(), 1));
+  std::printf("%zu frames of %s at %ux%u on %s: %s%.2f ms/frame (%.1f fps), CPU animation %.3f ms, GPU %.2f ms%s\n",
               stats.frameMs.size(), a.fap.c_str(), a.width, a.height, ctx.device().info().properties.deviceName,
-              frameMs, frameMs > 0 ? 1000.0 / frameMs : 0.0, median(stats.cpuMs), median(stats.gpuMs),
+              stats.frameMs.size() >= 10 ? "median " : "", frameMs, frameMs > 0 ? 1000.0 / frameMs : 0.0, median(stats.cpuMs), median(stats.gpuMs),
               written ? (", " + std::to_string(written) + " PNG frames written").c_str() : "");
   return ctx.validationLog().count() ? 2 : 0;
 }
