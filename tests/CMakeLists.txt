@@ -10,6 +10,7 @@ add_executable(facestyler_unit_tests
   test_png_codec.cpp
   test_jpeg_codec.cpp
   test_head_cache.cpp
+  test_input_memory.cpp
   test_resample.cpp
   test_atomic_file.cpp
   test_output_set.cpp

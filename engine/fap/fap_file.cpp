@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "project/text_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -12,36 +13,60 @@ namespace facestyler {
 namespace {
 
 struct Line {
-  int number;
+  int number = 0;
   std::vector<std::string_view> tokens;
 };
 
-// Non-blank, non-comment lines split on spaces and tabs (CR tolerated).
-std::vector<Line> splitLines(std::string_view text) {
-  std::vector<Line> lines;
-  int number = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    ++number;
-    pos = end + 1;
-    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    Line l{number, {}};
-    size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-      size_t j = i;
-      while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
-      if (j > i) l.tokens.push_back(line.substr(i, j - i));
-      i = j;
+// The non-blank, non-comment lines of a FAP text one at a time, split on
+// spaces and tabs (CR tolerated): only the current line's fields are held, and
+// a line with more than `maxFields` (no FAP line has more than 77) is refused
+// as soon as it is met, so memory follows the frames, not the bytes.
+class LineCursor {
+ public:
+  LineCursor(std::string_view text, const std::string& fileName) : text_(text), file_(fileName) {}
+
+  bool next(Line& l, size_t maxFields) {
+    while (pos_ <= text_.size() && !done_) {
+      size_t end = text_.find('\n', pos_);
+      if (end == std::string_view::npos) end = text_.size();
+      std::string_view line = text_.substr(pos_, end - pos_);
+      ++number_;
+      pos_ = end + 1;
+      done_ = end == text_.size();
+      if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+      l.number = number_;
+      l.tokens.clear();
+      size_t i = 0;
+      while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+        size_t j = i;
+        while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+        if (j > i) {
+          if (l.tokens.size() == maxFields)
+            throw Error(ErrorKind::Format, file_ + ":" + std::to_string(number_) + ": more than " +
+                                               std::to_string(maxFields) + " fields on one line");
+          l.tokens.push_back(line.substr(i, j - i));
+        }
+        i = j;
+      }
+      if (!l.tokens.empty()) return true;
     }
-    if (!l.tokens.empty()) lines.push_back(std::move(l));
-    if (end == text.size()) break;
+    return false;
   }
-  return lines;
-}
+
+  // Lines left at most (for reserving frames): the newlines after the cursor.
+  size_t linesLeftAtMost() const { return pos_ >= text_.size() ? 0 : size_t(std::count(text_.begin() + std::ptrdiff_t(pos_), text_.end(), '\n')) + 1; }
+
+ private:
+  std::string_view text_;
+  const std::string& file_;
+  size_t pos_ = 0;
+  int number_ = 0;
+  bool done_ = false;
+};
+
+constexpr size_t kMaxHeaderFields = 64;
+constexpr size_t kMaxFrameFields = 80;  // a value line: frame number + 4 + 6 + 66 = 77
 
 bool toNumber(std::string_view t, double& out) {
   const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
@@ -55,11 +80,11 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
     throw Error(ErrorKind::Format, fileName + ":" + std::to_string(line) + ": " + what);
   };
   if (text.size() > limits.maxBytes) throwFileError(ErrorKind::Limit, fileName, "FAP file is too large");
-  const std::vector<Line> lines = splitLines(text);
-  if (lines.empty()) throw Error(ErrorKind::Format, fileName + ": empty FAP file (no header)");
+  LineCursor cursor(text, fileName);
+  Line h;
+  if (!cursor.next(h, kMaxHeaderFields)) throw Error(ErrorKind::Format, fileName + ": empty FAP file (no header)");
 
   FapStream s;
-  const Line& h = lines[0];
   if (h.tokens.size() < 4) fail(h.number, "header must be 'version name fps frames'");
   double fps = 0, frames = 0;
   if (!toNumber(h.tokens[h.tokens.size() - 2], fps) || fps <= 0.0 || fps > 1000.0)
@@ -74,11 +99,10 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
   for (size_t i = 1; i + 2 < h.tokens.size(); ++i) s.name += (s.name.empty() ? "" : " ") + std::string(h.tokens[i]);
   s.fps = fps;
   const auto declared = size_t(frames);
-  s.frames.reserve(std::min<size_t>(declared, (lines.size() + 1) / 2));
+  s.frames.reserve(std::min<size_t>(declared, (cursor.linesLeftAtMost() + 1) / 2));
 
-  size_t i = 1;
-  while (i < lines.size()) {
-    const Line& maskLine = lines[i++];
+  Line maskLine, valueLine;
+  while (cursor.next(maskLine, kMaxFrameFields)) {
     if (s.frames.size() >= declared)
       fail(maskLine.number, "more frames than the " + std::to_string(declared) + " the header declares");
     FapFrame f;
@@ -91,8 +115,7 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
       f.mask[k] = t == "1";
       if (f.mask[k]) expected += k == 0 ? 4 : k == 1 ? 6 : 1;
     }
-    if (i >= lines.size()) fail(maskLine.number, "file ends after a mask line (truncated: no values)");
-    const Line& valueLine = lines[i++];
+    if (!cursor.next(valueLine, kMaxFrameFields)) fail(maskLine.number, "file ends after a mask line (truncated: no values)");
     std::vector<double> v;
     v.reserve(valueLine.tokens.size());
     for (std::string_view t : valueLine.tokens) {

@@ -3,6 +3,7 @@
 #include "project/project.h"
 #include "project/text_reader.h"
 
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 
@@ -20,6 +21,14 @@ FdpFile parseFdpFile(std::string_view text, const std::string& fileName) {
   while (std::getline(in, line)) {
     ++lineNo;
     if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    // An FDP line has at most 6 fields: a longer one is refused before it is tokenized.
+    size_t fields = 0;
+    for (size_t i = 0; i < line.size() && fields <= 8;) {
+      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+      if (i < line.size()) ++fields;
+      while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    }
+    if (fields > 8) fail("more than 8 fields on one line (an FDP line is 'id x y z [u v]')");
     TextReader r(line, fileName, '#', "");
     if (r.atEnd()) continue;
     if (!header) {

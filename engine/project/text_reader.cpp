@@ -12,11 +12,14 @@
 
 namespace facestyler {
 
-TextReader::TextReader(std::string_view src, std::string fileName, char commentChar, std::string_view symbols)
+TextReader::TextReader(std::string_view src, std::string fileName, char commentChar, std::string_view symbols,
+                       size_t maxTokens)
     : file_(std::move(fileName)) {
   int line = 1;
   size_t i = 0;
   while (i < src.size()) {
+    if (tokens_.size() == maxTokens)
+      failAt(line, "more than " + std::to_string(maxTokens) + (maxTokens == kMaxTokens ? " tokens (a project or hair file has a few thousand)" : " fields on one line"));
     const char c = src[i];
     if (c == '\n') {
       ++line;

@@ -2,6 +2,8 @@
 // tracks line numbers so every error names file and line.
 #pragma once
 
+#include <cstddef>
+
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,9 +19,14 @@ struct Token {
 
 class TextReader {
 public:
+  // Memory follows meaning, not bytes: 64 MiB of braces would otherwise be
+  // 64 million tokens (~3.5 GB). The formats read this way are far smaller.
+  static constexpr size_t kMaxTokens = 1'000'000;
+
   // `commentChar` starts a comment running to the end of the line.
+  // `maxTokens`: more is an Error(Format) at the line where it is passed.
   TextReader(std::string_view source, std::string fileName, char commentChar = '#',
-             std::string_view symbols = "{}[]=,");
+             std::string_view symbols = "{}[]=,", size_t maxTokens = kMaxTokens);
 
   const Token& peek() const { return tokens_[pos_]; }
   Token next();
