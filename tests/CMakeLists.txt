@@ -11,6 +11,7 @@ add_executable(facestyler_unit_tests
   test_jpeg_codec.cpp
   test_head_cache.cpp
   test_input_memory.cpp
+  test_parse_messages.cpp
   test_resample.cpp
   test_atomic_file.cpp
   test_output_set.cpp

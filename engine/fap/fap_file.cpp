@@ -54,6 +54,7 @@ class LineCursor {
     return false;
   }
 
+  int lastLine() const { return std::max(number_, 1); }
   // Lines left at most (for reserving frames): the newlines after the cursor.
   size_t linesLeftAtMost() const { return pos_ >= text_.size() ? 0 : size_t(std::count(text_.begin() + std::ptrdiff_t(pos_), text_.end(), '\n')) + 1; }
 
@@ -82,7 +83,8 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
   if (text.size() > limits.maxBytes) throwFileError(ErrorKind::Limit, fileName, "FAP file is too large");
   LineCursor cursor(text, fileName);
   Line h;
-  if (!cursor.next(h, kMaxHeaderFields)) throw Error(ErrorKind::Format, fileName + ": empty FAP file (no header)");
+  if (!cursor.next(h, kMaxHeaderFields))
+    throw Error(ErrorKind::Format, fileName + ":" + std::to_string(cursor.lastLine()) + ": the file ends before its header (empty FAP file)");
 
   FapStream s;
   if (h.tokens.size() < 4) fail(h.number, "header must be 'version name fps frames'");
@@ -155,7 +157,8 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
     s.frames.push_back(f);
   }
   if (s.frames.size() != declared)
-    throw Error(ErrorKind::Format, fileName + ": the header declares " + std::to_string(declared) + " frames, the file has " +
+    throw Error(ErrorKind::Format, fileName + ":" + std::to_string(cursor.lastLine()) + ": the file ends here; the header (line " +
+                                       std::to_string(h.number) + ") declares " + std::to_string(declared) + " frames, the file has " +
                                        std::to_string(s.frames.size()) + " (truncated?)");
   return s;
 }

@@ -61,7 +61,9 @@ FdpFile parseFdpFile(std::string_view text, const std::string& fileName) {
       else file.hairUv[*hairPointIndex(*id)] = uv;
     }
   }
-  if (!header) throw Error(ErrorKind::Format, fileName + ": empty FDP file (no 'FDP 1.0' header)");
+  if (!header)
+    throw Error(ErrorKind::Format, fileName + ":" + std::to_string(std::max(lineNo, 1)) +
+                                       ": the file ends before its 'FDP 1.0' header (empty FDP file)");
   return file;
 }
 

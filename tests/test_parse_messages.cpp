@@ -1,0 +1,151 @@
+// Every rejection of a malformed text file names the file, the line and what
+// was wrong: each parser (FAP, FDP, FSP, VRML hair) gets a valid file mutated
+// token by token (replaced with garbage, dropped, doubled, the file cut after
+// it), and every mutation it refuses must say "<file>:<line>: <what>" with a
+// line of the file.
+#include "core/error.h"
+#include "fap/fap_file.h"
+#include "hair/vrml.h"
+#include "mesh/triangle_mesh.h"
+#include "project/project.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <regex>
+#include <string>
+
+using namespace facestyler;
+
+namespace {
+
+struct TokenAt {
+  size_t begin, end;
+  int line;
+};
+
+std::vector<TokenAt> tokensOf(const std::string& text) {
+  std::vector<TokenAt> out;
+  int line = 1;
+  for (size_t i = 0; i < text.size();) {
+    if (text[i] == '\n') {
+      ++line;
+      ++i;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(text[i]))) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+    out.push_back({i, j, line});
+    i = j;
+  }
+  return out;
+}
+
+struct Tally {
+  int rejected = 0, accepted = 0;
+};
+
+// Mutates `valid` at up to `samples` tokens spread over the file, four ways each.
+Tally checkMessages(const std::string& valid, const std::string& name, const std::function<void(const std::string&)>& parse,
+                    size_t samples = 40) {
+  const std::vector<TokenAt> tokens = tokensOf(valid);
+  const std::regex located(std::regex_replace(name, std::regex(R"([.])"), R"(\.)") + R"(:([0-9]+): \S)");
+  Tally tally;
+  const size_t step = std::max<size_t>(1, tokens.size() / samples);
+  for (size_t k = 0; k < tokens.size(); k += step) {
+    const TokenAt& t = tokens[k];
+    const std::string token = valid.substr(t.begin, t.end - t.begin);
+    const std::pair<const char*, std::string> mutations[] = {
+        {"replaced", valid.substr(0, t.begin) + "@x!" + valid.substr(t.end)},
+        {"dropped", valid.substr(0, t.begin) + valid.substr(t.end)},
+        {"doubled", valid.substr(0, t.end) + " " + token + valid.substr(t.end)},
+        {"cut after", valid.substr(0, t.end)},
+    };
+    for (const auto& [how, text] : mutations) {
+      try {
+        parse(text);
+        ++tally.accepted;
+      } catch (const Error& e) {
+        ++tally.rejected;
+        const std::string m = e.what();
+        std::smatch match;
+        if (!std::regex_search(m, match, located)) {
+          ADD_FAILURE() << name << ": token " << k << " ('" << token << "', line " << t.line << ") " << how
+                        << ": the message does not say '" << name << ":LINE: what': " << m;
+          continue;
+        }
+        // A line of the file (the construct the mutation broke may start earlier; it cannot be later than the file).
+        const int line = std::stoi(match[1]);
+        const int lines = 1 + int(std::count(text.begin(), text.end(), '\n'));
+        EXPECT_TRUE(line >= 1 && line <= lines) << how << " token " << k << ": line " << line << " of " << lines << ": " << m;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << name << ": not a facestyler::Error: " << e.what();
+      }
+    }
+  }
+  std::printf("%s: %d malformed variants refused with file:line, %d still valid\n", name.c_str(), tally.rejected, tally.accepted);
+  return tally;
+}
+
+std::string xfaceJoy() {
+  FapStream s;
+  s.fps = 25;
+  for (int f = 0; f < 6; ++f) {
+    FapFrame frame;
+    frame.number = f;
+    for (int k : {2, 3, 4, 18, 30, 47}) {
+      frame.mask[size_t(k)] = true;
+      frame.value[size_t(k)] = 100 * f - 40 * k;
+    }
+    s.frames.push_back(frame);
+  }
+  return formatFap(s);
+}
+
+}  // namespace
+
+TEST(ParseMessages, FapFilesNameTheLineOfEveryRejection) {
+  const std::string valid = xfaceJoy();
+  ASSERT_NO_THROW(parseFap(valid, "talk.fap"));
+  EXPECT_GE(checkMessages(valid, "talk.fap", [](const std::string& t) { parseFap(t, "talk.fap"); }, 80).rejected, 50);
+}
+
+TEST(ParseMessages, FdpFilesNameTheLineOfEveryRejection) {
+  FdpFile f;
+  for (size_t i = 0; i < 20; ++i) {
+    f.points.face[i] = glm::vec3(0.01f * float(i), 1.5f, -0.02f * float(i));
+    if (i % 2) f.faceUv[i] = glm::vec2(float(i) / 84.0f, 0.25f);
+  }
+  const std::string valid = formatFdpFile(f);
+  ASSERT_NO_THROW(parseFdpFile(valid, "me.fdp"));
+  EXPECT_GE(checkMessages(valid, "me.fdp", [](const std::string& t) { parseFdpFile(t, "me.fdp"); }).rejected, 50);
+}
+
+TEST(ParseMessages, ProjectFilesNameTheLineOfEveryRejection) {
+  Project p;
+  for (const char* name : {"front", "left"}) {
+    View v;
+    v.name = name;
+    v.fdp = "me.fdp";
+    v.image = std::string(name) + ".jpg";
+    v.imageTranslate = {0.01f, 1.55f};
+    v.imageScale = {0.31f, 0.31f};
+    v.mask = std::string(name) + "_mask.png";
+    v.focalLength = 1.8f;
+    p.views.push_back(v);
+  }
+  const std::string valid = formatFsp(p);
+  ASSERT_NO_THROW(parseFsp(valid, "me.fsp"));
+  EXPECT_GE(checkMessages(valid, "me.fsp", [](const std::string& t) { parseFsp(t, "me.fsp"); }).rejected, 50);
+}
+
+TEST(ParseMessages, HairFilesNameTheLineOfEveryRejection) {
+  const std::string valid = formatHairVrml({makeQuad(1.0f, 1.0f), "hair.png"});
+  ASSERT_NO_THROW(parseHairVrml(valid, "hair.wrl"));
+  EXPECT_GE(checkMessages(valid, "hair.wrl", [](const std::string& t) { parseHairVrml(t, "hair.wrl"); }, 60).rejected, 50);
+}
