@@ -1,5 +1,12 @@
 # The Face Styler engine: no window-system code (GLFW and the swapchain live in viewer/).
-add_library(facestyler_engine STATIC
+#
+# Layers, each a library that links only those below it:
+#   facestyler_core     errors, atomic output, input-file checks, caches
+#   facestyler_image    image files (PNG, JPEG, the OpenImageIO module), resampling
+#   facestyler_formats  the text formats: FDP catalogue, FSP, FDP, FAP, hair VRML,
+#                       semantic JSON (what the fuzz targets in tests/fuzz/ link)
+#   facestyler_engine   GPU, head, calibration, bake, animation, render, pipeline
+add_library(facestyler_core STATIC
   core/error.cpp
   core/atomic_file.cpp
   core/durable_file.cpp
@@ -7,8 +14,12 @@ add_library(facestyler_engine STATIC
   core/file_lock.cpp
   core/output_set.cpp
   core/cache_dir.cpp
-  core/input_file.cpp
-  gpu/pipeline_cache.cpp
+  core/input_file.cpp)
+target_include_directories(facestyler_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_link_libraries(facestyler_core PRIVATE facestyler_warnings)
+
+add_library(facestyler_image STATIC
   image/image_io.cpp
   image/png_codec.cpp
   image/jpeg_codec.cpp
@@ -17,8 +28,29 @@ add_library(facestyler_engine STATIC
   image/oiio_module.cpp
   image/resample.cpp
   image/compare.cpp
-  image/tiny_text.cpp
+  image/tiny_text.cpp)
+target_link_libraries(facestyler_image
+  PUBLIC facestyler_core glm::glm
+  PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS} facestyler_warnings)
+
+find_package(nlohmann_json REQUIRED)
+add_library(facestyler_formats STATIC
+  fdp/feature_points.cpp
+  fdp/feature_point_set.cpp
   mesh/triangle_mesh.cpp
+  project/text_reader.cpp
+  project/fsp.cpp
+  project/fdp_file.cpp
+  fap/fap_table.cpp
+  fap/fap_file.cpp
+  hair/vrml.cpp
+  head/semantics_file.cpp)
+target_link_libraries(facestyler_formats
+  PUBLIC facestyler_core glm::glm
+  PRIVATE nlohmann_json::nlohmann_json facestyler_warnings)
+
+add_library(facestyler_engine STATIC
+  gpu/pipeline_cache.cpp
   gpu/check.cpp
   gpu/validation_log.cpp
   gpu/instance.cpp
@@ -47,10 +79,9 @@ add_library(facestyler_engine STATIC
 target_include_directories(facestyler_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/shaders/include)
-target_compile_definitions(facestyler_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(facestyler_engine
-  PUBLIC Vulkan::Vulkan glm::glm facestyler_shaders
-  PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS} facestyler_warnings)
+  PUBLIC facestyler_formats facestyler_image Vulkan::Vulkan glm::glm facestyler_shaders
+  PRIVATE facestyler_warnings)
 
 # OpenImageIO, in a module the engine opens on first use (image/oiio_module.h):
 # linked into every program, its ~260 libraries cost each start ~0.45 s.
@@ -60,10 +91,9 @@ target_link_libraries(facestyler_oiio PRIVATE PkgConfig::OpenImageIO glm::glm fa
 set_target_properties(facestyler_oiio PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-add_dependencies(facestyler_engine facestyler_oiio)
-target_compile_definitions(facestyler_engine PRIVATE FACESTYLER_IMAGE_MODULE_PATH="$<TARGET_FILE:facestyler_oiio>")
+add_dependencies(facestyler_image facestyler_oiio)
+target_compile_definitions(facestyler_image PRIVATE FACESTYLER_IMAGE_MODULE_PATH="$<TARGET_FILE:facestyler_oiio>")
 target_sources(facestyler_engine PRIVATE
-  fdp/feature_points.cpp
   mesh/mesh_import.cpp
   mesh/mesh_ops.cpp
   head/makehuman.cpp
@@ -75,15 +105,10 @@ target_sources(facestyler_engine PRIVATE
 find_package(assimp REQUIRED)
 target_link_libraries(facestyler_engine PRIVATE assimp::assimp)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(nlohmann_json REQUIRED)
 target_sources(facestyler_engine PRIVATE
   calibration/rbf.cpp
   calibration/calibrate.cpp)
 target_link_libraries(facestyler_engine PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_sources(facestyler_engine PRIVATE
-  project/text_reader.cpp
-  project/fsp.cpp
-  project/fdp_file.cpp)
 target_sources(facestyler_engine PRIVATE
   bake/cylinder.cpp
   bake/view_projection.cpp
@@ -94,7 +119,6 @@ target_sources(facestyler_engine PRIVATE
   bake/baker.cpp)
 target_sources(facestyler_engine PRIVATE
   hair/hair_mesh.cpp
-  hair/vrml.cpp
   hair/hair_fit.cpp)
 target_sources(facestyler_engine PRIVATE iris/iris.cpp)
 find_package(dlib REQUIRED)
@@ -107,8 +131,6 @@ target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIR
 target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp)
 target_sources(facestyler_engine PRIVATE
-  fap/fap_table.cpp
-  fap/fap_file.cpp
   fap/fapu.cpp
   fap/high_level.cpp
   fap/synthetic_stream.cpp)

@@ -12,6 +12,9 @@ add_executable(facestyler_unit_tests
   test_head_cache.cpp
   test_input_memory.cpp
   test_parse_messages.cpp
+  test_fuzz_regressions.cpp
+  fuzz/properties.cpp
+  image_writers.cpp
   test_resample.cpp
   test_atomic_file.cpp
   test_output_set.cpp
@@ -36,7 +39,8 @@ if(NOT EXISTS ${FACESTYLER_SHARED_DIR}/data/fap/xface/joy.fap)
   set(FACESTYLER_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data/shared)
 endif()
 message(STATUS "xface FAP files: ${FACESTYLER_SHARED_DIR}/data/fap/xface")
-target_compile_definitions(facestyler_unit_tests PRIVATE FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}")
+target_compile_definitions(facestyler_unit_tests PRIVATE FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}"
+  FACESTYLER_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
 
 # GPU tests: lavapipe (or any device) with VK_LAYER_KHRONOS_validation on;

@@ -1,5 +1,6 @@
 // The C embedding API, used as a host would: its own command buffer, loads that
 // fail without breaking display, textures set from memory.
+#include "calibration/calibrate.h"
 #include "embed/fae_api.h"
 #include "fap/high_level.h"
 #include "gpu_test.h"

@@ -52,7 +52,51 @@ TEST_P(LosslessFormat, RoundTripsExactly) {
   EXPECT_EQ(back.pixels, img.pixels);
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, LosslessFormat, ::testing::Values("png", "ppm", "tif", "tga", "bmp"));
+INSTANTIATE_TEST_SUITE_P(Formats, LosslessFormat, ::testing::Values("png", "ppm", "tif", "tga", "bmp", "sgi"));
+
+// Formats a phone or a web page hands over (WebP, HEIF/HEIC, AVIF, GIF), lossy or
+// palette-reduced: each loads through OpenImageIO's module at its size, close to
+// what was written (GIF: 256 colours).
+class LossyFormat : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LossyFormat, LoadsCloseToWhatWasWritten) {
+  const Image8 img = gradient(37, 23);
+  const fs::path p = tempDir() / (std::string("lossy.") + GetParam());
+  saveImage(p, img);
+  const Image8 back = loadImage8(p);
+  ASSERT_EQ(back.width, img.width);
+  ASSERT_EQ(back.height, img.height);
+  double sum = 0.0;
+  int worst = 0;
+  for (size_t i = 0; i < img.pixels.size(); ++i) {
+    const int d = std::abs(int(back.pixels[i]) - int(img.pixels[i]));
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  EXPECT_LE(sum / double(img.pixels.size()), 6.0) << GetParam();
+  EXPECT_LE(worst, 48) << GetParam();
+  EXPECT_EQ(probeImage(p).width, 37);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, LossyFormat, ::testing::Values("webp", "heic", "avif", "gif"));
+
+// A file that is not what its name says, or of no format read here, is an
+// error naming it and saying what is wrong, for every format's reader.
+TEST(ImageIo, NotAnImageIsAClearErrorForEveryFormat) {
+  for (const char* ext : {"png", "jpg", "tif", "bmp", "tga", "ppm", "webp", "heic", "gif", "exr", "psd"}) {
+    const fs::path p = tempDir() / (std::string("notes.") + ext);
+    writeBytes(p, "just some text, not an image\n");
+    std::string msg;
+    EXPECT_EQ(errorKindOf([&] { loadImage8(p); }, &msg), ErrorKind::Format) << ext;
+    EXPECT_NE(msg.find(p.string() + ": "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("image"), std::string::npos) << msg;
+  }
+  const fs::path unknown = tempDir() / "notes.xyz";
+  writeBytes(unknown, "just some text, not an image\n");
+  std::string msg;
+  EXPECT_EQ(errorKindOf([&] { loadImage8(unknown); }, &msg), ErrorKind::Format);
+  EXPECT_NE(msg.find(unknown.string() + ": unsupported image format"), std::string::npos) << msg;
+}
 
 TEST(ImageIo, JpegRoundTripIsClose) {
   const Image8 img = gradient(64, 48);
@@ -121,12 +165,17 @@ TEST(ImageIo, TooWideIsRefusedBeforeDecoding) {
   EXPECT_EQ(errorKindOf([&] { loadImage8(p); }), ErrorKind::Limit);
 }
 
-TEST(ImageIo, MoreThanOneGibDecodedIsRefused) {
+TEST(ImageIo, MoreThanTheBudgetDecodedIsRefused) {
   const fs::path p = tempDir() / "huge.ppm";
   writeBytes(p, "P6\n16000 16000\n65535\n");  // 16000*16000*3*2 bytes = 1.43 GiB
   std::string msg;
   EXPECT_EQ(errorKindOf([&] { loadImage8(p); }, &msg), ErrorKind::Limit);
-  EXPECT_NE(msg.find("MiB"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("1464 MiB, more than 512 MiB"), std::string::npos) << msg;
+  // 12000 x 12000 8-bit grey is 137 MiB in the file's type, 549 MiB as RGBA: refused too.
+  const fs::path grey = tempDir() / "big_grey.pgm";
+  writeBytes(grey, "P5\n12000 12000\n255\n");
+  EXPECT_EQ(errorKindOf([&] { loadImage8(grey); }, &msg), ErrorKind::Limit);
+  EXPECT_NE(msg.find("549 MiB, more than 512 MiB"), std::string::npos) << msg;
 }
 
 TEST(ImageIo, ProbeReportsHeader) {

@@ -3,10 +3,15 @@
 // nothing but brackets, an FDP line of a million fields) are refused at the
 // line that breaks the format, and the parse never grows the process by more
 // than 5x the input + 300 MB (each parse runs in a forked child, which reports
-// the growth of its peak resident size).
+// the growth of its peak resident size). Images: the largest accepted (512 MiB
+// as held, a turned phone photo among them) load within 1.5 GiB; a larger one
+// is refused from its header, before any pixel costs memory; a huge JPEG of
+// which less is enough decodes small.
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "hair/vrml.h"
+#include "image/image_io.h"
+#include "image_writers.h"
 #include "project/project.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -105,4 +111,73 @@ TEST(InputMemory, AHairFileOfBrackets) {
 TEST(InputMemory, AnFdpLineOfAMillionFields) {
   const std::string text = "FDP 1.0\n9.3 " + repeated("0.5 ", kInputBytes);
   expectBounded(parseInChild([&] { parseFdpFile(text, "wide.fdp"); }), "wide.fdp:2: more than 8 fields on one line");
+}
+
+namespace {
+
+constexpr long kImagePeakMiB = 1536;  // the bound for any accepted image
+
+std::filesystem::path imageDir() {
+  const auto dir = std::filesystem::temp_directory_path() / ("facestyler_imagemem_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Loads `path` in a child; the result's sides, or the error, in the message.
+ChildResult loadInChild(const std::filesystem::path& path, const ImageLimits& limits = {}) {
+  return parseInChild([&] {
+    const Image8 image = loadImage8(path, limits);
+    throw std::runtime_error("loaded " + std::to_string(image.width) + "x" + std::to_string(image.height));
+  });
+}
+
+}  // namespace
+
+// 11585 x 11585 (134 megapixels: 512 MiB as RGBA, the budget) taken sideways
+// (Exif orientation 6): decoded, turned upright, within 1.5 GiB.
+TEST(InputMemory, TheLargestAcceptedPhotoTurnedUpright) {
+  const auto p = imageDir() / "sideways.jpg";
+  ASSERT_TRUE(test_images::writeGreyJpeg(p, 11585, 11585, test_images::exifBlock(6, 28)));
+  const ChildResult r = loadInChild(p);
+  std::filesystem::remove(p);
+  ASSERT_GE(r.growthMiB, 0);
+  EXPECT_EQ(r.message, "loaded 11585x11585");
+  EXPECT_GE(r.growthMiB, 512) << "the image was not held (a vacuous bound)";
+  EXPECT_LE(r.growthMiB, kImagePeakMiB);
+  std::printf("11585x11585 sideways JPEG -> +%ld MiB\n", r.growthMiB);
+}
+
+// A PNG at the budget (16384 x 8192) loads within 1.5 GiB; one of 16384 x 16384
+// (1 GiB as RGBA) is refused from its header, costing next to nothing.
+TEST(InputMemory, APngAtTheBudgetLoadsAndOneBeyondIsRefusedFromItsHeader) {
+  const auto at = imageDir() / "at_budget.png";
+  ASSERT_TRUE(test_images::writeGreyPng(at, 16384, 8192));
+  const ChildResult ok = loadInChild(at);
+  std::filesystem::remove(at);
+  EXPECT_EQ(ok.message, "loaded 16384x8192");
+  EXPECT_LE(ok.growthMiB, kImagePeakMiB);
+
+  const auto beyond = imageDir() / "beyond.png";
+  ASSERT_TRUE(test_images::writeGreyPng(beyond, 16384, 16384));
+  const ChildResult refused = loadInChild(beyond);
+  std::filesystem::remove(beyond);
+  EXPECT_NE(refused.message.find("beyond.png"), std::string::npos) << refused.message;
+  EXPECT_NE(refused.message.find("1024 MiB, more than 512 MiB"), std::string::npos) << refused.message;
+  EXPECT_LE(refused.growthMiB, 32);
+  std::printf("16384x8192 PNG -> +%ld MiB; 16384x16384 refused -> +%ld MiB\n", ok.growthMiB, refused.growthMiB);
+}
+
+// 16384 x 16384 is over the budget whole, but a photo of which 2048 pixels are
+// enough decodes at 1/8 in the DCT and is accepted.
+TEST(InputMemory, AHugeJpegOfWhichLessIsEnoughDecodesSmall) {
+  const auto p = imageDir() / "huge.jpg";
+  ASSERT_TRUE(test_images::writeGreyJpeg(p, 16384, 16384));
+  ImageLimits enough;
+  enough.enoughSide = 2048;
+  const ChildResult small = loadInChild(p, enough);
+  const ChildResult whole = loadInChild(p);
+  std::filesystem::remove(p);
+  EXPECT_EQ(small.message, "loaded 2048x2048");
+  EXPECT_LE(small.growthMiB, 64);
+  EXPECT_NE(whole.message.find("more than 512 MiB"), std::string::npos) << whole.message;
 }

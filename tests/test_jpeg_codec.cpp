@@ -4,6 +4,7 @@
 // left to OpenImageIO; photos come back upright; a truncated file is an error.
 #include "core/error.h"
 #include "expect_error.h"
+#include "image_writers.h"
 #include "image/image_io.h"
 #include "image/jpeg_codec.h"
 #include "image/oiio_module.h"
@@ -23,6 +24,7 @@
 #include <fstream>
 
 using namespace facestyler;
+using facestyler::test_images::exifBlock;
 namespace fs = std::filesystem;
 
 namespace {
@@ -39,28 +41,6 @@ std::uint8_t sample(int x, int y, int c, int w, int h) {
   static const int colours[4][3] = {{220, 30, 30}, {30, 200, 40}, {40, 50, 210}, {235, 235, 235}};
   const int q = (y >= h / 2 ? 2 : 0) + (x >= w / 2 ? 1 : 0);
   return std::uint8_t(std::clamp(colours[q][c] + ((x * 3 + y * 5) % 9) - 4, 0, 255));
-}
-
-// The Exif block (APP1 payload) with an orientation and a 35 mm focal length.
-std::vector<unsigned char> exifBlock(int orientation, int focal35) {
-  ExifData* exif = exif_data_new();
-  exif_data_set_byte_order(exif, EXIF_BYTE_ORDER_MOTOROLA);
-  auto put = [&](ExifIfd ifd, ExifTag tag, int value) {
-    ExifEntry* e = exif_entry_new();
-    exif_content_add_entry(exif->ifd[ifd], e);
-    exif_entry_initialize(e, tag);
-    exif_set_short(e->data, EXIF_BYTE_ORDER_MOTOROLA, ExifShort(value));
-    exif_entry_unref(e);
-  };
-  put(EXIF_IFD_0, EXIF_TAG_ORIENTATION, orientation);
-  put(EXIF_IFD_EXIF, EXIF_TAG_FOCAL_LENGTH_IN_35MM_FILM, focal35);
-  unsigned char* data = nullptr;
-  unsigned int size = 0;
-  exif_data_save_data(exif, &data, &size);
-  std::vector<unsigned char> out(data, data + size);
-  std::free(data);
-  exif_data_unref(exif);
-  return out;
 }
 
 struct JpegSpec {

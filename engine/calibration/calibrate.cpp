@@ -11,22 +11,6 @@
 
 namespace facestyler {
 
-std::optional<glm::vec3>& FeaturePointSet::operator[](FdpId id) {
-  if (auto i = faceFdpIndex(id)) return face[*i];
-  if (auto i = hairPointIndex(id)) return hair[*i];
-  throw Error(ErrorKind::InvalidInput, "unknown feature point " + toString(id));
-}
-
-const std::optional<glm::vec3>& FeaturePointSet::operator[](FdpId id) const {
-  return const_cast<FeaturePointSet&>(*this)[id];
-}
-
-glm::vec3 FeaturePointSet::at(FdpId id) const {
-  const auto& p = (*this)[id];
-  if (!p) throw Error(ErrorKind::InvalidInput, "feature point " + toString(id) + " is missing");
-  return *p;
-}
-
 FeaturePointSet featurePointsOf(const GenericHead& head) {
   FeaturePointSet set;
   for (size_t i = 0; i < kFaceFdpCount; ++i) set.face[i] = head.fdp[i];

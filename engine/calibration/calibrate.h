@@ -3,24 +3,13 @@
 // the placed points make sense.
 #pragma once
 
-#include "fdp/feature_points.h"
+#include "fdp/feature_point_set.h"
 #include "head/generic_head.h"
 
 #include <array>
 #include <optional>
 
 namespace facestyler {
-
-// One FDP set: the 84 face points (model space) and the 101 hair points.
-// A missing point is nullopt.
-struct FeaturePointSet {
-  std::array<std::optional<glm::vec3>, kFaceFdpCount> face{};
-  std::array<std::optional<glm::vec3>, kHairPointCount> hair{};
-
-  std::optional<glm::vec3>& operator[](FdpId id);
-  const std::optional<glm::vec3>& operator[](FdpId id) const;
-  glm::vec3 at(FdpId id) const;  // throws for a missing point
-};
 
 struct CalibratedHead {
   GenericHead head;  // skin, eyes and fdp moved; regions and topology as the generic head

@@ -2,7 +2,7 @@
 // each divided by 1024, in model units; the angular unit is 1e-5 rad.
 #pragma once
 
-#include "calibration/calibrate.h"
+#include "head/generic_head.h"
 #include "fap/fap_table.h"
 
 namespace facestyler {

@@ -9,7 +9,7 @@
 
 #include "bake/view_projection.h"
 #include "fdp/feature_points.h"
-#include "calibration/calibrate.h"
+#include "fdp/feature_point_set.h"
 #include "head/generic_head.h"
 #include "image/image.h"
 

@@ -1,11 +1,7 @@
 // Generic heads other than MakeHuman: any mesh assimp reads, plus a semantic
 // JSON file saying where each FDP lies (and, optionally, the regions).
 //
-// {
-//   "format": "facestyler-head-semantics", "version": 1,
-//   "fdp": { "2.1": [x, y, z], "9.3": [x, y, z], ... all 84 },
-//   "eye_centers": { "left": [x, y, z], "right": [x, y, z] }        (optional: from the eye meshes)
-// }
+// The file's format: head/semantics_file.h.
 // Regions are derived from the FDPs (head_regions.cpp), as for MakeHuman.
 // The skin is the largest mesh whose name does not contain "eye"; eyes are
 // meshes named *eye*, split into the person's left (+x) and right.
@@ -16,49 +12,22 @@
 #include "head/head_regions.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_ops.h"
-#include "project/text_reader.h"
-
-#include <nlohmann/json.hpp>
+#include "head/semantics_file.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace facestyler {
-namespace {
-
-glm::vec3 vec3Of(const nlohmann::json& j, const std::string& file, const std::string& what) {
-  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
-    throwFileError(ErrorKind::Format, file, what + " must be [x, y, z]");
-  const glm::vec3 v(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
-  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) throwFileError(ErrorKind::Format, file, what + " is not finite");
-  return v;
-}
-
-nlohmann::json jsonOf(const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
-
-}  // namespace
 
 void writeSemantics(const std::filesystem::path& path, const GenericHead& head) {
-  nlohmann::json j;
-  j["format"] = "facestyler-head-semantics";
-  j["version"] = 1;
-  for (size_t i = 0; i < kFaceFdpCount; ++i) j["fdp"][toString(faceFdps()[i].id)] = jsonOf(head.fdp[i]);
-  j["eye_centers"] = {{"left", jsonOf(head.leftEyeCenter)}, {"right", jsonOf(head.rightEyeCenter)}};
-  writeFileAtomically(path, j.dump(1) + "\n");
+  HeadSemantics s;
+  s.fdp = head.fdp;
+  s.eyeCenters = HeadSemantics::EyeCenters{head.leftEyeCenter, head.rightEyeCenter};
+  writeFileAtomically(path, formatSemantics(s));
 }
 
 GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::filesystem::path& semanticsPath) {
-  const std::string sem = semanticsPath.string();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(readTextFile(sem, 16u << 20));
-  } catch (const nlohmann::json::exception& e) {
-    throwFileError(ErrorKind::Format, sem, std::string("not valid JSON: ") + e.what());
-  }
-  if (j.value("format", "") != "facestyler-head-semantics" || j.value("version", 0) != 1)
-    throwFileError(ErrorKind::Format, sem, "expected \"format\": \"facestyler-head-semantics\", \"version\": 1");
-  if (!j.contains("fdp") || !j["fdp"].is_object()) throwFileError(ErrorKind::Format, sem, "no \"fdp\" object");
-
+  const HeadSemantics semantics = readSemantics(semanticsPath);
   std::vector<ImportedMesh> meshes = importMeshes(meshPath);
   GenericHead head;
   TriangleMesh eyes;
@@ -76,11 +45,7 @@ GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::fi
     }
   }
   if (!skin) throwFileError(ErrorKind::Format, meshPath.string(), "no skin mesh (a mesh not named *eye*)");
-  for (size_t i = 0; i < kFaceFdpCount; ++i) {
-    const std::string id = toString(faceFdps()[i].id);
-    if (!j["fdp"].contains(id)) throwFileError(ErrorKind::Format, sem, "feature point " + id + " is missing");
-    head.fdp[i] = vec3Of(j["fdp"][id], sem, "feature point " + id);
-  }
+  head.fdp = semantics.fdp;
   // Keep the lip line's two sides apart (an open mouth whose lips touch at rest).
   std::vector<glm::vec3> lipLine;
   {
@@ -106,9 +71,9 @@ GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::fi
     throwFileError(ErrorKind::Format, meshPath.string(), "needs eye meshes (named *eye*) on both sides");
   head.leftEyeCenter = boundsOf(head.leftEye).center();
   head.rightEyeCenter = boundsOf(head.rightEye).center();
-  if (j.contains("eye_centers")) {
-    head.leftEyeCenter = vec3Of(j["eye_centers"]["left"], sem, "eye_centers.left");
-    head.rightEyeCenter = vec3Of(j["eye_centers"]["right"], sem, "eye_centers.right");
+  if (semantics.eyeCenters) {
+    head.leftEyeCenter = semantics.eyeCenters->left;
+    head.rightEyeCenter = semantics.eyeCenters->right;
   }
   mapEyeball(head.leftEye, head.leftEyeCenter);
   mapEyeball(head.rightEye, head.rightEyeCenter);

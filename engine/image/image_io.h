@@ -20,8 +20,13 @@
 namespace facestyler {
 
 struct ImageLimits {
-  int maxSide = 16384;                       // pixels on either side (as stored)
-  std::uint64_t maxDecodedBytes = 1ull << 30;  // 1 GiB
+  int maxSide = 16384;  // pixels on either side (as stored)
+  // The most memory one decoded image may take: the larger of its pixels in
+  // the file's own type and as held here (RGBA, 4 bytes a pixel), for a JPEG
+  // that decodes smaller (enoughSide) at that size. 512 MiB: 134 million
+  // pixels, eight times a 16-megapixel phone photo; with a turned copy (Exif
+  // orientation) a load peaks near 1 GiB.
+  std::uint64_t maxDecodedBytes = 512ull << 20;
   // The caller needs no more than this many pixels on the longer side (0: all
   // of them): a JPEG at least twice as large decodes at 1/2, 1/4 or 1/8 of its
   // size (in the DCT, so neither the time nor the memory of the full image is
@@ -39,8 +44,9 @@ struct ImageInfo {
   int orientation = 1;           // EXIF Orientation (image/orientation.h); width and height are upright
 };
 
-// Refuses an image of these sides and decoded size before its pixels are
-// read: Error(Format) for no pixels, Error(Limit) naming the limit.
+// Refuses an image of these sides and decoded size (in the file's own pixel
+// type; the RGBA copy held here is counted too) before its pixels are read:
+// Error(Format) for no pixels, Error(Limit) naming the limit.
 void checkImageLimits(const std::string& name, std::uint64_t width, std::uint64_t height, std::uint64_t decodedBytes,
                       const ImageLimits& limits);
 

@@ -117,15 +117,25 @@ class Reader {
     h.info.decodedBytes = std::uint64_t(c_.image_width) * c_.image_height * std::uint64_t(c_.num_components);
     h.decodable = c_.jpeg_color_space == JCS_GRAYSCALE || c_.jpeg_color_space == JCS_YCbCr || c_.jpeg_color_space == JCS_RGB;
     readExif(c_, h.info);
-    checkImageLimits(name_, c_.image_width, c_.image_height, h.info.decodedBytes, limits);
+    // The budget holds for what is decoded: at 1/2 .. 1/8 when that is enough.
+    const unsigned d = denominator(limits.enoughSide);
+    const std::uint64_t w = (c_.image_width + d - 1) / d, ht = (c_.image_height + d - 1) / d;
+    if (c_.image_width > unsigned(limits.maxSide) || c_.image_height > unsigned(limits.maxSide))
+      checkImageLimits(name_, c_.image_width, c_.image_height, h.info.decodedBytes, limits);  // names the sides as stored
+    checkImageLimits(name_, w, ht, w * ht * std::uint64_t(c_.num_components), limits);
     return h;
   }
 
-  // The pixels at the smallest of 1, 1/2, 1/4, 1/8 scale that keeps `enoughSide` on the longer side.
-  Image8 pixels(int enoughSide) {
-    unsigned denominator = 1;
+  // The smallest of 1, 1/2, 1/4, 1/8 scale that keeps `enoughSide` on the longer side.
+  unsigned denominator(int enoughSide) const {
+    unsigned d = 1;
     const unsigned longer = std::max(c_.image_width, c_.image_height);
-    while (enoughSide > 0 && denominator < 8 && longer / (denominator * 2) >= unsigned(enoughSide)) denominator *= 2;
+    while (enoughSide > 0 && d < 8 && longer / (d * 2) >= unsigned(enoughSide)) d *= 2;
+    return d;
+  }
+
+  Image8 pixels(int enoughSide) {
+    const unsigned denominator = this->denominator(enoughSide);
     if (!outputSize(c_, e_, denominator)) throwFileError(ErrorKind::Format, name_, std::string("cannot decode pixels: ") + e_.message);
     Image8 image(int(c_.output_width), int(c_.output_height));
     if (!decodeRows(c_, e_, image.pixels.data(), size_t(image.width) * 4))

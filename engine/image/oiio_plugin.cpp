@@ -60,7 +60,15 @@ Opened openChecked(const Source& source, const ImageLimits& limits) {
   } else {
     o.in = OIIO::ImageInput::open(name, &config);
   }
-  if (!o.in) throwFileError(ErrorKind::Format, name, "cannot read image: " + lastError(nullptr));
+  if (!o.in) {
+    const std::string why = lastError(nullptr);
+    // No reader knows the name or the bytes: say what is read, not OIIO's question.
+    if (why.find("could not find a format reader") != std::string::npos)
+      throwFileError(ErrorKind::Format, name,
+                     "unsupported image format: neither its name nor its first bytes are of a format read here "
+                     "(PNG, JPEG, TIFF, BMP, TGA, PPM/PGM, WebP, HEIF/AVIF, GIF, OpenEXR, HDR, PSD, ...)");
+    throwFileError(ErrorKind::Format, name, "cannot read image: " + why);
+  }
   const OIIO::ImageSpec& spec = o.in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throwFileError(ErrorKind::Format, name, "image has no pixels");  // (negative sides cannot reach the check below)

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "bake/view_projection.h"
-#include "calibration/calibrate.h"
+#include "fdp/feature_point_set.h"
 #include "image/image.h"
 
 namespace facestyler {

@@ -4,7 +4,7 @@
 // ears, skull) come from the generic head, deformed to follow them.
 #pragma once
 
-#include "calibration/calibrate.h"
+#include "fdp/feature_point_set.h"
 #include "head/generic_head.h"
 #include "landmarks/face_landmarks.h"
 #include "project/project.h"

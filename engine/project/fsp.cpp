@@ -79,6 +79,9 @@ Project parseFsp(std::string_view text, const std::string& fileName) {
     if (view.imageScale.x == 0.0f || view.imageScale.y == 0.0f)
       r.failAt(line, "view \"" + view.name + "\": imageScale must not be zero");
     if (!seen.count("fdp")) r.failAt(line, "view \"" + view.name + "\" has no fdp file");
+    if (!view.image && (view.mask || view.focalLength))
+      r.failAt(line, "view \"" + view.name + "\": " + (view.mask ? "a mask" : "a focalLength") +
+                         " belongs to a photograph, and the view has no image");
     project.views.push_back(std::move(view));
   }
   if (project.views.empty()) r.fail("project has no views");

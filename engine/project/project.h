@@ -3,7 +3,7 @@
 // and how the image is aligned to the head.
 #pragma once
 
-#include "calibration/calibrate.h"
+#include "fdp/feature_point_set.h"
 
 #include <glm/glm.hpp>
 

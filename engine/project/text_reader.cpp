@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <charconv>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,7 +52,10 @@ TextReader::TextReader(std::string_view src, std::string fileName, char commentC
       double value = 0.0;
       const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
       const bool isNumber = ec == std::errc() && ptr == text.data() + text.size();
-      if (isNumber && !std::isfinite(value)) failAt(line, "number out of range: " + text);
+      // Every number these formats hold is a float: one beyond its range would
+      // not convert (undefined behaviour), so it is refused here, once.
+      if (isNumber && !(std::abs(value) <= double(std::numeric_limits<float>::max())))
+        failAt(line, "number out of range: " + text + " (beyond a float's range)");
       tokens_.push_back({isNumber ? Token::Number : Token::Word, text, value, line});
       i = j;
     }

@@ -1,5 +1,6 @@
 #include "bake/view_projection.h"
 #include "bench.h"
+#include "calibration/calibrate.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "image/image_io.h"

@@ -1,0 +1,135 @@
+#include "properties.h"
+
+#include "core/error.h"
+#include "fap/fap_file.h"
+#include "hair/vrml.h"
+#include "head/semantics_file.h"
+#include "image/jpeg_codec.h"
+#include "image/orientation.h"
+#include "image/png_codec.h"
+#include "project/project.h"
+
+#include <array>
+
+namespace facestyler::fuzz {
+namespace {
+
+std::string_view textOf(std::span<const std::uint8_t> input) {
+  return {reinterpret_cast<const char*>(input.data()), input.size()};
+}
+
+[[noreturn]] void broken(const std::string& what, const std::string& detail) {
+  throw PropertyBroken(what + "\n" + detail);
+}
+
+// Runs `read`; a facestyler::Error must name the file. Returns whether it read.
+template <typename Read>
+bool readsOrNamesTheFile(Read&& read) {
+  try {
+    read();
+    return true;
+  } catch (const Error& e) {
+    if (std::string_view(e.what()).find(kFileName) == std::string_view::npos) broken("an error without the file name", e.what());
+    return false;
+  }
+}
+
+// format(parse(text)) reads again, and writes the same text again.
+template <typename Parse, typename Format>
+void writtenTextIsAFixedPoint(Parse&& parse, Format&& format, std::string_view input) {
+  std::string first;
+  if (!readsOrNamesTheFile([&] { first = format(parse(input)); })) return;
+  std::string second;
+  try {
+    second = format(parse(first));
+  } catch (const Error& e) {
+    broken("what the writer wrote does not read back", std::string(e.what()) + "\n--- written:\n" + first);
+  }
+  if (first != second) broken("written, read and written again differs", "--- first:\n" + first + "\n--- second:\n" + second);
+}
+
+void fap(std::span<const std::uint8_t> input) {
+  FapLimits limits;
+  limits.maxFrames = 20'000;  // a declared million frames is refused, not allocated, while fuzzing
+  writtenTextIsAFixedPoint([&](std::string_view t) { return parseFap(t, kFileName, limits); }, formatFap, textOf(input));
+}
+
+void fsp(std::span<const std::uint8_t> input) {
+  readsOrNamesTheFile([&] {
+    const Project p = parseFsp(textOf(input), kFileName);
+    const std::string written = formatFsp(p);
+    Project again;
+    try {
+      again = parseFsp(written, kFileName);
+    } catch (const Error& e) {
+      broken("a written project does not read back", std::string(e.what()) + "\n--- written:\n" + written);
+    }
+    if (!(again == p)) broken("a project written and read back differs", written + "\n--- read back and written:\n" + formatFsp(again));
+  });
+}
+
+void fdp(std::span<const std::uint8_t> input) {
+  writtenTextIsAFixedPoint([](std::string_view t) { return parseFdpFile(t, kFileName); }, formatFdpFile, textOf(input));
+}
+
+void vrml(std::span<const std::uint8_t> input) {
+  writtenTextIsAFixedPoint([](std::string_view t) { return parseHairVrml(t, kFileName); }, formatHairVrml, textOf(input));
+}
+
+void semantics(std::span<const std::uint8_t> input) {
+  writtenTextIsAFixedPoint([](std::string_view t) { return parseSemantics(t, kFileName); }, formatSemantics, textOf(input));
+}
+
+void checkDecoded(const ImageInfo& info, const Image8& image) {
+  if (image.width != info.width || image.height != info.height)
+    broken("decoded sides differ from the header's", std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                                          " vs " + std::to_string(info.width) + "x" + std::to_string(info.height));
+  const Image8 upright = applyOrientation(image, info.orientation);
+  const bool swaps = swapsSides(info.orientation);
+  if (upright.width != (swaps ? image.height : image.width) || upright.height != (swaps ? image.width : image.height))
+    broken("the upright copy has the wrong sides", "orientation " + std::to_string(info.orientation));
+}
+
+// The header check, and the PNG and JPEG decoders under small limits (so a
+// header claiming a huge image is refused before any pixel is decoded).
+void image(std::span<const std::uint8_t> input) {
+  const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(input.data()), input.size());
+  ImageLimits limits;
+  limits.maxSide = 2048;
+  limits.maxDecodedBytes = 8u << 20;
+  if (hasPngSignature(bytes)) {
+    readsOrNamesTheFile([&] {
+      const PngHeader header = readPngHeader(kFileName, bytes, limits);
+      checkDecoded(header.info, decodePng8(kFileName, bytes, limits));
+    });
+    readsOrNamesTheFile([&] { decodePngF(kFileName, bytes, limits); });
+  } else if (hasJpegSignature(bytes)) {
+    readsOrNamesTheFile([&] {
+      const JpegHeader header = readJpegHeader(kFileName, bytes, limits);
+      if (header.decodable) checkDecoded(header.info, decodeJpeg8(kFileName, bytes, limits));
+    });
+  } else if (input.size() >= 24) {
+    // The limit check itself, on sides and a size taken from the input.
+    std::uint64_t v[3] = {};
+    for (size_t i = 0; i < 3; ++i)
+      for (size_t b = 0; b < 8; ++b) v[i] = (v[i] << 8) | input[i * 8 + b];
+    readsOrNamesTheFile([&] { checkImageLimits(kFileName, v[0] >> 40, v[1] >> 40, v[2], limits); });
+  }
+}
+
+constexpr std::array kProperties{
+    Property{"fap", fap},   Property{"fsp", fsp},             Property{"fdp", fdp},
+    Property{"vrml", vrml}, Property{"semantics", semantics}, Property{"image", image},
+};
+
+}  // namespace
+
+std::span<const Property> properties() { return kProperties; }
+
+const Property& property(std::string_view name) {
+  for (const Property& p : kProperties)
+    if (p.name == name) return p;
+  throw std::invalid_argument("no fuzz property named " + std::string(name));
+}
+
+}  // namespace facestyler::fuzz

@@ -1,0 +1,90 @@
+#include "image_writers.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <csetjmp>
+#include <jpeglib.h>
+#include <libexif/exif-data.h>
+#include <png.h>
+
+namespace facestyler::test_images {
+
+std::vector<unsigned char> exifBlock(int orientation, int focal35) {
+  ExifData* exif = exif_data_new();
+  exif_data_set_byte_order(exif, EXIF_BYTE_ORDER_MOTOROLA);
+  auto put = [&](ExifIfd ifd, ExifTag tag, int value) {
+    ExifEntry* e = exif_entry_new();
+    exif_content_add_entry(exif->ifd[ifd], e);
+    exif_entry_initialize(e, tag);
+    exif_set_short(e->data, EXIF_BYTE_ORDER_MOTOROLA, ExifShort(value));
+    exif_entry_unref(e);
+  };
+  put(EXIF_IFD_0, EXIF_TAG_ORIENTATION, orientation);
+  put(EXIF_IFD_EXIF, EXIF_TAG_FOCAL_LENGTH_IN_35MM_FILM, focal35);
+  unsigned char* data = nullptr;
+  unsigned int size = 0;
+  exif_data_save_data(exif, &data, &size);
+  std::vector<unsigned char> out(data, data + size);
+  std::free(data);
+  exif_data_unref(exif);
+  return out;
+}
+
+bool writeGreyJpeg(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& exif) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  jpeg_compress_struct c{};
+  jpeg_error_mgr err{};
+  c.err = jpeg_std_error(&err);
+  jpeg_create_compress(&c);
+  jpeg_stdio_dest(&c, f);
+  c.image_width = JDIMENSION(width);
+  c.image_height = JDIMENSION(height);
+  c.input_components = 1;
+  c.in_color_space = JCS_GRAYSCALE;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, 50, TRUE);
+  jpeg_start_compress(&c, TRUE);
+  if (!exif.empty()) jpeg_write_marker(&c, JPEG_APP0 + 1, exif.data(), unsigned(exif.size()));
+  std::vector<unsigned char> row(static_cast<size_t>(width));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) row[size_t(x)] = static_cast<unsigned char>(96 + (x / 64 + y / 64) % 64);
+    JSAMPROW r = row.data();
+    jpeg_write_scanlines(&c, &r, 1);
+  }
+  jpeg_finish_compress(&c);
+  jpeg_destroy_compress(&c);
+  return std::fclose(f) == 0;
+}
+
+namespace {
+
+bool writePngRows(png_structp png, png_infop info, int width, int height, std::FILE* f) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, f);
+  png_set_compression_level(png, 1);
+  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<png_byte> row(static_cast<size_t>(width));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) row[size_t(x)] = png_byte(96 + (x / 64 + y / 64) % 64);
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  return true;
+}
+
+}  // namespace
+
+bool writeGreyPng(const std::filesystem::path& path, int width, int height) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  const bool ok = writePngRows(png, info, width, height, f);
+  png_destroy_write_struct(&png, &info);
+  return std::fclose(f) == 0 && ok;
+}
+
+}  // namespace facestyler::test_images
