@@ -147,7 +147,7 @@ TEST(GenericHead, AnotherHeadLoadsFromAMeshAndASemanticFile) {
     loadGenericHead(dir / "head.obj", dir / "bad.json");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json: feature point 2.1 is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.json:1: feature point 2.1 is missing"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
 }

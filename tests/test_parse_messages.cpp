@@ -2,16 +2,23 @@
 // was wrong: each parser (FAP, FDP, FSP, VRML hair) gets a valid file mutated
 // token by token (replaced with garbage, dropped, doubled, the file cut after
 // it), and every mutation it refuses must say "<file>:<line>: <what>" with a
-// line of the file.
+// line of the file. So does a generic head's semantic JSON. Image files, which
+// have no lines, are cut short and overwritten at many places, and every
+// refusal must name the file.
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "hair/vrml.h"
+#include "head/semantics_file.h"
+#include "image/image_io.h"
 #include "mesh/triangle_mesh.h"
 #include "project/project.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <functional>
 #include <regex>
 #include <string>
@@ -148,4 +155,75 @@ TEST(ParseMessages, HairFilesNameTheLineOfEveryRejection) {
   const std::string valid = formatHairVrml({makeQuad(1.0f, 1.0f), "hair.png"});
   ASSERT_NO_THROW(parseHairVrml(valid, "hair.wrl"));
   EXPECT_GE(checkMessages(valid, "hair.wrl", [](const std::string& t) { parseHairVrml(t, "hair.wrl"); }, 60).rejected, 50);
+}
+
+TEST(ParseMessages, SemanticJsonNamesTheLineOfEveryRejection) {
+  HeadSemantics h;
+  for (size_t i = 0; i < kFaceFdpCount; ++i) h.fdp[i] = glm::vec3(0.001f * float(i), 1.5f, 0.1f);
+  h.eyeCenters = HeadSemantics::EyeCenters{{0.03f, 1.6f, 0.08f}, {-0.03f, 1.6f, 0.08f}};
+  const std::string valid = formatSemantics(h);
+  ASSERT_NO_THROW(parseSemantics(valid, "head.json"));
+  EXPECT_GE(checkMessages(valid, "head.json", [](const std::string& t) { parseSemantics(t, "head.json"); }, 80).rejected, 50);
+}
+
+namespace {
+
+// `valid` cut at 30 places and overwritten (8 bytes of 0xA5) at 30 places:
+// every refusal is a facestyler::Error that begins with the file's path.
+int checkImageMessages(const std::vector<std::byte>& valid, const std::string& ext) {
+  const auto dir = std::filesystem::temp_directory_path() / ("facestyler_msg_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = dir / ("mutant." + ext);
+  int rejected = 0, accepted = 0;
+  for (int k = 0; k < 60; ++k) {
+    std::vector<std::byte> bytes = valid;
+    const size_t at = valid.size() * size_t(k % 30) / 30;
+    if (k < 30)
+      bytes.resize(at);
+    else
+      for (size_t i = at; i < std::min(at + 8, bytes.size()); ++i) bytes[i] = std::byte{0xA5};
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    try {
+      loadImage8(path);
+      ++accepted;
+    } catch (const Error& e) {
+      ++rejected;
+      EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": ", 0), 0u) << ext << " mutation " << k << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << ext << " mutation " << k << ": not a facestyler::Error: " << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+  std::printf("%s: %d damaged files refused naming the file, %d still read\n", ext.c_str(), rejected, accepted);
+  return rejected;
+}
+
+std::vector<std::byte> fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::vector<std::byte> out;
+  for (char c; in.get(c);) out.push_back(std::byte(c));
+  return out;
+}
+
+}  // namespace
+
+TEST(ParseMessages, DamagedImagesNameTheFileOfEveryRejection) {
+  Image8 image(48, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 48; ++x) {
+      std::uint8_t* p = image.at(x, y);
+      p[0] = std::uint8_t(x * 5), p[1] = std::uint8_t(y * 7), p[2] = std::uint8_t(x * y), p[3] = 255;
+    }
+  // PNG and JPEG through their own codecs (PNG: every chunk has a CRC, so
+  // nearly every mutation is refused); the others through OpenImageIO.
+  EXPECT_GE(checkImageMessages(encodeImage(image, "png"), "png"), 50);
+  EXPECT_GE(checkImageMessages(encodeImage(image, "jpeg"), "jpg"), 25);
+  const auto dir = std::filesystem::temp_directory_path() / ("facestyler_msgsrc_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* ext : {"tif", "bmp", "webp", "gif"}) {
+    const auto source = dir / (std::string("source.") + ext);
+    saveImage(source, image);
+    EXPECT_GE(checkImageMessages(fileBytes(source), ext), 25) << ext;
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -1,20 +1,49 @@
 #!/usr/bin/env bash
-# The CPU test suite built with AddressSanitizer (leaks included) and
+# The test suites built with AddressSanitizer (leaks included) and
 # UndefinedBehaviorSanitizer (every report fatal) in build-asan/, and run: any
-# report fails. (InputMemory.* is left out: it bounds peak resident memory,
-# which ASan's shadow memory and quarantine change. The GPU suite is not run
-# here: lavapipe's own allocations would need suppressions.)
+# report fails. The CPU tests all (InputMemory.* is left out: it bounds peak
+# resident memory, which ASan's shadow memory and quarantine change), then the
+# GPU tests on lavapipe with validation on (Soak.* left out: its length, not
+# its checks). Leaks are suppressed only inside the Vulkan driver, its LLVM and
+# the loader (tools/lsan.supp).
+#
+#   tools/sanitize.sh            ASan + UBSan, CPU and GPU tests
+#   tools/sanitize.sh thread     ThreadSanitizer, CPU tests (build-tsan/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BUILD_DIR="${SANITIZE_BUILD_DIR:-build-asan}"
-flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+MODE="${1:-address}"
+case "$MODE" in
+  address)
+    BUILD_DIR="${SANITIZE_BUILD_DIR:-build-asan}"
+    flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+    targets=(facestyler_unit_tests facestyler_gpu_tests) ;;
+  thread)
+    BUILD_DIR="${SANITIZE_BUILD_DIR:-build-tsan}"
+    flags="-fsanitize=thread -fno-omit-frame-pointer"
+    targets=(facestyler_unit_tests) ;;
+  *) echo "usage: tools/sanitize.sh [address|thread]" >&2; exit 2 ;;
+esac
 mkdir -p "$BUILD_DIR"
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACESTYLER_BUILD_VIEWER=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_MODULE_LINKER_FLAGS="$flags" \
   -DCMAKE_SHARED_LINKER_FLAGS="$flags" > "$BUILD_DIR/configure.log" 2>&1 || { cat "$BUILD_DIR/configure.log"; exit 1; }
-cmake --build "$BUILD_DIR" --target facestyler_unit_tests -- -j"$(nproc)"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+cmake --build "$BUILD_DIR" --target "${targets[@]}" -- -j"$(nproc)"
 export FACESTYLER_CACHE_DIR="${FACESTYLER_CACHE_DIR:-$(mktemp -d)}"
+if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
+  XDG_RUNTIME_DIR="$(mktemp -d)"
+  chmod 700 "$XDG_RUNTIME_DIR"
+  export XDG_RUNTIME_DIR
+fi
+if [ "$MODE" = thread ]; then
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+  "$BUILD_DIR/tests/facestyler_unit_tests" --gtest_filter='-InputMemory.*' --gtest_brief=1
+  echo "sanitize: the CPU tests ran under ThreadSanitizer with no report"
+  exit 0
+fi
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 "$BUILD_DIR/tests/facestyler_unit_tests" --gtest_filter='-InputMemory.*' --gtest_brief=1
 echo "sanitize: the CPU tests ran under ASan + UBSan with no report"
+LP_NUM_THREADS=2 "$BUILD_DIR/tests/facestyler_gpu_tests" --gtest_filter='-Soak.*' --gtest_brief=1
+echo "sanitize: the GPU tests ran under ASan + UBSan (lavapipe, validation on) with no report"

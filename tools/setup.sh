@@ -16,6 +16,7 @@ PACKAGES=(
   libopencv-dev libtinygltf-dev nodejs
   python-matplotlib-data python3-skimage
   xvfb xauth view3dscene
+  clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for tools/fuzz.sh
 )
 
 # npm drives the glTF validator the tests run; a Node.js that bundles its own npm needs no package.
