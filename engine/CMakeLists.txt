@@ -72,9 +72,9 @@ add_library(facestyler_engine STATIC
   gpu/context.cpp
   gpu/upload.cpp
   gpu/readback.cpp
-  render/render_pass.cpp
+  gpu/render_pass.cpp
   render/offscreen_target.cpp
-  render/gpu_mesh.cpp
+  gpu/gpu_mesh.cpp
   render/mesh_pipeline.cpp)
 target_include_directories(facestyler_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
@@ -110,8 +110,8 @@ target_sources(facestyler_engine PRIVATE
   calibration/calibrate.cpp)
 target_link_libraries(facestyler_engine PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_sources(facestyler_engine PRIVATE
-  bake/cylinder.cpp
-  bake/view_projection.cpp
+  projection/cylinder.cpp
+  projection/view_projection.cpp
   bake/view_weights.cpp
   bake/bake_geometry.cpp
   bake/bake_pipelines.cpp
@@ -131,10 +131,9 @@ target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIR
 target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp)
 target_sources(facestyler_engine PRIVATE
-  fap/fapu.cpp
   fap/high_level.cpp
   fap/synthetic_stream.cpp)
-target_sources(facestyler_engine PRIVATE animation/animation_rig.cpp)
+target_sources(facestyler_engine PRIVATE animation/fapu.cpp animation/animation_rig.cpp)
 target_sources(facestyler_engine PRIVATE
   render/environment.cpp
   render/animated_head.cpp

@@ -78,6 +78,11 @@ set_tests_properties(gpu_suite_lp_threads_1 PROPERTIES ENVIRONMENT "LP_NUM_THREA
 add_test(NAME gpu_suite_sync_validation COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
 set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=2")
 
+# The engine's modules include only modules below them (and no window code);
+# the module graph is left in the build folder (graphviz: dot -Tsvg).
+add_test(NAME engine_module_layers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/module_layers.sh ${CMAKE_BINARY_DIR}/engine_modules.dot)
+
 # The command-line tool.
 add_test(NAME cli_info_names_device
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_names_device.sh $<TARGET_FILE:facestyler>)

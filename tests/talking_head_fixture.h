@@ -3,7 +3,7 @@
 #pragma once
 
 #include "animation/animation_rig.h"
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 #include "gpu_test.h"
 #include "hair/hair_mesh.h"
 #include "head/mouth.h"

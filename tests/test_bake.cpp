@@ -2,7 +2,7 @@
 // orthographically from front, left and right; those renders are the photos;
 // the bake must give back the reference's own cylinder map.
 #include "bake/baker.h"
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 #include "core/error.h"
 #include "gpu/sampler.h"
 #include "gpu/upload.h"
@@ -13,7 +13,7 @@
 #include "mesh/mesh_ops.h"
 
 #include <glm/gtc/matrix_transform.hpp>
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 #include "render/mesh_pipeline.h"
 #include "render/offscreen_target.h"
 #include "segment/person_mask.h"

@@ -1,7 +1,7 @@
 #include "animation/animation_rig.h"
 #include "core/error.h"
 #include "fap/fap_file.h"
-#include "fap/fapu.h"
+#include "animation/fapu.h"
 #include "fap/high_level.h"
 #include "head/mouth.h"
 #include "mesh/mesh_ops.h"

@@ -4,7 +4,7 @@
 // animated.vert) puts every vertex, for every frame of the xface FAP files;
 // and a second reader (assimp) sees its meshes, targets and animation.
 #include "animation/animation_rig.h"
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 #include "core/error.h"
 #include "export/head_gltf.h"
 #include "fap/high_level.h"

@@ -4,7 +4,7 @@
 #include "gpu/upload.h"
 #include "gpu_test.h"
 #include "image/image_io.h"
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 #include "render/mesh_pipeline.h"
 #include "render/offscreen_target.h"
 

@@ -1,5 +1,5 @@
 // dlib landmarks on the real Grace Hopper portrait, and the FDPs placed from them.
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "calibration/calibrate.h"
 #include "core/error.h"
 #include "image/image_io.h"

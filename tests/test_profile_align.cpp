@@ -1,15 +1,15 @@
 // Side photographs aligned from their profile: the generic head with its hair
 // is photographed from the left and the right; starting from an alignment a
 // centimetre off, the profile brings the view back within two millimetres.
-#include "bake/cylinder.h"
-#include "bake/view_projection.h"
+#include "projection/cylinder.h"
+#include "projection/view_projection.h"
 #include "gpu/sampler.h"
 #include "gpu/upload.h"
 #include "gpu_test.h"
 #include "hair/hair_mesh.h"
 #include "head/generic_head.h"
 #include "mesh/mesh_ops.h"
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 #include "render/mesh_pipeline.h"
 #include "render/offscreen_target.h"
 #include "segment/profile_align.h"

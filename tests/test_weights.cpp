@@ -1,6 +1,6 @@
 // Per-vertex, per-view weights from GPU depth maps, and the view projection.
 #include "bake/baker.h"
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "bake/view_weights.h"
 #include "core/error.h"
 #include "gpu/upload.h"

@@ -5,7 +5,7 @@
 #include "gpu/buffer.h"
 #include "gpu/gpu_image.h"
 #include "gpu/sampler.h"
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 #include "render/mesh_pipeline.h"
 
 namespace facestyler::gpu {

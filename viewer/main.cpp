@@ -19,7 +19,7 @@
 #include "pipeline/head_builder.h"
 #include "pipeline/headless_player.h"
 #include "pipeline/playable_head.h"
-#include "render/render_pass.h"
+#include "gpu/render_pass.h"
 #include "render/talking_head.h"
 #include "fps_overlay.h"
 #include "swapchain.h"

@@ -4,7 +4,7 @@
 // applies them each frame (animated.vert); the FAP values are all it needs.
 #pragma once
 
-#include "fap/fapu.h"
+#include "animation/fapu.h"
 #include "head/generic_head.h"
 #include "head/mouth.h"
 #include "shader_abi.h"

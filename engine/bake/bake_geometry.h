@@ -14,8 +14,8 @@
 #pragma once
 
 #include "bake/bake_pipelines.h"
-#include "bake/cylinder.h"
-#include "bake/view_projection.h"
+#include "projection/cylinder.h"
+#include "projection/view_projection.h"
 #include "bake/view_weights.h"
 
 #include <cstdint>

@@ -11,8 +11,8 @@
 #include "gpu/readback.h"
 #include "gpu/upload.h"
 #include "mesh/mesh_ops.h"
-#include "render/gpu_mesh.h"
-#include "render/render_pass.h"
+#include "gpu/gpu_mesh.h"
+#include "gpu/render_pass.h"
 #include "shader_abi.h"
 
 #include <algorithm>

@@ -13,9 +13,9 @@
 #pragma once
 
 #include "bake/bake_pipelines.h"
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 #include "bake/push_pull.h"
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "bake/view_weights.h"
 #include "gpu/buffer.h"
 #include "gpu/gpu_image.h"

@@ -5,7 +5,7 @@
 // side's photo) and from the image bounds; normalised to sum to one.
 #pragma once
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "mesh/triangle_mesh.h"
 
 #include <span>

@@ -4,7 +4,7 @@
 #include "head/mouth.h"
 
 #include "animation/animation_rig.h"
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 #include "calibration/calibrate.h"
 #include "core/error.h"
 #include "gpu/context.h"

@@ -7,7 +7,7 @@
 // goes inside the skin.
 #pragma once
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "fdp/feature_points.h"
 #include "fdp/feature_point_set.h"
 #include "head/generic_head.h"

@@ -3,7 +3,7 @@
 // moved like any FDP; the hair mesh is generated from them ring by ring.
 #pragma once
 
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 #include "fdp/feature_points.h"
 #include "head/generic_head.h"
 

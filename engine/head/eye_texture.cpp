@@ -1,7 +1,7 @@
 #include "head/eye_texture.h"
 
 #include "core/error.h"
-#include "iris/iris.h"
+#include "image/resample.h"
 #include "mesh/mesh_ops.h"
 
 #include <algorithm>

@@ -155,4 +155,19 @@ ImageF boxDownsample(const ImageF& image, int maxSide) {
 Image8 mirrorHorizontal(const Image8& image) { return mirror(image); }
 ImageF mirrorHorizontal(const ImageF& image) { return mirror(image); }
 
+glm::vec4 sampleBilinear(const Image8& image, glm::vec2 pixel) {
+  const float x = std::clamp(pixel.x - 0.5f, 0.0f, float(image.width - 1));
+  const float y = std::clamp(pixel.y - 0.5f, 0.0f, float(image.height - 1));
+  const int x0 = int(x), y0 = int(y);
+  const int x1 = std::min(x0 + 1, image.width - 1), y1 = std::min(y0 + 1, image.height - 1);
+  const float fx = x - float(x0), fy = y - float(y0);
+  glm::vec4 out(0.0f);
+  for (int c = 0; c < 4; ++c) {
+    const float top = image.at(x0, y0)[c] * (1 - fx) + image.at(x1, y0)[c] * fx;
+    const float bottom = image.at(x0, y1)[c] * (1 - fx) + image.at(x1, y1)[c] * fx;
+    out[c] = top * (1 - fy) + bottom * fy;
+  }
+  return out;
+}
+
 }  // namespace facestyler

@@ -6,6 +6,8 @@
 
 #include "image/image.h"
 
+#include <glm/glm.hpp>
+
 namespace facestyler {
 
 // Returns `image` unchanged when both sides are <= maxSide; otherwise scales it
@@ -17,6 +19,10 @@ ImageF boxDownsample(const ImageF& image, int maxSide);
 // Box filter to an explicit size (each side no larger than the source).
 Image8 boxResize(const Image8& image, int width, int height);
 ImageF boxResize(const ImageF& image, int width, int height);
+
+// Bilinear sample of an 8-bit image at pixel coordinates (x, y; pixel centres
+// at +0.5), clamped to the edges.
+glm::vec4 sampleBilinear(const Image8& image, glm::vec2 pixel);
 
 // Mirror left-right (a left view made from the right one, and vice versa).
 Image8 mirrorHorizontal(const Image8& image);

@@ -1,5 +1,7 @@
 #include "iris/iris.h"
 
+#include "image/resample.h"
+
 #include "core/error.h"
 #include "head/eyelid_contour.h"
 
@@ -9,21 +11,6 @@
 #include <vector>
 
 namespace facestyler {
-
-glm::vec4 sampleBilinear(const Image8& image, glm::vec2 pixel) {
-  const float x = std::clamp(pixel.x - 0.5f, 0.0f, float(image.width - 1));
-  const float y = std::clamp(pixel.y - 0.5f, 0.0f, float(image.height - 1));
-  const int x0 = int(x), y0 = int(y);
-  const int x1 = std::min(x0 + 1, image.width - 1), y1 = std::min(y0 + 1, image.height - 1);
-  const float fx = x - float(x0), fy = y - float(y0);
-  glm::vec4 out(0.0f);
-  for (int c = 0; c < 4; ++c) {
-    const float top = image.at(x0, y0)[c] * (1 - fx) + image.at(x1, y0)[c] * fx;
-    const float bottom = image.at(x0, y1)[c] * (1 - fx) + image.at(x1, y1)[c] * fx;
-    out[c] = top * (1 - fy) + bottom * fy;
-  }
-  return out;
-}
 
 IrisResult extractIris(const Image8& photo, const ViewProjection& front, const FeaturePointSet& points, int size) {
   if (photo.empty()) throw Error(ErrorKind::InvalidInput, "iris: the front view has no photograph");

@@ -4,7 +4,7 @@
 // by rotational symmetry, from visible iris at the same radius.
 #pragma once
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "fdp/feature_point_set.h"
 #include "image/image.h"
 
@@ -17,8 +17,5 @@ struct IrisResult {
 
 IrisResult extractIris(const Image8& frontPhoto, const ViewProjection& front, const FeaturePointSet& points,
                        int size = 256);
-
-// Bilinear sample of an 8-bit image at pixel coordinates (x, y), clamped.
-glm::vec4 sampleBilinear(const Image8& image, glm::vec2 pixel);
 
 }  // namespace facestyler

@@ -1,6 +1,6 @@
 #include "landmarks/auto_place.h"
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "calibration/rbf.h"
 #include "core/error.h"
 

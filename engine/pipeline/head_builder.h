@@ -4,7 +4,7 @@
 #pragma once
 
 #include "bake/baker.h"
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 #include "hair/vrml.h"
 #include "head/generic_head.h"
 #include "project/project.h"

@@ -1,6 +1,6 @@
 #include "pipeline/project_init.h"
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "calibration/calibrate.h"
 #include "core/atomic_file.h"
 #include "core/error.h"

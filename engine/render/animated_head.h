@@ -10,7 +10,7 @@
 #include "gpu/gpu_image.h"
 #include "gpu/pipeline.h"
 #include "gpu/sampler.h"
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 #include "render/head_assets.h"
 
 #include <vector>

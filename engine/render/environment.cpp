@@ -7,7 +7,7 @@
 #include "gpu/upload.h"
 #include "image/image_io.h"
 #include "image/resample.h"
-#include "render/render_pass.h"
+#include "gpu/render_pass.h"
 
 #include <glm/glm.hpp>
 

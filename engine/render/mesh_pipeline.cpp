@@ -2,7 +2,7 @@
 
 #include "embedded_shaders.h"
 #include "gpu/context.h"
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 
 namespace facestyler {
 

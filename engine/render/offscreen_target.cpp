@@ -2,7 +2,7 @@
 
 #include "gpu/context.h"
 #include "gpu/readback.h"
-#include "render/render_pass.h"
+#include "gpu/render_pass.h"
 
 namespace facestyler {
 

@@ -5,7 +5,7 @@
 #include "gpu/barrier.h"
 #include "gpu/gpu_image.h"
 #include "image/image.h"
-#include "render/render_pass.h"
+#include "gpu/render_pass.h"
 
 #include <glm/glm.hpp>
 

@@ -4,7 +4,7 @@
 
 #include "render/animated_head.h"
 #include "render/environment.h"
-#include "render/render_pass.h"
+#include "gpu/render_pass.h"
 
 #include <memory>
 

@@ -2,7 +2,7 @@
 // photograph, filled into an 8-bit mask (255 inside).
 #pragma once
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "mesh/triangle_mesh.h"
 
 #include <opencv2/core.hpp>

@@ -3,7 +3,7 @@
 // and beside the head. Only pixels a mask marks as surely the person count.
 #pragma once
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "head/generic_head.h"
 #include "image/image.h"
 

@@ -11,7 +11,7 @@
 // band inside the silhouette, so background colour never reaches a map.
 #pragma once
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "image/image.h"
 #include "mesh/triangle_mesh.h"
 

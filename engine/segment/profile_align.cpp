@@ -1,6 +1,6 @@
 #include "segment/profile_align.h"
 
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "segment/person_mask.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 #include "bench.h"
 #include "calibration/calibrate.h"
 #include "core/error.h"

@@ -1,7 +1,7 @@
 #include "bench/realism.h"
 
-#include "bake/cylinder.h"
-#include "bake/view_projection.h"
+#include "projection/cylinder.h"
+#include "projection/view_projection.h"
 #include "calibration/calibrate.h"
 #include "gpu/context.h"
 #include "gpu/sampler.h"
@@ -10,7 +10,7 @@
 #include "mesh/mesh_ops.h"
 #include "pipeline/head_builder.h"
 #include "project/project.h"
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 #include "render/mesh_pipeline.h"
 #include "render/offscreen_target.h"
 #include "segment/person_mask.h"

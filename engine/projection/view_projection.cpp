@@ -1,4 +1,4 @@
-#include "bake/view_projection.h"
+#include "projection/view_projection.h"
 
 #include "core/error.h"
 

@@ -1,4 +1,4 @@
-#include "bake/cylinder.h"
+#include "projection/cylinder.h"
 
 #include "mesh/mesh_ops.h"
 

@@ -1,4 +1,4 @@
-#include "render/render_pass.h"
+#include "gpu/render_pass.h"
 
 namespace facestyler {
 namespace {

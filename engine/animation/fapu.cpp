@@ -1,4 +1,4 @@
-#include "fap/fapu.h"
+#include "animation/fapu.h"
 
 #include "core/error.h"
 

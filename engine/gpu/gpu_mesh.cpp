@@ -1,4 +1,4 @@
-#include "render/gpu_mesh.h"
+#include "gpu/gpu_mesh.h"
 
 #include "core/error.h"
 #include "gpu/upload.h"

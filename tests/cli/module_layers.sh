@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The engine's modules include only modules below them (tools/check_layers.py),
+# and the check fails where they do not: a module including one above it, a
+# cycle, window code in engine/, and a module missing from the layer list.
+set -euo pipefail
+# Usage: module_layers.sh [GRAPH.dot]   (the module graph, for graphviz's dot)
+check="$(dirname "$0")/../../tools/check_layers.py"
+python3 "$check" ${1:+--dot "$1"}
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fails() {  # a tree in $work/engine must be refused with this message
+  if out=$(python3 "$check" --engine "$work/engine" 2>&1); then
+    echo "FAIL: accepted a tree with $1"; echo "$out"; exit 1
+  fi
+  grep -q "$2" <<< "$out" || { echo "FAIL: no '$2' for $1:"; echo "$out"; exit 1; }
+  echo "refused, as it must be: $1"
+}
+reset() { rm -rf "$work/engine"; mkdir -p "$work/engine/core" "$work/engine/image" "$work/engine/gpu"; }
+reset
+echo '#include "core/error.h"' > "$work/engine/image/a.h"
+python3 "$check" --engine "$work/engine" > /dev/null || { echo "FAIL: a well-layered tree was refused"; exit 1; }
+echo '#include "image/image.h"' > "$work/engine/core/b.cpp"
+fails "core including image (a cycle with image -> core)" "core/b.cpp:1: core includes image, a module above it"
+reset
+printf '// x\n#include <GLFW/glfw3.h>\n' > "$work/engine/gpu/window.cpp"
+fails "GLFW in engine/" "gpu/window.cpp:2: window-system code"
+reset
+mkdir -p "$work/engine/speech"
+fails "a module with no layer" "modules not in .*LAYERS: speech"

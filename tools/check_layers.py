@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""The engine's modules (engine/<module>/) and the includes between them.
+
+Each module may include only modules below it in LAYERS (lowest first), so
+the graph has no cycle and every new feature has one place to plug in. Also:
+engine/ has no window-system code (GLFW, a swapchain, a surface), and viewer/,
+tools/ and tests/ include the engine only through its module paths.
+
+  tools/check_layers.py              check; print each offending include
+  tools/check_layers.py --dot F      also write the module graph (graphviz) to F
+  tools/check_layers.py --engine D   check another tree (the test's broken copies)
+"""
+import argparse
+import os
+import re
+import sys
+
+ENGINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "engine")
+
+# Lowest first. A module includes only modules before it in this list.
+LAYERS = [
+    "core",         # errors, atomic output, input checks, caches
+    "image",        # image files, resampling
+    "fdp",          # the MPEG-4 FDP catalogue and FDP sets
+    "mesh",         # triangle meshes: import, operations
+    "project",      # FSP and FDP files, the text tokenizer
+    "fap",          # FAP tables and files, high-level FAPs, streams
+    "gpu",          # Vulkan objects (one RAII type each), meshes on the GPU, passes
+    "head",         # the generic head: MakeHuman, semantics, regions, eyes, mouth
+    "calibration",  # RBF deformation to the placed points
+    "projection",   # view and cylinder projections
+    "iris",         # the iris cut from the front photo
+    "segment",      # person masks, profile alignment
+    "landmarks",    # dlib landmarks, automatic placement
+    "hair",         # the hair mesh, its fit, VRML
+    "animation",    # FAPUs, the animation rig
+    "render",       # environment, animated and talking head, previews
+    "bake",         # the GPU cylinder bake
+    "export",       # glTF
+    "pipeline",     # photos -> project -> baked head -> playable head
+    "embed",        # the FAE-style embedding API
+]
+WINDOW_CODE = re.compile(r'#include\s*[<"](GLFW/|vulkan/vulkan_(xlib|xcb|wayland|win32))|vkCreate\w*SurfaceKHR|VkSwapchainKHR')
+INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/[^"]+"')
+
+
+def sources(folder):
+    for dirpath, _, files in os.walk(folder):
+        for f in sorted(files):
+            if f.endswith((".h", ".hpp", ".cpp")):
+                yield os.path.join(dirpath, f)
+
+
+def main():
+    parser = argparse.ArgumentParser(description="Check the engine's module layers.")
+    parser.add_argument("--dot", help="write the module graph (graphviz) here")
+    parser.add_argument("--engine", default=ENGINE, help="the engine folder (default: this tree's)")
+    args = parser.parse_args()
+    engine, dot = args.engine, args.dot
+    root = os.path.dirname(os.path.abspath(engine))
+    modules = sorted(d for d in os.listdir(engine) if os.path.isdir(os.path.join(engine, d)))
+    problems = []
+    unknown = [m for m in modules if m not in LAYERS]
+    if unknown:
+        problems.append(f"modules not in tools/check_layers.py's LAYERS: {', '.join(unknown)}")
+    rank = {m: i for i, m in enumerate(LAYERS)}
+    edges = {}
+    for m in modules:
+        for path in sources(os.path.join(engine, m)):
+            rel = os.path.relpath(path, root)
+            with open(path, errors="replace") as f:
+                for n, line in enumerate(f, 1):
+                    if WINDOW_CODE.search(line):
+                        problems.append(f"{rel}:{n}: window-system code in engine/: {line.strip()}")
+                    hit = INCLUDE.match(line)
+                    if not hit or hit.group(1) == m or hit.group(1) not in modules:
+                        continue
+                    to = hit.group(1)
+                    edges.setdefault((m, to), []).append(f"{rel}:{n}")
+                    if m in rank and to in rank and rank[to] > rank[m]:
+                        problems.append(f"{rel}:{n}: {m} includes {to}, a module above it: {line.strip()}")
+    for p in problems:
+        print(p)
+    if dot:
+        with open(dot, "w") as f:
+            f.write("digraph engine {\n  rankdir=BT;\n  node [shape=box];\n")
+            for (a, b), where in sorted(edges.items()):
+                f.write(f'  "{a}" -> "{b}" [tooltip="{len(where)} includes"];\n')
+            f.write("}\n")
+    print(f"check_layers: {len(modules)} modules, {len(edges)} module dependencies, "
+          f"{len(problems)} problem{'s' if len(problems) != 1 else ''}")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
