@@ -34,7 +34,7 @@ mat3 eulerRotation(float pitch, float yaw, float roll) {
 }
 
 mat3 headRotation(float weight) {
-  const float au = 1e-5;
+  const float au = FS_ANGLE_UNIT;
   return eulerRotation(fapValue(48u) * au * weight, fapValue(49u) * au * weight, fapValue(50u) * au * weight);
 }
 
@@ -62,7 +62,7 @@ void main() {
   } else if (pc.part.x == FS_PART_LEFT_EYE || pc.part.x == FS_PART_RIGHT_EYE) {
     bool left = pc.part.x == FS_PART_LEFT_EYE;
     vec4 eye = left ? rig.leftEye : rig.rightEye;
-    const float au = 1e-5;
+    const float au = FS_ANGLE_UNIT;
     mat3 turn = eulerRotation(fapValue(left ? 25u : 26u) * au, fapValue(left ? 23u : 24u) * au, 0.0);
     p = eye.xyz + turn * (p - eye.xyz) + vec3(0, 0, fapValue(left ? 27u : 28u) * eye.w);
     n = turn * n;

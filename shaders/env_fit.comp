@@ -1,10 +1,12 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shader_abi.h"
 // Scale the environment image to cover the target (keeping its aspect ratio,
 // cropping the overflow, never stretching), box-averaging when shrinking.
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform sampler2D source;
 layout(set = 0, binding = 1, rgba16f) uniform writeonly image2D target;
-layout(push_constant) uniform Push { vec2 uvScale; vec2 uvOffset; } pc;  // target uv -> source uv
+layout(push_constant) uniform Push { EnvFitPush pc; };
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   ivec2 size = imageSize(target);

@@ -9,6 +9,9 @@
 #include <set>
 
 namespace facestyler {
+
+static_assert(float(FS_ANGLE_UNIT) == Fapu::AU, "animated.vert turns FAP angles by the same AU");
+static_assert(FS_FAP_COUNT == kFapCount, "the shaders hold the 68 low-level FAPs");
 namespace {
 
 float falloff(float t) { return t >= 1.0f ? 0.0f : (1.0f - t * t) * (1.0f - t * t); }
@@ -238,11 +241,11 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
 namespace {
 
 glm::vec3 deformVertex(glm::vec3 p, const shader_abi::VertexInfluences& inf, const AnimationRig& rig,
-                       const std::array<float, 68>& values) {
+                       const FapValues& values) {
   auto rotateAbout = [](glm::vec3 v, glm::vec3 axis, float a) {
     return v * std::cos(a) + glm::cross(axis, v) * std::sin(a) + axis * glm::dot(axis, v) * (1.0f - std::cos(a));
   };
-  const float au = 1e-5f;
+  const float au = Fapu::AU;
   glm::vec3 moved(0.0f);
   for (int k = 0; k < 8; ++k) {
     const uint32_t f = inf.fap[k / 4][k % 4];
@@ -268,13 +271,13 @@ glm::vec3 deformVertex(glm::vec3 p, const shader_abi::VertexInfluences& inf, con
 
 }  // namespace
 
-std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const std::array<float, 68>& values) {
+std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const FapValues& values) {
   std::vector<glm::vec3> out(head.skin.vertices.size());
   for (size_t v = 0; v < out.size(); ++v) out[v] = deformVertex(head.skin.vertices[v].position, rig.influences[v], rig, values);
   return out;
 }
 
-std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRig& rig, const std::array<float, 68>& values) {
+std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRig& rig, const FapValues& values) {
   if (mouth.mesh.vertices.size() != rig.mouthInfluences.size())
     throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
   std::vector<glm::vec3> out(mouth.mesh.vertices.size());

@@ -6,6 +6,7 @@
 
 #include "animation/fapu.h"
 #include "head/generic_head.h"
+#include "fap/high_level.h"
 #include "head/mouth.h"
 #include "shader_abi.h"
 
@@ -32,8 +33,8 @@ AnimationRig buildAnimationRig(const GenericHead& head);
 
 // The CPU twin of animated.vert for the skin: vertex positions under `values`
 // (tests and tools use it to check what the GPU draws).
-std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const std::array<float, 68>& values);
+std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const FapValues& values);
 // The same for the mouth interior (teeth, cavity, tongue).
-std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRig& rig, const std::array<float, 68>& values);
+std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRig& rig, const FapValues& values);
 
 }  // namespace facestyler

@@ -1,5 +1,7 @@
 #include "render/environment.h"
 
+#include "shader_abi.h"
+
 #include "core/error.h"
 #include "embedded_shaders.h"
 #include "gpu/barrier.h"
@@ -30,8 +32,8 @@ Environment::Environment(gpu::Context& ctx, VkFormat colorFormat, VkFormat /*dep
             {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   const VkDescriptorSetLayout s[] = {sampleLayout_.get()}, f[] = {fitLayout_.get()}, b[] = {blurLayout_.get()};
   drawLayout_ = gpu::createPipelineLayout(dev, s, 0);
-  fitPipelineLayout_ = gpu::createPipelineLayout(dev, f, 16, VK_SHADER_STAGE_COMPUTE_BIT);
-  blurPipelineLayout_ = gpu::createPipelineLayout(dev, b, 16, VK_SHADER_STAGE_COMPUTE_BIT);
+  fitPipelineLayout_ = gpu::createPipelineLayout(dev, f, sizeof(shader_abi::EnvFitPush), VK_SHADER_STAGE_COMPUTE_BIT);
+  blurPipelineLayout_ = gpu::createPipelineLayout(dev, b, sizeof(shader_abi::BlurPush), VK_SHADER_STAGE_COMPUTE_BIT);
   gpu::GraphicsPipelineDesc d;
   d.vertexSpirv = shaders::fullscreen_vert;
   d.fragmentSpirv = shaders::background_frag;
@@ -91,12 +93,10 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
   // Cover: crop the source's overflow symmetrically.
   const float srcAspect = float(source_.desc().width) / float(source_.desc().height);
   const float dstAspect = float(size.width) / float(size.height);
-  struct {
-    glm::vec2 scale, offset;
-  } fit{glm::vec2(1.0f), glm::vec2(0.0f)};
-  if (srcAspect > dstAspect) fit.scale.x = dstAspect / srcAspect;
-  else fit.scale.y = srcAspect / dstAspect;
-  fit.offset = (glm::vec2(1.0f) - fit.scale) * 0.5f;
+  shader_abi::EnvFitPush fit{glm::vec2(1.0f), glm::vec2(0.0f)};
+  if (srcAspect > dstAspect) fit.uvScale.x = dstAspect / srcAspect;
+  else fit.uvScale.y = srcAspect / dstAspect;
+  fit.uvOffset = (glm::vec2(1.0f) - fit.uvScale) * 0.5f;
 
   auto groups = [](uint32_t n) { return (n + 7) / 8; };
   gpu::imageBarrier(cmd, fitted_.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ComputeReadWrite);
@@ -111,11 +111,7 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
   if (blur_ > 0.0f) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, blurPipeline_.get());
     for (int pass = 0; pass < 2; ++pass) {
-      struct {
-        glm::ivec2 direction;
-        float sigma;
-        int radius;
-      } push{pass == 0 ? glm::ivec2(1, 0) : glm::ivec2(0, 1), sigma, radius};
+      const shader_abi::BlurPush push{pass == 0 ? glm::ivec2(1, 0) : glm::ivec2(0, 1), sigma, radius};
       const VkDescriptorSet set = pass == 0 ? horizontal : vertical;
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, blurPipelineLayout_.get(), 0, 1, &set, 0, nullptr);
       vkCmdPushConstants(cmd, blurPipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);

@@ -8,6 +8,8 @@
 namespace facestyler::shader_abi {
 using mat4 = glm::mat4;
 using vec4 = glm::vec4;
+using vec2 = glm::vec2;
+using ivec2 = glm::ivec2;
 using uvec4 = glm::uvec4;
 #endif
 
@@ -40,7 +42,23 @@ struct BakePush {
   float invMapSize;  // 1 / width of the target being drawn
 };
 
-// Animation (animated.vert). One rule per FAP: how its value moves a vertex.
+// The environment (env_fit.comp, blur.comp): fitted to the target once, blurred twice.
+struct EnvFitPush {
+  vec2 uvScale;   // target uv -> source uv: the source's part that covers the target
+  vec2 uvOffset;
+};
+struct BlurPush {
+  ivec2 direction;  // (1, 0) or (0, 1)
+  float sigma;      // in working pixels
+  int radius;       // taps either side
+};
+
+// Animation (animated.vert). The 68 low-level FAPs (MPEG-4), four to a vec4.
+#define FS_FAP_COUNT 68
+#define FS_FAP_VEC4S 17
+// AU, the angular FAP unit: radians per unit (animation/fapu.h: Fapu::AU).
+#define FS_ANGLE_UNIT 1e-5
+// One rule per FAP: how its value moves a vertex.
 #define FS_RULE_OFF 0.0f
 #define FS_RULE_TRANSLATE 1.0f
 #define FS_RULE_ROTATE 2.0f
@@ -49,13 +67,13 @@ struct FapRule {
   vec4 pivot;      // rotate: pivot; w = model units (translate) or radians (rotate) per FAP unit
 };
 struct RigUniforms {
-  FapRule rules[68];
+  FapRule rules[FS_FAP_COUNT];
   vec4 headPivot;  // 7.1, the top of the spine
   vec4 leftEye;    // eyeball centres; w = model units per ES (eye thrust)
   vec4 rightEye;
 };
 struct FrameUniforms {
-  vec4 fap[17];  // the 68 FAP values, FAP n at [(n-1)/4][(n-1)%4]
+  vec4 fap[FS_FAP_VEC4S];  // the 68 FAP values, FAP n at [(n-1)/4][(n-1)%4]
 };
 struct VertexInfluences {
   uvec4 fap[2];    // up to 8 FAP numbers (0 = none)
@@ -85,7 +103,9 @@ static_assert(sizeof(MeshPush) == 96, "MeshPush must match the GLSL std430 layou
 static_assert(sizeof(DepthPush) == 64, "DepthPush must match std430");
 static_assert(sizeof(PushPullPush) == 16, "PushPullPush must match std430");
 static_assert(sizeof(BakePush) == 8, "BakePush must match std430");
-static_assert(sizeof(FapRule) == 32 && sizeof(RigUniforms) == 68 * 32 + 48, "RigUniforms must match std140");
+static_assert(sizeof(EnvFitPush) == 16 && sizeof(BlurPush) == 16, "environment push constants must match std430");
+static_assert(FS_FAP_VEC4S * 4 == FS_FAP_COUNT, "four FAPs to a vec4");
+static_assert(sizeof(FapRule) == 32 && sizeof(RigUniforms) == FS_FAP_COUNT * 32 + 48, "RigUniforms must match std140");
 static_assert(sizeof(FrameUniforms) == 272, "FrameUniforms must match std140");
 static_assert(sizeof(VertexInfluences) == 80, "VertexInfluences must match std430");
 static_assert(sizeof(AnimatedPush) == 112, "AnimatedPush must fit 128 bytes");
