@@ -102,6 +102,62 @@ TEST(FapFile, AcceptsWhatIsUnambiguous) {
   EXPECT_EQ(s.frames[1].value[2], 55);
 }
 
+// FAP files from other systems (README, "FAP files"): each rule read the one
+// way it can be, and what two readings fit refused with the file and line.
+TEST(FapFile, AMaskLineWithAnUnusedFap0SlotReadsAsTheStandardOne) {
+  const std::string standard = "2.1 t 25 2\n" + mask({3, 19}) + "0 100 -20\n" + mask({3}) + "1 40\n";
+  const std::string wide = "2.1 t 25 2\n0 " + mask({3, 19}) + "0 100 -20\n0 " + mask({3}) + "1 40\n";
+  EXPECT_EQ(formatFap(parseFap(wide, "wide.fap")), formatFap(parseFap(standard, "std.fap")));
+  EXPECT_EQ(parseFap(wide, "wide.fap").frames[0].value[18], -20);
+  // The FAP 0 slot set: no FAP 0 exists, so no reading.
+  EXPECT_NE(formatError("2.1 t 25 1\n1 " + mask({3}) + "0 100\n").find("t.fap:2: a 69-flag mask line's first flag"),
+            std::string::npos);
+  // One width a file: 69 then 68 is refused at the line that changes.
+  EXPECT_NE(formatError("2.1 t 25 2\n0 " + mask({3}) + "0 1\n" + mask({3}) + "1 2\n").find("t.fap:4: mask line has 68 flags"),
+            std::string::npos);
+}
+
+TEST(FapFile, ShortenedVisemesAndExpressionsReadTheOneWayTheyCan) {
+  const std::string head = "2.1 t 25 1\n";
+  // FAP 1 as select1 select2 blend (no def), and as select1 alone (that viseme, whole).
+  FapStream s = parseFap(head + mask({1, 3}) + "0 10 2 40 77\n", "v3.fap");
+  EXPECT_EQ(s.frames[0].viseme.select1, 10);
+  EXPECT_EQ(s.frames[0].viseme.select2, 2);
+  EXPECT_EQ(s.frames[0].viseme.blend, 40);
+  EXPECT_EQ(s.frames[0].value[2], 77);
+  s = parseFap(head + mask({1}) + "0 7\n", "v1.fap");
+  EXPECT_EQ(s.frames[0].viseme.select1, 7);
+  EXPECT_EQ(s.frames[0].viseme.blend, 63);
+  // FAP 2 as 5 (no def), 4 (no init, def) and 2 (the first expression alone).
+  s = parseFap(head + mask({2}) + "0 1 50 4 20 1\n", "e5.fap");
+  EXPECT_EQ(s.frames[0].expression.intensity2, 20);
+  EXPECT_TRUE(s.frames[0].expression.initFace);
+  s = parseFap(head + mask({2, 3}) + "0 1 50 4 20 -30\n", "e4.fap");
+  EXPECT_EQ(s.frames[0].expression.select2, 4);
+  EXPECT_EQ(s.frames[0].value[2], -30);
+  s = parseFap(head + mask({2}) + "0 3 60\n", "e2.fap");
+  EXPECT_EQ(s.frames[0].expression.select1, 3);
+  EXPECT_EQ(s.frames[0].expression.intensity1, 60);
+  EXPECT_EQ(s.frames[0].expression.intensity2, 0);
+  // Both shortened to their least (1 + 2 values): one reading.
+  s = parseFap(head + mask({1, 2}) + "0 4 2 55\n", "both.fap");
+  EXPECT_EQ(s.frames[0].viseme.select1, 4);
+  EXPECT_EQ(s.frames[0].expression.select1, 2);
+  EXPECT_EQ(s.frames[0].expression.intensity1, 55);
+  // The standard reading wins where it fits.
+  s = parseFap(head + mask({1, 2}) + "0 1 2 30 0 3 40 5 10 0 0\n", "full.fap");
+  EXPECT_EQ(s.frames[0].expression.intensity2, 10);
+  // 5 values for both: FAP 1 with 1 and FAP 2 with 4, or 3 and 2 — refused, naming the line.
+  const std::string ambiguous = formatError(head + mask({1, 2}) + "0 1 2 3 4 5\n");
+  EXPECT_NE(ambiguous.find("t.fap:3:"), std::string::npos) << ambiguous;
+  EXPECT_NE(ambiguous.find("ambiguous"), std::string::npos) << ambiguous;
+  // A count no reading fits (FAP 1 with 2 values).
+  EXPECT_NE(formatError(head + mask({1}) + "0 1 2\n").find("t.fap:3: expected 5 numbers"), std::string::npos);
+  // Values out of their range stay refused in every reading.
+  EXPECT_NE(formatError(head + mask({1}) + "0 1 2 99\n").find("viseme blend must be 0..63"), std::string::npos);
+  EXPECT_NE(formatError(head + mask({2}) + "0 1 70\n").find("expression intensity must be 0..63"), std::string::npos);
+}
+
 TEST(FapFile, MalformedFilesAreClearErrors) {
   const std::string head = "2.1 t 25 2\n";
   EXPECT_NE(formatError(head + mask({3}) + "0 10\n" + mask({3})).find("truncated"), std::string::npos);

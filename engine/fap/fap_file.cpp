@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 namespace facestyler {
@@ -74,6 +75,42 @@ bool toNumber(std::string_view t, double& out) {
   return ec == std::errc() && ptr == t.data() + t.size() && std::isfinite(out);
 }
 
+// How many values FAP 1 and FAP 2 take on one value line. The standard: 4
+// (select1 select2 blend def) and 6 (select1 intensity1 select2 intensity2
+// init def). Other systems write fewer: FAP 1 as 3 (no def) or 1 (select1
+// alone), FAP 2 as 5 (no def), 4 (no init, def) or 2 (the first expression
+// alone). A line is read the one way its count allows; a count that two
+// readings fit (both FAPs shortened) is refused as ambiguous.
+struct ValueCounts {
+  size_t viseme = 4, expression = 6;
+  bool allFaps = false;  // the line carries all 68 FAPs (standard widths), the mask says which count
+};
+
+template <typename Fail>
+ValueCounts valueCounts(bool viseme, bool expression, size_t lowLevel, size_t found, int line, Fail&& fail) {
+  const size_t full = 1 + 4 + 6 + (kFapCount - 2);
+  if (found == full && (!viseme || !expression || lowLevel != kFapCount - 2)) return {4, 6, true};
+  static constexpr size_t kVisemeWidths[] = {4, 3, 1};
+  static constexpr size_t kExpressionWidths[] = {6, 5, 4, 2};
+  std::vector<ValueCounts> fits;
+  for (size_t a : viseme ? std::span<const size_t>(kVisemeWidths) : std::span<const size_t>(kVisemeWidths).first(1))
+    for (size_t b : expression ? std::span<const size_t>(kExpressionWidths) : std::span<const size_t>(kExpressionWidths).first(1))
+      if (1 + (viseme ? a : 0) + (expression ? b : 0) + lowLevel == found) fits.push_back({a, b, false});
+  const size_t standard = 1 + (viseme ? 4 : 0) + (expression ? 6 : 0) + lowLevel;
+  if (fits.empty())
+    fail(line, "expected " + std::to_string(standard) + " numbers (frame number and the masked FAPs), found " +
+                   std::to_string(found));
+  // The standard reading, when it fits, is the reading.
+  for (const ValueCounts& c : fits)
+    if (c.viseme == 4 && c.expression == 6) return c;
+  if (fits.size() > 1)
+    fail(line, std::to_string(found) + " numbers with FAP 1 and FAP 2 both shortened read two ways (e.g. FAP 1 with " +
+                   std::to_string(fits[0].viseme) + " values and FAP 2 with " + std::to_string(fits[0].expression) +
+                   ", or " + std::to_string(fits[1].viseme) + " and " + std::to_string(fits[1].expression) +
+                   "): ambiguous; write them in full (4 and 6)");
+  return fits[0];
+}
+
 }  // namespace
 
 FapStream parseFap(std::string_view text, const std::string& fileName, const FapLimits& limits) {
@@ -104,18 +141,29 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
   s.frames.reserve(std::min<size_t>(declared, (cursor.linesLeftAtMost() + 1) / 2));
 
   Line maskLine, valueLine;
+  size_t maskWidth = 0;  // the first mask line's: 68, or 69 with an unused FAP 0 slot ahead
   while (cursor.next(maskLine, kMaxFrameFields)) {
     if (s.frames.size() >= declared)
       fail(maskLine.number, "more frames than the " + std::to_string(declared) + " the header declares");
     FapFrame f;
-    if (maskLine.tokens.size() != kFapCount)
-      fail(maskLine.number, "mask line must have 68 flags, found " + std::to_string(maskLine.tokens.size()));
-    size_t expected = 1;
+    const size_t width = maskLine.tokens.size();
+    if (width != kFapCount && width != kFapCount + 1)
+      fail(maskLine.number, "mask line must have 68 flags (or 69, with an unused slot for FAP 0 first), found " +
+                                std::to_string(width));
+    if (maskWidth == 0) maskWidth = width;
+    if (width != maskWidth)
+      fail(maskLine.number, "mask line has " + std::to_string(width) + " flags, the first mask line " +
+                                std::to_string(maskWidth) + " (a file uses one width)");
+    const size_t skip = width - kFapCount;
+    if (skip == 1 && maskLine.tokens[0] != "0")
+      fail(maskLine.number, "a 69-flag mask line's first flag (FAP 0, which does not exist) must be 0, found '" +
+                                std::string(maskLine.tokens[0]) + "'");
+    size_t lowLevel = 0;
     for (size_t k = 0; k < kFapCount; ++k) {
-      const std::string_view t = maskLine.tokens[k];
+      const std::string_view t = maskLine.tokens[k + skip];
       if (t != "0" && t != "1") fail(maskLine.number, "mask flag " + std::to_string(k + 1) + " is '" + std::string(t) + "', not 0 or 1");
       f.mask[k] = t == "1";
-      if (f.mask[k]) expected += k == 0 ? 4 : k == 1 ? 6 : 1;
+      if (f.mask[k] && k >= 2) ++lowLevel;
     }
     if (!cursor.next(valueLine, kMaxFrameFields)) fail(maskLine.number, "file ends after a mask line (truncated: no values)");
     std::vector<double> v;
@@ -126,28 +174,29 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
       if (std::abs(x) > 2147483647.0) fail(valueLine.number, "value " + std::string(t) + " is out of range");
       v.push_back(x);
     }
-    const size_t full = 1 + 4 + 6 + (kFapCount - 2);
-    const bool allFaps = v.size() == full && expected != full;
-    if (v.size() != expected && !allFaps)
-      fail(valueLine.number, "expected " + std::to_string(expected) + " numbers (frame number and the masked FAPs), found " +
-                                 std::to_string(v.size()));
+    const ValueCounts counts = valueCounts(f.mask[0], f.mask[1], lowLevel, v.size(), valueLine.number, fail);
     if (v[0] != std::floor(v[0])) fail(valueLine.number, "frame number must be a whole number");
     f.number = static_cast<long long>(v[0]);
     size_t at = 1;
     for (size_t k = 0; k < kFapCount; ++k) {
       const bool take = f.mask[k];
-      const size_t n = k == 0 ? 4 : k == 1 ? 6 : 1;
-      if (!take && !allFaps) continue;
+      const size_t n = k == 0 ? counts.viseme : k == 1 ? counts.expression : 1;
+      if (!take && !counts.allFaps) continue;
       if (take) {
-        auto iv = [&](size_t j) { return int(std::lround(v[at + j])); };
+        auto iv = [&](size_t j) { return j < n ? int(std::lround(v[at + j])) : 0; };
         if (k == 0) {
-          f.viseme = {iv(0), iv(1), iv(2), true};
+          // select1 alone: that viseme, whole (blend 63 gives select1 all the weight).
+          f.viseme = {iv(0), iv(1), n == 1 ? 63 : iv(2), true};
           if (f.viseme.select1 < 0 || f.viseme.select1 > 14 || f.viseme.select2 < 0 || f.viseme.select2 > 14)
             fail(valueLine.number, "viseme select must be 0..14");
+          if (f.viseme.blend < 0 || f.viseme.blend > 63) fail(valueLine.number, "viseme blend must be 0..63");
         } else if (k == 1) {
           f.expression = {iv(0), iv(1), iv(2), iv(3), iv(4) != 0, true};
           if (f.expression.select1 < 0 || f.expression.select1 > 6 || f.expression.select2 < 0 || f.expression.select2 > 6)
             fail(valueLine.number, "expression select must be 0..6");
+          if (f.expression.intensity1 < 0 || f.expression.intensity1 > 63 || f.expression.intensity2 < 0 ||
+              f.expression.intensity2 > 63)
+            fail(valueLine.number, "expression intensity must be 0..63");
         } else {
           f.value[k] = int32_t(std::lround(v[at]));
         }
