@@ -4,6 +4,8 @@
 // fixed finding stays fixed without clang or libFuzzer.
 #include "core/error.h"
 #include "fuzz/properties.h"
+#include "hair/vrml.h"
+#include "mesh/triangle_mesh.h"
 #include "project/project.h"
 
 #include <gtest/gtest.h>
@@ -79,4 +81,22 @@ TEST(FuzzRegressions, ANumberBeyondAFloatIsRefusedWithItsLine) {
     EXPECT_NE(std::string(e.what()).find("beyond a float"), std::string::npos) << e.what();
   }
   EXPECT_THROW(fuzz::property("nothing"), std::invalid_argument);
+}
+
+// tests/fuzz/regressions/vrml/huge_coord_index.wrl: a coordIndex of 5.6e20 was
+// converted to an integer (undefined behaviour, found by UBSan under the fuzzer).
+TEST(FuzzRegressions, AHugeCoordIndexIsRefusedWithItsLine) {
+  std::string text = formatHairVrml({makeQuad(1.0f, 1.0f), "hair.png"});
+  const size_t at = text.find("coordIndex [");
+  ASSERT_NE(at, std::string::npos);
+  const size_t first = text.find_first_of("0123456789", at);
+  text.replace(first, 1, "555555555555555555555");
+  const int line = 1 + int(std::count(text.begin(), text.begin() + long(first), '\n'));
+  try {
+    parseHairVrml(text, "hair.wrl");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("hair.wrl:" + std::to_string(line) + ": coordIndex entry out of range"), std::string::npos)
+        << e.what();
+  }
 }

@@ -115,6 +115,8 @@ VrmlHair parseHairVrml(std::string_view text, const std::string& fileName) {
     const int line = r.peek().line;
     const double v = r.expectNumber();
     if (v != std::floor(v)) r.failAt(line, "coordIndex entries must be integers");
+    // (beyond what a long long holds the conversion is undefined; no index is near it)
+    if (std::abs(v) > 2147483647.0) r.failAt(line, "coordIndex entry out of range");
     indices.push_back({static_cast<long long>(v), line});
   }
   r.expectSymbol('}');
