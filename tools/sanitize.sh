@@ -45,5 +45,11 @@ export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 "$BUILD_DIR/tests/facestyler_unit_tests" --gtest_filter='-InputMemory.*' --gtest_brief=1
 echo "sanitize: the CPU tests ran under ASan + UBSan with no report"
-LP_NUM_THREADS=2 "$BUILD_DIR/tests/facestyler_gpu_tests" --gtest_filter='-Soak.*' --gtest_brief=1
+# The Vulkan loader unloads the driver when the last instance goes; what the
+# driver still held would then be reported as leaked from an unknown module.
+# Preloaded, lavapipe stays mapped to the end, and LeakSanitizer sees its memory
+# as what it is: still reachable from the driver.
+lvp=$(sed -n 's/.*"library_path": *"\([^"]*\)".*/\1/p' /usr/share/vulkan/icd.d/lvp_icd.*.json | head -1)
+asan=$(realpath "$(${CXX:-c++} -print-file-name=libasan.so)")
+LD_PRELOAD="$asan $lvp" LP_NUM_THREADS=2 "$BUILD_DIR/tests/facestyler_gpu_tests" --gtest_filter='-Soak.*' --gtest_brief=1
 echo "sanitize: the GPU tests ran under ASan + UBSan (lavapipe, validation on) with no report"
