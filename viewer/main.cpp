@@ -161,7 +161,7 @@ int run(const Options& options) {
                                                              swapchain->imageCount(), options.benchFrames));
     frames.waitAll();
     ctx.device().waitIdle();
-    return ctx.validationLog().count() ? 2 : 0;
+    return ctx.validationLog().exitCode();  // (each message was echoed as it came)
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -276,7 +276,7 @@ int run(const Options& options) {
               "start\n",
               frame, seconds, double(frame) / seconds, ctx.device().info().properties.deviceName,
               static_cast<unsigned long long>(scene.environment().preparedCount()), firstFrame);
-  return ctx.validationLog().count() ? 2 : 0;
+  return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
 
 }  // namespace

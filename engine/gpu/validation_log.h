@@ -14,6 +14,9 @@ public:
   std::vector<std::string> messages() const;
   size_t count() const;
   void clear();
+  // The programs' exit code for a run that was otherwise a success: 2 when the
+  // layer reported anything (CI and the tests treat that as a failure), else 0.
+  int exitCode() const { return count() ? 2 : 0; }
   // Also print each message to stderr as it arrives.
   void setEcho(bool echo) { echo_ = echo; }
 

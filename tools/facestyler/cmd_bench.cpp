@@ -100,7 +100,7 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   std::printf("\n%s\n%s", bench::frameTable(frames).c_str(), bench::bakeTable(bakes).c_str());
   bench::writeReports(s, env, frames, bakes);
   std::printf("\nwrote %s/bench.csv, bench.json, bench.png\n", a.output.c_str());
-  return ctx.validationLog().count() ? 2 : 0;
+  return validationExit(ctx);
 }
 
 }  // namespace

@@ -27,9 +27,8 @@ void printNote(const std::string& note) { std::fprintf(stderr, "facestyler: note
 GenericHead makeHumanHead() { return loadMakeHumanHeadCached(kMakeHumanPath, printNote); }
 
 int validationExit(gpu::Context& ctx) {
-  if (!ctx.validationLog().count()) return 0;
   for (const std::string& m : ctx.validationLog().messages()) std::fprintf(stderr, "[validation] %s\n", m.c_str());
-  return 2;
+  return ctx.validationLog().exitCode();
 }
 
 Command addInitCommand(CLI::App& app, const GlobalOptions&) {

@@ -64,7 +64,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
                         bake.output.string().c_str(), stills.string().c_str());
             std::printf("watch it: build/viewer/facestyler-viewer --head %s --environment %s\n",
                         bake.output.string().c_str(), photo->c_str());
-            return ctx.validationLog().count() ? 2 : 0;
+            return validationExit(ctx);
           }};
 }
 

@@ -54,12 +54,7 @@ int runInfo(const GlobalOptions& global, bool all) {
                   gpu::deviceTypeName(other.properties.deviceType), other.unsuitable.empty() ? "" : ": ",
                   other.unsuitable.c_str());
   }
-  const size_t messages = ctx.validationLog().count();
-  if (messages) {
-    for (const std::string& m : ctx.validationLog().messages()) std::fprintf(stderr, "[validation] %s\n", m.c_str());
-    return 2;
-  }
-  return 0;
+  return validationExit(ctx);
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
               stats.frameMs.size(), a.fap.c_str(), a.width, a.height, ctx.device().info().properties.deviceName,
               stats.frameMs.size() >= 10 ? "median " : "", frameMs, frameMs > 0 ? 1000.0 / frameMs : 0.0, median(stats.cpuMs), median(stats.gpuMs),
               written ? (", " + std::to_string(written) + " PNG frames written").c_str() : "");
-  return ctx.validationLog().count() ? 2 : 0;
+  return validationExit(ctx);
 }
 
 }  // namespace
