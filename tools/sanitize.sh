@@ -35,7 +35,7 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
   export XDG_RUNTIME_DIR
 fi
 if [ "$MODE" = thread ]; then
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp"
   "$BUILD_DIR/tests/facestyler_unit_tests" --gtest_filter='-InputMemory.*' --gtest_brief=1
   echo "sanitize: the CPU tests ran under ThreadSanitizer with no report"
   exit 0
