@@ -14,6 +14,7 @@ add_executable(facestyler
   facestyler/bench/bench_frames.cpp
   facestyler/bench/bench_bake.cpp
   facestyler/bench/bench_report.cpp
+  facestyler/bench/window_run.cpp
   facestyler/cmd_bench_real.cpp
   facestyler/bench/realism.cpp)
 target_include_directories(facestyler PRIVATE facestyler)

@@ -28,4 +28,15 @@ if command -v python3 >/dev/null; then python3 -m json.tool "$T/out/bench.json" 
 [ "$(head -c 8 "$T/out/bench.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "bench.png is not a PNG"
 grep -q 'map size  views' "$T/log" || fail "no bake table on the terminal"
 grep -q 'resolution  mode' "$T/log" || fail "no frame table on the terminal"
+# --window: the viewer's swapchain rate (under Xvfb without a display) beside the
+# present-only ceiling and the headless rate of the same run, as CSV and JSON.
+"$tool" --validate bench -o "$T/win" --head "$head" --frames 20 --resolutions 320x240 --no-bake --window > "$T/wlog" 2>&1 ||
+  { cat "$T/wlog"; fail "bench --window failed"; }
+cat "$T/wlog"
+head -1 "$T/win/window.csv" | grep -q '^width,height,window_fps,present_only_fps,headless_fps,' || fail "window.csv header"
+row=$(grep '^320,240,' "$T/win/window.csv") || fail "no 320x240 row in window.csv"
+awk -F, '{ exit !($3 > 0 && $4 > 0 && $5 > 0) }' <<< "$row" || fail "a rate is not positive: $row"
+python3 -m json.tool "$T/win/window.json" > /dev/null || fail "window.json does not parse"
+grep -q '"present_mode"' "$T/win/window.json" || fail "window.json lacks the present mode"
+grep -q 'window/ceiling' "$T/wlog" || fail "no window table on the terminal"
 echo ok

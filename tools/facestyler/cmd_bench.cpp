@@ -1,6 +1,7 @@
 // facestyler bench: frame rate by resolution and mode, and bake time by map
 // size and views, with the environment recorded; table, CSV, JSON and PNG.
 #include "bench/bench.h"
+#include "bench/window_run.h"
 #include "commands.h"
 #include "core/error.h"
 #include "gpu/context.h"
@@ -8,6 +9,7 @@
 #include "reconstruct.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -26,6 +28,7 @@ struct BenchArgs {
   std::string bakeSizes = "1024,2048,4096";
   std::string bakeViews = "1,3,5";
   bool noBake = false, noFrames = false;
+  bool window = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -100,6 +103,12 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   std::printf("\n%s\n%s", bench::frameTable(frames).c_str(), bench::bakeTable(bakes).c_str());
   bench::writeReports(s, env, frames, bakes);
   std::printf("\nwrote %s/bench.csv, bench.json, bench.png\n", a.output.c_str());
+  if (a.window) {
+    std::printf("\nwindow (the viewer's swapchain, %zu frames per cell%s):\n", s.frames,
+                std::getenv("DISPLAY") ? "" : ", under Xvfb");
+    const auto cells = bench::runWindowBench(s.head, a.environment, s.resolutions, s.frames, frames, a.output);
+    std::printf("\n%s\nwrote %s/window.csv, window.json\n", bench::windowTable(cells).c_str(), a.output.c_str());
+  }
   return validationExit(ctx);
 }
 
@@ -118,6 +127,9 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--bake-views", a->bakeViews, "Comma-separated view counts (1-5)")->capture_default_str();
   sub->add_flag("--no-bake", a->noBake, "Skip the bake benchmark");
   sub->add_flag("--no-frames", a->noFrames, "Skip the frame-rate benchmark");
+  sub->add_flag("--window", a->window,
+                "Also measure the windowed rate (facestyler-viewer --bench; Xvfb without a display) beside the "
+                "display's present-only ceiling and this run's headless rate");
   return {sub, [&global, a] { return runBench(global, *a); }};
 }
 
