@@ -85,8 +85,8 @@ std::vector<std::byte> ppmBytes(const Image8& image) {
 Image8 load8(const std::string& name, std::span<const std::byte> bytes, Codec codec, const ImageLimits& limits) {
   if (codec == Codec::Png) return decodePng8(name, bytes, limits);
   if (codec == Codec::Jpeg) {
-    const JpegHeader h = readJpegHeader(name, bytes, limits);
-    if (h.decodable) return applyOrientation(decodeJpeg8(name, bytes, limits), h.info.orientation);
+    JpegHeader h;
+    if (auto image = decodeJpeg8IfDecodable(name, bytes, limits, h)) return applyOrientation(std::move(*image), h.info.orientation);
   }
   Image8 image;
   ImageInfo info;
@@ -126,7 +126,7 @@ ImageF loadImageF(const std::filesystem::path& path, const ImageLimits& limits) 
   const std::string name = path.string();
   const Codec codec = codecOfFile(path);
   if (codec == Codec::Png) return decodePngF(name, {}, limits);
-  if (codec == Codec::Jpeg && readJpegHeader(name, {}, limits).decodable) {
+  if (codec == Codec::Jpeg) {  // 8 bits a channel in the file: the 8-bit path, widened
     const Image8 image = load8(name, {}, codec, limits);
     ImageF f(image.width, image.height);
     for (size_t i = 0; i < image.pixels.size(); ++i) f.pixels[i] = float(image.pixels[i]) / 255.0f;

@@ -162,6 +162,14 @@ JpegHeader readJpegHeader(const std::string& name, std::span<const std::byte> by
   return r.header(limits);
 }
 
+std::optional<Image8> decodeJpeg8IfDecodable(const std::string& name, std::span<const std::byte> bytes,
+                                             const ImageLimits& limits, JpegHeader& header) {
+  Reader r(name, bytes);
+  header = r.header(limits);
+  if (!header.decodable) return std::nullopt;
+  return r.pixels(limits.enoughSide);
+}
+
 Image8 decodeJpeg8(const std::string& name, std::span<const std::byte> bytes, const ImageLimits& limits) {
   Reader r(name, bytes);
   const JpegHeader h = r.header(limits);

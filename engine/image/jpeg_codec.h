@@ -9,6 +9,7 @@
 #include "image/image_io.h"
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -28,5 +29,9 @@ JpegHeader readJpegHeader(const std::string& name, std::span<const std::byte> by
 // Pixels as stored, RGBA with alpha 255, at 1/2, 1/4 or 1/8 scale when
 // limits.enoughSide allows. A file that ends early is an error.
 Image8 decodeJpeg8(const std::string& name, std::span<const std::byte> bytes, const ImageLimits& limits);
+// Both in one reading of the file: fills `header`, and decodes when it is
+// decodable (nullopt for CMYK/YCCK, which OpenImageIO reads).
+std::optional<Image8> decodeJpeg8IfDecodable(const std::string& name, std::span<const std::byte> bytes,
+                                             const ImageLimits& limits, JpegHeader& header);
 
 }  // namespace facestyler
