@@ -40,7 +40,8 @@ if(NOT EXISTS ${FACESTYLER_SHARED_DIR}/data/fap/xface/joy.fap)
 endif()
 message(STATUS "xface FAP files: ${FACESTYLER_SHARED_DIR}/data/fap/xface")
 target_compile_definitions(facestyler_unit_tests PRIVATE FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}"
-  FACESTYLER_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+  FACESTYLER_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
+  FACESTYLER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
 
 # GPU tests: lavapipe (or any device) with VK_LAYER_KHRONOS_validation on;

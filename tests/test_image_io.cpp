@@ -78,7 +78,20 @@ TEST_P(LossyFormat, LoadsCloseToWhatWasWritten) {
   EXPECT_EQ(probeImage(p).width, 37);
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, LossyFormat, ::testing::Values("webp", "heic", "avif", "gif"));
+INSTANTIATE_TEST_SUITE_P(Formats, LossyFormat, ::testing::Values("webp", "avif", "gif"));
+
+// HEIC, as an iPhone writes it: read from a file made once (tests/data/README.md),
+// so the suite does not run the HEVC encoder.
+TEST(ImageIo, HeicLoadsCloseToTheGradientItWasMadeFrom) {
+  const fs::path p = fs::path(FACESTYLER_TEST_DATA_DIR) / "images" / "gradient_37x23.heic";
+  const Image8 img = gradient(37, 23);
+  const Image8 back = loadImage8(p);
+  ASSERT_EQ(back.width, 37);
+  ASSERT_EQ(back.height, 23);
+  double sum = 0.0;
+  for (size_t i = 0; i < img.pixels.size(); ++i) sum += std::abs(int(back.pixels[i]) - int(img.pixels[i]));
+  EXPECT_LE(sum / double(img.pixels.size()), 6.0);
+}
 
 // A file that is not what its name says, or of no format read here, is an
 // error naming it and saying what is wrong, for every format's reader.

@@ -121,7 +121,12 @@ void encodeThrough(OIIO::ImageOutput& out, const std::string& name, const std::s
   const OIIO::TypeDesc type = pixels.isFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
   const int nc = out.supports("alpha") ? 4 : 3;
   const size_t count = size_t(pixels.width) * size_t(pixels.height), texel = type.size();
-  std::vector<std::byte> packed(count * size_t(nc) * texel);
+  // Slack after the pixels: OpenImageIO 2.4's HEIF writer copies each row with
+  // libheif's plane stride (rounded up, e.g. 256 bytes for a 148-byte row), so
+  // its last row reads past the image (AddressSanitizer caught it). The slack
+  // is never part of the image; one padded row of it is enough for any stride.
+  const size_t rowBytes = size_t(pixels.width) * size_t(nc) * texel;
+  std::vector<std::byte> packed(count * size_t(nc) * texel + std::max<size_t>(4096, 2 * rowBytes));
   const auto* src = static_cast<const std::byte*>(pixels.data);
   for (size_t i = 0; i < count; ++i) std::memcpy(packed.data() + i * size_t(nc) * texel, src + i * 4 * texel, size_t(nc) * texel);
   OIIO::ImageSpec spec(pixels.width, pixels.height, nc, type);
