@@ -20,14 +20,18 @@ std::string lineOf(std::string_view text, const std::string& fileName, const std
   return fileName + ":" + std::to_string(line);
 }
 
-glm::vec3 vec3Of(const nlohmann::json& j, const std::string& where, const std::string& what) {
+// The point at `key` of `j`; an error names the line where `key` appears
+// (found only then: the common case reads no text twice).
+glm::vec3 vec3Of(const nlohmann::json& j, std::string_view text, const std::string& fileName, const std::string& key,
+                 const std::string& what) {
   if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
-    throwFileError(ErrorKind::Format, where, what + " must be [x, y, z]");
+    throwFileError(ErrorKind::Format, lineOf(text, fileName, key), what + " must be [x, y, z]");
   glm::vec3 v;
   for (int i = 0; i < 3; ++i) {
     const double d = j[size_t(i)].get<double>();
     // (a double beyond float's range would not convert: undefined behaviour)
-    if (!std::isfinite(d) || std::abs(d) > 1e30) throwFileError(ErrorKind::Format, where, what + " is not a finite coordinate");
+    if (!std::isfinite(d) || std::abs(d) > 1e30)
+      throwFileError(ErrorKind::Format, lineOf(text, fileName, key), what + " is not a finite coordinate");
     v[i] = float(d);
   }
   return v;
@@ -62,15 +66,15 @@ HeadSemantics parseSemantics(std::string_view text, const std::string& fileName)
   for (size_t i = 0; i < kFaceFdpCount; ++i) {
     const std::string id = toString(faceFdps()[i].id);
     if (!fdp.contains(id)) throwFileError(ErrorKind::Format, lineOf(text, fileName, "fdp"), "feature point " + id + " is missing");
-    s.fdp[i] = vec3Of(fdp[id], lineOf(text, fileName, id), "feature point " + id);
+    s.fdp[i] = vec3Of(fdp[id], text, fileName, id, "feature point " + id);
   }
   if (j.contains("eye_centers")) {
     const nlohmann::json& e = j["eye_centers"];
-    const std::string where = lineOf(text, fileName, "eye_centers");
     if (!e.is_object() || !e.contains("left") || !e.contains("right"))
-      throwFileError(ErrorKind::Format, where, "\"eye_centers\" must be { \"left\": [x, y, z], \"right\": [x, y, z] }");
-    s.eyeCenters = HeadSemantics::EyeCenters{vec3Of(e["left"], where, "eye_centers.left"),
-                                             vec3Of(e["right"], where, "eye_centers.right")};
+      throwFileError(ErrorKind::Format, lineOf(text, fileName, "eye_centers"),
+                     "\"eye_centers\" must be { \"left\": [x, y, z], \"right\": [x, y, z] }");
+    s.eyeCenters = HeadSemantics::EyeCenters{vec3Of(e["left"], text, fileName, "eye_centers", "eye_centers.left"),
+                                             vec3Of(e["right"], text, fileName, "eye_centers", "eye_centers.right")};
   }
   return s;
 }
