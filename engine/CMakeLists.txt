@@ -3,8 +3,11 @@
 # Layers, each a library that links only those below it:
 #   facestyler_core     errors, atomic output, input-file checks, caches
 #   facestyler_image    image files (PNG, JPEG, the OpenImageIO module), resampling
-#   facestyler_formats  the text formats: FDP catalogue, FSP, FDP, FAP, hair VRML,
-#                       semantic JSON (what the fuzz targets in tests/fuzz/ link)
+#   facestyler_formats  the text formats: FDP catalogue, FSP, FDP, FAP (and its
+#                       visemes, expressions, built-in stream), hair VRML, semantic
+#                       JSON (what the fuzz targets in tests/fuzz/ link)
+#   facestyler_media    video and WAV files with FFmpeg's libraries (H.264 + AAC in MP4)
+#   facestyler_speech   text to speech (espeak-ng) and its visemes as a FAP stream
 #   facestyler_engine   GPU, head, calibration, bake, animation, render, pipeline
 add_library(facestyler_core STATIC
   core/error.cpp
@@ -43,11 +46,31 @@ add_library(facestyler_formats STATIC
   project/fdp_file.cpp
   fap/fap_table.cpp
   fap/fap_file.cpp
+  fap/high_level.cpp
+  fap/synthetic_stream.cpp
   hair/vrml.cpp
   head/semantics_file.cpp)
 target_link_libraries(facestyler_formats
   PUBLIC facestyler_core glm::glm
   PRIVATE nlohmann_json::nlohmann_json facestyler_warnings)
+
+pkg_check_modules(FFmpeg REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
+add_library(facestyler_media STATIC
+  media/av_error.cpp
+  media/video_writer.cpp
+  media/media_probe.cpp)
+target_link_libraries(facestyler_media
+  PUBLIC facestyler_core
+  PRIVATE PkgConfig::FFmpeg Threads::Threads facestyler_warnings)
+
+pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)
+add_library(facestyler_speech STATIC
+  speech/synthesis.cpp
+  speech/phoneme_visemes.cpp
+  speech/speech_animation.cpp)
+target_link_libraries(facestyler_speech
+  PUBLIC facestyler_formats
+  PRIVATE PkgConfig::EspeakNg facestyler_warnings)
 
 add_library(facestyler_engine STATIC
   gpu/pipeline_cache.cpp
@@ -130,9 +153,6 @@ target_sources(facestyler_engine PRIVATE segment/person_mask.cpp segment/person_
 target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp)
-target_sources(facestyler_engine PRIVATE
-  fap/high_level.cpp
-  fap/synthetic_stream.cpp)
 target_sources(facestyler_engine PRIVATE animation/fapu.cpp animation/animation_rig.cpp)
 target_sources(facestyler_engine PRIVATE
   render/environment.cpp
@@ -140,7 +160,9 @@ target_sources(facestyler_engine PRIVATE
   render/talking_head.cpp)
 target_sources(facestyler_engine PRIVATE
   pipeline/fap_clock.cpp
-  pipeline/headless_player.cpp)
+  pipeline/headless_player.cpp
+  pipeline/speech_video.cpp)
+target_link_libraries(facestyler_engine PUBLIC facestyler_media facestyler_speech)
 target_sources(facestyler_engine PRIVATE embed/fae_api.cpp)
 # glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)

@@ -27,7 +27,9 @@ add_executable(facestyler_unit_tests
   test_hair.cpp
   test_landmarks.cpp
   test_segmentation.cpp
-  test_fap.cpp)
+  test_fap.cpp
+  test_speech.cpp
+  speech_timing.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_link_libraries(facestyler_unit_tests PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif)  # write every kind of PNG and JPEG for the codec tests
 find_package(assimp REQUIRED)

@@ -21,10 +21,12 @@ ENGINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "engine"
 LAYERS = [
     "core",         # errors, atomic output, input checks, caches
     "image",        # image files, resampling
+    "media",        # video and WAV files (FFmpeg)
     "fdp",          # the MPEG-4 FDP catalogue and FDP sets
     "mesh",         # triangle meshes: import, operations
     "project",      # FSP and FDP files, the text tokenizer
     "fap",          # FAP tables and files, high-level FAPs, streams
+    "speech",       # text to speech (espeak-ng), visemes in time, speech FAP streams
     "gpu",          # Vulkan objects (one RAII type each), meshes on the GPU, passes
     "head",         # the generic head: MakeHuman, semantics, regions, eyes, mouth
     "calibration",  # RBF deformation to the placed points

@@ -49,5 +49,6 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global);
 Command addGenericHeadCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global);
 Command addExportCommand(CLI::App& app, const GlobalOptions& global);
+Command addSayCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

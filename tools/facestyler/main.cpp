@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       cli::addGenericHeadCommand(app, global),
       cli::addBenchRealCommand(app, global),
       cli::addExportCommand(app, global),
+      cli::addSayCommand(app, global),
   };
 
   try {

@@ -1,0 +1,58 @@
+// Video files with FFmpeg's libraries: H.264 (libx264) and AAC in MP4 (or
+// MOV/MKV by extension), frames encoded on a worker thread while the caller
+// renders the next ones. Audio is given whole up front and interleaved with
+// the video as frames arrive. The writer writes `path` directly: callers
+// that must not leave a half-written file wrap it in writeAtomically.
+#pragma once
+
+#include "image/image.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace facestyler {
+
+struct VideoSettings {
+  int width = 640, height = 480;  // even
+  int fps = 25;
+  int crf = 20;                   // x264 quality: 0 lossless .. 51 worst
+  const char* preset = "veryfast";
+};
+
+struct MonoAudio {
+  std::vector<int16_t> samples;
+  int sampleRate = 22050;
+};
+
+struct VideoTimes {
+  double encodeSeconds = 0.0;  // worker time spent converting and encoding
+  double waitSeconds = 0.0;    // caller time spent waiting for a free queue slot
+};
+
+class VideoWriter {
+public:
+  // Throws facestyler::Error naming `path` if it cannot be opened or the
+  // encoders are missing.
+  VideoWriter(const std::filesystem::path& path, const VideoSettings& settings, MonoAudio audio);
+  ~VideoWriter();  // abandons an unfinished file (the caller removes it)
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  // Queues frame n (RGBA, the settings' size); blocks while 3 frames wait.
+  void addFrame(Image8 frame);
+  // Encodes the rest of the audio, flushes both encoders, writes the index.
+  // Rethrows the first encoding error.
+  void finish();
+  VideoTimes times() const;
+
+private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// A WAV file (16-bit PCM, mono), written atomically.
+void writeWav(const std::filesystem::path& path, const MonoAudio& audio);
+
+}  // namespace facestyler

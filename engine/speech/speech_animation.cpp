@@ -1,0 +1,147 @@
+#include "speech/speech_animation.h"
+
+#include "core/error.h"
+#include "fap/high_level.h"
+#include "speech/phoneme_visemes.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+namespace facestyler {
+
+std::vector<VisemeKey> visemeTrack(const Speech& speech) {
+  const double rate = speech.sampleRate > 0 ? double(speech.sampleRate) : 22050.0;
+  std::vector<VisemeKey> keys;
+  const auto& ph = speech.phonemes;
+  for (size_t i = 0; i < ph.size(); ++i) {
+    int v = visemeForPhoneme(ph[i].ipa);
+    for (size_t j = i + 1; v < 0; ++j) v = j < ph.size() ? visemeForPhoneme(ph[j].ipa) : 0;
+    const double t = double(ph[i].sample) / rate;
+    if (!keys.empty() && keys.back().viseme == v) continue;
+    if (!keys.empty() && t <= keys.back().seconds) {  // two changes at one instant: the later shape wins
+      keys.back().viseme = v;
+      if (keys.size() >= 2 && keys[keys.size() - 2].viseme == v) keys.pop_back();
+      continue;
+    }
+    if (keys.empty() && v == 0) continue;  // leading silence: the face starts neutral anyway
+    keys.push_back({t, v});
+  }
+  if (!keys.empty() && keys.back().viseme != 0) keys.push_back({std::max(keys.back().seconds, speech.seconds()), 0});
+  return keys;
+}
+
+Emotion parseEmotion(std::string_view text) {
+  const size_t colon = text.find(':');
+  const std::string_view name = text.substr(0, colon);
+  Emotion e;
+  for (int x = 1; x <= 6; ++x)
+    if (name == expressionName(x)) e.expression = x;
+  if (!e.expression) {
+    std::string names;
+    for (int x = 1; x <= 6; ++x) names += std::string(x > 1 ? ", " : "") + std::string(expressionName(x));
+    throw Error(ErrorKind::InvalidInput, "unknown emotion '" + std::string(name) + "' (one of " + names + ")");
+  }
+  e.intensity = 0.7;
+  if (colon != std::string_view::npos) {
+    const std::string_view number = text.substr(colon + 1);
+    double value = -1.0;
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+    if (ec != std::errc() || end != number.data() + number.size() || !(value >= 0.0 && value <= 1.0))
+      throw Error(ErrorKind::InvalidInput, "emotion intensity '" + std::string(number) + "' is not a number in 0..1");
+    e.intensity = value;
+  }
+  return e;
+}
+
+namespace {
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+// The viseme part of the frame at time t.
+Viseme visemeAt(const std::vector<VisemeKey>& keys, const std::vector<double>& half, double t) {
+  // A frame shows the shape whose key is nearest to it, not the last one before
+  // it: keys are taken half a frame early (the lips lead the sound, as people's do).
+  size_t i = keys.size();
+  while (i > 0 && keys[i - 1].seconds - half[i - 1] > t) --i;
+  if (i == 0) return {0, 0, 63, true};
+  const size_t k = i - 1;
+  const int previous = k > 0 ? keys[k - 1].viseme : 0;
+  if (half[k] > 0.0 && t < keys[k].seconds + half[k]) {
+    const double w = smoothstep((t - (keys[k].seconds - half[k])) / (2.0 * half[k]));
+    return {keys[k].viseme, previous, int(std::lround(63.0 * w)), true};
+  }
+  return {keys[k].viseme, keys[k].viseme, 63, true};
+}
+
+}  // namespace
+
+FapStream speechFapStream(const std::vector<VisemeKey>& keys, double seconds, const SpeechAnimationOptions& options) {
+  if (!(options.fps > 0.0 && options.fps <= 1000.0))
+    throw Error(ErrorKind::InvalidInput, "frame rate " + std::to_string(options.fps) + " is outside (0, 1000]");
+  constexpr double kHalfBlend = 0.040;  // each change of shape blends over up to 80 ms
+  std::vector<double> half(keys.size());
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const double before = i > 0 ? keys[i].seconds - keys[i - 1].seconds : std::numeric_limits<double>::infinity();
+    const double after = i + 1 < keys.size() ? keys[i + 1].seconds - keys[i].seconds : std::numeric_limits<double>::infinity();
+    half[i] = std::min({kHalfBlend, 0.5 * before, 0.5 * after});
+  }
+  FapStream s;
+  s.name = "facestyler-speech";
+  s.fps = options.fps;
+  const auto frames = size_t(std::max(1.0, std::ceil(seconds * options.fps)) + 1);  // the last shows the face at rest
+  std::mt19937_64 random(options.seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  double nextBlink = 0.8 + 1.5 * uniform(random);
+  constexpr double kBlinkSeconds = 0.2;
+  const double tau = 2.0 * std::numbers::pi;
+  double phase[6];
+  for (double& p : phase) p = tau * uniform(random);
+  const Emotion& emotion = options.emotion;
+  for (size_t n = 0; n < frames; ++n) {
+    const double t = double(n) / options.fps;
+    FapFrame f;
+    f.number = static_cast<long long>(n);
+    f.mask[0] = true;
+    f.viseme = visemeAt(keys, half, t + 0.5 / options.fps);
+    if (emotion.expression) {
+      f.mask[1] = true;
+      const double envelope = smoothstep(t / 0.6) * smoothstep((seconds + 0.3 - t) / 0.6);
+      f.expression = {emotion.expression, int(std::lround(63.0 * emotion.intensity * envelope)), 0, 0, false, true};
+    }
+    if (options.blinks) {
+      while (t > nextBlink + kBlinkSeconds) nextBlink += 2.0 + 3.5 * uniform(random);
+      const double u = (t - nextBlink) / kBlinkSeconds;
+      const int lid = u >= 0.0 && u <= 1.0 ? int(std::lround(1024.0 * std::sin(u * std::numbers::pi))) : 0;
+      for (int fap : {19, 20}) {
+        f.mask[size_t(fap - 1)] = true;
+        f.value[size_t(fap - 1)] = lid;
+      }
+    }
+    if (options.headMotion) {  // a slow sway: two incommensurate periods per axis, a few degrees at most
+      const auto sway = [&](int axis, double amplitude, double period) {
+        return int(std::lround(amplitude * (0.7 * std::sin(tau * t / period + phase[2 * axis]) +
+                                            0.3 * std::sin(tau * t / (period * 0.37) + phase[2 * axis + 1]))));
+      };
+      f.mask[47] = f.mask[48] = f.mask[49] = true;
+      f.value[47] = sway(0, 2500.0, 5.3);  // pitch, 1e-5 rad
+      f.value[48] = sway(1, 4500.0, 7.1);  // yaw
+      f.value[49] = sway(2, 1500.0, 9.7);  // roll
+    }
+    s.frames.push_back(f);
+  }
+  return s;
+}
+
+int dominantViseme(const FapFrame& frame) {
+  if (!frame.mask[0]) return 0;
+  return frame.viseme.blend >= 32 ? frame.viseme.select1 : frame.viseme.select2;
+}
+
+}  // namespace facestyler

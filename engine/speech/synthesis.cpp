@@ -1,0 +1,81 @@
+#include "speech/synthesis.h"
+
+#include "core/error.h"
+
+#include <espeak-ng/speak_lib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <mutex>
+
+namespace facestyler {
+
+namespace {
+
+std::mutex& engineMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// espeak-ng's sample rate once initialised (phoneme events as IPA), or the error.
+int initialisedRate() {
+  static const int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
+                                            espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_PHONEME_IPA |
+                                                espeakINITIALIZE_DONT_EXIT);
+  if (rate <= 0)
+    throw Error(ErrorKind::MissingFeature, "espeak-ng could not start (is espeak-ng-data installed?)");
+  return rate;
+}
+
+int collect(short* wav, int count, espeak_EVENT* events) {
+  if (!events) return 0;
+  auto* speech = static_cast<Speech*>(events->user_data);
+  if (!speech) return 0;
+  if (wav && count > 0) speech->samples.insert(speech->samples.end(), wav, wav + count);
+  for (espeak_EVENT* e = events; e->type != espeakEVENT_LIST_TERMINATED; ++e) {
+    if (e->type == espeakEVENT_PHONEME) {
+      const char* s = e->id.string;
+      speech->phonemes.push_back({std::string(s, strnlen(s, sizeof e->id.string)), int64_t(e->sample)});
+    } else if (e->type == espeakEVENT_WORD) {
+      speech->wordStarts.push_back(int64_t(e->sample));
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+Speech synthesize(std::string_view text, const SpeechOptions& options) {
+  if (std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c); }))
+    throw Error(ErrorKind::InvalidInput, "nothing to say: the text is empty");
+  if (text.find('\0') != std::string_view::npos)
+    throw Error(ErrorKind::InvalidInput, "the text contains a NUL character");
+  if (options.rate < espeakRATE_MINIMUM || options.rate > espeakRATE_MAXIMUM)
+    throw Error(ErrorKind::InvalidInput, "speech rate " + std::to_string(options.rate) + " words per minute is outside " +
+                                             std::to_string(espeakRATE_MINIMUM) + ".." + std::to_string(espeakRATE_MAXIMUM));
+  if (options.voice.empty() || options.voice.size() > 64 ||
+      !std::all_of(options.voice.begin(), options.voice.end(), [](unsigned char c) { return std::isgraph(c); }))
+    throw Error(ErrorKind::InvalidInput, "voice '" + options.voice + "' is not a voice name");
+
+  std::lock_guard lock(engineMutex());
+  Speech speech;
+  speech.sampleRate = initialisedRate();
+  espeak_SetSynthCallback(collect);
+  if (espeak_SetVoiceByName(options.voice.c_str()) != EE_OK)
+    throw Error(ErrorKind::InvalidInput, "unknown voice '" + options.voice + "' (list them with `espeak-ng --voices`)");
+  espeak_SetParameter(espeakRATE, options.rate, 0);
+  const std::string zeroTerminated(text);
+  const espeak_ERROR result = espeak_Synth(zeroTerminated.c_str(), zeroTerminated.size() + 1, 0, POS_CHARACTER, 0,
+                                           espeakCHARS_UTF8, nullptr, &speech);
+  if (result != EE_OK || espeak_Synchronize() != EE_OK)
+    throw Error(ErrorKind::InvalidInput, "espeak-ng could not synthesise the text (error " + std::to_string(int(result)) + ")");
+  if (speech.samples.empty())
+    throw Error(ErrorKind::InvalidInput, "nothing to say: espeak-ng produced no sound for the text");
+  // Events arrive in order; keep them inside the sound.
+  const auto last = int64_t(speech.samples.size());
+  for (TimedPhoneme& p : speech.phonemes) p.sample = std::clamp<int64_t>(p.sample, 0, last);
+  return speech;
+}
+
+}  // namespace facestyler

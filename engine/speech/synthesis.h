@@ -1,0 +1,36 @@
+// Text to speech with espeak-ng: the audio samples and, from espeak-ng's own
+// phoneme events, when each phoneme starts in them. Phonemes are reported as
+// IPA (one naming for every language espeak-ng speaks); a pause is "".
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace facestyler {
+
+struct SpeechOptions {
+  std::string voice = "en";  // an espeak-ng voice or language (`espeak-ng --voices`)
+  int rate = 175;            // words per minute, 80..450
+};
+
+struct TimedPhoneme {
+  std::string ipa;    // "" = a pause
+  int64_t sample = 0; // where it starts in Speech::samples
+};
+
+struct Speech {
+  std::vector<int16_t> samples;  // mono
+  int sampleRate = 22050;
+  std::vector<TimedPhoneme> phonemes;  // in order
+  std::vector<int64_t> wordStarts;     // sample of each word's start
+  double seconds() const { return sampleRate > 0 ? double(samples.size()) / sampleRate : 0.0; }
+};
+
+// Synthesises `text` (UTF-8). Throws facestyler::Error on empty text, an
+// unknown voice, a rate out of range, or espeak-ng failing (its data missing).
+// espeak-ng is one process-wide engine: calls are serialised.
+Speech synthesize(std::string_view text, const SpeechOptions& options = {});
+
+}  // namespace facestyler
