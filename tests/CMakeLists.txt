@@ -103,6 +103,10 @@ add_test(NAME cli_play_writes_frames
           ${FACESTYLER_SHARED_DIR}/data/fap/xface)
 set_tests_properties(cli_play_writes_frames PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 
+add_test(NAME cli_say_writes_video_stream_and_sound
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/say.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
+set_tests_properties(cli_say_writes_video_stream_and_sound PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+
 # The viewer in a real (virtual) X window: 300 frames of a FAP file on the demo
 # head with its environment, resize events, validation on; any validation
 # message makes it exit non-zero.
@@ -118,6 +122,10 @@ if(TARGET facestyler-viewer)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/window_bench.sh ${XVFB_RUN} $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head)
   set_tests_properties(viewer_window_bench_smoke PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  add_test(NAME viewer_says_a_line_on_the_audio_clock
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_say.sh $<TARGET_FILE:facestyler-viewer> $<TARGET_FILE:facestyler>
+            ${FACESTYLER_TEST_DEMO}/head)
+  set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 
 # gtest's EXPECT_* inside an unbraced if trips -Wdangling-else.

@@ -14,6 +14,10 @@ PACKAGES=(
   libassimp-dev assimp-testmodels
   libdlib-dev libdlib-data libblas-dev liblapack-dev libjpeg-dev
   libopencv-dev libtinygltf-dev nodejs
+  libespeak-ng-dev espeak-ng-data                        # text to speech (facestyler say, viewer --say)
+  libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev  # MP4: H.264 + AAC
+  libsdl2-dev                                            # the viewer's sound
+  sox                                                    # a test oracle for the WAV files
   python-matplotlib-data python3-skimage
   xvfb xauth view3dscene
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for tools/fuzz.sh

@@ -4,5 +4,8 @@ add_executable(facestyler-viewer
   window.cpp
   swapchain.cpp
   fps_overlay.cpp
-  window_bench.cpp)
-target_link_libraries(facestyler-viewer PRIVATE facestyler_engine glfw CLI11::CLI11 facestyler_warnings)
+  window_bench.cpp
+  audio_output.cpp
+  speech_session.cpp)
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+target_link_libraries(facestyler-viewer PRIVATE facestyler_engine glfw CLI11::CLI11 PkgConfig::SDL2 facestyler_warnings)

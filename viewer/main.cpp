@@ -3,7 +3,8 @@
 // eyes) into each swapchain image.
 //
 // Keys: space pause, left/right single step, +/- speed, L loop, T textured,
-// E environment, B / shift-B blur, S screenshot, R reset camera, Esc quit.
+// E environment, B / shift-B blur, S screenshot, R reset camera, Enter type a
+// line for the head to say (Enter speaks it, Esc cancels), Esc quit.
 // Mouse: drag to orbit, wheel to zoom.
 #include "animation/animation_rig.h"
 #include "core/atomic_file.h"
@@ -22,6 +23,7 @@
 #include "gpu/render_pass.h"
 #include "render/talking_head.h"
 #include "fps_overlay.h"
+#include "speech_session.h"
 #include "swapchain.h"
 #include "window.h"
 #include "window_bench.h"
@@ -57,6 +59,10 @@ struct Options {
   float speed = 1.0f;
   std::string device;
   bool validation = false;
+  std::string say;  // --say: speak this at start
+  SpeechOptions voice;
+  std::string emotion;
+  bool quitAfterSpeech = false;
 };
 
 struct Input {
@@ -64,6 +70,8 @@ struct Input {
   double lastX = 0, lastY = 0;
   double scroll = 0;
   bool screenshot = false;
+  bool typing = false;  // Enter: the keys type a line to say
+  std::string typed;
 };
 
 // When main began (the first frame's time is measured from it).
@@ -108,11 +116,32 @@ int run(const Options& options) {
   FapClock clock(stream.fps, stream.frames.size());
   clock.setSpeed(options.speed);
   FapSequencer sequencer(stream);
+  SpeechAnimationOptions speechAnimation;
+  if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
+  SpeechSession speech(options.voice, speechAnimation);
+  bool speechMode = !options.say.empty();
+  if (speechMode) speech.say(options.say);  // synthesised while the window and Vulkan start
+  const FapStream* speechStream = nullptr;
+  std::optional<FapSequencer> speechSequencer;
+  double firstAudio = -1.0, firstAudioAfterFrame = -1.0;
+  size_t lineFrames = 0, lastLineFrame = 0;  // the last line's length and the furthest frame of it shown
 
   Input input;
   glfwSetWindowUserPointer(window.handle(), &input);
   glfwSetScrollCallback(window.handle(), [](GLFWwindow* w, double, double dy) {
     static_cast<Input*>(glfwGetWindowUserPointer(w))->scroll += dy;
+  });
+  glfwSetCharCallback(window.handle(), [](GLFWwindow* w, unsigned int codepoint) {
+    auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
+    if (!in->typing || in->typed.size() > 2000) return;
+    // UTF-8
+    if (codepoint < 0x80) in->typed += char(codepoint);
+    else if (codepoint < 0x800) in->typed += {char(0xC0 | (codepoint >> 6)), char(0x80 | (codepoint & 0x3F))};
+    else if (codepoint < 0x10000)
+      in->typed += {char(0xE0 | (codepoint >> 12)), char(0x80 | ((codepoint >> 6) & 0x3F)), char(0x80 | (codepoint & 0x3F))};
+    else
+      in->typed += {char(0xF0 | (codepoint >> 18)), char(0x80 | ((codepoint >> 12) & 0x3F)),
+                    char(0x80 | ((codepoint >> 6) & 0x3F)), char(0x80 | (codepoint & 0x3F))};
   });
   bool keyDown[GLFW_KEY_LAST + 1] = {};
   auto pressed = [&](int key) {
@@ -176,21 +205,44 @@ int run(const Options& options) {
     if (size.width != lastSize.width || size.height != lastSize.height) recreate();
 
     // Input.
-    if (pressed(GLFW_KEY_ESCAPE)) break;
-    if (pressed(GLFW_KEY_SPACE)) clock.setPaused(!clock.paused());
-    if (pressed(GLFW_KEY_RIGHT)) clock.step(1);
-    if (pressed(GLFW_KEY_LEFT)) clock.step(-1);
-    if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) clock.setSpeed(clock.speed() * 1.25);
-    if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) clock.setSpeed(clock.speed() / 1.25);
-    if (pressed(GLFW_KEY_L)) clock.setLoop(!clock.loop());  // off: stops on the last frame
-    if (pressed(GLFW_KEY_T)) scene.options().textured = !scene.options().textured;
-    if (pressed(GLFW_KEY_E)) scene.options().environment = !scene.options().environment;
-    if (pressed(GLFW_KEY_B)) {
-      const bool shift = glfwGetKey(window.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-      scene.environment().setBlurRadius(scene.environment().blurRadius() + (shift ? -2.0f : 2.0f));
+    if (input.typing) {  // a line to say: only Enter, Backspace and Esc act
+      if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) {
+        input.typing = false;
+        if (input.typed.find_first_not_of(" \t") != std::string::npos) {
+          speech.say(input.typed);
+          speechMode = true;
+        }
+      } else if (pressed(GLFW_KEY_ESCAPE)) {
+        input.typing = false;
+      } else if (pressed(GLFW_KEY_BACKSPACE) && !input.typed.empty()) {
+        while (!input.typed.empty() && (static_cast<unsigned char>(input.typed.back()) & 0xC0) == 0x80)
+          input.typed.pop_back();  // one code point: its continuation bytes, then its first byte
+        if (!input.typed.empty()) input.typed.pop_back();
+      }
+      const std::string title = "Face Styler - say: " + input.typed + "_  (Enter speaks, Esc cancels)";
+      glfwSetWindowTitle(window.handle(), title.c_str());
+    } else {
+      if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) {
+        input.typing = true;
+        input.typed.clear();
+      }
+      if (pressed(GLFW_KEY_ESCAPE)) break;
+      if (pressed(GLFW_KEY_SPACE)) clock.setPaused(!clock.paused());
+      if (pressed(GLFW_KEY_RIGHT)) clock.step(1);
+      if (pressed(GLFW_KEY_LEFT)) clock.step(-1);
+      if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) clock.setSpeed(clock.speed() * 1.25);
+      if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) clock.setSpeed(clock.speed() / 1.25);
+      if (pressed(GLFW_KEY_L)) clock.setLoop(!clock.loop());  // off: stops on the last frame
+      if (pressed(GLFW_KEY_T)) scene.options().textured = !scene.options().textured;
+      if (pressed(GLFW_KEY_E)) scene.options().environment = !scene.options().environment;
+      if (pressed(GLFW_KEY_B)) {
+        const bool shift = glfwGetKey(window.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
+        scene.environment().setBlurRadius(scene.environment().blurRadius() + (shift ? -2.0f : 2.0f));
+      }
+      if (pressed(GLFW_KEY_R)) scene.camera() = OrbitCamera{};
+      if (pressed(GLFW_KEY_S)) input.screenshot = true;
     }
-    if (pressed(GLFW_KEY_R)) scene.camera() = OrbitCamera{};
-    if (pressed(GLFW_KEY_S) || frame == options.screenshotFrame) input.screenshot = true;
+    if (frame == options.screenshotFrame) input.screenshot = true;
     double mx = 0, my = 0;
     glfwGetCursorPos(window.handle(), &mx, &my);
     if (glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
@@ -222,7 +274,15 @@ int run(const Options& options) {
       recreate();
       continue;
     }
-    scene.head().update(slot, sequencer.values(clock.frame()));
+    if (speechMode) {  // the frame of the sample being heard
+      const FapStream& line = speech.stream();
+      if (&line != speechStream) speechSequencer.emplace(line), speechStream = &line;
+      const size_t shown = speech.frame(std::chrono::duration<double>(lastTick - start).count());
+      if (speech.speaking()) lineFrames = line.frames.size(), lastLineFrame = std::max(lastLineFrame, shown);
+      scene.head().update(slot, speechSequencer->values(shown));
+    } else {
+      scene.head().update(slot, sequencer.values(clock.frame()));
+    }
     const VkExtent2D extent = swapchain->extent();
     gpu::ImageState colorState = gpu::state::Undefined;
     recordFrame(cmd, slot, *image, true, colorState);
@@ -256,14 +316,29 @@ int run(const Options& options) {
     }
     if (!swapchain->present(*image)) recreate();
     if (frame == 0) firstFrame = std::chrono::duration<double>(std::chrono::steady_clock::now() - startedAt).count();
+    // A line's sound starts once the head is on screen and the line is ready.
+    try {
+      if (speech.startIfReady(note) && firstAudio < 0.0) {
+        firstAudio = std::chrono::duration<double>(std::chrono::steady_clock::now() - startedAt).count();
+        firstAudioAfterFrame = firstAudio - firstFrame;
+      }
+    } catch (const Error& e) {
+      if (!speech.linesSpoken() && !options.say.empty()) throw;  // --say itself is wrong: say so and quit
+      note(std::string("cannot say that: ") + e.what());           // a typed line: the viewer goes on
+    }
+    if (options.quitAfterSpeech && speech.linesSpoken() && !speech.pending() && !speech.speaking()) break;
     ++frame;
     ++framesSinceTitle;
     if (now - lastTitle > std::chrono::milliseconds(500)) {
       const double fps = double(framesSinceTitle) / std::chrono::duration<double>(now - lastTitle).count();
       char title[160];
-      std::snprintf(title, sizeof title, "Face Styler - %.0f fps - frame %zu/%zu%s - speed %.2fx", fps, clock.frame(),
-                    stream.frames.size(), clock.paused() ? " (paused)" : "", clock.speed());
-      glfwSetWindowTitle(window.handle(), title);
+      if (speechMode)
+        std::snprintf(title, sizeof title, "Face Styler - %.0f fps - %s", fps,
+                      speech.pending() ? "thinking..." : speech.speaking() ? "speaking" : "listening (Enter to type a line)");
+      else
+        std::snprintf(title, sizeof title, "Face Styler - %.0f fps - frame %zu/%zu%s - speed %.2fx", fps, clock.frame(),
+                      stream.frames.size(), clock.paused() ? " (paused)" : "", clock.speed());
+      if (!input.typing) glfwSetWindowTitle(window.handle(), title);
       overlay.setFps(fps);
       lastTitle = now;
       framesSinceTitle = 0;
@@ -276,6 +351,12 @@ int run(const Options& options) {
               "start\n",
               frame, seconds, double(frame) / seconds, ctx.device().info().properties.deviceName,
               static_cast<unsigned long long>(scene.environment().preparedCount()), firstFrame);
+  if (speech.linesSpoken())
+    std::printf("spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
+                "last line: frames up to %zu of %zu shown on its audio clock\n",
+                speech.linesSpoken(),
+                speech.audio() && speech.audio()->available() ? speech.audio()->driver().c_str() : "no device (silently)",
+                firstAudio, firstAudioAfterFrame, lastLineFrame, lineFrames);
   return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
 
@@ -303,6 +384,11 @@ int main(int argc, char** argv) {
   app.add_option("--bench-frames", options.benchFrames, "Frames per measurement")->check(CLI::Range(10L, 100000L));
   app.add_option("--bench-json", options.benchJson, "Also write the measurements here as JSON");
   app.add_flag("--validate", options.validation, "Enable the Vulkan validation layer");
+  app.add_option("--say", options.say, "Say this (espeak-ng), lip-synced, with sound; Enter types another line");
+  app.add_option("--voice", options.voice.voice, "espeak-ng voice or language")->capture_default_str();
+  app.add_option("--rate", options.voice.rate, "Speaking rate, words per minute")->check(CLI::Range(80, 450));
+  app.add_option("--emotion", options.emotion, "An expression while speaking: joy|sadness|anger|fear|disgust|surprise[:0..1]");
+  app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
   CLI11_PARSE(app, argc, argv);
   try {
     // WxH,WxH,...

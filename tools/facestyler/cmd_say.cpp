@@ -91,7 +91,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   if (!a.wav.empty()) writeWav(a.wav, audio);
   const double seconds = double(audio.samples.size()) / audio.sampleRate;
   if (a.output.empty()) {
-    std::printf("%.2f s of speech, %zu FAP frames at %d fps%s%s%s%s\n", seconds, stream.frames.size(), a.fps,
+    std::printf("%.3f s of speech, %zu FAP frames at %d fps%s%s%s%s\n", seconds, stream.frames.size(), a.fps,
                 a.fap.empty() ? "" : " -> ", a.fap.c_str(), a.wav.empty() ? "" : " -> ", a.wav.c_str());
     return 0;
   }
@@ -112,7 +112,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   const SpeechVideoTimes t = writeSpeechVideo(ctx, scene, stream, std::move(audio), a.output, options);
   bar.finish();
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
-  std::printf("%s: %.2f s of speech, %zu frames %dx%d at %d fps on %s in %.2f s (%.1fx realtime): "
+  std::printf("%s: %.3f s of speech, %zu frames %dx%d at %d fps on %s in %.2f s (%.1fx realtime): "
               "synthesis %.2f s, render %.2f s, readback %.2f s, encode %.2f s (its own thread)\n",
               a.output.c_str(), seconds, t.frames, a.width, a.height, a.fps, ctx.device().info().properties.deviceName,
               total, total > 0 ? seconds / total : 0.0, synthesis, t.renderSeconds, t.readbackSeconds, t.encodeSeconds);

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# facestyler say: a sentence becomes an MP4 (H.264 + AAC), a FAP stream the
+# player plays and a WAV that sox reads at the same length; bad input is a
+# one-line error that leaves no file (and an earlier video as it was).
+set -u
+tool="$1"; head="$2"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+out=$("$tool" --validate say "Hello. This head speaks, with its lips in time." --head "$head" --width 320 --height 240 \
+  --emotion joy:0.5 -o "$T/hello.mp4" --fap "$T/hello.fap" --wav "$T/hello.wav") || fail "say: $out"
+echo "$out"
+grep -q "frames 320x240 at 25 fps" <<<"$out" || fail "no summary: $out"
+grep -q "synthesis .* render .* readback .* encode" <<<"$out" || fail "no breakdown: $out"
+for f in hello.mp4 hello.fap hello.wav; do [ -s "$T/$f" ] || fail "$f missing"; done
+head -c 12 "$T/hello.mp4" | grep -q "ftyp" || fail "hello.mp4 is not an MP4 file"
+seconds=$(sed -n 's/.*: \([0-9.]*\) s of speech.*/\1/p' <<<"$out")
+wav=$(soxi -D "$T/hello.wav") || fail "sox cannot read the WAV"
+awk -v a="$seconds" -v b="$wav" 'BEGIN { exit !(a - b < 0.02 && b - a < 0.02) }' || fail "WAV is $wav s, speech $seconds s"
+[ "$(soxi -r "$T/hello.wav")" = 22050 ] || fail "WAV rate $(soxi -r "$T/hello.wav")"
+frames=$(head -1 "$T/hello.fap" | awk '{print $4}')
+samples=$(soxi -s "$T/hello.wav")
+expected=$(( (samples * 25 + 22049) / 22050 + 1 ))  # every frame of the sound, and the face at rest
+[ "$frames" = "$expected" ] || fail "FAP stream has $frames frames, expected $expected for $samples samples"
+"$tool" --validate play "$T/hello.fap" --head "$head" --width 64 --height 48 > /dev/null || fail "the FAP stream does not play"
+ls -a "$T" | grep -q '\.tmp-' && fail "temporary files left: $(ls -a "$T")"
+
+# Only the stream and the sound: no head, no GPU needed.
+out=$("$tool" say "Only sound." --fap "$T/only.fap" --wav "$T/only.wav" --voice de --rate 220) || fail "say --fap --wav: $out"
+[ -s "$T/only.fap" ] && [ -s "$T/only.wav" ] || fail "only.fap / only.wav missing"
+printf 'Read from a file.\n' > "$T/text.txt"
+"$tool" say --text-file "$T/text.txt" --wav "$T/file.wav" > /dev/null || fail "--text-file"
+
+cp "$T/hello.mp4" "$T/keep.mp4"
+expect_error() {  # expect_error PATTERN ARGS...: fails with PATTERN in its one-line error
+  local pattern="$1"; shift
+  local err
+  err=$("$tool" say "$@" 2>&1 >/dev/null) && fail "accepted: $*"
+  grep -q -- "$pattern" <<<"$err" || fail "expected '$pattern', got: $err"
+  [ "$(wc -l <<<"$err")" -eq 1 ] || fail "more than one line: $err"
+}
+expect_error "nothing to say: the text is empty" "   " --head "$head" -o "$T/empty.mp4"
+expect_error "unknown voice 'zz-none'" "Hello" --voice zz-none --head "$head" -o "$T/voice.mp4"
+expect_error "$T/nodir/x.mp4: its folder does not exist" "Hello" --head "$head" -o "$T/nodir/x.mp4"
+expect_error "unknown emotion 'glee'" "Hello" --emotion glee --wav "$T/e.wav"
+expect_error "must be even" "Hello" --head "$head" --width 321 -o "$T/odd.mp4"
+expect_error "nothing to write" "Hello"
+expect_error "no baked head here" "Hello" --head "$T/nohead" -o "$T/nohead.mp4"
+expect_error "text.txt.missing: no such file" --text-file "$T/text.txt.missing" --wav "$T/m.wav"
+for f in empty.mp4 voice.mp4 e.wav odd.mp4 nohead.mp4 m.wav; do [ -e "$T/$f" ] && fail "$f written by a failed run"; done
+# A failure while writing (injected at the first durable-write step) leaves the earlier video as it was.
+FACESTYLER_TEST_FAULT=fail@1 "$tool" say "Another line." --head "$head" --width 64 --height 48 -o "$T/keep.mp4" \
+  > /dev/null 2>&1 && fail "the injected failure was not reported"
+cmp -s "$T/keep.mp4" "$T/hello.mp4" || fail "a failed run changed keep.mp4"
+ls -a "$T" | grep -q '\.tmp-' && fail "temporary files left after a failure: $(ls -a "$T")"
+echo ok

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# facestyler-viewer --say: the line is heard through an audio device (SDL's
+# disk driver: a real device clock, writing what it plays to a file) and the
+# head plays the line's frames on that clock; with no audio device it speaks
+# silently and says so once; a wrong --say is a one-line error.
+set -u
+viewer="$1"; tool="$2"; head="$3"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+line="Hello there. The head speaks with sound."
+"$tool" say "$line" --wav "$T/line.wav" > /dev/null || fail "say --wav"
+samples=$(soxi -s "$T/line.wav")
+
+out=$(SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE="$T/heard.raw" xvfb-run -a "$viewer" --validate --head "$head" --say "$line" \
+  --quit-after-speech --width 320 --height 240 2>&1) || fail "viewer --say: $out"
+echo "$out" | tail -2
+grep -q "spoke 1 line(s) through disk" <<<"$out" || fail "not spoken through the device: $out"
+heard=$(( $(stat -c %s "$T/heard.raw") / 2 ))
+[ "$heard" -ge "$samples" ] || fail "the device played $heard samples of $samples"
+read -r last total < <(sed -n 's/.*frames up to \([0-9]*\) of \([0-9]*\) shown.*/\1 \2/p' <<<"$out")
+[ -n "$total" ] && [ "$total" -gt 30 ] || fail "no line frames reported: $out"
+[ "$last" -ge $(( total - 3 )) ] || fail "the head stopped at frame $last of $total"
+
+out=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --validate --head "$head" --say "$line" --quit-after-speech \
+  --width 320 --height 240 2>&1) || fail "viewer --say without a device: $out"
+[ "$(grep -c "speaking silently" <<<"$out")" -eq 1 ] || fail "expected one note about speaking silently: $out"
+grep -q "spoke 1 line(s) through no device (silently)" <<<"$out" || fail "$out"
+
+err=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --head "$head" --say "Hello" --voice zz-none --quit-after-speech 2>&1) &&
+  fail "an unknown voice was accepted"
+grep -q "facestyler-viewer: unknown voice 'zz-none'" <<<"$err" || fail "unexpected error: $err"
+err=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --head "$head" --say "Hello" --emotion glee 2>&1) &&
+  fail "an unknown emotion was accepted"
+grep -q "unknown emotion 'glee'" <<<"$err" || fail "unexpected error: $err"
+echo ok
