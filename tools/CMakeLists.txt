@@ -16,6 +16,8 @@ add_executable(facestyler
   facestyler/bench/bench_bake.cpp
   facestyler/bench/bench_report.cpp
   facestyler/bench/window_run.cpp
+  facestyler/bench/spawn.cpp
+  facestyler/bench/bench_say.cpp
   facestyler/cmd_bench_real.cpp
   facestyler/bench/realism.cpp)
 target_include_directories(facestyler PRIVATE facestyler)

@@ -8,4 +8,5 @@ add_executable(facestyler-viewer
   audio_output.cpp
   speech_session.cpp)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
-target_link_libraries(facestyler-viewer PRIVATE facestyler_engine glfw CLI11::CLI11 PkgConfig::SDL2 facestyler_warnings)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(facestyler-viewer PRIVATE facestyler_engine glfw CLI11::CLI11 PkgConfig::SDL2 nlohmann_json::nlohmann_json facestyler_warnings)

@@ -29,6 +29,7 @@
 #include "window_bench.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -63,6 +64,7 @@ struct Options {
   SpeechOptions voice;
   std::string emotion;
   bool quitAfterSpeech = false;
+  std::string reportJson;  // --report-json: the run's timings (benches)
 };
 
 struct Input {
@@ -357,6 +359,19 @@ int run(const Options& options) {
                 speech.linesSpoken(),
                 speech.audio() && speech.audio()->available() ? speech.audio()->driver().c_str() : "no device (silently)",
                 firstAudio, firstAudioAfterFrame, lastLineFrame, lineFrames);
+  if (!options.reportJson.empty()) {
+    nlohmann::json report = {{"device", ctx.device().info().properties.deviceName},
+                             {"frames", frame},
+                             {"seconds", seconds},
+                             {"first_frame_s", firstFrame},
+                             {"lines_spoken", speech.linesSpoken()}};
+    if (speech.linesSpoken()) {
+      report["audio_driver"] = speech.audio() && speech.audio()->available() ? speech.audio()->driver() : "none";
+      report["first_audio_s"] = firstAudio;
+      report["first_audio_after_first_frame_s"] = firstAudioAfterFrame;
+    }
+    writeFileAtomically(options.reportJson, report.dump(2) + "\n");
+  }
   return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
 
@@ -388,6 +403,7 @@ int main(int argc, char** argv) {
   app.add_option("--voice", options.voice.voice, "espeak-ng voice or language")->capture_default_str();
   app.add_option("--rate", options.voice.rate, "Speaking rate, words per minute")->check(CLI::Range(80, 450));
   app.add_option("--emotion", options.emotion, "An expression while speaking: joy|sadness|anger|fear|disgust|surprise[:0..1]");
+  app.add_option("--report-json", options.reportJson, "Write the run's frame count and start-up timings here (benches)");
   app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -25,5 +25,5 @@ reset
 printf '// x\n#include <GLFW/glfw3.h>\n' > "$work/engine/gpu/window.cpp"
 fails "GLFW in engine/" "gpu/window.cpp:2: window-system code"
 reset
-mkdir -p "$work/engine/speech"
-fails "a module with no layer" "modules not in .*LAYERS: speech"
+mkdir -p "$work/engine/telepathy"
+fails "a module with no layer" "modules not in .*LAYERS: telepathy"

@@ -1,6 +1,7 @@
 // facestyler bench: frame rate by resolution and mode, and bake time by map
 // size and views, with the environment recorded; table, CSV, JSON and PNG.
 #include "bench/bench.h"
+#include "bench/bench_say.h"
 #include "bench/window_run.h"
 #include "commands.h"
 #include "core/error.h"
@@ -29,6 +30,7 @@ struct BenchArgs {
   std::string bakeViews = "1,3,5";
   bool noBake = false, noFrames = false;
   bool window = false;
+  bool say = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -109,6 +111,14 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
     const auto cells = bench::runWindowBench(s.head, a.environment, s.resolutions, s.frames, frames, a.output);
     std::printf("\n%s\nwrote %s/window.csv, window.json\n", bench::windowTable(cells).c_str(), a.output.c_str());
   }
+  if (a.say) {
+    std::printf("\nsay (a 10 s sentence to H.264 + AAC MP4, median of 3):\n");
+    std::fflush(stdout);
+    const auto cells = bench::runSayBench(ctx, generic, s.head, {{640, 480}, {1280, 720}}, 3, a.output);
+    const auto audio = bench::runFirstAudioBench(s.head, 3, a.output);
+    bench::writeSayReports(cells, audio, env["device"].get<std::string>(), a.output);
+    std::printf("\n%s\nwrote %s/say.csv, say.json\n", bench::sayTable(cells, audio).c_str(), a.output.c_str());
+  }
   return validationExit(ctx);
 }
 
@@ -130,6 +140,9 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--window", a->window,
                 "Also measure the windowed rate (facestyler-viewer --bench; Xvfb without a display) beside the "
                 "display's present-only ceiling and this run's headless rate");
+  sub->add_flag("--say", a->say,
+                "Also measure `say` (synthesis, render, readback, encode of a 10 s sentence at 640x480 and 1280x720) "
+                "and the viewer's time to first audio");
   return {sub, [&global, a] { return runBench(global, *a); }};
 }
 

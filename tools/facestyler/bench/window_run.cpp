@@ -1,14 +1,12 @@
 #include "bench/window_run.h"
 
+#include "bench/spawn.h"
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "project/text_reader.h"
 
 #include <nlohmann/json.hpp>
-
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -16,34 +14,8 @@
 #include <cstdlib>
 #include <cstring>
 
-extern char** environ;
-
 namespace facestyler::bench {
 namespace {
-
-// FACESTYLER_VIEWER, else the viewer the build put beside this program.
-std::filesystem::path viewerPath() {
-  if (const char* v = std::getenv("FACESTYLER_VIEWER"); v && *v) return v;
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  for (const auto& candidate : {self.parent_path() / "facestyler-viewer", self.parent_path().parent_path() / "viewer" / "facestyler-viewer"})
-    if (!ec && std::filesystem::exists(candidate)) return candidate;
-  throw Error(ErrorKind::Io, "bench --window: no facestyler-viewer beside " + self.string() +
-                                 " (build it, or name it with FACESTYLER_VIEWER)");
-}
-
-int run(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-    throw Error(ErrorKind::Io, "bench --window: cannot start " + args[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw Error(ErrorKind::Io, "bench --window: lost " + args[0] + ": " + std::strerror(errno));
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 double headlessFor(const std::vector<FrameCell>& headless, const Resolution& r) {
   for (const FrameCell& c : headless)
@@ -66,11 +38,11 @@ std::vector<WindowCell> runWindowBench(const std::filesystem::path& head, const 
   std::vector<std::string> args;
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) args = {"xvfb-run", "-a", "-s", "-screen 0 1920x1200x24"};  // no display: a virtual one
-  args.insert(args.end(), {viewerPath().string(), "--head", head.string(), "--environment", environment, "--bench", sizes,
+  args.insert(args.end(), {viewerPath("bench --window").string(), "--head", head.string(), "--environment", environment, "--bench", sizes,
                            "--bench-frames", std::to_string(std::clamp<size_t>(frames, 10, 100000)), "--bench-json",
                            viewerJson.string()});
   std::fflush(stdout);
-  if (const int rc = run(args); rc != 0)
+  if (const int rc = runProgram(args, "bench --window"); rc != 0)
     throw Error(ErrorKind::Io, "bench --window: " + args[0] + " exited with " + std::to_string(rc) +
                                    (display && *display ? "" : " (is xvfb-run installed?)"));
   nlohmann::json j;
