@@ -90,7 +90,6 @@ add_library(facestyler_engine STATIC
   gpu/descriptors.cpp
   gpu/pipeline.cpp
   gpu/query_pool.cpp
-  gpu/deletion_queue.cpp
   gpu/frame_ring.cpp
   gpu/context.cpp
   gpu/upload.cpp

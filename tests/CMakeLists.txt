@@ -19,7 +19,6 @@ add_executable(facestyler_unit_tests
   test_atomic_file.cpp
   test_output_set.cpp
   test_gltf_export.cpp
-  test_deletion_queue.cpp
   test_feature_points.cpp
   test_generic_head.cpp
   test_calibration.cpp

@@ -116,25 +116,32 @@ TEST_F(GpuCore, ComputePipelineWritesStorageImage) {
   }
 }
 
-TEST_F(GpuCore, FrameRingDefersDestructionUntilTheFrameIsDone) {
+TEST_F(GpuCore, FrameRingReusesASlotOnlyAfterItsFrameIsDone) {
+  // Each frame writes its number into its slot's buffer on the GPU; when begin()
+  // hands the slot back, the GPU must have finished that write.
   FrameRing ring(ctx().device(), 2);
-  auto alive = std::make_shared<int>(1);
-  std::weak_ptr<int> watch = alive;
-  for (int frame = 0; frame < 5; ++frame) {
+  std::vector<Buffer> slots;
+  for (int i = 0; i < 2; ++i) slots.emplace_back(ctx().device(), 4096, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+  std::vector<int> written(2, -1);
+  for (int frame = 0; frame < 7; ++frame) {
     VkCommandBuffer cmd = ring.begin();
-    (void)cmd;
-    if (frame == 0) {
-      ring.retire(std::move(alive));
-      // Also a real Vulkan object: a buffer the frame could still be using.
-      ring.retire(Buffer(ctx().device(), 256, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload));
+    const uint32_t slot = ring.slot();
+    if (written[slot] >= 0) {
+      slots[slot].invalidate();
+      uint32_t first = 0, last = 0;
+      std::memcpy(&first, slots[slot].mapped(), sizeof first);
+      std::memcpy(&last, slots[slot].mapped() + 4092, sizeof last);
+      EXPECT_EQ(first, uint32_t(written[slot])) << "slot " << slot << " handed back before its frame finished";
+      EXPECT_EQ(last, uint32_t(written[slot]));
     }
+    vkCmdFillBuffer(cmd, slots[slot].get(), 0, VK_WHOLE_SIZE, uint32_t(frame));
+    bufferBarrier(cmd, slots[slot].get(), VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    written[slot] = frame;
     ring.submit();
-    if (frame == 0) {
-      EXPECT_FALSE(watch.expired()) << "destroyed while its frame may still run";
-    }
   }
-  EXPECT_TRUE(watch.expired()) << "slot 0 was reused, so its deletions must have run";
-  EXPECT_EQ(ring.frameNumber(), 5u);
+  ring.waitAll();
+  EXPECT_EQ(ring.frameNumber(), 7u);
 }
 
 TEST_F(GpuCore, TimestampsMeasureWork) {

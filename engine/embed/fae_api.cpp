@@ -90,7 +90,7 @@ void rebuildHead(Session& s) {
     assets.hair = s.hair->mesh;
     assets.hairMap = s.hairMap;
   }
-  s.ctx->device().waitIdle();
+  s.ctx->device().waitIdle();  // the old head may be in the host's frames (the policy: gpu/device.h)
   s.head = std::make_unique<AnimatedHead>(*s.ctx, assets, *s.rig, kColor, kDepth, 1);
 }
 

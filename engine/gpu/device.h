@@ -27,7 +27,14 @@ public:
   uint32_t queueFamily() const { return info_.queueFamily; }
   bool timestampsSupported() const;
 
-  // Blocks until the device is idle (shutdown, tests).
+  // Blocks until the device is idle. The engine's one policy for destroying
+  // GPU objects that recorded frames may still use: an object is replaced or
+  // destroyed only after waitIdle(). Replacements happen on rare events only
+  // (a new environment image or viewport size, a new face map, a new head in
+  // the C API, a swapchain re-created, shutdown), never per frame, so the
+  // stall costs one frame at most; per-frame data (FAP values, uniforms)
+  // lives in one buffer per frame in flight and is never destroyed while
+  // playing. No deferred-deletion queue: one rule, nothing to forget to drain.
   void waitIdle() const;
 
 private:

@@ -6,7 +6,7 @@
 namespace facestyler::gpu {
 
 FrameRing::FrameRing(const Device& device, uint32_t framesInFlight)
-    : device_(device), frames_(framesInFlight), deletions_(framesInFlight) {
+    : device_(device), frames_(framesInFlight) {
   for (Frame& f : frames_) {
     f.pool = createCommandPool(device.get(), device.queueFamily(), VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
     f.cmd = allocateCommandBuffer(device.get(), f.pool.get());
@@ -21,7 +21,6 @@ FrameRing::~FrameRing() {
   } catch (...) {
     // Teardown cannot report; the device is destroyed next anyway.
   }
-  deletions_.collectAll();
 }
 
 VkCommandBuffer FrameRing::begin() {
@@ -33,7 +32,6 @@ VkCommandBuffer FrameRing::begin() {
     FS_VK_CHECK(vkResetFences(device_.get(), 1, &fence));
     f.submitted = false;
   }
-  deletions_.collect(current_);
   FS_VK_CHECK(vkResetCommandPool(device_.get(), f.pool.get(), 0));
   beginOneTime(f.cmd);
   return f.cmd;
@@ -55,7 +53,6 @@ void FrameRing::waitAll() {
     VkFence fence = f.fence.get();
     FS_VK_CHECK(vkResetFences(device_.get(), 1, &fence));
     f.submitted = false;
-    deletions_.collect(i);
   }
 }
 

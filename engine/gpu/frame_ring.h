@@ -1,10 +1,10 @@
 // Frames in flight: each slot owns a command pool, a command buffer and a
-// fence. begin() waits for the slot's previous use, runs its deferred
-// destructions, and hands back a command buffer to record.
+// fence. begin() waits for the slot's previous use and hands back a command
+// buffer to record. (Objects a frame may still use are replaced after
+// Device::waitIdle(): the one destruction policy, see gpu/device.h.)
 #pragma once
 
 #include "gpu/command_pool.h"
-#include "gpu/deletion_queue.h"
 #include "gpu/sync.h"
 
 #include <vector>
@@ -31,12 +31,6 @@ public:
   uint32_t slot() const { return current_; }
   uint32_t framesInFlight() const { return uint32_t(frames_.size()); }
   uint64_t frameNumber() const { return frameNumber_; }
-  DeletionQueue& deletions() { return deletions_; }
-  // Defers destruction until the current slot's work is done.
-  template <typename T>
-  void retire(T&& object) {
-    deletions_.deferObject(current_, std::forward<T>(object));
-  }
 
 private:
   struct Frame {
@@ -47,7 +41,6 @@ private:
   };
   const Device& device_;
   std::vector<Frame> frames_;
-  DeletionQueue deletions_;
   uint32_t current_ = 0;
   uint64_t frameNumber_ = 0;
 };

@@ -113,7 +113,7 @@ void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
 }
 
 void AnimatedHead::setFaceMap(const Image8& image) {
-  ctx_.device().waitIdle();  // the old map may be in use
+  ctx_.device().waitIdle();  // the old map may be in use (the policy: gpu/device.h)
   fillTexture(face_, image, 200);
   gpu::writeCombinedImageSampler(ctx_.vkDevice(), face_.set, 0, face_.image.view(), sampler_.get());
 }

@@ -47,7 +47,7 @@ Environment::Environment(gpu::Context& ctx, VkFormat colorFormat, VkFormat /*dep
 
 void Environment::setImage(const Image8& image) {
   if (image.empty()) throw Error(ErrorKind::InvalidInput, "environment image is empty");
-  ctx_.device().waitIdle();  // the previous image may still be drawn
+  ctx_.device().waitIdle();  // the previous image may still be drawn (the policy: gpu/device.h)
   source_ = gpu::uploadTexture(ctx_, boxDownsample(image, 2048));
   dirty_ = true;
 }
@@ -71,7 +71,7 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
     return false;
   const VkDevice dev = ctx_.vkDevice();
   // Images and descriptors for this size (the old ones may be in flight: wait once).
-  ctx_.device().waitIdle();
+  ctx_.device().waitIdle();  // (the policy: gpu/device.h)
   const gpu::ImageDesc desc{size.width, size.height, VK_FORMAT_R16G16B16A16_SFLOAT,
                             VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
   fitted_ = gpu::GpuImage(ctx_.device(), desc);
