@@ -3,6 +3,7 @@ add_executable(facestyler-viewer
   main.cpp
   window.cpp
   swapchain.cpp
+  surface.cpp
   fps_overlay.cpp
   window_bench.cpp
   audio_output.cpp

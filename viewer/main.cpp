@@ -24,6 +24,7 @@
 #include "render/talking_head.h"
 #include "fps_overlay.h"
 #include "speech_session.h"
+#include "surface.h"
 #include "swapchain.h"
 #include "window.h"
 #include "window_bench.h"
@@ -90,16 +91,18 @@ int run(const Options& options) {
   std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // while the window and Vulkan start
 
   Window window(options.width, options.height, "Face Styler");
+  // The viewer owns the instance and the window's surface; the context borrows them.
+  gpu::Instance instance(gpu::instanceOptionsFromEnvironment({options.validation, false, Window::requiredInstanceExtensions()}));
+  const Surface surface(instance.get(), window);
   gpu::ContextOptions ctxOptions;
-  ctxOptions.instance = gpu::instanceOptionsFromEnvironment({options.validation, false, Window::requiredInstanceExtensions()});
   ctxOptions.device = options.device;
   ctxOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
-  ctxOptions.createSurface = [&](VkInstance instance) { return window.createSurface(instance); };
+  ctxOptions.presentTo = surface.get();
   ctxOptions.note = note;
-  gpu::Context ctx(ctxOptions);
+  gpu::Context ctx(instance, ctxOptions);
   ctx.validationLog().setEcho(true);
 
-  auto swapchain = std::make_unique<Swapchain>(ctx, window.framebufferSize());
+  auto swapchain = std::make_unique<Swapchain>(ctx, surface.get(), window.framebufferSize());
   constexpr uint32_t kInFlight = 2;
   gpu::FrameRing frames(ctx.device(), kInFlight);
   std::vector<gpu::Semaphore> imageAvailable;

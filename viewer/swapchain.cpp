@@ -10,7 +10,9 @@
 
 namespace facestyler::viewer {
 
-Swapchain::Swapchain(gpu::Context& ctx, VkExtent2D size) : ctx_(ctx) { build(size, VK_NULL_HANDLE); }
+Swapchain::Swapchain(gpu::Context& ctx, VkSurfaceKHR surface, VkExtent2D size) : ctx_(ctx), surface_(surface) {
+  build(size, VK_NULL_HANDLE);
+}
 
 Swapchain::~Swapchain() {
   destroyViews();
@@ -33,7 +35,7 @@ void Swapchain::recreate(VkExtent2D size) {
 
 void Swapchain::build(VkExtent2D size, VkSwapchainKHR old) {
   const VkPhysicalDevice pd = ctx_.device().physical();
-  const VkSurfaceKHR surface = ctx_.surface();
+  const VkSurfaceKHR surface = surface_;
   VkSurfaceCapabilitiesKHR caps;
   FS_VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(pd, surface, &caps));
   uint32_t count = 0;

@@ -18,7 +18,7 @@ namespace facestyler::viewer {
 
 class Swapchain {
 public:
-  Swapchain(gpu::Context& ctx, VkExtent2D size);
+  Swapchain(gpu::Context& ctx, VkSurfaceKHR surface, VkExtent2D size);
   ~Swapchain();
   Swapchain(const Swapchain&) = delete;
   Swapchain& operator=(const Swapchain&) = delete;
@@ -45,6 +45,7 @@ private:
   void destroyViews();
 
   gpu::Context& ctx_;
+  VkSurfaceKHR surface_;
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;

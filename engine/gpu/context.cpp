@@ -4,12 +4,17 @@
 
 namespace facestyler::gpu {
 
-Context::Context(const ContextOptions& options) {
-  instance_ = std::make_unique<Instance>(options.instance);
+Context::Context(const ContextOptions& options)
+    : ownedInstance_(std::make_unique<Instance>(options.instance)), instance_(ownedInstance_.get()) {
+  create(options);
+}
+
+Context::Context(Instance& instance, const ContextOptions& options) : instance_(&instance) { create(options); }
+
+void Context::create(const ContextOptions& options) {
   try {
-    if (options.createSurface) surface_ = options.createSurface(instance_->get());
     const PhysicalDeviceInfo physical = selectPhysicalDevice(
-        instance_->get(), deviceRequestFromEnvironment(options.device), options.deviceExtensions, surface_);
+        instance_->get(), deviceRequestFromEnvironment(options.device), options.deviceExtensions, options.presentTo);
     device_ = std::make_unique<Device>(physical, options.deviceExtensions);
     pipelineCache_ = std::make_unique<PipelineCache>(*device_, options.diskPipelineCache, options.note);
     pool_ = createCommandPool(device_->get(), device_->queueFamily(), VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
@@ -17,8 +22,6 @@ Context::Context(const ContextOptions& options) {
   } catch (...) {
     pipelineCache_.reset();
     device_.reset();
-    if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
-    surface_ = VK_NULL_HANDLE;
     throw;
   }
 }
@@ -28,7 +31,6 @@ Context::~Context() {
   pool_.reset();
   pipelineCache_.reset();  // saved to disk
   device_.reset();
-  if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_->get(), surface_, nullptr);
 }
 
 void Context::immediate(const std::function<void(VkCommandBuffer)>& record) {
