@@ -291,29 +291,19 @@ int run(const Options& options) {
     const VkExtent2D extent = swapchain->extent();
     gpu::ImageState colorState = gpu::state::Undefined;
     recordFrame(cmd, slot, *image, true, colorState);
+    // A screenshot through the one readback path (gpu/readback.h).
+    const gpu::ReadbackImage presented(swapchain->image(*image), VK_IMAGE_ASPECT_COLOR_BIT, extent.width, extent.height,
+                                       swapchain->format());
     std::optional<gpu::Buffer> shot;
     if (input.screenshot) {
-      shot.emplace(ctx.device(), VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                   gpu::MemoryUsage::Readback);
-      gpu::imageBarrier(cmd, swapchain->image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::TransferSrc);
-      VkBufferImageCopy region{};
-      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-      region.imageExtent = {extent.width, extent.height, 1};
-      vkCmdCopyImageToBuffer(cmd, swapchain->image(*image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, shot->get(), 1, &region);
-      gpu::bufferBarrier(cmd, shot->get(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-      colorState = gpu::state::TransferSrc;
+      shot = gpu::createReadbackBuffer(ctx.device(), presented);
+      gpu::recordReadback(cmd, presented, colorState, *shot);
     }
     gpu::imageBarrier(cmd, swapchain->image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
     frames.submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, swapchain->renderFinished(*image));
     if (shot) {
       frames.waitAll();
-      shot->invalidate();
-      Image8 pixels(int(extent.width), int(extent.height));
-      std::memcpy(pixels.pixels.data(), shot->mapped(), pixels.byteSize());
-      const bool bgra = swapchain->format() == VK_FORMAT_B8G8R8A8_SRGB || swapchain->format() == VK_FORMAT_B8G8R8A8_UNORM;
-      if (bgra)
-        for (size_t i = 0; i < pixels.pixels.size(); i += 4) std::swap(pixels.pixels[i], pixels.pixels[i + 2]);
+      const Image8 pixels = gpu::unpackImage8(*shot, presented);
       const std::string name = "facestyler_screenshot_" + std::to_string(frame) + ".png";
       saveImage(name, pixels);
       std::printf("screenshot: %s\n", name.c_str());
