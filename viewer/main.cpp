@@ -6,40 +6,33 @@
 // E environment, B / shift-B blur, S screenshot, R reset camera, Enter type a
 // line for the head to say (Enter speaks it, Esc cancels), Esc quit.
 // Mouse: drag to orbit, wheel to zoom.
-#include "animation/animation_rig.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "fap/synthetic_stream.h"
 #include "gpu/context.h"
-#include "gpu/frame_ring.h"
-#include "gpu/gpu_image.h"
 #include "gpu/readback.h"
-#include "image/image_io.h"
-#include "pipeline/fap_clock.h"
-#include "pipeline/head_builder.h"
-#include "pipeline/headless_player.h"
-#include "pipeline/playable_head.h"
 #include "gpu/render_pass.h"
+#include "image/image_io.h"
+#include "pipeline/playable_head.h"
 #include "render/talking_head.h"
+#include "controls.h"
 #include "fps_overlay.h"
-#include "speech_session.h"
+#include "playback.h"
+#include "presenter.h"
 #include "surface.h"
-#include "swapchain.h"
 #include "window.h"
 #include "window_bench.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <cstdio>
-#include <memory>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 namespace facestyler::viewer {
@@ -68,27 +61,126 @@ struct Options {
   std::string reportJson;  // --report-json: the run's timings (benches)
 };
 
-struct Input {
-  bool dragging = false;
-  double lastX = 0, lastY = 0;
-  double scroll = 0;
-  bool screenshot = false;
-  bool typing = false;  // Enter: the keys type a line to say
-  std::string typed;
+using Clock = std::chrono::steady_clock;
+const glm::vec4 kBackground(0.16f, 0.18f, 0.22f, 1.0f);
+
+void note(const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); }
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Records the frame into acquired image `image`: the scene with the frame-rate
+// overlay, or (the bench's present-only ceiling) just a clear. Ends outside the pass.
+void recordFrame(VkCommandBuffer cmd, Presenter& presenter, TalkingHead& scene, FpsOverlay& overlay, uint32_t slot,
+                 uint32_t image, bool withScene, gpu::ImageState& colorState) {
+  Swapchain& swapchain = presenter.swapchain();
+  const VkExtent2D extent = swapchain.extent();
+  const Attachment color{swapchain.image(image), swapchain.view(image), &colorState};
+  if (withScene) {
+    gpu::ImageState depthState = gpu::state::Undefined;
+    overlay.recordUpload(cmd);
+    scene.begin(cmd, extent, color, {presenter.depth().get(), presenter.depth().view(), &depthState}, kBackground);
+    scene.draw(cmd, slot, extent);
+    overlay.draw(cmd, extent);
+  } else {
+    beginPass(cmd, extent, color, {}, kBackground);
+  }
+  vkCmdEndRendering(cmd);
+}
+
+// --bench: the windowed rate and the present-only ceiling at each size, then quit.
+int runBench(const Options& options, gpu::Context& ctx, Window& window, Presenter& presenter, TalkingHead& scene,
+             FpsOverlay& overlay, const FapStream& stream) {
+  FapSequencer sequencer(stream);
+  WindowBenchHooks hooks{[&] { presenter.recreate(); },
+                         [&](VkCommandBuffer cmd, uint32_t slot, uint32_t image, bool withScene, gpu::ImageState& color) {
+                           recordFrame(cmd, presenter, scene, overlay, slot, image, withScene, color);
+                         },
+                         [&](uint32_t slot, size_t f) { scene.head().update(slot, sequencer.values(f % stream.frames.size())); }};
+  Swapchain& swapchain = presenter.swapchain();
+  const auto rows = runWindowBench(window, swapchain, presenter.frames(), presenter.imageAvailable(), options.bench,
+                                   options.benchFrames, hooks);
+  const VkPresentModeKHR mode = swapchain.presentMode();
+  const std::string modeName = mode == VK_PRESENT_MODE_IMMEDIATE_KHR ? "immediate"
+                               : mode == VK_PRESENT_MODE_MAILBOX_KHR ? "mailbox"
+                                                                     : "fifo";
+  if (!options.benchJson.empty())
+    writeFileAtomically(options.benchJson, windowBenchJson(rows, ctx.device().info().properties.deviceName, modeName,
+                                                           swapchain.imageCount(), options.benchFrames));
+  presenter.frames().waitAll();
+  ctx.device().waitIdle();
+  return ctx.validationLog().exitCode();  // (each message was echoed as it came)
+}
+
+// Keys and mouse acting on the scene (the playback's keys go to Playback).
+void applyToScene(const Actions& a, TalkingHead& scene) {
+  if (a.toggleTextured) scene.options().textured = !scene.options().textured;
+  if (a.toggleEnvironment) scene.options().environment = !scene.options().environment;
+  if (a.blurDelta != 0.0f) scene.environment().setBlurRadius(scene.environment().blurRadius() + a.blurDelta);
+  OrbitCamera& camera = scene.camera();
+  if (a.resetCamera) camera = OrbitCamera{};
+  camera.yaw += a.orbitYaw;
+  camera.pitch = std::clamp(camera.pitch + a.orbitPitch, -1.2f, 1.2f);
+  if (a.zoomSteps != 0.0) camera.zoom = std::clamp(camera.zoom * float(std::pow(1.1, a.zoomSteps)), 0.3f, 5.0f);
+}
+
+// The frame's screenshot, through the one readback path (gpu/readback.h): recorded after the scene...
+std::optional<gpu::Buffer> recordScreenshot(VkCommandBuffer cmd, gpu::Context& ctx, const gpu::ReadbackImage& image,
+                                            const gpu::ImageState& state) {
+  gpu::Buffer buffer = gpu::createReadbackBuffer(ctx.device(), image);
+  gpu::recordReadback(cmd, image, state, buffer);
+  return buffer;
+}
+
+// ...and saved once the frame is done.
+void saveScreenshot(Presenter& presenter, const gpu::Buffer& buffer, const gpu::ReadbackImage& image, long frame) {
+  presenter.frames().waitAll();
+  const std::string name = "facestyler_screenshot_" + std::to_string(frame) + ".png";
+  saveImage(name, gpu::unpackImage8(buffer, image));
+  std::printf("screenshot: %s\n", name.c_str());
+}
+
+struct RunTimes {
+  long frames = 0;
+  double seconds = 0.0;
+  double firstFrame = 0.0;  // since the process started
 };
 
-// When main began (the first frame's time is measured from it).
-const auto startedAt = std::chrono::steady_clock::now();
+void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const Playback& playback, const RunTimes& t) {
+  const char* device = ctx.device().info().properties.deviceName;
+  std::printf("%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s); first frame presented %.3f s after "
+              "start\n",
+              t.frames, t.seconds, double(t.frames) / t.seconds, device,
+              static_cast<unsigned long long>(scene.environment().preparedCount()), t.firstFrame);
+  const SpeechSession& speech = playback.speech();
+  const std::string driver = speech.audio() && speech.audio()->available() ? speech.audio()->driver() : "none";
+  const double firstAudio = playback.firstAudioSeconds().value_or(-1.0);
+  if (speech.linesSpoken())
+    std::printf("spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
+                "last line: frames up to %zu of %zu shown on its audio clock\n",
+                speech.linesSpoken(), driver == "none" ? "no device (silently)" : driver.c_str(), firstAudio,
+                firstAudio - t.firstFrame, playback.lastLineFrameShown(), playback.lastLineFrames());
+  if (options.reportJson.empty()) return;
+  nlohmann::json j = {{"device", device}, {"frames", t.frames}, {"seconds", t.seconds}, {"first_frame_s", t.firstFrame},
+                      {"lines_spoken", speech.linesSpoken()}};
+  if (speech.linesSpoken()) {
+    j["audio_driver"] = driver;
+    j["first_audio_s"] = firstAudio;
+    j["first_audio_after_first_frame_s"] = firstAudio - t.firstFrame;
+  }
+  writeFileAtomically(options.reportJson, j.dump(2) + "\n");
+}
 
 int run(const Options& options) {
-  double firstFrame = 0.0;
   if (!std::filesystem::exists(std::filesystem::path(options.head) / "face.fdp"))
     throw Error(ErrorKind::Io, options.head + ": no baked head here (face.fdp missing); make one with "
                                "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
   // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
-  const FapStream stream = options.fap.empty() ? syntheticTalkStream(952) : readFap(options.fap);
-  const auto note = [](const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); };
-  std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // while the window and Vulkan start
+  FapStream stream = options.fap.empty() ? syntheticTalkStream(952) : readFap(options.fap);
+  SpeechAnimationOptions speechAnimation;
+  if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
+  Playback playback(std::move(stream), options.speed, SpeechSession(options.voice, speechAnimation));
+  if (!options.say.empty()) playback.say(options.say);  // synthesised while the window and Vulkan start
+  std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // likewise
 
   Window window(options.width, options.height, "Face Styler");
   // The viewer owns the instance and the window's surface; the context borrows them.
@@ -101,270 +193,78 @@ int run(const Options& options) {
   ctxOptions.note = note;
   gpu::Context ctx(instance, ctxOptions);
   ctx.validationLog().setEcho(true);
-
-  auto swapchain = std::make_unique<Swapchain>(ctx, surface.get(), window.framebufferSize());
-  constexpr uint32_t kInFlight = 2;
-  gpu::FrameRing frames(ctx.device(), kInFlight);
-  std::vector<gpu::Semaphore> imageAvailable;
-  for (uint32_t i = 0; i < kInFlight; ++i) imageAvailable.push_back(gpu::createSemaphore(ctx.vkDevice()));
-  auto makeDepth = [&] {
-    return gpu::GpuImage(ctx.device(), {swapchain->extent().width, swapchain->extent().height, VK_FORMAT_D32_SFLOAT,
-                                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
-  };
-  gpu::GpuImage depth = makeDepth();
+  Presenter presenter(ctx, surface.get(), window);
 
   const PlayableHead loaded = loading.get();
-  TalkingHead scene(ctx, loaded.build.assets, loaded.rig, swapchain->format(), VK_FORMAT_D32_SFLOAT, kInFlight);
+  const VkFormat colorFormat = presenter.swapchain().format();
+  TalkingHead scene(ctx, loaded.build.assets, loaded.rig, colorFormat, Presenter::kDepthFormat, Presenter::kInFlight);
   if (!options.environment.empty()) scene.environment().load(options.environment);
   scene.environment().setBlurRadius(options.blur);
-  FpsOverlay overlay(ctx, swapchain->format(), VK_FORMAT_D32_SFLOAT);
-  FapClock clock(stream.fps, stream.frames.size());
-  clock.setSpeed(options.speed);
-  FapSequencer sequencer(stream);
-  SpeechAnimationOptions speechAnimation;
-  if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
-  SpeechSession speech(options.voice, speechAnimation);
-  bool speechMode = !options.say.empty();
-  if (speechMode) speech.say(options.say);  // synthesised while the window and Vulkan start
-  const FapStream* speechStream = nullptr;
-  std::optional<FapSequencer> speechSequencer;
-  double firstAudio = -1.0, firstAudioAfterFrame = -1.0;
-  size_t lineFrames = 0, lastLineFrame = 0;  // the last line's length and the furthest frame of it shown
+  FpsOverlay overlay(ctx, colorFormat, Presenter::kDepthFormat);
+  if (!options.bench.empty()) return runBench(options, ctx, window, presenter, scene, overlay, playback.stream());
 
-  Input input;
-  glfwSetWindowUserPointer(window.handle(), &input);
-  glfwSetScrollCallback(window.handle(), [](GLFWwindow* w, double, double dy) {
-    static_cast<Input*>(glfwGetWindowUserPointer(w))->scroll += dy;
-  });
-  glfwSetCharCallback(window.handle(), [](GLFWwindow* w, unsigned int codepoint) {
-    auto* in = static_cast<Input*>(glfwGetWindowUserPointer(w));
-    if (!in->typing || in->typed.size() > 2000) return;
-    // UTF-8
-    if (codepoint < 0x80) in->typed += char(codepoint);
-    else if (codepoint < 0x800) in->typed += {char(0xC0 | (codepoint >> 6)), char(0x80 | (codepoint & 0x3F))};
-    else if (codepoint < 0x10000)
-      in->typed += {char(0xE0 | (codepoint >> 12)), char(0x80 | ((codepoint >> 6) & 0x3F)), char(0x80 | (codepoint & 0x3F))};
-    else
-      in->typed += {char(0xF0 | (codepoint >> 18)), char(0x80 | ((codepoint >> 12) & 0x3F)),
-                    char(0x80 | ((codepoint >> 6) & 0x3F)), char(0x80 | (codepoint & 0x3F))};
-  });
-  bool keyDown[GLFW_KEY_LAST + 1] = {};
-  auto pressed = [&](int key) {
-    const bool down = glfwGetKey(window.handle(), key) == GLFW_PRESS;
-    const bool edge = down && !keyDown[key];
-    keyDown[key] = down;
-    return edge;
-  };
-  VkExtent2D lastSize = window.framebufferSize();
-
-  auto recreate = [&] {
-    frames.waitAll();
-    window.waitWhileMinimized();
-    swapchain->recreate(window.framebufferSize());
-    depth = makeDepth();
-    lastSize = window.framebufferSize();
-  };
-
-  const glm::vec4 background(0.16f, 0.18f, 0.22f, 1.0f);
-  // Records the frame's rendering into the acquired image: the scene, or (the
-  // present-only ceiling of the bench) just a clear. Ends outside the pass.
-  auto recordFrame = [&](VkCommandBuffer cmd, uint32_t slot, uint32_t image, bool withScene, gpu::ImageState& colorState) {
-    const VkExtent2D extent = swapchain->extent();
-    const Attachment color{swapchain->image(image), swapchain->view(image), &colorState};
-    if (withScene) {
-      gpu::ImageState depthState = gpu::state::Undefined;
-      overlay.recordUpload(cmd);
-      scene.begin(cmd, extent, color, {depth.get(), depth.view(), &depthState}, background);
-      scene.draw(cmd, slot, extent);
-      overlay.draw(cmd, extent);
-    } else {
-      beginPass(cmd, extent, color, {}, background);
-    }
-    vkCmdEndRendering(cmd);
-  };
-  if (!options.bench.empty()) {
-    WindowBenchHooks hooks{recreate, recordFrame,
-                           [&](uint32_t slot, size_t f) { scene.head().update(slot, sequencer.values(f % stream.frames.size())); }};
-    const auto rows = runWindowBench(window, *swapchain, frames, imageAvailable, options.bench, options.benchFrames, hooks);
-    const VkPresentModeKHR mode = swapchain->presentMode();
-    const std::string modeName = mode == VK_PRESENT_MODE_IMMEDIATE_KHR ? "immediate"
-                                 : mode == VK_PRESENT_MODE_MAILBOX_KHR ? "mailbox"
-                                                                       : "fifo";
-    if (!options.benchJson.empty())
-      writeFileAtomically(options.benchJson, windowBenchJson(rows, ctx.device().info().properties.deviceName, modeName,
-                                                             swapchain->imageCount(), options.benchFrames));
-    frames.waitAll();
-    ctx.device().waitIdle();
-    return ctx.validationLog().exitCode();  // (each message was echoed as it came)
-  }
-
-  const auto start = std::chrono::steady_clock::now();
+  Controls controls(window);
+  RunTimes times;
+  const auto start = Clock::now();
   auto lastTick = start, lastTitle = start;
-  long frame = 0, framesSinceTitle = 0;
-  while (!window.shouldClose() && (options.frames == 0 || frame < options.frames)) {
+  long framesSinceTitle = 0;
+  for (long& frame = times.frames; !window.shouldClose() && (options.frames == 0 || frame < options.frames);) {
     window.poll();
     if (options.resizeEvery && frame % options.resizeEvery == options.resizeEvery - 1)
       window.requestSize(frame / options.resizeEvery % 2 ? options.width : options.width / 2 + 37,
                          frame / options.resizeEvery % 2 ? options.height : options.height / 2 + 11);
-    const VkExtent2D size = window.framebufferSize();
-    if (size.width != lastSize.width || size.height != lastSize.height) recreate();
-
-    // Input.
-    if (input.typing) {  // a line to say: only Enter, Backspace and Esc act
-      if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) {
-        input.typing = false;
-        if (input.typed.find_first_not_of(" \t") != std::string::npos) {
-          speech.say(input.typed);
-          speechMode = true;
-        }
-      } else if (pressed(GLFW_KEY_ESCAPE)) {
-        input.typing = false;
-      } else if (pressed(GLFW_KEY_BACKSPACE) && !input.typed.empty()) {
-        while (!input.typed.empty() && (static_cast<unsigned char>(input.typed.back()) & 0xC0) == 0x80)
-          input.typed.pop_back();  // one code point: its continuation bytes, then its first byte
-        if (!input.typed.empty()) input.typed.pop_back();
-      }
-      const std::string title = "Face Styler - say: " + input.typed + "_  (Enter speaks, Esc cancels)";
-      glfwSetWindowTitle(window.handle(), title.c_str());
-    } else {
-      if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) {
-        input.typing = true;
-        input.typed.clear();
-      }
-      if (pressed(GLFW_KEY_ESCAPE)) break;
-      if (pressed(GLFW_KEY_SPACE)) clock.setPaused(!clock.paused());
-      if (pressed(GLFW_KEY_RIGHT)) clock.step(1);
-      if (pressed(GLFW_KEY_LEFT)) clock.step(-1);
-      if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) clock.setSpeed(clock.speed() * 1.25);
-      if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) clock.setSpeed(clock.speed() / 1.25);
-      if (pressed(GLFW_KEY_L)) clock.setLoop(!clock.loop());  // off: stops on the last frame
-      if (pressed(GLFW_KEY_T)) scene.options().textured = !scene.options().textured;
-      if (pressed(GLFW_KEY_E)) scene.options().environment = !scene.options().environment;
-      if (pressed(GLFW_KEY_B)) {
-        const bool shift = glfwGetKey(window.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-        scene.environment().setBlurRadius(scene.environment().blurRadius() + (shift ? -2.0f : 2.0f));
-      }
-      if (pressed(GLFW_KEY_R)) scene.camera() = OrbitCamera{};
-      if (pressed(GLFW_KEY_S)) input.screenshot = true;
-    }
-    if (frame == options.screenshotFrame) input.screenshot = true;
-    double mx = 0, my = 0;
-    glfwGetCursorPos(window.handle(), &mx, &my);
-    if (glfwGetMouseButton(window.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
-      if (input.dragging) {
-        scene.camera().yaw -= float(mx - input.lastX) * 0.01f;
-        scene.camera().pitch = std::clamp(scene.camera().pitch + float(my - input.lastY) * 0.01f, -1.2f, 1.2f);
-      }
-      input.dragging = true;
-    } else {
-      input.dragging = false;
-    }
-    input.lastX = mx;
-    input.lastY = my;
-    if (input.scroll != 0.0) {
-      scene.camera().zoom = std::clamp(scene.camera().zoom * float(std::pow(1.1, input.scroll)), 0.3f, 5.0f);
-      input.scroll = 0.0;
-    }
-
-    const auto now = std::chrono::steady_clock::now();
-    clock.advance(std::chrono::duration<double>(now - lastTick).count());
+    presenter.followWindow();
+    const Actions actions = controls.poll();
+    if (actions.quit) break;
+    if (actions.say) playback.say(*actions.say);
+    playback.apply(actions);
+    applyToScene(actions, scene);
+    const auto now = Clock::now();
+    playback.advance(std::chrono::duration<double>(now - lastTick).count());
     lastTick = now;
 
-    VkCommandBuffer cmd = frames.begin();
-    const uint32_t slot = frames.slot();
-    const VkSemaphore available = imageAvailable[slot].get();
-    const std::optional<uint32_t> image = swapchain->acquire(available);
+    VkCommandBuffer cmd = presenter.frames().begin();
+    const uint32_t slot = presenter.frames().slot();
+    const VkSemaphore available = presenter.imageAvailable()[slot].get();
+    Swapchain& swapchain = presenter.swapchain();
+    const std::optional<uint32_t> image = swapchain.acquire(available);
     if (!image) {
       gpu::end(cmd);
-      recreate();
+      presenter.recreate();
       continue;
     }
-    if (speechMode) {  // the frame of the sample being heard
-      const FapStream& line = speech.stream();
-      if (&line != speechStream) speechSequencer.emplace(line), speechStream = &line;
-      const size_t shown = speech.frame(std::chrono::duration<double>(lastTick - start).count());
-      if (speech.speaking()) lineFrames = line.frames.size(), lastLineFrame = std::max(lastLineFrame, shown);
-      scene.head().update(slot, speechSequencer->values(shown));
-    } else {
-      scene.head().update(slot, sequencer.values(clock.frame()));
-    }
-    const VkExtent2D extent = swapchain->extent();
+    scene.head().update(slot, playback.values(std::chrono::duration<double>(now - start).count()));
     gpu::ImageState colorState = gpu::state::Undefined;
-    recordFrame(cmd, slot, *image, true, colorState);
-    // A screenshot through the one readback path (gpu/readback.h).
-    const gpu::ReadbackImage presented(swapchain->image(*image), VK_IMAGE_ASPECT_COLOR_BIT, extent.width, extent.height,
-                                       swapchain->format());
+    recordFrame(cmd, presenter, scene, overlay, slot, *image, true, colorState);
+    const gpu::ReadbackImage presented(swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, swapchain.extent().width,
+                                       swapchain.extent().height, swapchain.format());
     std::optional<gpu::Buffer> shot;
-    if (input.screenshot) {
-      shot = gpu::createReadbackBuffer(ctx.device(), presented);
-      gpu::recordReadback(cmd, presented, colorState, *shot);
-    }
-    gpu::imageBarrier(cmd, swapchain->image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
-    frames.submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, swapchain->renderFinished(*image));
-    if (shot) {
-      frames.waitAll();
-      const Image8 pixels = gpu::unpackImage8(*shot, presented);
-      const std::string name = "facestyler_screenshot_" + std::to_string(frame) + ".png";
-      saveImage(name, pixels);
-      std::printf("screenshot: %s\n", name.c_str());
-      input.screenshot = false;
-    }
-    if (!swapchain->present(*image)) recreate();
-    if (frame == 0) firstFrame = std::chrono::duration<double>(std::chrono::steady_clock::now() - startedAt).count();
-    // A line's sound starts once the head is on screen and the line is ready.
-    try {
-      if (speech.startIfReady(note) && firstAudio < 0.0) {
-        firstAudio = std::chrono::duration<double>(std::chrono::steady_clock::now() - startedAt).count();
-        firstAudioAfterFrame = firstAudio - firstFrame;
-      }
-    } catch (const Error& e) {
-      if (!speech.linesSpoken() && !options.say.empty()) throw;  // --say itself is wrong: say so and quit
-      note(std::string("cannot say that: ") + e.what());           // a typed line: the viewer goes on
-    }
-    if (options.quitAfterSpeech && speech.linesSpoken() && !speech.pending() && !speech.speaking()) break;
+    if (actions.screenshot || frame == options.screenshotFrame) shot = recordScreenshot(cmd, ctx, presented, colorState);
+    gpu::imageBarrier(cmd, swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
+    presenter.frames().submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, swapchain.renderFinished(*image));
+    if (shot) saveScreenshot(presenter, *shot, presented, frame);
+    if (!swapchain.present(*image)) presenter.recreate();
+    if (frame == 0) times.firstFrame = secondsSince(processStart());
+    playback.afterPresent(note, !options.say.empty());  // a line's sound starts once the head is on screen
+    if (options.quitAfterSpeech && playback.speechDone()) break;
     ++frame;
     ++framesSinceTitle;
-    if (now - lastTitle > std::chrono::milliseconds(500)) {
+    if (controls.typing()) {
+      window.setTitle("Face Styler - say: " + controls.typed() + "_  (Enter speaks, Esc cancels)");
+    } else if (now - lastTitle > std::chrono::milliseconds(500)) {
       const double fps = double(framesSinceTitle) / std::chrono::duration<double>(now - lastTitle).count();
-      char title[160];
-      if (speechMode)
-        std::snprintf(title, sizeof title, "Face Styler - %.0f fps - %s", fps,
-                      speech.pending() ? "thinking..." : speech.speaking() ? "speaking" : "listening (Enter to type a line)");
-      else
-        std::snprintf(title, sizeof title, "Face Styler - %.0f fps - frame %zu/%zu%s - speed %.2fx", fps, clock.frame(),
-                      stream.frames.size(), clock.paused() ? " (paused)" : "", clock.speed());
-      if (!input.typing) glfwSetWindowTitle(window.handle(), title);
+      char fpsText[32];
+      std::snprintf(fpsText, sizeof fpsText, "%.0f fps", fps);
+      window.setTitle("Face Styler - " + std::string(fpsText) + " - " + playback.status());
       overlay.setFps(fps);
       lastTitle = now;
       framesSinceTitle = 0;
     }
   }
-  frames.waitAll();
+  presenter.frames().waitAll();
   ctx.device().waitIdle();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s); first frame presented %.3f s after "
-              "start\n",
-              frame, seconds, double(frame) / seconds, ctx.device().info().properties.deviceName,
-              static_cast<unsigned long long>(scene.environment().preparedCount()), firstFrame);
-  if (speech.linesSpoken())
-    std::printf("spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
-                "last line: frames up to %zu of %zu shown on its audio clock\n",
-                speech.linesSpoken(),
-                speech.audio() && speech.audio()->available() ? speech.audio()->driver().c_str() : "no device (silently)",
-                firstAudio, firstAudioAfterFrame, lastLineFrame, lineFrames);
-  if (!options.reportJson.empty()) {
-    nlohmann::json report = {{"device", ctx.device().info().properties.deviceName},
-                             {"frames", frame},
-                             {"seconds", seconds},
-                             {"first_frame_s", firstFrame},
-                             {"lines_spoken", speech.linesSpoken()}};
-    if (speech.linesSpoken()) {
-      report["audio_driver"] = speech.audio() && speech.audio()->available() ? speech.audio()->driver() : "none";
-      report["first_audio_s"] = firstAudio;
-      report["first_audio_after_first_frame_s"] = firstAudioAfterFrame;
-    }
-    writeFileAtomically(options.reportJson, report.dump(2) + "\n");
-  }
+  times.seconds = secondsSince(start);
+  report(options, ctx, scene, playback, times);
   return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
 

@@ -56,6 +56,8 @@ std::vector<std::string> Window::requiredInstanceExtensions() {
   return out;
 }
 
+void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+
 VkSurfaceKHR Window::createSurface(VkInstance instance) const {
   VkSurfaceKHR surface = VK_NULL_HANDLE;
   FS_VK_CHECK(glfwCreateWindowSurface(instance, window_, nullptr, &surface));

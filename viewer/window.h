@@ -23,6 +23,7 @@ public:
   void waitWhileMinimized() const;
   VkExtent2D framebufferSize() const;
   void requestSize(int width, int height);
+  void setTitle(const std::string& title);
 
   static std::vector<std::string> requiredInstanceExtensions();
   VkSurfaceKHR createSurface(VkInstance instance) const;

@@ -1,0 +1,58 @@
+// What the head plays: a FAP file (or the built-in talking stream) on its own
+// clock, with pause, steps, speed and loop; or, once a line is said, the
+// speech session on the audio clock (idle blinks between lines). One call a
+// frame gives the FAP values to show.
+#pragma once
+
+#include "fap/fap_file.h"
+#include "fap/high_level.h"
+#include "pipeline/fap_clock.h"
+#include "pipeline/headless_player.h"
+#include "speech_session.h"
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+namespace facestyler::viewer {
+
+struct Actions;
+
+class Playback {
+public:
+  Playback(FapStream stream, double speed, SpeechSession speech);
+
+  void say(const std::string& line);  // switches to speech for good
+  void apply(const Actions& actions);  // pause, step, speed, loop (the FAP file's clock)
+  void advance(double wallSeconds);    // since the last call
+  // The values for the frame about to be drawn.
+  const FapValues& values(double secondsSinceStart);
+  // After a frame is presented: starts a line's sound once it is ready (its
+  // sound waits for the head to be on screen). Notes go to `note`; a failed
+  // --say line (the first) rethrows its Error, a typed one is a note.
+  void afterPresent(const std::function<void(const std::string&)>& note, bool firstLineMustWork);
+  bool speechDone() const { return speech_.linesSpoken() && !speech_.pending() && !speech_.speaking(); }
+
+  std::string status() const;  // for the title bar
+  const FapStream& stream() const { return stream_; }
+  const SpeechSession& speech() const { return speech_; }
+  std::optional<double> firstAudioSeconds() const { return firstAudio_; }  // since the process started
+  size_t lastLineFrames() const { return lineFrames_; }
+  size_t lastLineFrameShown() const { return lastLineFrame_; }
+
+private:
+  FapStream stream_;
+  FapClock clock_;
+  FapSequencer sequencer_;
+  SpeechSession speech_;
+  bool speechMode_ = false;
+  const FapStream* speechStream_ = nullptr;
+  std::optional<FapSequencer> speechSequencer_;
+  std::optional<double> firstAudio_;
+  size_t lineFrames_ = 0, lastLineFrame_ = 0;  // the last line's length and the furthest frame of it shown
+};
+
+// When the process started (start-up times are measured from it).
+std::chrono::steady_clock::time_point processStart();
+
+}  // namespace facestyler::viewer
