@@ -175,7 +175,7 @@ int run(const Options& options) {
     throw Error(ErrorKind::Io, options.head + ": no baked head here (face.fdp missing); make one with "
                                "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
   // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
-  FapStream stream = options.fap.empty() ? syntheticTalkStream(952) : readFap(options.fap);
+  FapStream stream = options.fap.empty() ? syntheticTalkStream() : readFap(options.fap);
   SpeechAnimationOptions speechAnimation;
   if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
   Playback playback(std::move(stream), options.speed, SpeechSession(options.voice, speechAnimation));

@@ -94,10 +94,19 @@ glm::vec3 loopPointAt(const std::vector<glm::vec3>& pts, float targetX, float ce
   return bestPoint;
 }
 
-}  // namespace
+// What the derivation works on: the head being built, the seam loops of the
+// cut (eyelid margins, the lip line) and the landmarks found so far.
+struct Derivation {
+  const std::filesystem::path& path;
+  GenericHead head;
+  std::vector<Loop> seams;
+  const Loop* mouth = nullptr;  // the lip-line seam, one of `seams`
+  float eyeY = 0.0f;
+};
 
-GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
-  std::vector<ImportedMesh> meshes = importMeshes(path);
+// The body and the eye mesh of the MakeHuman file.
+std::pair<const ImportedMesh*, const ImportedMesh*> bodyAndEyes(const std::vector<ImportedMesh>& meshes,
+                                                                 const std::filesystem::path& path) {
   const ImportedMesh* body = nullptr;
   const ImportedMesh* eyes = nullptr;
   for (const ImportedMesh& m : meshes) {
@@ -107,37 +116,44 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
     else if (!body || m.mesh.vertices.size() > body->mesh.vertices.size()) body = &m;
   }
   if (!body || !eyes) throwFileError(ErrorKind::Format, path.string(), "expected a body mesh and an eye mesh");
+  return {body, eyes};
+}
 
-  GenericHead head;
-  // Eyes: split the eye mesh by side.
-  head.leftEye = extractTriangles(eyes->mesh, [](const Vertex& v) { return v.position.x > 0.0f; });
-  head.rightEye = extractTriangles(eyes->mesh, [](const Vertex& v) { return v.position.x < 0.0f; });
+// Eyes: the eye mesh split by side, mapped as eyeballs, textured.
+void buildEyes(Derivation& d, const ImportedMesh& eyes) {
+  GenericHead& head = d.head;
+  head.leftEye = extractTriangles(eyes.mesh, [](const Vertex& v) { return v.position.x > 0.0f; });
+  head.rightEye = extractTriangles(eyes.mesh, [](const Vertex& v) { return v.position.x < 0.0f; });
   if (head.leftEye.vertices.empty() || head.rightEye.vertices.empty())
-    throwFileError(ErrorKind::Format, path.string(), "eye mesh does not have a left and a right eye");
+    throwFileError(ErrorKind::Format, d.path.string(), "eye mesh does not have a left and a right eye");
   head.leftEyeCenter = boundsOf(head.leftEye).center();
   head.rightEyeCenter = boundsOf(head.rightEye).center();
   mapEyeball(head.leftEye, head.leftEyeCenter);
   mapEyeball(head.rightEye, head.rightEyeCenter);
-  if (!eyes->diffuseTexture) throwFileError(ErrorKind::Format, path.string(), "the eye mesh has no texture");
-  head.eyeTexture = eyeballFromMakeHuman(*eyes->diffuseTexture);
-  const float eyeY = 0.5f * (head.leftEyeCenter.y + head.rightEyeCenter.y);
+  if (!eyes.diffuseTexture) throwFileError(ErrorKind::Format, d.path.string(), "the eye mesh has no texture");
+  head.eyeTexture = eyeballFromMakeHuman(*eyes.diffuseTexture);
+  d.eyeY = 0.5f * (head.leftEyeCenter.y + head.rightEyeCenter.y);
+}
 
-  // Head and neck: everything above a neck cut well below the chin, nothing of the shoulders.
-  const float cutY = eyeY - 0.13f;
+// Head and neck: everything above a neck cut well below the chin, nothing of
+// the shoulders, welded, the lips kept apart, the neck ending in a level ring,
+// wound outwards.
+void cutHeadAndNeck(Derivation& d, const ImportedMesh& body) {
+  GenericHead& head = d.head;
+  const float cutY = d.eyeY - 0.13f;
   auto inHead = [&](const Vertex& v) { return v.position.y > cutY && std::abs(v.position.x) < 0.2f; };
-  const std::vector<Loop> seams = seamLoops(extractTriangles(body->mesh, inHead));
+  d.seams = seamLoops(extractTriangles(body.mesh, inHead));
   // The lip line: a seam loop across the mouth, thin in height (the base
   // mesh's mouth is a slit whose two sides coincide). Its two sides are kept
   // apart, so the jaw opens the mouth onto its interior.
-  const Loop* mouth = nullptr;
-  for (const Loop& l : seams) {
+  for (const Loop& l : d.seams) {
     const glm::vec3 lc = l.bounds.center();
-    if (std::abs(lc.x) < 0.005f && lc.y < eyeY - 0.04f && lc.y > eyeY - 0.1f && l.bounds.max.z > head.leftEyeCenter.z &&
-        l.bounds.size().x > 0.02f && (!mouth || l.bounds.size().y < mouth->bounds.size().y))
-      mouth = &l;
+    if (std::abs(lc.x) < 0.005f && lc.y < d.eyeY - 0.04f && lc.y > d.eyeY - 0.1f && l.bounds.max.z > head.leftEyeCenter.z &&
+        l.bounds.size().x > 0.02f && (!d.mouth || l.bounds.size().y < d.mouth->bounds.size().y))
+      d.mouth = &l;
   }
-  if (!mouth) throwFileError(ErrorKind::Format, path.string(), "no lip-line seam found");
-  TriangleMesh welded = weldVertices(body->mesh, 1e-5f, nullptr, mouth->points);
+  if (!d.mouth) throwFileError(ErrorKind::Format, d.path.string(), "no lip-line seam found");
+  TriangleMesh welded = weldVertices(body.mesh, 1e-5f, nullptr, d.mouth->points);
   head.skin = extractTriangles(welded, inHead);
   // The inside of the mouth (a closed bag behind the lips, now apart from
   // them) goes: the mouth interior (mouth.h) takes its place.
@@ -160,62 +176,19 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
   }
   computeNormals(head.skin);
   if (head.skin.triangleCount() > 10000)
-    throwFileError(ErrorKind::Limit, path.string(), "head has more than 10,000 triangles");
-
-  Locator at(head.skin);
+    throwFileError(ErrorKind::Limit, d.path.string(), "head has more than 10,000 triangles");
   // Outward winding: the nose tip's normal must point forward.
-  const int32_t probe = at.best([](const Vertex& v) { return -v.position.z; });
+  const int32_t probe = Locator(head.skin).best([](const Vertex& v) { return -v.position.z; });
   if (head.skin.vertices[size_t(probe)].normal.z < 0.0f) {
     for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3) std::swap(head.skin.indices[t + 1], head.skin.indices[t + 2]);
     computeNormals(head.skin);
   }
+}
 
-  auto set = [&](FdpId id, const glm::vec3& p, int32_t vertex) {
-    head.fdp[fdpIndex(id)] = p;
-    head.fdpVertex[fdpIndex(id)] = vertex;
-  };
-  auto setVertex = [&](FdpId id, int32_t vertex) { set(id, at.pos(vertex), vertex); };
-  auto setMirrored = [&](FdpId left, glm::vec2 targetLeft, float minZ, float minNormalZ = 0.0f) {
-    setVertex(left, at.nearestFront(targetLeft, minZ, minNormalZ));
-    setVertex(mirrorFdp(left), at.nearestFront({-targetLeft.x, targetLeft.y}, minZ, minNormalZ));
-  };
-
-  // --- Eyes (group 3) from the eyelid-margin seams around each eyeball.
-  const float eyeZ = head.leftEyeCenter.z;
-  for (int side = 0; side < 2; ++side) {
-    const glm::vec3 c = side == 0 ? head.leftEyeCenter : head.rightEyeCenter;
-    const Loop* lid = nullptr;
-    for (const Loop& l : seams) {
-      const glm::vec3 lc = l.bounds.center();
-      if (std::abs(lc.x - c.x) < 0.02f && std::abs(lc.y - c.y) < 0.02f && l.bounds.size().x > 0.01f) lid = &l;
-    }
-    if (!lid) throwFileError(ErrorKind::Format, path.string(), "no eyelid seam found");
-    const bool left = side == 0;
-    const glm::vec3 outer = extreme(lid->points, 0, left);
-    const glm::vec3 inner = extreme(lid->points, 0, !left);
-    const float midX = 0.5f * (outer.x + inner.x);
-    const float midY = lid->bounds.center().y;
-    const glm::vec3 upper = loopPointAt(lid->points, midX, midY, true);
-    const glm::vec3 lower = loopPointAt(lid->points, midX, midY, false);
-    const TriangleMesh& eye = left ? head.leftEye : head.rightEye;
-    const glm::vec3 pupil = std::max_element(eye.vertices.begin(), eye.vertices.end(), [](const Vertex& a, const Vertex& b) {
-                              return a.position.z < b.position.z;
-                            })->position;
-    const float opening = upper.y - lower.y;
-    auto id = [&](FdpId l) { return left ? l : mirrorFdp(l); };
-    set(id({3, 7}), outer, at.nearest(outer));
-    set(id({3, 11}), inner, at.nearest(inner));
-    set(id({3, 1}), upper, at.nearest(upper));
-    set(id({3, 3}), lower, at.nearest(lower));
-    set(id({3, 5}), pupil, kOffSurface);
-    setVertex(id({3, 13}), at.nearestFront({midX, upper.y + std::max(opening, 0.004f) * 0.8f}, eyeZ - 0.02f, 0.2f));
-    setVertex(id({3, 9}), at.nearestFront({midX, lower.y - std::max(opening, 0.004f) * 0.8f}, eyeZ - 0.02f, 0.2f));
-  }
-  const glm::vec3 p37 = head.point({3, 7}), p311 = head.point({3, 11});
-
-  // Open the eyes: the base mesh closes each opening with a skin surface in
-  // front of the eyeball; drop the triangles inside the lid margins, in front
-  // of the eyeball's centre, so the eyeballs show and can turn.
+// Open the eyes: the base mesh closes each opening with a skin surface in
+// front of the eyeball; drop the triangles inside the lid margins, in front
+// of the eyeball's centre, so the eyeballs show and can turn.
+void openEyes(GenericHead& head) {
   for (int side = 0; side < 2; ++side) {
     auto P2 = [&](FdpId id) { return glm::vec2(head.point(side == 0 ? id : mirrorFdp(id))); };
     const EyeOpening opening(P2({3, 7}), P2({3, 1}), P2({3, 11}), P2({3, 3}));
@@ -230,151 +203,224 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
     }
     head.skin.indices = std::move(kept);
   }
+}
 
-  // --- Midline profile: front-facing vertices on x = 0.
-  auto midline = [&](float yLo, float yHi, bool maxZ) {
-    return at.best([&](const Vertex& v) {
+// Places the FDPs on the cut head by geometric rules, group by group; each
+// step may use the points of the steps before it.
+class FdpRules {
+public:
+  explicit FdpRules(Derivation& d)
+      : d_(d), head_(d.head), at_(d.head.skin), eyeY_(d.eyeY), eyeZ_(d.head.leftEyeCenter.z),
+        mouthY_(d.mouth->bounds.center().y), m83_(extreme(d.mouth->points, 0, true)), m84_(extreme(d.mouth->points, 0, false)) {}
+
+  void eyes();
+  void midlineAndLips();
+  void nose();
+  void browsAndCheeks();
+  void ears();
+  void jawAndSkull();
+  void inside();
+
+private:
+  void set(FdpId id, const glm::vec3& p, int32_t vertex) {
+    head_.fdp[fdpIndex(id)] = p;
+    head_.fdpVertex[fdpIndex(id)] = vertex;
+  }
+  void setVertex(FdpId id, int32_t vertex) { set(id, at_.pos(vertex), vertex); }
+  void setMirrored(FdpId left, glm::vec2 targetLeft, float minZ, float minNormalZ = 0.0f) {
+    setVertex(left, at_.nearestFront(targetLeft, minZ, minNormalZ));
+    setVertex(mirrorFdp(left), at_.nearestFront({-targetLeft.x, targetLeft.y}, minZ, minNormalZ));
+  }
+  // Front-facing vertices on the midline (x = 0) between two heights: the most forward, or the deepest.
+  int32_t midline(float yLo, float yHi, bool maxZ) const {
+    return at_.best([&](const Vertex& v) {
       if (std::abs(v.position.x) > 0.002f || v.position.y < yLo || v.position.y > yHi || v.normal.z < -0.2f)
         return Locator::kInf;
       return maxZ ? -v.position.z : v.position.z;
     });
-  };
-  // Lip line from its seam.
-  const float mouthY = mouth->bounds.center().y;
-  const glm::vec3 m83 = extreme(mouth->points, 0, true), m84 = extreme(mouth->points, 0, false);
+  }
+  glm::vec3 P(FdpId id) const { return head_.point(id); }
 
-  const int32_t noseTip = midline(mouthY + 0.01f, eyeY, true);
+  Derivation& d_;
+  GenericHead& head_;
+  Locator at_;
+  const float eyeY_, eyeZ_, mouthY_;
+  const glm::vec3 m83_, m84_;  // the lip line's corners
+};
+
+// Eyes (group 3) from the eyelid-margin seams around each eyeball.
+void FdpRules::eyes() {
+  for (int side = 0; side < 2; ++side) {
+    const glm::vec3 c = side == 0 ? head_.leftEyeCenter : head_.rightEyeCenter;
+    const Loop* lid = nullptr;
+    for (const Loop& l : d_.seams) {
+      const glm::vec3 lc = l.bounds.center();
+      if (std::abs(lc.x - c.x) < 0.02f && std::abs(lc.y - c.y) < 0.02f && l.bounds.size().x > 0.01f) lid = &l;
+    }
+    if (!lid) throwFileError(ErrorKind::Format, d_.path.string(), "no eyelid seam found");
+    const bool left = side == 0;
+    const glm::vec3 outer = extreme(lid->points, 0, left);
+    const glm::vec3 inner = extreme(lid->points, 0, !left);
+    const float midX = 0.5f * (outer.x + inner.x);
+    const float midY = lid->bounds.center().y;
+    const glm::vec3 upper = loopPointAt(lid->points, midX, midY, true);
+    const glm::vec3 lower = loopPointAt(lid->points, midX, midY, false);
+    const TriangleMesh& eye = left ? head_.leftEye : head_.rightEye;
+    const glm::vec3 pupil = std::max_element(eye.vertices.begin(), eye.vertices.end(), [](const Vertex& a, const Vertex& b) {
+                              return a.position.z < b.position.z;
+                            })->position;
+    const float opening = upper.y - lower.y;
+    auto id = [&](FdpId l) { return left ? l : mirrorFdp(l); };
+    set(id({3, 7}), outer, at_.nearest(outer));
+    set(id({3, 11}), inner, at_.nearest(inner));
+    set(id({3, 1}), upper, at_.nearest(upper));
+    set(id({3, 3}), lower, at_.nearest(lower));
+    set(id({3, 5}), pupil, kOffSurface);
+    setVertex(id({3, 13}), at_.nearestFront({midX, upper.y + std::max(opening, 0.004f) * 0.8f}, eyeZ_ - 0.02f, 0.2f));
+    setVertex(id({3, 9}), at_.nearestFront({midX, lower.y - std::max(opening, 0.004f) * 0.8f}, eyeZ_ - 0.02f, 0.2f));
+  }
+}
+
+// The midline profile (nose tip, subnasale, lips, chin) and the lips (groups 2
+// and 8) from the lip line.
+void FdpRules::midlineAndLips() {
+  const Loop& mouth = *d_.mouth;
+  const int32_t noseTip = midline(mouthY_ + 0.01f, eyeY_, true);
   setVertex({9, 3}, noseTip);
-  const glm::vec3 p93 = at.pos(noseTip);
-  const int32_t upperLip = midline(mouthY + 0.002f, mouthY + 0.02f, true);
+  const glm::vec3 p93 = at_.pos(noseTip);
+  const int32_t upperLip = midline(mouthY_ + 0.002f, mouthY_ + 0.02f, true);
   setVertex({8, 1}, upperLip);
-  setVertex({9, 15}, midline(at.pos(upperLip).y, p93.y, false));  // subnasale: deepest point below the tip
-  const glm::vec3 p915 = head.point({9, 15});
-  const int32_t lowerLip = midline(mouthY - 0.02f, mouthY - 0.002f, true);
+  setVertex({9, 15}, midline(at_.pos(upperLip).y, p93.y, false));  // subnasale: deepest point below the tip
+  const int32_t lowerLip = midline(mouthY_ - 0.02f, mouthY_ - 0.002f, true);
   setVertex({8, 2}, lowerLip);
-  const glm::vec3 p81 = head.point({8, 1}), p82 = head.point({8, 2});
-  setVertex({2, 10}, midline(mouthY - 0.075f, p82.y - 0.015f, true));  // chin boss
-  const glm::vec3 p210 = head.point({2, 10});
-  setVertex({2, 1}, at.best([&](const Vertex& v) {  // lowest midline point of the chin
+  const glm::vec3 p81 = P({8, 1}), p82 = P({8, 2});
+  setVertex({2, 10}, midline(mouthY_ - 0.075f, p82.y - 0.015f, true));  // chin boss
+  const glm::vec3 p210 = P({2, 10});
+  setVertex({2, 1}, at_.best([&](const Vertex& v) {  // lowest midline point of the chin
     if (std::abs(v.position.x) > 0.002f || v.position.z < p210.z - 0.02f || v.position.y > p210.y) return Locator::kInf;
     return v.position.y;
   }));
 
-  // Lips (groups 2 and 8) from the lip line.
-  set({8, 3}, m83, at.nearest(m83));
-  set({8, 4}, m84, at.nearest(m84));
-  const glm::vec3 inner24 = loopPointAt(mouth->points, m83.x * 0.85f, mouthY, true);
-  const glm::vec3 inner25 = loopPointAt(mouth->points, m84.x * 0.85f, mouthY, true);
-  set({2, 4}, inner24, at.nearest(inner24));
-  set({2, 5}, inner25, at.nearest(inner25));
-  const glm::vec3 p22 = loopPointAt(mouth->points, 0.0f, mouthY, true);
-  const glm::vec3 p23 = loopPointAt(mouth->points, 0.0f, mouthY, false);
-  set({2, 2}, p22, at.nearest(p22));
-  set({2, 3}, p23, at.nearest(p23));
+  set({8, 3}, m83_, at_.nearest(m83_));
+  set({8, 4}, m84_, at_.nearest(m84_));
+  const glm::vec3 inner24 = loopPointAt(mouth.points, m83_.x * 0.85f, mouthY_, true);
+  const glm::vec3 inner25 = loopPointAt(mouth.points, m84_.x * 0.85f, mouthY_, true);
+  set({2, 4}, inner24, at_.nearest(inner24));
+  set({2, 5}, inner25, at_.nearest(inner25));
+  const glm::vec3 p22 = loopPointAt(mouth.points, 0.0f, mouthY_, true);
+  const glm::vec3 p23 = loopPointAt(mouth.points, 0.0f, mouthY_, false);
+  set({2, 2}, p22, at_.nearest(p22));
+  set({2, 3}, p23, at_.nearest(p23));
   for (int s = 0; s < 2; ++s) {
     const float cx = (s == 0 ? inner24.x : inner25.x) * 0.5f;
-    const glm::vec3 up = loopPointAt(mouth->points, cx, mouthY, true);
-    const glm::vec3 lo = loopPointAt(mouth->points, cx, mouthY, false);
-    set(s == 0 ? FdpId{2, 6} : FdpId{2, 7}, up, at.nearest(up));
-    set(s == 0 ? FdpId{2, 8} : FdpId{2, 9}, lo, at.nearest(lo));
+    const glm::vec3 up = loopPointAt(mouth.points, cx, mouthY_, true);
+    const glm::vec3 lo = loopPointAt(mouth.points, cx, mouthY_, false);
+    set(s == 0 ? FdpId{2, 6} : FdpId{2, 7}, up, at_.nearest(up));
+    set(s == 0 ? FdpId{2, 8} : FdpId{2, 9}, lo, at_.nearest(lo));
   }
   const float lipZ = std::min(p81.z, p82.z) - 0.02f;
-  setMirrored({8, 5}, {m83.x * 0.5f, mouthY + (p81.y - mouthY) * 0.8f}, lipZ, 0.3f);
-  setMirrored({8, 7}, {m83.x * 0.5f, mouthY + (p82.y - mouthY) * 0.8f}, lipZ, 0.3f);
-  setMirrored({8, 10}, {m83.x * 0.25f, p81.y + 0.001f}, lipZ, 0.3f);
+  setMirrored({8, 5}, {m83_.x * 0.5f, mouthY_ + (p81.y - mouthY_) * 0.8f}, lipZ, 0.3f);
+  setMirrored({8, 7}, {m83_.x * 0.5f, mouthY_ + (p82.y - mouthY_) * 0.8f}, lipZ, 0.3f);
+  setMirrored({8, 10}, {m83_.x * 0.25f, p81.y + 0.001f}, lipZ, 0.3f);
+  // Chin corners.
+  setMirrored({2, 11}, {(P({8, 7}).x + m83_.x) * 0.5f, p210.y}, p210.z - 0.03f, 0.2f);
+}
 
-  // Chin corners and jaw.
-  setMirrored({2, 11}, {(head.point({8, 7}).x + m83.x) * 0.5f, p210.y}, p210.z - 0.03f, 0.2f);
-
-  // --- Nose (group 9).
-  {
-    // The alar crease: along the horizontal profile at the wings' height, the
-    // first local minimum of z outwards from the midline.
-    const float wingY = p915.y + 0.3f * (p93.y - p915.y);
-    float creaseX = 0.015f;
-    float previousZ = Locator::kInf;
-    for (float x = 0.004f; x < 0.04f; x += 0.001f) {
-      const float z = at.pos(at.nearestFront({x, wingY}, p915.z - 0.03f)).z;
-      if (z > previousZ + 1e-4f && x > 0.008f) {
-        creaseX = x - 0.001f;
-        break;
-      }
-      previousZ = std::min(previousZ, z);
+// The nose (group 9) beside the midline.
+void FdpRules::nose() {
+  const glm::vec3 p93 = P({9, 3}), p915 = P({9, 15}), p311 = P({3, 11});
+  // The alar crease: along the horizontal profile at the wings' height, the
+  // first local minimum of z outwards from the midline.
+  const float wingY = p915.y + 0.3f * (p93.y - p915.y);
+  float creaseX = 0.015f;
+  float previousZ = Locator::kInf;
+  for (float x = 0.004f; x < 0.04f; x += 0.001f) {
+    const float z = at_.pos(at_.nearestFront({x, wingY}, p915.z - 0.03f)).z;
+    if (z > previousZ + 1e-4f && x > 0.008f) {
+      creaseX = x - 0.001f;
+      break;
     }
-    setMirrored({9, 1}, {creaseX, wingY}, p915.z - 0.03f);
-    setMirrored({9, 5}, {creaseX * 0.6f, p915.y + 0.002f}, p915.z - 0.02f);
-    setMirrored({9, 7}, {p311.x * 0.55f, eyeY - 0.004f}, eyeZ - 0.01f, 0.1f);
-    const float bumpY = 0.5f * (head.point({9, 6}).y + p93.y);
-    setVertex({9, 12}, midline(bumpY - 0.004f, bumpY + 0.004f, true));
-    setMirrored({9, 13}, {head.point({9, 7}).x * 0.7f, bumpY}, eyeZ - 0.01f, 0.1f);
+    previousZ = std::min(previousZ, z);
   }
+  setMirrored({9, 1}, {creaseX, wingY}, p915.z - 0.03f);
+  setMirrored({9, 5}, {creaseX * 0.6f, p915.y + 0.002f}, p915.z - 0.02f);
+  setMirrored({9, 7}, {p311.x * 0.55f, eyeY_ - 0.004f}, eyeZ_ - 0.01f, 0.1f);
+  const float bumpY = 0.5f * (P({9, 6}).y + p93.y);
+  setVertex({9, 12}, midline(bumpY - 0.004f, bumpY + 0.004f, true));
+  setMirrored({9, 13}, {P({9, 7}).x * 0.7f, bumpY}, eyeZ_ - 0.01f, 0.1f);
+}
 
-  // --- Eyebrows (group 4), cheeks (group 5).
-  setMirrored({4, 1}, {p311.x, eyeY + 0.017f}, eyeZ - 0.02f, 0.2f);
-  setMirrored({4, 5}, {p37.x + 0.004f, eyeY + 0.013f}, eyeZ - 0.04f, 0.0f);
-  setMirrored({4, 3}, {0.5f * (head.point({4, 1}).x + head.point({4, 5}).x), eyeY + 0.022f}, eyeZ - 0.03f, 0.2f);
-  setMirrored({5, 1}, {m83.x + 0.03f, m83.y}, eyeZ - 0.06f, 0.2f);
-  setMirrored({5, 3}, {0.5f * (head.point({3, 5}).x + p37.x), 0.5f * (p915.y + head.point({9, 12}).y)}, eyeZ - 0.05f, 0.2f);
+// Eyebrows (group 4), cheeks (group 5).
+void FdpRules::browsAndCheeks() {
+  const glm::vec3 p37 = P({3, 7}), p311 = P({3, 11});
+  setMirrored({4, 1}, {p311.x, eyeY_ + 0.017f}, eyeZ_ - 0.02f, 0.2f);
+  setMirrored({4, 5}, {p37.x + 0.004f, eyeY_ + 0.013f}, eyeZ_ - 0.04f, 0.0f);
+  setMirrored({4, 3}, {0.5f * (P({4, 1}).x + P({4, 5}).x), eyeY_ + 0.022f}, eyeZ_ - 0.03f, 0.2f);
+  setMirrored({5, 1}, {m83_.x + 0.03f, m83_.y}, eyeZ_ - 0.06f, 0.2f);
+  setMirrored({5, 3}, {0.5f * (P({3, 5}).x + p37.x), 0.5f * (P({9, 15}).y + P({9, 12}).y)}, eyeZ_ - 0.05f, 0.2f);
+}
 
-  // --- Ears (group 10): the parts of the head that stand out sideways.
-  {
-    const float yLo = p915.y - 0.03f, yHi = eyeY + 0.03f;
-    float skullHalfWidth = 0.0f;  // widest point of the skull above the ears
-    for (const Vertex& v : head.skin.vertices)
-      if (v.position.y > eyeY + 0.04f && v.position.y < eyeY + 0.06f)
-        skullHalfWidth = std::max(skullHalfWidth, std::abs(v.position.x));
-    for (int s = 0; s < 2; ++s) {
-      const float sign = s == 0 ? 1.0f : -1.0f;
-      auto isEar = [&](const Vertex& v) {
-        return sign * v.position.x > skullHalfWidth * 1.06f && v.position.y > yLo && v.position.y < yHi &&
-               v.position.z < eyeZ - 0.06f;
-      };
-      auto pick = [&](auto score) {
-        return at.best([&](const Vertex& v) { return isEar(v) ? score(v) : Locator::kInf; });
-      };
-      const int32_t top = pick([](const Vertex& v) { return -v.position.y; });
-      const int32_t bottom = pick([](const Vertex& v) { return v.position.y; });
-      const float midEarY = 0.5f * (at.pos(top).y + at.pos(bottom).y);
-      const int32_t back = pick([&](const Vertex& v) { return v.position.z + 4.0f * std::abs(v.position.y - midEarY); });
-      const int32_t frontTop = pick([&](const Vertex& v) {
-        return -v.position.z + 2.0f * std::abs(v.position.y - (at.pos(top).y - 0.012f));
-      });
-      const int32_t frontBottom = pick([&](const Vertex& v) {
-        return -v.position.z + 2.0f * std::abs(v.position.y - (at.pos(bottom).y + 0.008f));
-      });
-      auto id = [&](int leftIndex) { return s == 0 ? FdpId{10, uint8_t(leftIndex)} : FdpId{10, uint8_t(leftIndex + 1)}; };
-      setVertex(id(1), top);
-      setVertex(id(5), bottom);
-      setVertex(id(3), back);
-      setVertex(id(9), frontTop);
-      setVertex(id(7), frontBottom);
-    }
+// Ears (group 10): the parts of the head that stand out sideways.
+void FdpRules::ears() {
+  const float yLo = P({9, 15}).y - 0.03f, yHi = eyeY_ + 0.03f;
+  float skullHalfWidth = 0.0f;  // widest point of the skull above the ears
+  for (const Vertex& v : head_.skin.vertices)
+    if (v.position.y > eyeY_ + 0.04f && v.position.y < eyeY_ + 0.06f)
+      skullHalfWidth = std::max(skullHalfWidth, std::abs(v.position.x));
+  for (int s = 0; s < 2; ++s) {
+    const float sign = s == 0 ? 1.0f : -1.0f;
+    auto isEar = [&](const Vertex& v) {
+      return sign * v.position.x > skullHalfWidth * 1.06f && v.position.y > yLo && v.position.y < yHi &&
+             v.position.z < eyeZ_ - 0.06f;
+    };
+    auto pick = [&](auto score) { return at_.best([&](const Vertex& v) { return isEar(v) ? score(v) : Locator::kInf; }); };
+    const int32_t top = pick([](const Vertex& v) { return -v.position.y; });
+    const int32_t bottom = pick([](const Vertex& v) { return v.position.y; });
+    const float midEarY = 0.5f * (at_.pos(top).y + at_.pos(bottom).y);
+    const int32_t back = pick([&](const Vertex& v) { return v.position.z + 4.0f * std::abs(v.position.y - midEarY); });
+    const int32_t frontTop = pick([&](const Vertex& v) {
+      return -v.position.z + 2.0f * std::abs(v.position.y - (at_.pos(top).y - 0.012f));
+    });
+    const int32_t frontBottom = pick([&](const Vertex& v) {
+      return -v.position.z + 2.0f * std::abs(v.position.y - (at_.pos(bottom).y + 0.008f));
+    });
+    auto id = [&](int leftIndex) { return s == 0 ? FdpId{10, uint8_t(leftIndex)} : FdpId{10, uint8_t(leftIndex + 1)}; };
+    setVertex(id(1), top);
+    setVertex(id(5), bottom);
+    setVertex(id(3), back);
+    setVertex(id(9), frontTop);
+    setVertex(id(7), frontBottom);
   }
-  const glm::vec3 p105 = head.point({10, 5}), p103 = head.point({10, 3});
-  // Jaw corners: the outermost point of the lower face below the ear lobe.
+}
+
+// Jaw corners (the outermost point of the lower face below the ear lobe) and
+// the skull (group 11).
+void FdpRules::jawAndSkull() {
+  const glm::vec3 p105 = P({10, 5});
   for (int s = 0; s < 2; ++s) {
     const float sign = s == 0 ? 1.0f : -1.0f;
     const float y = p105.y - 0.03f;
-    setVertex(s == 0 ? FdpId{2, 13} : FdpId{2, 14}, at.best([&](const Vertex& v) {
+    setVertex(s == 0 ? FdpId{2, 13} : FdpId{2, 14}, at_.best([&](const Vertex& v) {
       if (std::abs(v.position.y - y) > 0.004f || v.position.z < p105.z - 0.005f || v.position.z > p105.z + 0.03f)
         return Locator::kInf;
       return -sign * v.position.x;
     }));
   }
-
-  // --- Skull (group 11).
-  setVertex({11, 4}, at.best([](const Vertex& v) { return std::abs(v.position.x) > 0.003f ? Locator::kInf : -v.position.y; }));
-  const glm::vec3 p114 = head.point({11, 4});
+  setVertex({11, 4}, at_.best([](const Vertex& v) { return std::abs(v.position.x) > 0.003f ? Locator::kInf : -v.position.y; }));
+  const glm::vec3 p114 = P({11, 4});
   set({11, 5}, p114 + glm::vec3(0.0f, 0.012f, 0.0f), kOffSurface);
-  setVertex({11, 6}, at.best([&](const Vertex& v) {
-    if (std::abs(v.position.x) > 0.003f || std::abs(v.position.y - head.point({3, 5}).y) > 0.006f) return Locator::kInf;
+  setVertex({11, 6}, at_.best([&](const Vertex& v) {
+    if (std::abs(v.position.x) > 0.003f || std::abs(v.position.y - P({3, 5}).y) > 0.006f) return Locator::kInf;
     return v.position.z;
   }));
-  const float hairlineY = eyeY + 0.56f * (p114.y - eyeY);
+  const float hairlineY = eyeY_ + 0.56f * (p114.y - eyeY_);
   setVertex({11, 1}, midline(hairlineY - 0.004f, hairlineY + 0.004f, true));
-  setMirrored({11, 3}, {head.point({4, 5}).x + 0.006f, hairlineY - 0.012f}, eyeZ - 0.05f, 0.1f);
+  setMirrored({11, 3}, {P({4, 5}).x + 0.006f, hairlineY - 0.012f}, eyeZ_ - 0.05f, 0.1f);
+}
 
-  // --- Inside the head: top of spine, teeth, tongue (off-surface, derived).
+// Inside the head: top of spine, teeth, tongue (off-surface, derived).
+void FdpRules::inside() {
+  const glm::vec3 p105 = P({10, 5}), p103 = P({10, 3}), p22 = P({2, 2}), p23 = P({2, 3});
   set({7, 1}, glm::vec3(0.0f, p105.y - 0.005f, p103.z + 0.025f), kOffSurface);
   set({9, 8}, glm::vec3(0.0f, p22.y + 0.009f, p22.z - 0.007f), kOffSurface);
   set({9, 10}, glm::vec3(0.0f, p22.y - 0.0005f, p22.z - 0.006f), kOffSurface);
@@ -384,9 +430,29 @@ GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
   set({6, 2}, glm::vec3(0.0f, p23.y - 0.006f, p23.z - 0.04f), kOffSurface);
   set({6, 3}, glm::vec3(0.016f, p23.y - 0.006f, p23.z - 0.04f), kOffSurface);
   set({6, 4}, glm::vec3(-0.016f, p23.y - 0.006f, p23.z - 0.04f), kOffSurface);
+}
 
-  head.region = labelRegions(head);
-  return head;
+}  // namespace
+
+GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
+  const std::vector<ImportedMesh> meshes = importMeshes(path);
+  const auto [body, eyes] = bodyAndEyes(meshes, path);
+  Derivation d{path, {}, {}, nullptr, 0.0f};
+  buildEyes(d, *eyes);
+  cutHeadAndNeck(d, *body);
+  {
+    FdpRules rules(d);
+    rules.eyes();
+    openEyes(d.head);  // (the rules find vertices; triangles are what the eyes' opening removes)
+    rules.midlineAndLips();
+    rules.nose();
+    rules.browsAndCheeks();
+    rules.ears();
+    rules.jawAndSkull();
+    rules.inside();
+  }
+  d.head.region = labelRegions(d.head);
+  return std::move(d.head);
 }
 
 }  // namespace facestyler

@@ -5,6 +5,7 @@
 #include "bench/window_run.h"
 #include "commands.h"
 #include "core/error.h"
+#include "fap/synthetic_stream.h"
 #include "gpu/context.h"
 #include "head/generic_head.h"
 #include "reconstruct.h"
@@ -24,7 +25,7 @@ struct BenchArgs {
   std::string fap;
   std::string output = "bench-results";
   std::string environment = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
-  size_t frames = 952;
+  size_t frames = kThesisStreamFrames;
   std::string resolutions = "800x600,1024x768,1280x1024,1280x720,1920x1080";
   std::string bakeSizes = "1024,2048,4096";
   std::string bakeViews = "1,3,5";
@@ -128,7 +129,7 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "Frame-rate and bake benchmark (the thesis's Tables 5-7, measured again)");
   sub->add_option("--head", a->head, "Baked head (default: the demo head, built on first use)");
-  sub->add_option("--fap", a->fap, "FAP file to play (default: the built-in 952-frame talking stream)");
+  sub->add_option("--fap", a->fap, "FAP file to play (default: the built-in talking stream, as long as the thesis's FAP file)");
   sub->add_option("-o,--output", a->output, "Directory for bench.csv, bench.json, bench.png")->capture_default_str();
   sub->add_option("--environment", a->environment, "Background image of the full scene")->capture_default_str();
   sub->add_option("--frames", a->frames, "Frames per cell")->check(CLI::Range(size_t(1), size_t(1000000)))->capture_default_str();

@@ -2,6 +2,8 @@
 // animated head by resolution and mode), plus bake times by map size and views.
 #pragma once
 
+#include "fap/synthetic_stream.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -47,10 +49,10 @@ struct BakeCell {
 struct Settings {
   const GenericHead* generic = nullptr;  // loaded once by the command
   std::filesystem::path head;        // baked head directory
-  std::filesystem::path fap;         // empty: the 952-frame bench stream
+  std::filesystem::path fap;         // empty: the built-in stream, the thesis's length
   std::filesystem::path environment; // background for full-scene cells
   std::filesystem::path output;      // where CSV, JSON and PNG go
-  size_t frames = 952;
+  size_t frames = kThesisStreamFrames;
   std::vector<Resolution> resolutions;
   std::vector<FrameMode> modes;
   std::vector<uint32_t> bakeSizes;

@@ -26,8 +26,8 @@ std::vector<FrameCell> runFrameBench(gpu::Context& ctx, const Settings& s,
   const PlayableHead loaded = loadPlayableHead(*s.generic, s.head);
   const HeadBuild& build = loaded.build;
   const AnimationRig& rig = loaded.rig;
-  // The thesis measured with a 952-frame FAP file; by default a built-in talking stream of that length.
-  const FapStream stream = s.fap.empty() ? syntheticTalkStream(952) : readFap(s.fap);
+  // By default a built-in talking stream as long as the thesis's FAP file.
+  const FapStream stream = s.fap.empty() ? syntheticTalkStream() : readFap(s.fap);
   std::vector<FrameCell> cells;
   for (const Resolution& r : s.resolutions) {
     TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
