@@ -174,162 +174,213 @@ std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std:
   return maps;
 }
 
-BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
-                       std::span<const BakeView> views, const BakeSettings& settings) {
+namespace {
+
+void checkBakeInputs(std::span<const BakeView> views, const BakeSettings& settings, uint32_t maxImageSize) {
   if (views.empty()) throw Error(ErrorKind::InvalidInput, "bake: no view has a photograph");
   for (const BakeView& v : views) {
     if (!v.photo) throw Error(ErrorKind::InvalidInput, "bake: a view has no photograph");
     if (v.photo->desc().format != kBakePhotoFormat)
       throw Error(ErrorKind::InvalidInput, "bake: photographs must be uploaded with uploadBakePhoto (RGBA8 UNORM)");
   }
-  if (settings.size < 16 || settings.size > ctx_.device().limits().maxImageDimension2D)
+  if (settings.size < 16 || settings.size > maxImageSize)
     throw Error(ErrorKind::Limit, "bake: map size must be between 16 and the device's maximum image size");
   if (!(settings.seenWeight > 0.0f)) throw Error(ErrorKind::InvalidInput, "bake: seenWeight must be positive");
-  const VkDevice dev = ctx_.vkDevice();
-  const uint32_t size = settings.size;
-  BakeResult result;
+}
 
+// A buffer the GPU reads once, straight from host memory.
+gpu::Buffer hostBuffer(const gpu::Device& device, std::span<const std::byte> bytes, VkBufferUsageFlags usage) {
+  gpu::Buffer b(device, std::max<size_t>(bytes.size(), 1), usage, gpu::MemoryUsage::Upload);
+  b.write(bytes);
+  return b;
+}
+
+}  // namespace
+
+// One bake after visibility: the unrolled mesh on the GPU, the descriptors of
+// the photographs (each pass of all views, each draw's views) and of the
+// filled pre-bake and the accumulation, the pipelines, and the recorded steps.
+struct Baker::Run {
+  Run(Baker& baker, std::span<const BakeView> views, const BakeSettings& settings, const BakeGeometry& geometry);
+
+  // The pre-bake at an eighth of the size, its holes filled by push-pull.
+  void recordPrebake(VkCommandBuffer cmd) const;
+  // The map: each view group drawn with its own photographs, or resolved from
+  // the accumulation of all views; every texel written.
+  void recordMap(VkCommandBuffer cmd) const;
+
+  const Baker& baker;
+  std::span<const BakeView> views;
+  const BakeSettings& settings;
+  const BakeGeometry& geometry;
+  const uint32_t passes;
+  const bool onePass;
+  Targets& t;
+  gpu::Buffer vertexBuffer, indexBuffer;
+  gpu::DescriptorPool pool;
+  std::vector<std::vector<uint32_t>> passViews;
+  std::vector<VkDescriptorSet> passSets;
+  std::map<std::vector<uint32_t>, VkDescriptorSet> drawSets;
+  VkDescriptorSet fillSet = VK_NULL_HANDLE;
+  std::vector<VkPipeline> accumulate, drawPipelines;
+  VkPipeline finish = VK_NULL_HANDLE;
+
+private:
+  VkDescriptorSet photoSet(std::span<const uint32_t> ids) const;
+  void push(VkCommandBuffer cmd, uint32_t targetSize) const;
+  void bindGeometry(VkCommandBuffer cmd) const;
+  void bindPhotos(VkCommandBuffer cmd, VkDescriptorSet set) const;
+  // Every pass of all views into a float target (the pre-bake, or the map's accumulation).
+  void accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target, const gpu::GpuImage& depth) const;
+};
+
+Baker::Run::Run(Baker& b, std::span<const BakeView> v, const BakeSettings& s, const BakeGeometry& g)
+    : baker(b),
+      views(v),
+      settings(s),
+      geometry(g),
+      passes(uint32_t((v.size() + kViewsPerPass - 1) / kViewsPerPass)),
+      onePass(g.onePass),
+      t(b.targetsFor(s.size, !g.onePass)),
+      vertexBuffer(hostBuffer(b.ctx_.device(), std::as_bytes(std::span(g.vertices)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)),
+      indexBuffer(hostBuffer(b.ctx_.device(), std::as_bytes(std::span(g.indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT)) {
+  const VkDevice dev = b.ctx_.vkDevice();
+  const gpu::GpuImage& prebake = t.pyramid.levels.front();
+  pool = gpu::createDescriptorPool(
+      dev, passes + uint32_t(g.draws.size()) + 1,
+      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (passes + uint32_t(g.draws.size())) * kViewsPerPass + 2}});
+  passViews.resize(passes);
+  for (uint32_t p = 0; p < passes; ++p) {
+    for (uint32_t i = p * kViewsPerPass; i < std::min<size_t>(v.size(), (p + 1) * kViewsPerPass); ++i)
+      passViews[p].push_back(i);
+    passSets.push_back(photoSet(passViews[p]));
+  }
+  for (const BakeDraw& d : g.draws)
+    if (!drawSets.count(d.views)) drawSets[d.views] = photoSet(d.views);
+  fillSet = gpu::allocateDescriptorSet(dev, pool.get(), b.pipelines_.fillSetLayout());
+  gpu::writeCombinedImageSampler(dev, fillSet, 0, prebake.view(), b.linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
+  if (!onePass)
+    gpu::writeCombinedImageSampler(dev, fillSet, 1, t.accum.view(), b.linear_.get());
+  else  // not read by the one-pass shaders, but every binding holds a valid image
+    gpu::writeCombinedImageSampler(dev, fillSet, 1, prebake.view(), b.linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
+  // Pipelines (built on first use, then kept).
+  for (uint32_t p = 0; p < passes; ++p) accumulate.push_back(b.pipelines_.accumulate(uint32_t(passViews[p].size()), p == 0));
+  for (const BakeDraw& d : g.draws) drawPipelines.push_back(b.pipelines_.map(uint32_t(d.views.size()), d.fill));
+  finish = onePass ? b.pipelines_.fillUncovered() : b.pipelines_.resolve();
+}
+
+VkDescriptorSet Baker::Run::photoSet(std::span<const uint32_t> ids) const {
+  const VkDevice dev = baker.ctx_.vkDevice();
+  VkDescriptorSet set = gpu::allocateDescriptorSet(dev, pool.get(), baker.pipelines_.photoSetLayout());
+  for (uint32_t k = 0; k < kViewsPerPass; ++k)  // unused slots repeat a valid photo
+    gpu::writeCombinedImageSampler(dev, set, 0, views[ids.empty() ? 0 : ids[std::min<size_t>(k, ids.size() - 1)]].photo->view(),
+                                   baker.linear_.get(), k);
+  return set;
+}
+
+void Baker::Run::push(VkCommandBuffer cmd, uint32_t targetSize) const {
+  const shader_abi::BakePush values{settings.seenWeight, 1.0f / float(targetSize)};
+  vkCmdPushConstants(cmd, baker.pipelines_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(values), &values);
+}
+
+void Baker::Run::bindGeometry(VkCommandBuffer cmd) const {
+  const VkBuffer vb = vertexBuffer.get();
+  const VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  vkCmdBindIndexBuffer(cmd, indexBuffer.get(), 0, VK_INDEX_TYPE_UINT32);
+}
+
+void Baker::Run::bindPhotos(VkCommandBuffer cmd, VkDescriptorSet set) const {
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, baker.pipelines_.layout(), 0, 1, &set, 0, nullptr);
+}
+
+void Baker::Run::accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target, const gpu::GpuImage& depth) const {
+  gpu::imageBarrier(cmd, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ColorAttachment);
+  gpu::imageBarrier(cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined, gpu::state::DepthAttachment);
+  beginRendering(cmd, target.extent(), &target, &depth);
+  push(cmd, target.desc().width);
+  bindGeometry(cmd);
+  for (uint32_t p = 0; p < passes; ++p) {  // later passes add to the first in draw order: no barrier
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, accumulate[p]);
+    bindPhotos(cmd, passSets[p]);
+    vkCmdDrawIndexed(cmd, geometry.allIndexCount, 1, 0, int32_t(p * geometry.allPassVertices), 0);
+  }
+  vkCmdEndRendering(cmd);
+}
+
+void Baker::Run::recordPrebake(VkCommandBuffer cmd) const {
+  const gpu::GpuImage& prebake = t.pyramid.levels.front();
+  accumulateInto(cmd, prebake, t.prebakeDepth);
+  gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
+                    gpu::state::ComputeReadWrite);
+  std::optional<glm::vec3> prior;
+  if (settings.fillColour) prior = *settings.fillColour * *settings.fillColour;  // gamma 2, as the blend
+  baker.pushPull_.record(cmd, t.pyramid, prior);
+  gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ComputeReadWrite, kFilledRead);
+}
+
+void Baker::Run::recordMap(VkCommandBuffer cmd) const {
+  const uint32_t size = settings.size;
+  if (!onePass) {
+    accumulateInto(cmd, t.accum, t.depth);
+    gpu::imageBarrier(cmd, t.accum.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
+                      gpu::state::FragmentRead);
+  } else {
+    gpu::imageBarrier(cmd, t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined, gpu::state::DepthAttachment);
+  }
+  gpu::imageBarrier(cmd, t.map.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ColorAttachment);
+  // Every texel is written: by its outermost triangle, or by the fill (resolve) at the far plane.
+  beginRendering(cmd, t.map.extent(), &t.map, onePass ? &t.depth : nullptr, Colour::Overwritten);
+  push(cmd, size);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, baker.pipelines_.layout(), 1, 1, &fillSet, 0, nullptr);
+  if (onePass) {
+    bindGeometry(cmd);
+    for (size_t i = 0; i < geometry.draws.size(); ++i) {
+      const BakeDraw& d = geometry.draws[i];
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipelines[i]);
+      bindPhotos(cmd, drawSets.at(d.views));
+      vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
+    }
+    // Texels no triangle covers kept the cleared far depth: the fill is drawn there only.
+    const VkViewport far{0.0f, 0.0f, float(size), float(size), 1.0f, 1.0f};
+    vkCmdSetViewport(cmd, 0, 1, &far);
+  }
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, finish);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+  vkCmdEndRendering(cmd);
+}
+
+BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
+                       std::span<const BakeView> views, const BakeSettings& settings) {
+  checkBakeInputs(views, settings, ctx_.device().limits().maxImageDimension2D);
+  BakeResult result;
   // 1. Visibility: depth maps on the GPU, then per-vertex weights.
   double depthMs = -1.0;
   const std::vector<DepthMap> depthMaps = renderDepthMaps(occluders, views, settings.depthMapSize, &depthMs);
   std::vector<ViewProjection> projections;
   for (const BakeView& v : views) projections.push_back(v.projection);
   result.weights = computeVertexWeights(surface, projections, depthMaps, settings.edgeFalloff, settings.depthBias);
-
-  // 2. The unrolled mesh: read once by the GPU, so straight from host memory.
+  // 2. The unrolled mesh, each triangle with the views that weigh on it.
   const bool masked = std::any_of(views.begin(), views.end(), [](const BakeView& v) { return v.masked; });
   const BakeGeometry geometry = buildBakeGeometry(surface, cylinder, projections, result.weights, settings.seenWeight, masked);
-  const std::span<const std::byte> vertexBytes = std::as_bytes(std::span(geometry.vertices));
-  const std::span<const std::byte> indexBytes = std::as_bytes(std::span(geometry.indices));
-  gpu::Buffer vertexBuffer(ctx_.device(), std::max<size_t>(vertexBytes.size(), 1), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                           gpu::MemoryUsage::Upload);
-  gpu::Buffer indexBuffer(ctx_.device(), std::max<size_t>(indexBytes.size(), 1), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                          gpu::MemoryUsage::Upload);
-  vertexBuffer.write(vertexBytes);
-  indexBuffer.write(indexBytes);
-  const auto passes = uint32_t((views.size() + kViewsPerPass - 1) / kViewsPerPass);
-  const bool onePass = geometry.onePass;
-  result.accumulationPasses = onePass ? 0 : passes;
-  Targets& t = targetsFor(size, !onePass);
-  const gpu::GpuImage& prebake = t.pyramid.levels.front();
-
-  // 3. Descriptors: the photographs of each pass of all views and of each
-  // draw's views; the filled pre-bake and the accumulation.
-  const gpu::DescriptorPool pool = gpu::createDescriptorPool(
-      dev, passes + uint32_t(geometry.draws.size()) + 1,
-      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (passes + uint32_t(geometry.draws.size())) * kViewsPerPass + 2}});
-  auto photoSet = [&](std::span<const uint32_t> ids) {
-    VkDescriptorSet set = gpu::allocateDescriptorSet(dev, pool.get(), pipelines_.photoSetLayout());
-    for (uint32_t k = 0; k < kViewsPerPass; ++k)  // unused slots repeat a valid photo
-      gpu::writeCombinedImageSampler(dev, set, 0, views[ids.empty() ? 0 : ids[std::min<size_t>(k, ids.size() - 1)]].photo->view(),
-                                     linear_.get(), k);
-    return set;
-  };
-  std::vector<std::vector<uint32_t>> passViews(passes);
-  std::vector<VkDescriptorSet> passSets;
-  for (uint32_t p = 0; p < passes; ++p) {
-    for (uint32_t i = p * kViewsPerPass; i < std::min<size_t>(views.size(), (p + 1) * kViewsPerPass); ++i)
-      passViews[p].push_back(i);
-    passSets.push_back(photoSet(passViews[p]));
-  }
-  std::map<std::vector<uint32_t>, VkDescriptorSet> drawSets;
-  for (const BakeDraw& d : geometry.draws)
-    if (!drawSets.count(d.views)) drawSets[d.views] = photoSet(d.views);
-  const VkDescriptorSet fillSet = gpu::allocateDescriptorSet(dev, pool.get(), pipelines_.fillSetLayout());
-  gpu::writeCombinedImageSampler(dev, fillSet, 0, prebake.view(), linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
-  if (!onePass)
-    gpu::writeCombinedImageSampler(dev, fillSet, 1, t.accum.view(), linear_.get());
-  else  // not read by the one-pass shaders, but every binding holds a valid image
-    gpu::writeCombinedImageSampler(dev, fillSet, 1, prebake.view(), linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
-
-  // Pipelines (built on first use, then kept).
-  std::vector<VkPipeline> accumulate, drawPipelines;
-  for (uint32_t p = 0; p < passes; ++p) accumulate.push_back(pipelines_.accumulate(uint32_t(passViews[p].size()), p == 0));
-  for (const BakeDraw& d : geometry.draws) drawPipelines.push_back(pipelines_.map(uint32_t(d.views.size()), d.fill));
-  const VkPipeline finish = onePass ? pipelines_.fillUncovered() : pipelines_.resolve();
-
-  const VkPipelineLayout layout = pipelines_.layout();
-  auto push = [&](VkCommandBuffer cmd, uint32_t targetSize) {
-    const shader_abi::BakePush values{settings.seenWeight, 1.0f / float(targetSize)};
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(values), &values);
-  };
-  auto bindGeometry = [&](VkCommandBuffer cmd) {
-    const VkBuffer vb = vertexBuffer.get();
-    const VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cmd, indexBuffer.get(), 0, VK_INDEX_TYPE_UINT32);
-  };
-  auto bindPhotos = [&](VkCommandBuffer cmd, VkDescriptorSet set) {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-  };
-  // Every pass of all views into a float target (the pre-bake, or the map's accumulation).
-  auto accumulateInto = [&](VkCommandBuffer cmd, const gpu::GpuImage& target, const gpu::GpuImage& depth) {
-    gpu::imageBarrier(cmd, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined,
-                      gpu::state::ColorAttachment);
-    gpu::imageBarrier(cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined, gpu::state::DepthAttachment);
-    beginRendering(cmd, target.extent(), &target, &depth);
-    push(cmd, target.desc().width);
-    bindGeometry(cmd);
-    for (uint32_t p = 0; p < passes; ++p) {  // later passes add to the first in draw order: no barrier
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, accumulate[p]);
-      bindPhotos(cmd, passSets[p]);
-      vkCmdDrawIndexed(cmd, geometry.allIndexCount, 1, 0, int32_t(p * geometry.allPassVertices), 0);
-    }
-    vkCmdEndRendering(cmd);
-  };
-
+  // 3. Its buffers, descriptors and pipelines; 4 and 5 recorded in one submission.
+  const Run run(*this, views, settings, geometry);
+  result.accumulationPasses = run.onePass ? 0 : run.passes;
   gpu::TimestampPool timer(ctx_.device(), 3);
   ctx_.immediate([&](VkCommandBuffer cmd) {
     timer.reset(cmd);
     timer.write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-    // 4. The pre-bake at an eighth of the size, its holes filled by push-pull.
-    accumulateInto(cmd, prebake, t.prebakeDepth);
-    gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
-                      gpu::state::ComputeReadWrite);
-    std::optional<glm::vec3> prior;
-    if (settings.fillColour) prior = *settings.fillColour * *settings.fillColour;  // gamma 2, as the blend
-    pushPull_.record(cmd, t.pyramid, prior);
-    gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ComputeReadWrite, kFilledRead);
-
-    // 5. The map: each view group drawn with its own photographs, or resolved
-    // from the accumulation of all views.
-    if (!onePass) {
-      accumulateInto(cmd, t.accum, t.depth);
-      gpu::imageBarrier(cmd, t.accum.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
-                        gpu::state::FragmentRead);
-    } else {
-      gpu::imageBarrier(cmd, t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined,
-                        gpu::state::DepthAttachment);
-    }
-    gpu::imageBarrier(cmd, t.map.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ColorAttachment);
-    // Every texel is written: by its outermost triangle, or by the fill (resolve) at the far plane.
-    beginRendering(cmd, t.map.extent(), &t.map, onePass ? &t.depth : nullptr, Colour::Overwritten);
-    push(cmd, size);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &fillSet, 0, nullptr);
-    if (onePass) {
-      bindGeometry(cmd);
-      for (size_t i = 0; i < geometry.draws.size(); ++i) {
-        const BakeDraw& d = geometry.draws[i];
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipelines[i]);
-        bindPhotos(cmd, drawSets.at(d.views));
-        vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
-      }
-      // Texels no triangle covers kept the cleared far depth: the fill is drawn there only.
-      const VkViewport far{0.0f, 0.0f, float(size), float(size), 1.0f, 1.0f};
-      vkCmdSetViewport(cmd, 0, 1, &far);
-    }
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, finish);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
-    vkCmdEndRendering(cmd);
+    run.recordPrebake(cmd);
+    run.recordMap(cmd);
     timer.write(cmd, 1, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT);
-    gpu::recordReadback(cmd, t.map, gpu::state::ColorAttachment, t.readback);
+    gpu::recordReadback(cmd, run.t.map, gpu::state::ColorAttachment, run.t.readback);
     timer.write(cmd, 2, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT);
   });
-  result.map = gpu::unpackImage8(t.readback, t.map);
+  result.map = gpu::unpackImage8(run.t.readback, run.t.map);
   const auto mapMs = timer.elapsedMs(0, 2);
   if (mapMs && depthMs >= 0.0) result.gpuMs = *mapMs + depthMs;
   if (std::getenv("FACESTYLER_BAKE_TIMING"))
-    std::fprintf(stderr, "bake %u (GPU ms): depth maps %.1f, pre-bake + map %.1f, readback %.1f\n", size, depthMs,
+    std::fprintf(stderr, "bake %u (GPU ms): depth maps %.1f, pre-bake + map %.1f, readback %.1f\n", settings.size, depthMs,
                  timer.elapsedMs(0, 1).value_or(-1), timer.elapsedMs(1, 2).value_or(-1));
   return result;
 }

@@ -84,6 +84,7 @@ public:
 
 private:
   struct Targets;  // the images of one map size, kept for the next bake of that size
+  struct Run;      // one bake's geometry, descriptors and pipelines, and its recorded steps
   Targets& targetsFor(uint32_t size, bool accumulate);
 
   gpu::Context& ctx_;
