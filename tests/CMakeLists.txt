@@ -85,6 +85,9 @@ set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT "FACESTYLE
 add_test(NAME engine_module_layers
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/module_layers.sh ${CMAKE_BINARY_DIR}/engine_modules.dot)
 
+# Every C++ file changed since the formatting baseline is as clang-format writes it.
+add_test(NAME format_of_changed_files COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
+
 # The command-line tool.
 add_test(NAME cli_info_names_device
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_names_device.sh $<TARGET_FILE:facestyler>)

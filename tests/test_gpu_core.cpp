@@ -86,8 +86,8 @@ TEST_F(GpuCore, BufferUploadCopiesBytes) {
 
 TEST_F(GpuCore, ComputePipelineWritesStorageImage) {
   const VkDevice dev = ctx().vkDevice();
-  GpuImage target(ctx().device(), {40, 24, VK_FORMAT_R8G8B8A8_UNORM,
-                                   VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+  GpuImage target(ctx().device(),
+                  {40, 24, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
   DescriptorSetLayout setLayout =
       createDescriptorSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   DescriptorPool pool = createDescriptorPool(dev, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}});
@@ -121,7 +121,9 @@ TEST_F(GpuCore, FrameRingReusesASlotOnlyAfterItsFrameIsDone) {
   // hands the slot back, the GPU must have finished that write.
   FrameRing ring(ctx().device(), 2);
   std::vector<Buffer> slots;
-  for (int i = 0; i < 2; ++i) slots.emplace_back(ctx().device(), 4096, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+  slots.reserve(2);
+  for (int i = 0; i < 2; ++i)
+    slots.emplace_back(ctx().device(), 4096, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
   std::vector<int> written(2, -1);
   for (int frame = 0; frame < 7; ++frame) {
     VkCommandBuffer cmd = ring.begin();
@@ -234,9 +236,13 @@ TEST_F(GpuCore, PipelineCacheIsKeptOnDiskAndBadFilesAreNotes) {
     std::ifstream in(file, std::ios::binary);
     in.read(reinterpret_cast<char*>(&header), sizeof header);
   }
-  ASSERT_EQ(header.headerVersion, VK_PIPELINE_CACHE_HEADER_VERSION_ONE) << "the note did not leave a fresh cache behind";
+  ASSERT_EQ(header.headerVersion, VK_PIPELINE_CACHE_HEADER_VERSION_ONE)
+      << "the note did not leave a fresh cache behind";
   header.pipelineCacheUUID[0] ^= 0xff;
-  { std::ofstream(file, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(&header), sizeof header); }
+  {
+    std::ofstream(file, std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(&header), sizeof header);
+  }
   notes.clear();
   {
     PipelineCache cache(ctx().device(), true, note);

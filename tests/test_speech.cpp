@@ -78,7 +78,7 @@ TEST(PhonemeVisemes, FollowPlaceAndRounding) {
   EXPECT_EQ(visemeForPhoneme("l"), 8);
   EXPECT_EQ(visemeForPhoneme("ɹ"), 9);
   EXPECT_EQ(visemeForPhoneme("ʁ"), 9);
-  EXPECT_EQ(visemeForPhoneme("aʊ"), 10);  // a diphthong by its first sound
+  EXPECT_EQ(visemeForPhoneme("aʊ"), 10);   // a diphthong by its first sound
   EXPECT_EQ(visemeForPhoneme("ˈɑː"), 10);  // stress and length marks are skipped
   EXPECT_EQ(visemeForPhoneme("ə"), 11);
   EXPECT_EQ(visemeForPhoneme("ɪ"), 12);
@@ -152,9 +152,9 @@ TEST(SpeechStream, BlinksHeadMotionAndEmotion) {
     EXPECT_GE(blinkStarts[i] - blinkStarts[i - 1], 1.9);
     EXPECT_LE(blinkStarts[i] - blinkStarts[i - 1], 5.7);
   }
-  EXPECT_GT(maxHead, 500);    // it moves
-  EXPECT_LE(maxHead, 4500);   // a little: under 2.6 degrees
-  EXPECT_EQ(maxJoy, 38);      // 0.6 x 63, held while speaking
+  EXPECT_GT(maxHead, 500);                               // it moves
+  EXPECT_LE(maxHead, 4500);                              // a little: under 2.6 degrees
+  EXPECT_EQ(maxJoy, 38);                                 // 0.6 x 63, held while speaking
   EXPECT_LT(s.frames.front().expression.intensity1, 3);  // rising from neutral
   EXPECT_EQ(speechFapStream({{0.2, 10}}, 20.0, o).frames.size(), s.frames.size());
   // Repeatable: the same seed, the same stream.
@@ -229,7 +229,8 @@ TEST(LipSync, VisemeOnsetsFollowThePhonemeEvents) {
     double best = -1.0;
     for (size_t i = 0; i < speech.phonemes.size(); ++i) {
       int pv = visemeForPhoneme(speech.phonemes[i].ipa);
-      for (size_t j = i + 1; pv < 0; ++j) pv = j < speech.phonemes.size() ? visemeForPhoneme(speech.phonemes[j].ipa) : 0;
+      for (size_t j = i + 1; pv < 0; ++j)
+        pv = j < speech.phonemes.size() ? visemeForPhoneme(speech.phonemes[j].ipa) : 0;
       const double pt = double(speech.phonemes[i].sample) / speech.sampleRate;
       if (pv == v && pt <= t + 0.5 / stream.fps + 1e-9) best = pt;
     }
@@ -261,7 +262,8 @@ TEST(LipSync, MouthPausesMatchTheSoundsSilences) {
   std::vector<double> times, offsets;
   for (size_t i = 0; i < quiet.size(); ++i) {
     ASSERT_NE(match[i], nullptr) << "silence at " << quiet[i].start << " s: the mouth keeps moving";
-    for (const auto& [sound, mouth] : {std::pair{quiet[i].start, match[i]->start}, std::pair{quiet[i].end, match[i]->end}}) {
+    for (const auto& [sound, mouth] :
+         {std::pair{quiet[i].start, match[i]->start}, std::pair{quiet[i].end, match[i]->end}}) {
       // One frame, plus the envelope's 10 ms window.
       EXPECT_LE(std::abs(mouth - sound), 0.050) << "pause at " << sound << " s: the mouth's at " << mouth << " s";
       times.push_back(sound);
@@ -336,7 +338,8 @@ TEST(LipSync, SurvivesEncodingAsMp4) {
   std::vector<double> times, offsets;
   for (size_t i = 0; i < decoded.size(); ++i) {
     ASSERT_NE(match[i], nullptr) << "silence at " << decoded[i].start << " s: the video's mouth keeps moving";
-    for (const auto& [sound, mouth] : {std::pair{decoded[i].start, match[i]->start}, std::pair{decoded[i].end, match[i]->end}}) {
+    for (const auto& [sound, mouth] :
+         {std::pair{decoded[i].start, match[i]->start}, std::pair{decoded[i].end, match[i]->end}}) {
       EXPECT_LE(std::abs(mouth - sound), 0.050) << "pause at " << sound << " s";
       times.push_back(sound);
       offsets.push_back(mouth - sound);
@@ -365,20 +368,24 @@ TEST(Media, RefusesWhatCannotBeWritten) {
   odd.width = 161;
   EXPECT_EQ(errorKindOf([&] { VideoWriter w(scratch("odd.mp4"), odd, {}); }, &message), ErrorKind::InvalidInput);
   EXPECT_NE(message.find("odd.mp4"), std::string::npos) << message;
-  EXPECT_EQ(errorKindOf([&] { VideoWriter w("/nonexistent-dir/x.mp4", VideoSettings{}, {}); }, &message), ErrorKind::Io);
+  EXPECT_EQ(errorKindOf([&] { VideoWriter w("/nonexistent-dir/x.mp4", VideoSettings{}, {}); }, &message),
+            ErrorKind::Io);
   EXPECT_NE(message.find("/nonexistent-dir/x.mp4"), std::string::npos) << message;
-  EXPECT_EQ(errorKindOf([&] { VideoWriter w(scratch("x.unknownext"), VideoSettings{}, {}); }, &message), ErrorKind::InvalidInput);
+  EXPECT_EQ(errorKindOf([&] { VideoWriter w(scratch("x.unknownext"), VideoSettings{}, {}); }, &message),
+            ErrorKind::InvalidInput);
   EXPECT_EQ(errorKindOf([&] { writeWav("/nonexistent-dir/x.wav", MonoAudio{{1, 2}, 22050}); }), ErrorKind::Io);
   // A frame of the wrong size fails the writer, not the process.
   VideoSettings small;
   small.width = 32;
   small.height = 32;
   const fs::path path = scratch("wrong.mp4");
-  EXPECT_EQ(errorKindOf([&] {
-              VideoWriter w(path, small, {});
-              w.addFrame(Image8(64, 64));
-              w.finish();
-            }, &message),
+  EXPECT_EQ(errorKindOf(
+                [&] {
+                  VideoWriter w(path, small, {});
+                  w.addFrame(Image8(64, 64));
+                  w.finish();
+                },
+                &message),
             ErrorKind::InvalidInput);
   EXPECT_NE(message.find("64x64"), std::string::npos) << message;
   std::error_code ec;

@@ -21,6 +21,7 @@ PACKAGES=(
   python-matplotlib-data python3-skimage
   xvfb xauth view3dscene
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for tools/fuzz.sh
+  clang-format clang-tidy   # tools/check_format.sh and tools/tidy.sh
 )
 
 # npm drives the glTF validator the tests run; a Node.js that bundles its own npm needs no package.

@@ -12,7 +12,7 @@ namespace facestyler::viewer {
 struct AudioOutput::Shared {
   std::mutex mutex;  // guards samples and played against the audio thread
   std::vector<int16_t> samples;
-  size_t played = 0;                  // samples handed to the device (the clip's, then silence)
+  size_t played = 0;                 // samples handed to the device (the clip's, then silence)
   Clock::time_point lastCallback{};  // when the device last asked for more
 };
 

@@ -18,13 +18,14 @@ void appendUtf8(std::string& s, unsigned int c) {
   } else if (c < 0x10000) {
     s += {char(0xE0 | (c >> 12)), char(0x80 | ((c >> 6) & 0x3F)), char(0x80 | (c & 0x3F))};
   } else {
-    s += {char(0xF0 | (c >> 18)), char(0x80 | ((c >> 12) & 0x3F)), char(0x80 | ((c >> 6) & 0x3F)), char(0x80 | (c & 0x3F))};
+    s += {char(0xF0 | (c >> 18)), char(0x80 | ((c >> 12) & 0x3F)), char(0x80 | ((c >> 6) & 0x3F)),
+          char(0x80 | (c & 0x3F))};
   }
 }
 
 void eraseLastCodePoint(std::string& s) {
   while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();  // continuation bytes
-  if (!s.empty()) s.pop_back();                                                               // its first byte
+  if (!s.empty()) s.pop_back();                                                              // its first byte
 }
 
 }  // namespace
@@ -37,7 +38,9 @@ Controls::Controls(Window& window) : window_(window) {
   glfwSetCharCallback(window.handle(), &Controls::onChar);
 }
 
-void Controls::onScroll(GLFWwindow* w, double, double dy) { static_cast<Controls*>(glfwGetWindowUserPointer(w))->scroll_ += dy; }
+void Controls::onScroll(GLFWwindow* w, double, double dy) {
+  static_cast<Controls*>(glfwGetWindowUserPointer(w))->scroll_ += dy;
+}
 
 void Controls::onChar(GLFWwindow* w, unsigned int codepoint) {
   auto* self = static_cast<Controls*>(glfwGetWindowUserPointer(w));
@@ -75,7 +78,8 @@ Actions Controls::poll() {
     a.toggleLoop = pressed(GLFW_KEY_L);
     a.toggleTextured = pressed(GLFW_KEY_T);
     a.toggleEnvironment = pressed(GLFW_KEY_E);
-    if (pressed(GLFW_KEY_B)) a.blurDelta = glfwGetKey(window_.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? -2.0f : 2.0f;
+    if (pressed(GLFW_KEY_B))
+      a.blurDelta = glfwGetKey(window_.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? -2.0f : 2.0f;
     a.resetCamera = pressed(GLFW_KEY_R);
     a.screenshot = pressed(GLFW_KEY_S);
   }

@@ -16,12 +16,12 @@ struct Actions {
   bool quit = false;
   bool togglePause = false, toggleLoop = false, toggleTextured = false, toggleEnvironment = false;
   bool resetCamera = false, screenshot = false;
-  int step = 0;               // single frames, -1 / +1
-  double speedFactor = 1.0;   // x1.25 or /1.25
-  float blurDelta = 0.0f;     // pixels
+  int step = 0;                              // single frames, -1 / +1
+  double speedFactor = 1.0;                  // x1.25 or /1.25
+  float blurDelta = 0.0f;                    // pixels
   float orbitYaw = 0.0f, orbitPitch = 0.0f;  // radians dragged this frame
-  double zoomSteps = 0.0;     // wheel clicks
-  std::optional<std::string> say;  // a typed line, finished with Enter
+  double zoomSteps = 0.0;                    // wheel clicks
+  std::optional<std::string> say;            // a typed line, finished with Enter
 };
 
 class Controls {

@@ -41,9 +41,9 @@ namespace {
 struct Options {
   int width = 1280;
   int height = 720;
-  long frames = 0;      // 0 = run until closed
-  int resizeEvery = 0;  // frames between synthetic resizes (tests)
-  long screenshotFrame = -1;  // take a screenshot at this frame (tests), as the S key does
+  long frames = 0;                // 0 = run until closed
+  int resizeEvery = 0;            // frames between synthetic resizes (tests)
+  long screenshotFrame = -1;      // take a screenshot at this frame (tests), as the S key does
   std::vector<VkExtent2D> bench;  // --bench: measure these window sizes, then quit
   long benchFrames = 300;
   std::string benchJson;
@@ -91,11 +91,12 @@ void recordFrame(VkCommandBuffer cmd, Presenter& presenter, TalkingHead& scene, 
 int runBench(const Options& options, gpu::Context& ctx, Window& window, Presenter& presenter, TalkingHead& scene,
              FpsOverlay& overlay, const FapStream& stream) {
   FapSequencer sequencer(stream);
-  WindowBenchHooks hooks{[&] { presenter.recreate(); },
-                         [&](VkCommandBuffer cmd, uint32_t slot, uint32_t image, bool withScene, gpu::ImageState& color) {
-                           recordFrame(cmd, presenter, scene, overlay, slot, image, withScene, color);
-                         },
-                         [&](uint32_t slot, size_t f) { scene.head().update(slot, sequencer.values(f % stream.frames.size())); }};
+  WindowBenchHooks hooks{
+      [&] { presenter.recreate(); },
+      [&](VkCommandBuffer cmd, uint32_t slot, uint32_t image, bool withScene, gpu::ImageState& color) {
+        recordFrame(cmd, presenter, scene, overlay, slot, image, withScene, color);
+      },
+      [&](uint32_t slot, size_t f) { scene.head().update(slot, sequencer.values(f % stream.frames.size())); }};
   Swapchain& swapchain = presenter.swapchain();
   const auto rows = runWindowBench(window, swapchain, presenter.frames(), presenter.imageAvailable(), options.bench,
                                    options.benchFrames, hooks);
@@ -145,22 +146,28 @@ struct RunTimes {
   double firstFrame = 0.0;  // since the process started
 };
 
-void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const Playback& playback, const RunTimes& t) {
+void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const Playback& playback,
+            const RunTimes& t) {
   const char* device = ctx.device().info().properties.deviceName;
-  std::printf("%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s); first frame presented %.3f s after "
-              "start\n",
-              t.frames, t.seconds, double(t.frames) / t.seconds, device,
-              static_cast<unsigned long long>(scene.environment().preparedCount()), t.firstFrame);
+  std::printf(
+      "%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s); first frame presented %.3f s after "
+      "start\n",
+      t.frames, t.seconds, double(t.frames) / t.seconds, device,
+      static_cast<unsigned long long>(scene.environment().preparedCount()), t.firstFrame);
   const SpeechSession& speech = playback.speech();
   const std::string driver = speech.audio() && speech.audio()->available() ? speech.audio()->driver() : "none";
   const double firstAudio = playback.firstAudioSeconds().value_or(-1.0);
   if (speech.linesSpoken())
-    std::printf("spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
-                "last line: frames up to %zu of %zu shown on its audio clock\n",
-                speech.linesSpoken(), driver == "none" ? "no device (silently)" : driver.c_str(), firstAudio,
-                firstAudio - t.firstFrame, playback.lastLineFrameShown(), playback.lastLineFrames());
+    std::printf(
+        "spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
+        "last line: frames up to %zu of %zu shown on its audio clock\n",
+        speech.linesSpoken(), driver == "none" ? "no device (silently)" : driver.c_str(), firstAudio,
+        firstAudio - t.firstFrame, playback.lastLineFrameShown(), playback.lastLineFrames());
   if (options.reportJson.empty()) return;
-  nlohmann::json j = {{"device", device}, {"frames", t.frames}, {"seconds", t.seconds}, {"first_frame_s", t.firstFrame},
+  nlohmann::json j = {{"device", device},
+                      {"frames", t.frames},
+                      {"seconds", t.seconds},
+                      {"first_frame_s", t.firstFrame},
                       {"lines_spoken", speech.linesSpoken()}};
   if (speech.linesSpoken()) {
     j["audio_driver"] = driver;
@@ -172,8 +179,9 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
 
 int run(const Options& options) {
   if (!std::filesystem::exists(std::filesystem::path(options.head) / "face.fdp"))
-    throw Error(ErrorKind::Io, options.head + ": no baked head here (face.fdp missing); make one with "
-                               "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
+    throw Error(ErrorKind::Io, options.head +
+                                   ": no baked head here (face.fdp missing); make one with "
+                                   "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
   // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
   FapStream stream = options.fap.empty() ? syntheticTalkStream() : readFap(options.fap);
   SpeechAnimationOptions speechAnimation;
@@ -184,7 +192,8 @@ int run(const Options& options) {
 
   Window window(options.width, options.height, "Face Styler");
   // The viewer owns the instance and the window's surface; the context borrows them.
-  gpu::Instance instance(gpu::instanceOptionsFromEnvironment({options.validation, false, Window::requiredInstanceExtensions()}));
+  gpu::Instance instance(
+      gpu::instanceOptionsFromEnvironment({options.validation, false, Window::requiredInstanceExtensions()}));
   const Surface surface(instance.get(), window);
   gpu::ContextOptions ctxOptions;
   ctxOptions.device = options.device;
@@ -239,9 +248,11 @@ int run(const Options& options) {
     const gpu::ReadbackImage presented(swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, swapchain.extent().width,
                                        swapchain.extent().height, swapchain.format());
     std::optional<gpu::Buffer> shot;
-    if (actions.screenshot || frame == options.screenshotFrame) shot = recordScreenshot(cmd, ctx, presented, colorState);
+    if (actions.screenshot || frame == options.screenshotFrame)
+      shot = recordScreenshot(cmd, ctx, presented, colorState);
     gpu::imageBarrier(cmd, swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
-    presenter.frames().submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, swapchain.renderFinished(*image));
+    presenter.frames().submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                              swapchain.renderFinished(*image));
     if (shot) saveScreenshot(presenter, *shot, presented, frame);
     if (!swapchain.present(*image)) presenter.recreate();
     if (frame == 0) times.firstFrame = secondsSince(processStart());
@@ -271,7 +282,9 @@ int run(const Options& options) {
 }  // namespace
 }  // namespace facestyler::viewer
 
-int main(int argc, char** argv) {
+namespace {
+
+int runMain(int argc, char** argv) {
   facestyler::viewer::Options options;
   CLI::App app{"Face Styler viewer: plays MPEG-4 FAP animation on a baked head"};
   app.add_option("--head", options.head, "Baked head directory (facestyler bake / demo)")->capture_default_str();
@@ -295,8 +308,10 @@ int main(int argc, char** argv) {
   app.add_option("--say", options.say, "Say this (espeak-ng), lip-synced, with sound; Enter types another line");
   app.add_option("--voice", options.voice.voice, "espeak-ng voice or language")->capture_default_str();
   app.add_option("--rate", options.voice.rate, "Speaking rate, words per minute")->check(CLI::Range(80, 450));
-  app.add_option("--emotion", options.emotion, "An expression while speaking: joy|sadness|anger|fear|disgust|surprise[:0..1]");
-  app.add_option("--report-json", options.reportJson, "Write the run's frame count and start-up timings here (benches)");
+  app.add_option("--emotion", options.emotion,
+                 "An expression while speaking: joy|sadness|anger|fear|disgust|surprise[:0..1]");
+  app.add_option("--report-json", options.reportJson,
+                 "Write the run's frame count and start-up timings here (benches)");
   app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -315,6 +330,20 @@ int main(int argc, char** argv) {
     return facestyler::viewer::run(options);
   } catch (const facestyler::Error& e) {
     std::fprintf(stderr, "facestyler-viewer: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return runMain(argc, argv);
+  } catch (const std::exception& e) {  // anything but a facestyler::Error (those are reported above)
+    std::fprintf(stderr, "facestyler-viewer: unexpected error: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "facestyler-viewer: unexpected error\n");
     return 1;
   }
 }

@@ -15,7 +15,10 @@ const auto startedAt = std::chrono::steady_clock::now();
 std::chrono::steady_clock::time_point processStart() { return startedAt; }
 
 Playback::Playback(FapStream stream, double speed, SpeechSession speech)
-    : stream_(std::move(stream)), clock_(stream_.fps, stream_.frames.size()), sequencer_(stream_), speech_(std::move(speech)) {
+    : stream_(std::move(stream)),
+      clock_(stream_.fps, stream_.frames.size()),
+      sequencer_(stream_),
+      speech_(std::move(speech)) {
   clock_.setSpeed(speed);
 }
 
@@ -57,7 +60,9 @@ std::string Playback::status() const {
   char text[96];
   if (speechMode_)
     std::snprintf(text, sizeof text, "%s",
-                  speech_.pending() ? "thinking..." : speech_.speaking() ? "speaking" : "listening (Enter to type a line)");
+                  speech_.pending()    ? "thinking..."
+                  : speech_.speaking() ? "speaking"
+                                       : "listening (Enter to type a line)");
   else
     std::snprintf(text, sizeof text, "frame %zu/%zu%s - speed %.2fx", clock_.frame(), stream_.frames.size(),
                   clock_.paused() ? " (paused)" : "", clock_.speed());

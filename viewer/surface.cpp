@@ -4,7 +4,8 @@
 
 namespace facestyler::viewer {
 
-Surface::Surface(VkInstance instance, const Window& window) : instance_(instance), surface_(window.createSurface(instance)) {}
+Surface::Surface(VkInstance instance, const Window& window)
+    : instance_(instance), surface_(window.createSurface(instance)) {}
 
 Surface::~Surface() { vkDestroySurfaceKHR(instance_, surface_, nullptr); }
 

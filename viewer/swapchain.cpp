@@ -64,7 +64,8 @@ void Swapchain::build(VkExtent2D size, VkSwapchainKHR old) {
   info.imageColorSpace = chosen.colorSpace;
   info.imageExtent = extent_;
   info.imageArrayLayers = 1;
-  info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  info.imageUsage =
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.preTransform = caps.currentTransform;
   info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
@@ -75,7 +76,8 @@ void Swapchain::build(VkExtent2D size, VkSwapchainKHR old) {
   FS_VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(pd, surface, &modeCount, modes.data()));
   info.presentMode = VK_PRESENT_MODE_FIFO_KHR;
   for (VkPresentModeKHR m : modes)
-    if (m == VK_PRESENT_MODE_MAILBOX_KHR || (m == VK_PRESENT_MODE_IMMEDIATE_KHR && info.presentMode != VK_PRESENT_MODE_MAILBOX_KHR))
+    if (m == VK_PRESENT_MODE_MAILBOX_KHR ||
+        (m == VK_PRESENT_MODE_IMMEDIATE_KHR && info.presentMode != VK_PRESENT_MODE_MAILBOX_KHR))
       info.presentMode = m;
   // FACESTYLER_PRESENT_MODE=immediate|mailbox|fifo picks one the surface offers (benchmarks).
   if (const char* want = std::getenv("FACESTYLER_PRESENT_MODE")) {

@@ -83,7 +83,8 @@ gpu::GpuImage uploadBakePhoto(gpu::Context& ctx, const Image8& photo) {
   return gpu::uploadTexture(ctx, photo, kBakePhotoFormat);
 }
 
-Baker::Baker(gpu::Context& ctx) : ctx_(ctx), pipelines_(ctx.vkDevice(), ctx.pipelineCache()), pushPull_(ctx.vkDevice(), ctx.pipelineCache()) {
+Baker::Baker(gpu::Context& ctx)
+    : ctx_(ctx), pipelines_(ctx.vkDevice(), ctx.pipelineCache()), pushPull_(ctx.vkDevice(), ctx.pipelineCache()) {
   const VkDevice dev = ctx.vkDevice();
   linear_ = gpu::createLinearSampler(dev);
   depthLayout_ = gpu::createPipelineLayout(dev, {}, sizeof(shader_abi::DepthPush), VK_SHADER_STAGE_VERTEX_BIT);
@@ -106,8 +107,8 @@ Baker::Targets& Baker::targetsFor(uint32_t size, bool accumulate) {
     targets_.reset();  // free the old size's memory first
     auto t = std::make_unique<Targets>();
     t->size = size;
-    t->map = gpu::GpuImage(device, {size, size, kBakeMapFormat,
-                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    t->map = gpu::GpuImage(
+        device, {size, size, kBakeMapFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     t->depth = gpu::GpuImage(device, {size, size, kBakeDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT});
     t->readback = gpu::createReadbackBuffer(device, t->map);
     const uint32_t pre = std::max(4u, size / 8);
@@ -132,9 +133,9 @@ std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std:
   const auto count = uint32_t(views.size());
   const uint32_t columns = std::min(count, maxDim / size);
   const uint32_t rows = (count + columns - 1) / columns;
-  const gpu::GpuImage atlas(ctx_.device(), {size * columns, size * rows, kVisibilityDepthFormat,
-                                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
-                                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+  const gpu::GpuImage atlas(ctx_.device(),
+                            {size * columns, size * rows, kVisibilityDepthFormat,
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
   const gpu::Buffer buffer = gpu::createReadbackBuffer(ctx_.device(), atlas);
   std::vector<DepthMap> maps(views.size());
   for (size_t i = 0; i < views.size(); ++i) {
@@ -168,7 +169,8 @@ std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std:
     maps[i].depth.resize(size_t(size) * size);
     const size_t x0 = size_t(i % columns) * size, y0 = size_t(i / columns) * size;
     for (size_t y = 0; y < size; ++y)
-      std::copy_n(all.begin() + std::ptrdiff_t((y0 + y) * pitch + x0), size, maps[i].depth.begin() + std::ptrdiff_t(y * size));
+      std::copy_n(all.begin() + std::ptrdiff_t((y0 + y) * pitch + x0), size,
+                  maps[i].depth.begin() + std::ptrdiff_t(y * size));
   }
   if (gpuMs) *gpuMs = timer.elapsedMs(0, 1).value_or(-1.0);
   return maps;
@@ -242,7 +244,8 @@ Baker::Run::Run(Baker& b, std::span<const BakeView> v, const BakeSettings& s, co
       passes(uint32_t((v.size() + kViewsPerPass - 1) / kViewsPerPass)),
       onePass(g.onePass),
       t(b.targetsFor(s.size, !g.onePass)),
-      vertexBuffer(hostBuffer(b.ctx_.device(), std::as_bytes(std::span(g.vertices)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)),
+      vertexBuffer(
+          hostBuffer(b.ctx_.device(), std::as_bytes(std::span(g.vertices)), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT)),
       indexBuffer(hostBuffer(b.ctx_.device(), std::as_bytes(std::span(g.indices)), VK_BUFFER_USAGE_INDEX_BUFFER_BIT)) {
   const VkDevice dev = b.ctx_.vkDevice();
   const gpu::GpuImage& prebake = t.pyramid.levels.front();
@@ -259,12 +262,12 @@ Baker::Run::Run(Baker& b, std::span<const BakeView> v, const BakeSettings& s, co
     if (!drawSets.count(d.views)) drawSets[d.views] = photoSet(d.views);
   fillSet = gpu::allocateDescriptorSet(dev, pool.get(), b.pipelines_.fillSetLayout());
   gpu::writeCombinedImageSampler(dev, fillSet, 0, prebake.view(), b.linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
-  if (!onePass)
-    gpu::writeCombinedImageSampler(dev, fillSet, 1, t.accum.view(), b.linear_.get());
+  if (!onePass) gpu::writeCombinedImageSampler(dev, fillSet, 1, t.accum.view(), b.linear_.get());
   else  // not read by the one-pass shaders, but every binding holds a valid image
     gpu::writeCombinedImageSampler(dev, fillSet, 1, prebake.view(), b.linear_.get(), 0, VK_IMAGE_LAYOUT_GENERAL);
   // Pipelines (built on first use, then kept).
-  for (uint32_t p = 0; p < passes; ++p) accumulate.push_back(b.pipelines_.accumulate(uint32_t(passViews[p].size()), p == 0));
+  for (uint32_t p = 0; p < passes; ++p)
+    accumulate.push_back(b.pipelines_.accumulate(uint32_t(passViews[p].size()), p == 0));
   for (const BakeDraw& d : g.draws) drawPipelines.push_back(b.pipelines_.map(uint32_t(d.views.size()), d.fill));
   finish = onePass ? b.pipelines_.fillUncovered() : b.pipelines_.resolve();
 }
@@ -273,7 +276,8 @@ VkDescriptorSet Baker::Run::photoSet(std::span<const uint32_t> ids) const {
   const VkDevice dev = baker.ctx_.vkDevice();
   VkDescriptorSet set = gpu::allocateDescriptorSet(dev, pool.get(), baker.pipelines_.photoSetLayout());
   for (uint32_t k = 0; k < kViewsPerPass; ++k)  // unused slots repeat a valid photo
-    gpu::writeCombinedImageSampler(dev, set, 0, views[ids.empty() ? 0 : ids[std::min<size_t>(k, ids.size() - 1)]].photo->view(),
+    gpu::writeCombinedImageSampler(dev, set, 0,
+                                   views[ids.empty() ? 0 : ids[std::min<size_t>(k, ids.size() - 1)]].photo->view(),
                                    baker.linear_.get(), k);
   return set;
 }
@@ -326,7 +330,8 @@ void Baker::Run::recordMap(VkCommandBuffer cmd) const {
     gpu::imageBarrier(cmd, t.accum.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
                       gpu::state::FragmentRead);
   } else {
-    gpu::imageBarrier(cmd, t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined, gpu::state::DepthAttachment);
+    gpu::imageBarrier(cmd, t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined,
+                      gpu::state::DepthAttachment);
   }
   gpu::imageBarrier(cmd, t.map.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ColorAttachment);
   // Every texel is written: by its outermost triangle, or by the fill (resolve) at the far plane.
@@ -362,7 +367,8 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
   result.weights = computeVertexWeights(surface, projections, depthMaps, settings.edgeFalloff, settings.depthBias);
   // 2. The unrolled mesh, each triangle with the views that weigh on it.
   const bool masked = std::any_of(views.begin(), views.end(), [](const BakeView& v) { return v.masked; });
-  const BakeGeometry geometry = buildBakeGeometry(surface, cylinder, projections, result.weights, settings.seenWeight, masked);
+  const BakeGeometry geometry =
+      buildBakeGeometry(surface, cylinder, projections, result.weights, settings.seenWeight, masked);
   // 3. Its buffers, descriptors and pipelines; 4 and 5 recorded in one submission.
   const Run run(*this, views, settings, geometry);
   result.accumulationPasses = run.onePass ? 0 : run.passes;
@@ -380,8 +386,8 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
   const auto mapMs = timer.elapsedMs(0, 2);
   if (mapMs && depthMs >= 0.0) result.gpuMs = *mapMs + depthMs;
   if (std::getenv("FACESTYLER_BAKE_TIMING"))
-    std::fprintf(stderr, "bake %u (GPU ms): depth maps %.1f, pre-bake + map %.1f, readback %.1f\n", settings.size, depthMs,
-                 timer.elapsedMs(0, 1).value_or(-1), timer.elapsedMs(1, 2).value_or(-1));
+    std::fprintf(stderr, "bake %u (GPU ms): depth maps %.1f, pre-bake + map %.1f, readback %.1f\n", settings.size,
+                 depthMs, timer.elapsedMs(0, 1).value_or(-1), timer.elapsedMs(1, 2).value_or(-1));
   return result;
 }
 

@@ -48,19 +48,21 @@ struct BakeView {
 gpu::GpuImage uploadBakePhoto(gpu::Context& ctx, const Image8& photo);
 
 struct BakeSettings {
-  uint32_t size = 2048;          // map width and height
-  uint32_t depthMapSize = 512;   // per-view visibility map
-  float edgeFalloff = 0.02f;     // uv width over which a photo fades out at its border
-  float depthBias = 0.004f;      // visibility tolerance, in depth-map units
-  float seenWeight = 0.25f;      // total raw weight for a texel to count as seen (a view within 60 degrees); grazing views fade into the fill
+  uint32_t size = 2048;         // map width and height
+  uint32_t depthMapSize = 512;  // per-view visibility map
+  float edgeFalloff = 0.02f;    // uv width over which a photo fades out at its border
+  float depthBias = 0.004f;     // visibility tolerance, in depth-map units
+  // Total raw weight for a texel to count as seen (a view within 60 degrees);
+  // grazing views fade into the fill.
+  float seenWeight = 0.25f;
   // What no photograph saw fades into this colour (sRGB, 0-1: the person's
   // skin or hair) instead of the average of what was seen.
   std::optional<glm::vec3> fillColour;
 };
 
 struct BakeResult {
-  Image8 map;  // sRGB colour; alpha 255 where some view saw the texel, 0 where filled
-  VertexWeights weights;  // per vertex of the surface mesh
+  Image8 map;                   // sRGB colour; alpha 255 where some view saw the texel, 0 where filled
+  VertexWeights weights;        // per vertex of the surface mesh
   std::optional<double> gpuMs;  // depth maps + pre-bake + map + readback, from timestamps
   // 0: the map was drawn in one pass, each triangle with the views that see it;
   // else the passes of 8 views it was accumulated in (some triangle had more).
@@ -74,8 +76,8 @@ public:
 
   // Renders each view's depth map of `occluders` (clip from model: the
   // returned matrices) and reads them back.
-  std::vector<DepthMap> renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views,
-                                        uint32_t size, double* gpuMs = nullptr);
+  std::vector<DepthMap> renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views, uint32_t size,
+                                        double* gpuMs = nullptr);
 
   // `surface` is drawn into the map; `occluders` (usually the same mesh, plus
   // whatever else hides it) decide visibility in each view.

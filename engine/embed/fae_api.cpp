@@ -98,14 +98,17 @@ void rebuildHead(Session& s) {
 void replaceFaceMap(Session& s, Image8 map) {
   s.faceMap = std::move(map);
   if (s.head) s.head->setFaceMap(s.faceMap);
-  else s.headDirty = true;
+  else
+    s.headDirty = true;
 }
 
 void ensurePass(Session& s, VkCommandBuffer cmd) {
   if (s.inPass) return;
-  if (s.backgroundCopied) beginPassLoad(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment());
-  else beginPass(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment(),
-                 glm::vec4(0.0f, 0.0f, 0.4f, 1.0f));  // the FAE's solid blue
+  if (s.backgroundCopied)
+    beginPassLoad(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment());
+  else
+    beginPass(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment(),
+              glm::vec4(0.0f, 0.0f, 0.4f, 1.0f));  // the FAE's solid blue
   s.inPass = true;
 }
 
@@ -116,7 +119,8 @@ extern "C" {
 int FS_FAE_Init(const FS_FAE_Config* config) {
   if (!session()) session() = std::make_unique<Session>();
   return guarded([&] {
-    if (!config || config->width == 0 || config->height == 0) return fail("FS_FAE_Init: width and height must be positive");
+    if (!config || config->width == 0 || config->height == 0)
+      return fail("FS_FAE_Init: width and height must be positive");
     Session& s = *session();
     gpu::ContextOptions options;
     options.instance.validation = config->validation != 0;
@@ -232,8 +236,8 @@ void FS_FAE_DisplayFace(VkCommandBuffer cmd) {
     if (!s.head) return;  // no FDP loaded (or it failed): nothing to draw
     ensurePass(s, cmd);
     const VkExtent2D e = s.target->extent();
-    s.head->draw(cmd, 0, s.camera.viewProj(float(e.width) / float(e.height), s.head->center(), s.head->radius()),
-                 true, AnimatedHead::Skin | AnimatedHead::Eyes);
+    s.head->draw(cmd, 0, s.camera.viewProj(float(e.width) / float(e.height), s.head->center(), s.head->radius()), true,
+                 AnimatedHead::Skin | AnimatedHead::Eyes);
   } catch (const std::exception& ex) {
     s.error = ex.what();
   }

@@ -5,8 +5,7 @@
 
 namespace facestyler::gpu {
 
-FrameRing::FrameRing(const Device& device, uint32_t framesInFlight)
-    : device_(device), frames_(framesInFlight) {
+FrameRing::FrameRing(const Device& device, uint32_t framesInFlight) : device_(device), frames_(framesInFlight) {
   for (Frame& f : frames_) {
     f.pool = createCommandPool(device.get(), device.queueFamily(), VK_COMMAND_POOL_CREATE_TRANSIENT_BIT);
     f.cmd = allocateCommandBuffer(device.get(), f.pool.get());

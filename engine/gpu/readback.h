@@ -35,8 +35,8 @@ Buffer createReadbackBuffer(const Device& device, const ReadbackImage& image);
 void recordReadback(VkCommandBuffer cmd, const ReadbackImage& image, const ImageState& current, const Buffer& buffer);
 
 // Unpack a completed readback.
-Image8 unpackImage8(const Buffer& buffer, const ReadbackImage& image);   // RGBA8 / BGRA8 formats
-ImageF unpackImageF(const Buffer& buffer, const ReadbackImage& image);   // RGBA32F
+Image8 unpackImage8(const Buffer& buffer, const ReadbackImage& image);              // RGBA8 / BGRA8 formats
+ImageF unpackImageF(const Buffer& buffer, const ReadbackImage& image);              // RGBA32F
 std::vector<float> unpackFloats(const Buffer& buffer, const ReadbackImage& image);  // R32F / D32
 
 // Convenience: record, submit, wait, unpack.

@@ -106,14 +106,15 @@ struct Derivation {
 
 // The body and the eye mesh of the MakeHuman file.
 std::pair<const ImportedMesh*, const ImportedMesh*> bodyAndEyes(const std::vector<ImportedMesh>& meshes,
-                                                                 const std::filesystem::path& path) {
+                                                                const std::filesystem::path& path) {
   const ImportedMesh* body = nullptr;
   const ImportedMesh* eyes = nullptr;
   for (const ImportedMesh& m : meshes) {
     std::string lower = m.name;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     if (lower.find("eye") != std::string::npos) eyes = &m;
-    else if (!body || m.mesh.vertices.size() > body->mesh.vertices.size()) body = &m;
+    else if (!body || m.mesh.vertices.size() > body->mesh.vertices.size())
+      body = &m;
   }
   if (!body || !eyes) throwFileError(ErrorKind::Format, path.string(), "expected a body mesh and an eye mesh");
   return {body, eyes};
@@ -148,8 +149,9 @@ void cutHeadAndNeck(Derivation& d, const ImportedMesh& body) {
   // apart, so the jaw opens the mouth onto its interior.
   for (const Loop& l : d.seams) {
     const glm::vec3 lc = l.bounds.center();
-    if (std::abs(lc.x) < 0.005f && lc.y < d.eyeY - 0.04f && lc.y > d.eyeY - 0.1f && l.bounds.max.z > head.leftEyeCenter.z &&
-        l.bounds.size().x > 0.02f && (!d.mouth || l.bounds.size().y < d.mouth->bounds.size().y))
+    if (std::abs(lc.x) < 0.005f && lc.y < d.eyeY - 0.04f && lc.y > d.eyeY - 0.1f &&
+        l.bounds.max.z > head.leftEyeCenter.z && l.bounds.size().x > 0.02f &&
+        (!d.mouth || l.bounds.size().y < d.mouth->bounds.size().y))
       d.mouth = &l;
   }
   if (!d.mouth) throwFileError(ErrorKind::Format, d.path.string(), "no lip-line seam found");
@@ -180,7 +182,8 @@ void cutHeadAndNeck(Derivation& d, const ImportedMesh& body) {
   // Outward winding: the nose tip's normal must point forward.
   const int32_t probe = Locator(head.skin).best([](const Vertex& v) { return -v.position.z; });
   if (head.skin.vertices[size_t(probe)].normal.z < 0.0f) {
-    for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3) std::swap(head.skin.indices[t + 1], head.skin.indices[t + 2]);
+    for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3)
+      std::swap(head.skin.indices[t + 1], head.skin.indices[t + 2]);
     computeNormals(head.skin);
   }
 }
@@ -195,9 +198,10 @@ void openEyes(GenericHead& head) {
     const float centerZ = side == 0 ? head.leftEyeCenter.z : head.rightEyeCenter.z;
     std::vector<uint32_t> kept;
     for (size_t t = 0; t + 2 < head.skin.indices.size(); t += 3) {
-      const glm::vec3 m = (head.skin.vertices[head.skin.indices[t]].position +
-                           head.skin.vertices[head.skin.indices[t + 1]].position +
-                           head.skin.vertices[head.skin.indices[t + 2]].position) / 3.0f;
+      const glm::vec3 m =
+          (head.skin.vertices[head.skin.indices[t]].position + head.skin.vertices[head.skin.indices[t + 1]].position +
+           head.skin.vertices[head.skin.indices[t + 2]].position) /
+          3.0f;
       if (opening.contains(glm::vec2(m), 0.0003f) && m.z > centerZ) continue;
       kept.insert(kept.end(), head.skin.indices.begin() + long(t), head.skin.indices.begin() + long(t) + 3);
     }
@@ -210,8 +214,14 @@ void openEyes(GenericHead& head) {
 class FdpRules {
 public:
   explicit FdpRules(Derivation& d)
-      : d_(d), head_(d.head), at_(d.head.skin), eyeY_(d.eyeY), eyeZ_(d.head.leftEyeCenter.z),
-        mouthY_(d.mouth->bounds.center().y), m83_(extreme(d.mouth->points, 0, true)), m84_(extreme(d.mouth->points, 0, false)) {}
+      : d_(d),
+        head_(d.head),
+        at_(d.head.skin),
+        eyeY_(d.eyeY),
+        eyeZ_(d.head.leftEyeCenter.z),
+        mouthY_(d.mouth->bounds.center().y),
+        m83_(extreme(d.mouth->points, 0, true)),
+        m84_(extreme(d.mouth->points, 0, false)) {}
 
   void eyes();
   void midlineAndLips();
@@ -266,9 +276,10 @@ void FdpRules::eyes() {
     const glm::vec3 upper = loopPointAt(lid->points, midX, midY, true);
     const glm::vec3 lower = loopPointAt(lid->points, midX, midY, false);
     const TriangleMesh& eye = left ? head_.leftEye : head_.rightEye;
-    const glm::vec3 pupil = std::max_element(eye.vertices.begin(), eye.vertices.end(), [](const Vertex& a, const Vertex& b) {
-                              return a.position.z < b.position.z;
-                            })->position;
+    const glm::vec3 pupil =
+        std::max_element(eye.vertices.begin(), eye.vertices.end(), [](const Vertex& a, const Vertex& b) {
+          return a.position.z < b.position.z;
+        })->position;
     const float opening = upper.y - lower.y;
     auto id = [&](FdpId l) { return left ? l : mirrorFdp(l); };
     set(id({3, 7}), outer, at_.nearest(outer));
@@ -373,17 +384,17 @@ void FdpRules::ears() {
       return sign * v.position.x > skullHalfWidth * 1.06f && v.position.y > yLo && v.position.y < yHi &&
              v.position.z < eyeZ_ - 0.06f;
     };
-    auto pick = [&](auto score) { return at_.best([&](const Vertex& v) { return isEar(v) ? score(v) : Locator::kInf; }); };
+    auto pick = [&](auto score) {
+      return at_.best([&](const Vertex& v) { return isEar(v) ? score(v) : Locator::kInf; });
+    };
     const int32_t top = pick([](const Vertex& v) { return -v.position.y; });
     const int32_t bottom = pick([](const Vertex& v) { return v.position.y; });
     const float midEarY = 0.5f * (at_.pos(top).y + at_.pos(bottom).y);
     const int32_t back = pick([&](const Vertex& v) { return v.position.z + 4.0f * std::abs(v.position.y - midEarY); });
-    const int32_t frontTop = pick([&](const Vertex& v) {
-      return -v.position.z + 2.0f * std::abs(v.position.y - (at_.pos(top).y - 0.012f));
-    });
-    const int32_t frontBottom = pick([&](const Vertex& v) {
-      return -v.position.z + 2.0f * std::abs(v.position.y - (at_.pos(bottom).y + 0.008f));
-    });
+    const int32_t frontTop = pick(
+        [&](const Vertex& v) { return -v.position.z + 2.0f * std::abs(v.position.y - (at_.pos(top).y - 0.012f)); });
+    const int32_t frontBottom = pick(
+        [&](const Vertex& v) { return -v.position.z + 2.0f * std::abs(v.position.y - (at_.pos(bottom).y + 0.008f)); });
     auto id = [&](int leftIndex) { return s == 0 ? FdpId{10, uint8_t(leftIndex)} : FdpId{10, uint8_t(leftIndex + 1)}; };
     setVertex(id(1), top);
     setVertex(id(5), bottom);
@@ -406,7 +417,8 @@ void FdpRules::jawAndSkull() {
       return -sign * v.position.x;
     }));
   }
-  setVertex({11, 4}, at_.best([](const Vertex& v) { return std::abs(v.position.x) > 0.003f ? Locator::kInf : -v.position.y; }));
+  setVertex({11, 4},
+            at_.best([](const Vertex& v) { return std::abs(v.position.x) > 0.003f ? Locator::kInf : -v.position.y; }));
   const glm::vec3 p114 = P({11, 4});
   set({11, 5}, p114 + glm::vec3(0.0f, 0.012f, 0.0f), kOffSurface);
   setVertex({11, 6}, at_.best([&](const Vertex& v) {

@@ -72,7 +72,8 @@ void takeVideo(AVCodecContext* decoder, AVFrame* frame, std::vector<std::pair<in
     const int r = avcodec_receive_frame(decoder, frame);
     if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
     media::checkAv(r, path, "cannot decode the video");
-    if (frame->format != AV_PIX_FMT_YUV420P && frame->format != AV_PIX_FMT_YUVJ420P && frame->format != AV_PIX_FMT_YUV444P)
+    if (frame->format != AV_PIX_FMT_YUV420P && frame->format != AV_PIX_FMT_YUVJ420P &&
+        frame->format != AV_PIX_FMT_YUV444P)
       throwFileError(ErrorKind::Format, path.string(), "unsupported decoded pixel format");
     double sum = 0.0;
     for (int y = 0; y < frame->height; ++y) {
@@ -105,7 +106,8 @@ ProbedMedia probeMedia(const std::filesystem::path& path) {
   if (videoIndex >= 0) {
     const AVCodecParameters* p = raw->streams[videoIndex]->codecpar;
     const AVCodec* codec = avcodec_find_decoder(p->codec_id);
-    if (!codec) throwFileError(ErrorKind::MissingFeature, path.string(), "no decoder for its " + out.videoCodec + " video");
+    if (!codec)
+      throwFileError(ErrorKind::MissingFeature, path.string(), "no decoder for its " + out.videoCodec + " video");
     videoDecoder.reset(avcodec_alloc_context3(codec));
     media::checkAv(avcodec_parameters_to_context(videoDecoder.get(), p), path, "video parameters");
     videoDecoder->pkt_timebase = raw->streams[videoIndex]->time_base;
@@ -117,7 +119,8 @@ ProbedMedia probeMedia(const std::filesystem::path& path) {
     out.audioCodec = avcodec_get_name(p->codec_id);
     out.sampleRate = p->sample_rate;
     const AVCodec* codec = avcodec_find_decoder(p->codec_id);
-    if (!codec) throwFileError(ErrorKind::MissingFeature, path.string(), "no decoder for its " + out.audioCodec + " audio");
+    if (!codec)
+      throwFileError(ErrorKind::MissingFeature, path.string(), "no decoder for its " + out.audioCodec + " audio");
     decoder.reset(avcodec_alloc_context3(codec));
     media::checkAv(avcodec_parameters_to_context(decoder.get(), p), path, "audio parameters");
     decoder->pkt_timebase = raw->streams[audioIndex]->time_base;

@@ -15,7 +15,7 @@ struct ProbedMedia {
   std::vector<double> videoFrameSeconds;  // presentation times, in order
   std::vector<double> videoFrameLuma;     // each decoded frame's mean luma (0..255), in presentation order
   int sampleRate = 0;
-  std::vector<float> audio;  // decoded, mono (channels averaged), from presentation time 0
+  std::vector<float> audio;        // decoded, mono (channels averaged), from presentation time 0
   double audioStartSeconds = 0.0;  // presentation time of the first decoded sample
 };
 

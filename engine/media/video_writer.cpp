@@ -114,7 +114,9 @@ struct VideoWriter::State {
 void VideoWriter::State::openVideo() {
   const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
   if (!codec) codec = avcodec_find_encoder(AV_CODEC_ID_H264);
-  if (!codec) throwFileError(ErrorKind::MissingFeature, path.string(), "FFmpeg has no H.264 encoder (install libavcodec59 with libx264)");
+  if (!codec)
+    throwFileError(ErrorKind::MissingFeature, path.string(),
+                   "FFmpeg has no H.264 encoder (install libavcodec59 with libx264)");
   video.codec.reset(avcodec_alloc_context3(codec));
   AVCodecContext* c = video.codec.get();
   c->width = settings.width;
@@ -169,8 +171,8 @@ void VideoWriter::State::openAudio() {
   sound.stream->time_base = c->time_base;
   media::checkAv(avcodec_parameters_from_context(sound.stream->codecpar, c), path, "audio parameters");
   SwrContext* swr = nullptr;
-  media::checkAv(swr_alloc_set_opts2(&swr, &c->ch_layout, c->sample_fmt, c->sample_rate, &c->ch_layout, AV_SAMPLE_FMT_S16,
-                                     audio.sampleRate, 0, nullptr),
+  media::checkAv(swr_alloc_set_opts2(&swr, &c->ch_layout, c->sample_fmt, c->sample_rate, &c->ch_layout,
+                                     AV_SAMPLE_FMT_S16, audio.sampleRate, 0, nullptr),
                  path, "audio conversion");
   resample.reset(swr);
   media::checkAv(swr_init(swr), path, "audio conversion");
@@ -210,7 +212,8 @@ void VideoWriter::State::encodeAudioUntil(int64_t until) {
     int16_t block[kMaxAudioFrame] = {};
     std::memcpy(block, audio.samples.data() + samplesEncoded, size_t(count) * sizeof(int16_t));
     const uint8_t* in[1] = {reinterpret_cast<const uint8_t*>(block)};
-    media::checkAv(swr_convert(resample.get(), pcm->data, pcm->nb_samples, in, pcm->nb_samples), path, "audio conversion");
+    media::checkAv(swr_convert(resample.get(), pcm->data, pcm->nb_samples, in, pcm->nb_samples), path,
+                   "audio conversion");
     pcm->pts = samplesEncoded;
     samplesEncoded += count;
     encode(format.get(), sound, pcm.get(), path);
@@ -257,14 +260,17 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings&
                    "a video's sides must be even and positive, not " + std::to_string(settings.width) + "x" +
                        std::to_string(settings.height));
   if (settings.fps <= 0 || settings.fps > 240)
-    throwFileError(ErrorKind::InvalidInput, path.string(), "frame rate " + std::to_string(settings.fps) + " is outside 1..240");
+    throwFileError(ErrorKind::InvalidInput, path.string(),
+                   "frame rate " + std::to_string(settings.fps) + " is outside 1..240");
   if (!s.audio.samples.empty() && (s.audio.sampleRate < 8000 || s.audio.sampleRate > 192000))
-    throwFileError(ErrorKind::InvalidInput, path.string(), "sample rate " + std::to_string(s.audio.sampleRate) + " is outside 8000..192000");
+    throwFileError(ErrorKind::InvalidInput, path.string(),
+                   "sample rate " + std::to_string(s.audio.sampleRate) + " is outside 8000..192000");
   av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an Error naming the file
   AVFormatContext* format = nullptr;
   const int r = avformat_alloc_output_context2(&format, nullptr, nullptr, path.c_str());
   if (r < 0 || !format)
-    throwFileError(ErrorKind::InvalidInput, path.string(), "no video container for this file name (use .mp4, .mov or .mkv)");
+    throwFileError(ErrorKind::InvalidInput, path.string(),
+                   "no video container for this file name (use .mp4, .mov or .mkv)");
   s.format.reset(format);
   s.openVideo();
   if (!s.audio.samples.empty()) s.openAudio();
@@ -327,10 +333,12 @@ VideoTimes VideoWriter::times() const {
 
 void writeWav(const std::filesystem::path& path, const MonoAudio& audio) {
   if (audio.sampleRate < 1000 || audio.sampleRate > 384000)
-    throwFileError(ErrorKind::InvalidInput, path.string(), "sample rate " + std::to_string(audio.sampleRate) + " is out of range");
+    throwFileError(ErrorKind::InvalidInput, path.string(),
+                   "sample rate " + std::to_string(audio.sampleRate) + " is out of range");
   writeAtomically(path, [&](const std::filesystem::path& tmp) {
     AVFormatContext* raw = nullptr;
-    if (avformat_alloc_output_context2(&raw, av_guess_format("wav", nullptr, nullptr), nullptr, tmp.c_str()) < 0 || !raw)
+    if (avformat_alloc_output_context2(&raw, av_guess_format("wav", nullptr, nullptr), nullptr, tmp.c_str()) < 0 ||
+        !raw)
       throwFileError(ErrorKind::MissingFeature, path.string(), "FFmpeg has no WAV writer");
     FormatPtr format(raw);
     AVStream* stream = avformat_new_stream(raw, nullptr);

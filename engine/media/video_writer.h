@@ -17,7 +17,7 @@ namespace facestyler {
 struct VideoSettings {
   int width = 640, height = 480;  // even
   int fps = 25;
-  int crf = 20;                   // x264 quality: 0 lossless .. 51 worst
+  int crf = 20;  // x264 quality: 0 lossless .. 51 worst
   const char* preset = "veryfast";
 };
 

@@ -17,15 +17,15 @@ namespace facestyler {
 
 struct PlayOptions {
   uint32_t width = 1280, height = 720;
-  size_t frames = 0;        // 0 = the whole stream once; more loops it
-  bool readBack = false;    // hand every frame's image to `onFrame`, in order, while the next renders
+  size_t frames = 0;      // 0 = the whole stream once; more loops it
+  bool readBack = false;  // hand every frame's image to `onFrame`, in order, while the next renders
   std::function<void(size_t frame, const Image8& image)> onFrame;
 };
 
 struct PlayStats {
-  std::vector<double> frameMs;  // wall time per frame (pipelined, two frames in flight)
-  std::vector<double> cpuMs;    // FAP expansion + upload per frame
-  std::vector<double> gpuMs;    // GPU time per frame (timestamps; empty where unsupported)
+  std::vector<double> frameMs;     // wall time per frame (pipelined, two frames in flight)
+  std::vector<double> cpuMs;       // FAP expansion + upload per frame
+  std::vector<double> gpuMs;       // GPU time per frame (timestamps; empty where unsupported)
   std::vector<double> readbackMs;  // per read-back frame: copying it out of the mapped buffer
   std::vector<double> consumerMs;  // per read-back frame: time spent in onFrame
   double totalSeconds = 0.0;

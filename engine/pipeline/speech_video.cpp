@@ -38,7 +38,9 @@ SpeechVideoTimes writeSpeechVideo(gpu::Context& ctx, TalkingHead& scene, const F
     const PlayStats stats = playHeadless(ctx, scene, stream, play);
     writer.finish();
     times.frames = stats.frameMs.size();
-    const double sum = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }(stats.readbackMs);
+    const double sum = [](const std::vector<double>& v) {
+      return std::accumulate(v.begin(), v.end(), 0.0);
+    }(stats.readbackMs);
     const double consumer = std::accumulate(stats.consumerMs.begin(), stats.consumerMs.end(), 0.0);
     times.readbackSeconds = sum / 1000.0;
     times.renderSeconds = stats.totalSeconds - (sum + consumer) / 1000.0;

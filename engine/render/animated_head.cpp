@@ -29,17 +29,16 @@ AnimatedHead::Texture AnimatedHead::makeTexture(const Image8& image, uint8_t gre
 AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, VkFormat colorFormat,
                            VkFormat depthFormat, uint32_t framesInFlight)
     : ctx_(ctx) {
-  if (rig.influences.size() != assets.skin.vertices.size() &&
-      rig.influences.size() > assets.skin.vertices.size())
+  if (rig.influences.size() != assets.skin.vertices.size() && rig.influences.size() > assets.skin.vertices.size())
     throw Error(ErrorKind::InvalidInput, "animation rig does not match the head mesh");
   const VkDevice dev = ctx.vkDevice();
   sampler_ = gpu::createLinearSampler(dev, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   textureLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
-  animationLayout_ = gpu::createDescriptorSetLayout(
-      dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-            {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-            {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
+  animationLayout_ =
+      gpu::createDescriptorSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+                                           {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+                                           {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
   pool_ = gpu::createDescriptorPool(dev, 4 + framesInFlight,
                                     {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4},
                                      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * framesInFlight},

@@ -24,12 +24,12 @@ Environment::Environment(gpu::Context& ctx, VkFormat colorFormat, VkFormat /*dep
   linear_ = gpu::createLinearSampler(dev);
   sampleLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
-  fitLayout_ = gpu::createDescriptorSetLayout(
-      dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
-            {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
-  blurLayout_ = gpu::createDescriptorSetLayout(
-      dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-            {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
+  fitLayout_ =
+      gpu::createDescriptorSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
+                                           {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
+  blurLayout_ =
+      gpu::createDescriptorSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                                           {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   const VkDescriptorSetLayout s[] = {sampleLayout_.get()}, f[] = {fitLayout_.get()}, b[] = {blurLayout_.get()};
   drawLayout_ = gpu::createPipelineLayout(dev, s, 0);
   fitPipelineLayout_ = gpu::createPipelineLayout(dev, f, sizeof(shader_abi::EnvFitPush), VK_SHADER_STAGE_COMPUTE_BIT);
@@ -58,9 +58,7 @@ void Environment::load(const std::filesystem::path& path) {
   setImage(loadImage8(path, enough));
 }
 
-void Environment::setBlurRadius(float pixels) {
-  blur_ = std::clamp(pixels, 0.0f, 200.0f);
-}
+void Environment::setBlurRadius(float pixels) { blur_ = std::clamp(pixels, 0.0f, 200.0f); }
 
 bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
   if (!source_ || viewport.width == 0 || viewport.height == 0) return false;
@@ -76,8 +74,8 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
                             VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
   fitted_ = gpu::GpuImage(ctx_.device(), desc);
   scratch_ = gpu::GpuImage(ctx_.device(), desc);
-  pool_ = gpu::createDescriptorPool(dev, 4, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
-                                             {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 6}});
+  pool_ = gpu::createDescriptorPool(
+      dev, 4, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 6}});
   const VkDescriptorSet fitSet = gpu::allocateDescriptorSet(dev, pool_.get(), fitLayout_.get());
   gpu::writeCombinedImageSampler(dev, fitSet, 0, source_.view(), linear_.get());
   gpu::writeStorageImage(dev, fitSet, 1, fitted_.view());
@@ -95,12 +93,14 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
   const float dstAspect = float(size.width) / float(size.height);
   shader_abi::EnvFitPush fit{glm::vec2(1.0f), glm::vec2(0.0f)};
   if (srcAspect > dstAspect) fit.uvScale.x = dstAspect / srcAspect;
-  else fit.uvScale.y = srcAspect / dstAspect;
+  else
+    fit.uvScale.y = srcAspect / dstAspect;
   fit.uvOffset = (glm::vec2(1.0f) - fit.uvScale) * 0.5f;
 
   auto groups = [](uint32_t n) { return (n + 7) / 8; };
   gpu::imageBarrier(cmd, fitted_.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ComputeReadWrite);
-  gpu::imageBarrier(cmd, scratch_.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ComputeReadWrite);
+  gpu::imageBarrier(cmd, scratch_.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined,
+                    gpu::state::ComputeReadWrite);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, fitPipeline_.get());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, fitPipelineLayout_.get(), 0, 1, &fitSet, 0, nullptr);
   vkCmdPushConstants(cmd, fitPipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(fit), &fit);
@@ -119,7 +119,8 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
       gpu::computeToComputeBarrier(cmd);
     }
   }
-  gpu::imageBarrier(cmd, fitted_.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ComputeReadWrite, gpu::state::FragmentRead);
+  gpu::imageBarrier(cmd, fitted_.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ComputeReadWrite,
+                    gpu::state::FragmentRead);
   // Stretch (bilinear) to full size, once, into the target's format.
   cached_ = gpu::GpuImage(ctx_.device(), {viewport.width, viewport.height, colorFormat_,
                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
@@ -146,8 +147,8 @@ bool Environment::copyTo(VkCommandBuffer cmd, VkImage target, gpu::ImageState& t
   region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.extent = {cached_.desc().width, cached_.desc().height, 1};
-  vkCmdCopyImage(cmd, cached_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                 &region);
+  vkCmdCopyImage(cmd, cached_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 1, &region);
   targetState = gpu::state::TransferDst;
   return true;
 }

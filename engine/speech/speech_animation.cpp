@@ -89,7 +89,8 @@ FapStream speechFapStream(const std::vector<VisemeKey>& keys, double seconds, co
   std::vector<double> half(keys.size());
   for (size_t i = 0; i < keys.size(); ++i) {
     const double before = i > 0 ? keys[i].seconds - keys[i - 1].seconds : std::numeric_limits<double>::infinity();
-    const double after = i + 1 < keys.size() ? keys[i + 1].seconds - keys[i].seconds : std::numeric_limits<double>::infinity();
+    const double after =
+        i + 1 < keys.size() ? keys[i + 1].seconds - keys[i].seconds : std::numeric_limits<double>::infinity();
     half[i] = std::min({kHalfBlend, 0.5 * before, 0.5 * after});
   }
   FapStream s;

@@ -20,11 +20,10 @@ std::mutex& engineMutex() {
 
 // espeak-ng's sample rate once initialised (phoneme events as IPA), or the error.
 int initialisedRate() {
-  static const int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
-                                            espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_PHONEME_IPA |
-                                                espeakINITIALIZE_DONT_EXIT);
-  if (rate <= 0)
-    throw Error(ErrorKind::MissingFeature, "espeak-ng could not start (is espeak-ng-data installed?)");
+  static const int rate =
+      espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
+                        espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_PHONEME_IPA | espeakINITIALIZE_DONT_EXIT);
+  if (rate <= 0) throw Error(ErrorKind::MissingFeature, "espeak-ng could not start (is espeak-ng-data installed?)");
   return rate;
 }
 
@@ -52,8 +51,9 @@ Speech synthesize(std::string_view text, const SpeechOptions& options) {
   if (text.find('\0') != std::string_view::npos)
     throw Error(ErrorKind::InvalidInput, "the text contains a NUL character");
   if (options.rate < espeakRATE_MINIMUM || options.rate > espeakRATE_MAXIMUM)
-    throw Error(ErrorKind::InvalidInput, "speech rate " + std::to_string(options.rate) + " words per minute is outside " +
-                                             std::to_string(espeakRATE_MINIMUM) + ".." + std::to_string(espeakRATE_MAXIMUM));
+    throw Error(ErrorKind::InvalidInput, "speech rate " + std::to_string(options.rate) +
+                                             " words per minute is outside " + std::to_string(espeakRATE_MINIMUM) +
+                                             ".." + std::to_string(espeakRATE_MAXIMUM));
   if (options.voice.empty() || options.voice.size() > 64 ||
       !std::all_of(options.voice.begin(), options.voice.end(), [](unsigned char c) { return std::isgraph(c); }))
     throw Error(ErrorKind::InvalidInput, "voice '" + options.voice + "' is not a voice name");
@@ -69,7 +69,8 @@ Speech synthesize(std::string_view text, const SpeechOptions& options) {
   const espeak_ERROR result = espeak_Synth(zeroTerminated.c_str(), zeroTerminated.size() + 1, 0, POS_CHARACTER, 0,
                                            espeakCHARS_UTF8, nullptr, &speech);
   if (result != EE_OK || espeak_Synchronize() != EE_OK)
-    throw Error(ErrorKind::InvalidInput, "espeak-ng could not synthesise the text (error " + std::to_string(int(result)) + ")");
+    throw Error(ErrorKind::InvalidInput,
+                "espeak-ng could not synthesise the text (error " + std::to_string(int(result)) + ")");
   if (speech.samples.empty())
     throw Error(ErrorKind::InvalidInput, "nothing to say: espeak-ng produced no sound for the text");
   // Events arrive in order; keep them inside the sound.

@@ -16,8 +16,8 @@ struct SpeechOptions {
 };
 
 struct TimedPhoneme {
-  std::string ipa;    // "" = a pause
-  int64_t sample = 0; // where it starts in Speech::samples
+  std::string ipa;     // "" = a pause
+  int64_t sample = 0;  // where it starts in Speech::samples
 };
 
 struct Speech {

@@ -127,12 +127,16 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
 
 Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
   auto a = std::make_shared<BenchArgs>();
-  CLI::App* sub = app.add_subcommand("bench", "Frame-rate and bake benchmark (the thesis's Tables 5-7, measured again)");
+  CLI::App* sub =
+      app.add_subcommand("bench", "Frame-rate and bake benchmark (the thesis's Tables 5-7, measured again)");
   sub->add_option("--head", a->head, "Baked head (default: the demo head, built on first use)");
-  sub->add_option("--fap", a->fap, "FAP file to play (default: the built-in talking stream, as long as the thesis's FAP file)");
+  sub->add_option("--fap", a->fap,
+                  "FAP file to play (default: the built-in talking stream, as long as the thesis's FAP file)");
   sub->add_option("-o,--output", a->output, "Directory for bench.csv, bench.json, bench.png")->capture_default_str();
   sub->add_option("--environment", a->environment, "Background image of the full scene")->capture_default_str();
-  sub->add_option("--frames", a->frames, "Frames per cell")->check(CLI::Range(size_t(1), size_t(1000000)))->capture_default_str();
+  sub->add_option("--frames", a->frames, "Frames per cell")
+      ->check(CLI::Range(size_t(1), size_t(1000000)))
+      ->capture_default_str();
   sub->add_option("--resolutions", a->resolutions, "Comma-separated WIDTHxHEIGHT list")->capture_default_str();
   sub->add_option("--bake-sizes", a->bakeSizes, "Comma-separated map sizes")->capture_default_str();
   sub->add_option("--bake-views", a->bakeViews, "Comma-separated view counts (1-5)")->capture_default_str();

@@ -41,7 +41,8 @@ struct SayArgs {
 constexpr size_t kMaxTextBytes = 1u << 20;
 
 std::string readText(const SayArgs& a) {
-  if (!a.text.empty() && !a.textFile.empty()) throw Error(ErrorKind::InvalidInput, "give the text or --text-file, not both");
+  if (!a.text.empty() && !a.textFile.empty())
+    throw Error(ErrorKind::InvalidInput, "give the text or --text-file, not both");
   if (a.textFile.empty()) return a.text;
   checkInputFile(a.textFile);
   if (std::filesystem::file_size(a.textFile) > kMaxTextBytes)
@@ -74,8 +75,9 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
                                              std::to_string(a.height) + ")");
   for (const std::string& out : {a.output, a.fap, a.wav}) checkWritable(out);
   if (!a.output.empty() && !std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
-    throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` "
-                                        "or `facestyler bake`, or pass --head");
+    throw Error(ErrorKind::Io, a.head +
+                                   ": no baked head here (face.fdp missing); make one with `facestyler demo` "
+                                   "or `facestyler bake`, or pass --head");
   SpeechAnimationOptions animation;
   animation.fps = a.fps;
   if (!a.emotion.empty()) animation.emotion = parseEmotion(a.emotion);
@@ -112,10 +114,11 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   const SpeechVideoTimes t = writeSpeechVideo(ctx, scene, stream, std::move(audio), a.output, options);
   bar.finish();
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
-  std::printf("%s: %.3f s of speech, %zu frames %dx%d at %d fps on %s in %.2f s (%.1fx realtime): "
-              "synthesis %.2f s, render %.2f s, readback %.2f s, encode %.2f s (its own thread)\n",
-              a.output.c_str(), seconds, t.frames, a.width, a.height, a.fps, ctx.device().info().properties.deviceName,
-              total, total > 0 ? seconds / total : 0.0, synthesis, t.renderSeconds, t.readbackSeconds, t.encodeSeconds);
+  std::printf(
+      "%s: %.3f s of speech, %zu frames %dx%d at %d fps on %s in %.2f s (%.1fx realtime): "
+      "synthesis %.2f s, render %.2f s, readback %.2f s, encode %.2f s (its own thread)\n",
+      a.output.c_str(), seconds, t.frames, a.width, a.height, a.fps, ctx.device().info().properties.deviceName, total,
+      total > 0 ? seconds / total : 0.0, synthesis, t.renderSeconds, t.readbackSeconds, t.encodeSeconds);
   return validationExit(ctx);
 }
 
@@ -123,7 +126,8 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
 
 Command addSayCommand(CLI::App& app, const GlobalOptions& global) {
   auto a = std::make_shared<SayArgs>();
-  CLI::App* sub = app.add_subcommand("say", "Text to a lip-synced talking-head video (H.264 + AAC), FAP stream and WAV");
+  CLI::App* sub =
+      app.add_subcommand("say", "Text to a lip-synced talking-head video (H.264 + AAC), FAP stream and WAV");
   sub->add_option("text", a->text, "What the head says (UTF-8)");
   sub->add_option("--text-file", a->textFile, "Read the text from this file");
   sub->add_option("-o,--output", a->output, "Video file (.mp4, .mov or .mkv)");
@@ -131,9 +135,14 @@ Command addSayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--wav", a->wav, "Also write the sound here (16-bit PCM WAV)");
   sub->add_option("--head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();
   sub->add_option("--voice", a->voice, "espeak-ng voice or language (espeak-ng --voices)")->capture_default_str();
-  sub->add_option("--rate", a->rate, "Speaking rate, words per minute")->check(CLI::Range(80, 450))->capture_default_str();
-  sub->add_option("--fps", a->fps, "Frames per second of the stream and the video")->check(CLI::Range(1, 120))->capture_default_str();
-  sub->add_option("--emotion", a->emotion, "An expression while speaking: joy|sadness|anger|fear|disgust|surprise[:0..1]");
+  sub->add_option("--rate", a->rate, "Speaking rate, words per minute")
+      ->check(CLI::Range(80, 450))
+      ->capture_default_str();
+  sub->add_option("--fps", a->fps, "Frames per second of the stream and the video")
+      ->check(CLI::Range(1, 120))
+      ->capture_default_str();
+  sub->add_option("--emotion", a->emotion,
+                  "An expression while speaking: joy|sadness|anger|fear|disgust|surprise[:0..1]");
   sub->add_option("--width", a->width, "Video width (even)")->check(CLI::Range(16, 4096))->capture_default_str();
   sub->add_option("--height", a->height, "Video height (even)")->check(CLI::Range(16, 4096))->capture_default_str();
   sub->add_option("--environment", a->environment, "Background image");

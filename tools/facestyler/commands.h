@@ -12,7 +12,7 @@
 namespace facestyler::gpu {
 class Context;
 struct ContextOptions;
-}
+}  // namespace facestyler::gpu
 
 namespace facestyler::cli {
 

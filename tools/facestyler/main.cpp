@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <vector>
 
-int main(int argc, char** argv) {
+namespace {
+
+int runMain(int argc, char** argv) {
   using namespace facestyler;
   CLI::App app{"Face Styler: photographs -> animatable MPEG-4 talking head"};
   app.require_subcommand(1);
@@ -15,16 +17,11 @@ int main(int argc, char** argv) {
   app.add_flag("--validate", global.validation, "Enable VK_LAYER_KHRONOS_validation and report its messages");
 
   const std::vector<cli::Command> commands{
-      cli::addInfoCommand(app, global),
-      cli::addInitCommand(app, global),
-      cli::addBakeCommand(app, global),
-      cli::addDemoCommand(app, global),
-      cli::addBenchBakeCommand(app, global),
-      cli::addPlayCommand(app, global),
-      cli::addBenchCommand(app, global),
-      cli::addGenericHeadCommand(app, global),
-      cli::addBenchRealCommand(app, global),
-      cli::addExportCommand(app, global),
+      cli::addInfoCommand(app, global),      cli::addInitCommand(app, global),
+      cli::addBakeCommand(app, global),      cli::addDemoCommand(app, global),
+      cli::addBenchBakeCommand(app, global), cli::addPlayCommand(app, global),
+      cli::addBenchCommand(app, global),     cli::addGenericHeadCommand(app, global),
+      cli::addBenchRealCommand(app, global), cli::addExportCommand(app, global),
       cli::addSayCommand(app, global),
   };
 
@@ -44,4 +41,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return runMain(argc, argv);
+  } catch (const std::exception& e) {  // setting up the command line itself failed
+    std::fprintf(stderr, "facestyler: unexpected error: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "facestyler: unexpected error\n");
+    return 1;
+  }
 }

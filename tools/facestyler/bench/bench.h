@@ -25,7 +25,7 @@ struct Resolution {
 
 struct FrameMode {
   bool textured = true;
-  bool cached = true;  // false: "standard", every texture re-uploaded each frame
+  bool cached = true;     // false: "standard", every texture re-uploaded each frame
   bool fullScene = true;  // false: face only (no environment, no hair)
   std::string name() const;
 };
@@ -35,8 +35,8 @@ struct FrameCell {
   FrameMode mode;
   size_t frames = 0;
   double medianMs = 0, p10Ms = 0, p90Ms = 0;  // frame time
-  double cpuMs = 0;   // animation CPU time per frame (median)
-  double gpuMs = -1;  // GPU time per frame (median; -1 without timestamps)
+  double cpuMs = 0;                           // animation CPU time per frame (median)
+  double gpuMs = -1;                          // GPU time per frame (median; -1 without timestamps)
   double fps() const { return medianMs > 0 ? 1000.0 / medianMs : 0.0; }
 };
 
@@ -48,10 +48,10 @@ struct BakeCell {
 
 struct Settings {
   const GenericHead* generic = nullptr;  // loaded once by the command
-  std::filesystem::path head;        // baked head directory
-  std::filesystem::path fap;         // empty: the built-in stream, the thesis's length
-  std::filesystem::path environment; // background for full-scene cells
-  std::filesystem::path output;      // where CSV, JSON and PNG go
+  std::filesystem::path head;            // baked head directory
+  std::filesystem::path fap;             // empty: the built-in stream, the thesis's length
+  std::filesystem::path environment;     // background for full-scene cells
+  std::filesystem::path output;          // where CSV, JSON and PNG go
   size_t frames = kThesisStreamFrames;
   std::vector<Resolution> resolutions;
   std::vector<FrameMode> modes;
@@ -60,8 +60,10 @@ struct Settings {
   std::filesystem::path bakeProjectFdp;  // FDP file for the bake projects
 };
 
-std::vector<FrameCell> runFrameBench(gpu::Context& ctx, const Settings& s, const std::function<void(const FrameCell&)>& done);
-std::vector<BakeCell> runBakeBench(gpu::Context& ctx, const Settings& s, const std::function<void(const BakeCell&)>& done);
+std::vector<FrameCell> runFrameBench(gpu::Context& ctx, const Settings& s,
+                                     const std::function<void(const FrameCell&)>& done);
+std::vector<BakeCell> runBakeBench(gpu::Context& ctx, const Settings& s,
+                                   const std::function<void(const BakeCell&)>& done);
 
 nlohmann::json environmentInfo(gpu::Context& ctx);
 void writeReports(const Settings& s, const nlohmann::json& environment, const std::vector<FrameCell>& frames,

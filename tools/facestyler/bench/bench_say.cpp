@@ -33,8 +33,8 @@ double seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-std::vector<SayCell> runSayBench(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& head, const std::vector<Resolution>& sizes,
-                                 int runs, const std::filesystem::path& output) {
+std::vector<SayCell> runSayBench(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& head,
+                                 const std::vector<Resolution>& sizes, int runs, const std::filesystem::path& output) {
   std::filesystem::create_directories(output);
   const PlayableHead loaded = loadPlayableHead(generic, head);
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
@@ -84,8 +84,9 @@ FirstAudio runFirstAudioBench(const std::filesystem::path& head, int runs, const
   for (int i = 0; i < runs; ++i) {
     std::vector<std::string> args;
     if (!display || !*display) args = {"xvfb-run", "-a"};
-    args.insert(args.end(), {viewerPath("bench --say").string(), "--head", head.string(), "--say", "Hello.",
-                             "--quit-after-speech", "--width", "640", "--height", "480", "--report-json", report.string()});
+    args.insert(args.end(),
+                {viewerPath("bench --say").string(), "--head", head.string(), "--say", "Hello.", "--quit-after-speech",
+                 "--width", "640", "--height", "480", "--report-json", report.string()});
     std::fflush(stdout);
     if (const int rc = runProgram(args, "bench --say"); rc != 0)
       throw Error(ErrorKind::Io, "bench --say: the viewer exited with " + std::to_string(rc));
@@ -113,8 +114,9 @@ void writeSayReports(const std::vector<SayCell>& cells, const FirstAudio& audio,
   nlohmann::json j = {{"device", device}, {"cells", nlohmann::json::array()}};
   for (const SayCell& c : cells) {
     char line[256];
-    std::snprintf(line, sizeof line, "%u,%u,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f\n", c.resolution.width, c.resolution.height,
-                  c.speechSeconds, c.synthesisS, c.renderS, c.readbackS, c.encodeS, c.totalS, c.realtime());
+    std::snprintf(line, sizeof line, "%u,%u,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f\n", c.resolution.width,
+                  c.resolution.height, c.speechSeconds, c.synthesisS, c.renderS, c.readbackS, c.encodeS, c.totalS,
+                  c.realtime());
     csv += line;
     j["cells"].push_back({{"width", c.resolution.width},
                           {"height", c.resolution.height},
@@ -135,8 +137,9 @@ void writeSayReports(const std::vector<SayCell>& cells, const FirstAudio& audio,
 }
 
 std::string sayTable(const std::vector<SayCell>& cells, const FirstAudio& audio) {
-  std::string s = "| video | speech | synthesis | render | readback | encode (overlapped) | total | realtime |\n"
-                  "|---|---|---|---|---|---|---|---|\n";
+  std::string s =
+      "| video | speech | synthesis | render | readback | encode (overlapped) | total | realtime |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   for (const SayCell& c : cells) {
     char line[256];
     std::snprintf(line, sizeof line, "| %ux%u | %.2f s | %.2f s | %.2f s | %.2f s | %.2f s | %.2f s | %.1fx |\n",

@@ -21,13 +21,13 @@ struct SayCell {
 
 struct FirstAudio {
   std::string driver;
-  std::vector<double> firstAudioS;        // after process start, per run (the first cold)
-  std::vector<double> afterFirstFrameS;   // after the first frame was presented
+  std::vector<double> firstAudioS;       // after process start, per run (the first cold)
+  std::vector<double> afterFirstFrameS;  // after the first frame was presented
   std::vector<double> firstFrameS;
 };
 
-std::vector<SayCell> runSayBench(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& head, const std::vector<Resolution>& sizes,
-                                 int runs, const std::filesystem::path& output);
+std::vector<SayCell> runSayBench(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& head,
+                                 const std::vector<Resolution>& sizes, int runs, const std::filesystem::path& output);
 FirstAudio runFirstAudioBench(const std::filesystem::path& head, int runs, const std::filesystem::path& output);
 void writeSayReports(const std::vector<SayCell>& cells, const FirstAudio& audio, const std::string& device,
                      const std::filesystem::path& output);

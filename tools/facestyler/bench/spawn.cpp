@@ -18,7 +18,8 @@ std::filesystem::path viewerPath(const std::string& who) {
   if (const char* v = std::getenv("FACESTYLER_VIEWER"); v && *v) return v;
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  for (const auto& candidate : {self.parent_path() / "facestyler-viewer", self.parent_path().parent_path() / "viewer" / "facestyler-viewer"})
+  for (const auto& candidate :
+       {self.parent_path() / "facestyler-viewer", self.parent_path().parent_path() / "viewer" / "facestyler-viewer"})
     if (!ec && std::filesystem::exists(candidate)) return candidate;
   throw Error(ErrorKind::Io, who + ": no facestyler-viewer beside " + self.string() +
                                  " (build it, or name it with FACESTYLER_VIEWER)");
@@ -26,6 +27,7 @@ std::filesystem::path viewerPath(const std::string& who) {
 
 int runProgram(const std::vector<std::string>& args, const std::string& who) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = 0;

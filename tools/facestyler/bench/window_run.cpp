@@ -38,9 +38,9 @@ std::vector<WindowCell> runWindowBench(const std::filesystem::path& head, const 
   std::vector<std::string> args;
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) args = {"xvfb-run", "-a", "-s", "-screen 0 1920x1200x24"};  // no display: a virtual one
-  args.insert(args.end(), {viewerPath("bench --window").string(), "--head", head.string(), "--environment", environment, "--bench", sizes,
-                           "--bench-frames", std::to_string(std::clamp<size_t>(frames, 10, 100000)), "--bench-json",
-                           viewerJson.string()});
+  args.insert(args.end(), {viewerPath("bench --window").string(), "--head", head.string(), "--environment", environment,
+                           "--bench", sizes, "--bench-frames", std::to_string(std::clamp<size_t>(frames, 10, 100000)),
+                           "--bench-json", viewerJson.string()});
   std::fflush(stdout);
   if (const int rc = runProgram(args, "bench --window"); rc != 0)
     throw Error(ErrorKind::Io, "bench --window: " + args[0] + " exited with " + std::to_string(rc) +
@@ -69,9 +69,9 @@ std::vector<WindowCell> runWindowBench(const std::filesystem::path& head, const 
   for (const WindowCell& w : cells) {
     const double lower = w.headlessFps > 0 ? std::min(w.presentOnlyFps, w.headlessFps) : w.presentOnlyFps;
     char line[256];
-    std::snprintf(line, sizeof line, "%u,%u,%.2f,%.2f,%.2f,%.3f,%.3f\n", w.resolution.width, w.resolution.height, w.windowFps,
-                  w.presentOnlyFps, w.headlessFps, w.presentOnlyFps > 0 ? w.windowFps / w.presentOnlyFps : 0.0,
-                  lower > 0 ? w.windowFps / lower : 0.0);
+    std::snprintf(line, sizeof line, "%u,%u,%.2f,%.2f,%.2f,%.3f,%.3f\n", w.resolution.width, w.resolution.height,
+                  w.windowFps, w.presentOnlyFps, w.headlessFps,
+                  w.presentOnlyFps > 0 ? w.windowFps / w.presentOnlyFps : 0.0, lower > 0 ? w.windowFps / lower : 0.0);
     csv += line;
     out["cells"].push_back({{"width", w.resolution.width},
                             {"height", w.resolution.height},
