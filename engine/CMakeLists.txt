@@ -154,6 +154,7 @@ target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
 target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp)
 target_sources(facestyler_engine PRIVATE animation/fapu.cpp animation/animation_rig.cpp)
 target_sources(facestyler_engine PRIVATE
+  render/head_assets.cpp
   render/environment.cpp
   render/animated_head.cpp
   render/talking_head.cpp)

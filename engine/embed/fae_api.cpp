@@ -1,7 +1,6 @@
 // The C embedding API over the engine: one global session (as the thesis's
 // layer had), every entry point catching everything so no exception crosses C.
 #include "embed/fae_api.h"
-#include "head/mouth.h"
 
 #include "animation/animation_rig.h"
 #include "projection/cylinder.h"
@@ -77,15 +76,8 @@ void rebuildHead(Session& s) {
   s.headDirty = false;
   s.head.reset();
   if (!s.calibrated || !s.rig) return;
-  HeadAssets assets;
-  const CylinderProjection cylinder = CylinderProjection::fit(s.calibrated->head.skin);
-  assets.skin = withCylinderUvs(s.calibrated->head.skin, cylinder);
+  HeadAssets assets = headAssetsFor(s.calibrated->head, CylinderProjection::fit(s.calibrated->head.skin));
   assets.faceMap = s.faceMap;
-  assets.leftEye = s.calibrated->head.leftEye;
-  assets.rightEye = s.calibrated->head.rightEye;
-  assets.eyeTexture = s.calibrated->head.eyeTexture;
-  assets.mouth = buildMouthInterior(s.calibrated->head).mesh;
-  assets.mouthMap = mouthTexture();
   if (s.hair) {
     assets.hair = s.hair->mesh;
     assets.hairMap = s.hairMap;

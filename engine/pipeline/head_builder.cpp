@@ -7,7 +7,6 @@
 #include "gpu/upload.h"
 #include "hair/hair_mesh.h"
 #include "head/eye_texture.h"
-#include "head/mouth.h"
 #include "image/image_io.h"
 #include "image/resample.h"
 #include "iris/iris.h"
@@ -46,13 +45,8 @@ FdpFile fdpOutputs(const GenericHead& head, const HairMesh& hair, const Cylinder
 
 // Skin, eyes and hair for display, from a calibrated head.
 void assembleAssets(HeadBuild& b, const HairMesh& hair, const CylinderProjection& hairCyl) {
-  b.assets.skin = withCylinderUvs(b.head.skin, b.cylinder);
+  b.assets = headAssetsFor(b.head, b.cylinder);
   b.assets.hair = hairRenderMesh(hair, hairCyl);
-  b.assets.leftEye = b.head.leftEye;
-  b.assets.rightEye = b.head.rightEye;
-  b.assets.eyeTexture = b.head.eyeTexture;
-  b.assets.mouth = buildMouthInterior(b.head).mesh;
-  b.assets.mouthMap = mouthTexture();
   b.hairVrml = {*b.assets.hair, "hair.png"};
 }
 
@@ -67,7 +61,8 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   const std::string fdpName = project.views.front().fdp;
   for (const View& v : project.views)
     if (v.fdp != fdpName)
-      throwFileError(ErrorKind::Format, projectFile.string(), "all views must share one FDP file (view \"" + v.name + "\")");
+      throwFileError(ErrorKind::Format, projectFile.string(),
+                     "all views must share one FDP file (view \"" + v.name + "\")");
   const FdpFile placed = readFdpFile(resolveProjectPath(projectFile, fdpName));
 
   struct Photo {
@@ -105,7 +100,8 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   b.head = std::move(calibrated.head);
   b.cylinder = CylinderProjection::fit(b.head.skin);
   std::array<glm::vec3, kHairPointCount> hairPoints{};
-  const bool hairPlaced = std::all_of(placed.points.hair.begin(), placed.points.hair.end(), [](auto& p) { return p.has_value(); });
+  const bool hairPlaced =
+      std::all_of(placed.points.hair.begin(), placed.points.hair.end(), [](auto& p) { return p.has_value(); });
   if (hairPlaced) {
     for (size_t i = 0; i < kHairPointCount; ++i) hairPoints[i] = *placed.points.hair[i];
   } else {
@@ -129,7 +125,8 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   // The view that looks most directly at the face: the iris and the person's colours come from it.
   size_t frontIndex = 0;
   for (size_t i = 0; i < photos.size(); ++i)
-    if (glm::normalize(photos[i].view->cameraPos).z > glm::normalize(photos[frontIndex].view->cameraPos).z) frontIndex = i;
+    if (glm::normalize(photos[i].view->cameraPos).z > glm::normalize(photos[frontIndex].view->cameraPos).z)
+      frontIndex = i;
   const Photo* front = &photos[frontIndex];
   const PersonColours colours = samplePersonColours(front->pixels, bakeViews[frontIndex].projection, b.head);
   Baker baker(ctx);
@@ -153,8 +150,9 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
   b.timings.gpuBakeMs = msSince(t);
 
-  const IrisResult iris = extractIris(front->pixels, makeViewProjection(*front->view, front->pixels.width, front->pixels.height),
-                                      calibrated.points, 256);
+  const IrisResult iris =
+      extractIris(front->pixels, makeViewProjection(*front->view, front->pixels.width, front->pixels.height),
+                  calibrated.points, 256);
   b.iris = iris.iris;
   b.irisVisible = iris.visibleFraction;
   b.assets.eyeTexture = composeEye(b.head.eyeTexture, b.iris);
@@ -174,8 +172,9 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
 
 const std::vector<std::string>& headFileNames() {
   static const std::vector<std::string> names = {
-      "face.fdp", "face.png", "face.ppm", "hair.png", "hair.ppm", "hair.wrl", "iris.png", "iris.ppm", "eyeball.png",
-      "eyeball.ppm", "head.obj", "mouth.obj", "mouth.png", "preview_front.png", "preview_three_quarter.png"};
+      "face.fdp", "face.png",  "face.ppm",  "hair.png",          "hair.ppm",
+      "hair.wrl", "iris.png",  "iris.ppm",  "eyeball.png",       "eyeball.ppm",
+      "head.obj", "mouth.obj", "mouth.png", "preview_front.png", "preview_three_quarter.png"};
   return names;
 }
 
@@ -209,7 +208,8 @@ std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std:
       writeObj(staging / "head.obj", b.assets.skin, "Face Styler calibrated head; uv = face.png");
       names.push_back("head.obj");
       if (b.assets.mouth) {
-        writeObj(staging / "mouth.obj", *b.assets.mouth, "Face Styler mouth interior (teeth, cavity, tongue); uv = mouth.png");
+        writeObj(staging / "mouth.obj", *b.assets.mouth,
+                 "Face Styler mouth interior (teeth, cavity, tongue); uv = mouth.png");
         names.push_back("mouth.obj");
         image("mouth.png", b.assets.mouthMap);
       }
@@ -238,13 +238,9 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   CalibratedHead calibrated = calibrate(generic, b.fdp.points);
   b.head = std::move(calibrated.head);
   b.cylinder = CylinderProjection::fit(b.head.skin);
-  b.assets.skin = withCylinderUvs(b.head.skin, b.cylinder);
-  b.assets.leftEye = b.head.leftEye;
-  b.assets.rightEye = b.head.rightEye;
-  b.assets.mouth = buildMouthInterior(b.head).mesh;  // derived from the FDPs, as the rig's
-  b.assets.mouthMap = mouthTexture();
+  b.assets = headAssetsFor(b.head, b.cylinder);
   std::error_code ec;
-  b.assets.eyeTexture = std::filesystem::exists(dir / "eyeball.png", ec) ? loadImage8(dir / "eyeball.png") : b.head.eyeTexture;
+  if (std::filesystem::exists(dir / "eyeball.png", ec)) b.assets.eyeTexture = loadImage8(dir / "eyeball.png");
   if (std::filesystem::exists(dir / "hair.wrl", ec)) {
     b.hairVrml = readHairVrml(dir / "hair.wrl");
     b.assets.hair = b.hairVrml.mesh;

@@ -9,6 +9,9 @@
 
 namespace facestyler {
 
+struct GenericHead;
+struct CylinderProjection;
+
 struct HeadAssets {
   TriangleMesh skin;  // uv = face-map coordinates (u may pass 1 across the seam)
   Image8 faceMap;
@@ -19,5 +22,12 @@ struct HeadAssets {
   std::optional<TriangleMesh> mouth;  // teeth, cavity, tongue (buildMouthInterior), uv = mouthMap
   Image8 mouthMap;
 };
+
+// The parts every head has, from its calibrated geometry, assembled one way
+// for the bake, the baked head's loader and the C API: the skin with its
+// cylinder's uvs, the eyes and their texture (no iris yet), the mouth interior
+// derived from the FDPs and its atlas. The face map and the hair are the
+// caller's (baked, read from files, or handed over).
+HeadAssets headAssetsFor(const GenericHead& calibrated, const CylinderProjection& cylinder);
 
 }  // namespace facestyler

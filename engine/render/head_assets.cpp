@@ -1,0 +1,20 @@
+#include "render/head_assets.h"
+
+#include "head/generic_head.h"
+#include "head/mouth.h"
+#include "projection/cylinder.h"
+
+namespace facestyler {
+
+HeadAssets headAssetsFor(const GenericHead& calibrated, const CylinderProjection& cylinder) {
+  HeadAssets a;
+  a.skin = withCylinderUvs(calibrated.skin, cylinder);
+  a.leftEye = calibrated.leftEye;
+  a.rightEye = calibrated.rightEye;
+  a.eyeTexture = calibrated.eyeTexture;
+  a.mouth = buildMouthInterior(calibrated).mesh;  // derived from the FDPs, as the rig's
+  a.mouthMap = mouthTexture();
+  return a;
+}
+
+}  // namespace facestyler
