@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "media/av_error.h"
+#include "media/av_handles.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -19,15 +20,6 @@ namespace {
 
 struct InputDeleter {
   void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
-};
-struct CodecDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
 };
 
 // Appends the decoder's frames (channels averaged), noting the first one's time.
@@ -102,7 +94,7 @@ ProbedMedia probeMedia(const std::filesystem::path& path) {
     out.width = p->width;
     out.height = p->height;
   }
-  std::unique_ptr<AVCodecContext, CodecDeleter> decoder, videoDecoder;
+  media::CodecPtr decoder, videoDecoder;
   if (videoIndex >= 0) {
     const AVCodecParameters* p = raw->streams[videoIndex]->codecpar;
     const AVCodec* codec = avcodec_find_decoder(p->codec_id);
@@ -126,8 +118,8 @@ ProbedMedia probeMedia(const std::filesystem::path& path) {
     decoder->pkt_timebase = raw->streams[audioIndex]->time_base;
     media::checkAv(avcodec_open2(decoder.get(), codec, nullptr), path, "cannot open the audio decoder");
   }
-  std::unique_ptr<AVPacket, PacketDeleter> packet(av_packet_alloc());
-  std::unique_ptr<AVFrame, FrameDeleter> frame(av_frame_alloc());
+  media::PacketPtr packet(av_packet_alloc());
+  media::FramePtr frame(av_frame_alloc());
   bool started = false;
   for (;;) {
     const int r = av_read_frame(raw, packet.get());

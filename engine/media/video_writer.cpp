@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "media/av_error.h"
+#include "media/av_handles.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -30,15 +31,6 @@ struct FormatDeleter {
     avformat_free_context(f);
   }
 };
-struct CodecDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
 struct SwsDeleter {
   void operator()(SwsContext* s) const { sws_freeContext(s); }
 };
@@ -46,9 +38,9 @@ struct SwrDeleter {
   void operator()(SwrContext* s) const { swr_free(&s); }
 };
 using FormatPtr = std::unique_ptr<AVFormatContext, FormatDeleter>;
-using CodecPtr = std::unique_ptr<AVCodecContext, CodecDeleter>;
-using FramePtr = std::unique_ptr<AVFrame, FrameDeleter>;
-using PacketPtr = std::unique_ptr<AVPacket, PacketDeleter>;
+using media::CodecPtr;
+using media::FramePtr;
+using media::PacketPtr;
 
 constexpr int kMaxAudioFrame = 4096;
 
