@@ -9,9 +9,11 @@
 #include "pipeline/playable_head.h"
 #include "statistics.h"
 #include "pipeline/headless_player.h"
+#include "render/talking_head.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <glm/trigonometric.hpp>
 #include <memory>
 
 namespace facestyler::cli {
@@ -29,14 +31,16 @@ struct PlayArgs {
   uint32_t width = 1280, height = 720;
   bool smooth = false;
   float zoom = 1.0f;
+  // Degrees: the camera turned towards the person's left, and from above (default: the player's camera).
+  float yaw = glm::degrees(OrbitCamera{}.yaw), pitch = glm::degrees(OrbitCamera{}.pitch);
 };
-
 
 int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   if (!std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
-    throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` "
-                               "or `facestyler bake`, or pass --head");
-  const FapStream stream = readFap(a.fap);  // a bad file fails before any work
+    throw Error(ErrorKind::Io, a.head +
+                                   ": no baked head here (face.fdp missing); make one with `facestyler demo` "
+                                   "or `facestyler bake`, or pass --head");
+  const FapStream stream = readFap(a.fap);                                       // a bad file fails before any work
   std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, printNote);  // while Vulkan starts
   gpu::Context ctx(contextOptions(global));
   const PlayableHead loaded = loading.get();
@@ -45,6 +49,8 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
   scene.options().textured = !a.smooth;
   scene.camera().zoom = a.zoom;
+  if (a.yaw != glm::degrees(OrbitCamera{}.yaw)) scene.camera().yaw = glm::radians(a.yaw);
+  if (a.pitch != glm::degrees(OrbitCamera{}.pitch)) scene.camera().pitch = glm::radians(a.pitch);
   if (!a.environment.empty()) {
     scene.environment().load(a.environment);
     scene.environment().setBlurRadius(a.blur);
@@ -68,11 +74,13 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   const PlayStats stats = playHeadless(ctx, scene, stream, options);
   // Submit-to-submit intervals show the rate once frames overlap in flight; a
   // handful of frames is timed whole (the first ones only record and submit).
-  const double frameMs = stats.frameMs.size() >= 10 ? median(stats.frameMs)
-                                                    : stats.totalSeconds * 1000.0 / double(std::max<size_t>(stats.frameMs.size(), 1));
+  const double frameMs = stats.frameMs.size() >= 10
+                             ? median(stats.frameMs)
+                             : stats.totalSeconds * 1000.0 / double(std::max<size_t>(stats.frameMs.size(), 1));
   std::printf("%zu frames of %s at %ux%u on %s: %s%.2f ms/frame (%.1f fps), CPU animation %.3f ms, GPU %.2f ms%s\n",
               stats.frameMs.size(), a.fap.c_str(), a.width, a.height, ctx.device().info().properties.deviceName,
-              stats.frameMs.size() >= 10 ? "median " : "", frameMs, frameMs > 0 ? 1000.0 / frameMs : 0.0, median(stats.cpuMs), median(stats.gpuMs),
+              stats.frameMs.size() >= 10 ? "median " : "", frameMs, frameMs > 0 ? 1000.0 / frameMs : 0.0,
+              median(stats.cpuMs), median(stats.gpuMs),
               written ? (", " + std::to_string(written) + " PNG frames written").c_str() : "");
   return validationExit(ctx);
 }
@@ -93,6 +101,10 @@ Command addPlayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--blur", a->blur, "Background blur radius (pixels)")->check(CLI::Range(0.0f, 200.0f));
   sub->add_flag("--smooth", a->smooth, "Untextured, smooth-shaded head");
   sub->add_option("--zoom", a->zoom, "Camera zoom (1 = the head fills the height)")->check(CLI::Range(0.05f, 20.0f));
+  sub->add_option("--yaw", a->yaw, "Camera yaw in degrees (positive: from the person's left)")
+      ->check(CLI::Range(-180.0f, 180.0f));
+  sub->add_option("--pitch", a->pitch, "Camera pitch in degrees (positive: from above)")
+      ->check(CLI::Range(-68.0f, 68.0f));
   return {sub, [&global, a] { return runPlay(global, *a); }};
 }
 

@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <glm/trigonometric.hpp>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -36,6 +37,8 @@ struct SayArgs {
   std::string environment;
   float blur = 8.0f;
   float zoom = 1.0f;
+  // Degrees: the camera turned towards the person's left, and from above (default: the player's camera).
+  float yaw = glm::degrees(OrbitCamera{}.yaw), pitch = glm::degrees(OrbitCamera{}.pitch);
 };
 
 constexpr size_t kMaxTextBytes = 1u << 20;
@@ -102,6 +105,8 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   const PlayableHead loaded = loading.get();
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
   scene.camera().zoom = a.zoom;
+  if (a.yaw != glm::degrees(OrbitCamera{}.yaw)) scene.camera().yaw = glm::radians(a.yaw);
+  if (a.pitch != glm::degrees(OrbitCamera{}.pitch)) scene.camera().pitch = glm::radians(a.pitch);
   if (!a.environment.empty()) {
     scene.environment().load(a.environment);
     scene.environment().setBlurRadius(a.blur);
@@ -148,6 +153,10 @@ Command addSayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--environment", a->environment, "Background image");
   sub->add_option("--blur", a->blur, "Background blur radius (pixels)")->check(CLI::Range(0.0f, 200.0f));
   sub->add_option("--zoom", a->zoom, "Camera zoom (1 = the head fills the height)")->check(CLI::Range(0.05f, 20.0f));
+  sub->add_option("--yaw", a->yaw, "Camera yaw in degrees (positive: from the person's left)")
+      ->check(CLI::Range(-180.0f, 180.0f));
+  sub->add_option("--pitch", a->pitch, "Camera pitch in degrees (positive: from above)")
+      ->check(CLI::Range(-68.0f, 68.0f));
   return {sub, [&global, a] { return runSay(global, *a); }};
 }
 
