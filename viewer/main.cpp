@@ -62,7 +62,6 @@ struct Options {
 };
 
 using Clock = std::chrono::steady_clock;
-const glm::vec4 kBackground(0.16f, 0.18f, 0.22f, 1.0f);
 
 void note(const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); }
 
@@ -78,11 +77,11 @@ void recordFrame(VkCommandBuffer cmd, Presenter& presenter, TalkingHead& scene, 
   if (withScene) {
     gpu::ImageState depthState = gpu::state::Undefined;
     overlay.recordUpload(cmd);
-    scene.begin(cmd, extent, color, {presenter.depth().get(), presenter.depth().view(), &depthState}, kBackground);
+    scene.begin(cmd, extent, color, {presenter.depth().get(), presenter.depth().view(), &depthState}, kSceneBackground);
     scene.draw(cmd, slot, extent);
     overlay.draw(cmd, extent);
   } else {
-    beginPass(cmd, extent, color, {}, kBackground);
+    beginPass(cmd, extent, color, {}, kSceneBackground);
   }
   vkCmdEndRendering(cmd);
 }

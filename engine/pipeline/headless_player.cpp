@@ -70,8 +70,7 @@ PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& s
     stats.cpuMs.push_back(ms(cpuStart, Clock::now()));
     timers[slot].reset(cmd);
     timers[slot].write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-    scene.begin(cmd, target.extent(), target.colorAttachment(), target.depthAttachment(),
-                glm::vec4(0.16f, 0.18f, 0.22f, 1.0f));
+    scene.begin(cmd, target.extent(), target.colorAttachment(), target.depthAttachment(), kSceneBackground);
     scene.draw(cmd, slot, target.extent());
     target.end(cmd);
     if (options.readBack) {

@@ -6,10 +6,17 @@
 
 namespace facestyler {
 
+namespace {
+// Camera distance at zoom 1, in head radii: at the 30-degree field of view the
+// frame's half-height is 3.2 x tan(15 degrees) = 0.86 radii, so the head (whose
+// bounding sphere also holds the neck and the hair) fills the height.
+constexpr float kFramingDistance = 3.2f;
+}  // namespace
+
 glm::mat4 OrbitCamera::viewProj(float aspect, const glm::vec3& center, float radius) const {
-  const float distance = radius * 3.2f / std::max(zoom, 0.05f);
-  const glm::vec3 eye = center + distance * glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
-                                                      std::cos(yaw) * std::cos(pitch));
+  const float distance = radius * kFramingDistance / std::max(zoom, 0.05f);
+  const glm::vec3 eye =
+      center + distance * glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
   const glm::mat4 view = glm::lookAt(eye, center, glm::vec3(0, 1, 0));
   const glm::mat4 proj = glm::perspective(glm::radians(fovDegrees), aspect, distance * 0.2f, distance * 4.0f);
   return proj * view;
@@ -28,7 +35,8 @@ void TalkingHead::begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment
     background = environment_.copyTo(cmd, color.image, *color.state);
   }
   if (background) beginPassLoad(cmd, extent, color, depth);
-  else beginPass(cmd, extent, color, depth, clearColor);
+  else
+    beginPass(cmd, extent, color, depth, clearColor);
 }
 
 void TalkingHead::draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const {

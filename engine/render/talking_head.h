@@ -10,10 +10,13 @@
 
 namespace facestyler {
 
+// Behind the head where no environment is shown (the player's and the viewer's clear colour).
+inline constexpr glm::vec4 kSceneBackground{0.16f, 0.18f, 0.22f, 1.0f};
+
 struct OrbitCamera {
-  float yaw = 0.0f;       // radians, positive: towards the person's left
-  float pitch = 0.05f;    // radians, positive: from above
-  float zoom = 1.0f;      // > 1 closer
+  float yaw = 0.0f;     // radians, positive: towards the person's left
+  float pitch = 0.05f;  // radians, positive: from above
+  float zoom = 1.0f;    // > 1 closer
   float fovDegrees = 30.0f;
   glm::mat4 viewProj(float aspect, const glm::vec3& center, float radius) const;
 };
