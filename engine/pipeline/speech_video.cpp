@@ -38,12 +38,10 @@ SpeechVideoTimes writeSpeechVideo(gpu::Context& ctx, TalkingHead& scene, const F
     const PlayStats stats = playHeadless(ctx, scene, stream, play);
     writer.finish();
     times.frames = stats.frameMs.size();
-    const double sum = [](const std::vector<double>& v) {
-      return std::accumulate(v.begin(), v.end(), 0.0);
-    }(stats.readbackMs);
-    const double consumer = std::accumulate(stats.consumerMs.begin(), stats.consumerMs.end(), 0.0);
-    times.readbackSeconds = sum / 1000.0;
-    times.renderSeconds = stats.totalSeconds - (sum + consumer) / 1000.0;
+    const double readbackMs = std::accumulate(stats.readbackMs.begin(), stats.readbackMs.end(), 0.0);
+    const double handingMs = std::accumulate(stats.consumerMs.begin(), stats.consumerMs.end(), 0.0);  // to the encoder
+    times.readbackSeconds = readbackMs / 1000.0;
+    times.renderSeconds = stats.totalSeconds - (readbackMs + handingMs) / 1000.0;
     times.encodeSeconds = writer.times().encodeSeconds;
   });
   times.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

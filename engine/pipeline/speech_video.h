@@ -26,7 +26,7 @@ struct SpeechVideoOptions {
 
 struct SpeechVideoTimes {
   size_t frames = 0;
-  double renderSeconds = 0.0;    // recording and submitting frames, waiting for the GPU
+  double renderSeconds = 0.0;    // recording and submitting frames, waiting for the GPU (not for the encoder)
   double readbackSeconds = 0.0;  // copying frames out of mapped memory
   double encodeSeconds = 0.0;    // converting and encoding (a worker thread, overlapped)
   double totalSeconds = 0.0;     // wall time, start to renamed file
