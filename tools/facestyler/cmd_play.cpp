@@ -1,6 +1,7 @@
 // facestyler play: a FAP stream on a baked head, headless: PNG frames or measurements.
 #include "animation/animation_rig.h"
 #include "commands.h"
+#include "scene_args.h"
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "gpu/context.h"
@@ -13,7 +14,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <glm/trigonometric.hpp>
 #include <memory>
 
 namespace facestyler::cli {
@@ -24,15 +24,11 @@ struct PlayArgs {
   std::string head = "facestyler-demo/head";
   std::string fap;
   std::string output;
-  std::string environment;
-  float blur = 8.0f;
   size_t frames = 0;
   size_t every = 1;
   uint32_t width = 1280, height = 720;
   bool smooth = false;
-  float zoom = 1.0f;
-  // Degrees: the camera turned towards the person's left, and from above (default: the player's camera).
-  float yaw = glm::degrees(OrbitCamera{}.yaw), pitch = glm::degrees(OrbitCamera{}.pitch);
+  SceneArgs scene;
 };
 
 int runPlay(const GlobalOptions& global, const PlayArgs& a) {
@@ -48,13 +44,7 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   const AnimationRig& rig = loaded.rig;
   TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
   scene.options().textured = !a.smooth;
-  scene.camera().zoom = a.zoom;
-  if (a.yaw != glm::degrees(OrbitCamera{}.yaw)) scene.camera().yaw = glm::radians(a.yaw);
-  if (a.pitch != glm::degrees(OrbitCamera{}.pitch)) scene.camera().pitch = glm::radians(a.pitch);
-  if (!a.environment.empty()) {
-    scene.environment().load(a.environment);
-    scene.environment().setBlurRadius(a.blur);
-  }
+  applySceneArgs(scene, a.scene);
   PlayOptions options;
   options.width = a.width;
   options.height = a.height;
@@ -97,14 +87,8 @@ Command addPlayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--frames", a->frames, "Frames to play (0 = the stream once; more loops it)");
   sub->add_option("--width", a->width, "Width")->check(CLI::Range(16, 8192));
   sub->add_option("--height", a->height, "Height")->check(CLI::Range(16, 8192));
-  sub->add_option("--environment", a->environment, "Background image");
-  sub->add_option("--blur", a->blur, "Background blur radius (pixels)")->check(CLI::Range(0.0f, 200.0f));
   sub->add_flag("--smooth", a->smooth, "Untextured, smooth-shaded head");
-  sub->add_option("--zoom", a->zoom, "Camera zoom (1 = the head fills the height)")->check(CLI::Range(0.05f, 20.0f));
-  sub->add_option("--yaw", a->yaw, "Camera yaw in degrees (positive: from the person's left)")
-      ->check(CLI::Range(-180.0f, 180.0f));
-  sub->add_option("--pitch", a->pitch, "Camera pitch in degrees (positive: from above)")
-      ->check(CLI::Range(-68.0f, 68.0f));
+  addSceneOptions(sub, a->scene);
   return {sub, [&global, a] { return runPlay(global, *a); }};
 }
 

@@ -8,13 +8,13 @@
 #include "pipeline/playable_head.h"
 #include "pipeline/speech_video.h"
 #include "progress.h"
+#include "scene_args.h"
 #include "render/talking_head.h"
 #include "speech/speech_animation.h"
 #include "speech/synthesis.h"
 
 #include <chrono>
 #include <cstdio>
-#include <glm/trigonometric.hpp>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -34,11 +34,7 @@ struct SayArgs {
   int fps = 25;
   std::string emotion;
   int width = 640, height = 480;
-  std::string environment;
-  float blur = 8.0f;
-  float zoom = 1.0f;
-  // Degrees: the camera turned towards the person's left, and from above (default: the player's camera).
-  float yaw = glm::degrees(OrbitCamera{}.yaw), pitch = glm::degrees(OrbitCamera{}.pitch);
+  SceneArgs scene;
 };
 
 constexpr size_t kMaxTextBytes = 1u << 20;
@@ -104,13 +100,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   gpu::Context ctx(contextOptions(global));
   const PlayableHead loaded = loading.get();
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
-  scene.camera().zoom = a.zoom;
-  if (a.yaw != glm::degrees(OrbitCamera{}.yaw)) scene.camera().yaw = glm::radians(a.yaw);
-  if (a.pitch != glm::degrees(OrbitCamera{}.pitch)) scene.camera().pitch = glm::radians(a.pitch);
-  if (!a.environment.empty()) {
-    scene.environment().load(a.environment);
-    scene.environment().setBlurRadius(a.blur);
-  }
+  applySceneArgs(scene, a.scene);
   ProgressBar bar;
   SpeechVideoOptions options;
   options.width = a.width;
@@ -150,13 +140,7 @@ Command addSayCommand(CLI::App& app, const GlobalOptions& global) {
                   "An expression while speaking: joy|sadness|anger|fear|disgust|surprise[:0..1]");
   sub->add_option("--width", a->width, "Video width (even)")->check(CLI::Range(16, 4096))->capture_default_str();
   sub->add_option("--height", a->height, "Video height (even)")->check(CLI::Range(16, 4096))->capture_default_str();
-  sub->add_option("--environment", a->environment, "Background image");
-  sub->add_option("--blur", a->blur, "Background blur radius (pixels)")->check(CLI::Range(0.0f, 200.0f));
-  sub->add_option("--zoom", a->zoom, "Camera zoom (1 = the head fills the height)")->check(CLI::Range(0.05f, 20.0f));
-  sub->add_option("--yaw", a->yaw, "Camera yaw in degrees (positive: from the person's left)")
-      ->check(CLI::Range(-180.0f, 180.0f));
-  sub->add_option("--pitch", a->pitch, "Camera pitch in degrees (positive: from above)")
-      ->check(CLI::Range(-68.0f, 68.0f));
+  addSceneOptions(sub, a->scene);
   return {sub, [&global, a] { return runSay(global, *a); }};
 }
 
