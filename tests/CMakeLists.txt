@@ -28,7 +28,8 @@ add_executable(facestyler_unit_tests
   test_segmentation.cpp
   test_fap.cpp
   test_speech.cpp
-  speech_timing.cpp)
+  speech_timing.cpp
+  leak_check.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_link_libraries(facestyler_unit_tests PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif)  # write every kind of PNG and JPEG for the codec tests
 find_package(assimp REQUIRED)
@@ -61,6 +62,7 @@ add_executable(facestyler_gpu_tests
   test_realism.cpp
   test_real_photos.cpp
   test_profile_align.cpp
+  leak_check.cpp
   ${PROJECT_SOURCE_DIR}/tools/facestyler/bench/realism.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
 target_include_directories(facestyler_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/facestyler)

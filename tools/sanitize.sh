@@ -5,7 +5,8 @@
 # resident memory, which ASan's shadow memory and quarantine change), then the
 # GPU tests on lavapipe with validation on (Soak.* left out: its length, not
 # its checks). Leaks are suppressed only inside the Vulkan driver, its LLVM and
-# the loader (tools/lsan.supp).
+# the loader (tools/lsan.supp). The leak check runs after the last test, not at
+# exit, where the libraries' thread pools stop (tests/leak_check.cpp).
 #
 #   tools/sanitize.sh            ASan + UBSan, CPU and GPU tests
 #   tools/sanitize.sh thread     ThreadSanitizer, CPU tests (build-tsan/)
