@@ -1,171 +1,213 @@
 # The Face Styler engine: no window-system code (GLFW and the swapchain live in viewer/).
 #
-# Layers, each a library that links only those below it:
-#   facestyler_core     errors, atomic output, input-file checks, caches
-#   facestyler_image    image files (PNG, JPEG, the OpenImageIO module), resampling
-#   facestyler_formats  the text formats: FDP catalogue, FSP, FDP, FAP (and its
-#                       visemes, expressions, built-in stream), hair VRML, semantic
-#                       JSON (what the fuzz targets in tests/fuzz/ link)
-#   facestyler_media    video and WAV files with FFmpeg's libraries (H.264 + AAC in MP4)
-#   facestyler_speech   text to speech (espeak-ng) and its visemes as a FAP stream
-#   facestyler_engine   GPU, head, calibration, bake, animation, render, pipeline
-add_library(facestyler_core STATIC
-  core/error.cpp
-  core/atomic_file.cpp
-  core/durable_file.cpp
-  core/fault_injection.cpp
-  core/file_lock.cpp
-  core/output_set.cpp
-  core/cache_dir.cpp
-  core/input_file.cpp)
-target_include_directories(facestyler_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
-target_link_libraries(facestyler_core PRIVATE facestyler_warnings)
+# Each module (engine/<module>/) is a library of its own, facestyler_<module>,
+# that links only the modules below it in engine/layers.txt and sees only their
+# headers: its include root (build/engine/module_include/<module>/) holds links
+# to itself and the modules it links, directly or through them, and nothing
+# else, so including a higher module's header is "No such file" at compile
+# time. tests/cli/module_targets.sh checks that, and that the graph CMake
+# builds (cmake --graphviz) is the include graph and the figure in
+# ARCHITECTURE.md (docs/module_graph.dot). Programs and tests link
+# facestyler_engine: every module, included from engine/ as before.
 
-add_library(facestyler_image STATIC
-  image/image_io.cpp
-  image/png_codec.cpp
-  image/jpeg_codec.cpp
-  image/orientation.cpp
-  image/image_limits.cpp
-  image/oiio_module.cpp
-  image/resample.cpp
-  image/compare.cpp
-  image/tiny_text.cpp)
-target_link_libraries(facestyler_image
-  PUBLIC facestyler_core glm::glm
-  PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS} facestyler_warnings)
+file(STRINGS layers.txt layer_lines REGEX "^[a-z]")
+set(FACESTYLER_LAYERS "")
+foreach(line IN LISTS layer_lines)
+  string(REGEX MATCH "^[a-z_0-9]+" module "${line}")
+  list(APPEND FACESTYLER_LAYERS ${module})
+endforeach()
+set(FACESTYLER_MODULE_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/module_include)
+
+# facestyler_module(<name> SOURCES <cpp...> [MODULES <lower modules>]
+#                   [PUBLIC <libraries>] [PRIVATE <libraries>])
+function(facestyler_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;MODULES;PUBLIC;PRIVATE")
+  list(FIND FACESTYLER_LAYERS ${name} rank)
+  if(rank EQUAL -1)
+    message(FATAL_ERROR "engine/${name}: not in engine/layers.txt")
+  endif()
+  set(closure ${name})
+  foreach(dep IN LISTS arg_MODULES)
+    list(FIND FACESTYLER_LAYERS ${dep} dep_rank)
+    if(dep_rank EQUAL -1 OR NOT dep_rank LESS rank)
+      message(FATAL_ERROR "engine/${name} may link only modules below it in engine/layers.txt, not ${dep}")
+    endif()
+    get_property(dep_closure GLOBAL PROPERTY FACESTYLER_MODULE_CLOSURE_${dep})
+    list(APPEND closure ${dep_closure})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set_property(GLOBAL PROPERTY FACESTYLER_MODULE_CLOSURE_${name} ${closure})
+  # The include root: links (never the modules themselves) replaced on each configure.
+  set(root ${FACESTYLER_MODULE_INCLUDE_ROOT}/${name})
+  file(MAKE_DIRECTORY ${root})
+  file(GLOB stale LIST_DIRECTORIES true ${root}/*)
+  if(stale)
+    file(REMOVE ${stale})
+  endif()
+  foreach(module IN LISTS closure)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${module} ${root}/${module} SYMBOLIC)
+  endforeach()
+  add_library(facestyler_${name} STATIC ${arg_SOURCES})
+  target_include_directories(facestyler_${name} PUBLIC ${root})
+  list(TRANSFORM arg_MODULES PREPEND facestyler_ OUTPUT_VARIABLE module_targets)
+  target_link_libraries(facestyler_${name}
+    PUBLIC ${module_targets} ${arg_PUBLIC}
+    PRIVATE ${arg_PRIVATE} facestyler_warnings)
+  set_property(GLOBAL APPEND PROPERTY FACESTYLER_MODULES ${name})
+endfunction()
 
 find_package(nlohmann_json REQUIRED)
-add_library(facestyler_formats STATIC
-  fdp/feature_points.cpp
-  fdp/feature_point_set.cpp
-  mesh/triangle_mesh.cpp
-  project/text_reader.cpp
-  project/fsp.cpp
-  project/fdp_file.cpp
-  fap/fap_table.cpp
-  fap/fap_file.cpp
-  fap/high_level.cpp
-  fap/synthetic_stream.cpp
-  hair/vrml.cpp
-  head/semantics_file.cpp)
-target_link_libraries(facestyler_formats
-  PUBLIC facestyler_core glm::glm
-  PRIVATE nlohmann_json::nlohmann_json facestyler_warnings)
-
+find_package(assimp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(dlib REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 pkg_check_modules(FFmpeg REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
-add_library(facestyler_media STATIC
-  media/av_error.cpp
-  media/video_writer.cpp
-  media/media_probe.cpp)
-target_link_libraries(facestyler_media
-  PUBLIC facestyler_core
-  PRIVATE PkgConfig::FFmpeg Threads::Threads facestyler_warnings)
-
 pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)
-add_library(facestyler_speech STATIC
-  speech/synthesis.cpp
-  speech/phoneme_visemes.cpp
-  speech/speech_animation.cpp)
-target_link_libraries(facestyler_speech
-  PUBLIC facestyler_formats
-  PRIVATE PkgConfig::EspeakNg facestyler_warnings)
+# glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+add_library(facestyler_opencv INTERFACE)
+target_include_directories(facestyler_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(facestyler_opencv INTERFACE ${OpenCV_LIBS})
 
-add_library(facestyler_engine STATIC
-  gpu/pipeline_cache.cpp
-  gpu/check.cpp
-  gpu/validation_log.cpp
-  gpu/instance.cpp
-  gpu/physical_device.cpp
-  gpu/device.cpp
-  gpu/memory.cpp
-  gpu/buffer.cpp
-  gpu/gpu_image.cpp
-  gpu/sync.cpp
-  gpu/sampler.cpp
-  gpu/command_pool.cpp
-  gpu/barrier.cpp
-  gpu/shader_module.cpp
-  gpu/descriptors.cpp
-  gpu/pipeline.cpp
-  gpu/query_pool.cpp
-  gpu/frame_ring.cpp
-  gpu/context.cpp
-  gpu/upload.cpp
-  gpu/readback.cpp
-  gpu/render_pass.cpp
-  render/offscreen_target.cpp
-  gpu/gpu_mesh.cpp
-  render/mesh_pipeline.cpp)
-target_include_directories(facestyler_engine PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/shaders/include)
-target_link_libraries(facestyler_engine
-  PUBLIC facestyler_formats facestyler_image Vulkan::Vulkan glm::glm facestyler_shaders
-  PRIVATE facestyler_warnings)
+facestyler_module(core
+  SOURCES core/error.cpp core/atomic_file.cpp core/durable_file.cpp core/fault_injection.cpp
+          core/file_lock.cpp core/output_set.cpp core/cache_dir.cpp core/input_file.cpp)
+target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
+facestyler_module(image
+  SOURCES image/image_io.cpp image/png_codec.cpp image/jpeg_codec.cpp image/orientation.cpp
+          image/image_limits.cpp image/oiio_module.cpp image/resample.cpp image/compare.cpp
+          image/tiny_text.cpp
+  MODULES core
+  PUBLIC glm::glm
+  PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS})
 # OpenImageIO, in a module the engine opens on first use (image/oiio_module.h):
 # linked into every program, its ~260 libraries cost each start ~0.45 s.
 add_library(facestyler_oiio MODULE image/oiio_plugin.cpp image/image_limits.cpp core/error.cpp)
-target_include_directories(facestyler_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facestyler_oiio PRIVATE ${FACESTYLER_MODULE_INCLUDE_ROOT}/image)
 target_link_libraries(facestyler_oiio PRIVATE PkgConfig::OpenImageIO glm::glm facestyler_warnings)
 set_target_properties(facestyler_oiio PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 add_dependencies(facestyler_image facestyler_oiio)
 target_compile_definitions(facestyler_image PRIVATE FACESTYLER_IMAGE_MODULE_PATH="$<TARGET_FILE:facestyler_oiio>")
-target_sources(facestyler_engine PRIVATE
-  mesh/mesh_import.cpp
-  mesh/mesh_ops.cpp
-  head/makehuman.cpp
-  head/head_cache.cpp
-  head/head_regions.cpp
-  head/eye_texture.cpp
-  head/mouth.cpp
-  head/head_semantics.cpp)
-find_package(assimp REQUIRED)
-target_link_libraries(facestyler_engine PRIVATE assimp::assimp)
-find_package(Eigen3 REQUIRED NO_MODULE)
-target_sources(facestyler_engine PRIVATE
-  calibration/rbf.cpp
-  calibration/calibrate.cpp)
-target_link_libraries(facestyler_engine PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_sources(facestyler_engine PRIVATE
-  projection/cylinder.cpp
-  projection/view_projection.cpp
-  bake/view_weights.cpp
-  bake/bake_geometry.cpp
-  bake/bake_pipelines.cpp
-  bake/push_pull.cpp
-  bake/baker.cpp)
-target_sources(facestyler_engine PRIVATE
-  hair/hair_mesh.cpp
-  hair/hair_fit.cpp)
-target_sources(facestyler_engine PRIVATE iris/iris.cpp)
-find_package(dlib REQUIRED)
-target_sources(facestyler_engine PRIVATE landmarks/face_landmarks.cpp landmarks/auto_place.cpp)
-target_link_libraries(facestyler_engine PRIVATE dlib::dlib)
-target_sources(facestyler_engine PRIVATE render/head_preview.cpp)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
-target_sources(facestyler_engine PRIVATE segment/person_mask.cpp segment/person_colours.cpp segment/profile_align.cpp segment/head_raster.cpp)
-target_include_directories(facestyler_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(facestyler_engine PRIVATE ${OpenCV_LIBS})
-target_sources(facestyler_engine PRIVATE pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp)
-target_sources(facestyler_engine PRIVATE animation/fapu.cpp animation/animation_rig.cpp)
-target_sources(facestyler_engine PRIVATE
-  render/head_assets.cpp
-  render/environment.cpp
-  render/animated_head.cpp
-  render/talking_head.cpp)
-target_sources(facestyler_engine PRIVATE
-  pipeline/fap_clock.cpp
-  pipeline/headless_player.cpp
-  pipeline/speech_video.cpp)
-target_link_libraries(facestyler_engine PUBLIC facestyler_media facestyler_speech)
-target_sources(facestyler_engine PRIVATE embed/fae_api.cpp)
-# glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
-find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
-target_sources(facestyler_engine PRIVATE export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp export/tinygltf_impl.cpp)
-target_include_directories(facestyler_engine SYSTEM PUBLIC ${TINYGLTF_INCLUDE_DIR})
-target_compile_definitions(facestyler_engine PUBLIC TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
+
+facestyler_module(media
+  SOURCES media/av_error.cpp media/video_writer.cpp media/media_probe.cpp
+  MODULES core image
+  PRIVATE PkgConfig::FFmpeg Threads::Threads)
+
+facestyler_module(fdp
+  SOURCES fdp/feature_points.cpp fdp/feature_point_set.cpp
+  MODULES core
+  PUBLIC glm::glm)
+
+facestyler_module(mesh
+  SOURCES mesh/triangle_mesh.cpp mesh/mesh_import.cpp mesh/mesh_ops.cpp
+  MODULES core image
+  PUBLIC glm::glm
+  PRIVATE assimp::assimp)
+
+facestyler_module(project
+  SOURCES project/text_reader.cpp project/fsp.cpp project/fdp_file.cpp project/vrml.cpp
+          project/semantics_file.cpp
+  MODULES core fdp mesh
+  PRIVATE nlohmann_json::nlohmann_json)
+
+facestyler_module(fap
+  SOURCES fap/fap_table.cpp fap/fap_file.cpp fap/high_level.cpp fap/synthetic_stream.cpp
+  MODULES core fdp project)
+
+facestyler_module(speech
+  SOURCES speech/synthesis.cpp speech/phoneme_visemes.cpp speech/speech_animation.cpp
+  MODULES core fap
+  PRIVATE PkgConfig::EspeakNg)
+
+facestyler_module(gpu
+  SOURCES gpu/pipeline_cache.cpp gpu/check.cpp gpu/validation_log.cpp gpu/instance.cpp
+          gpu/physical_device.cpp gpu/device.cpp gpu/memory.cpp gpu/buffer.cpp gpu/gpu_image.cpp
+          gpu/sync.cpp gpu/sampler.cpp gpu/command_pool.cpp gpu/barrier.cpp gpu/shader_module.cpp
+          gpu/descriptors.cpp gpu/pipeline.cpp gpu/query_pool.cpp gpu/frame_ring.cpp
+          gpu/context.cpp gpu/upload.cpp gpu/readback.cpp gpu/render_pass.cpp gpu/gpu_mesh.cpp
+  MODULES core image mesh
+  PUBLIC Vulkan::Vulkan facestyler_shaders)
+
+facestyler_module(head
+  SOURCES head/makehuman.cpp head/head_cache.cpp head/head_regions.cpp head/eye_texture.cpp
+          head/mouth.cpp head/head_semantics.cpp
+  MODULES core fdp image mesh project)
+
+facestyler_module(calibration
+  SOURCES calibration/rbf.cpp calibration/calibrate.cpp
+  MODULES core fdp head mesh
+  PRIVATE Eigen3::Eigen)
+
+facestyler_module(projection
+  SOURCES projection/cylinder.cpp projection/view_projection.cpp
+  MODULES core mesh project)
+
+facestyler_module(iris
+  SOURCES iris/iris.cpp
+  MODULES core fdp head image projection)
+
+facestyler_module(segment
+  SOURCES segment/person_mask.cpp segment/person_colours.cpp segment/profile_align.cpp
+          segment/head_raster.cpp
+  MODULES core head image mesh project projection
+  PUBLIC facestyler_opencv)  # head_raster.h hands out cv::Mat
+
+facestyler_module(landmarks
+  SOURCES landmarks/face_landmarks.cpp landmarks/auto_place.cpp
+  MODULES calibration core fdp head image project projection
+  PRIVATE dlib::dlib facestyler_opencv)
+
+facestyler_module(hair
+  SOURCES hair/hair_mesh.cpp hair/hair_fit.cpp
+  MODULES core fdp head image mesh projection segment)
+
+facestyler_module(animation
+  SOURCES animation/fapu.cpp animation/animation_rig.cpp
+  MODULES core fap head
+  PUBLIC facestyler_shaders)
+
+facestyler_module(render
+  SOURCES render/offscreen_target.cpp render/mesh_pipeline.cpp render/head_preview.cpp
+          render/head_assets.cpp render/environment.cpp render/animated_head.cpp
+          render/talking_head.cpp
+  MODULES animation core fap gpu head image mesh projection)
+
+facestyler_module(bake
+  SOURCES bake/view_weights.cpp bake/bake_geometry.cpp bake/bake_pipelines.cpp bake/push_pull.cpp
+          bake/baker.cpp
+  MODULES core gpu image mesh projection)
+
+facestyler_module(export
+  SOURCES export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp
+          export/tinygltf_impl.cpp
+  MODULES animation core fap head image render
+  PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(facestyler_export SYSTEM PUBLIC ${TINYGLTF_INCLUDE_DIR})
+target_compile_definitions(facestyler_export PUBLIC
+  TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
+
+facestyler_module(pipeline
+  SOURCES pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp
+          pipeline/fap_clock.cpp pipeline/headless_player.cpp pipeline/speech_video.cpp
+  MODULES animation bake calibration core fap gpu hair head image iris landmarks media mesh
+          project projection render segment)
+
+facestyler_module(embed
+  SOURCES embed/fae_api.cpp
+  MODULES animation calibration core gpu head image project projection render)
+
+# Every module left out of the code above would be a folder nothing builds.
+get_property(built GLOBAL PROPERTY FACESTYLER_MODULES)
+if(NOT built STREQUAL FACESTYLER_LAYERS)
+  message(FATAL_ERROR "engine/CMakeLists.txt builds [${built}], engine/layers.txt lists [${FACESTYLER_LAYERS}]")
+endif()
+
+# The whole engine, for the programs and the tests, which include any module.
+add_library(facestyler_engine INTERFACE)
+target_include_directories(facestyler_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+list(TRANSFORM FACESTYLER_LAYERS PREPEND facestyler_ OUTPUT_VARIABLE all_modules)
+target_link_libraries(facestyler_engine INTERFACE ${all_modules})

@@ -20,3 +20,6 @@ facestyler_embed_shaders(
     background.frag
     env_fit.comp
     blur.comp)
+# shader_abi.h: the layouts C++ and GLSL share.
+target_include_directories(facestyler_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(facestyler_shaders PUBLIC glm::glm)

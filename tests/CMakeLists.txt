@@ -87,6 +87,12 @@ set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT "FACESTYLE
 add_test(NAME engine_module_layers
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/module_layers.sh ${CMAKE_BINARY_DIR}/engine_modules.dot)
 
+# The same layers as the build enforces them: each module a library whose links
+# are its includes (cmake --graphviz), a higher module's header "No such file"
+# from its compile command, and the figure in ARCHITECTURE.md CMake's graph.
+add_test(NAME engine_module_targets
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/module_targets.py ${CMAKE_BINARY_DIR})
+
 # Every C++ file changed since the formatting baseline is as clang-format writes it.
 add_test(NAME format_of_changed_files COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
 

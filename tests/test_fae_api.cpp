@@ -4,7 +4,7 @@
 #include "embed/fae_api.h"
 #include "fap/high_level.h"
 #include "gpu_test.h"
-#include "hair/vrml.h"
+#include "project/vrml.h"
 #include "image/image_io.h"
 #include "project/project.h"
 #include "talking_head_fixture.h"

@@ -4,7 +4,7 @@
 // fixed finding stays fixed without clang or libFuzzer.
 #include "core/error.h"
 #include "fuzz/properties.h"
-#include "hair/vrml.h"
+#include "project/vrml.h"
 #include "mesh/triangle_mesh.h"
 #include "project/project.h"
 
@@ -96,7 +96,8 @@ TEST(FuzzRegressions, AHugeCoordIndexIsRefusedWithItsLine) {
     parseHairVrml(text, "hair.wrl");
     FAIL() << "accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("hair.wrl:" + std::to_string(line) + ": coordIndex entry out of range"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("hair.wrl:" + std::to_string(line) + ": coordIndex entry out of range"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -1,7 +1,7 @@
 #include "calibration/calibrate.h"
 #include "core/error.h"
 #include "hair/hair_mesh.h"
-#include "hair/vrml.h"
+#include "project/vrml.h"
 #include "mesh/mesh_ops.h"
 
 #include <gtest/gtest.h>
@@ -108,10 +108,10 @@ TEST(Vrml, RoundTripsTheHair) {
 
 TEST(Vrml, WritesTheThesisStructure) {
   const std::string text = formatHairVrml({makeQuad(1, 1), "t.png"});
-  for (const char* part : {"#VRML V2.0 utf8", "Shape {", "appearance Appearance {", "material Material {",
-                           "texture ImageTexture {", "url \"t.png\"", "geometry IndexedFaceSet {", "ccw FALSE",
-                           "coord Coordinate { point [", "normalPerVertex TRUE", "normal Normal { vector [",
-                           "texCoord TextureCoordinate { point [", "coordIndex [", ", -1,"})
+  for (const char* part :
+       {"#VRML V2.0 utf8", "Shape {", "appearance Appearance {", "material Material {", "texture ImageTexture {",
+        "url \"t.png\"", "geometry IndexedFaceSet {", "ccw FALSE", "coord Coordinate { point [", "normalPerVertex TRUE",
+        "normal Normal { vector [", "texCoord TextureCoordinate { point [", "coordIndex [", ", -1,"})
     EXPECT_NE(text.find(part), std::string::npos) << part;
 }
 

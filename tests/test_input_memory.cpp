@@ -9,7 +9,7 @@
 // which less is enough decodes small.
 #include "core/error.h"
 #include "fap/fap_file.h"
-#include "hair/vrml.h"
+#include "project/vrml.h"
 #include "image/image_io.h"
 #include "image_writers.h"
 #include "project/project.h"
@@ -61,7 +61,8 @@ ChildResult parseInChild(const std::function<void()>& parse) {
   ::close(fds[1]);
   ChildResult r;
   size_t n = 0;
-  if (::read(fds[0], &r.growthMiB, sizeof r.growthMiB) == sizeof r.growthMiB && ::read(fds[0], &n, sizeof n) == sizeof n) {
+  if (::read(fds[0], &r.growthMiB, sizeof r.growthMiB) == sizeof r.growthMiB &&
+      ::read(fds[0], &n, sizeof n) == sizeof n) {
     r.message.resize(n);
     size_t got = 0;
     while (got < n) {
@@ -118,7 +119,7 @@ namespace {
 constexpr long kImagePeakMiB = 1536;  // the bound for any accepted image
 
 std::filesystem::path imageDir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("facestyler_imagemem_" + std::to_string(::getpid()));
+  auto dir = std::filesystem::temp_directory_path() / ("facestyler_imagemem_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }

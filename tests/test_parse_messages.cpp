@@ -7,8 +7,8 @@
 // refusal must name the file.
 #include "core/error.h"
 #include "fap/fap_file.h"
-#include "hair/vrml.h"
-#include "head/semantics_file.h"
+#include "project/vrml.h"
+#include "project/semantics_file.h"
 #include "image/image_io.h"
 #include "mesh/triangle_mesh.h"
 #include "project/project.h"
@@ -58,8 +58,8 @@ struct Tally {
 };
 
 // Mutates `valid` at up to `samples` tokens spread over the file, four ways each.
-Tally checkMessages(const std::string& valid, const std::string& name, const std::function<void(const std::string&)>& parse,
-                    size_t samples = 40) {
+Tally checkMessages(const std::string& valid, const std::string& name,
+                    const std::function<void(const std::string&)>& parse, size_t samples = 40) {
   const std::vector<TokenAt> tokens = tokensOf(valid);
   const std::regex located(std::regex_replace(name, std::regex(R"([.])"), R"(\.)") + R"(:([0-9]+): \S)");
   Tally tally;
@@ -89,13 +89,15 @@ Tally checkMessages(const std::string& valid, const std::string& name, const std
         // A line of the file (the construct the mutation broke may start earlier; it cannot be later than the file).
         const int line = std::stoi(match[1]);
         const int lines = 1 + int(std::count(text.begin(), text.end(), '\n'));
-        EXPECT_TRUE(line >= 1 && line <= lines) << how << " token " << k << ": line " << line << " of " << lines << ": " << m;
+        EXPECT_TRUE(line >= 1 && line <= lines)
+            << how << " token " << k << ": line " << line << " of " << lines << ": " << m;
       } catch (const std::exception& e) {
         ADD_FAILURE() << name << ": not a facestyler::Error: " << e.what();
       }
     }
   }
-  std::printf("%s: %d malformed variants refused with file:line, %d still valid\n", name.c_str(), tally.rejected, tally.accepted);
+  std::printf("%s: %d malformed variants refused with file:line, %d still valid\n", name.c_str(), tally.rejected,
+              tally.accepted);
   return tally;
 }
 
@@ -119,7 +121,10 @@ std::string xfaceJoy() {
 TEST(ParseMessages, FapFilesNameTheLineOfEveryRejection) {
   const std::string valid = xfaceJoy();
   ASSERT_NO_THROW(parseFap(valid, "talk.fap"));
-  EXPECT_GE(checkMessages(valid, "talk.fap", [](const std::string& t) { parseFap(t, "talk.fap"); }, 80).rejected, 50);
+  EXPECT_GE(checkMessages(
+                valid, "talk.fap", [](const std::string& t) { parseFap(t, "talk.fap"); }, 80)
+                .rejected,
+            50);
 }
 
 TEST(ParseMessages, FdpFilesNameTheLineOfEveryRejection) {
@@ -154,7 +159,10 @@ TEST(ParseMessages, ProjectFilesNameTheLineOfEveryRejection) {
 TEST(ParseMessages, HairFilesNameTheLineOfEveryRejection) {
   const std::string valid = formatHairVrml({makeQuad(1.0f, 1.0f), "hair.png"});
   ASSERT_NO_THROW(parseHairVrml(valid, "hair.wrl"));
-  EXPECT_GE(checkMessages(valid, "hair.wrl", [](const std::string& t) { parseHairVrml(t, "hair.wrl"); }, 60).rejected, 50);
+  EXPECT_GE(checkMessages(
+                valid, "hair.wrl", [](const std::string& t) { parseHairVrml(t, "hair.wrl"); }, 60)
+                .rejected,
+            50);
 }
 
 TEST(ParseMessages, SemanticJsonNamesTheLineOfEveryRejection) {
@@ -163,7 +171,10 @@ TEST(ParseMessages, SemanticJsonNamesTheLineOfEveryRejection) {
   h.eyeCenters = HeadSemantics::EyeCenters{{0.03f, 1.6f, 0.08f}, {-0.03f, 1.6f, 0.08f}};
   const std::string valid = formatSemantics(h);
   ASSERT_NO_THROW(parseSemantics(valid, "head.json"));
-  EXPECT_GE(checkMessages(valid, "head.json", [](const std::string& t) { parseSemantics(t, "head.json"); }, 80).rejected, 50);
+  EXPECT_GE(checkMessages(
+                valid, "head.json", [](const std::string& t) { parseSemantics(t, "head.json"); }, 80)
+                .rejected,
+            50);
 }
 
 namespace {
@@ -178,17 +189,18 @@ int checkImageMessages(const std::vector<std::byte>& valid, const std::string& e
   for (int k = 0; k < 60; ++k) {
     std::vector<std::byte> bytes = valid;
     const size_t at = valid.size() * size_t(k % 30) / 30;
-    if (k < 30)
-      bytes.resize(at);
+    if (k < 30) bytes.resize(at);
     else
       for (size_t i = at; i < std::min(at + 8, bytes.size()); ++i) bytes[i] = std::byte{0xA5};
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     try {
       loadImage8(path);
       ++accepted;
     } catch (const Error& e) {
       ++rejected;
-      EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": ", 0), 0u) << ext << " mutation " << k << ": " << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": ", 0), 0u)
+          << ext << " mutation " << k << ": " << e.what();
     } catch (const std::exception& e) {
       ADD_FAILURE() << ext << " mutation " << k << ": not a facestyler::Error: " << e.what();
     }

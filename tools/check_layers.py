@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The engine's modules (engine/<module>/) and the includes between them.
 
-Each module may include only modules below it in LAYERS (lowest first), so
+Each module may include only modules below it in engine/layers.txt (lowest
+first; the build makes each module a library from the same list), so
 the graph has no cycle and every new feature has one place to plug in. Also:
 engine/ has no window-system code (GLFW, a swapchain, a surface), and viewer/,
 tools/ and tests/ include the engine only through its module paths.
@@ -17,31 +18,14 @@ import sys
 
 ENGINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "engine")
 
-# Lowest first. A module includes only modules before it in this list.
-LAYERS = [
-    "core",         # errors, atomic output, input checks, caches
-    "image",        # image files, resampling
-    "media",        # video and WAV files (FFmpeg)
-    "fdp",          # the MPEG-4 FDP catalogue and FDP sets
-    "mesh",         # triangle meshes: import, operations
-    "project",      # FSP and FDP files, the text tokenizer
-    "fap",          # FAP tables and files, high-level FAPs, streams
-    "speech",       # text to speech (espeak-ng), visemes in time, speech FAP streams
-    "gpu",          # Vulkan objects (one RAII type each), meshes on the GPU, passes
-    "head",         # the generic head: MakeHuman, semantics, regions, eyes, mouth
-    "calibration",  # RBF deformation to the placed points
-    "projection",   # view and cylinder projections
-    "iris",         # the iris cut from the front photo
-    "segment",      # person masks, profile alignment
-    "landmarks",    # dlib landmarks, automatic placement
-    "hair",         # the hair mesh, its fit, VRML
-    "animation",    # FAPUs, the animation rig
-    "render",       # environment, animated and talking head, previews
-    "bake",         # the GPU cylinder bake
-    "export",       # glTF
-    "pipeline",     # photos -> project -> baked head -> playable head
-    "embed",        # the FAE-style embedding API
-]
+
+def read_layers(engine):
+    """engine/layers.txt: the modules, lowest first (the build reads it too)."""
+    path = os.path.join(engine, "layers.txt")
+    with open(path) as f:
+        return [line.split()[0] for line in f if line[:1].isalpha()]
+
+
 WINDOW_CODE = re.compile(r'#include\s*[<"](GLFW/|vulkan/vulkan_(xlib|xcb|wayland|win32))|vkCreate\w*SurfaceKHR|VkSwapchainKHR')
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/[^"]+"')
 
@@ -62,10 +46,14 @@ def main():
     root = os.path.dirname(os.path.abspath(engine))
     modules = sorted(d for d in os.listdir(engine) if os.path.isdir(os.path.join(engine, d)))
     problems = []
-    unknown = [m for m in modules if m not in LAYERS]
+    layers = read_layers(engine)
+    unknown = [m for m in modules if m not in layers]
     if unknown:
-        problems.append(f"modules not in tools/check_layers.py's LAYERS: {', '.join(unknown)}")
-    rank = {m: i for i, m in enumerate(LAYERS)}
+        problems.append(f"modules not in engine/layers.txt: {', '.join(unknown)}")
+    missing = [m for m in layers if m not in modules]
+    if missing:
+        problems.append(f"engine/layers.txt lists modules with no folder: {', '.join(missing)}")
+    rank = {m: i for i, m in enumerate(layers)}
     edges = {}
     for m in modules:
         for path in sources(os.path.join(engine, m)):

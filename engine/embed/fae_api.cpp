@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/readback.h"
-#include "hair/vrml.h"
+#include "project/vrml.h"
 #include "head/generic_head.h"
 #include "head/head_cache.h"
 #include "image/image_io.h"

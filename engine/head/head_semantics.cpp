@@ -1,7 +1,7 @@
 // Generic heads other than MakeHuman: any mesh assimp reads, plus a semantic
 // JSON file saying where each FDP lies (and, optionally, the regions).
 //
-// The file's format: head/semantics_file.h.
+// The file's format: project/semantics_file.h.
 // Regions are derived from the FDPs (head_regions.cpp), as for MakeHuman.
 // The skin is the largest mesh whose name does not contain "eye"; eyes are
 // meshes named *eye*, split into the person's left (+x) and right.
@@ -12,7 +12,7 @@
 #include "head/head_regions.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_ops.h"
-#include "head/semantics_file.h"
+#include "project/semantics_file.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include "bake/baker.h"
 #include "projection/cylinder.h"
-#include "hair/vrml.h"
+#include "project/vrml.h"
 #include "head/generic_head.h"
 #include "project/project.h"
 #include "render/head_assets.h"

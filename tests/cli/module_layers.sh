@@ -15,7 +15,10 @@ fails() {  # a tree in $work/engine must be refused with this message
   grep -q "$2" <<< "$out" || { echo "FAIL: no '$2' for $1:"; echo "$out"; exit 1; }
   echo "refused, as it must be: $1"
 }
-reset() { rm -rf "$work/engine"; mkdir -p "$work/engine/core" "$work/engine/image" "$work/engine/gpu"; }
+reset() {
+  rm -rf "$work/engine"; mkdir -p "$work/engine/core" "$work/engine/image" "$work/engine/gpu"
+  printf '# lowest first\ncore  errors\nimage files\ngpu   Vulkan\n' > "$work/engine/layers.txt"
+}
 reset
 echo '#include "core/error.h"' > "$work/engine/image/a.h"
 python3 "$check" --engine "$work/engine" > /dev/null || { echo "FAIL: a well-layered tree was refused"; exit 1; }
@@ -26,4 +29,7 @@ printf '// x\n#include <GLFW/glfw3.h>\n' > "$work/engine/gpu/window.cpp"
 fails "GLFW in engine/" "gpu/window.cpp:2: window-system code"
 reset
 mkdir -p "$work/engine/telepathy"
-fails "a module with no layer" "modules not in .*LAYERS: telepathy"
+fails "a module with no layer" "modules not in engine/layers.txt: telepathy"
+reset
+rm -r "$work/engine/gpu"
+fails "a layer with no module" "engine/layers.txt lists modules with no folder: gpu"

@@ -2,8 +2,8 @@
 
 #include "core/error.h"
 #include "fap/fap_file.h"
-#include "hair/vrml.h"
-#include "head/semantics_file.h"
+#include "project/vrml.h"
+#include "project/semantics_file.h"
 #include "image/jpeg_codec.h"
 #include "image/orientation.h"
 #include "image/png_codec.h"
@@ -29,7 +29,8 @@ bool readsOrNamesTheFile(Read&& read) {
     read();
     return true;
   } catch (const Error& e) {
-    if (std::string_view(e.what()).find(kFileName) == std::string_view::npos) broken("an error without the file name", e.what());
+    if (std::string_view(e.what()).find(kFileName) == std::string_view::npos)
+      broken("an error without the file name", e.what());
     return false;
   }
 }
@@ -45,13 +46,15 @@ void writtenTextIsAFixedPoint(Parse&& parse, Format&& format, std::string_view i
   } catch (const Error& e) {
     broken("what the writer wrote does not read back", std::string(e.what()) + "\n--- written:\n" + first);
   }
-  if (first != second) broken("written, read and written again differs", "--- first:\n" + first + "\n--- second:\n" + second);
+  if (first != second)
+    broken("written, read and written again differs", "--- first:\n" + first + "\n--- second:\n" + second);
 }
 
 void fap(std::span<const std::uint8_t> input) {
   FapLimits limits;
   limits.maxFrames = 20'000;  // a declared million frames is refused, not allocated, while fuzzing
-  writtenTextIsAFixedPoint([&](std::string_view t) { return parseFap(t, kFileName, limits); }, formatFap, textOf(input));
+  writtenTextIsAFixedPoint([&](std::string_view t) { return parseFap(t, kFileName, limits); }, formatFap,
+                           textOf(input));
 }
 
 void fsp(std::span<const std::uint8_t> input) {
@@ -64,7 +67,8 @@ void fsp(std::span<const std::uint8_t> input) {
     } catch (const Error& e) {
       broken("a written project does not read back", std::string(e.what()) + "\n--- written:\n" + written);
     }
-    if (!(again == p)) broken("a project written and read back differs", written + "\n--- read back and written:\n" + formatFsp(again));
+    if (!(again == p))
+      broken("a project written and read back differs", written + "\n--- read back and written:\n" + formatFsp(again));
   });
 }
 
@@ -73,17 +77,20 @@ void fdp(std::span<const std::uint8_t> input) {
 }
 
 void vrml(std::span<const std::uint8_t> input) {
-  writtenTextIsAFixedPoint([](std::string_view t) { return parseHairVrml(t, kFileName); }, formatHairVrml, textOf(input));
+  writtenTextIsAFixedPoint([](std::string_view t) { return parseHairVrml(t, kFileName); }, formatHairVrml,
+                           textOf(input));
 }
 
 void semantics(std::span<const std::uint8_t> input) {
-  writtenTextIsAFixedPoint([](std::string_view t) { return parseSemantics(t, kFileName); }, formatSemantics, textOf(input));
+  writtenTextIsAFixedPoint([](std::string_view t) { return parseSemantics(t, kFileName); }, formatSemantics,
+                           textOf(input));
 }
 
 void checkDecoded(const ImageInfo& info, const Image8& image) {
   if (image.width != info.width || image.height != info.height)
     broken("decoded sides differ from the header's", std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                                          " vs " + std::to_string(info.width) + "x" + std::to_string(info.height));
+                                                         " vs " + std::to_string(info.width) + "x" +
+                                                         std::to_string(info.height));
   const Image8 upright = applyOrientation(image, info.orientation);
   const bool swaps = swapsSides(info.orientation);
   if (upright.width != (swaps ? image.height : image.width) || upright.height != (swaps ? image.width : image.height))
@@ -118,8 +125,12 @@ void image(std::span<const std::uint8_t> input) {
 }
 
 constexpr std::array kProperties{
-    Property{"fap", fap},   Property{"fsp", fsp},             Property{"fdp", fdp},
-    Property{"vrml", vrml}, Property{"semantics", semantics}, Property{"image", image},
+    Property{"fap", fap},
+    Property{"fsp", fsp},
+    Property{"fdp", fdp},
+    Property{"vrml", vrml},
+    Property{"semantics", semantics},
+    Property{"image", image},
 };
 
 }  // namespace

@@ -13,8 +13,8 @@
 namespace facestyler {
 
 struct VrmlHair {
-  TriangleMesh mesh;        // counter-clockwise from outside; uv with v down (as every map here)
-  std::string textureUrl;   // as written in the file (relative to it)
+  TriangleMesh mesh;       // counter-clockwise from outside; uv with v down (as every map here)
+  std::string textureUrl;  // as written in the file (relative to it)
 };
 
 std::string formatHairVrml(const VrmlHair& hair);

@@ -1,4 +1,4 @@
-#include "head/semantics_file.h"
+#include "project/semantics_file.h"
 
 #include "core/error.h"
 #include "project/text_reader.h"
@@ -49,7 +49,8 @@ HeadSemantics parseSemantics(std::string_view text, const std::string& fileName)
     // "file:LINE: ..." as for every text format: the line of the byte where parsing stopped.
     const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
     const long line = 1 + std::count(text.begin(), text.begin() + long(at), '\n');
-    throwFileError(ErrorKind::Format, fileName + ":" + std::to_string(line), std::string("not valid JSON: ") + e.what());
+    throwFileError(ErrorKind::Format, fileName + ":" + std::to_string(line),
+                   std::string("not valid JSON: ") + e.what());
   } catch (const nlohmann::json::exception& e) {
     throwFileError(ErrorKind::Format, fileName, std::string("not valid JSON: ") + e.what());
   }
@@ -60,12 +61,14 @@ HeadSemantics parseSemantics(std::string_view text, const std::string& fileName)
       !j["version"].is_number_integer() || j["version"].get<long long>() != 1)
     throwFileError(ErrorKind::Format, lineOf(text, fileName, "format"),
                    "expected \"format\": \"facestyler-head-semantics\", \"version\": 1");
-  if (!j.contains("fdp") || !j["fdp"].is_object()) throwFileError(ErrorKind::Format, lineOf(text, fileName, "fdp"), "no \"fdp\" object");
+  if (!j.contains("fdp") || !j["fdp"].is_object())
+    throwFileError(ErrorKind::Format, lineOf(text, fileName, "fdp"), "no \"fdp\" object");
   HeadSemantics s;
   const nlohmann::json& fdp = j["fdp"];
   for (size_t i = 0; i < kFaceFdpCount; ++i) {
     const std::string id = toString(faceFdps()[i].id);
-    if (!fdp.contains(id)) throwFileError(ErrorKind::Format, lineOf(text, fileName, "fdp"), "feature point " + id + " is missing");
+    if (!fdp.contains(id))
+      throwFileError(ErrorKind::Format, lineOf(text, fileName, "fdp"), "feature point " + id + " is missing");
     s.fdp[i] = vec3Of(fdp[id], text, fileName, id, "feature point " + id);
   }
   if (j.contains("eye_centers")) {

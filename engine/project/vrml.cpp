@@ -1,4 +1,4 @@
-#include "hair/vrml.h"
+#include "project/vrml.h"
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -147,8 +147,8 @@ VrmlHair parseHairVrml(std::string_view text, const std::string& fileName) {
         r.failAt(line, "coordIndex " + std::to_string(value) + " is out of range (" + std::to_string(n) + " points)");
     }
     // Stored clockwise (ccw FALSE): back to counter-clockwise.
-    hair.mesh.indices.insert(hair.mesh.indices.end(),
-                             {uint32_t(indices[k].first), uint32_t(indices[k + 2].first), uint32_t(indices[k + 1].first)});
+    hair.mesh.indices.insert(hair.mesh.indices.end(), {uint32_t(indices[k].first), uint32_t(indices[k + 2].first),
+                                                       uint32_t(indices[k + 1].first)});
   }
   if (hair.mesh.indices.empty()) r.fail("coordIndex holds no triangle");
   return hair;
