@@ -109,6 +109,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   // Person masks, one per view, beside the project.
   if (request.segment) {
     std::vector<glm::vec2> face(landmarks.points.begin(), landmarks.points.begin() + 27);  // jaw line and brows
+    std::optional<float> frontHairTop;  // the top of the front's silhouette, where the side views find it too
     for (View& v : p.views) {
       const fs::path photoPath = v.name == "front" ? request.front : resolveProjectPath(project, *v.image);
       const auto cached = mirroredPhotos.find(fs::absolute(photoPath).lexically_normal());
@@ -124,17 +125,21 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
         Image8 mask = segmentPerson(photo, seeds, photoPath.string());
         if (side) {
           seeds.quick = false;
-          const ProfileAlignment aligned = alignProfile(v, mask, calibrated.head);
+          const ProfileAlignment aligned = alignProfile(v, mask, calibrated.head, frontHairTop);
           if (aligned.aligned) v = aligned.view;
           seeds.view = makeViewProjection(v, photo.width, photo.height);
           mask = segmentPerson(photo, seeds, photoPath.string());
           if (aligned.aligned) {  // refined on the real mask
             // (only a small correction: a large one means the rough mask misled the first step)
-            ProfileAlignment refined = alignProfile(v, mask, calibrated.head);
-            refined.aligned = refined.aligned && glm::length(refined.shiftPixels) < 0.25f * glm::length(aligned.shiftPixels) + 4.0f;
+            ProfileAlignment refined = alignProfile(v, mask, calibrated.head, frontHairTop);
+            refined.aligned = refined.aligned && glm::length(refined.shiftPixels) < 0.25f * glm::length(aligned.shiftPixels) + 4.0f &&
+                              std::abs(refined.scale - 1.0f) < 0.25f * std::abs(aligned.scale - 1.0f) + 0.02f;
             if (refined.aligned) v = refined.view;
             const glm::vec2 moved = aligned.shiftPixels + (refined.aligned ? refined.shiftPixels : glm::vec2(0.0f));
-            say("%s: aligned from its profile (moved %.0f, %.0f px)", photoPath.string().c_str(), moved.x, moved.y);
+            const float scale = aligned.scale * (refined.aligned ? refined.scale : 1.0f);
+            say("%s: aligned from its profile (the head %.1f%% %s than the front's scale, moved %.0f, %.0f px)",
+                photoPath.string().c_str(), 100.0f * std::abs(scale - 1.0f), scale >= 1.0f ? "larger" : "smaller", moved.x,
+                moved.y);
           } else {
             warn(photoPath.string() + ": no profile found in its mask; the side view keeps the default alignment");
           }
@@ -157,6 +162,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
           for (size_t i = 0; i < kHairPointCount; ++i) fdp.points.hair[i] = fit.points[i];
           say("%s: hair fitted to the outline in %d of 37 directions (volume x%.2f)",
                       photoPath.string().c_str(), fit.directions, fit.meanScale);
+          frontHairTop = silhouetteTopHeight(v, mask, calibrated.head);
         }
         say("%s: person mask %s (%.0f ms)", photoPath.string().c_str(), maskPath.string().c_str(),
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

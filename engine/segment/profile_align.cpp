@@ -5,55 +5,131 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace facestyler {
+namespace {
 
-ProfileAlignment alignProfile(const View& view, const Image8& mask, const GenericHead& head) {
-  ProfileAlignment out;
-  out.view = view;
-  if (mask.empty()) return out;
+// Where a view puts the head's profile points, and where the silhouette has them.
+struct ProfileMeasure {
+  bool found = false;
+  float headPx = 0.0f;                  // the head's projected height (11.4 to 2.1)
+  glm::vec2 nose{0.0f}, hairTop{0.0f};  // the head's projection: the nose tip, the top of the hair
+  float noseX = 0.0f, noseRow = 0.0f;   // the silhouette's nose tip
+  float topRow = 0.0f;                  // the silhouette's top
+};
+
+// The first row with person pixels in the columns [x0, x1), or -1.
+int firstPersonRow(const Image8& mask, int x0, int x1) {
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = std::max(0, x0); x < std::min(mask.width, x1); ++x)
+      if (isPerson(mask.at(x, y))) return y;
+  return -1;
+}
+
+ProfileMeasure measure(const View& view, const Image8& mask, const GenericHead& head, std::optional<float> hairTopY) {
+  ProfileMeasure m;
   const glm::vec2 size(float(mask.width), float(mask.height));
   const ViewProjection vp = makeViewProjection(view, mask.width, mask.height);
   auto px = [&](const glm::vec3& p) { return vp.textureCoordinate(p) * size; };
   // Which way the face looks in this image: where +z (the face's direction) goes.
   const float faceSide = glm::dot(glm::vec3(0, 0, 1), vp.right) >= 0.0f ? 1.0f : -1.0f;
-  const glm::vec2 nose = px(head.point({9, 3})), top = px(head.point({11, 4})), chin = px(head.point({2, 1}));
-  const float headPx = chin.y - top.y;
-  if (!(headPx > 8.0f)) return out;
+  const glm::vec2 top = px(head.point({11, 4})), chin = px(head.point({2, 1}));
+  m.nose = px(head.point({9, 3}));
+  m.headPx = chin.y - top.y;
+  if (!(m.headPx > 8.0f)) return m;
+  // The top of the hair: as high as the front's silhouette has it, else the
+  // generic 11.5 - 11.4 thickness over the skull.
+  if (hairTopY) {
+    const glm::vec3 skull = head.point({11, 4});
+    m.hairTop = px(glm::vec3(skull.x, *hairTopY, skull.z));
+  } else {
+    m.hairTop = top - glm::vec2(0.0f, glm::length(px(head.point({11, 5})) - top));
+  }
 
   // The person's top: the first row with person pixels within the head's reach.
-  const int x0 = std::max(0, int(std::min(nose.x, top.x) - 0.8f * headPx)), x1 = std::min(mask.width, int(std::max(nose.x, top.x) + 0.8f * headPx));
-  int topRow = -1;
-  for (int y = 0; y < mask.height && topRow < 0; ++y)
-    for (int x = x0; x < x1; ++x)
-      if (isPerson(mask.at(x, y))) {
-        topRow = y;
-        break;
-      }
-  if (topRow < 0) return out;
-  // The hair over the skull: the generic 11.5 - 11.4 thickness, in pixels.
-  const float hair = glm::length(px(head.point({11, 5})) - top);
-  const float headTop = float(topRow) + hair;
-  // The nose: the most forward person pixel in the rows from the eyes to the mouth.
-  const float eyeRow = headTop + (px(head.point({3, 5})).y - top.y), mouthRow = headTop + (px(head.point({8, 1})).y - top.y);
-  float best = faceSide > 0 ? -1e9f : 1e9f;
-  float noseRow = -1.0f;
-  for (int y = std::max(0, int(eyeRow)); y < std::min(mask.height, int(mouthRow)); ++y)
+  const int x0 = std::max(0, int(std::min(m.nose.x, top.x) - 0.8f * m.headPx));
+  const int x1 = std::min(mask.width, int(std::max(m.nose.x, top.x) + 0.8f * m.headPx));
+  const int topRow = firstPersonRow(mask, x0, x1);
+  if (topRow < 0) return m;
+  m.topRow = float(topRow);
+  // The nose: the most forward person pixels in the rows from the eyes to the
+  // mouth (placed below the silhouette's top as the head has them below its
+  // own); its row is the middle of the rows within a pixel of the most forward.
+  const float eyeRow = m.topRow + (px(head.point({3, 5})).y - m.hairTop.y);
+  const float mouthRow = m.topRow + (px(head.point({8, 1})).y - m.hairTop.y);
+  const int y0 = std::max(0, int(eyeRow)), y1 = std::min(mask.height, int(mouthRow));
+  std::vector<float> forward(size_t(std::max(0, y1 - y0)), -1e9f);  // per row, in the face's direction
+  float best = -1e9f;
+  for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       if (!isPerson(mask.at(x, y))) continue;
-      const float fx = float(x) + 0.5f;
-      if ((faceSide > 0 && fx > best) || (faceSide < 0 && fx < best)) {
-        best = fx;
-        noseRow = float(y) + 0.5f;
-      }
+      const float f = faceSide * (float(x) + 0.5f);
+      forward[size_t(y - y0)] = std::max(forward[size_t(y - y0)], f);
+      best = std::max(best, f);
     }
-  if (noseRow < 0.0f) return out;
-  // Horizontal: the nose tip; vertical: the top of the head.
-  out.shiftPixels = {best - nose.x, headTop - top.y};
-  if (glm::length(out.shiftPixels) > 0.6f * headPx) return out;  // not a profile of this head
+  if (best <= -1e8f) return m;
+  float rows = 0.0f, count = 0.0f;
+  for (size_t i = 0; i < forward.size(); ++i)
+    if (forward[i] >= best - 1.0f) {
+      rows += float(y0 + int(i)) + 0.5f;
+      count += 1.0f;
+    }
+  m.noseX = faceSide * best;
+  m.noseRow = rows / count;
+  m.found = true;
+  return m;
+}
+
+}  // namespace
+
+std::optional<float> silhouetteTopHeight(const View& front, const Image8& mask, const GenericHead& head) {
+  if (mask.empty()) return std::nullopt;
+  const glm::vec2 size(float(mask.width), float(mask.height));
+  const ViewProjection vp = makeViewProjection(front, mask.width, mask.height);
+  const glm::vec3 skull = head.point({11, 4});
+  const glm::vec2 top = vp.textureCoordinate(skull) * size, chin = vp.textureCoordinate(head.point({2, 1})) * size;
+  const float headPx = glm::length(chin - top);
+  if (!(headPx > 8.0f)) return std::nullopt;
+  const int row = firstPersonRow(mask, int(top.x - 0.8f * headPx), int(top.x + 0.8f * headPx));
+  if (row < 0) return std::nullopt;
+  // The silhouette's top, back along its ray to the skull's depth.
+  glm::vec3 origin, direction;
+  vp.ray(glm::vec2(top.x, float(row)) / size, origin, direction);
+  if (std::abs(direction.z) < 1e-4f) return std::nullopt;
+  const float t = (skull.z - origin.z) / direction.z;
+  return origin.y + t * direction.y;
+}
+
+ProfileAlignment alignProfile(const View& view, const Image8& mask, const GenericHead& head,
+                              std::optional<float> hairTopY) {
+  ProfileAlignment out;
+  out.view = view;
+  if (mask.empty()) return out;
+  // Scale (only with the front's silhouette top: the generic hair thickness
+  // is no measure of a person's): the top of the hair to the tip of the nose,
+  // as tall in the photo as in the head's projection. Each step moves the
+  // rows the nose is looked for in, so it is measured again at the new scale.
+  View scaled = view;
+  ProfileMeasure m = measure(scaled, mask, head, hairTopY);
+  if (!m.found) return out;
+  for (int step = 0; hairTopY && step < 3; ++step) {
+    const float predicted = m.nose.y - m.hairTop.y, measured = m.noseRow - m.topRow;
+    const float ratio = measured / predicted;
+    if (!(predicted > 4.0f) || !(ratio > 0.5f && ratio < 2.0f)) return out;  // not a profile of this head
+    scaled.imageScale /= ratio;
+    m = measure(scaled, mask, head, hairTopY);
+    if (!m.found) return out;
+    if (std::abs(ratio - 1.0f) < 0.002f) break;
+  }
+  out.scale = view.imageScale.y / scaled.imageScale.y;
+  // Position: the nose tip horizontally, the top of the hair vertically.
+  out.shiftPixels = {m.noseX - m.nose.x, m.topRow - m.hairTop.y};
+  if (glm::length(out.shiftPixels) > 0.6f * m.headPx) return out;  // not a profile of this head
   // Moving the image plane by d (model units) moves the head's projection by -d
   // (x to the right, y up; image rows grow downwards).
-  const float unitsPerPixel = std::abs(view.imageScale.y) / size.y;
+  const float unitsPerPixel = std::abs(scaled.imageScale.y) / float(mask.height);
+  out.view = scaled;
   out.view.imageTranslate -= glm::vec2(out.shiftPixels.x, -out.shiftPixels.y) * unitsPerPixel;
   out.aligned = true;
   return out;
