@@ -42,7 +42,8 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   };
   auto warn = [&](const std::string& w) { report.warnings.push_back(w); };
   const fs::path project = request.output;
-  if (project.extension() != ".fsp") throwFileError(ErrorKind::InvalidInput, project.string(), "project file must end in .fsp");
+  if (project.extension() != ".fsp")
+    throwFileError(ErrorKind::InvalidInput, project.string(), "project file must end in .fsp");
   const fs::path dir = project.parent_path().empty() ? fs::path(".") : project.parent_path();
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -51,7 +52,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string(), request.face);
   if (landmarks.faces > 1)
     say("%s: %d faces found; using face %d (%s; numbered left to right, --face N picks another)",
-                request.front.string().c_str(), landmarks.faces, landmarks.face, request.face ? "asked for" : "the largest");
+        request.front.string().c_str(), landmarks.faces, landmarks.face, request.face ? "asked for" : "the largest");
   // The camera: a pinhole from the focal length (given, or the photo's EXIF), else orthographic.
   std::optional<float> focal;
   const float f35 = request.focal35mm.value_or(request.orthographic ? 0.0f : probeImage(request.front).focalLength35mm);
@@ -66,8 +67,8 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
     throwFileError(ErrorKind::InvalidInput, request.front.string(), e.what());
   }
   say("%s: head turned %.0f, tilted %.0f, rolled %.0f degrees (landmarks fit to %.1f px); %s camera",
-              request.front.string().c_str(), placed.yawPitchRoll.x, placed.yawPitchRoll.y, placed.yawPitchRoll.z,
-              placed.rmsPixels, focal ? "perspective" : "orthographic");
+      request.front.string().c_str(), placed.yawPitchRoll.x, placed.yawPitchRoll.y, placed.yawPitchRoll.z,
+      placed.rmsPixels, focal ? "perspective" : "orthographic");
   CalibratedHead calibrated = calibrate(generic, placed.points);  // proves the points are usable
   auto hair = fitHairHemisphere(calibrated.head);
 
@@ -113,7 +114,9 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
     for (View& v : p.views) {
       const fs::path photoPath = v.name == "front" ? request.front : resolveProjectPath(project, *v.image);
       const auto cached = mirroredPhotos.find(fs::absolute(photoPath).lexically_normal());
-      const Image8 photo = v.name == "front" ? front : cached != mirroredPhotos.end() ? cached->second : loadImage8(photoPath);
+      const Image8 photo = v.name == "front"                ? front
+                           : cached != mirroredPhotos.end() ? cached->second
+                                                            : loadImage8(photoPath);
       const auto t0 = std::chrono::steady_clock::now();
       SegmentationSeeds seeds;
       seeds.view = makeViewProjection(v, photo.width, photo.height);
@@ -132,14 +135,15 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
           if (aligned.aligned) {  // refined on the real mask
             // (only a small correction: a large one means the rough mask misled the first step)
             ProfileAlignment refined = alignProfile(v, mask, calibrated.head, frontHairTop);
-            refined.aligned = refined.aligned && glm::length(refined.shiftPixels) < 0.25f * glm::length(aligned.shiftPixels) + 4.0f &&
+            refined.aligned = refined.aligned &&
+                              glm::length(refined.shiftPixels) < 0.25f * glm::length(aligned.shiftPixels) + 4.0f &&
                               std::abs(refined.scale - 1.0f) < 0.25f * std::abs(aligned.scale - 1.0f) + 0.02f;
             if (refined.aligned) v = refined.view;
             const glm::vec2 moved = aligned.shiftPixels + (refined.aligned ? refined.shiftPixels : glm::vec2(0.0f));
             const float scale = aligned.scale * (refined.aligned ? refined.scale : 1.0f);
             say("%s: aligned from its profile (the head %.1f%% %s than the front's scale, moved %.0f, %.0f px)",
-                photoPath.string().c_str(), 100.0f * std::abs(scale - 1.0f), scale >= 1.0f ? "larger" : "smaller", moved.x,
-                moved.y);
+                photoPath.string().c_str(), 100.0f * std::abs(scale - 1.0f), scale >= 1.0f ? "larger" : "smaller",
+                moved.x, moved.y);
           } else {
             warn(photoPath.string() + ": no profile found in its mask; the side view keeps the default alignment");
           }
@@ -160,12 +164,12 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
           const HairFit fit = fitHairToSilhouette(hair, calibrated.head, seeds.view, mask);
           fdp.points.face = calibrated.points.face;
           for (size_t i = 0; i < kHairPointCount; ++i) fdp.points.hair[i] = fit.points[i];
-          say("%s: hair fitted to the outline in %d of 37 directions (volume x%.2f)",
-                      photoPath.string().c_str(), fit.directions, fit.meanScale);
+          say("%s: hair fitted to the outline in %d of 37 directions (volume x%.2f)", photoPath.string().c_str(),
+              fit.directions, fit.meanScale);
           frontHairTop = silhouetteTopHeight(v, mask, calibrated.head);
         }
         say("%s: person mask %s (%.0f ms)", photoPath.string().c_str(), maskPath.string().c_str(),
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       } catch (const Error& e) {
         if (e.kind() == ErrorKind::Io) throw;  // the mask could not be written: not a segmentation problem
         warn(std::string(e.what()) + "; view \"" + v.name + "\" is used without a mask");
@@ -177,8 +181,8 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   written.write(project, [&](const fs::path& tmp) { writeFsp(tmp, p); });
   written.commit();
   say("created %s (%zu view%s) and %s: 68 landmarks -> %zu feature points placed, the rest from the generic head",
-              project.string().c_str(), p.views.size(), p.views.size() == 1 ? "" : "s", fdpPath.string().c_str(),
-              landmarkToFdp().size());
+      project.string().c_str(), p.views.size(), p.views.size() == 1 ? "" : "s", fdpPath.string().c_str(),
+      landmarkToFdp().size());
   report.project = p;
   report.fdp = fdpPath;
   return report;
