@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <vector>
 
@@ -110,6 +111,26 @@ TEST(FaeApi, LoadsDisplaysAndSurvivesFailedLoads) {
     const std::vector<uint8_t> full = host.frame(true, true, true);
     EXPECT_GT(differing(full, face), 100u) << "environment and hair changed nothing";
     EXPECT_EQ(full[0], full[1]);  // the grey environment in the corner
+
+    // The iris as the bake writes it goes into both eyes (as the baked head's loader puts it).
+    EXPECT_EQ(FS_FAE_LoadIris("/nonexistent/iris.png"), 0);
+    EXPECT_NE(std::string(FS_FAE_LastError()).find("/nonexistent/iris.png"), std::string::npos);
+    EXPECT_EQ(FS_FAE_LoadIris(nullptr), 0);
+    EXPECT_EQ(differing(host.frame(false, true, false), face), 0u) << "a failed iris load changed the head";
+    Image8 iris(32, 32, 0);
+    for (size_t i = 0; i < iris.pixels.size(); i += 4) iris.pixels[i + 1] = iris.pixels[i + 3] = 255;  // green
+    saveImage(dir / "iris.png", iris);
+    ASSERT_EQ(FS_FAE_LoadIris((dir / "iris.png").string().c_str()), 1) << FS_FAE_LastError();
+    const std::vector<uint8_t> green = host.frame(false, true, false);
+    auto greenPixels = [](const std::vector<uint8_t>& p) {
+      size_t n = 0;
+      for (size_t i = 0; i < p.size(); i += 4) n += p[i + 1] > p[i] + 40 && p[i + 1] > p[i + 2] + 40;
+      return n;
+    };
+    std::printf("green iris: %zu pixels changed, %zu green (were %zu)\n", differing(green, face), greenPixels(green),
+                greenPixels(face));
+    EXPECT_GE(greenPixels(green), greenPixels(face) + 20) << "no green iris in the eyes";
+    EXPECT_LT(differing(green, face), kW * kH / 50) << "more than the eyes changed";
 
     // FAPs move it; a texture set from memory replaces the face map.
     float faps[68] = {};

@@ -9,6 +9,7 @@
 #include "gpu/context.h"
 #include "gpu/readback.h"
 #include "project/vrml.h"
+#include "head/eye_texture.h"
 #include "head/generic_head.h"
 #include "head/head_cache.h"
 #include "image/image_io.h"
@@ -38,8 +39,8 @@ struct Session {
   std::optional<CalibratedHead> calibrated;
   std::optional<AnimationRig> rig;
   std::optional<VrmlHair> hair;
-  Image8 hairMap, faceMap;
-  std::unique_ptr<AnimatedHead> head;  // rebuilt when face, FDP or hair change
+  Image8 hairMap, faceMap, iris;
+  std::unique_ptr<AnimatedHead> head;  // rebuilt when face, FDP, iris or hair change
   bool headDirty = true;
   FapValues faps{};
   OrbitCamera camera;
@@ -78,6 +79,7 @@ void rebuildHead(Session& s) {
   if (!s.calibrated || !s.rig) return;
   HeadAssets assets = headAssetsFor(s.calibrated->head, CylinderProjection::fit(s.calibrated->head.skin));
   assets.faceMap = s.faceMap;
+  if (!s.iris.empty()) assets.eyeTexture = composeEye(assets.eyeTexture, s.iris);
   if (s.hair) {
     assets.hair = s.hair->mesh;
     assets.hairMap = s.hairMap;
@@ -216,6 +218,17 @@ int FS_FAE_LoadFace(const char* fileName) {
     if (!fileName) return fail("FS_FAE_LoadFace: no file name");
     Session& s = *session();
     replaceFaceMap(s, loadImage8(fileName));
+    return true;
+  });
+}
+
+int FS_FAE_LoadIris(const char* fileName) {
+  if (!ready()) return 0;
+  return guarded([&] {
+    if (!fileName) return fail("FS_FAE_LoadIris: no file name");
+    Session& s = *session();
+    s.iris = loadImage8(fileName);
+    s.headDirty = true;
     return true;
   });
 }

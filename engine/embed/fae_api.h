@@ -6,7 +6,7 @@
  * (FS_FAE_GetVulkan), between FS_FAE_BeginFrame and FS_FAE_EndFrame.
  *
  *   FS_FAE_Init(&config);
- *   FS_FAE_LoadFdp("head/face.fdp"); FS_FAE_LoadFace("head/face.png");
+ *   FS_FAE_LoadFdp("head/face.fdp"); FS_FAE_LoadFace("head/face.png"); FS_FAE_LoadIris("head/iris.png");
  *   FS_FAE_LoadHair("head/hair.wrl"); FS_FAE_LoadEnvironment("studio.jpg");
  *   per frame: FS_FAE_SetFaps(values); vkBeginCommandBuffer(cmd, ...);
  *              FS_FAE_BeginFrame(cmd); FS_FAE_DisplayEnvironment(cmd);
@@ -52,6 +52,7 @@ void FS_FAE_DisplayHair(VkCommandBuffer cmd);
 
 int FS_FAE_LoadFdp(const char* fileName);  /* calibrates the generic head to an FDP file */
 int FS_FAE_LoadFace(const char* fileName); /* the face map (any image format) */
+int FS_FAE_LoadIris(const char* fileName); /* the iris cut from the front photo (iris.png), put in both eyes */
 void FS_FAE_DisplayFace(VkCommandBuffer cmd);
 
 /* The FAP values of the frame (68 floats, FAP n at values[n - 1], MPEG-4 units). */
