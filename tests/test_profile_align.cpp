@@ -9,6 +9,7 @@
 #include "gpu/sampler.h"
 #include "gpu/upload.h"
 #include "gpu_test.h"
+#include "hair/hair_fit.h"
 #include "hair/hair_mesh.h"
 #include "head/generic_head.h"
 #include "mesh/mesh_ops.h"
@@ -19,59 +20,81 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 using namespace facestyler;
 using facestyler::test::GpuTest;
 
-class ProfileAlign : public GpuTest {};
+// The generic head with a person's hair: the hemisphere's hair with more on
+// top (the hair above the skull's top ring raised up to 15 mm) and, for the
+// hair tests, more at the back (pushed back up to `back` metres), photographed
+// as a person mask from any view.
+class Person {
+public:
+  Person(gpu::Context& ctx, const GenericHead& head, float back) : ctx_(ctx) {
+    scene_ = withCylinderUvs(head.skin, CylinderProjection::fit(head.skin));
+    const HairMesh hair = buildHairMesh(fitHairHemisphere(head));
+    TriangleMesh hairMesh = hairRenderMesh(hair, hairCylinder(hair, CylinderProjection::fit(head.skin)));
+    const float skullTop = head.point({11, 4}).y, backOfSkull = head.point({11, 6}).z;
+    for (Vertex& v : hairMesh.vertices) {
+      if (v.position.y > skullTop - 0.03f) v.position.y += 0.015f * (v.position.y - (skullTop - 0.03f)) / 0.042f;
+      if (v.position.z < backOfSkull + 0.04f && v.position.y > skullTop - 0.1f)
+        v.position.z -= back * std::min(1.0f, (backOfSkull + 0.04f - v.position.z) / 0.04f);
+    }
+    const auto base = uint32_t(scene_.vertices.size());
+    scene_.vertices.insert(scene_.vertices.end(), hairMesh.vertices.begin(), hairMesh.vertices.end());
+    for (uint32_t i : hairMesh.indices) scene_.indices.push_back(base + i);
+    bounds_ = boundsOf(scene_);
+  }
+  const Bounds& bounds() const { return bounds_; }
 
-TEST_F(ProfileAlign, SideViewsFindTheHeadFromTheirSilhouette) {
-  const GenericHead head = loadMakeHumanHead();
-  TriangleMesh scene = withCylinderUvs(head.skin, CylinderProjection::fit(head.skin));
-  const HairMesh hair = buildHairMesh(fitHairHemisphere(head));
-  TriangleMesh hairMesh = hairRenderMesh(hair, hairCylinder(hair, CylinderProjection::fit(head.skin)));
-  // A person with more hair on top than the generic head's 12 mm: the hair
-  // above the skull's top ring raised 15 mm, so only the front's silhouette
-  // says where its top is.
-  const float skullTop = head.point({11, 4}).y;
-  for (Vertex& v : hairMesh.vertices)
-    if (v.position.y > skullTop - 0.03f) v.position.y += 0.015f * (v.position.y - (skullTop - 0.03f)) / 0.042f;
-  const auto base = uint32_t(scene.vertices.size());
-  scene.vertices.insert(scene.vertices.end(), hairMesh.vertices.begin(), hairMesh.vertices.end());
-  for (uint32_t i : hairMesh.indices) scene.indices.push_back(base + i);
-  const Bounds b = boundsOf(scene);
-  MeshPipelineOptions options;
-  options.cullMode = VK_CULL_MODE_NONE;
-  MeshPipeline pipeline(ctx(), options);
-  const GpuMesh mesh(ctx(), scene);
-  const gpu::GpuImage texture = gpu::uploadTexture(ctx(), Image8(8, 8, 200));
-  const gpu::Sampler sampler = gpu::createLinearSampler(ctx().vkDevice());
-  const VkDescriptorSet set = pipeline.textureSet(texture.view(), sampler.get());
-  const int w = 800, h = 900;
-  auto photographMask = [&](const View& view) {  // white where the person is
+  Image8 mask(const View& view, int w, int h) const {  // white where the person is
+    MeshPipelineOptions options;
+    options.cullMode = VK_CULL_MODE_NONE;
+    MeshPipeline pipeline(ctx_, options);
+    const GpuMesh mesh(ctx_, scene_);
+    const gpu::GpuImage texture = gpu::uploadTexture(ctx_, Image8(8, 8, 200));
+    const gpu::Sampler sampler = gpu::createLinearSampler(ctx_.vkDevice());
+    const VkDescriptorSet set = pipeline.textureSet(texture.view(), sampler.get());
     const ViewProjection vp = makeViewProjection(view, w, h);
-    OffscreenTarget target(ctx(), uint32_t(w), uint32_t(h));
-    ctx().immediate([&](VkCommandBuffer cmd) {
+    OffscreenTarget target(ctx_, uint32_t(w), uint32_t(h));
+    ctx_.immediate([&](VkCommandBuffer cmd) {
       target.begin(cmd, glm::vec4(0.0f));
       pipeline.bind(cmd, set);
       shader_abi::MeshPush push{};
-      push.mvp =
-          glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1)) * vp.depthClipFromModel(b.center(), glm::length(b.size()));
+      push.mvp = glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1)) *
+                 vp.depthClipFromModel(bounds_.center(), glm::length(bounds_.size()));
       push.lightDir = glm::vec4(0, 0, 1, 1);
       push.tint = glm::vec4(1.0f);
       pipeline.push(cmd, push);
       mesh.draw(cmd);
       target.end(cmd);
     });
-    Image8 mask = target.readColor(ctx());
+    Image8 mask = target.readColor(ctx_);
     for (size_t i = 0; i < mask.pixels.size(); i += 4) {
       const uint8_t v = mask.pixels[i + 3] ? 255 : 0;
       mask.pixels[i] = mask.pixels[i + 1] = mask.pixels[i + 2] = v;
       mask.pixels[i + 3] = 255;
     }
     return mask;
-  };
+  }
+
+private:
+  gpu::Context& ctx_;
+  TriangleMesh scene_;
+  Bounds bounds_;
+};
+
+class ProfileAlign : public GpuTest {};
+
+TEST_F(ProfileAlign, SideViewsFindTheHeadFromTheirSilhouette) {
+  const GenericHead head = loadMakeHumanHead();
+  const Person person(ctx(), head, 0.0f);
+  const Bounds& b = person.bounds();
+  const int w = 800, h = 900;
+  auto photographMask = [&](const View& view) { return person.mask(view, w, h); };
   const View front = viewCenteredOn(b.center() + glm::vec3(0.0f, -0.05f, 0.0f), glm::vec3(0, 0, 1), 0.45f);
   const std::optional<float> hairTop = silhouetteTopHeight(front, photographMask(front), head);
   ASSERT_TRUE(hairTop.has_value());
@@ -110,4 +133,50 @@ TEST_F(ProfileAlign, SideViewsFindTheHeadFromTheirSilhouette) {
     // An empty silhouette aligns nothing.
     EXPECT_FALSE(alignProfile(start, Image8(w, h, 0), head, hairTop).aligned);
   }
+}
+
+// A side photograph gives the hair its depth: a person with 2 cm more hair at
+// the back and 1.5 cm more on top than the hemisphere, fitted from the front
+// outline and then the profile's, meets the profile's outline within a few
+// pixels, and the side fit keeps the width (x) the front set.
+TEST_F(ProfileAlign, SideOutlinesGiveTheHairItsDepth) {
+  const GenericHead head = loadMakeHumanHead();
+  const Person person(ctx(), head, 0.02f);
+  const Bounds& b = person.bounds();
+  const int w = 800, h = 900;
+  const auto hemisphere = fitHairHemisphere(head);
+  const View front = viewCenteredOn(b.center() + glm::vec3(0.0f, -0.05f, 0.0f), glm::vec3(0, 0, 1), 0.45f);
+  const ViewProjection frontVp = makeViewProjection(front, w, h);
+  const HairFit fromFront = fitHairToSilhouette(hemisphere, head, frontVp, person.mask(front, w, h));
+  View side = viewCenteredOn(b.center() + glm::vec3(0.0f, -0.05f, 0.0f), glm::vec3(1, 0, 0), 0.45f);
+  const ViewProjection sideVp = makeViewProjection(side, w, h);
+  const Image8 sideMask = person.mask(side, w, h);
+  const HairFit fromSide = fitHairToSilhouette(fromFront.points, head, sideVp, sideMask, /*scaleDepth=*/false);
+  ASSERT_GE(fromSide.directions, 12);
+  const glm::vec2 size{float(w), float(h)};
+  auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
+  const glm::vec3 c3(0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y),
+                     0.5f * (P(11, 1).z + P(11, 6).z));
+  const glm::vec2 c = sideVp.textureCoordinate(c3) * size;
+  auto sideError = [&](const std::array<glm::vec3, kHairPointCount>& pts) {  // median over the upper half
+    std::array<glm::vec2, kHairPointCount> proj{};
+    for (size_t i = 0; i < kHairPointCount; ++i) proj[i] = sideVp.textureCoordinate(pts[i]) * size;
+    std::vector<float> e;
+    for (int k = 3; k <= 33; k += 3) {
+      const float a = glm::radians(5.0f * float(k));
+      const float hair = hairOutlineRadius(proj, c, a), outline = maskOutlineRadius(sideMask, c, a, 0.5f * hair);
+      if (outline > 0.0f) e.push_back(std::abs(hair - outline));
+    }
+    std::sort(e.begin(), e.end());
+    return e.empty() ? 1e9f : e[e.size() / 2];
+  };
+  const float before = sideError(fromFront.points), after = sideError(fromSide.points);
+  std::printf("hair vs the profile's outline: median %.1f px from the front alone, %.1f px with the side\n", before,
+              after);
+  EXPECT_LT(after, 4.0f);
+  EXPECT_LT(after, 0.6f * before);
+  float widthMoved = 0.0f;
+  for (size_t i = 0; i < kHairPointCount; ++i)
+    widthMoved = std::max(widthMoved, std::abs(fromSide.points[i].x - fromFront.points[i].x));
+  EXPECT_LT(widthMoved, 0.004f) << "the side fit changed the width the front set (beyond keeping out of the skin)";
 }

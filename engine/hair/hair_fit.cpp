@@ -29,7 +29,8 @@ float hairOutlineRadius(const std::array<glm::vec2, kHairPointCount>& projected,
   for (const glm::vec2& p : projected) {
     const glm::vec2 d = p - centre;
     const float a = std::atan2(-d.y, d.x);
-    if (std::abs(wrapAngle(a - angle)) < glm::radians(12.0f)) r = std::max(r, glm::length(d) * std::cos(wrapAngle(a - angle)));
+    if (std::abs(wrapAngle(a - angle)) < glm::radians(12.0f))
+      r = std::max(r, glm::length(d) * std::cos(wrapAngle(a - angle)));
   }
   return r;
 }
@@ -40,9 +41,11 @@ float maskOutlineRadius(const Image8& mask, glm::vec2 centre, float angle, float
   const float limit = float(std::max(mask.width, mask.height));
   for (float r = start; r < limit; r += 1.0f) {
     const glm::vec2 p = centre + dir * r;
-    if (p.x < 0 || p.y < 0 || p.x >= float(mask.width) || p.y >= float(mask.height)) return -1.0f;  // runs off the photo
+    if (p.x < 0 || p.y < 0 || p.x >= float(mask.width) || p.y >= float(mask.height))
+      return -1.0f;  // runs off the photo
     if (isPerson(mask.at(int(p.x), int(p.y)))) last = r;
-    else if (last >= 0.0f && r - last > 3.0f) break;  // left the person (past small gaps)
+    else if (last >= 0.0f && r - last > 3.0f)
+      break;  // left the person (past small gaps)
   }
   return last;
 }
@@ -70,7 +73,8 @@ int pullOutlinePointsInside(FeaturePointSet& points, const GenericHead& calibrat
     const float angle = kPi * float(k) / float(kDirections);
     float skull = 0.0f;
     for (const glm::vec2& d : skin)
-      if (std::abs(wrapAngle(std::atan2(-d.y, d.x) - angle)) < glm::radians(3.0f)) skull = std::max(skull, glm::length(d));
+      if (std::abs(wrapAngle(std::atan2(-d.y, d.x) - angle)) < glm::radians(3.0f))
+        skull = std::max(skull, glm::length(d));
     if (skull <= 1.0f) continue;
     const float outline = maskOutlineRadius(mask, centre, angle, 0.5f * skull);
     if (outline > 0.0f) shrink = std::min(shrink, (outline - std::max(3.0f, mm6)) / skull);
@@ -109,7 +113,7 @@ int pullOutlinePointsInside(FeaturePointSet& points, const GenericHead& calibrat
 }
 
 HairFit fitHairToSilhouette(const std::array<glm::vec3, kHairPointCount>& points, const GenericHead& head,
-                            const ViewProjection& view, const Image8& mask) {
+                            const ViewProjection& view, const Image8& mask, bool scaleDepth) {
   HairFit fit;
   fit.points = points;
   if (mask.empty()) return fit;
@@ -140,8 +144,14 @@ HairFit fitHairToSilhouette(const std::array<glm::vec3, kHairPointCount>& points
   for (int k = 0; k <= kDirections; ++k) {
     if (known[size_t(k)]) continue;
     for (int d = 1; d <= kDirections; ++d) {
-      if (k - d >= 0 && known[size_t(k - d)]) { ratio[size_t(k)] = ratio[size_t(k - d)]; break; }
-      if (k + d <= kDirections && known[size_t(k + d)]) { ratio[size_t(k)] = ratio[size_t(k + d)]; break; }
+      if (k - d >= 0 && known[size_t(k - d)]) {
+        ratio[size_t(k)] = ratio[size_t(k - d)];
+        break;
+      }
+      if (k + d <= kDirections && known[size_t(k + d)]) {
+        ratio[size_t(k)] = ratio[size_t(k + d)];
+        break;
+      }
     }
   }
   std::array<float, kDirections + 1> smooth{};
@@ -160,7 +170,8 @@ HairFit fitHairToSilhouette(const std::array<glm::vec3, kHairPointCount>& points
   fit.meanScale = mean;
 
   // Scale each point's offset: in the image plane by its direction's ratio
-  // (below the centre's height: the ratio at the horizon), in depth by the mean.
+  // (below the centre's height: the ratio at the horizon), in depth by the
+  // mean (a front view only).
   const glm::vec3 toCam = view.towardsCamera(centre3);
   for (size_t i = 0; i < kHairPointCount; ++i) {
     const glm::vec3 d = points[i] - centre3;
@@ -176,11 +187,13 @@ HairFit fitHairToSilhouette(const std::array<glm::vec3, kHairPointCount>& points
     const float outline = (1.0f - std::abs(glm::dot(glm::normalize(d), toCam))) *
                           std::clamp(float(hairPoints()[i].group - 20) / 2.0f, 0.0f, 1.0f);
     const float s = 1.0f + (glm::mix(smooth[size_t(k0)], smooth[size_t(k1)], f - float(k0)) - 1.0f) * outline;
-    const float depthScale = 1.0f + (mean - 1.0f) * std::clamp(float(hairPoints()[i].group - 20) / 2.0f, 0.0f, 1.0f);
+    const float depthScale =
+        scaleDepth ? 1.0f + (mean - 1.0f) * std::clamp(float(hairPoints()[i].group - 20) / 2.0f, 0.0f, 1.0f) : 1.0f;
     glm::vec3 p = centre3 + plane * s + depth * depthScale;
     // Never inside the skin: out past the skull along the ray from the centre.
     const glm::vec3 ray = glm::normalize(p - centre3);
-    fit.points[i] = centre3 + ray * std::max(glm::length(p - centre3), skinExtentAlong(head.skin, centre3, ray) + 0.004f);
+    fit.points[i] =
+        centre3 + ray * std::max(glm::length(p - centre3), skinExtentAlong(head.skin, centre3, ray) + 0.004f);
   }
   return fit;
 }

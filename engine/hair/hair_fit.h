@@ -19,14 +19,17 @@ namespace facestyler {
 
 struct HairFit {
   std::array<glm::vec3, kHairPointCount> points{};
-  int directions = 0;        // outline directions the mask decided (of 36 over the upper half)
+  int directions = 0;  // outline directions the mask decided (of 36 over the upper half)
   float meanScale = 1.0f;
 };
 
-// `mask`: the front photograph's person mask (person = isPerson), the size of
-// the image `view` maps.
+// `mask`: a photograph's person mask (person = isPerson), the size of the
+// image `view` maps. The front view also scales the hair's depth (along its
+// camera) by the outline's mean ratio, a guess no other view checks; a side
+// view (`scaleDepth` false) scales only in its image plane — the hair's
+// depth front to back and its height — and keeps the width the front set.
 HairFit fitHairToSilhouette(const std::array<glm::vec3, kHairPointCount>& points, const GenericHead& head,
-                            const ViewProjection& view, const Image8& mask);
+                            const ViewProjection& view, const Image8& mask, bool scaleDepth = true);
 
 // The head inside the person's outline: the skull and ear points (10.x,
 // 11.2-11.4) that the front view shows over the background are moved, along

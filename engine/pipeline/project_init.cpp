@@ -144,6 +144,17 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
             say("%s: aligned from its profile (the head %.1f%% %s than the front's scale, moved %.0f, %.0f px)",
                 photoPath.string().c_str(), 100.0f * std::abs(scale - 1.0f), scale >= 1.0f ? "larger" : "smaller",
                 moved.x, moved.y);
+            // The hair's depth and height from this side's outline (its width stays the front's).
+            std::array<glm::vec3, kHairPointCount> placedHair{};
+            for (size_t i = 0; i < kHairPointCount; ++i) placedHair[i] = fdp.points.hair[i].value_or(hair[i]);
+            const HairFit fit =
+                fitHairToSilhouette(placedHair, calibrated.head, makeViewProjection(v, photo.width, photo.height), mask,
+                                    /*scaleDepth=*/false);
+            if (fit.directions >= 6) {
+              for (size_t i = 0; i < kHairPointCount; ++i) fdp.points.hair[i] = fit.points[i];
+              say("%s: hair fitted to the profile's outline in %d of 37 directions (x%.2f)", photoPath.string().c_str(),
+                  fit.directions, fit.meanScale);
+            }
           } else {
             warn(photoPath.string() + ": no profile found in its mask; the side view keeps the default alignment");
           }
