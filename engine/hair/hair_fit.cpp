@@ -148,8 +148,9 @@ HairFit fitHairToSilhouette(const std::array<glm::vec3, kHairPointCount>& points
         ratio[size_t(k)] = ratio[size_t(k - d)];
         break;
       }
-      if (k + d <= kDirections && known[size_t(k + d)]) {
-        ratio[size_t(k)] = ratio[size_t(k + d)];
+      const auto after = size_t(k) + size_t(d);
+      if (k + d <= kDirections && known[after]) {
+        ratio[size_t(k)] = ratio[after];
         break;
       }
     }

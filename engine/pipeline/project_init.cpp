@@ -96,7 +96,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
     return v;
   };
   auto mirrored = [&](const fs::path& source, const std::string& side) {
-    const fs::path out = dir / (project.stem().string() + "_" + side + "_mirrored.png");
+    fs::path out = dir / (project.stem().string() + "_" + side + "_mirrored.png");
     const Image8& img = mirroredPhotos[fs::absolute(out).lexically_normal()] = mirrorHorizontal(loadImage8(source));
     written.write(out, [&](const fs::path& tmp) { saveImage(tmp, img); });
     return out;
