@@ -16,6 +16,7 @@ headers. This checks, against a build folder:
   module_targets.py BUILD_DIR --write    rewrite ARCHITECTURE.md's figure
 """
 import argparse
+import functools
 import json
 import os
 import re
@@ -130,10 +131,16 @@ def first_header(module):
     return f"{module}/{headers[0]}"
 
 
-def preprocess_command(build, module):
-    """The compile command of one of the module's own sources, as a list."""
+@functools.lru_cache(maxsize=None)
+def compile_commands(build):
     with open(os.path.join(build, "compile_commands.json")) as f:
-        commands = json.load(f)
+        return json.load(f)
+
+
+@functools.lru_cache(maxsize=None)
+def preprocess_command(build, module):
+    """The compile command of one of the module's own sources, as a tuple (read once per module)."""
+    commands = compile_commands(build)
     prefix = os.path.join(ENGINE, module) + os.sep
     for entry in commands:
         if entry["file"].startswith(prefix) and f"facestyler_{module}.dir" in entry.get("output", entry["command"]):
@@ -148,7 +155,7 @@ def preprocess_command(build, module):
                     pass
                 else:
                     kept.append(a)
-            return kept, entry["directory"]
+            return tuple(kept), entry["directory"]
     sys.exit(f"FAIL: no compile command for a source of facestyler_{module} in {build}/compile_commands.json")
 
 
@@ -157,7 +164,7 @@ def preprocess(build, module, includes, work):
     probe = os.path.join(work, f"probe_{module}.cpp")
     with open(probe, "w") as f:
         f.writelines(f'#include "{h}"\n' for h in includes)
-    return subprocess.run(args + ["-E", probe, "-o", os.devnull], cwd=directory, capture_output=True, text=True)
+    return subprocess.run([*args, "-E", probe, "-o", os.devnull], cwd=directory, capture_output=True, text=True)
 
 
 def main():
