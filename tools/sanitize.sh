@@ -7,6 +7,12 @@
 # its checks). Leaks are suppressed only inside the Vulkan driver, its LLVM and
 # the loader (tools/lsan.supp). The leak check runs after the last test, not at
 # exit, where the libraries' thread pools stop (tests/leak_check.cpp).
+# intercept_tls_get_addr=0: up to GCC 13, the runtime's __tls_get_addr
+# interceptor takes a dynamic TLS block whose start lies 16 bytes into a page
+# for a pre-2.25 glibc header and reads the two words before it as a range;
+# LeakSanitizer's tracer then faults on that range now and then ("Tracer caught
+# signal 11", no leak reported). Static TLS and every thread's stack are still
+# scanned.
 #
 #   tools/sanitize.sh            ASan + UBSan, CPU and GPU tests
 #   tools/sanitize.sh thread     ThreadSanitizer, CPU tests (build-tsan/)
@@ -41,8 +47,8 @@ if [ "$MODE" = thread ]; then
   echo "sanitize: the CPU tests ran under ThreadSanitizer with no report"
   exit 0
 fi
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
-export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:intercept_tls_get_addr=0"
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 "$BUILD_DIR/tests/facestyler_unit_tests" --gtest_filter='-InputMemory.*' --gtest_brief=1
 echo "sanitize: the CPU tests ran under ASan + UBSan with no report"
