@@ -45,6 +45,7 @@ add_subdirectory(tools)
 if(FACESTYLER_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
+add_subdirectory(editor)  # its document model always (the tests), its window with the viewer
 if(FACESTYLER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

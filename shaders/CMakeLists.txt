@@ -19,7 +19,9 @@ facestyler_embed_shaders(
     fullscreen.vert
     background.frag
     env_fit.comp
-    blur.comp)
+    blur.comp
+    ui.vert
+    ui.frag)
 # shader_abi.h: the layouts C++ and GLSL share.
 target_include_directories(facestyler_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(facestyler_shaders PUBLIC glm::glm)

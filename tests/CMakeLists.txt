@@ -28,9 +28,10 @@ add_executable(facestyler_unit_tests
   test_segmentation.cpp
   test_fap.cpp
   test_speech.cpp
+  test_editor_document.cpp
   speech_timing.cpp
   leak_check.cpp)
-target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine facestyler_editor_core GTest::gtest_main facestyler_warnings)
 target_link_libraries(facestyler_unit_tests PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif)  # write every kind of PNG and JPEG for the codec tests
 find_package(assimp REQUIRED)
 target_link_libraries(facestyler_unit_tests PRIVATE assimp::assimp)  # the glTF export's second reader

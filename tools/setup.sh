@@ -17,6 +17,7 @@ PACKAGES=(
   libespeak-ng-dev espeak-ng-data                        # text to speech (facestyler say, viewer --say)
   libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev  # MP4: H.264 + AAC
   libsdl2-dev                                            # the viewer's sound
+  libimgui-dev                                           # the editor's panels (Dear ImGui)
   sox                                                    # a test oracle for the WAV files
   python-matplotlib-data python3-skimage
   xvfb xauth view3dscene

@@ -30,6 +30,7 @@ Window::~Window() {
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 void Window::poll() const { glfwPollEvents(); }
+void Window::waitEvents(double seconds) const { glfwWaitEventsTimeout(seconds); }
 
 void Window::waitWhileMinimized() const {
   int w = 0, h = 0;

@@ -20,6 +20,8 @@ public:
   GLFWwindow* handle() const { return window_; }
   bool shouldClose() const;
   void poll() const;
+  // Sleeps until an input event arrives or `seconds` pass (an idle editor).
+  void waitEvents(double seconds) const;
   void waitWhileMinimized() const;
   VkExtent2D framebufferSize() const;
   void requestSize(int width, int height);

@@ -52,27 +52,24 @@ void assembleAssets(HeadBuild& b, const HairMesh& hair, const CylinderProjection
 
 }  // namespace
 
-HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& projectFile,
-                    const BuildOptions& options) {
-  const auto start = Clock::now();
-  HeadBuild b;
-  report(options, "load", 0.0);
-  const Project project = readFsp(projectFile);
+Project readBakeProject(const std::filesystem::path& projectFile, FdpFile& placed) {
+  Project project = readFsp(projectFile);
+  if (project.views.empty()) throwFileError(ErrorKind::InvalidInput, projectFile.string(), "the project has no view");
   const std::string fdpName = project.views.front().fdp;
   for (const View& v : project.views)
     if (v.fdp != fdpName)
       throwFileError(ErrorKind::Format, projectFile.string(),
                      "all views must share one FDP file (view \"" + v.name + "\")");
-  const FdpFile placed = readFdpFile(resolveProjectPath(projectFile, fdpName));
+  placed = readFdpFile(resolveProjectPath(projectFile, fdpName));
+  return project;
+}
 
-  struct Photo {
-    const View* view;
-    Image8 pixels;  // alpha: the person mask, when there is one
-    bool masked = false;
-  };
-  std::vector<Photo> photos;
-  const uint32_t maxSide = std::min(options.maxPhotoSize, ctx.device().limits().maxImageDimension2D);
+std::vector<BakePhoto> loadBakePhotos(const Project& project, const std::filesystem::path& projectFile,
+                                      uint32_t maxSide, const BuildOptions& options) {
+  std::vector<BakePhoto> photos;
+  size_t done = 0;
   for (const View& v : project.views) {
+    ++done;
     if (!v.image) continue;
     const std::filesystem::path photoPath = resolveProjectPath(projectFile, *v.image);
     ImageLimits enough;
@@ -87,47 +84,72 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
       applyPersonMask(img, mask);
       masked = true;
     }
-    photos.push_back({&v, boxDownsample(img, int(maxSide)), masked});
-    report(options, "load", double(photos.size()) / double(project.views.size()));
+    photos.push_back({v, boxDownsample(img, int(maxSide)), masked});
+    report(options, "load", double(done) / double(project.views.size()));
   }
   if (photos.empty()) throwFileError(ErrorKind::InvalidInput, projectFile.string(), "no view has an image to bake");
-  b.views = photos.size();
-  b.timings.loadMs = msSince(start);
+  return photos;
+}
 
-  auto t = Clock::now();
-  report(options, "calibrate", 0.0);
-  CalibratedHead calibrated = calibrate(generic, placed.points);
+HeadBuild calibrateHead(const GenericHead& generic, const FeaturePointSet& placed) {
+  HeadBuild b;
+  CalibratedHead calibrated = calibrate(generic, placed);
   b.head = std::move(calibrated.head);
+  b.points = std::move(calibrated.points);
   b.cylinder = CylinderProjection::fit(b.head.skin);
   std::array<glm::vec3, kHairPointCount> hairPoints{};
-  const bool hairPlaced =
-      std::all_of(placed.points.hair.begin(), placed.points.hair.end(), [](auto& p) { return p.has_value(); });
+  const bool hairPlaced = std::all_of(placed.hair.begin(), placed.hair.end(), [](auto& p) { return p.has_value(); });
   if (hairPlaced) {
-    for (size_t i = 0; i < kHairPointCount; ++i) hairPoints[i] = *placed.points.hair[i];
+    for (size_t i = 0; i < kHairPointCount; ++i) hairPoints[i] = *placed.hair[i];
   } else {
     hairPoints = fitHairHemisphere(b.head);
   }
   const HairMesh hair = buildHairMesh(hairPoints);
-  const CylinderProjection hairCyl = hairCylinder(hair, b.cylinder);
-  b.fdp = fdpOutputs(b.head, hair, b.cylinder, hairCyl);
-  assembleAssets(b, hair, hairCyl);
-  b.timings.calibrateMs = msSince(t);
+  b.hairCylinder = hairCylinder(hair, b.cylinder);
+  b.fdp = fdpOutputs(b.head, hair, b.cylinder, b.hairCylinder);
+  assembleAssets(b, hair, b.hairCylinder);
+  return b;
+}
 
-  t = Clock::now();
+HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& projectFile,
+                    const BuildOptions& options) {
+  const auto start = Clock::now();
+  report(options, "load", 0.0);
+  FdpFile placed;
+  const Project project = readBakeProject(projectFile, placed);
+  const uint32_t maxSide = std::min(options.maxPhotoSize, ctx.device().limits().maxImageDimension2D);
+  const std::vector<BakePhoto> photos = loadBakePhotos(project, projectFile, maxSide, options);
+  const double loadMs = msSince(start);
+  HeadBuild b = buildHead(ctx, generic, placed.points, photos, options);
+  b.timings.loadMs = loadMs;
+  b.timings.totalMs = msSince(start);
+  return b;
+}
+
+HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const FeaturePointSet& placed,
+                    std::span<const BakePhoto> photos, const BuildOptions& options) {
+  const auto start = Clock::now();
+  if (photos.empty()) throw Error(ErrorKind::InvalidInput, "bake: no view has an image");
+  report(options, "calibrate", 0.0);
+  HeadBuild b = calibrateHead(generic, placed);
+  b.views = photos.size();
+  b.timings.calibrateMs = msSince(start);
+
+  auto t = Clock::now();
   report(options, "bake", 0.0);
   std::vector<gpu::GpuImage> textures;
   std::vector<BakeView> bakeViews;
   textures.reserve(photos.size());
-  for (const Photo& p : photos) {
+  for (const BakePhoto& p : photos) {
     textures.push_back(uploadBakePhoto(ctx, p.pixels));
-    bakeViews.push_back({makeViewProjection(*p.view, p.pixels.width, p.pixels.height), &textures.back(), p.masked});
+    bakeViews.push_back({makeViewProjection(p.view, p.pixels.width, p.pixels.height), &textures.back(), p.masked});
   }
   // The view that looks most directly at the face: the iris and the person's colours come from it.
   size_t frontIndex = 0;
   for (size_t i = 0; i < photos.size(); ++i)
-    if (glm::normalize(photos[i].view->cameraPos).z > glm::normalize(photos[frontIndex].view->cameraPos).z)
+    if (glm::normalize(photos[i].view.cameraPos).z > glm::normalize(photos[frontIndex].view.cameraPos).z)
       frontIndex = i;
-  const Photo* front = &photos[frontIndex];
+  const BakePhoto* front = &photos[frontIndex];
   const PersonColours colours = samplePersonColours(front->pixels, bakeViews[frontIndex].projection, b.head);
   Baker baker(ctx);
   BakeSettings face;
@@ -144,15 +166,14 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   BakeSettings hairSettings;
   hairSettings.size = options.hairMapSize;
   if (front->masked) hairSettings.fillColour = colours.hair;  // unmasked, "hair" pixels may be background
-  BakeResult hairMap = baker.bake(*b.assets.hair, occluders, hairCyl, bakeViews, hairSettings);
+  BakeResult hairMap = baker.bake(*b.assets.hair, occluders, b.hairCylinder, bakeViews, hairSettings);
   b.assets.faceMap = std::move(faceMap.map);
   b.assets.hairMap = std::move(hairMap.map);
   if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
   b.timings.gpuBakeMs = msSince(t);
 
-  const IrisResult iris =
-      extractIris(front->pixels, makeViewProjection(*front->view, front->pixels.width, front->pixels.height),
-                  calibrated.points, 256);
+  const IrisResult iris = extractIris(
+      front->pixels, makeViewProjection(front->view, front->pixels.width, front->pixels.height), b.points, 256);
   b.iris = iris.iris;
   b.irisVisible = iris.visibleFraction;
   b.assets.eyeTexture = composeEye(b.head.eyeTexture, b.iris);
@@ -237,6 +258,7 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   });
   CalibratedHead calibrated = calibrate(generic, b.fdp.points);
   b.head = std::move(calibrated.head);
+  b.points = std::move(calibrated.points);
   b.cylinder = CylinderProjection::fit(b.head.skin);
   b.assets = headAssetsFor(b.head, b.cylinder);
   std::error_code ec;

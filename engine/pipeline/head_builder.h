@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,9 @@ struct BuildTimings {
 
 struct HeadBuild {
   GenericHead head;  // calibrated
+  FeaturePointSet points;  // the complete set calibrated to (derived points filled in)
   CylinderProjection cylinder;
+  CylinderProjection hairCylinder;
   FdpFile fdp;  // positions and texture coordinates
   HeadAssets assets;
   // loadHeadBuild: face.png and the hair map as read (what assets.faceMap and
@@ -52,6 +55,28 @@ struct HeadBuild {
 
 HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& projectFile,
                     const BuildOptions& options);
+
+// The same in stages, for a program that keeps the project in memory and
+// bakes again as its points change (the editor):
+// a view's photograph decoded for the bake (at most `maxSide` pixels), its
+// person mask in alpha;
+struct BakePhoto {
+  View view;
+  Image8 pixels;
+  bool masked = false;
+};
+// the project and the FDP file its views share (Error(Format) naming the file otherwise);
+Project readBakeProject(const std::filesystem::path& projectFile, FdpFile& placed);
+// every view's photograph, paths resolved against `projectFile`;
+std::vector<BakePhoto> loadBakePhotos(const Project& project, const std::filesystem::path& projectFile,
+                                      uint32_t maxSide, const BuildOptions& options = {});
+// the calibration alone: the generic head deformed onto `placed`, its
+// cylinder, the hair (placed, or fitted to the skull when any hair point is
+// missing), the output FDP file, and the assets without their maps;
+HeadBuild calibrateHead(const GenericHead& generic, const FeaturePointSet& placed);
+// calibration, bake, iris and previews from photographs already loaded.
+HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const FeaturePointSet& placed,
+                    std::span<const BakePhoto> photos, const BuildOptions& options);
 
 // Every file a baked head may hold.
 const std::vector<std::string>& headFileNames();

@@ -53,6 +53,13 @@ struct BlurPush {
   int radius;       // taps either side
 };
 
+// The editor's user interface (ui.vert / ui.frag): Dear ImGui's draw lists.
+struct UiPush {
+  vec2 scale;      // pixels -> clip: 2 / display size
+  vec2 translate;  // -1 - 2 * display origin / display size
+  vec4 options;    // x = 1: the target is sRGB, so vertex colours (sRGB) are linearised first
+};
+
 // Animation (animated.vert). The 68 low-level FAPs (MPEG-4), four to a vec4.
 #define FS_FAP_COUNT 68
 #define FS_FAP_VEC4S 17

@@ -1,0 +1,292 @@
+#include "app.h"
+
+#include "point_groups.h"
+
+#include "core/error.h"
+#include "gpu/context.h"
+#include "gpu/upload.h"
+#include "image/image_io.h"
+#include "image/resample.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace facestyler::editor {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+constexpr int kPhotoTextureSide = 2048;  // photographs are shown at most this large
+
+}  // namespace
+
+EditorApp::EditorApp(gpu::Context& ctx, gpu::Instance& instance, UiRenderer& ui, const GenericHead& generic,
+                     Document doc, AppOptions options)
+    : ctx_(ctx),
+      ui_(ui),
+      generic_(generic),
+      doc_(std::move(doc)),
+      options_(std::move(options)),
+      worker_(std::make_unique<BakeWorker>(instance, generic, options_.device)),
+      head_(ctx) {
+  if (options_.bakeOutput.empty())
+    options_.bakeOutput = doc_.path().parent_path() / (doc_.path().stem().string() + "_head");
+  syncPhotos();
+  recalibrate();
+  requestQuickBake();
+}
+
+EditorApp::~EditorApp() {
+  worker_.reset();  // joins the bake thread first
+  ctx_.device().waitIdle();
+}
+
+size_t EditorApp::viewIndex(const std::string& name) const {
+  const auto& views = doc_.project().views;
+  for (size_t i = 0; i < views.size(); ++i)
+    if (views[i].name == name) return i;
+  throw Error(ErrorKind::InvalidInput, doc_.path().string() + ": no view named \"" + name + "\"");
+}
+
+// Photographs as textures, one per view; loaded again when a view's image changes.
+void EditorApp::syncPhotos() {
+  const auto& views = doc_.project().views;
+  if (photos_.size() != views.size()) {
+    ctx_.device().waitIdle();
+    photos_.resize(views.size());
+    viewUi_.resize(views.size());
+  }
+  for (size_t i = 0; i < views.size(); ++i) {
+    const std::string source = views[i].image ? doc_.resolve(*views[i].image).string() : std::string();
+    Photo& p = photos_[i];
+    if (p.source == source && (p.texture || source.empty())) continue;
+    ctx_.device().waitIdle();
+    p = Photo{};
+    p.source = source;
+    if (source.empty()) continue;
+    try {
+      ImageLimits enough;
+      enough.enoughSide = kPhotoTextureSide;
+      Image8 img = loadImage8(source, enough);
+      const ImageInfo stored = probeImage(source);
+      p.size = glm::vec2(float(stored.width), float(stored.height));  // the project's pixels
+      img = boxDownsample(img, kPhotoTextureSide);
+      for (size_t k = 3; k < img.pixels.size(); k += 4) img.pixels[k] = 255;
+      p.image = gpu::uploadTexture(ctx_, img);
+      p.texture = ui_.addTexture(p.image.view());
+    } catch (const Error& e) {
+      status_ = e.what();
+    }
+  }
+  if (activeView_ >= views.size()) activeView_ = views.empty() ? 0 : views.size() - 1;
+}
+
+ViewCamera EditorApp::cameraOf(size_t view) const {
+  const glm::vec2 size = photos_.at(view).size;
+  return makeViewCamera(doc_.project().views.at(view), int(size.x), int(size.y));
+}
+
+bool EditorApp::visible(FdpId id) const {
+  const bool hair = isHairPoint(id);
+  if (hair ? !showHair_ : !showFace_) return false;
+  if (groupFilter_ >= 0 && hideOthers_) {
+    const auto& pts = pointGroups()[size_t(groupFilter_)].points;
+    return std::find(pts.begin(), pts.end(), id) != pts.end();
+  }
+  return true;
+}
+
+// The calibrated mesh follows the points (the maps follow through their texture coordinates).
+void EditorApp::recalibrate() {
+  const auto t = Clock::now();
+  try {
+    const HeadBuild calibrated = calibrateHead(generic_, doc_.fdp().points);
+    timings_.calibrateMs.push_back(msSince(t));
+    head_.setGeometry(calibrated.assets);
+    if (!head_.hasMaps()) head_.setMaps(calibrated.assets);  // the generic eye texture until a bake
+    if (status_.starts_with("calibration: ")) status_.clear();
+  } catch (const Error& e) {
+    status_ = std::string("calibration: ") + e.what();
+  }
+}
+
+std::shared_ptr<const std::vector<BakePhoto>> EditorApp::bakePhotos(uint32_t maxSide) {
+  // Decoded once per set of photographs and masks; the views (their alignment) are the document's now.
+  std::string key;
+  for (const View& v : doc_.project().views) key += (v.image ? *v.image : "-") + "|" + (v.mask ? *v.mask : "-") + ";";
+  if (key != photosKey_) {
+    quickPhotos_.reset();
+    fullPhotos_.reset();
+    photosKey_ = key;
+  }
+  auto& cached = maxSide == options_.fullPhotoSize ? fullPhotos_ : quickPhotos_;
+  if (!cached) cached = std::make_shared<std::vector<BakePhoto>>(loadBakePhotos(doc_.project(), doc_.path(), maxSide));
+  bool same = true;
+  size_t i = 0;
+  for (const View& v : doc_.project().views)
+    if (v.image) same = same && i < cached->size() && (*cached)[i++].view == v;
+  if (same) return cached;
+  auto moved = std::make_shared<std::vector<BakePhoto>>(*cached);
+  i = 0;
+  for (const View& v : doc_.project().views)
+    if (v.image) (*moved)[i++].view = v;
+  cached = moved;
+  return cached;
+}
+
+void EditorApp::requestQuickBake() {
+  try {
+    BakeRequest r;
+    r.placed = doc_.fdp().points;
+    r.photos = bakePhotos(options_.quickPhotoSize);
+    r.options.faceMapSize = options_.quickFaceMapSize;
+    r.options.hairMapSize = options_.quickHairMapSize;
+    r.options.previews = false;
+    r.id = quickBakeId_ = nextBakeId_++;
+    worker_->submit(std::move(r));
+  } catch (const Error& e) {
+    status_ = e.what();
+  }
+}
+
+void EditorApp::requestRefineBake() {
+  try {
+    BakeRequest r;
+    r.placed = doc_.fdp().points;
+    r.photos = bakePhotos(options_.fullPhotoSize);
+    r.options.faceMapSize = options_.faceMapSize;
+    r.options.hairMapSize = options_.hairMapSize;
+    r.options.previews = false;
+    r.id = refineBakeId_ = nextBakeId_++;
+    worker_->submit(std::move(r));
+  } catch (const Error& e) {
+    status_ = e.what();
+  }
+}
+
+void EditorApp::startFullBake() {
+  try {
+    BakeRequest r;
+    r.placed = doc_.fdp().points;
+    r.photos = bakePhotos(options_.fullPhotoSize);
+    r.options.faceMapSize = options_.faceMapSize;
+    r.options.hairMapSize = options_.hairMapSize;
+    r.out = options_.bakeOutput;
+    r.id = fullBakeId_ = nextBakeId_++;
+    worker_->submit(std::move(r));
+    status_ = "baking into " + options_.bakeOutput.string();
+  } catch (const Error& e) {
+    status_ = e.what();
+  }
+}
+
+void EditorApp::takeBakes() {
+  std::optional<BakeOutcome> done = worker_->take();
+  if (!done) return;
+  if (!done->build) {
+    lastBakeError_ = status_ = "bake: " + done->error;
+    if (done->id == fullBakeId_) fullBakeId_ = 0;
+    return;
+  }
+  lastBakeError_.clear();
+  if (done->id == quickBakeId_) timings_.quickBakeMs.push_back(done->seconds * 1000.0);
+  if (done->id == refineBakeId_) timings_.refineBakeMs.push_back(done->seconds * 1000.0);
+  // A bake of points older than the document's is still the best map there is; the geometry stays the live one.
+  if (done->id >= shownBakeId_) {
+    head_.setMaps(done->build->assets);
+    shownBakeId_ = done->id;
+    if (dragEndedAt_ != Clock::time_point{}) {
+      if (done->id == quickBakeId_) timings_.dragEndToMapsMs.push_back(msSince(dragEndedAt_));
+      if (done->id == refineBakeId_) {
+        timings_.dragEndToFullMapsMs.push_back(msSince(dragEndedAt_));
+        dragEndedAt_ = {};
+      }
+    }
+    lastBuild_ = std::move(done->build);
+    mapDirty_ = true;
+  }
+  // The quick maps of the newest points are up: refine them at full size (unless newer points wait).
+  if (done->id == quickBakeId_ && !worker_->busy() && options_.faceMapSize > options_.quickFaceMapSize)
+    requestRefineBake();
+  if (done->id == fullBakeId_) {
+    ++fullBakesDone_;
+    fullBakeId_ = 0;
+    char text[160];
+    std::snprintf(text, sizeof text, "baked %zu files into %s in %.1f s", done->written.size(),
+                  options_.bakeOutput.string().c_str(), done->seconds);
+    status_ = text;
+  }
+}
+
+void EditorApp::beginDrag(size_t view) {
+  dragView_ = view;
+  const auto centre = selectionCentre(doc_.fdp().points, selection_, cameraOf(view));
+  dragPivot_ = centre.value_or(glm::vec2(0.0f));
+  doc_.beginGesture(std::string(tool_ == 0 ? "move" : tool_ == 1 ? "scale" : "rotate") + " " +
+                    std::to_string(selection_.size()) + " point(s) in " + doc_.project().views[view].name);
+}
+
+void EditorApp::dragTo(glm::vec2 totalPixels) {
+  if (!dragView_) return;
+  const auto t = Clock::now();
+  const ViewCamera cam = cameraOf(*dragView_);
+  ImageTransform transform;
+  transform.pivot = dragPivot_;
+  if (tool_ == 0) transform.translate = totalPixels;
+  if (tool_ == 1) transform.scale = std::exp(totalPixels.x / 200.0f);
+  if (tool_ == 2) transform.rotate = -totalPixels.x / 200.0f;
+  const std::vector<FdpId> ids = selection_;
+  const bool mirror = mirror_;
+  doc_.updateGesture([&](DocumentState& s) { transformPoints(s.fdp.points, ids, cam, transform, mirror); });
+  recalibrate();
+  timings_.dragEventMs.push_back(msSince(t));
+}
+
+void EditorApp::endDrag() {
+  if (!dragView_) return;
+  dragView_.reset();
+  const uint64_t before = doc_.history().pushes();
+  doc_.endGesture();
+  if (doc_.history().pushes() != before) {
+    dragEndedAt_ = Clock::now();
+    requestQuickBake();
+  }
+}
+
+void EditorApp::undo() {
+  if (!doc_.undo()) return;
+  syncPhotos();
+  recalibrate();
+  requestQuickBake();
+}
+
+void EditorApp::redo() {
+  if (!doc_.redo()) return;
+  syncPhotos();
+  recalibrate();
+  requestQuickBake();
+}
+
+void EditorApp::save() {
+  try {
+    doc_.save();
+    status_ = "saved " + doc_.path().string();
+  } catch (const Error& e) {
+    status_ = e.what();
+  }
+}
+
+void EditorApp::frame() {
+  takeBakes();
+  shortcuts();
+  menuBar();
+  pointsPanel();
+  viewsPanel();
+  headPanel();
+  statusBar();
+  popups();
+}
+
+}  // namespace facestyler::editor

@@ -1,0 +1,161 @@
+// The editor's panels and what they act on: the document, the selection, the
+// live head and the bakes. Each frame: frame() builds the ImGui windows and
+// applies the user's edits; recordOffscreen() renders the head images those
+// windows show, before the frame's UI pass.
+#pragma once
+
+#include "bake_worker.h"
+#include "document.h"
+#include "head_view.h"
+#include "ui_renderer.h"
+#include "view_edit.h"
+
+#include "render/offscreen_target.h"
+#include "render/talking_head.h"
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace facestyler::gpu {
+class Context;
+class Instance;
+}  // namespace facestyler::gpu
+
+namespace facestyler::editor {
+
+struct AppOptions {
+  uint32_t faceMapSize = 2048, hairMapSize = 1024;  // the full bake ("Bake" and the outputs)
+  // After each edit: a quick bake at these sizes, then the full one (not written) that refines it.
+  uint32_t quickFaceMapSize = 1024, quickHairMapSize = 512, quickPhotoSize = 1024;
+  uint32_t fullPhotoSize = 4096;
+  std::filesystem::path bakeOutput;  // default: <project>_head beside the project
+  std::string device;
+};
+
+// What the live head cost, for the benchmark: per drag event (calibration and
+// upload), and from a drag's end to its new maps shown.
+struct LiveTimings {
+  std::vector<double> dragEventMs;
+  std::vector<double> calibrateMs;
+  std::vector<double> dragEndToMapsMs;      // the quick bake's maps shown
+  std::vector<double> dragEndToFullMapsMs;  // the full-size maps that refine them shown
+  std::vector<double> quickBakeMs, refineBakeMs;  // the bakes themselves, on the worker
+};
+
+class EditorApp {
+public:
+  EditorApp(gpu::Context& ctx, gpu::Instance& instance, UiRenderer& ui, const GenericHead& generic, Document doc,
+            AppOptions options);
+  ~EditorApp();
+
+  void frame();                               // between ImGui::NewFrame and ImGui::Render
+  void recordOffscreen(VkCommandBuffer cmd);  // before the UI pass, outside any pass
+  bool quitRequested() const { return quit_; }
+  void requestQuit() { quit_ = true; }
+
+  // What the panels do, callable from a script (tests, benches).
+  Document& document() { return doc_; }
+  std::vector<FdpId>& selection() { return selection_; }
+  size_t viewIndex(const std::string& name) const;  // throws for an unknown view
+  // A drag of the selection by `pixels` in view `view`, as `steps` mouse events.
+  void beginDrag(size_t view);
+  void dragTo(glm::vec2 totalPixels);
+  void endDrag();
+  void startFullBake();
+  void undo();
+  void redo();
+  void save();
+  void showOverlay(float alpha) { overlayBlend_ = alpha; }
+  void activate(size_t view) { selectTab_ = view; }
+  bool baking() const { return worker_ ? worker_->busy() : false; }
+  bool liveMapsPending() const { return std::max(quickBakeId_, refineBakeId_) > shownBakeId_; }
+  const LiveTimings& timings() const { return timings_; }
+  const AppOptions& options() const { return options_; }
+  const std::string& status() const { return status_; }
+  const std::string& lastBakeError() const { return lastBakeError_; }
+  size_t fullBakesDone() const { return fullBakesDone_; }
+
+private:
+  struct Photo {
+    gpu::GpuImage image;
+    ImTextureID texture = nullptr;
+    glm::vec2 size{1.0f};
+    std::string source;  // the path it was loaded from (reloaded when the view's image changes)
+  };
+  struct ViewUi {
+    glm::vec2 pan{0.0f};
+    float zoom = 0.0f;  // 0: fit on first show
+  };
+  struct Overlay {
+    std::unique_ptr<OffscreenTarget> target;
+    ImTextureID texture = nullptr;
+  };
+
+  // panels (app_panels.cpp, app_views.cpp, app_head.cpp)
+  void menuBar();
+  void pointsPanel();
+  void viewsPanel();
+  void viewCanvas(size_t view);
+  void viewAlignment(size_t view);
+  void headPanel();
+  void statusBar();
+  void shortcuts();
+  void popups();
+
+  // state
+  void syncPhotos();
+  ViewCamera cameraOf(size_t view) const;
+  bool visible(FdpId id) const;
+  void recalibrate();
+  void requestQuickBake();
+  void requestRefineBake();
+  void takeBakes();
+  std::shared_ptr<const std::vector<BakePhoto>> bakePhotos(uint32_t maxSide);
+
+  gpu::Context& ctx_;
+  UiRenderer& ui_;
+  const GenericHead& generic_;
+  Document doc_;
+  AppOptions options_;
+  std::unique_ptr<BakeWorker> worker_;
+  HeadView head_;
+  std::vector<Photo> photos_;
+  std::vector<ViewUi> viewUi_;
+  std::vector<FdpId> selection_;
+  std::string search_;
+  int groupFilter_ = -1;  // index into pointGroups(), -1 all
+  bool showFace_ = true, showHair_ = true, hideOthers_ = false, mirror_ = false, showHairMesh_ = true;
+  int tool_ = 0;  // 0 move, 1 scale, 2 rotate
+  size_t activeView_ = 0;
+  std::optional<size_t> selectTab_;
+  std::optional<size_t> dragView_;
+  glm::vec2 dragStartMouse_{0.0f}, dragPivot_{0.0f};
+  std::optional<glm::vec2> boxStart_;
+  float overlayBlend_ = 0.0f;
+  int overlayKind_ = 0;  // 0 textured head, 1 silhouette, 2 this view's weights
+  std::map<size_t, Overlay> overlays_;
+  std::unique_ptr<OffscreenTarget> headTarget_;
+  ImTextureID headTexture_ = nullptr;
+  glm::uvec2 headSize_{0};
+  OrbitCamera orbit_;
+  bool showHair3d_ = true, showUnseen_ = false;
+  std::optional<HeadBuild> lastBuild_;
+  gpu::GpuImage mapImage_;
+  ImTextureID mapTexture_ = nullptr;
+  bool mapDirty_ = true;
+  uint64_t nextBakeId_ = 1, quickBakeId_ = 0, refineBakeId_ = 0, shownBakeId_ = 0, fullBakeId_ = 0;
+  std::chrono::steady_clock::time_point dragEndedAt_;
+  std::shared_ptr<const std::vector<BakePhoto>> quickPhotos_, fullPhotos_;
+  std::string photosKey_;
+  LiveTimings timings_;
+  std::string status_, lastBakeError_;
+  size_t fullBakesDone_ = 0;
+  std::string pathInput_;
+  bool openSaveAs_ = false, quit_ = false;
+};
+
+}  // namespace facestyler::editor

@@ -1,0 +1,180 @@
+// The menu, the points panel (search, groups, hair by slice and strip, the
+// selection), the status bar, the keyboard shortcuts and the Save As prompt.
+#include "app.h"
+#include "point_groups.h"
+
+#include "core/error.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+
+namespace facestyler::editor {
+namespace {
+
+constexpr float kMenuHeight = 20.0f, kStatusHeight = 24.0f, kPointsWidth = 300.0f;
+
+bool contains(const std::vector<FdpId>& ids, FdpId id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+
+}  // namespace
+
+void EditorApp::menuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Save", "Ctrl+S")) save();
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
+      pathInput_ = doc_.path().string();
+      openSaveAs_ = true;
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Bake", "Ctrl+B", false, !baking())) startFullBake();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) quit_ = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const std::string undoText = "Undo " + doc_.history().undoLabel(), redoText = "Redo " + doc_.history().redoLabel();
+    if (ImGui::MenuItem(undoText.c_str(), "Ctrl+Z", false, doc_.history().canUndo())) undo();
+    if (ImGui::MenuItem(redoText.c_str(), "Ctrl+Y", false, doc_.history().canRedo())) redo();
+    ImGui::Separator();
+    ImGui::MenuItem("Mirror edits to the symmetric point", "M", &mirror_);
+    if (ImGui::MenuItem("Select none", "Esc")) selection_.clear();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Show")) {
+    ImGui::MenuItem("Face points", nullptr, &showFace_);
+    ImGui::MenuItem("Hair points", nullptr, &showHair_);
+    ImGui::MenuItem("Hair mesh outline", nullptr, &showHairMesh_);
+    ImGui::MenuItem("Hide points outside the group", nullptr, &hideOthers_);
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void EditorApp::pointsPanel() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0, kMenuHeight));
+  ImGui::SetNextWindowSize(ImVec2(kPointsWidth, display.y - kMenuHeight - kStatusHeight));
+  ImGui::Begin("Points", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+
+  ImGui::TextUnformatted("Tool");
+  ImGui::RadioButton("Move (G)", &tool_, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Scale (S)", &tool_, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("Rotate (R)", &tool_, 2);
+  ImGui::Checkbox("Mirror (M)", &mirror_);
+
+  const auto& groups = pointGroups();
+  const char* current = groupFilter_ < 0 ? "all points" : groups[size_t(groupFilter_)].name.c_str();
+  if (ImGui::BeginCombo("group", current)) {
+    if (ImGui::Selectable("all points", groupFilter_ < 0)) groupFilter_ = -1;
+    for (size_t i = 0; i < groups.size(); ++i)
+      if (ImGui::Selectable(groups[i].name.c_str(), groupFilter_ == int(i))) groupFilter_ = int(i);
+    ImGui::EndCombo();
+  }
+  if (groupFilter_ >= 0 && ImGui::Button("Select the group")) selection_ = groups[size_t(groupFilter_)].points;
+  ImGui::SameLine();
+  ImGui::Checkbox("hide others", &hideOthers_);
+  ImGui::InputTextWithHint("##search", "search: 9.3, nose, strip 7", &search_);
+
+  std::vector<FdpId> listed = searchPoints(search_);
+  if (groupFilter_ >= 0) {
+    const auto& g = groups[size_t(groupFilter_)].points;
+    std::erase_if(listed, [&](FdpId id) { return !contains(g, id); });
+  }
+  ImGui::BeginChild("list", ImVec2(0, -110), true);
+  ImGuiListClipper clipper;
+  clipper.Begin(int(listed.size()));
+  while (clipper.Step())
+    for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+      const FdpId id = listed[size_t(row)];
+      const std::string label = toString(id) + "  " + describe(id);
+      if (ImGui::Selectable(label.c_str(), contains(selection_, id))) {
+        if (ImGui::GetIO().KeyCtrl) {
+          if (contains(selection_, id)) std::erase(selection_, id);
+          else selection_.push_back(id);
+        } else {
+          selection_ = {id};
+        }
+      }
+    }
+  ImGui::EndChild();
+
+  ImGui::Text("%zu selected", selection_.size());
+  if (selection_.size() == 1) {
+    const FdpId id = selection_.front();
+    ImGui::TextWrapped("%s %s", toString(id).c_str(), describe(id).c_str());
+    if (const auto& p = doc_.fdp().points[id]) {
+      glm::vec3 v = *p;
+      if (ImGui::InputFloat3("model", &v.x, "%.4f", ImGuiInputTextFlags_EnterReturnsTrue)) {
+        doc_.edit("set " + toString(id), [&](DocumentState& s) { s.fdp.points[id] = v; });
+        recalibrate();
+        requestQuickBake();
+      }
+    }
+  }
+  ImGui::End();
+}
+
+void EditorApp::statusBar() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0, display.y - kStatusHeight));
+  ImGui::SetNextWindowSize(ImVec2(display.x, kStatusHeight));
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Text("%s%s  |  %zu undo step(s)  |  %s", doc_.path().filename().string().c_str(), doc_.dirty() ? " *" : "",
+              doc_.history().size(), status_.c_str());
+  ImGui::End();
+}
+
+void EditorApp::shortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (io.KeyCtrl) {
+    if (pressed(GLFW_KEY_Z) && !io.KeyShift) undo();
+    if (pressed(GLFW_KEY_Y) || (pressed(GLFW_KEY_Z) && io.KeyShift)) redo();
+    if (pressed(GLFW_KEY_S) && !io.KeyShift) save();
+    if (pressed(GLFW_KEY_S) && io.KeyShift) {
+      pathInput_ = doc_.path().string();
+      openSaveAs_ = true;
+    }
+    if (pressed(GLFW_KEY_B) && !baking()) startFullBake();
+    if (pressed(GLFW_KEY_Q)) quit_ = true;
+    return;
+  }
+  if (pressed(GLFW_KEY_G)) tool_ = 0;
+  if (pressed(GLFW_KEY_S)) tool_ = 1;
+  if (pressed(GLFW_KEY_R)) tool_ = 2;
+  if (pressed(GLFW_KEY_M)) mirror_ = !mirror_;
+  if (pressed(GLFW_KEY_ESCAPE)) selection_.clear();
+}
+
+void EditorApp::popups() {
+  if (openSaveAs_) {
+    ImGui::OpenPopup("Save As");
+    openSaveAs_ = false;
+  }
+  if (ImGui::BeginPopupModal("Save As", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("Project file (.fsp); its FDP file is written beside it.");
+    ImGui::SetNextItemWidth(480);
+    const bool enter = ImGui::InputText("##path", &pathInput_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("Save") || enter) {
+      try {
+        doc_.saveAs(pathInput_);
+        status_ = "saved " + doc_.path().string();
+        ImGui::CloseCurrentPopup();
+      } catch (const Error& e) {
+        status_ = e.what();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace facestyler::editor

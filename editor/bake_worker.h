@@ -1,0 +1,71 @@
+// Bakes off the editor's frame loop: a thread with its own device on the
+// editor's Vulkan instance (so the window never waits on a bake and no queue
+// is shared between threads) calibrates and bakes the head from the points and
+// photographs it is handed, and, for a full bake, writes every output exactly
+// as `facestyler bake` does. One bake at a time; a request made while one runs
+// replaces any request still waiting (only the newest points matter).
+#pragma once
+
+#include "pipeline/head_builder.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace facestyler::gpu {
+class Instance;
+}
+
+namespace facestyler::editor {
+
+struct BakeRequest {
+  FeaturePointSet placed;
+  std::shared_ptr<const std::vector<BakePhoto>> photos;
+  BuildOptions options;                      // map sizes; progress is the worker's
+  std::optional<std::filesystem::path> out;  // write the head here (a full bake)
+  uint64_t id = 0;
+};
+
+struct BakeOutcome {
+  uint64_t id = 0;
+  std::optional<HeadBuild> build;  // or, on failure:
+  std::string error;
+  double seconds = 0;
+  std::vector<std::filesystem::path> written;
+};
+
+class BakeWorker {
+public:
+  BakeWorker(gpu::Instance& instance, const GenericHead& generic, std::string device);
+  ~BakeWorker();
+  BakeWorker(const BakeWorker&) = delete;
+  BakeWorker& operator=(const BakeWorker&) = delete;
+
+  void submit(BakeRequest request);
+  // A finished bake, once.
+  std::optional<BakeOutcome> take();
+  bool busy() const;
+  // The running bake's stage and fraction ("bake", 0.6).
+  std::pair<std::string, double> progress() const;
+
+private:
+  void run();
+  gpu::Instance& instance_;
+  const GenericHead& generic_;
+  std::string device_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<BakeRequest> pending_;
+  std::optional<BakeOutcome> done_;
+  bool running_ = false, stop_ = false;
+  std::string stage_;
+  double fraction_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace facestyler::editor

@@ -1,0 +1,93 @@
+#include "head_view.h"
+
+#include "gpu/context.h"
+#include "gpu/upload.h"
+#include "mesh/mesh_ops.h"
+
+namespace facestyler::editor {
+namespace {
+
+MeshPipelineOptions headOptions() {
+  MeshPipelineOptions o;
+  o.colorFormat = HeadView::kColorFormat;
+  o.depthFormat = VK_FORMAT_D32_SFLOAT;
+  o.cullMode = VK_CULL_MODE_NONE;  // both viewport conventions draw through it
+  o.maxTextures = 8;
+  return o;
+}
+
+}  // namespace
+
+HeadView::HeadView(gpu::Context& ctx)
+    : ctx_(ctx),
+      pipeline_(ctx, headOptions()),
+      sampler_(gpu::createLinearSampler(ctx.vkDevice())),
+      white_(gpu::uploadTexture(ctx, Image8(1, 1, 255))) {
+  whiteSet_ = pipeline_.textureSet(white_.view(), sampler_.get());
+}
+
+void HeadView::setGeometry(const HeadAssets& assets) {
+  ctx_.device().waitIdle();  // frames in flight may draw the old meshes
+  skin_ = GpuMesh(ctx_, assets.skin);
+  hair_ = assets.hair ? GpuMesh(ctx_, *assets.hair) : GpuMesh();
+  leftEye_ = GpuMesh(ctx_, assets.leftEye);
+  rightEye_ = GpuMesh(ctx_, assets.rightEye);
+  const Bounds b = boundsOf(assets.skin);
+  center_ = b.center();
+  radius_ = 0.5f * glm::length(b.size());
+}
+
+void HeadView::setMaps(const HeadAssets& assets) {
+  ctx_.device().waitIdle();
+  const auto replace = [&](gpu::GpuImage& image, VkDescriptorSet& set, const Image8& pixels) {
+    if (pixels.empty()) return;
+    if (image && image.extent().width == uint32_t(pixels.width) && image.extent().height == uint32_t(pixels.height)) {
+      gpu::Buffer staging(ctx_.device(), VkDeviceSize(pixels.pixels.size()), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                gpu::MemoryUsage::Upload);
+      staging.write(std::as_bytes(std::span(pixels.pixels)));
+      ctx_.immediate([&](VkCommandBuffer cmd) {
+        gpu::recordImageUpload(cmd, staging, image, gpu::state::ShaderRead, gpu::state::ShaderRead);
+      });
+      return;  // the set still names this image
+    }
+    image = gpu::uploadTexture(ctx_, pixels);
+    set = pipeline_.textureSet(image.view(), sampler_.get());
+  };
+  replace(faceMap_, faceSet_, assets.faceMap);
+  replace(hairMap_, hairSet_, assets.hairMap);
+  replace(eyeMap_, eyeSet_, assets.eyeTexture);
+}
+
+void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool hair, bool textured,
+                    const glm::vec4& tint) const {
+  if (!skin_) return;
+  shader_abi::MeshPush push{};
+  push.mvp = clipFromModel;
+  push.lightDir = textured ? glm::vec4(glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f)), 0.75f) : glm::vec4(0, 0, 1, 1);
+  const auto drawWith = [&](const GpuMesh& mesh, VkDescriptorSet set) {
+    if (!mesh) return;
+    if (!textured) set = VK_NULL_HANDLE;
+    push.tint = glm::vec4(glm::vec3(tint), set ? 1.0f : 0.0f);
+    pipeline_.bind(cmd, set ? set : whiteSet_);
+    pipeline_.push(cmd, push);
+    mesh.draw(cmd);
+  };
+  drawWith(skin_, faceSet_);
+  drawWith(leftEye_, eyeSet_);
+  drawWith(rightEye_, eyeSet_);
+  if (hair) drawWith(hair_, hairSet_);
+}
+
+void HeadView::render(VkCommandBuffer cmd, OffscreenTarget& target, const glm::mat4& clipFromModel,
+                      const glm::vec4& clear, bool imageViewport, bool hair, bool textured,
+                      const glm::vec4& tint) const {
+  target.begin(cmd, clear);
+  if (imageViewport) setImageViewport(cmd, target.extent());
+  draw(cmd, clipFromModel, hair, textured, tint);
+  target.end(cmd);
+  const Attachment color = target.colorAttachment();
+  gpu::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, *color.state, gpu::state::FragmentRead);
+  *color.state = gpu::state::FragmentRead;
+}
+
+}  // namespace facestyler::editor

@@ -1,0 +1,45 @@
+// A scripted session (--script), for the tests and the benchmark: the editor's
+// own actions, run one step per frame in the real window, as a user's clicks
+// and drags would run them. Commands, separated by ';':
+//   select ID[,ID...] | select group NAME   (9.3,3.5 | group eyes)
+//   drag VIEW DX DY [EVENTS]                the selection, DX DY photo pixels, over EVENTS mouse events
+//   undo | redo | save | saveas PATH | bake (a full bake; waits for it)
+//   wait                                    until no bake is pending and the new maps are shown
+//   overlay ALPHA | view NAME | screenshot PATH | quit
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace facestyler::editor {
+
+class EditorApp;
+
+struct ScriptCommand {
+  std::string verb;
+  std::vector<std::string> args;
+};
+
+// Throws Error(InvalidInput) naming the command that is not understood.
+std::vector<ScriptCommand> parseScript(const std::string& text);
+
+class ScriptRunner {
+public:
+  explicit ScriptRunner(std::vector<ScriptCommand> commands) : commands_(std::move(commands)) {}
+  // One frame's step. Returns a screenshot path when this frame must be saved.
+  std::string step(EditorApp& app);
+  bool done() const { return next_ >= commands_.size(); }
+  // Nothing to do this frame but wait (the script is over, or waits for a bake):
+  // the program idles as it would for a user who is not touching it.
+  bool idle() const { return done() || commands_[next_].verb == "wait" || commands_[next_].verb == "bake"; }
+
+private:
+  std::vector<ScriptCommand> commands_;
+  size_t next_ = 0;
+  int dragEvent_ = 0;  // of the running drag
+  bool bakeStarted_ = false;
+};
+
+}  // namespace facestyler::editor
