@@ -141,8 +141,8 @@ void EditorApp::requestQuickBake() {
     BakeRequest r;
     r.placed = doc_.fdp().points;
     r.photos = bakePhotos(options_.quickPhotoSize);
-    r.options.faceMapSize = options_.quickFaceMapSize;
-    r.options.hairMapSize = options_.quickHairMapSize;
+    r.options.faceMapSize = std::min(options_.quickFaceMapSize, options_.faceMapSize);
+    r.options.hairMapSize = std::min(options_.quickHairMapSize, options_.hairMapSize);
     r.options.previews = false;
     r.id = quickBakeId_ = nextBakeId_++;
     worker_->submit(std::move(r));
@@ -185,6 +185,7 @@ void EditorApp::startFullBake() {
 void EditorApp::takeBakes() {
   std::optional<BakeOutcome> done = worker_->take();
   if (!done) return;
+  settledBakeId_ = std::max(settledBakeId_, done->id);
   if (!done->build) {
     lastBakeError_ = status_ = "bake: " + done->error;
     if (done->id == fullBakeId_) fullBakeId_ = 0;

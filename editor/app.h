@@ -72,7 +72,7 @@ public:
   void showOverlay(float alpha) { overlayBlend_ = alpha; }
   void activate(size_t view) { selectTab_ = view; }
   bool baking() const { return worker_ ? worker_->busy() : false; }
-  bool liveMapsPending() const { return std::max(quickBakeId_, refineBakeId_) > shownBakeId_; }
+  bool liveMapsPending() const { return std::max(quickBakeId_, refineBakeId_) > settledBakeId_; }
   const LiveTimings& timings() const { return timings_; }
   const AppOptions& options() const { return options_; }
   const std::string& status() const { return status_; }
@@ -83,7 +83,7 @@ private:
   struct Photo {
     gpu::GpuImage image;
     ImTextureID texture = nullptr;
-    glm::vec2 size{1.0f};
+    glm::vec2 size{1000.0f};  // pixels; a view without a photograph: a nominal square
     std::string source;  // the path it was loaded from (reloaded when the view's image changes)
   };
   struct ViewUi {
@@ -148,6 +148,7 @@ private:
   ImTextureID mapTexture_ = nullptr;
   bool mapDirty_ = true;
   uint64_t nextBakeId_ = 1, quickBakeId_ = 0, refineBakeId_ = 0, shownBakeId_ = 0, fullBakeId_ = 0;
+  uint64_t settledBakeId_ = 0;  // the newest bake finished, well or not
   std::chrono::steady_clock::time_point dragEndedAt_;
   std::shared_ptr<const std::vector<BakePhoto>> quickPhotos_, fullPhotos_;
   std::string photosKey_;

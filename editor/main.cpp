@@ -171,6 +171,7 @@ int run(const Options& options) {
       std::fprintf(stderr, "facestyler-editor: the window closed before the script finished\n");
       rc = 1;
     }
+    if (!app.status().empty()) std::printf("status: %s\n", app.status().c_str());
     if (!options.benchJson.empty()) writeBench(options.benchJson, app, ctx);
     const LiveTimings& t = app.timings();
     if (!t.dragEventMs.empty())

@@ -138,6 +138,11 @@ if(TARGET facestyler-viewer)
             ${FACESTYLER_TEST_DEMO}/head)
   set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
+if(TARGET facestyler-editor)
+  add_test(NAME editor_session_drag_save_bake
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/editor.sh $<TARGET_FILE:facestyler-editor> $<TARGET_FILE:facestyler>)
+  set_tests_properties(editor_session_drag_save_bake PROPERTIES TIMEOUT 400)
+endif()
 
 # gtest's EXPECT_* inside an unbraced if trips -Wdangling-else.
 foreach(t facestyler_unit_tests facestyler_gpu_tests)
