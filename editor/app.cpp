@@ -41,6 +41,7 @@ EditorApp::EditorApp(gpu::Context& ctx, gpu::Instance& instance, UiRenderer& ui,
 EditorApp::~EditorApp() {
   worker_.reset();  // joins the bake thread first
   ctx_.device().waitIdle();
+  player_.reset();
 }
 
 size_t EditorApp::viewIndex(const std::string& name) const {
@@ -207,6 +208,7 @@ void EditorApp::takeBakes() {
     }
     lastBuild_ = std::move(done->build);
     mapDirty_ = true;
+    playerStale_ = true;  // a playing head speaks with the new maps from the next frame
   }
   // The quick maps of the newest points are up: refine them at full size (unless newer points wait).
   if (done->id == quickBakeId_ && !worker_->busy() && options_.faceMapSize > options_.quickFaceMapSize)

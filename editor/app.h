@@ -6,6 +6,7 @@
 
 #include "bake_worker.h"
 #include "document.h"
+#include "head_player.h"
 #include "head_view.h"
 #include "ui_renderer.h"
 #include "view_edit.h"
@@ -53,8 +54,10 @@ public:
   ~EditorApp();
 
   void frame();                               // between ImGui::NewFrame and ImGui::Render
-  void recordOffscreen(VkCommandBuffer cmd);  // before the UI pass, outside any pass
+  // Before the UI pass, outside any pass; `slot`: the frame in flight.
+  void recordOffscreen(VkCommandBuffer cmd, uint32_t slot);
   bool quitRequested() const { return quit_; }
+  bool animating() const { return play_; }  // frames must keep coming
   void requestQuit() { quit_ = true; }
 
   // What the panels do, callable from a script (tests, benches).
@@ -69,8 +72,20 @@ public:
   void undo();
   void redo();
   void save();
-  void showOverlay(float alpha) { overlayBlend_ = alpha; }
+  void showOverlay(float alpha, int kind = 0) {
+    overlayBlend_ = alpha;
+    overlayKind_ = kind;
+  }
   void activate(size_t view) { selectTab_ = view; }
+  void play(const std::string& fap) {
+    fapPath_ = fap;
+    play_ = true;
+    playerStale_ = true;
+  }
+  void orbit(float yawDegrees, float pitchDegrees) {
+    orbit_.yaw = glm::radians(yawDegrees);
+    orbit_.pitch = glm::radians(pitchDegrees);
+  }
   bool baking() const { return worker_ ? worker_->busy() : false; }
   bool liveMapsPending() const { return std::max(quickBakeId_, refineBakeId_) > settledBakeId_; }
   const LiveTimings& timings() const { return timings_; }
@@ -137,12 +152,18 @@ private:
   std::optional<glm::vec2> boxStart_;
   float overlayBlend_ = 0.0f;
   int overlayKind_ = 0;  // 0 textured head, 1 silhouette, 2 this view's weights
+  std::pair<uint64_t, size_t> weightsFor_{0, size_t(-1)};  // the bake and view the weight mesh shows
   std::map<size_t, Overlay> overlays_;
   std::unique_ptr<OffscreenTarget> headTarget_;
   ImTextureID headTexture_ = nullptr;
   glm::uvec2 headSize_{0};
   OrbitCamera orbit_;
   bool showHair3d_ = true, showUnseen_ = false;
+  // Speaking in the pane: a FAP file (empty: the built-in talking stream) on the last bake's head.
+  bool play_ = false, playerStale_ = false;
+  std::string fapPath_;
+  std::unique_ptr<HeadPlayer> player_;
+  std::chrono::steady_clock::time_point lastPlayed_;
   std::optional<HeadBuild> lastBuild_;
   gpu::GpuImage mapImage_;
   ImTextureID mapTexture_ = nullptr;

@@ -6,10 +6,12 @@
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/upload.h"
+#include "fap/synthetic_stream.h"
 #include "image/resample.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +68,14 @@ void EditorApp::headPanel() {
   ImGui::SameLine();
   if (ImGui::Button("+45")) orbit_.yaw = 0.785f;
 
+  if (ImGui::Checkbox("speak", &play_)) playerStale_ = true;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::InputTextWithHint("##fap", "FAP file (empty: the built-in talking stream)", &fapPath_,
+                               ImGuiInputTextFlags_EnterReturnsTrue))
+    playerStale_ = true;
+  if (play_ && player_) ImGui::TextDisabled("frame %zu of %zu", player_->frame(), player_->frames());
+
   ImGui::Separator();
   const bool busy = baking();
   if (fullBakeId_ != 0) {
@@ -101,14 +111,34 @@ void EditorApp::headPanel() {
   ImGui::End();
 }
 
-void EditorApp::recordOffscreen(VkCommandBuffer cmd) {
+void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
   if (!head_.hasGeometry()) return;
   if (!headTarget_) {
     headTarget_ = std::make_unique<OffscreenTarget>(ctx_, kHeadTargetSide, kHeadTargetSide, HeadView::kColorFormat);
     headTexture_ = ui_.addTexture(headTarget_->color().view());
   }
-  const glm::mat4 clip = orbit_.viewProj(1.0f, head_.center(), head_.radius());
-  head_.render(cmd, *headTarget_, clip, kClear, false, showHair3d_);
+  if (play_ && lastBuild_ && (playerStale_ || !player_)) {
+    playerStale_ = false;
+    ctx_.device().waitIdle();  // the old player's frames in flight
+    player_.reset();
+    try {
+      FapStream stream = fapPath_.empty() ? syntheticTalkStream() : readFap(fapPath_);
+      player_ = std::make_unique<HeadPlayer>(ctx_, *lastBuild_, std::move(stream), 2);
+      lastPlayed_ = std::chrono::steady_clock::now();
+    } catch (const Error& e) {
+      status_ = e.what();
+      play_ = false;
+    }
+  }
+  if (play_ && player_) {
+    const auto now = std::chrono::steady_clock::now();
+    player_->advance(std::chrono::duration<double>(now - lastPlayed_).count());
+    lastPlayed_ = now;
+    player_->record(cmd, slot, *headTarget_, orbit_, kClear);
+  } else {
+    const glm::mat4 clip = orbit_.viewProj(1.0f, head_.center(), head_.radius());
+    head_.render(cmd, *headTarget_, clip, kClear, false, showHair3d_);
+  }
 
   // The active view's overlay: the head through that view's own camera.
   if (overlayBlend_ <= 0.0f || activeView_ >= photos_.size() || !photos_[activeView_].texture) return;
@@ -125,8 +155,15 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd) {
   try {
     const ViewCamera cam = cameraOf(activeView_);
     const glm::mat4 viewClip = cam.projection.depthClipFromModel(head_.center(), head_.radius() * 1.6f);
-    const bool silhouette = overlayKind_ == 1;
-    head_.render(cmd, *o.target, viewClip, glm::vec4(0.0f), true, true, !silhouette,
+    const Look look = overlayKind_ == 1 ? Look::Silhouette : overlayKind_ == 2 ? Look::Weights : Look::Textured;
+    if (look == Look::Weights && weightsFor_ != std::pair(shownBakeId_, activeView_)) {
+      // The bake's views are the project's views with a photograph, in order.
+      size_t bakeView = 0;
+      for (size_t v = 0; v < activeView_; ++v) bakeView += doc_.project().views[v].image.has_value();
+      if (lastBuild_) head_.setWeights(lastBuild_->head.skin, lastBuild_->faceWeights, bakeView);
+      weightsFor_ = {shownBakeId_, activeView_};
+    }
+    head_.render(cmd, *o.target, viewClip, glm::vec4(0.0f), true, look != Look::Weights, look,
                  glm::vec4(1.0f, 0.35f, 0.9f, 1.0f));
   } catch (const Error& e) {  // a perspective camera inside the head: no overlay
     status_ = e.what();

@@ -139,6 +139,8 @@ void EditorApp::viewAlignment(size_t i) {
   ImGui::RadioButton("textured", &overlayKind_, 0);
   ImGui::SameLine();
   ImGui::RadioButton("silhouette", &overlayKind_, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("weights", &overlayKind_, 2);
 }
 
 void EditorApp::viewCanvas(size_t i) {

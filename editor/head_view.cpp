@@ -1,8 +1,12 @@
 #include "head_view.h"
 
+#include "bake/baker.h"
 #include "gpu/context.h"
 #include "gpu/upload.h"
 #include "mesh/mesh_ops.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace facestyler::editor {
 namespace {
@@ -16,6 +20,20 @@ MeshPipelineOptions headOptions() {
   return o;
 }
 
+// Weight 0 to 1 along u: dark blue, magenta, orange, yellow.
+Image8 weightRamp() {
+  Image8 ramp(256, 1);
+  for (int x = 0; x < 256; ++x) {
+    const float t = float(x) / 255.0f;
+    uint8_t* p = ramp.at(x, 0);
+    p[0] = uint8_t(255.0f * std::min(1.0f, 1.6f * t));
+    p[1] = uint8_t(255.0f * t * t);
+    p[2] = uint8_t(255.0f * (0.45f + 0.55f * std::sin(3.14159f * std::min(1.0f, t * 1.3f))) * (1.0f - t * t));
+    p[3] = 255;
+  }
+  return ramp;
+}
+
 }  // namespace
 
 HeadView::HeadView(gpu::Context& ctx)
@@ -24,6 +42,22 @@ HeadView::HeadView(gpu::Context& ctx)
       sampler_(gpu::createLinearSampler(ctx.vkDevice())),
       white_(gpu::uploadTexture(ctx, Image8(1, 1, 255))) {
   whiteSet_ = pipeline_.textureSet(white_.view(), sampler_.get());
+  ramp_ = gpu::uploadTexture(ctx, weightRamp());
+  rampSet_ = pipeline_.textureSet(ramp_.view(), sampler_.get());
+}
+
+void HeadView::setWeights(const TriangleMesh& skin, const VertexWeights& weights, size_t view) {
+  ctx_.device().waitIdle();
+  TriangleMesh m = skin;
+  const bool have = view < weights.views && weights.weight.size() == m.vertices.size() * weights.views &&
+                    weights.total.size() == m.vertices.size();
+  // This view's raw weight (its share times the total), against what makes a texel seen.
+  const float seen = BakeSettings{}.seenWeight;
+  for (size_t v = 0; v < m.vertices.size(); ++v) {
+    const float w = have ? std::clamp(weights.at(v, view) * weights.total[v] / seen, 0.0f, 1.0f) : 0.0f;
+    m.vertices[v].uv = glm::vec2(0.5f / 256.0f + (255.0f / 256.0f) * w, 0.5f);
+  }
+  weighted_ = GpuMesh(ctx_, m);
 }
 
 void HeadView::setGeometry(const HeadAssets& assets) {
@@ -58,9 +92,10 @@ void HeadView::setMaps(const HeadAssets& assets) {
   replace(eyeMap_, eyeSet_, assets.eyeTexture);
 }
 
-void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool hair, bool textured,
+void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool hair, Look look,
                     const glm::vec4& tint) const {
   if (!skin_) return;
+  const bool textured = look == Look::Textured;
   shader_abi::MeshPush push{};
   push.mvp = clipFromModel;
   push.lightDir = textured ? glm::vec4(glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f)), 0.75f) : glm::vec4(0, 0, 1, 1);
@@ -72,6 +107,13 @@ void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool ha
     pipeline_.push(cmd, push);
     mesh.draw(cmd);
   };
+  if (look == Look::Weights) {
+    push.tint = glm::vec4(1.0f);
+    pipeline_.bind(cmd, rampSet_);
+    pipeline_.push(cmd, push);
+    if (weighted_) weighted_.draw(cmd);
+    return;
+  }
   drawWith(skin_, faceSet_);
   drawWith(leftEye_, eyeSet_);
   drawWith(rightEye_, eyeSet_);
@@ -79,11 +121,11 @@ void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool ha
 }
 
 void HeadView::render(VkCommandBuffer cmd, OffscreenTarget& target, const glm::mat4& clipFromModel,
-                      const glm::vec4& clear, bool imageViewport, bool hair, bool textured,
+                      const glm::vec4& clear, bool imageViewport, bool hair, Look look,
                       const glm::vec4& tint) const {
   target.begin(cmd, clear);
   if (imageViewport) setImageViewport(cmd, target.extent());
-  draw(cmd, clipFromModel, hair, textured, tint);
+  draw(cmd, clipFromModel, hair, look, tint);
   target.end(cmd);
   const Attachment color = target.colorAttachment();
   gpu::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, *color.state, gpu::state::FragmentRead);

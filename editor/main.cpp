@@ -123,7 +123,8 @@ int run(const Options& options) {
          ++frame) {
       // Idle, the editor sleeps until the user acts: a bake in the background
       // gets the processor (woken each 30 ms to show its progress).
-      if (runner.idle()) window.waitEvents(app.baking() || app.liveMapsPending() ? 0.03 : 0.25);
+      if (runner.idle() && !app.animating())
+        window.waitEvents(app.baking() || app.liveMapsPending() ? 0.03 : 0.25);
       else window.poll();
       presenter.followWindow();
       ImGui_ImplGlfw_NewFrame();
@@ -142,7 +143,7 @@ int run(const Options& options) {
         presenter.recreate();
         continue;
       }
-      app.recordOffscreen(cmd);
+      app.recordOffscreen(cmd, slot);
       gpu::ImageState colorState = gpu::state::Undefined;
       beginPass(cmd, swapchain.extent(), {swapchain.image(*image), swapchain.view(*image), &colorState}, {},
                 glm::vec4(0.1f, 0.1f, 0.12f, 1.0f));

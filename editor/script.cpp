@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <sstream>
 
 namespace facestyler::editor {
@@ -24,6 +25,8 @@ float number(const ScriptCommand& c, size_t i) {
 size_t arity(const std::string& verb) {
   if (verb == "select" || verb == "saveas" || verb == "overlay" || verb == "view" || verb == "screenshot") return 1;
   if (verb == "drag") return 3;
+  if (verb == "orbit") return 2;
+  if (verb == "pause") return 1;
   return 0;
 }
 
@@ -38,7 +41,7 @@ std::vector<ScriptCommand> parseScript(const std::string& text) {
     if (!(words >> c.verb)) continue;
     for (std::string w; words >> w;) c.args.push_back(w);
     static const char* const known[] = {"select", "drag",  "undo", "redo",       "save", "saveas", "bake",
-                                        "wait",   "overlay", "view", "screenshot", "quit"};
+                                        "wait",   "overlay", "view", "screenshot", "quit", "orbit", "speak", "pause"};
     if (std::find(std::begin(known), std::end(known), c.verb) == std::end(known))
       throw Error(ErrorKind::InvalidInput, "--script: unknown command '" + c.verb + "'");
     if (c.args.size() < arity(c.verb))
@@ -106,7 +109,25 @@ std::string ScriptRunner::step(EditorApp& app) {
   } else if (c.verb == "wait") {
     if (!app.baking() && !app.liveMapsPending()) finish();
   } else if (c.verb == "overlay") {
-    app.showOverlay(number(c, 0));
+    // overlay ALPHA [textured|silhouette|weights]
+    const std::string kind = c.args.size() > 1 ? c.args[1] : "textured";
+    if (kind != "textured" && kind != "silhouette" && kind != "weights")
+      throw Error(ErrorKind::InvalidInput, "--script: overlay: '" + kind + "' is not textured, silhouette or weights");
+    app.showOverlay(number(c, 0), kind == "textured" ? 0 : kind == "silhouette" ? 1 : 2);
+    finish();
+  } else if (c.verb == "pause") {
+    const auto now = std::chrono::steady_clock::now();
+    if (!pauseUntil_) pauseUntil_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                              std::chrono::duration<double>(number(c, 0)));
+    if (now >= *pauseUntil_) {
+      pauseUntil_.reset();
+      finish();
+    }
+  } else if (c.verb == "speak") {
+    app.play(c.args.empty() ? std::string() : c.args[0]);
+    finish();
+  } else if (c.verb == "orbit") {
+    app.orbit(number(c, 0), number(c, 1));
     finish();
   } else if (c.verb == "view") {
     app.activate(app.viewIndex(c.args[0]));

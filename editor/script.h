@@ -5,11 +5,14 @@
 //   drag VIEW DX DY [EVENTS]                the selection, DX DY photo pixels, over EVENTS mouse events
 //   undo | redo | save | saveas PATH | bake (a full bake; waits for it)
 //   wait                                    until no bake is pending and the new maps are shown
-//   overlay ALPHA | view NAME | screenshot PATH | quit
+//   overlay ALPHA [textured|silhouette|weights] | view NAME | orbit YAW PITCH (degrees) | speak [FAP] | pause SECONDS
+//   screenshot PATH | quit
 #pragma once
 
 #include <glm/glm.hpp>
 
+#include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +43,7 @@ private:
   size_t next_ = 0;
   int dragEvent_ = 0;  // of the running drag
   bool bakeStarted_ = false;
+  std::optional<std::chrono::steady_clock::time_point> pauseUntil_;
 };
 
 }  // namespace facestyler::editor

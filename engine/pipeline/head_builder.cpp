@@ -169,6 +169,7 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   BakeResult hairMap = baker.bake(*b.assets.hair, occluders, b.hairCylinder, bakeViews, hairSettings);
   b.assets.faceMap = std::move(faceMap.map);
   b.assets.hairMap = std::move(hairMap.map);
+  b.faceWeights = std::move(faceMap.weights);
   if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
   b.timings.gpuBakeMs = msSince(t);
 

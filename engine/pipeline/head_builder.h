@@ -4,6 +4,7 @@
 #pragma once
 
 #include "bake/baker.h"
+#include "bake/view_weights.h"
 #include "projection/cylinder.h"
 #include "project/vrml.h"
 #include "head/generic_head.h"
@@ -48,6 +49,8 @@ struct HeadBuild {
   VrmlHair hairVrml;
   Image8 iris;
   double irisVisible = 0.0;
+  // buildHead: each photograph's share of each skin vertex (the views with an image, in project order).
+  VertexWeights faceWeights;
   Image8 previewFront, previewThreeQuarter;
   size_t views = 0;
   BuildTimings timings;
