@@ -28,6 +28,12 @@ class Instance;
 
 namespace facestyler::editor {
 
+// What the user asked to open next (File > Open, File > New from photographs).
+struct OpenRequest {
+  std::filesystem::path project;       // open this, or with `front`: make it first (as init)
+  std::filesystem::path front, left, right;
+};
+
 struct AppOptions {
   uint32_t faceMapSize = 2048, hairMapSize = 1024;  // the full bake ("Bake" and the outputs)
   // After each edit: a quick bake at these sizes, then the full one (not written) that refines it.
@@ -57,6 +63,11 @@ public:
   // Before the UI pass, outside any pass; `slot`: the frame in flight.
   void recordOffscreen(VkCommandBuffer cmd, uint32_t slot);
   bool quitRequested() const { return quit_; }
+  // The window's close button: asks first when there are unsaved changes.
+  void closeRequested();
+  std::optional<OpenRequest> takeOpenRequest() { return std::exchange(openRequest_, std::nullopt); }
+  void setStatus(std::string s) { status_ = std::move(s); }
+  void requestOpen(OpenRequest r) { openRequest_ = std::move(r); }
   bool animating() const { return play_; }  // frames must keep coming
   void requestQuit() { quit_ = true; }
 
@@ -178,6 +189,11 @@ private:
   size_t fullBakesDone_ = 0;
   std::string pathInput_;
   bool openSaveAs_ = false, quit_ = false;
+  // File > Open / New: the paths typed, and what waits on "unsaved changes?".
+  bool openOpen_ = false, openNew_ = false, openDiscard_ = false;
+  std::string frontInput_, leftInput_, rightInput_;
+  std::optional<OpenRequest> openRequest_, afterDiscard_;
+  bool quitAfterDiscard_ = false;
 };
 
 }  // namespace facestyler::editor

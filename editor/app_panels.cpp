@@ -23,6 +23,12 @@ bool contains(const std::vector<FdpId>& ids, FdpId id) { return std::find(ids.be
 void EditorApp::menuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) {
+      pathInput_ = doc_.path().string();
+      openOpen_ = true;
+    }
+    if (ImGui::MenuItem("New from photographs...")) openNew_ = true;
+    ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S")) save();
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
       pathInput_ = doc_.path().string();
@@ -31,7 +37,7 @@ void EditorApp::menuBar() {
     ImGui::Separator();
     if (ImGui::MenuItem("Bake", "Ctrl+B", false, !baking())) startFullBake();
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) quit_ = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) closeRequested();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -143,7 +149,11 @@ void EditorApp::shortcuts() {
       openSaveAs_ = true;
     }
     if (pressed(GLFW_KEY_B) && !baking()) startFullBake();
-    if (pressed(GLFW_KEY_Q)) quit_ = true;
+    if (pressed(GLFW_KEY_Q)) closeRequested();
+    if (pressed(GLFW_KEY_O)) {
+      pathInput_ = doc_.path().string();
+      openOpen_ = true;
+    }
     return;
   }
   if (pressed(GLFW_KEY_G)) tool_ = 0;
@@ -153,7 +163,86 @@ void EditorApp::shortcuts() {
   if (pressed(GLFW_KEY_ESCAPE)) selection_.clear();
 }
 
+void EditorApp::closeRequested() {
+  if (!doc_.dirty()) {
+    quit_ = true;
+    return;
+  }
+  quitAfterDiscard_ = true;
+  openDiscard_ = true;
+}
+
+// Opening another project asks first about unsaved changes.
+namespace {
+void openOrAsk(bool dirty, OpenRequest r, std::optional<OpenRequest>& now, std::optional<OpenRequest>& later,
+               bool& ask) {
+  if (!dirty) {
+    now = std::move(r);
+    return;
+  }
+  later = std::move(r);
+  ask = true;
+}
+}  // namespace
+
 void EditorApp::popups() {
+  if (std::exchange(openOpen_, false)) ImGui::OpenPopup("Open");
+  if (std::exchange(openNew_, false)) ImGui::OpenPopup("New from photographs");
+  if (std::exchange(openDiscard_, false)) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("Project file (.fsp)");
+    ImGui::SetNextItemWidth(480);
+    const bool enter = ImGui::InputText("##open", &pathInput_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("Open") || enter) {
+      openOrAsk(doc_.dirty(), OpenRequest{pathInput_, {}, {}, {}}, openRequest_, afterDiscard_, openDiscard_);
+      quitAfterDiscard_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (ImGui::BeginPopupModal("New from photographs", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("Feature points, pose, masks and hair are placed automatically (as facestyler init).");
+    ImGui::SetNextItemWidth(420);
+    ImGui::InputText("front photograph", &frontInput_);
+    ImGui::SetNextItemWidth(420);
+    ImGui::InputText("left (optional)", &leftInput_);
+    ImGui::SetNextItemWidth(420);
+    ImGui::InputText("right (optional)", &rightInput_);
+    ImGui::SetNextItemWidth(420);
+    ImGui::InputText("new project (.fsp)", &pathInput_);
+    if (ImGui::Button("Create") && !frontInput_.empty() && !pathInput_.empty()) {
+      openOrAsk(doc_.dirty(), OpenRequest{pathInput_, frontInput_, leftInput_, rightInput_}, openRequest_,
+                afterDiscard_, openDiscard_);
+      quitAfterDiscard_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", doc_.path().filename().string().c_str());
+    const auto proceed = [&] {
+      if (quitAfterDiscard_) quit_ = true;
+      else openRequest_ = std::exchange(afterDiscard_, std::nullopt);
+      ImGui::CloseCurrentPopup();
+    };
+    if (ImGui::Button("Save")) {
+      save();
+      if (!doc_.dirty()) proceed();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) proceed();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      afterDiscard_.reset();
+      quitAfterDiscard_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
   if (openSaveAs_) {
     ImGui::OpenPopup("Save As");
     openSaveAs_ = false;

@@ -76,17 +76,17 @@ void writeBench(const std::string& path, const EditorApp& app, const gpu::Contex
   std::ofstream(path) << j.dump(2) << "\n";
 }
 
-Document openOrInit(const Options& o, const GenericHead& generic) {
+Document openOrInit(const OpenRequest& o, const GenericHead& generic) {
   if (o.front.empty()) return Document::open(o.project);
   InitRequest request;
   request.front = o.front;
   if (!o.left.empty()) request.left = o.left;
   if (!o.right.empty()) request.right = o.right;
-  request.output = o.output;
+  request.output = o.project;
   const InitReport report = initProject(generic, request);
   for (const std::string& l : report.lines) std::printf("%s\n", l.c_str());
   for (const std::string& w : report.warnings) note(w);
-  return Document::open(o.output);
+  return Document::open(o.project);
 }
 
 int run(const Options& options) {
@@ -117,10 +117,16 @@ int run(const Options& options) {
   {
     UiRenderer ui(ctx, presenter.swapchain().format(), viewer::Presenter::kInFlight);
     const GenericHead head = generic.get();
-    EditorApp app(ctx, instance, ui, head, openOrInit(options, head), options.app);
+    const OpenRequest first{options.front.empty() ? options.project : options.output, options.front, options.left,
+                            options.right};
+    auto editor = std::make_unique<EditorApp>(ctx, instance, ui, head, openOrInit(first, head), options.app);
     ScriptRunner runner(script);
-    for (long frame = 0; !window.shouldClose() && !app.quitRequested() && (options.frames == 0 || frame < options.frames);
-         ++frame) {
+    for (long frame = 0; !editor->quitRequested() && (options.frames == 0 || frame < options.frames); ++frame) {
+      EditorApp& app = *editor;
+      if (window.shouldClose()) {  // the close button: asks first about unsaved changes
+        window.cancelClose();
+        app.closeRequested();
+      }
       // Idle, the editor sleeps until the user acts: a bake in the background
       // gets the processor (woken each 30 ms to show its progress).
       if (runner.idle() && !app.animating())
@@ -165,13 +171,27 @@ int run(const Options& options) {
         std::printf("screenshot: %s\n", shot.c_str());
       }
       if (!swapchain.present(*image)) presenter.recreate();
+      if (std::optional<OpenRequest> next = app.takeOpenRequest()) {
+        try {
+          Document doc = openOrInit(*next, head);
+          presenter.frames().waitAll();
+          AppOptions appOptions = options.app;
+          appOptions.bakeOutput.clear();  // beside the new project
+          auto opened = std::make_unique<EditorApp>(ctx, instance, ui, head, std::move(doc), appOptions);
+          editor = std::move(opened);  // the old one (and its bake thread) goes once the new one stands
+        } catch (const Error& e) {
+          app.setStatus(e.what());
+        }
+      }
     }
+    EditorApp& app = *editor;
     presenter.frames().waitAll();
     ctx.device().waitIdle();
     if (!runner.done()) {
       std::fprintf(stderr, "facestyler-editor: the window closed before the script finished\n");
       rc = 1;
     }
+    std::printf("project: %s\n", app.document().path().string().c_str());
     if (!app.status().empty()) std::printf("status: %s\n", app.status().c_str());
     if (!options.benchJson.empty()) writeBench(options.benchJson, app, ctx);
     const LiveTimings& t = app.timings();

@@ -26,7 +26,7 @@ size_t arity(const std::string& verb) {
   if (verb == "select" || verb == "saveas" || verb == "overlay" || verb == "view" || verb == "screenshot") return 1;
   if (verb == "drag") return 3;
   if (verb == "orbit") return 2;
-  if (verb == "pause") return 1;
+  if (verb == "pause" || verb == "open") return 1;
   return 0;
 }
 
@@ -41,7 +41,7 @@ std::vector<ScriptCommand> parseScript(const std::string& text) {
     if (!(words >> c.verb)) continue;
     for (std::string w; words >> w;) c.args.push_back(w);
     static const char* const known[] = {"select", "drag",  "undo", "redo",       "save", "saveas", "bake",
-                                        "wait",   "overlay", "view", "screenshot", "quit", "orbit", "speak", "pause"};
+                                        "wait",   "overlay", "view", "screenshot", "quit", "orbit", "speak", "pause", "open"};
     if (std::find(std::begin(known), std::end(known), c.verb) == std::end(known))
       throw Error(ErrorKind::InvalidInput, "--script: unknown command '" + c.verb + "'");
     if (c.args.size() < arity(c.verb))
@@ -114,6 +114,10 @@ std::string ScriptRunner::step(EditorApp& app) {
     if (kind != "textured" && kind != "silhouette" && kind != "weights")
       throw Error(ErrorKind::InvalidInput, "--script: overlay: '" + kind + "' is not textured, silhouette or weights");
     app.showOverlay(number(c, 0), kind == "textured" ? 0 : kind == "silhouette" ? 1 : 2);
+    finish();
+  } else if (c.verb == "open") {
+    if (app.document().dirty()) throw Error(ErrorKind::InvalidInput, "--script: open: unsaved changes (save first)");
+    app.requestOpen(OpenRequest{c.args[0], {}, {}, {}});
     finish();
   } else if (c.verb == "pause") {
     const auto now = std::chrono::steady_clock::now();

@@ -6,7 +6,7 @@
 //   undo | redo | save | saveas PATH | bake (a full bake; waits for it)
 //   wait                                    until no bake is pending and the new maps are shown
 //   overlay ALPHA [textured|silhouette|weights] | view NAME | orbit YAW PITCH (degrees) | speak [FAP] | pause SECONDS
-//   screenshot PATH | quit
+//   open PROJECT (with nothing unsaved) | screenshot PATH | quit
 #pragma once
 
 #include <glm/glm.hpp>

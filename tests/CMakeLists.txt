@@ -63,9 +63,10 @@ add_executable(facestyler_gpu_tests
   test_realism.cpp
   test_real_photos.cpp
   test_profile_align.cpp
+  test_ui_renderer.cpp
   leak_check.cpp
   ${PROJECT_SOURCE_DIR}/tools/facestyler/bench/realism.cpp)
-target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine GTest::gtest_main facestyler_warnings)
+target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine facestyler_editor_ui GTest::gtest_main facestyler_warnings)
 target_include_directories(facestyler_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/facestyler)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_include_directories(facestyler_gpu_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

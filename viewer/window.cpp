@@ -29,6 +29,7 @@ Window::~Window() {
 }
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
+void Window::cancelClose() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
 void Window::poll() const { glfwPollEvents(); }
 void Window::waitEvents(double seconds) const { glfwWaitEventsTimeout(seconds); }
 

@@ -19,6 +19,7 @@ public:
 
   GLFWwindow* handle() const { return window_; }
   bool shouldClose() const;
+  void cancelClose();  // the program asks the user first
   void poll() const;
   // Sleeps until an input event arrives or `seconds` pass (an idle editor).
   void waitEvents(double seconds) const;

@@ -62,6 +62,17 @@ assert j["drag_events"] == 10 and j["drag_event_ms"]["median"] > 0, j
 assert len(j["drag_end_to_maps_ms"]["all"]) >= 1, j
 PY
 
+# File > Open: another project replaces the first, its photograph and head with it.
+cp "$T/fresh.fdp" "$T/fresh.before"; cp "$T/p.fdp" "$T/p.before"
+out=$(run "$T/p.fsp" --frames 2000 --script "wait; open $T/fresh.fsp; wait; select 9.3; drag front 0 4 5; save; quit") ||
+  fail "open: $out"
+grep -q "project: $T/fresh.fsp" <<<"$out" || fail "the second project was not opened: $out"
+cmp -s "$T/fresh.fdp" "$T/fresh.before" && fail "the edit after open was not saved into the opened project"
+cmp -s "$T/p.fdp" "$T/p.before" || fail "the edit after open changed the first project"
+err=$(run "$T/p.fsp" --frames 500 --script "wait; select 9.3; drag front 3 0 2; open $T/fresh.fsp") &&
+  fail "open with unsaved changes went ahead"
+grep -q "unsaved changes" <<<"$err" || fail "unexpected: $err"
+
 # Bad input.
 err=$(run "$T/none.fsp" --frames 5) && fail "a missing project opened"
 grep -q "none.fsp" <<<"$err" || fail "the error does not name the project: $err"
