@@ -34,6 +34,13 @@ struct OpenRequest {
   std::filesystem::path front, left, right;
 };
 
+// The fixed panels. No window background: the frame's clear colour is it
+// (software rasterizers pay for every filled pixel, and the panels cover the window).
+inline constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBackground;
+// ImGui's dark style's window colour (sRGB 0.06), as the linear clear value of an sRGB swapchain.
+inline constexpr float kPanelBackgroundLinear = 0.0049f;
+
 struct AppOptions {
   uint32_t faceMapSize = 2048, hairMapSize = 1024;  // the full bake ("Bake" and the outputs)
   // After each edit: a quick bake at these sizes, then the full one (not written) that refines it.
@@ -51,6 +58,10 @@ struct LiveTimings {
   std::vector<double> dragEndToMapsMs;      // the quick bake's maps shown
   std::vector<double> dragEndToFullMapsMs;  // the full-size maps that refine them shown
   std::vector<double> quickBakeMs, refineBakeMs;  // the bakes themselves, on the worker
+  std::vector<double> dragFrameMs;  // whole frames while dragging: the event, the UI, the head drawn, presented
+  // While dragging: the frame's processor time up to its submission (the event,
+  // the calibration, the panels, recording), and its GPU time (timestamps).
+  std::vector<double> dragCpuMs, dragGpuMs;
 };
 
 class EditorApp {
@@ -69,6 +80,12 @@ public:
   void setStatus(std::string s) { status_ = std::move(s); }
   void requestOpen(OpenRequest r) { openRequest_ = std::move(r); }
   bool animating() const { return play_; }  // frames must keep coming
+  bool dragging() const { return dragView_.has_value(); }
+  void recordDragFrame(double wholeMs, double cpuMs) {
+    timings_.dragFrameMs.push_back(wholeMs);
+    timings_.dragCpuMs.push_back(cpuMs);
+  }
+  void recordDragGpu(double ms) { timings_.dragGpuMs.push_back(ms); }
   void requestQuit() { quit_ = true; }
 
   // What the panels do, callable from a script (tests, benches).

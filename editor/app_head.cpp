@@ -20,7 +20,7 @@ namespace facestyler::editor {
 namespace {
 
 constexpr float kMenuHeight = 20.0f, kStatusHeight = 24.0f, kHeadWidth = 380.0f;
-constexpr uint32_t kHeadTargetSide = 640;  // the pane's image; shown scaled to the pane
+constexpr uint32_t kHeadTargetSide = 384;  // the pane's image: about its size on screen (the pane is 380 wide)
 constexpr int kMapShown = 512;             // the face map's preview, whatever the bake's size
 constexpr uint32_t kOverlaySide = 768;     // a view's overlay: this on its longer side
 constexpr glm::vec4 kClear{0.16f, 0.18f, 0.22f, 1.0f};
@@ -45,7 +45,7 @@ void EditorApp::headPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(std::max(500.0f, display.x - kHeadWidth), kMenuHeight));
   ImGui::SetNextWindowSize(ImVec2(kHeadWidth, display.y - kMenuHeight - kStatusHeight));
-  ImGui::Begin("Head", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin("Head", nullptr, kPanelFlags);
   const float side = ImGui::GetContentRegionAvail().x;
   if (headTexture_) {
     ImGui::Image(headTexture_, ImVec2(side, side));

@@ -63,7 +63,7 @@ void EditorApp::pointsPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(0, kMenuHeight));
   ImGui::SetNextWindowSize(ImVec2(kPointsWidth, display.y - kMenuHeight - kStatusHeight));
-  ImGui::Begin("Points", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin("Points", nullptr, kPanelFlags);
 
   ImGui::TextUnformatted("Tool");
   ImGui::RadioButton("Move (G)", &tool_, 0);

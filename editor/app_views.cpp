@@ -46,7 +46,7 @@ void EditorApp::viewsPanel() {
   ImGui::SetNextWindowPos(ImVec2(kPointsWidth, kMenuHeight));
   ImGui::SetNextWindowSize(
       ImVec2(std::max(200.0f, display.x - kPointsWidth - kHeadWidth), display.y - kMenuHeight - kStatusHeight));
-  ImGui::Begin("Views", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin("Views", nullptr, kPanelFlags);
   if (ImGui::BeginTabBar("views")) {
     for (size_t i = 0; i < doc_.project().views.size(); ++i) {
       const std::string label = doc_.project().views[i].name + "###view" + std::to_string(i);
@@ -229,7 +229,6 @@ void EditorApp::viewCanvas(size_t i) {
   // Draw: the photograph, the head overlay, the hair outline, the points, the box.
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->PushClipRect(im(origin), im(origin + avail), true);
-  draw->AddRectFilled(im(origin), im(origin + avail), IM_COL32(30, 32, 38, 255));
   if (photo.texture) draw->AddImage(photo.texture, im(toScreen({0, 0})), im(toScreen(photo.size)));
   else draw->AddRect(im(toScreen({0, 0})), im(toScreen(photo.size)), IM_COL32(120, 120, 120, 255));
   if (overlayBlend_ > 0.0f) {

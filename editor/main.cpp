@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "gpu/command_pool.h"
 #include "gpu/context.h"
+#include "gpu/query_pool.h"
 #include "gpu/readback.h"
 #include "gpu/render_pass.h"
 #include "head/head_cache.h"
@@ -69,6 +70,9 @@ void writeBench(const std::string& path, const EditorApp& app, const gpu::Contex
   j["drag_events"] = t.dragEventMs.size();
   j["drag_event_ms"] = {{"median", median(t.dragEventMs)}, {"p95", percentile(t.dragEventMs, 0.95)}};
   j["calibrate_ms"] = {{"median", median(t.calibrateMs)}};
+  j["drag_frame_ms"] = {{"median", median(t.dragFrameMs)}, {"p95", percentile(t.dragFrameMs, 0.95)}};
+  j["drag_frame_cpu_ms"] = {{"median", median(t.dragCpuMs)}, {"p95", percentile(t.dragCpuMs, 0.95)}};
+  j["drag_frame_gpu_ms"] = {{"median", median(t.dragGpuMs)}, {"p95", percentile(t.dragGpuMs, 0.95)}};
   j["drag_end_to_maps_ms"] = {{"median", median(t.dragEndToMapsMs)}, {"all", t.dragEndToMapsMs}};
   j["quick_bake_ms"] = {{"median", median(t.quickBakeMs)}, {"size", app.options().quickFaceMapSize}};
   j["full_bake_ms"] = {{"median", median(t.refineBakeMs)}, {"size", app.options().faceMapSize}};
@@ -121,8 +125,13 @@ int run(const Options& options) {
                             options.right};
     auto editor = std::make_unique<EditorApp>(ctx, instance, ui, head, openOrInit(first, head), options.app);
     ScriptRunner runner(script);
+    // Per frame in flight: two timestamps round the frame's GPU work, read when the slot comes round again.
+    std::vector<gpu::TimestampPool> stamps;
+    std::vector<bool> stampedDrag(viewer::Presenter::kInFlight, false);
+    for (uint32_t i = 0; i < viewer::Presenter::kInFlight; ++i) stamps.emplace_back(ctx.device(), 2);
     for (long frame = 0; !editor->quitRequested() && (options.frames == 0 || frame < options.frames); ++frame) {
       EditorApp& app = *editor;
+      const auto frameStart = std::chrono::steady_clock::now();
       if (window.shouldClose()) {  // the close button: asks first about unsaved changes
         window.cancelClose();
         app.closeRequested();
@@ -136,11 +145,18 @@ int run(const Options& options) {
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       const std::string shot = runner.step(app);
+      const bool dragging = app.dragging();
       app.frame();
       ImGui::Render();
 
       VkCommandBuffer cmd = presenter.frames().begin();
       const uint32_t slot = presenter.frames().slot();
+      if (stampedDrag[slot]) {
+        if (const auto ms = stamps[slot].elapsedMs(0, 1)) app.recordDragGpu(*ms);
+        stampedDrag[slot] = false;
+      }
+      stamps[slot].reset(cmd);
+      stamps[slot].write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
       const VkSemaphore available = presenter.imageAvailable()[slot].get();
       viewer::Swapchain& swapchain = presenter.swapchain();
       const std::optional<uint32_t> image = swapchain.acquire(available);
@@ -152,7 +168,7 @@ int run(const Options& options) {
       app.recordOffscreen(cmd, slot);
       gpu::ImageState colorState = gpu::state::Undefined;
       beginPass(cmd, swapchain.extent(), {swapchain.image(*image), swapchain.view(*image), &colorState}, {},
-                glm::vec4(0.1f, 0.1f, 0.12f, 1.0f));
+                glm::vec4(glm::vec3(kPanelBackgroundLinear), 1.0f));
       ui.record(cmd, *ImGui::GetDrawData(), slot);
       vkCmdEndRendering(cmd);
       const gpu::ReadbackImage presented(swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, swapchain.extent().width,
@@ -163,6 +179,10 @@ int run(const Options& options) {
         gpu::recordReadback(cmd, presented, colorState, *readback);
       }
       gpu::imageBarrier(cmd, swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
+      stamps[slot].write(cmd, 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+      stampedDrag[slot] = dragging;
+      const double cpuMs =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
       presenter.frames().submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                                 swapchain.renderFinished(*image));
       if (readback) {
@@ -171,6 +191,9 @@ int run(const Options& options) {
         std::printf("screenshot: %s\n", shot.c_str());
       }
       if (!swapchain.present(*image)) presenter.recreate();
+      if (dragging)
+        app.recordDragFrame(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count(), cpuMs);
       if (std::optional<OpenRequest> next = app.takeOpenRequest()) {
         try {
           Document doc = openOrInit(*next, head);
@@ -197,10 +220,10 @@ int run(const Options& options) {
     const LiveTimings& t = app.timings();
     if (!t.dragEventMs.empty())
       std::printf(
-          "live head: %zu drag events, median %.1f ms (calibration %.1f ms); drag end to new maps %.0f ms, to "
-          "full-size maps %.0f ms\n",
-          t.dragEventMs.size(), median(t.dragEventMs), median(t.calibrateMs), median(t.dragEndToMapsMs),
-          median(t.dragEndToFullMapsMs));
+          "live head: %zu drag events, median %.1f ms (calibration %.1f ms); frames while dragging: %.1f ms to "
+          "submit + %.1f ms on the GPU, %.1f ms presented; drag end to new maps %.0f ms, to full-size maps %.0f ms\n",
+          t.dragEventMs.size(), median(t.dragEventMs), median(t.calibrateMs), median(t.dragCpuMs), median(t.dragGpuMs),
+          median(t.dragFrameMs), median(t.dragEndToMapsMs), median(t.dragEndToFullMapsMs));
   }
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
