@@ -106,7 +106,10 @@ void EditorApp::recalibrate() {
     const HeadBuild calibrated = calibrateHead(generic_, doc_.fdp().points);
     timings_.calibrateMs.push_back(msSince(t));
     head_.setGeometry(calibrated.assets);
-    if (!head_.hasMaps()) head_.setMaps(calibrated.assets);  // the generic eye texture until a bake
+    if (!lastBuild_ && !genericEyes_) {  // the generic eye texture until a bake brings the iris
+      head_.setMaps(calibrated.assets);
+      genericEyes_ = true;
+    }
     if (status_.starts_with("calibration: ")) status_.clear();
   } catch (const Error& e) {
     status_ = std::string("calibration: ") + e.what();
@@ -227,8 +230,10 @@ void EditorApp::beginDrag(size_t view) {
   dragView_ = view;
   const auto centre = selectionCentre(doc_.fdp().points, selection_, cameraOf(view));
   dragPivot_ = centre.value_or(glm::vec2(0.0f));
-  doc_.beginGesture(std::string(tool_ == 0 ? "move" : tool_ == 1 ? "scale" : "rotate") + " " +
-                    std::to_string(selection_.size()) + " point(s) in " + doc_.project().views[view].name);
+  doc_.beginGesture(std::string(tool_ == 0   ? "move"
+                                : tool_ == 1 ? "scale"
+                                             : "rotate") +
+                    " " + std::to_string(selection_.size()) + " point(s) in " + doc_.project().views[view].name);
 }
 
 void EditorApp::dragTo(glm::vec2 totalPixels) {

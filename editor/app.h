@@ -30,7 +30,7 @@ namespace facestyler::editor {
 
 // What the user asked to open next (File > Open, File > New from photographs).
 struct OpenRequest {
-  std::filesystem::path project;       // open this, or with `front`: make it first (as init)
+  std::filesystem::path project;  // open this, or with `front`: make it first (as init)
   std::filesystem::path front, left, right;
 };
 
@@ -55,8 +55,8 @@ struct AppOptions {
 struct LiveTimings {
   std::vector<double> dragEventMs;
   std::vector<double> calibrateMs;
-  std::vector<double> dragEndToMapsMs;      // the quick bake's maps shown
-  std::vector<double> dragEndToFullMapsMs;  // the full-size maps that refine them shown
+  std::vector<double> dragEndToMapsMs;            // the quick bake's maps shown
+  std::vector<double> dragEndToFullMapsMs;        // the full-size maps that refine them shown
   std::vector<double> quickBakeMs, refineBakeMs;  // the bakes themselves, on the worker
   std::vector<double> dragFrameMs;  // whole frames while dragging: the event, the UI, the head drawn, presented
   // While dragging: the frame's processor time up to its submission (the event,
@@ -70,7 +70,7 @@ public:
             AppOptions options);
   ~EditorApp();
 
-  void frame();                               // between ImGui::NewFrame and ImGui::Render
+  void frame();  // between ImGui::NewFrame and ImGui::Render
   // Before the UI pass, outside any pass; `slot`: the frame in flight.
   void recordOffscreen(VkCommandBuffer cmd, uint32_t slot);
   bool quitRequested() const { return quit_; }
@@ -127,7 +127,7 @@ private:
     gpu::GpuImage image;
     ImTextureID texture = nullptr;
     glm::vec2 size{1000.0f};  // pixels; a view without a photograph: a nominal square
-    std::string source;  // the path it was loaded from (reloaded when the view's image changes)
+    std::string source;       // the path it was loaded from (reloaded when the view's image changes)
   };
   struct ViewUi {
     glm::vec2 pan{0.0f};
@@ -179,7 +179,7 @@ private:
   glm::vec2 dragStartMouse_{0.0f}, dragPivot_{0.0f};
   std::optional<glm::vec2> boxStart_;
   float overlayBlend_ = 0.0f;
-  int overlayKind_ = 0;  // 0 textured head, 1 silhouette, 2 this view's weights
+  int overlayKind_ = 0;                                    // 0 textured head, 1 silhouette, 2 this view's weights
   std::pair<uint64_t, size_t> weightsFor_{0, size_t(-1)};  // the bake and view the weight mesh shows
   std::map<size_t, Overlay> overlays_;
   std::unique_ptr<OffscreenTarget> headTarget_;
@@ -195,7 +195,7 @@ private:
   std::optional<HeadBuild> lastBuild_;
   gpu::GpuImage mapImage_;
   ImTextureID mapTexture_ = nullptr;
-  bool mapDirty_ = true;
+  bool mapDirty_ = true, genericEyes_ = false;
   uint64_t nextBakeId_ = 1, quickBakeId_ = 0, refineBakeId_ = 0, shownBakeId_ = 0, fullBakeId_ = 0;
   uint64_t settledBakeId_ = 0;  // the newest bake finished, well or not
   std::chrono::steady_clock::time_point dragEndedAt_;

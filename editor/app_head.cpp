@@ -98,7 +98,7 @@ void EditorApp::headPanel() {
       } else {
         ctx_.device().waitIdle();  // a frame in flight may sample the old preview
         gpu::Buffer staging(ctx_.device(), VkDeviceSize(shown.pixels.size()), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                  gpu::MemoryUsage::Upload);
+                            gpu::MemoryUsage::Upload);
         staging.write(std::as_bytes(std::span(shown.pixels)));
         ctx_.immediate([&](VkCommandBuffer cmd) {
           gpu::recordImageUpload(cmd, staging, mapImage_, gpu::state::ShaderRead, gpu::state::ShaderRead);

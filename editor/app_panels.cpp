@@ -101,7 +101,8 @@ void EditorApp::pointsPanel() {
       if (ImGui::Selectable(label.c_str(), contains(selection_, id))) {
         if (ImGui::GetIO().KeyCtrl) {
           if (contains(selection_, id)) std::erase(selection_, id);
-          else selection_.push_back(id);
+          else
+            selection_.push_back(id);
         } else {
           selection_ = {id};
         }
@@ -226,7 +227,8 @@ void EditorApp::popups() {
     ImGui::Text("%s has unsaved changes.", doc_.path().filename().string().c_str());
     const auto proceed = [&] {
       if (quitAfterDiscard_) quit_ = true;
-      else openRequest_ = std::exchange(afterDiscard_, std::nullopt);
+      else
+        openRequest_ = std::exchange(afterDiscard_, std::nullopt);
       ImGui::CloseCurrentPopup();
     };
     if (ImGui::Button("Save")) {

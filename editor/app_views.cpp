@@ -85,8 +85,9 @@ void EditorApp::viewAlignment(size_t i) {
       doc_.updateGesture([&](DocumentState& s) { set(s.project.views[i]); });
     }
     if (ImGui::IsItemDeactivated() && doc_.inGesture()) {
+      const uint64_t before = doc_.history().pushes();
       doc_.endGesture();
-      requestQuickBake();
+      if (doc_.history().pushes() != before) requestQuickBake();  // the bake's views changed
     }
   };
   glm::vec2 t = view.imageTranslate, sc = view.imageScale;
@@ -128,7 +129,8 @@ void EditorApp::viewAlignment(size_t i) {
     requestQuickBake();
   }
   if (doc_.project().views.size() > 1 && ImGui::Button("Remove this view")) {
-    doc_.edit("remove " + view.name, [&](DocumentState& s) { s.project.views.erase(s.project.views.begin() + ptrdiff_t(i)); });
+    doc_.edit("remove " + view.name,
+              [&](DocumentState& s) { s.project.views.erase(s.project.views.begin() + ptrdiff_t(i)); });
     overlays_.clear();
     syncPhotos();
     requestQuickBake();
@@ -153,9 +155,9 @@ void EditorApp::viewCanvas(size_t i) {
     ui.zoom = std::min(avail.x / photo.size.x, avail.y / photo.size.y);
     ui.pan = (avail - photo.size * ui.zoom) * 0.5f;
   }
-  ImGui::InvisibleButton("canvas", im(avail),
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                             ImGuiButtonFlags_MouseButtonMiddle);
+  ImGui::InvisibleButton(
+      "canvas", im(avail),
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
   const bool hovered = ImGui::IsItemHovered();
   ImGuiIO& io = ImGui::GetIO();
   const auto toScreen = [&](glm::vec2 px) { return origin + ui.pan + px * ui.zoom; };
@@ -176,7 +178,8 @@ void EditorApp::viewCanvas(size_t i) {
       ui.pan = mouse - origin - at * ui.zoom;
     }
   }
-  if (ImGui::IsItemActive() && (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)))
+  if (ImGui::IsItemActive() &&
+      (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)))
     ui.pan += gl(io.MouseDelta);
 
   const std::vector<FdpId> all = allPoints();
@@ -230,7 +233,8 @@ void EditorApp::viewCanvas(size_t i) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->PushClipRect(im(origin), im(origin + avail), true);
   if (photo.texture) draw->AddImage(photo.texture, im(toScreen({0, 0})), im(toScreen(photo.size)));
-  else draw->AddRect(im(toScreen({0, 0})), im(toScreen(photo.size)), IM_COL32(120, 120, 120, 255));
+  else
+    draw->AddRect(im(toScreen({0, 0})), im(toScreen(photo.size)), IM_COL32(120, 120, 120, 255));
   if (overlayBlend_ > 0.0f) {
     if (const auto it = overlays_.find(i); it != overlays_.end() && it->second.texture)
       draw->AddImage(it->second.texture, im(toScreen({0, 0})), im(toScreen(photo.size)), ImVec2(0, 0), ImVec2(1, 1),

@@ -77,7 +77,7 @@ void HeadView::setMaps(const HeadAssets& assets) {
     if (pixels.empty()) return;
     if (image && image.extent().width == uint32_t(pixels.width) && image.extent().height == uint32_t(pixels.height)) {
       gpu::Buffer staging(ctx_.device(), VkDeviceSize(pixels.pixels.size()), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                gpu::MemoryUsage::Upload);
+                          gpu::MemoryUsage::Upload);
       staging.write(std::as_bytes(std::span(pixels.pixels)));
       ctx_.immediate([&](VkCommandBuffer cmd) {
         gpu::recordImageUpload(cmd, staging, image, gpu::state::ShaderRead, gpu::state::ShaderRead);
@@ -121,8 +121,7 @@ void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool ha
 }
 
 void HeadView::render(VkCommandBuffer cmd, OffscreenTarget& target, const glm::mat4& clipFromModel,
-                      const glm::vec4& clear, bool imageViewport, bool hair, Look look,
-                      const glm::vec4& tint) const {
+                      const glm::vec4& clear, bool imageViewport, bool hair, Look look, const glm::vec4& tint) const {
   target.begin(cmd, clear);
   if (imageViewport) setImageViewport(cmd, target.extent());
   draw(cmd, clipFromModel, hair, look, tint);

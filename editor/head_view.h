@@ -52,8 +52,7 @@ public:
 
   // Renders into `target` (cleared to `clear`) and leaves its colour ready to sample.
   void render(VkCommandBuffer cmd, OffscreenTarget& target, const glm::mat4& clipFromModel, const glm::vec4& clear,
-              bool imageViewport, bool hair, Look look = Look::Textured,
-              const glm::vec4& tint = glm::vec4(1.0f)) const;
+              bool imageViewport, bool hair, Look look = Look::Textured, const glm::vec4& tint = glm::vec4(1.0f)) const;
 
 private:
   gpu::Context& ctx_;

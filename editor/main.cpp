@@ -7,6 +7,7 @@
 // (Debian's libimgui-dev: its GLFW input backend, our renderer).
 #include "app.h"
 #include "script.h"
+#include "statistics.h"
 #include "ui_renderer.h"
 
 #include "core/error.h"
@@ -51,17 +52,8 @@ struct Options {
 
 void note(const std::string& n) { std::fprintf(stderr, "facestyler-editor: note: %s\n", n.c_str()); }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
-}
+using cli::median;  // the commands' statistics (tools/facestyler/statistics.h)
+using cli::percentile;
 
 void writeBench(const std::string& path, const EditorApp& app, const gpu::Context& ctx) {
   const LiveTimings& t = app.timings();
@@ -100,8 +92,8 @@ int run(const Options& options) {
   const std::vector<ScriptCommand> script = parseScript(options.script);  // errors before any window opens
 
   viewer::Window window(options.width, options.height, "Face Styler");
-  gpu::Instance instance(gpu::instanceOptionsFromEnvironment(
-      {options.validation, false, viewer::Window::requiredInstanceExtensions()}));
+  gpu::Instance instance(
+      gpu::instanceOptionsFromEnvironment({options.validation, false, viewer::Window::requiredInstanceExtensions()}));
   const viewer::Surface surface(instance.get(), window);
   gpu::ContextOptions ctxOptions;
   ctxOptions.device = options.app.device;
@@ -138,9 +130,9 @@ int run(const Options& options) {
       }
       // Idle, the editor sleeps until the user acts: a bake in the background
       // gets the processor (woken each 30 ms to show its progress).
-      if (runner.idle() && !app.animating())
-        window.waitEvents(app.baking() || app.liveMapsPending() ? 0.03 : 0.25);
-      else window.poll();
+      if (runner.idle() && !app.animating()) window.waitEvents(app.baking() || app.liveMapsPending() ? 0.03 : 0.25);
+      else
+        window.poll();
       presenter.followWindow();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -251,7 +243,8 @@ int runMain(int argc, char** argv) {
   app.add_option("--width", o.width, "Window width")->check(CLI::Range(640, 16384));
   app.add_option("--height", o.height, "Window height")->check(CLI::Range(480, 16384));
   app.add_option("--frames", o.frames, "Quit after this many frames (testing)");
-  app.add_option("--script", o.script, "Run these editor actions, one step a frame (testing, benchmarks; see script.h)");
+  app.add_option("--script", o.script,
+                 "Run these editor actions, one step a frame (testing, benchmarks; see script.h)");
   app.add_option("--bench-json", o.benchJson, "Write the live head's timings here");
   app.add_option("--device", o.app.device, "Vulkan device: index or part of its name");
   app.add_flag("--validate", o.validation, "Enable the Vulkan validation layer");

@@ -13,8 +13,8 @@
 namespace facestyler::editor {
 
 struct PointGroup {
-  std::string name;          // "eyes", "hair slice 22", "hair strip 7"
-  std::vector<FdpId> points; // in catalogue order
+  std::string name;           // "eyes", "hair slice 22", "hair strip 7"
+  std::vector<FdpId> points;  // in catalogue order
 };
 
 // The face's groups, then the hair's slices, then its strips.

@@ -40,13 +40,13 @@ std::vector<ScriptCommand> parseScript(const std::string& text) {
     ScriptCommand c;
     if (!(words >> c.verb)) continue;
     for (std::string w; words >> w;) c.args.push_back(w);
-    static const char* const known[] = {"select", "drag",  "undo", "redo",       "save", "saveas", "bake",
-                                        "wait",   "overlay", "view", "screenshot", "quit", "orbit", "speak", "pause", "open"};
+    static const char* const known[] = {"select",  "drag", "undo",       "redo", "save",  "saveas", "bake",  "wait",
+                                        "overlay", "view", "screenshot", "quit", "orbit", "speak",  "pause", "open"};
     if (std::find(std::begin(known), std::end(known), c.verb) == std::end(known))
       throw Error(ErrorKind::InvalidInput, "--script: unknown command '" + c.verb + "'");
     if (c.args.size() < arity(c.verb))
-      throw Error(ErrorKind::InvalidInput, "--script: '" + part + "' needs " + std::to_string(arity(c.verb)) +
-                                               " argument(s)");
+      throw Error(ErrorKind::InvalidInput,
+                  "--script: '" + part + "' needs " + std::to_string(arity(c.verb)) + " argument(s)");
     out.push_back(std::move(c));
   }
   return out;
@@ -121,8 +121,9 @@ std::string ScriptRunner::step(EditorApp& app) {
     finish();
   } else if (c.verb == "pause") {
     const auto now = std::chrono::steady_clock::now();
-    if (!pauseUntil_) pauseUntil_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                              std::chrono::duration<double>(number(c, 0)));
+    if (!pauseUntil_)
+      pauseUntil_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(number(c, 0)));
     if (now >= *pauseUntil_) {
       pauseUntil_.reset();
       finish();

@@ -80,8 +80,8 @@ void UiRenderer::record(VkCommandBuffer cmd, const ImDrawData& data, uint32_t sl
   const VkDeviceSize indexBytes = VkDeviceSize(data.TotalIdxCount) * sizeof(ImDrawIdx);
   // Grown by half again when short: this slot's last frame is done, so its buffers may go.
   if (!b.vertices || b.vertices.size() < vertexBytes)
-    b.vertices = gpu::Buffer(ctx_.device(), vertexBytes * 3 / 2, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                             gpu::MemoryUsage::Upload);
+    b.vertices =
+        gpu::Buffer(ctx_.device(), vertexBytes * 3 / 2, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, gpu::MemoryUsage::Upload);
   if (!b.indices || b.indices.size() < indexBytes)
     b.indices = gpu::Buffer(ctx_.device(), std::max<VkDeviceSize>(indexBytes * 3 / 2, 4),
                             VK_BUFFER_USAGE_INDEX_BUFFER_BIT, gpu::MemoryUsage::Upload);

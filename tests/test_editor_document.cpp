@@ -79,8 +79,7 @@ constexpr FdpId kNoseTip{9, 3};
 TEST(EditorDocument, UndoesAndRedoesMoreThanAHundredSteps) {
   Document doc(scratch("undo") / "p.fsp", twoViews());
   const DocumentState original = doc.state();
-  for (int i = 0; i < 150; ++i)
-    doc.edit("move 9.3", [](DocumentState& s) { movePoint(s, 0, kNoseTip, {1.0f, 0.0f}); });
+  for (int i = 0; i < 150; ++i) doc.edit("move 9.3", [](DocumentState& s) { movePoint(s, 0, kNoseTip, {1.0f, 0.0f}); });
   ASSERT_EQ(doc.history().size(), 150u);
   const DocumentState last = doc.state();
   EXPECT_NEAR(camera(last, 0).pixelOf(last.fdp.points.at(kNoseTip)).x -
@@ -211,8 +210,10 @@ TEST(EditorDocument, GroupsCoverEveryPointAndSearchReadsTheCatalogue) {
     EXPECT_FALSE(g.points.empty()) << g.name;
     for (FdpId id : g.points) {
       if (g.name.starts_with("hair slice")) hairBySlice.insert(id);
-      else if (g.name.starts_with("hair strip")) hairByStrip.insert(id);
-      else EXPECT_TRUE(face.insert(id).second) << toString(id) << " in two face groups";
+      else if (g.name.starts_with("hair strip"))
+        hairByStrip.insert(id);
+      else
+        EXPECT_TRUE(face.insert(id).second) << toString(id) << " in two face groups";
     }
   }
   EXPECT_EQ(face.size(), kFaceFdpCount);

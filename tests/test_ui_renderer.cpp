@@ -90,7 +90,8 @@ TEST_F(UiRendererTest, DrawsShapesClipsTexturesAndText) {
   // A second frame in the other slot with far more vertices: its buffers grow.
   ImGui::NewFrame();
   d = ImGui::GetForegroundDrawList();
-  for (int i = 0; i < 4000; ++i) d->AddRectFilled(ImVec2(float(i % 200), 0), ImVec2(float(i % 200 + 1), 8), IM_COL32(0, 0, 255, 255));
+  for (int i = 0; i < 4000; ++i)
+    d->AddRectFilled(ImVec2(float(i % 200), 0), ImVec2(float(i % 200 + 1), 8), IM_COL32(0, 0, 255, 255));
   const Image8 b = draw(ctx(), ui, target, 1);
   EXPECT_EQ(rgb(b, 100, 4), glm::ivec3(0, 0, 255));
   EXPECT_EQ(rgb(b, 100, 60), glm::ivec3(0, 0, 0));

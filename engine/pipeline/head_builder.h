@@ -37,7 +37,7 @@ struct BuildTimings {
 };
 
 struct HeadBuild {
-  GenericHead head;  // calibrated
+  GenericHead head;        // calibrated
   FeaturePointSet points;  // the complete set calibrated to (derived points filled in)
   CylinderProjection cylinder;
   CylinderProjection hairCylinder;

@@ -44,7 +44,7 @@ struct BakePush {
 
 // The environment (env_fit.comp, blur.comp): fitted to the target once, blurred twice.
 struct EnvFitPush {
-  vec2 uvScale;   // target uv -> source uv: the source's part that covers the target
+  vec2 uvScale;  // target uv -> source uv: the source's part that covers the target
   vec2 uvOffset;
 };
 struct BlurPush {
@@ -83,9 +83,9 @@ struct FrameUniforms {
   vec4 fap[FS_FAP_VEC4S];  // the 68 FAP values, FAP n at [(n-1)/4][(n-1)%4]
 };
 struct VertexInfluences {
-  uvec4 fap[2];    // up to 8 FAP numbers (0 = none)
+  uvec4 fap[2];  // up to 8 FAP numbers (0 = none)
   vec4 weight[2];
-  vec4 extra;      // x = how much head rotation (48-50) moves the vertex
+  vec4 extra;  // x = how much head rotation (48-50) moves the vertex
 };
 // Which mesh animated.vert is drawing.
 #define FS_PART_SKIN 0u
