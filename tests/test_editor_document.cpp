@@ -29,7 +29,7 @@ namespace {
 constexpr int kSize = 512;  // every test view's photograph, pixels
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("facestyler_editor_" + std::to_string(::getpid()) + "_" + name);
+  fs::path dir = fs::temp_directory_path() / ("facestyler_editor_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -50,7 +50,8 @@ DocumentState twoViews() {
   s.project.views = {front, left};
   int n = 0;
   for (auto& p : s.fdp.points.face) {
-    p = glm::vec3(0.01f * float(n % 9 - 4), 0.01f * float(n / 9 - 4), 0.05f + 0.001f * float(n));
+    const int column = n % 9, row = n / 9;
+    p = glm::vec3(0.01f * float(column - 4), 0.01f * float(row - 4), 0.05f + 0.001f * float(n));
     ++n;
   }
   for (auto& p : s.fdp.points.hair) {
@@ -177,6 +178,7 @@ TEST(EditorDocument, SelectionsScaleAndRotateAboutTheirCentre) {
   const ViewCamera cam = camera(s, 0);
   const glm::vec2 centre = *selectionCentre(s.fdp.points, ids, cam);
   std::vector<glm::vec2> before;
+  before.reserve(ids.size());
   for (FdpId id : ids) before.push_back(cam.pixelOf(s.fdp.points.at(id)));
   ImageTransform t;
   t.pivot = centre;
@@ -205,15 +207,18 @@ TEST(EditorDocument, PicksByClickAndByBox) {
 }
 
 TEST(EditorDocument, GroupsCoverEveryPointAndSearchReadsTheCatalogue) {
-  std::set<FdpId> face, hairBySlice, hairByStrip;
+  std::set<std::string> face, hairBySlice, hairByStrip;  // by name ("9.3")
   for (const PointGroup& g : pointGroups()) {
     EXPECT_FALSE(g.points.empty()) << g.name;
     for (FdpId id : g.points) {
-      if (g.name.starts_with("hair slice")) hairBySlice.insert(id);
-      else if (g.name.starts_with("hair strip"))
-        hairByStrip.insert(id);
-      else
-        EXPECT_TRUE(face.insert(id).second) << toString(id) << " in two face groups";
+      const std::string name = toString(id);
+      if (g.name.starts_with("hair slice")) {
+        hairBySlice.insert(name);
+      } else if (g.name.starts_with("hair strip")) {
+        hairByStrip.insert(name);
+      } else {
+        EXPECT_TRUE(face.insert(name).second) << name << " in two face groups";
+      }
     }
   }
   EXPECT_EQ(face.size(), kFaceFdpCount);

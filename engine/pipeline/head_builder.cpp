@@ -95,7 +95,7 @@ HeadBuild calibrateHead(const GenericHead& generic, const FeaturePointSet& place
   HeadBuild b;
   CalibratedHead calibrated = calibrate(generic, placed);
   b.head = std::move(calibrated.head);
-  b.points = std::move(calibrated.points);
+  b.points = calibrated.points;
   b.cylinder = CylinderProjection::fit(b.head.skin);
   std::array<glm::vec3, kHairPointCount> hairPoints{};
   const bool hairPlaced = std::all_of(placed.hair.begin(), placed.hair.end(), [](auto& p) { return p.has_value(); });
@@ -259,7 +259,7 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   });
   CalibratedHead calibrated = calibrate(generic, b.fdp.points);
   b.head = std::move(calibrated.head);
-  b.points = std::move(calibrated.points);
+  b.points = calibrated.points;
   b.cylinder = CylinderProjection::fit(b.head.skin);
   b.assets = headAssetsFor(b.head, b.cylinder);
   std::error_code ec;
