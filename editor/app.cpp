@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace facestyler::editor {
 namespace {
@@ -78,7 +79,7 @@ void EditorApp::syncPhotos() {
       p.image = gpu::uploadTexture(ctx_, img);
       p.texture = ui_.addTexture(p.image.view());
     } catch (const Error& e) {
-      status_ = e.what();
+      report(e.what());
     }
   }
   if (activeView_ >= views.size()) activeView_ = views.empty() ? 0 : views.size() - 1;
@@ -112,7 +113,8 @@ void EditorApp::recalibrate() {
     }
     if (status_.starts_with("calibration: ")) status_.clear();
   } catch (const Error& e) {
-    status_ = std::string("calibration: ") + e.what();
+    const std::string message = std::string("calibration: ") + e.what();
+    if (message != status_) report(message);
   }
 }
 
@@ -151,7 +153,7 @@ void EditorApp::requestQuickBake() {
     r.id = quickBakeId_ = nextBakeId_++;
     worker_->submit(std::move(r));
   } catch (const Error& e) {
-    status_ = e.what();
+    report(e.what());
   }
 }
 
@@ -166,7 +168,7 @@ void EditorApp::requestRefineBake() {
     r.id = refineBakeId_ = nextBakeId_++;
     worker_->submit(std::move(r));
   } catch (const Error& e) {
-    status_ = e.what();
+    report(e.what());
   }
 }
 
@@ -182,7 +184,7 @@ void EditorApp::startFullBake() {
     worker_->submit(std::move(r));
     status_ = "baking into " + options_.bakeOutput.string();
   } catch (const Error& e) {
-    status_ = e.what();
+    report(e.what());
   }
 }
 
@@ -191,7 +193,8 @@ void EditorApp::takeBakes() {
   if (!done) return;
   settledBakeId_ = std::max(settledBakeId_, done->id);
   if (!done->build) {
-    lastBakeError_ = status_ = "bake: " + done->error;
+    lastBakeError_ = "bake: " + done->error;
+    report(lastBakeError_);
     if (done->id == fullBakeId_) fullBakeId_ = 0;
     return;
   }
@@ -277,12 +280,26 @@ void EditorApp::redo() {
   requestQuickBake();
 }
 
+void EditorApp::report(const std::string& error) {
+  status_ = error;
+  std::fprintf(stderr, "facestyler-editor: %s\n", error.c_str());
+}
+
+void EditorApp::saveAs(const std::filesystem::path& path) {
+  try {
+    doc_.saveAs(path);
+    status_ = "saved " + doc_.path().string();
+  } catch (const Error& e) {
+    report(e.what());
+  }
+}
+
 void EditorApp::save() {
   try {
     doc_.save();
     status_ = "saved " + doc_.path().string();
   } catch (const Error& e) {
-    status_ = e.what();
+    report(e.what());
   }
 }
 
@@ -294,6 +311,7 @@ void EditorApp::frame() {
   viewsPanel();
   headPanel();
   statusBar();
+  helpWindow();
   popups();
 }
 

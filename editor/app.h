@@ -77,7 +77,8 @@ public:
   // The window's close button: asks first when there are unsaved changes.
   void closeRequested();
   std::optional<OpenRequest> takeOpenRequest() { return std::exchange(openRequest_, std::nullopt); }
-  void setStatus(std::string s) { status_ = std::move(s); }
+  void setStatus(std::string s) { report(s); }
+  void toggleHelp() { showHelp_ = !showHelp_; }
   void requestOpen(OpenRequest r) { openRequest_ = std::move(r); }
   bool animating() const { return play_; }  // frames must keep coming
   bool dragging() const { return dragView_.has_value(); }
@@ -99,7 +100,10 @@ public:
   void startFullBake();
   void undo();
   void redo();
-  void save();
+  void save();  // errors: in the status bar and on stderr; the document stays as it was
+  void saveAs(const std::filesystem::path& path);
+  void setTool(int tool) { tool_ = tool; }
+  void setMirror(bool on) { mirror_ = on; }
   void showOverlay(float alpha, int kind = 0) {
     overlayBlend_ = alpha;
     overlayKind_ = kind;
@@ -154,6 +158,8 @@ private:
   ViewCamera cameraOf(size_t view) const;
   bool visible(FdpId id) const;
   void recalibrate();
+  void report(const std::string& error);  // the status bar and stderr
+  void helpWindow();
   void requestQuickBake();
   void requestRefineBake();
   void takeBakes();
@@ -205,7 +211,7 @@ private:
   std::string status_, lastBakeError_;
   size_t fullBakesDone_ = 0;
   std::string pathInput_;
-  bool openSaveAs_ = false, quit_ = false;
+  bool openSaveAs_ = false, quit_ = false, showHelp_ = false;
   // File > Open / New: the paths typed, and what waits on "unsaved changes?".
   bool openOpen_ = false, openNew_ = false, openDiscard_ = false;
   std::string frontInput_, leftInput_, rightInput_;

@@ -126,7 +126,7 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
       player_ = std::make_unique<HeadPlayer>(ctx_, *lastBuild_, std::move(stream), 2);
       lastPlayed_ = std::chrono::steady_clock::now();
     } catch (const Error& e) {
-      status_ = e.what();
+      report(e.what());
       play_ = false;
     }
   }
@@ -166,7 +166,7 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
     head_.render(cmd, *o.target, viewClip, glm::vec4(0.0f), true, look != Look::Weights, look,
                  glm::vec4(1.0f, 0.35f, 0.9f, 1.0f));
   } catch (const Error& e) {  // a perspective camera inside the head: no overlay
-    status_ = e.what();
+    report(e.what());
   }
 }
 

@@ -56,6 +56,10 @@ void EditorApp::menuBar() {
     ImGui::MenuItem("Hide points outside the group", nullptr, &hideOthers_);
     ImGui::EndMenu();
   }
+  if (ImGui::BeginMenu("Help")) {
+    ImGui::MenuItem("Keys and mouse", "F1", &showHelp_);
+    ImGui::EndMenu();
+  }
   ImGui::EndMainMenuBar();
 }
 
@@ -126,6 +130,41 @@ void EditorApp::pointsPanel() {
   ImGui::End();
 }
 
+void EditorApp::helpWindow() {
+  if (!showHelp_) return;
+  static constexpr const char* kKeys[][2] = {
+      {"F1", "this help"},
+      {"Ctrl+O", "open a project"},
+      {"Ctrl+S / Ctrl+Shift+S", "save / save as"},
+      {"Ctrl+Z / Ctrl+Y (Ctrl+Shift+Z)", "undo / redo"},
+      {"Ctrl+B", "bake the head (as facestyler bake)"},
+      {"Ctrl+Q", "quit (asks about unsaved changes)"},
+      {"G / S / R", "move / scale / rotate tool"},
+      {"M", "mirror edits to the symmetric point"},
+      {"Esc", "select none"},
+      {"click, Shift/Ctrl+click", "select a point, add to the selection"},
+      {"drag on empty photo", "box selection"},
+      {"drag a selected point", "move / scale / rotate the selection"},
+      {"wheel, right or middle drag", "zoom, pan the photo"},
+      {"Alt+drag, Alt+wheel", "move, scale the photo under the head (alignment)"},
+      {"drag / wheel on the head", "orbit / zoom"},
+  };
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::Begin("Keys and mouse (F1)", &showHelp_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+    for (const auto& [key, what] : kKeys) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(key);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(what);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
 void EditorApp::statusBar() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(0, display.y - kStatusHeight));
@@ -141,6 +180,7 @@ void EditorApp::shortcuts() {
   ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
   const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (pressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
   if (io.KeyCtrl) {
     if (pressed(GLFW_KEY_Z) && !io.KeyShift) undo();
     if (pressed(GLFW_KEY_Y) || (pressed(GLFW_KEY_Z) && io.KeyShift)) redo();
@@ -254,13 +294,8 @@ void EditorApp::popups() {
     ImGui::SetNextItemWidth(480);
     const bool enter = ImGui::InputText("##path", &pathInput_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::Button("Save") || enter) {
-      try {
-        doc_.saveAs(pathInput_);
-        status_ = "saved " + doc_.path().string();
-        ImGui::CloseCurrentPopup();
-      } catch (const Error& e) {
-        status_ = e.what();
-      }
+      saveAs(pathInput_);
+      if (!doc_.dirty() && doc_.path() == std::filesystem::absolute(pathInput_)) ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();

@@ -26,7 +26,7 @@ size_t arity(const std::string& verb) {
   if (verb == "select" || verb == "saveas" || verb == "overlay" || verb == "view" || verb == "screenshot") return 1;
   if (verb == "drag") return 3;
   if (verb == "orbit") return 2;
-  if (verb == "pause" || verb == "open") return 1;
+  if (verb == "pause" || verb == "open" || verb == "tool" || verb == "mirror") return 1;
   return 0;
 }
 
@@ -40,8 +40,9 @@ std::vector<ScriptCommand> parseScript(const std::string& text) {
     ScriptCommand c;
     if (!(words >> c.verb)) continue;
     for (std::string w; words >> w;) c.args.push_back(w);
-    static const char* const known[] = {"select",  "drag", "undo",       "redo", "save",  "saveas", "bake",  "wait",
-                                        "overlay", "view", "screenshot", "quit", "orbit", "speak",  "pause", "open"};
+    static const char* const known[] = {"select", "drag",    "undo", "redo",       "save",  "saveas", "bake",
+                                        "wait",   "overlay", "view", "orbit",      "speak", "pause",  "open",
+                                        "tool",   "mirror",  "help", "screenshot", "quit"};
     if (std::find(std::begin(known), std::end(known), c.verb) == std::end(known))
       throw Error(ErrorKind::InvalidInput, "--script: unknown command '" + c.verb + "'");
     if (c.args.size() < arity(c.verb))
@@ -92,10 +93,22 @@ std::string ScriptRunner::step(EditorApp& app) {
     app.redo();
     finish();
   } else if (c.verb == "save") {
-    app.document().save();  // throws, unlike the menu's Save (which shows the error)
+    app.save();  // as the menu: an error goes to the status bar and stderr
     finish();
   } else if (c.verb == "saveas") {
-    app.document().saveAs(c.args[0]);
+    app.saveAs(c.args[0]);
+    finish();
+  } else if (c.verb == "tool") {
+    const std::string& t = c.args[0];
+    if (t != "move" && t != "scale" && t != "rotate")
+      throw Error(ErrorKind::InvalidInput, "--script: tool: '" + t + "' is not move, scale or rotate");
+    app.setTool(t == "move" ? 0 : t == "scale" ? 1 : 2);
+    finish();
+  } else if (c.verb == "mirror") {
+    app.setMirror(c.args[0] == "on");
+    finish();
+  } else if (c.verb == "help") {
+    app.toggleHelp();
     finish();
   } else if (c.verb == "bake") {
     if (!bakeStarted_) {

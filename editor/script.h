@@ -3,7 +3,8 @@
 // and drags would run them. Commands, separated by ';':
 //   select ID[,ID...] | select group NAME   (9.3,3.5 | group eyes)
 //   drag VIEW DX DY [EVENTS]                the selection, DX DY photo pixels, over EVENTS mouse events
-//   undo | redo | save | saveas PATH | bake (a full bake; waits for it)
+//   tool move|scale|rotate | mirror on|off | help (F1's overlay)
+//   undo | redo | save | saveas PATH (errors as in the window) | bake (a full bake; waits for it)
 //   wait                                    until no bake is pending and the new maps are shown
 //   overlay ALPHA [textured|silhouette|weights] | view NAME | orbit YAW PITCH (degrees) | speak [FAP] | pause SECONDS
 //   open PROJECT (with nothing unsaved) | screenshot PATH | quit

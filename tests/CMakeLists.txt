@@ -140,8 +140,13 @@ if(TARGET facestyler-viewer)
   set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 if(TARGET facestyler-editor)
+  add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)
+  target_link_libraries(facestyler_golden_check PRIVATE facestyler_engine GTest::gtest facestyler_warnings)
+  target_compile_definitions(facestyler_golden_check PRIVATE FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    FACESTYLER_ARTIFACT_DIR="${FACESTYLER_TEST_ARTIFACTS}")
   add_test(NAME editor_session_drag_save_bake
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/editor.sh $<TARGET_FILE:facestyler-editor> $<TARGET_FILE:facestyler>)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/editor.sh $<TARGET_FILE:facestyler-editor> $<TARGET_FILE:facestyler>
+            $<TARGET_FILE:facestyler_golden_check>)
   set_tests_properties(editor_session_drag_save_bake PROPERTIES TIMEOUT 400)
 endif()
 

@@ -4,11 +4,15 @@
 # in the front view over ten mouse events with the live head following, undo
 # and redo, Save, a full Bake; then the saved points must have moved by the
 # drag, the editor's bake must equal `facestyler bake` of the saved project
-# file for file, and the screenshot must show the editor. Bad input: a missing
-# project, a malformed script, --front without -o, a script the window cannot
-# finish, each a one-line error and a non-zero exit.
+# file for file, and the screenshot must show the editor. Then: the mouth group
+# scaled and one step undone, checked in the saved FDP file, with the window
+# against its golden image (F1's help open); errors shown in the window and on
+# stderr (a missing photo, a project that does not parse, a save where none can
+# be written) with the open project kept; File > Open. Bad input on the command
+# line: a missing project, a malformed script, --front without -o, a script the
+# window cannot finish, each a one-line error and a non-zero exit.
 set -u
-editor="$1"; tool="$2"
+editor="$1"; tool="$2"; golden="$3"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -61,6 +65,48 @@ j = json.load(open(sys.argv[2]))
 assert j["drag_events"] == 10 and j["drag_event_ms"]["median"] > 0, j
 assert len(j["drag_end_to_maps_ms"]["all"]) >= 1, j
 PY
+
+# The mouth group scaled by dragging 30 px with the Scale tool (x exp(30/200) about its
+# centre), then a drag of 9.3 undone: only the mouth moved, away from its centre.
+cp "$T/p.fdp" "$T/before_scale.fdp"
+# (Relative paths from inside the folder: the window then shows no temporary folder's name.)
+out=$(cd "$T" && run p.fsp --frames 2000 --script "wait; select group mouth; tool scale; drag front 30 0 6; wait; \
+  tool move; select 9.3; drag front 9 9 3; wait; undo; save; select 8.3; help; wait; screenshot scaled.png; quit") ||
+  fail "scale session: $out"
+python3 - "$T/before_scale.fdp" "$T/p.fdp" <<'PY' || fail "the mouth's scale"
+import math, sys
+def read(p):
+    pts = {}
+    for line in open(p):
+        f = line.split()
+        if len(f) >= 4 and f[0][0].isdigit(): pts[f[0]] = tuple(map(float, f[1:4]))
+    return pts
+a, b = read(sys.argv[1]), read(sys.argv[2])
+mouth = [k for k in a if k.startswith("8.") or k in ("2.2", "2.3", "2.4", "2.5", "2.6", "2.7", "2.8", "2.9")]
+moved = {k for k in a if max(abs(x - y) for x, y in zip(a[k], b[k])) > 1e-6}
+assert moved and moved <= set(mouth), f"moved: {sorted(moved)}"
+assert "9.3" not in moved, "the undone drag stayed"
+ca = [sum(a[k][i] for k in mouth) / len(mouth) for i in range(2)]
+cb = [sum(b[k][i] for k in mouth) / len(mouth) for i in range(2)]
+ra = sum(math.dist(a[k][:2], ca) for k in mouth); rb = sum(math.dist(b[k][:2], cb) for k in mouth)
+ratio = rb / ra
+assert abs(ratio - math.exp(30 / 200)) < 0.02, f"spread x{ratio:.3f}, expected x{math.exp(30 / 200):.3f}"
+PY
+"$golden" "$T/scaled.png" editor_session || fail "the window differs from its golden image"
+
+# Errors in the window (and on stderr); the open project stays.
+printf 'FaceStyler 1.0\nView "front" = { cameraPos = { 0 0 }\n' > "$T/broken.fsp"
+sed 's|image = "[^"]*"|image = "missing.jpg"|' "$T/p.fsp" > "$T/nophoto.fsp"
+cp "$T/p.fdp" "$T/nophoto.fdp"; sed -i 's|fdp = "p.fdp"|fdp = "nophoto.fdp"|' "$T/nophoto.fsp"
+cp "$T/p.fsp" "$T/p.keep"
+out=$(run "$T/p.fsp" --frames 2000 --script "wait; open $T/broken.fsp; wait; saveas /proc/none/q.fsp; quit") ||
+  fail "error session: $out"
+grep -q "broken.fsp" <<<"$out" || fail "no message naming the broken project: $out"
+grep -q "project: $T/p.fsp" <<<"$out" || fail "the open project was lost: $out"
+grep -q "/proc/none/q\.f" <<<"$out" || fail "no message naming the unwritable place: $out"
+cmp -s "$T/p.fsp" "$T/p.keep" || fail "the project changed"
+out=$(run "$T/nophoto.fsp" --frames 300 --script "wait; quit") || fail "a missing photo: $out"
+grep -q "missing.jpg" <<<"$out" || fail "no message naming the missing photo: $out"
 
 # File > Open: another project replaces the first, its photograph and head with it.
 cp "$T/fresh.fdp" "$T/fresh.before"; cp "$T/p.fdp" "$T/p.before"
