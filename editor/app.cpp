@@ -142,49 +142,45 @@ std::shared_ptr<const std::vector<BakePhoto>> EditorApp::bakePhotos(uint32_t max
   return cached;
 }
 
-void EditorApp::requestQuickBake() {
+// Every bake the editor asks for: the document's points and photos at `photoSize`, the maps
+// at the sizes given; `out`: written as `facestyler bake` writes (the full bake). Returns its id, 0 if none.
+uint64_t EditorApp::requestBake(uint32_t photoSize, uint32_t faceSize, uint32_t hairSize,
+                                std::optional<std::filesystem::path> out) {
   try {
     BakeRequest r;
     r.placed = doc_.fdp().points;
-    r.photos = bakePhotos(options_.quickPhotoSize);
-    r.options.faceMapSize = std::min(options_.quickFaceMapSize, options_.faceMapSize);
-    r.options.hairMapSize = std::min(options_.quickHairMapSize, options_.hairMapSize);
-    r.options.previews = false;
-    r.id = quickBakeId_ = nextBakeId_++;
+    r.photos = bakePhotos(photoSize);
+    r.options.faceMapSize = faceSize;
+    r.options.hairMapSize = hairSize;
+    r.options.previews = out.has_value();  // the previews are output files
+    r.out = std::move(out);
+    r.id = nextBakeId_++;
+    const uint64_t id = r.id;
     worker_->submit(std::move(r));
+    return id;
   } catch (const Error& e) {
     report(e.what());
+    return 0;
   }
+}
+
+void EditorApp::requestQuickBake() {
+  if (const uint64_t id =
+          requestBake(options_.quickPhotoSize, std::min(options_.quickFaceMapSize, options_.faceMapSize),
+                      std::min(options_.quickHairMapSize, options_.hairMapSize), std::nullopt))
+    quickBakeId_ = id;
 }
 
 void EditorApp::requestRefineBake() {
-  try {
-    BakeRequest r;
-    r.placed = doc_.fdp().points;
-    r.photos = bakePhotos(options_.fullPhotoSize);
-    r.options.faceMapSize = options_.faceMapSize;
-    r.options.hairMapSize = options_.hairMapSize;
-    r.options.previews = false;
-    r.id = refineBakeId_ = nextBakeId_++;
-    worker_->submit(std::move(r));
-  } catch (const Error& e) {
-    report(e.what());
-  }
+  if (const uint64_t id = requestBake(options_.fullPhotoSize, options_.faceMapSize, options_.hairMapSize, std::nullopt))
+    refineBakeId_ = id;
 }
 
 void EditorApp::startFullBake() {
-  try {
-    BakeRequest r;
-    r.placed = doc_.fdp().points;
-    r.photos = bakePhotos(options_.fullPhotoSize);
-    r.options.faceMapSize = options_.faceMapSize;
-    r.options.hairMapSize = options_.hairMapSize;
-    r.out = options_.bakeOutput;
-    r.id = fullBakeId_ = nextBakeId_++;
-    worker_->submit(std::move(r));
+  if (const uint64_t id =
+          requestBake(options_.fullPhotoSize, options_.faceMapSize, options_.hairMapSize, options_.bakeOutput)) {
+    fullBakeId_ = id;
     status_ = "baking into " + options_.bakeOutput.string();
-  } catch (const Error& e) {
-    report(e.what());
   }
 }
 

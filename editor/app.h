@@ -160,6 +160,8 @@ private:
   void recalibrate();
   void report(const std::string& error);  // the status bar and stderr
   void helpWindow();
+  uint64_t requestBake(uint32_t photoSize, uint32_t faceSize, uint32_t hairSize,
+                       std::optional<std::filesystem::path> out);
   void requestQuickBake();
   void requestRefineBake();
   void takeBakes();

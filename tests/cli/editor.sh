@@ -17,6 +17,15 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 photo=/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg
+# An FDP file's points by name, for the checks below.
+cat > "$T/fdp_points.py" <<'PY'
+def read(p):
+    pts = {}
+    for line in open(p):
+        f = line.split()
+        if len(f) >= 4 and f[0][0].isdigit(): pts[f[0]] = tuple(map(float, f[1:4]))
+    return pts
+PY
 run() { timeout 240 xvfb-run -a -s "-screen 0 1400x860x24" "$editor" --validate --width 1400 --height 860 "$@" 2>&1; }
 
 out=$(run --front "$photo" -o "$T/p.fsp" --frames 2000 --size 512 --hair-size 256 --bake-output "$T/edited" \
@@ -29,14 +38,10 @@ grep -q "live head: 10 drag events" <<<"$out" || fail "the drag did not reach th
 
 # The drag moved 9.3 and 3.5 (and only they moved among the placed points) as init had put them: compare with a fresh init.
 "$tool" init "$photo" -o "$T/fresh.fsp" > /dev/null || fail "init"
-python3 - "$T/fresh.fdp" "$T/p.fdp" <<'PY' || fail "saved points"
+python3 - "$T/fresh.fdp" "$T/p.fdp" "$T" <<'PY' || fail "saved points"
 import sys
-def read(p):
-    pts = {}
-    for line in open(p):
-        f = line.split()
-        if len(f) >= 4 and f[0][0].isdigit(): pts[f[0]] = tuple(map(float, f[1:4]))
-    return pts
+sys.path.insert(0, sys.argv[3])
+from fdp_points import read
 a, b = read(sys.argv[1]), read(sys.argv[2])
 moved = {k for k in a if max(abs(x - y) for x, y in zip(a[k], b[k])) > 1e-6}
 assert moved == {"9.3", "3.5"}, f"moved: {sorted(moved)}"
@@ -73,14 +78,10 @@ cp "$T/p.fdp" "$T/before_scale.fdp"
 out=$(cd "$T" && run p.fsp --frames 2000 --script "wait; select group mouth; tool scale; drag front 30 0 6; wait; \
   tool move; select 9.3; drag front 9 9 3; wait; undo; save; select 8.3; help; wait; screenshot scaled.png; quit") ||
   fail "scale session: $out"
-python3 - "$T/before_scale.fdp" "$T/p.fdp" <<'PY' || fail "the mouth's scale"
+python3 - "$T/before_scale.fdp" "$T/p.fdp" "$T" <<'PY' || fail "the mouth's scale"
 import math, sys
-def read(p):
-    pts = {}
-    for line in open(p):
-        f = line.split()
-        if len(f) >= 4 and f[0][0].isdigit(): pts[f[0]] = tuple(map(float, f[1:4]))
-    return pts
+sys.path.insert(0, sys.argv[3])
+from fdp_points import read
 a, b = read(sys.argv[1]), read(sys.argv[2])
 mouth = [k for k in a if k.startswith("8.") or k in ("2.2", "2.3", "2.4", "2.5", "2.6", "2.7", "2.8", "2.9")]
 moved = {k for k in a if max(abs(x - y) for x, y in zip(a[k], b[k])) > 1e-6}
