@@ -2,6 +2,7 @@
 #include "bake/baker.h"
 #include "projection/view_projection.h"
 #include "bake/view_weights.h"
+#include "view_weight.h"
 #include "core/error.h"
 #include "gpu/upload.h"
 #include "gpu_test.h"
@@ -22,8 +23,8 @@ View sideView(const std::string& name, glm::vec3 cameraPos, const Bounds& b) {
 TEST(ViewProjection, FrontViewMapsModelToImage) {
   View v;
   v.cameraPos = {0, 0, 5};
-  v.imageScale = {0.5f, 0.5f};     // the image is 0.5 model units high
-  v.imageTranslate = {0.1f, 1.5f}; // its centre lies at x = 0.1, y = 1.5
+  v.imageScale = {0.5f, 0.5f};                               // the image is 0.5 model units high
+  v.imageTranslate = {0.1f, 1.5f};                           // its centre lies at x = 0.1, y = 1.5
   const ViewProjection p = makeViewProjection(v, 200, 100);  // aspect 2: 1.0 wide
   EXPECT_LT(glm::length(p.textureCoordinate({0.1f, 1.5f, 0.3f}) - glm::vec2(0.5f, 0.5f)), 1e-6f);
   EXPECT_LT(glm::length(p.textureCoordinate({0.6f, 1.75f, -2.0f}) - glm::vec2(1.0f, 0.0f)), 1e-6f);  // top right
@@ -112,8 +113,7 @@ TEST(ViewProjection, PerspectiveCameraProjectsAlongRaysThroughThePinhole) {
     glm::vec3 origin, dir;
     p.ray(uv, origin, dir);
     EXPECT_LT(glm::length(origin - p.cameraCentre), 1e-6f);
-    for (float t : {0.3f, 0.5f, 0.7f})
-      EXPECT_LT(glm::length(p.textureCoordinate(origin + t * dir) - uv), 1e-4f) << t;
+    for (float t : {0.3f, 0.5f, 0.7f}) EXPECT_LT(glm::length(p.textureCoordinate(origin + t * dir) - uv), 1e-4f) << t;
     // On the plane through the origin both cameras agree.
     const glm::vec3 onPlane(o.modelFromImage * glm::vec4(uv, 0.0f, 1.0f));
     EXPECT_LT(glm::length(p.textureCoordinate(onPlane) - uv), 1e-4f);
@@ -133,4 +133,20 @@ TEST(ViewProjection, PerspectiveCameraProjectsAlongRaysThroughThePinhole) {
   View bad = v;
   bad.focalLength = -1.0f;
   EXPECT_THROW(makeViewProjection(bad, 640, 480), Error);
+}
+
+// A texel seen only at a grazing angle holds a few photograph pixels stretched
+// over many texels: it takes the fill (the person's colours), not the smear.
+TEST(ViewWeight, GrazingTexelsTakeTheFillNotTheStretchedPhotograph) {
+  const float seenWeight = BakeSettings{}.seenWeight;
+  const auto confidenceAt = [&](float degrees) {
+    const float facing = std::cos(glm::radians(degrees));
+    return shader_abi::bakeConfidence(shader_abi::viewWeight(facing, glm::vec2(0.5f), 0.02f), seenWeight);
+  };
+  for (float a = 0.0f; a <= 59.5f; a += 5.0f) EXPECT_FLOAT_EQ(confidenceAt(a), 1.0f) << a << " degrees";
+  EXPECT_LT(confidenceAt(70.0f), 0.11f);
+  EXPECT_LT(confidenceAt(75.0f), 0.03f);  // linear in the weight, it would keep 27% of the photograph
+  EXPECT_LT(confidenceAt(85.0f), 1e-3f);
+  EXPECT_EQ(confidenceAt(95.0f), 0.0f);  // facing away
+  for (float a = 60.0f; a < 90.0f; a += 1.0f) EXPECT_GT(confidenceAt(a), confidenceAt(a + 1.0f)) << a << " degrees";
 }

@@ -10,6 +10,8 @@
 #ifndef FACESTYLER_BAKE_VIEWS_H
 #define FACESTYLER_BAKE_VIEWS_H
 
+#include "view_weight.h"
+
 layout(set = 0, binding = 0) uniform sampler2D photos[FS_BAKE_VIEWS_PER_PASS];
 
 // Views in this pass, fixed when the pipeline is built: a software rasterizer
@@ -25,23 +27,25 @@ layout(push_constant) uniform Push { BakePush pc; };
 #define FS_UV(i) ((i % 2) == 0 ? inUv[i / 2].xy : inUv[i / 2].zw)
 // A photograph's alpha is the person mask (1 = person, fading to 0 at the
 // silhouette and over the background; 1 everywhere for unmasked photos).
-#define FS_VIEW(i)                                          \
-  if (kViewCount > i) {                                     \
-    vec4 c = texture(photos[i], FS_UV(i));                  \
-    float w = inWeight[i / 4][i % 4] * c.a;                 \
-    sum += vec4(c.rgb * c.rgb * w, w);                      \
+#define FS_VIEW(i)                          \
+  if (kViewCount > i) {                     \
+    vec4 c = texture(photos[i], FS_UV(i));  \
+    float w = inWeight[i / 4][i % 4] * c.a; \
+    sum += vec4(c.rgb * c.rgb * w, w);      \
   }
 
 // This pass's views blended: (linear-light colour x weight, weight). Without
 // masks the weight is the views' share of the texel (1 in one pass); masks
 // take the background's share away.
+// clang-format off
 vec4 blendViews() {
   vec4 sum = vec4(0.0);
   FS_VIEW(0) FS_VIEW(1) FS_VIEW(2) FS_VIEW(3) FS_VIEW(4) FS_VIEW(5) FS_VIEW(6) FS_VIEW(7)
   return sum;
 }
+// clang-format on
 
-// How sure the texel is, from the views' total weight: 1 = seen.
-float confidence() { return clamp(inCoverage / pc.seenWeight, 0.0, 1.0); }
+// How sure the texel is (view_weight.h).
+float confidence() { return bakeConfidence(inCoverage, pc.seenWeight); }
 
 #endif

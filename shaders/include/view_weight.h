@@ -26,6 +26,18 @@ FS_INLINE float viewWeight(float facing, vec2 uv, float edge) {
   return f * f * b;
 }
 
+// How sure a texel of the map is, from the views' total raw weight: 1 = seen
+// (a view within 60 degrees when seenWeight is 0.25). Below that it falls with
+// the cube of the weight: a texel seen only at a grazing angle holds a few
+// photograph pixels stretched over many texels (the face's edge smeared over
+// the side of the head), so at 75 degrees (about a quarter of the weight) it
+// keeps 2% of the photograph and takes the fill, and it feeds the hole filling
+// as little.
+FS_INLINE float bakeConfidence(float coverage, float seenWeight) {
+  float c = clamp(coverage / seenWeight, 0.0f, 1.0f);
+  return c * c * c;
+}
+
 #ifdef __cplusplus
 }  // namespace facestyler::shader_abi
 #endif

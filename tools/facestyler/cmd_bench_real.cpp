@@ -26,9 +26,10 @@ int runRealBench(const GlobalOptions& global, const RealArgs& a) {
   const std::filesystem::path out(a.output);
   std::printf("synthetic round trip under real conditions, %ux%u face map, on %s\n", a.size, a.size,
               ctx.device().info().properties.deviceName);
-  std::printf("%-24s %9s %9s %9s %9s %9s %9s %9s %8s %8s %8s\n", "condition", "yaw 0", "yaw -30", "yaw +30", "yaw -60",
-              "yaw +60", "pitch -20", "pitch +20", "SSIM 30", "leaked", "build");
-  std::string csv = "condition,yaw,pitch,psnr_db,ssim,overlap,leaked_fraction,leaked_anywhere,seen_fraction,build_ms\n";
+  std::printf("%-24s %9s %9s %9s %9s %9s %9s %9s %8s %8s %8s %8s\n", "condition", "yaw 0", "yaw -30", "yaw +30",
+              "yaw -60", "yaw +60", "pitch -20", "pitch +20", "SSIM 30", "leaked", "dark", "build");
+  std::string csv =
+      "condition,yaw,pitch,psnr_db,ssim,overlap,dark_fraction,leaked_fraction,leaked_anywhere,seen_fraction,build_ms\n";
   nlohmann::json json = nlohmann::json::array();
   for (const bench::RealismCondition& c : bench::standardConditions()) {
     const bench::RealismResult r = bench::evaluateRealism(ctx, generic, c, out / c.name, a.size);
@@ -37,20 +38,33 @@ int runRealBench(const GlobalOptions& global, const RealArgs& a) {
     for (const bench::NovelView& v : r.views) {
       std::printf(" %7.1fdB", v.psnr);
       char line[256];
-      std::snprintf(line, sizeof line, "%s,%.0f,%.0f,%.3f,%.4f,%.4f,%.6f,%.6f,%.4f,%.0f\n", c.name.c_str(), v.yaw, v.pitch,
-                    v.psnr, v.ssim, v.overlap, r.leakedFraction, r.leakedAnywhere, r.seenFraction, r.buildMs);
+      std::snprintf(line, sizeof line, "%s,%.0f,%.0f,%.3f,%.4f,%.4f,%.6f,%.6f,%.6f,%.4f,%.0f\n", c.name.c_str(), v.yaw,
+                    v.pitch, v.psnr, v.ssim, v.overlap, v.dark, r.leakedFraction, r.leakedAnywhere, r.seenFraction,
+                    r.buildMs);
       csv += line;
-      views.push_back({{"yaw", v.yaw}, {"pitch", v.pitch}, {"psnr_db", v.psnr}, {"ssim", v.ssim}, {"overlap", v.overlap}});
+      views.push_back({{"yaw", v.yaw},
+                       {"pitch", v.pitch},
+                       {"psnr_db", v.psnr},
+                       {"ssim", v.ssim},
+                       {"overlap", v.overlap},
+                       {"dark_fraction", v.dark}});
     }
-    std::printf(" %8.3f %7.2f%% %6.0fms\n", r.ssimAt30, 100.0 * r.leakedFraction, r.buildMs);
-    json.push_back({{"condition", c.name}, {"psnr_at_30_db", r.psnrAt30}, {"ssim_at_30", r.ssimAt30},
-                    {"leaked_fraction", r.leakedFraction}, {"leaked_anywhere", r.leakedAnywhere}, {"seen_fraction", r.seenFraction}, {"build_ms", r.buildMs},
+    std::printf(" %8.3f %7.2f%% %7.2f%% %6.0fms\n", r.ssimAt30, 100.0 * r.leakedFraction, 100.0 * r.darkMax, r.buildMs);
+    json.push_back({{"condition", c.name},
+                    {"psnr_at_30_db", r.psnrAt30},
+                    {"ssim_at_30", r.ssimAt30},
+                    {"leaked_fraction", r.leakedFraction},
+                    {"leaked_anywhere", r.leakedAnywhere},
+                    {"seen_fraction", r.seenFraction},
+                    {"dark_max", r.darkMax},
+                    {"build_ms", r.buildMs},
                     {"views", views}});
   }
   writeFileAtomically(out / "realism.csv", csv);
   writeFileAtomically(out / "realism.json", json.dump(2) + "\n");
-  std::printf("wrote %s (realism.csv, realism.json, per condition: photographs, masks, project, reference | result renders)\n",
-              out.string().c_str());
+  std::printf(
+      "wrote %s (realism.csv, realism.json, per condition: photographs, masks, project, reference | result renders)\n",
+      out.string().c_str());
   return validationExit(ctx);
 }
 
@@ -58,7 +72,8 @@ int runRealBench(const GlobalOptions& global, const RealArgs& a) {
 
 Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global) {
   auto a = std::make_shared<RealArgs>();
-  CLI::App* sub = app.add_subcommand("bench-real", "Reconstruction quality under real conditions (synthetic person, new views)");
+  CLI::App* sub =
+      app.add_subcommand("bench-real", "Reconstruction quality under real conditions (synthetic person, new views)");
   sub->add_option("-o,--output", a->output, "Output directory");
   sub->add_option("--size", a->size, "Face map size")->check(CLI::Range(256, 4096));
   return {sub, [&global, a] { return runRealBench(global, *a); }};

@@ -78,8 +78,9 @@ Person makePerson(const GenericHead& generic) {
   }
   computeNormals(person.head.skin);
   for (size_t i = 0; i < kFaceFdpCount; ++i)
-    person.truth.face[i] = person.head.fdpVertex[i] >= 0 ? person.head.skin.vertices[size_t(person.head.fdpVertex[i])].position
-                                                          : person.head.fdp[i];
+    person.truth.face[i] = person.head.fdpVertex[i] >= 0
+                               ? person.head.skin.vertices[size_t(person.head.fdpVertex[i])].position
+                               : person.head.fdp[i];
   person.textured = withCylinderUvs(person.head.skin, CylinderProjection::fit(person.head.skin));
   person.texture = skinTexture(1024);
   return person;
@@ -143,7 +144,8 @@ private:
 bool isBackground(const uint8_t* p) { return p[0] == 255 && p[1] == 0 && p[2] == 255; }
 
 // PSNR and SSIM (luminance, Gaussian 11x11 window, sigma 1.5) over the
-// pixels both images cover, and the silhouettes' intersection over union.
+// pixels both images cover, the silhouettes' intersection over union, and the
+// dark-rim share (`b` far darker than `a`, a pixel in from the silhouettes).
 NovelView compare(const Image8& a, const Image8& b) {
   NovelView out;
   size_t both = 0, either = 0;
@@ -186,6 +188,16 @@ NovelView compare(const Image8& a, const Image8& b) {
       ++n;
     }
   out.ssim = n ? sum / double(n) : 0.0;
+  cv::Mat inside;
+  cv::erode(mask, inside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  size_t dark = 0, counted = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (!inside.at<uchar>(y, x)) continue;
+      ++counted;
+      dark += yb.at<float>(y, x) < 0.6f * ya.at<float>(y, x);
+    }
+  out.dark = counted ? double(dark) / double(counted) : 0.0;
   return out;
 }
 
@@ -238,7 +250,8 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
   std::normal_distribution<float> noise(0.0f, condition.noiseMm * 1e-3f);
   for (size_t i = 0; i < kFaceFdpCount; ++i) {
     glm::vec3 p = *person.truth.face[i];
-    if (condition.noiseMm > 0.0f && faceFdps()[i].source == FdpSource::Placed) p += glm::vec3(noise(rng), noise(rng), noise(rng));
+    if (condition.noiseMm > 0.0f && faceFdps()[i].source == FdpSource::Placed)
+      p += glm::vec3(noise(rng), noise(rng), noise(rng));
     fdp.points.face[i] = p;
   }
   writeFdpFile(workDir / "person.fdp", fdp);
@@ -261,7 +274,8 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
     if (condition.background) paintBackground(photo);
     for (size_t i = 0; i < photo.pixels.size(); i += 4)  // photographs are opaque; a plain background is dark grey
       if (photo.pixels[i + 3] == 0) photo.pixels[i] = photo.pixels[i + 1] = photo.pixels[i + 2] = 24;
-      else photo.pixels[i + 3] = 255;
+      else
+        photo.pixels[i + 3] = 255;
     saveImage(workDir / *v.image, photo);
     if (condition.masks) {
       SegmentationSeeds seeds;
@@ -297,7 +311,8 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
 
   // New angles: both heads unlit, skin only.
   const glm::vec4 magenta(1.0f, 0.0f, 1.0f, 1.0f);
-  for (const auto& [yaw, pitch] : std::vector<std::pair<float, float>>{{0, 0}, {-30, 0}, {30, 0}, {-60, 0}, {60, 0}, {0, -20}, {0, 20}}) {
+  for (const auto& [yaw, pitch] :
+       std::vector<std::pair<float, float>>{{0, 0}, {-30, 0}, {30, 0}, {-60, 0}, {60, 0}, {0, -20}, {0, 20}}) {
     const float y = glm::radians(yaw), p = glm::radians(pitch);
     const View v = viewCenteredOn(centre, {std::sin(y) * std::cos(p), std::sin(p), std::cos(y) * std::cos(p)}, height);
     const ViewProjection vp = makeViewProjection(v, kViewSize, kViewSize);
@@ -307,6 +322,7 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
     nv.yaw = yaw;
     nv.pitch = pitch;
     result.views.push_back(nv);
+    result.darkMax = std::max(result.darkMax, nv.dark);
     char name[64];
     std::snprintf(name, sizeof name, "view_yaw%+.0f_pitch%+.0f.png", yaw, pitch);
     saveImage(workDir / name, sideBySide(want, got));
