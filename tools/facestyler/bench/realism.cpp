@@ -305,9 +305,9 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
     ++seen;
     leaked += background;
   }
-  result.seenFraction = double(seen) / double(map.pixels.size() / 4);
+  result.seenFraction = double(seen) / (double(map.pixels.size()) / 4.0);
   result.leakedFraction = seen ? double(leaked) / double(seen) : 0.0;
-  result.leakedAnywhere = double(anywhere) / double(map.pixels.size() / 4);
+  result.leakedAnywhere = double(anywhere) / (double(map.pixels.size()) / 4.0);
 
   // New angles: both heads unlit, skin only.
   const glm::vec4 magenta(1.0f, 0.0f, 1.0f, 1.0f);
