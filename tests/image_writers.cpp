@@ -1,5 +1,7 @@
 #include "image_writers.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <csetjmp>
@@ -49,6 +51,49 @@ bool writeGreyJpeg(const std::filesystem::path& path, int width, int height, con
   std::vector<unsigned char> row(static_cast<size_t>(width));
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) row[size_t(x)] = static_cast<unsigned char>(96 + (x / 64 + y / 64) % 64);
+    JSAMPROW r = row.data();
+    jpeg_write_scanlines(&c, &r, 1);
+  }
+  jpeg_finish_compress(&c);
+  jpeg_destroy_compress(&c);
+  return std::fclose(f) == 0;
+}
+
+bool writeEnlargedJpeg(const std::filesystem::path& path, const unsigned char* rgba, int width, int height,
+                       int factor) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  jpeg_compress_struct c{};
+  jpeg_error_mgr err{};
+  c.err = jpeg_std_error(&err);
+  jpeg_create_compress(&c);
+  jpeg_stdio_dest(&c, f);
+  c.image_width = JDIMENSION(width * factor);
+  c.image_height = JDIMENSION(height * factor);
+  c.input_components = 3;
+  c.in_color_space = JCS_RGB;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, 90, TRUE);
+  jpeg_start_compress(&c, TRUE);
+  std::vector<unsigned char> row(static_cast<size_t>(width) * size_t(factor) * 3);
+  auto at = [&](int x, int y, int k) {
+    return float(rgba[(size_t(std::clamp(y, 0, height - 1)) * size_t(width) + size_t(std::clamp(x, 0, width - 1))) * 4 +
+                      size_t(k)]);
+  };
+  for (int y = 0; y < height * factor; ++y) {
+    const float sy = (float(y) + 0.5f) / float(factor) - 0.5f;  // bilinear, pixel centres aligned
+    const int y0 = int(std::floor(sy));
+    const float fy = sy - float(y0);
+    for (int x = 0; x < width * factor; ++x) {
+      const float sx = (float(x) + 0.5f) / float(factor) - 0.5f;
+      const int x0 = int(std::floor(sx));
+      const float fx = sx - float(x0);
+      for (int k = 0; k < 3; ++k) {
+        const float top = at(x0, y0, k) * (1 - fx) + at(x0 + 1, y0, k) * fx;
+        const float bottom = at(x0, y0 + 1, k) * (1 - fx) + at(x0 + 1, y0 + 1, k) * fx;
+        row[size_t(x) * 3 + size_t(k)] = static_cast<unsigned char>(std::lround(top * (1 - fy) + bottom * fy));
+      }
+    }
     JSAMPROW r = row.data();
     jpeg_write_scanlines(&c, &r, 1);
   }

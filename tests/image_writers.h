@@ -12,7 +12,11 @@ namespace facestyler::test_images {
 std::vector<unsigned char> exifBlock(int orientation, int focal35);
 
 // A flat grey image with a gentle gradient; true if it was written.
-bool writeGreyJpeg(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& exif = {});
+bool writeGreyJpeg(const std::filesystem::path& path, int width, int height,
+                   const std::vector<unsigned char>& exif = {});
 bool writeGreyPng(const std::filesystem::path& path, int width, int height);
+// `rgba` (width x height, 4 bytes a pixel) enlarged `factor` times (bilinear)
+// as a colour JPEG, a row at a time.
+bool writeEnlargedJpeg(const std::filesystem::path& path, const unsigned char* rgba, int width, int height, int factor);
 
 }  // namespace facestyler::test_images

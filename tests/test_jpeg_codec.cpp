@@ -11,7 +11,9 @@
 #include "image/orientation.h"
 #include "image/resample.h"
 #include "landmarks/face_landmarks.h"
+#include "pipeline/head_builder.h"
 #include "pipeline/project_init.h"
+#include "segment/person_mask.h"
 #include "project/project.h"
 
 #include <gtest/gtest.h>
@@ -20,6 +22,7 @@
 #include <jpeglib.h>
 #include <libexif/exif-data.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -75,8 +78,8 @@ void writeJpeg(const fs::path& path, const JpegSpec& s) {
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x)
       for (int k = 0; k < c.input_components; ++k)
-        row[size_t(x * c.input_components + k)] =
-            s.pixels                ? s.pixels->at(x, y)[k]
+        row[size_t(x) * size_t(c.input_components) + size_t(k)] =
+            s.pixels              ? s.pixels->at(x, y)[k]
             : s.space == JCS_CMYK ? std::uint8_t(255 - sample(x, y, k % 3, s.width, s.height))
                                   : sample(x, y, k, s.width, s.height);
     JSAMPROW r = row.data();
@@ -95,7 +98,8 @@ struct Oracle {
 Oracle oracle(const fs::path& path) {
   Oracle o;
   oiio::Failure failure;
-  EXPECT_TRUE(oiio::api(path.string()).load8({path.string(), {}}, ImageLimits{}, o.image, o.info, failure)) << failure.message;
+  EXPECT_TRUE(oiio::api(path.string()).load8({path.string(), {}}, ImageLimits{}, o.image, o.info, failure))
+      << failure.message;
   return o;
 }
 
@@ -105,7 +109,8 @@ TEST(Orientation, TurnsEachExifCaseUpright) {
   // Stored 3x2: a b c / d e f. Upright layouts per EXIF 2.3.
   Image8 stored(3, 2);
   for (int i = 0; i < 6; ++i) stored.pixels[size_t(i) * 4] = std::uint8_t('a' + i);
-  const char* expected[9] = {"", "abc/def", "cba/fed", "fed/cba", "def/abc", "ad/be/cf", "da/eb/fc", "fc/eb/da", "cf/be/ad"};
+  const char* expected[9] = {"",         "abc/def",  "cba/fed",  "fed/cba", "def/abc",
+                             "ad/be/cf", "da/eb/fc", "fc/eb/da", "cf/be/ad"};
   for (int o = 1; o <= 8; ++o) {
     const Image8 up = applyOrientation(stored, o);
     std::string got;
@@ -122,11 +127,17 @@ class JpegVariant : public ::testing::TestWithParam<int> {};
 TEST_P(JpegVariant, DecodesAsOpenImageIoDoes) {
   JpegSpec spec;
   switch (GetParam()) {
-    case 0: break;                                          // baseline 4:2:0
-    case 1: spec.progressive = true; break;                 // progressive
-    case 2: spec.space = JCS_GRAYSCALE; break;              // grey
-    case 3: spec.fullChroma = true; spec.width = 61; break;  // 4:4:4, odd width
-    case 4: spec.progressive = true; spec.height = 37; break;
+    case 0: break;                              // baseline 4:2:0
+    case 1: spec.progressive = true; break;     // progressive
+    case 2: spec.space = JCS_GRAYSCALE; break;  // grey
+    case 3:
+      spec.fullChroma = true;
+      spec.width = 61;
+      break;  // 4:4:4, odd width
+    case 4:
+      spec.progressive = true;
+      spec.height = 37;
+      break;
   }
   const fs::path p = tempDir() / ("variant" + std::to_string(GetParam()) + ".jpg");
   writeJpeg(p, spec);
@@ -239,6 +250,63 @@ TEST(JpegCodec, ASidewaysPhonePortraitInitsLikeTheUprightOne) {
   }
   EXPECT_GT(compared, 60u);
   EXPECT_LT(worst, 1e-6f) << "an FDP moved " << worst * 1000 << " mm between the upright and the sideways photo";
+}
+
+// A portrait beyond the decoded budget whole (the Grace Hopper portrait
+// enlarged 24 times: 12288 x 14400, 177 megapixels, 675 MiB as RGBA): init
+// reads it at half size in the DCT, places the same feature points as on the
+// portrait itself, and writes the mask at the size it read, which the bake
+// accepts for the photograph (the same shape).
+TEST(JpegCodec, AHugePortraitInitsAtTheSizeItNeeds) {
+  preloadLandmarkModel();
+  const Image8 portrait = loadImage8("/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg");
+  const fs::path dir = tempDir() / "huge_portrait";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  constexpr int kFactor = 24;
+  ASSERT_TRUE(test_images::writeEnlargedJpeg(dir / "huge.jpg", portrait.pixels.data(), portrait.width, portrait.height,
+                                             kFactor));
+  std::string msg;
+  EXPECT_EQ(errorKindOf([&] { probeImage(dir / "huge.jpg"); }, &msg), ErrorKind::Limit) << "not beyond the budget";
+  const GenericHead generic = loadMakeHumanHead();
+  auto init = [&](const fs::path& photo, const std::string& name) {
+    InitRequest r;
+    r.front = photo;
+    r.output = dir / name / "p.fsp";
+    r.focal35mm = 50.0f;
+    return initProject(generic, r);
+  };
+  saveImage(dir / "portrait.png", portrait);
+  const InitReport small = init(dir / "portrait.png", "small"), huge = init(dir / "huge.jpg", "huge");
+  const FeaturePointSet a = readFdpFile(small.fdp).points, b = readFdpFile(huge.fdp).points;
+  std::vector<float> moved;
+  for (size_t i = 0; i < a.face.size(); ++i)
+    if (a.face[i] && b.face[i]) moved.push_back(glm::length(*a.face[i] - *b.face[i]));
+  ASSERT_GT(moved.size(), 80u);
+  std::sort(moved.begin(), moved.end());
+  const float median = moved[moved.size() / 2], worst = moved.back();
+  std::printf("FDPs of the enlarged portrait: median %.2f mm, worst %.2f mm from the portrait's\n", median * 1000,
+              worst * 1000);
+  // The same head, to the landmarks' own scatter at another resolution (the
+  // mouth corners move most: 5 mm).
+  EXPECT_LT(median, 0.001f);
+  EXPECT_LT(worst, 0.006f);
+  ASSERT_EQ(huge.project.views.size(), 1u);
+  ASSERT_TRUE(huge.project.views[0].mask);
+  const fs::path mask = dir / "huge" / *huge.project.views[0].mask;
+  const ImageInfo info = probeImage(mask);
+  EXPECT_EQ(info.width, portrait.width * kFactor / 2);  // read at half size
+  EXPECT_EQ(info.height, portrait.height * kFactor / 2);
+  EXPECT_NO_THROW(loadPersonMask(mask, portrait.width * kFactor, portrait.height * kFactor));
+  // The bake reads the photograph at its size and applies the mask.
+  const std::vector<BakePhoto> photos = loadBakePhotos(huge.project, dir / "huge" / "p.fsp", 2048);
+  ASSERT_EQ(photos.size(), 1u);
+  EXPECT_TRUE(photos[0].masked);
+  EXPECT_EQ(photos[0].pixels.height, 2048);
+  size_t background = 0;
+  for (size_t i = 3; i < photos[0].pixels.pixels.size(); i += 4) background += photos[0].pixels.pixels[i] == 0;
+  EXPECT_GT(background, photos[0].pixels.pixels.size() / 4 / 10) << "the mask was not applied";
+  fs::remove(dir / "huge.jpg");
 }
 
 // A JPEG much larger than the caller needs decodes at 1/2, 1/4 or 1/8 of its

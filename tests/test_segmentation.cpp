@@ -90,9 +90,9 @@ TEST(Segmentation, FindsThePersonInFrontOfTheFlagAndTheSky) {
       for (int x = x0; x < x1; ++x, ++n) on += isPerson(mask.at(x, y));
     return double(on) / double(n);
   };
-  EXPECT_LT(fraction(0, 0, 100, 300), 0.02);     // the flag
-  EXPECT_LT(fraction(400, 0, 512, 250), 0.02);   // the sky
-  EXPECT_GT(fraction(200, 150, 320, 300), 0.98); // the face
+  EXPECT_LT(fraction(0, 0, 100, 300), 0.02);      // the flag
+  EXPECT_LT(fraction(400, 0, 512, 250), 0.02);    // the sky
+  EXPECT_GT(fraction(200, 150, 320, 300), 0.98);  // the face
   // The cap above the forehead is part of the head's outline (hair or hat).
   EXPECT_GT(fraction(220, 40, 300, 80), 0.9);
 
@@ -124,8 +124,14 @@ TEST(Segmentation, MaskFilesAreCheckedAgainstTheirPhotograph) {
   mask.at(0, 0)[0] = 0;
   savePersonMask(full, mask);
   EXPECT_NO_THROW(loadPersonMask(full, 64, 48));
-  const std::string size = errorOf([&] { loadPersonMask(full, 640, 480); });
-  EXPECT_NE(size.find("full_mask.png: mask is 64x48, its photograph 640x480"), std::string::npos) << size;
+  // Another size of the photograph's shape is scaled (init writes a huge
+  // photograph's mask at the size it read); another shape is an error.
+  EXPECT_NO_THROW(loadPersonMask(full, 640, 480));
+  EXPECT_NO_THROW(loadPersonMask(full, 6400, 4810));  // within a pixel of the mask's
+  const std::string size = errorOf([&] { loadPersonMask(full, 640, 400); });
+  EXPECT_NE(size.find("full_mask.png: mask is 64x48, its photograph 640x400 (another shape)"), std::string::npos)
+      << size;
+  EXPECT_NE(errorOf([&] { loadPersonMask(full, 64, 46); }).find("another shape"), std::string::npos);
   EXPECT_NE(errorOf([&] { loadPersonMask(tmp("missing.png"), 64, 48); }).find("missing.png"), std::string::npos);
 }
 
@@ -142,7 +148,8 @@ TEST(HairFit, HairOutlineMeetsThePersonsOutline) {
   EXPECT_GT(pullOutlinePointsInside(pulled, p.head.head, seeds.view, mask), 0);
   const CalibratedHead head = calibrate(loadMakeHumanHead(), pulled);
   for (FdpId id : {FdpId{11, 4}, FdpId{10, 1}, FdpId{10, 2}}) {
-    const glm::vec2 q = seeds.view.textureCoordinate(head.points.at(id)) * glm::vec2(float(p.photo.width), float(p.photo.height));
+    const glm::vec2 q =
+        seeds.view.textureCoordinate(head.points.at(id)) * glm::vec2(float(p.photo.width), float(p.photo.height));
     EXPECT_TRUE(isPerson(mask.at(int(q.x), int(q.y)))) << toString(id);
   }
   const auto hemisphere = fitHairHemisphere(head.head);
@@ -150,7 +157,8 @@ TEST(HairFit, HairOutlineMeetsThePersonsOutline) {
   ASSERT_GE(fit.directions, 12);
   const glm::vec2 size(float(p.photo.width), float(p.photo.height));
   auto P = [&](int g, int i) { return head.head.point({uint8_t(g), uint8_t(i)}); };
-  const glm::vec3 c3(0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y), 0.5f * (P(11, 1).z + P(11, 6).z));
+  const glm::vec3 c3(0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y),
+                     0.5f * (P(11, 1).z + P(11, 6).z));
   const glm::vec2 c = seeds.view.textureCoordinate(c3) * size;
   auto errors = [&](const std::array<glm::vec3, kHairPointCount>& pts) {
     std::array<glm::vec2, kHairPointCount> proj{};

@@ -77,8 +77,9 @@ std::vector<BakePhoto> loadBakePhotos(const Project& project, const std::filesys
     Image8 img = loadImage8(photoPath, enough);
     bool masked = hasTransparency(img);  // a cut-out photograph carries its own mask
     if (v.mask) {
-      // The mask has the photograph's own size; it follows a photograph decoded smaller.
-      const ImageInfo stored = probeImage(photoPath);
+      // The mask has the photograph's shape (init writes a huge one's at the
+      // size it read); it follows a photograph decoded smaller.
+      const ImageInfo stored = probeImage(photoPath, enough);
       Image8 mask = loadPersonMask(resolveProjectPath(projectFile, *v.mask), stored.width, stored.height);
       if (mask.width != img.width || mask.height != img.height) mask = boxResize(mask, img.width, img.height);
       applyPersonMask(img, mask);

@@ -29,6 +29,16 @@ std::string relativeTo(const fs::path& file, const fs::path& dir) {
   return ec || rel.empty() ? fs::absolute(file).string() : rel.string();
 }
 
+// Photographs as init reads them: the landmarks and the segmentation need no
+// more than 4096 pixels on the longer side, so a JPEG at least twice that
+// decodes at 1/2 to 1/8 in the DCT (a 16384 x 16384 one within the decoded
+// budget); its mask is written at the size decoded, which the bake scales.
+ImageLimits initLimits() {
+  ImageLimits limits;
+  limits.enoughSide = 4096;
+  return limits;
+}
+
 }  // namespace
 
 InitReport initProject(const GenericHead& generic, const InitRequest& request) {
@@ -48,14 +58,16 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   std::error_code ec;
   fs::create_directories(dir, ec);
 
-  const Image8 front = loadImage8(request.front);
+  const Image8 front = loadImage8(request.front, initLimits());
   const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string(), request.face);
   if (landmarks.faces > 1)
     say("%s: %d faces found; using face %d (%s; numbered left to right, --face N picks another)",
         request.front.string().c_str(), landmarks.faces, landmarks.face, request.face ? "asked for" : "the largest");
   // The camera: a pinhole from the focal length (given, or the photo's EXIF), else orthographic.
   std::optional<float> focal;
-  const float f35 = request.focal35mm.value_or(request.orthographic ? 0.0f : probeImage(request.front).focalLength35mm);
+  const float f35 = request.focal35mm      ? *request.focal35mm
+                    : request.orthographic ? 0.0f
+                                           : probeImage(request.front, initLimits()).focalLength35mm;
   if (f35 > 0.0f) {
     const float diagonal = std::hypot(float(front.width), float(front.height));
     focal = f35 / 43.2666f * diagonal / float(front.height);  // 35 mm film: a 43.27 mm diagonal
@@ -97,7 +109,8 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   };
   auto mirrored = [&](const fs::path& source, const std::string& side) {
     fs::path out = dir / (project.stem().string() + "_" + side + "_mirrored.png");
-    const Image8& img = mirroredPhotos[fs::absolute(out).lexically_normal()] = mirrorHorizontal(loadImage8(source));
+    const Image8& img = mirroredPhotos[fs::absolute(out).lexically_normal()] =
+        mirrorHorizontal(loadImage8(source, initLimits()));
     written.write(out, [&](const fs::path& tmp) { saveImage(tmp, img); });
     return out;
   };
@@ -116,7 +129,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
       const auto cached = mirroredPhotos.find(fs::absolute(photoPath).lexically_normal());
       const Image8 photo = v.name == "front"                ? front
                            : cached != mirroredPhotos.end() ? cached->second
-                                                            : loadImage8(photoPath);
+                                                            : loadImage8(photoPath, initLimits());
       const auto t0 = std::chrono::steady_clock::now();
       SegmentationSeeds seeds;
       seeds.view = makeViewProjection(v, photo.width, photo.height);

@@ -14,7 +14,9 @@ namespace {
 
 using segment_detail::rasterizeMesh;
 
-cv::Mat wrap(const Image8& img) { return cv::Mat(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.pixels.data())); }
+cv::Mat wrap(const Image8& img) {
+  return cv::Mat(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.pixels.data()));
+}
 
 }  // namespace
 
@@ -26,9 +28,10 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   // second), and the silhouette is scaled back up.
   const float coarse = std::min(1.0f, 1024.0f / float(std::max(photo.width, photo.height)));
   const glm::vec2 photoSize(float(photo.width), float(photo.height));
-  const cv::Mat outline = rasterizeMesh(*seeds.head, seeds.view, photoSize,
-                                        cv::Size(std::max(1, int(photoSize.x * coarse)), std::max(1, int(photoSize.y * coarse))),
-                                        glm::vec2(0.0f), glm::vec2(coarse));
+  const cv::Mat outline =
+      rasterizeMesh(*seeds.head, seeds.view, photoSize,
+                    cv::Size(std::max(1, int(photoSize.x * coarse)), std::max(1, int(photoSize.y * coarse))),
+                    glm::vec2(0.0f), glm::vec2(coarse));
   if (cv::countNonZero(outline) == 0)
     throwFileError(ErrorKind::InvalidInput, photoName, "the head does not project into the photograph");
   const cv::Rect headBox = cv::boundingRect(outline);
@@ -48,9 +51,9 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   cv::cvtColor(small, bgr, cv::COLOR_RGBA2BGR);
 
   // Seeds at the working size: the projected head, in the region.
-  const cv::Mat head = rasterizeMesh(*seeds.head, seeds.view, photoSize, cv::Size(sw, sh),
-                                     glm::vec2(float(roi.x), float(roi.y)),
-                                     glm::vec2(float(sw) / float(roi.width), float(sh) / float(roi.height)));
+  const cv::Mat head =
+      rasterizeMesh(*seeds.head, seeds.view, photoSize, cv::Size(sw, sh), glm::vec2(float(roi.x), float(roi.y)),
+                    glm::vec2(float(sw) / float(roi.width), float(sh) / float(roi.height)));
   const cv::Rect box = cv::boundingRect(head);
   const int m = std::max(2, int(std::lround(margin * scale)));
   auto disc = [](int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); };
@@ -139,10 +142,13 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
 
 Image8 loadPersonMask(const std::filesystem::path& path, int photoWidth, int photoHeight) {
   Image8 m = loadImage8(path);
-  if (m.width != photoWidth || m.height != photoHeight)
+  // The photograph's size, or its shape at another size (to a pixel of the
+  // mask's): init writes the mask of a huge photograph at the size it read.
+  const double widthForShape = double(photoWidth) * double(m.height) / double(photoHeight);
+  if ((m.width != photoWidth || m.height != photoHeight) && std::abs(double(m.width) - widthForShape) > 1.0)
     throwFileError(ErrorKind::InvalidInput, path.string(),
                    "mask is " + std::to_string(m.width) + "x" + std::to_string(m.height) + ", its photograph " +
-                       std::to_string(photoWidth) + "x" + std::to_string(photoHeight));
+                       std::to_string(photoWidth) + "x" + std::to_string(photoHeight) + " (another shape)");
   size_t on = 0;
   for (size_t i = 0; i < m.pixels.size(); i += 4) on += isPerson(&m.pixels[i]);
   if (on == 0) throwFileError(ErrorKind::InvalidInput, path.string(), "mask is empty (no pixel is the person)");

@@ -25,19 +25,20 @@
 namespace facestyler {
 
 struct SegmentationSeeds {
-  ViewProjection view;        // how the head lies over the photograph
+  ViewProjection view;                 // how the head lies over the photograph
   const TriangleMesh* head = nullptr;  // calibrated skin (head and neck)
   // The inner face in this photograph (pixels), e.g. the landmarks' outline; empty: none.
   std::span<const glm::vec2> face;
-  bool quick = false;         // a rough mask (one iteration at 200 pixels), e.g. to align a view before the real one
-  float hairMargin = 0.12f;   // hair may reach this fraction of the head's image height (with the neck) beyond it
+  bool quick = false;        // a rough mask (one iteration at 200 pixels), e.g. to align a view before the real one
+  float hairMargin = 0.12f;  // hair may reach this fraction of the head's image height (with the neck) beyond it
 };
 
 // Throws Error(InvalidInput) naming `photoName` if the result is empty or the whole image.
 Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const std::string& photoName);
 
-// Reads a mask and checks it against its photograph: same size, some person
-// and some background. Throws Error naming the mask file.
+// Reads a mask and checks it against its photograph: its size, or its shape at
+// another size (scale it to the photograph's), some person and some
+// background. Throws Error naming the mask file.
 Image8 loadPersonMask(const std::filesystem::path& path, int photoWidth, int photoHeight);
 
 // Writes 0/255 grey (RGB, opaque) so it can be edited by hand.
