@@ -147,16 +147,17 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
           mask = segmentPerson(photo, seeds, photoPath.string());
           if (aligned.aligned) {  // refined on the real mask
             // (only a small correction: a large one means the rough mask misled the first step)
-            ProfileAlignment refined = alignProfile(v, mask, calibrated.head, frontHairTop);
+            ProfileAlignment refined = alignProfile(v, mask, calibrated.head, frontHairTop, /*maxRoll=*/1.5f);
             refined.aligned = refined.aligned &&
                               glm::length(refined.shiftPixels) < 0.25f * glm::length(aligned.shiftPixels) + 4.0f &&
                               std::abs(refined.scale - 1.0f) < 0.25f * std::abs(aligned.scale - 1.0f) + 0.02f;
             if (refined.aligned) v = refined.view;
             const glm::vec2 moved = aligned.shiftPixels + (refined.aligned ? refined.shiftPixels : glm::vec2(0.0f));
             const float scale = aligned.scale * (refined.aligned ? refined.scale : 1.0f);
-            say("%s: aligned from its profile (the head %.1f%% %s than the front's scale, moved %.0f, %.0f px)",
+            say("%s: aligned from its profile (the head %.1f%% %s than the front's scale, moved %.0f, %.0f px, "
+                "turned %.1f degrees)",
                 photoPath.string().c_str(), 100.0f * std::abs(scale - 1.0f), scale >= 1.0f ? "larger" : "smaller",
-                moved.x, moved.y);
+                moved.x, moved.y, v.imageRotate);
             // The hair's depth and height from this side's outline (its width stays the front's).
             std::array<glm::vec3, kHairPointCount> placedHair{};
             for (size_t i = 0; i < kHairPointCount; ++i) placedHair[i] = fdp.points.hair[i].value_or(hair[i]);

@@ -1,7 +1,10 @@
 #include "segment/profile_align.h"
 
 #include "projection/view_projection.h"
+#include "segment/head_raster.h"
 #include "segment/person_mask.h"
+
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -101,8 +104,13 @@ std::optional<float> silhouetteTopHeight(const View& front, const Image8& mask, 
   return origin.y + t * direction.y;
 }
 
-ProfileAlignment alignProfile(const View& view, const Image8& mask, const GenericHead& head,
-                              std::optional<float> hairTopY) {
+namespace {
+
+constexpr float kRollSign = 1.0f;
+
+// Scale and position at the view's own roll.
+ProfileAlignment alignAtRoll(const View& view, const Image8& mask, const GenericHead& head,
+                             std::optional<float> hairTopY) {
   ProfileAlignment out;
   out.view = view;
   if (mask.empty()) return out;
@@ -126,13 +134,113 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
   // Position: the nose tip horizontally, the top of the hair vertically.
   out.shiftPixels = {m.noseX - m.nose.x, m.topRow - m.hairTop.y};
   if (glm::length(out.shiftPixels) > 0.6f * m.headPx) return out;  // not a profile of this head
-  // Moving the image plane by d (model units) moves the head's projection by -d
-  // (x to the right, y up; image rows grow downwards).
+  // Moving the image plane by d (model units) moves the head's projection by
+  // -d turned back by the image's rotation (x to the right, y up; image rows
+  // grow downwards).
   const float unitsPerPixel = std::abs(scaled.imageScale.y) / float(mask.height);
+  const float a = glm::radians(scaled.imageRotate);
+  const glm::vec2 d = glm::vec2(out.shiftPixels.x, -out.shiftPixels.y) * unitsPerPixel;
   out.view = scaled;
-  out.view.imageTranslate -= glm::vec2(out.shiftPixels.x, -out.shiftPixels.y) * unitsPerPixel;
+  out.view.imageTranslate -= glm::vec2(std::cos(a) * d.x - std::sin(a) * d.y, std::sin(a) * d.x + std::cos(a) * d.y);
   out.aligned = true;
   return out;
+}
+
+// How far the head's profile is from the silhouette's, in pixels: the mean
+// distance between their most forward points in the rows from the eyes to the
+// chin (the face's own line: forehead, nose, lips, chin; no hair in front of it).
+float profileMismatch(const View& view, const Image8& mask, const GenericHead& head) {
+  const ViewProjection vp = makeViewProjection(view, mask.width, mask.height);
+  const glm::vec2 size(float(mask.width), float(mask.height));
+  const cv::Mat projected = segment_detail::rasterizeMesh(head.skin, vp, size, cv::Size(mask.width, mask.height));
+  const bool faceRight = glm::dot(glm::vec3(0, 0, 1), vp.right) >= 0.0f;
+  const int y0 = std::max(0, int(vp.textureCoordinate(head.point({3, 5})).y * size.y));
+  const int y1 = std::min(mask.height, int(vp.textureCoordinate(head.point({2, 10})).y * size.y));
+  auto forward = [&](auto&& inside, int y) {
+    if (faceRight) {
+      for (int x = mask.width - 1; x >= 0; --x)
+        if (inside(x, y)) return float(x);
+    } else {
+      for (int x = 0; x < mask.width; ++x)
+        if (inside(x, y)) return float(mask.width - 1 - x);
+    }
+    return -1.0f;
+  };
+  double sum = 0.0;
+  int rows = 0;
+  for (int y = y0; y < y1; ++y) {
+    const float h = forward([&](int x, int yy) { return projected.at<uchar>(yy, x) != 0; }, y);
+    const float p = forward([&](int x, int yy) { return isPerson(mask.at(x, yy)); }, y);
+    if (h < 0.0f || p < 0.0f) continue;
+    sum += std::abs(double(h - p));
+    ++rows;
+  }
+  return rows >= 8 ? float(sum / rows) : 1e9f;
+}
+
+}  // namespace
+
+ProfileAlignment alignProfile(const View& view, const Image8& mask, const GenericHead& head,
+                              std::optional<float> hairTopY, float maxRoll) {
+  // The roll: a side photograph may be turned in its plane (the head tipped
+  // forward or back, or the camera held crooked). Each roll within maxRoll
+  // degrees of the view's (in steps of 1.5) is aligned, and the one whose profile meets the
+  // silhouette's best is kept, refined to a tenth of a degree; the view's own
+  // roll stays unless another is clearly better (a person's profile is not the
+  // generic head's, so small mismatches must not turn a level photograph).
+  struct Candidate {
+    ProfileAlignment a;
+    float mismatch = 1e9f;
+  };
+  // A roll is tried by turning the silhouette back by it about the image's
+  // centre (where the view's own rotation turns) and aligning the level view
+  // on that: the profile's rows, its most forward point and its top are then
+  // where a level photograph has them.
+  cv::Mat person(mask.height, mask.width, CV_8U);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x) person.at<uchar>(y, x) = isPerson(mask.at(x, y)) ? 255 : 0;
+  const cv::Point2f centre(0.5f * float(mask.width), 0.5f * float(mask.height));
+  auto tryRoll = [&](float roll) {
+    Image8 turned = mask;
+    if (roll != 0.0f) {
+      cv::Mat out;
+      cv::warpAffine(person, out, cv::getRotationMatrix2D(centre, double(kRollSign * roll), 1.0), person.size(),
+                     cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
+      for (int y = 0; y < mask.height; ++y)
+        for (int x = 0; x < mask.width; ++x) {
+          uint8_t* p = turned.at(x, y);
+          p[0] = p[1] = p[2] = out.at<uchar>(y, x);
+          p[3] = 255;
+        }
+    }
+    Candidate c{alignAtRoll(view, turned, head, hairTopY)};
+    if (c.a.aligned) c.mismatch = profileMismatch(c.a.view, turned, head);
+    c.a.view.imageRotate = view.imageRotate + roll;
+    return c;
+  };
+  const Candidate level = tryRoll(0.0f);
+  if (!level.a.aligned) return level.a;
+  Candidate best = level;
+  float bestRoll = 0.0f;
+  for (float roll = -1.5f * std::floor(maxRoll / 1.5f); roll <= maxRoll; roll += 1.5f) {
+    if (roll == 0.0f) continue;
+    const Candidate c = tryRoll(roll);
+    if (c.mismatch < best.mismatch) {
+      best = c;
+      bestRoll = roll;
+    }
+  }
+  for (float step = 0.5f; step >= 0.1f; step *= 0.5f)  // refine: halve the step about the best
+    for (const float roll : {bestRoll - step, bestRoll + step}) {
+      const Candidate c = tryRoll(roll);
+      if (c.mismatch < best.mismatch) {
+        best = c;
+        bestRoll = roll;
+      }
+    }
+  if (!(best.mismatch < 0.7f * level.mismatch - 0.5f)) return level.a;
+  best.a.roll = bestRoll;
+  return best.a;
 }
 
 }  // namespace facestyler
