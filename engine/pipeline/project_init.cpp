@@ -146,8 +146,9 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
           seeds.view = makeViewProjection(v, photo.width, photo.height);
           mask = segmentPerson(photo, seeds, photoPath.string());
           if (aligned.aligned) {  // refined on the real mask
-            // (only a small correction: a large one means the rough mask misled the first step)
-            ProfileAlignment refined = alignProfile(v, mask, calibrated.head, frontHairTop, /*maxRoll=*/1.5f);
+            // (only a small correction: a large one means the rough mask misled the first step; the
+            // roll found on the rough mask stays)
+            ProfileAlignment refined = alignProfile(v, mask, calibrated.head, frontHairTop, /*maxRoll=*/0.0f);
             refined.aligned = refined.aligned &&
                               glm::length(refined.shiftPixels) < 0.25f * glm::length(aligned.shiftPixels) + 4.0f &&
                               std::abs(refined.scale - 1.0f) < 0.25f * std::abs(aligned.scale - 1.0f) + 0.02f;

@@ -184,63 +184,85 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
                               std::optional<float> hairTopY, float maxRoll) {
   // The roll: a side photograph may be turned in its plane (the head tipped
   // forward or back, or the camera held crooked). Each roll within maxRoll
-  // degrees of the view's (in steps of 1.5) is aligned, and the one whose profile meets the
-  // silhouette's best is kept, refined to a tenth of a degree; the view's own
-  // roll stays unless another is clearly better (a person's profile is not the
-  // generic head's, so small mismatches must not turn a level photograph).
+  // degrees of the view's (in steps of 1.5) is aligned, and the one whose
+  // profile meets the silhouette's best is kept; the view's own roll stays
+  // unless another is clearly better (a person's profile is not the generic
+  // head's, so small mismatches must not turn a level photograph). The search
+  // runs on the silhouette at most 450 pixels tall; the roll found is refined
+  // to an eighth of a degree at full size.
   struct Candidate {
     ProfileAlignment a;
     float mismatch = 1e9f;
   };
+  if (mask.empty() || !(maxRoll > 0.0f)) return alignAtRoll(view, mask, head, hairTopY);
+  cv::Mat person(mask.height, mask.width, CV_8U);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x) person.at<uchar>(y, x) = isPerson(mask.at(x, y)) ? 255 : 0;
+  cv::Mat small = person;
+  if (mask.height > 450) {
+    const double k = 450.0 / double(mask.height);
+    cv::resize(person, small, cv::Size(std::max(1, int(std::lround(mask.width * k))), 450), 0, 0, cv::INTER_AREA);
+    cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
+  }
   // A roll is tried by turning the silhouette back by it about the image's
   // centre (where the view's own rotation turns) and aligning the level view
   // on that: the profile's rows, its most forward point and its top are then
   // where a level photograph has them.
-  cv::Mat person(mask.height, mask.width, CV_8U);
-  for (int y = 0; y < mask.height; ++y)
-    for (int x = 0; x < mask.width; ++x) person.at<uchar>(y, x) = isPerson(mask.at(x, y)) ? 255 : 0;
-  const cv::Point2f centre(0.5f * float(mask.width), 0.5f * float(mask.height));
-  auto tryRoll = [&](float roll) {
-    Image8 turned = mask;
+  auto tryRoll = [&](const cv::Mat& silhouette, float roll) {
+    cv::Mat turned;  // a new image: warpAffine must not write over the silhouette it reads
     if (roll != 0.0f) {
-      cv::Mat out;
-      cv::warpAffine(person, out, cv::getRotationMatrix2D(centre, double(kRollSign * roll), 1.0), person.size(),
-                     cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
-      for (int y = 0; y < mask.height; ++y)
-        for (int x = 0; x < mask.width; ++x) {
-          uint8_t* p = turned.at(x, y);
-          p[0] = p[1] = p[2] = out.at<uchar>(y, x);
-          p[3] = 255;
-        }
+      const cv::Point2f centre(0.5f * float(silhouette.cols), 0.5f * float(silhouette.rows));
+      cv::warpAffine(silhouette, turned, cv::getRotationMatrix2D(centre, double(kRollSign * roll), 1.0),
+                     silhouette.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
+    } else {
+      turned = silhouette;
     }
-    Candidate c{alignAtRoll(view, turned, head, hairTopY)};
-    if (c.a.aligned) c.mismatch = profileMismatch(c.a.view, turned, head);
+    Image8 image(turned.cols, turned.rows);
+    for (int y = 0; y < turned.rows; ++y)
+      for (int x = 0; x < turned.cols; ++x) {
+        uint8_t* p = image.at(x, y);
+        p[0] = p[1] = p[2] = turned.at<uchar>(y, x);
+        p[3] = 255;
+      }
+    Candidate c{alignAtRoll(view, image, head, hairTopY)};
+    if (c.a.aligned) c.mismatch = profileMismatch(c.a.view, image, head);
     c.a.view.imageRotate = view.imageRotate + roll;
     return c;
   };
-  const Candidate level = tryRoll(0.0f);
-  if (!level.a.aligned) return level.a;
+  const Candidate level = tryRoll(small, 0.0f);
+  if (!level.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
   Candidate best = level;
   float bestRoll = 0.0f;
   for (float roll = -1.5f * std::floor(maxRoll / 1.5f); roll <= maxRoll; roll += 1.5f) {
     if (roll == 0.0f) continue;
-    const Candidate c = tryRoll(roll);
+    const Candidate c = tryRoll(small, roll);
     if (c.mismatch < best.mismatch) {
       best = c;
       bestRoll = roll;
     }
   }
-  for (float step = 0.5f; step >= 0.1f; step *= 0.5f)  // refine: halve the step about the best
+  for (const float roll : {bestRoll - 0.75f, bestRoll + 0.75f}) {  // halfway to the neighbours
+    const Candidate c = tryRoll(small, roll);
+    if (c.mismatch < best.mismatch) {
+      best = c;
+      bestRoll = roll;
+    }
+  }
+  if (bestRoll == 0.0f || !(best.mismatch < 0.7f * level.mismatch - 0.25f))
+    return alignAtRoll(view, mask, head, hairTopY);
+  // At full size: the step halved about the best, down to an eighth of a degree.
+  Candidate full = tryRoll(person, bestRoll);
+  for (float step = 0.375f; step >= 0.1f; step *= 0.5f)
     for (const float roll : {bestRoll - step, bestRoll + step}) {
-      const Candidate c = tryRoll(roll);
-      if (c.mismatch < best.mismatch) {
-        best = c;
+      const Candidate c = tryRoll(person, roll);
+      if (c.mismatch < full.mismatch) {
+        full = c;
         bestRoll = roll;
       }
     }
-  if (!(best.mismatch < 0.7f * level.mismatch - 0.5f)) return level.a;
-  best.a.roll = bestRoll;
-  return best.a;
+  if (!full.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
+  full.a.roll = bestRoll;
+  return full.a;
 }
 
 }  // namespace facestyler
