@@ -9,8 +9,12 @@
 #include "pipeline/head_builder.h"
 #include "pipeline/project_init.h"
 #include "render/head_preview.h"
+#include "image/resample.h"
+#include "segment/person_mask.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 
 using namespace facestyler;
 using facestyler::test::GpuTest;
@@ -28,14 +32,36 @@ const Portrait kPortraits[] = {
 
 }  // namespace
 
+// One row of the README's figure: the photograph and the person its mask
+// keeps (on dark grey), each 256 pixels tall, then the renders.
+Image8 figureRow(const Image8& photo, const Image8& mask, const std::vector<const Image8*>& renders) {
+  const int h = 256, w = std::max(1, photo.width * h / photo.height);
+  const Image8 small = boxResize(photo, w, h), smallMask = boxResize(mask, w, h);
+  Image8 row(2 * w + int(renders.size()) * h, h, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::copy_n(small.at(x, y), 4, row.at(x, y));
+      uint8_t* cut = row.at(w + x, y);
+      if (isPerson(smallMask.at(x, y))) std::copy_n(small.at(x, y), 4, cut);
+      else
+        cut[0] = cut[1] = cut[2] = 0x24;
+      cut[3] = 255;
+    }
+  for (size_t i = 0; i < renders.size(); ++i)
+    for (int y = 0; y < h; ++y) std::copy_n(renders[i]->at(0, y), size_t(h) * 4, row.at(2 * w + int(i) * h, y));
+  return row;
+}
+
 class RealPhotos : public GpuTest {};
 
 TEST_F(RealPhotos, PortraitsBecomeHeadsThatLookRightFromEveryAngle) {
   preloadLandmarkModel();
   const GenericHead generic = loadMakeHumanHead();
+  std::vector<Image8> rows;
   for (const Portrait& portrait : kPortraits) {
     SCOPED_TRACE(portrait.name);
-    ASSERT_TRUE(std::filesystem::exists(portrait.path)) << portrait.path << " (Debian packages python-matplotlib-data, python3-skimage)";
+    ASSERT_TRUE(std::filesystem::exists(portrait.path))
+        << portrait.path << " (Debian packages python-matplotlib-data, python3-skimage)";
     const std::filesystem::path dir = test::artifactDir() / "real_photos" / portrait.name;
     std::filesystem::remove_all(dir);
     InitRequest init;
@@ -59,10 +85,15 @@ TEST_F(RealPhotos, PortraitsBecomeHeadsThatLookRightFromEveryAngle) {
     const Image8 right = renderHeadPreview(ctx(), build.assets, rig, -45.0f, 256);
     const Image8 mouth = renderHeadPreview(ctx(), build.assets, rig, 20.0f, 256, open);
     const std::string n = std::string("real_") + portrait.name;
-    for (const auto& [image, view] : {std::pair{&front, "front"}, {&left, "left45"}, {&right, "right45"}, {&mouth, "open_mouth"}}) {
+    for (const auto& [image, view] :
+         {std::pair{&front, "front"}, {&left, "left45"}, {&right, "right45"}, {&mouth, "open_mouth"}}) {
       saveImage(dir / (std::string(view) + ".png"), *image);
       EXPECT_TRUE(test::matchesGoldenFile(*image, n + "_" + view));
     }
+    const Image8 photo = loadImage8(portrait.path);
+    rows.push_back(figureRow(photo,
+                             loadPersonMask(dir / "project" / *report.project.views[0].mask, photo.width, photo.height),
+                             {&right, &front, &left, &mouth}));
     // No background in the head: the map's seen texels are the person's (not the flag's or the sky's blue).
     size_t seen = 0, blue = 0;
     const Image8& map = build.assets.faceMap;
@@ -74,4 +105,13 @@ TEST_F(RealPhotos, PortraitsBecomeHeadsThatLookRightFromEveryAngle) {
     EXPECT_GT(seen, map.pixels.size() / 4 / 10);
     EXPECT_LT(double(blue) / double(seen), 0.005) << "sky or flag blue in the face map";
   }
+  // The README's figure (docs/real_photos.png): the rows one above the other.
+  int width = 0, height = 0;
+  for (const Image8& r : rows) width = std::max(width, r.width), height += r.height;
+  Image8 figure(width, height, 0);
+  for (size_t i = 0, top = 0; i < rows.size(); top += size_t(rows[i].height), ++i)
+    for (int y = 0; y < rows[i].height; ++y)
+      std::copy_n(rows[i].at(0, y), size_t(rows[i].width) * 4, figure.at(0, int(top) + y));
+  for (size_t i = 3; i < figure.pixels.size(); i += 4) figure.pixels[i] = 255;
+  saveImage(test::artifactDir() / "real_photos.png", figure);
 }
