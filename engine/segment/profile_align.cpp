@@ -184,7 +184,7 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
                               std::optional<float> hairTopY, float maxRoll) {
   // The roll: a side photograph may be turned in its plane (the head tipped
   // forward or back, or the camera held crooked). Each roll within maxRoll
-  // degrees of the view's (in steps of 1.5) is aligned, and the one whose
+  // degrees of the view's (in steps of 3, then 1.5 and 0.75 about the best) is aligned, and the one whose
   // profile meets the silhouette's best is kept; the view's own roll stays
   // unless another is clearly better (a person's profile is not the generic
   // head's, so small mismatches must not turn a level photograph). The search
@@ -233,7 +233,7 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
   if (!level.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
   Candidate best = level;
   float bestRoll = 0.0f;
-  for (float roll = -1.5f * std::floor(maxRoll / 1.5f); roll <= maxRoll; roll += 1.5f) {
+  for (float roll = -3.0f * std::floor(maxRoll / 3.0f); roll <= maxRoll; roll += 3.0f) {
     if (roll == 0.0f) continue;
     const Candidate c = tryRoll(small, roll);
     if (c.mismatch < best.mismatch) {
@@ -241,25 +241,30 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
       bestRoll = roll;
     }
   }
-  for (const float roll : {bestRoll - 0.75f, bestRoll + 0.75f}) {  // halfway to the neighbours
-    const Candidate c = tryRoll(small, roll);
-    if (c.mismatch < best.mismatch) {
-      best = c;
-      bestRoll = roll;
+  for (float step = 1.5f; step >= 0.7f; step *= 0.5f) {  // halfway to the neighbours, twice
+    const float around = bestRoll;
+    for (const float roll : {around - step, around + step}) {
+      const Candidate c = tryRoll(small, roll);
+      if (c.mismatch < best.mismatch) {
+        best = c;
+        bestRoll = roll;
+      }
     }
   }
   if (bestRoll == 0.0f || !(best.mismatch < 0.7f * level.mismatch - 0.25f))
     return alignAtRoll(view, mask, head, hairTopY);
   // At full size: the step halved about the best, down to an eighth of a degree.
   Candidate full = tryRoll(person, bestRoll);
-  for (float step = 0.375f; step >= 0.1f; step *= 0.5f)
-    for (const float roll : {bestRoll - step, bestRoll + step}) {
+  for (float step = 0.375f; step >= 0.1f; step *= 0.5f) {
+    const float around = bestRoll;
+    for (const float roll : {around - step, around + step}) {
       const Candidate c = tryRoll(person, roll);
       if (c.mismatch < full.mismatch) {
         full = c;
         bestRoll = roll;
       }
     }
+  }
   if (!full.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
   full.a.roll = bestRoll;
   return full.a;
