@@ -184,12 +184,13 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
                               std::optional<float> hairTopY, float maxRoll) {
   // The roll: a side photograph may be turned in its plane (the head tipped
   // forward or back, or the camera held crooked). Each roll within maxRoll
-  // degrees of the view's (in steps of 3, then 1.5 and 0.75 about the best) is aligned, and the one whose
-  // profile meets the silhouette's best is kept; the view's own roll stays
-  // unless another is clearly better (a person's profile is not the generic
-  // head's, so small mismatches must not turn a level photograph). The search
-  // runs on the silhouette at most 450 pixels tall; the roll found is refined
-  // to an eighth of a degree at full size.
+  // degrees of the view's (in steps of 3, then 1.5 and 0.75 about the best)
+  // is aligned, and the one whose profile meets the silhouette's best is
+  // kept; the view's own roll stays unless another is clearly better (a
+  // person's profile is not the generic head's, so small mismatches must not
+  // turn a level photograph). The search runs on the silhouette at most 450
+  // pixels tall; the roll found is refined to an eighth of a degree at full
+  // size.
   struct Candidate {
     ProfileAlignment a;
     float mismatch = 1e9f;
