@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <csetjmp>
+#include <functional>
 #include <jpeglib.h>
 #include <libexif/exif-data.h>
 #include <png.h>
@@ -32,7 +33,13 @@ std::vector<unsigned char> exifBlock(int orientation, int focal35) {
   return out;
 }
 
-bool writeGreyJpeg(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& exif) {
+namespace {
+
+// A JPEG of `components` (1: grey, 3: RGB) written a row at a time, each row
+// filled by `fill(y, row)`.
+bool writeJpegRows(const std::filesystem::path& path, int width, int height, int components, int quality,
+                   const std::vector<unsigned char>& exif,
+                   const std::function<void(int, std::vector<unsigned char>&)>& fill) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return false;
   jpeg_compress_struct c{};
@@ -42,15 +49,15 @@ bool writeGreyJpeg(const std::filesystem::path& path, int width, int height, con
   jpeg_stdio_dest(&c, f);
   c.image_width = JDIMENSION(width);
   c.image_height = JDIMENSION(height);
-  c.input_components = 1;
-  c.in_color_space = JCS_GRAYSCALE;
+  c.input_components = components;
+  c.in_color_space = components == 1 ? JCS_GRAYSCALE : JCS_RGB;
   jpeg_set_defaults(&c);
-  jpeg_set_quality(&c, 50, TRUE);
+  jpeg_set_quality(&c, quality, TRUE);
   jpeg_start_compress(&c, TRUE);
   if (!exif.empty()) jpeg_write_marker(&c, JPEG_APP0 + 1, exif.data(), unsigned(exif.size()));
-  std::vector<unsigned char> row(static_cast<size_t>(width));
+  std::vector<unsigned char> row(static_cast<size_t>(width) * size_t(components));
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) row[size_t(x)] = static_cast<unsigned char>(96 + (x / 64 + y / 64) % 64);
+    fill(y, row);
     JSAMPROW r = row.data();
     jpeg_write_scanlines(&c, &r, 1);
   }
@@ -59,28 +66,21 @@ bool writeGreyJpeg(const std::filesystem::path& path, int width, int height, con
   return std::fclose(f) == 0;
 }
 
+}  // namespace
+
+bool writeGreyJpeg(const std::filesystem::path& path, int width, int height, const std::vector<unsigned char>& exif) {
+  return writeJpegRows(path, width, height, 1, 50, exif, [&](int y, std::vector<unsigned char>& row) {
+    for (int x = 0; x < width; ++x) row[size_t(x)] = static_cast<unsigned char>(96 + (x / 64 + y / 64) % 64);
+  });
+}
+
 bool writeEnlargedJpeg(const std::filesystem::path& path, const unsigned char* rgba, int width, int height,
                        int factor) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) return false;
-  jpeg_compress_struct c{};
-  jpeg_error_mgr err{};
-  c.err = jpeg_std_error(&err);
-  jpeg_create_compress(&c);
-  jpeg_stdio_dest(&c, f);
-  c.image_width = JDIMENSION(width * factor);
-  c.image_height = JDIMENSION(height * factor);
-  c.input_components = 3;
-  c.in_color_space = JCS_RGB;
-  jpeg_set_defaults(&c);
-  jpeg_set_quality(&c, 90, TRUE);
-  jpeg_start_compress(&c, TRUE);
-  std::vector<unsigned char> row(static_cast<size_t>(width) * size_t(factor) * 3);
   auto at = [&](int x, int y, int k) {
     return float(rgba[(size_t(std::clamp(y, 0, height - 1)) * size_t(width) + size_t(std::clamp(x, 0, width - 1))) * 4 +
                       size_t(k)]);
   };
-  for (int y = 0; y < height * factor; ++y) {
+  return writeJpegRows(path, width * factor, height * factor, 3, 90, {}, [&](int y, std::vector<unsigned char>& row) {
     const float sy = (float(y) + 0.5f) / float(factor) - 0.5f;  // bilinear, pixel centres aligned
     const int y0 = int(std::floor(sy));
     const float fy = sy - float(y0);
@@ -94,12 +94,7 @@ bool writeEnlargedJpeg(const std::filesystem::path& path, const unsigned char* r
         row[size_t(x) * 3 + size_t(k)] = static_cast<unsigned char>(std::lround(top * (1 - fy) + bottom * fy));
       }
     }
-    JSAMPROW r = row.data();
-    jpeg_write_scanlines(&c, &r, 1);
-  }
-  jpeg_finish_compress(&c);
-  jpeg_destroy_compress(&c);
-  return std::fclose(f) == 0;
+  });
 }
 
 namespace {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace facestyler {
@@ -230,42 +231,38 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
     c.a.view.imageRotate = view.imageRotate + roll;
     return c;
   };
+  // Keeps in `best` / `bestRoll` the better of them and the rolls `step` either
+  // side of it, the step halved down to `finest`.
+  auto refine = [&](const cv::Mat& silhouette, Candidate& best, float& bestRoll, float step, float finest) {
+    for (; step >= finest; step *= 0.5f) {
+      const float around = bestRoll;
+      for (const float roll : {around - step, around + step}) {
+        Candidate c = tryRoll(silhouette, roll);
+        if (c.mismatch < best.mismatch) {
+          best = std::move(c);
+          bestRoll = roll;
+        }
+      }
+    }
+  };
   const Candidate level = tryRoll(small, 0.0f);
   if (!level.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
   Candidate best = level;
   float bestRoll = 0.0f;
   for (float roll = -3.0f * std::floor(maxRoll / 3.0f); roll <= maxRoll; roll += 3.0f) {
     if (roll == 0.0f) continue;
-    const Candidate c = tryRoll(small, roll);
+    Candidate c = tryRoll(small, roll);
     if (c.mismatch < best.mismatch) {
-      best = c;
+      best = std::move(c);
       bestRoll = roll;
     }
   }
-  for (float step = 1.5f; step >= 0.7f; step *= 0.5f) {  // halfway to the neighbours, twice
-    const float around = bestRoll;
-    for (const float roll : {around - step, around + step}) {
-      const Candidate c = tryRoll(small, roll);
-      if (c.mismatch < best.mismatch) {
-        best = c;
-        bestRoll = roll;
-      }
-    }
-  }
+  refine(small, best, bestRoll, 1.5f, 0.75f);  // halfway to the neighbours, twice
   if (bestRoll == 0.0f || !(best.mismatch < 0.7f * level.mismatch - 0.25f))
     return alignAtRoll(view, mask, head, hairTopY);
-  // At full size: the step halved about the best, down to an eighth of a degree.
+  // At full size, down to an eighth of a degree.
   Candidate full = tryRoll(person, bestRoll);
-  for (float step = 0.375f; step >= 0.1f; step *= 0.5f) {
-    const float around = bestRoll;
-    for (const float roll : {around - step, around + step}) {
-      const Candidate c = tryRoll(person, roll);
-      if (c.mismatch < full.mismatch) {
-        full = c;
-        bestRoll = roll;
-      }
-    }
-  }
+  refine(person, full, bestRoll, 0.375f, 0.125f);
   if (!full.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
   full.a.roll = bestRoll;
   return full.a;
