@@ -158,8 +158,15 @@ TEST_F(ProfileAlign, SideViewsTurnedInTheirPlaneFindTheirRoll) {
       View start = truth;
       start.imageRotate = 0.0f;
       start.imageTranslate += glm::vec2(0.008f, -0.006f);
-      const ProfileAlignment a = alignProfile(start, person.mask(truth, w, h), head, hairTop);
+      const Image8 mask = person.mask(truth, w, h);
+      const ProfileAlignment a = alignProfile(start, mask, head, hairTop);
       ASSERT_TRUE(a.aligned) << name;
+      // Aligned again at that roll (as init refines on the real mask), nothing moves.
+      const ProfileAlignment again = alignProfile(a.view, mask, head, hairTop, /*maxRoll=*/0.0f);
+      ASSERT_TRUE(again.aligned) << name;
+      EXPECT_EQ(again.view.imageRotate, a.view.imageRotate) << name;
+      EXPECT_LT(glm::length(again.shiftPixels), 2.0f) << name;
+      EXPECT_NEAR(again.scale, 1.0f, 0.01f) << name;
       EXPECT_NEAR(a.view.imageRotate, roll, 1.0f) << name;
       EXPECT_NEAR(a.roll, roll, 1.0f) << name;
       if (roll == 0.0f) EXPECT_EQ(a.roll, 0.0f) << name;

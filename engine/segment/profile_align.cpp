@@ -107,8 +107,6 @@ std::optional<float> silhouetteTopHeight(const View& front, const Image8& mask, 
 
 namespace {
 
-constexpr float kRollSign = 1.0f;
-
 // Scale and position at the view's own roll.
 ProfileAlignment alignAtRoll(const View& view, const Image8& mask, const GenericHead& head,
                              std::optional<float> hairTopY) {
@@ -196,41 +194,54 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
     ProfileAlignment a;
     float mismatch = 1e9f;
   };
-  if (mask.empty() || !(maxRoll > 0.0f)) return alignAtRoll(view, mask, head, hairTopY);
+  if (mask.empty()) return alignAtRoll(view, mask, head, hairTopY);
+  // A roll is tried by turning the silhouette back by it about the image's
+  // centre (where the view's own rotation turns: turning the photograph by r
+  // is the view's imageRotate r with the same scale and position) and aligning
+  // the level view on that: the profile's rows, its most forward point and its
+  // top are then where a level photograph has them.
+  View level = view;
+  level.imageRotate = 0.0f;
   cv::Mat person(mask.height, mask.width, CV_8U);
   for (int y = 0; y < mask.height; ++y)
     for (int x = 0; x < mask.width; ++x) person.at<uchar>(y, x) = isPerson(mask.at(x, y)) ? 255 : 0;
-  cv::Mat small = person;
-  if (mask.height > 450) {
-    const double k = 450.0 / double(mask.height);
-    cv::resize(person, small, cv::Size(std::max(1, int(std::lround(mask.width * k))), 450), 0, 0, cv::INTER_AREA);
-    cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
-  }
-  // A roll is tried by turning the silhouette back by it about the image's
-  // centre (where the view's own rotation turns) and aligning the level view
-  // on that: the profile's rows, its most forward point and its top are then
-  // where a level photograph has them.
   auto tryRoll = [&](const cv::Mat& silhouette, float roll) {
+    Image8 image(silhouette.cols, silhouette.rows);
     cv::Mat turned;  // a new image: warpAffine must not write over the silhouette it reads
     if (roll != 0.0f) {
       const cv::Point2f centre(0.5f * float(silhouette.cols), 0.5f * float(silhouette.rows));
-      cv::warpAffine(silhouette, turned, cv::getRotationMatrix2D(centre, double(kRollSign * roll), 1.0),
-                     silhouette.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
+      cv::warpAffine(silhouette, turned, cv::getRotationMatrix2D(centre, double(roll), 1.0), silhouette.size(),
+                     cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
     } else {
       turned = silhouette;
     }
-    Image8 image(turned.cols, turned.rows);
     for (int y = 0; y < turned.rows; ++y)
       for (int x = 0; x < turned.cols; ++x) {
         uint8_t* p = image.at(x, y);
         p[0] = p[1] = p[2] = turned.at<uchar>(y, x);
         p[3] = 255;
       }
-    Candidate c{alignAtRoll(view, image, head, hairTopY)};
+    Candidate c{alignAtRoll(level, image, head, hairTopY)};
     if (c.a.aligned) c.mismatch = profileMismatch(c.a.view, image, head);
-    c.a.view.imageRotate = view.imageRotate + roll;
+    c.a.view.imageRotate = roll;
+    c.a.roll = roll - view.imageRotate;
     return c;
   };
+  // At the view's own roll, at full size.
+  const auto kept = [&] {
+    ProfileAlignment a =
+        view.imageRotate == 0.0f ? alignAtRoll(view, mask, head, hairTopY) : tryRoll(person, view.imageRotate).a;
+    a.roll = 0.0f;
+    if (!a.aligned) a.view = view;
+    return a;
+  };
+  if (!(maxRoll > 0.0f)) return kept();
+  cv::Mat small = person;
+  if (mask.height > 450) {
+    const double k = 450.0 / double(mask.height);
+    cv::resize(person, small, cv::Size(std::max(1, int(std::lround(mask.width * k))), 450), 0, 0, cv::INTER_AREA);
+    cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
+  }
   // Keeps in `best` / `bestRoll` the better of them and the rolls `step` either
   // side of it, the step halved down to `finest`.
   auto refine = [&](const cv::Mat& silhouette, Candidate& best, float& bestRoll, float step, float finest) {
@@ -245,26 +256,24 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
       }
     }
   };
-  const Candidate level = tryRoll(small, 0.0f);
-  if (!level.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
-  Candidate best = level;
-  float bestRoll = 0.0f;
+  const Candidate own = tryRoll(small, view.imageRotate);
+  if (!own.a.aligned) return kept();
+  Candidate best = own;
+  float bestRoll = view.imageRotate;
   for (float roll = -3.0f * std::floor(maxRoll / 3.0f); roll <= maxRoll; roll += 3.0f) {
     if (roll == 0.0f) continue;
-    Candidate c = tryRoll(small, roll);
+    Candidate c = tryRoll(small, view.imageRotate + roll);
     if (c.mismatch < best.mismatch) {
       best = std::move(c);
-      bestRoll = roll;
+      bestRoll = view.imageRotate + roll;
     }
   }
   refine(small, best, bestRoll, 1.5f, 0.75f);  // halfway to the neighbours, twice
-  if (bestRoll == 0.0f || !(best.mismatch < 0.7f * level.mismatch - 0.25f))
-    return alignAtRoll(view, mask, head, hairTopY);
+  if (bestRoll == view.imageRotate || !(best.mismatch < 0.7f * own.mismatch - 0.25f)) return kept();
   // At full size, down to an eighth of a degree.
   Candidate full = tryRoll(person, bestRoll);
   refine(person, full, bestRoll, 0.375f, 0.125f);
-  if (!full.a.aligned) return alignAtRoll(view, mask, head, hairTopY);
-  full.a.roll = bestRoll;
+  if (!full.a.aligned) return kept();
   return full.a;
 }
 
