@@ -186,8 +186,8 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
   // degrees of the view's (in steps of 3, then 1.5 and 0.75 about the best)
   // is aligned, and the one whose profile meets the silhouette's best is
   // kept; the view's own roll stays unless another is clearly better (a
-  // person's profile is not the generic head's, so small mismatches must not
-  // turn a level photograph). The search runs on the silhouette at most 450
+  // person's profile is not the generic head's, so mismatches of shape must
+  // not turn a level photograph). The search runs on the silhouette at most 450
   // pixels tall; the roll found is refined to an eighth of a degree at full
   // size.
   struct Candidate {
@@ -269,7 +269,12 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
     }
   }
   refine(small, best, bestRoll, 1.5f, 0.75f);  // halfway to the neighbours, twice
-  if (bestRoll == view.imageRotate || !(best.mismatch < 0.7f * own.mismatch - 0.25f)) return kept();
+  // Clearly better: half the mismatch or less, and a close fit (the profiles
+  // within 0.8% of the image height on average, some 3 mm where the head
+  // fills half of it). A profile unlike the head's fits no roll closely, and
+  // a roll that only fits it less badly is not trusted.
+  const bool clear = best.mismatch < 0.5f * own.mismatch && best.mismatch < 0.008f * float(small.rows);
+  if (bestRoll == view.imageRotate || !clear) return kept();
   // At full size, down to an eighth of a degree.
   Candidate full = tryRoll(person, bestRoll);
   refine(person, full, bestRoll, 0.375f, 0.125f);
