@@ -202,6 +202,7 @@ ProfileAlignment alignProfile(const View& view, const Image8& mask, const Generi
   // top are then where a level photograph has them.
   View level = view;
   level.imageRotate = 0.0f;
+  if (!(maxRoll > 0.0f) && view.imageRotate == 0.0f) return alignAtRoll(view, mask, head, hairTopY);  // nothing to turn
   cv::Mat person(mask.height, mask.width, CV_8U);
   for (int y = 0; y < mask.height; ++y)
     for (int x = 0; x < mask.width; ++x) person.at<uchar>(y, x) = isPerson(mask.at(x, y)) ? 255 : 0;
