@@ -10,6 +10,8 @@
 #include "image/resample.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -123,6 +125,7 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
     player_.reset();
     try {
       FapStream stream = fapPath_.empty() ? syntheticTalkStream() : readFap(fapPath_);
+      for (const std::string& n : stream.notes) std::fprintf(stderr, "facestyler-editor: note: %s\n", n.c_str());
       player_ = std::make_unique<HeadPlayer>(ctx_, *lastBuild_, std::move(stream), 2);
       lastPlayed_ = std::chrono::steady_clock::now();
     } catch (const Error& e) {

@@ -31,7 +31,8 @@ std::string formatError(const std::string& text, const FapLimits& limits = {}) {
 
 std::string mask(std::initializer_list<int> set) {
   std::string m;
-  for (int k = 1; k <= 68; ++k) m += std::string(std::find(set.begin(), set.end(), k) != set.end() ? "1" : "0") + (k < 68 ? " " : "\n");
+  for (int k = 1; k <= 68; ++k)
+    m += std::string(std::find(set.begin(), set.end(), k) != set.end() ? "1" : "0") + (k < 68 ? " " : "\n");
   return m;
 }
 
@@ -92,7 +93,8 @@ TEST(FapFile, AcceptsWhatIsUnambiguous) {
   text += "1\t100\t-20\r\n# comment between frames\n";
   text += mask({3});
   text += "2";
-  for (int k = 0; k < 76; ++k) text += " " + std::to_string(k == 2 + 8 ? 55 : 0);  // FAP 3 sits after FAP 1's 4 and FAP 2's 6
+  for (int k = 0; k < 76; ++k)
+    text += " " + std::to_string(k == 2 + 8 ? 55 : 0);  // FAP 3 sits after FAP 1's 4 and FAP 2's 6
   text += "\n";
   const FapStream s = parseFap(text, "other.fap");
   ASSERT_EQ(s.frames.size(), 2u);
@@ -104,17 +106,97 @@ TEST(FapFile, AcceptsWhatIsUnambiguous) {
 
 // FAP files from other systems (README, "FAP files"): each rule read the one
 // way it can be, and what two readings fit refused with the file and line.
-TEST(FapFile, AMaskLineWithAnUnusedFap0SlotReadsAsTheStandardOne) {
+namespace {
+// A 69-flag mask line: the 68 standard flags, then the extra flag.
+std::string mask69(std::initializer_list<int> set, const char* extra = "0") {
+  std::string m = mask(set);
+  m.back() = ' ';
+  return m + extra + "\n";
+}
+}  // namespace
+
+TEST(FapFile, A69FlagMaskLineIsTheStandardFlagsThenAnExtraOne) {
   const std::string standard = "2.1 t 25 2\n" + mask({3, 19}) + "0 100 -20\n" + mask({3}) + "1 40\n";
-  const std::string wide = "2.1 t 25 2\n0 " + mask({3, 19}) + "0 100 -20\n0 " + mask({3}) + "1 40\n";
-  EXPECT_EQ(formatFap(parseFap(wide, "wide.fap")), formatFap(parseFap(standard, "std.fap")));
-  EXPECT_EQ(parseFap(wide, "wide.fap").frames[0].value[18], -20);
-  // The FAP 0 slot set: no FAP 0 exists, so no reading.
-  EXPECT_NE(formatError("2.1 t 25 1\n1 " + mask({3}) + "0 100\n").find("t.fap:2: a 69-flag mask line's first flag"),
+  const std::string wide = "2.1 t 25 2\n" + mask69({3, 19}) + "0 100 -20\n" + mask69({3}) + "1 40\n";
+  const FapStream s = parseFap(wide, "wide.fap");
+  EXPECT_EQ(formatFap(s), formatFap(parseFap(standard, "std.fap")));
+  EXPECT_EQ(s.frames[0].value[18], -20);
+  EXPECT_TRUE(s.notes.empty());  // the leading-slot reading (FAPs 2 and 18) needs other counts: one reading
+
+  // A mouth action-unit frame of the producer that writes 69 flags: jaw, inner
+  // lips, lip pushes, cheek lifts, outer lips and nose, 28 values in matching
+  // left/right pairs. (Read with a FAP 0 slot first it would be an expression
+  // FAP 2 needing 6 values and ear FAPs: 34 numbers, not 29.)
+  const std::vector<std::pair<int, int>> unit = {
+      {3, 420},  {4, -90},  {5, -70},  {6, 80},  {7, 80},  {8, -60},  {9, -60},  {10, -40}, {11, -40}, {12, 50},
+      {13, 50},  {16, 30},  {17, 30},  {41, 60}, {42, 60}, {51, -90}, {52, -70}, {53, 80},  {54, 80},  {55, -60},
+      {56, -60}, {57, -40}, {58, -40}, {59, 50}, {60, 50}, {61, 20},  {62, 20},  {63, 10}};
+  ASSERT_EQ(unit.size(), 28u);
+  std::string flags(68 * 2, ' ');
+  for (int k = 0; k < 68; ++k) flags[size_t(2 * k)] = '0';
+  std::string values = "0";
+  for (const auto& [fap, value] : unit) {
+    flags[size_t(2 * (fap - 1))] = '1';
+    values += " " + std::to_string(value);
+  }
+  const std::string au = "2.1 au 25 1\n" + flags + "0\n" + values + "\n";
+  const FapStream mouth = parseFap(au, "au.fap");
+  ASSERT_EQ(mouth.frames.size(), 1u);
+  EXPECT_FALSE(mouth.frames[0].mask[0]);
+  EXPECT_FALSE(mouth.frames[0].mask[1]);
+  for (const auto& [fap, value] : unit) {
+    EXPECT_TRUE(mouth.frames[0].mask[size_t(fap - 1)]) << "FAP " << fap;
+    EXPECT_EQ(mouth.frames[0].value[size_t(fap - 1)], value) << "FAP " << fap;
+  }
+  EXPECT_EQ(std::count(mouth.frames[0].mask.begin(), mouth.frames[0].mask.end(), true), 28);
+  // ... and it moves the jaw and both lips of the generic head.
+  const AnimationRig rig = buildAnimationRig(generic());
+  FapValues state{};
+  const std::vector<glm::vec3> p = deformSkin(generic(), rig, expandFrame(mouth.frames[0], state));
+  auto moved = [&](FdpId id) {
+    const auto v = size_t(generic().fdpVertex[fdpIndex(id)]);
+    return p[v] - generic().skin.vertices[v].position;
+  };
+  EXPECT_NEAR(-moved({2, 1}).y, 420.0f * rig.fapu.MNS, 0.3f * 420.0f * rig.fapu.MNS) << "the chin drops with open_jaw";
+  EXPECT_GT(glm::length(moved({8, 1})), 0.3f * 90.0f * rig.fapu.MNS) << "the upper lip's middle";
+  EXPECT_GT(glm::length(moved({8, 2})), 0.3f * 420.0f * rig.fapu.MNS) << "the lower lip's middle, with the jaw";
+  EXPECT_GT(glm::length(moved({8, 3})), 0.3f * 80.0f * rig.fapu.MW) << "the left lip corner";
+  EXPECT_NEAR(moved({8, 3}).x, -moved({8, 4}).x, 0.1f * std::abs(moved({8, 3}).x))
+      << "the pairs move the corners alike";
+
+  // A one-frame file setting FAP 1 alone, with one value: the neutral viseme, whole.
+  const FapStream one = parseFap("2.1 one 25 1\n" + mask69({1}) + "0 0\n", "one.fap");
+  ASSERT_EQ(one.frames.size(), 1u);
+  EXPECT_TRUE(one.frames[0].mask[0]);
+  EXPECT_EQ(std::count(one.frames[0].mask.begin(), one.frames[0].mask.end(), true), 1);
+  EXPECT_TRUE(one.frames[0].viseme.defined);
+  EXPECT_EQ(one.frames[0].viseme.select1, 0);
+  EXPECT_EQ(one.frames[0].viseme.blend, 63);
+
+  // The extra flag set: refused, naming the line.
+  EXPECT_NE(formatError("2.1 t 25 1\n" + mask69({3}, "1") + "0 100\n").find("t.fap:2: a 69-flag mask line's last flag"),
             std::string::npos);
-  // One width a file: 69 then 68 is refused at the line that changes.
-  EXPECT_NE(formatError("2.1 t 25 2\n0 " + mask({3}) + "0 1\n" + mask({3}) + "1 2\n").find("t.fap:4: mask line has 68 flags"),
+  // One width a file: 69 then 68, and 68 then 69, refused at the line that changes.
+  EXPECT_NE(
+      formatError("2.1 t 25 2\n" + mask69({3}) + "0 1\n" + mask({3}) + "1 2\n").find("t.fap:4: mask line has 68 flags"),
+      std::string::npos);
+  EXPECT_NE(formatError("2.1 t 25 3\n" + mask({3}) + "0 1\n" + mask({3}) + "1 2\n" + mask69({3}) + "2 3\n")
+                .find("t.fap:6: mask line has 69 flags, the first mask line 68"),
             std::string::npos);
+  // A line that only the leading-slot reading would fit is refused, and the error says so.
+  const std::string leadingOnly = formatError("2.1 t 25 1\n0 " + mask({2}) + "0 3 60\n");
+  EXPECT_NE(leadingOnly.find("t.fap:3: expected 2 numbers"), std::string::npos) << leadingOnly;
+  EXPECT_NE(leadingOnly.find("unused FAP 0 slot"), std::string::npos) << leadingOnly;
+  // Where both readings fit (FAPs 19, 21 or, shifted, 18, 20: same counts), the
+  // standard-then-extra reading is taken and said once a file.
+  const FapStream both =
+      parseFap("2.1 t 25 2\n" + mask69({19, 21}) + "0 5 6\n" + mask69({19, 21}) + "1 7 8\n", "both.fap");
+  EXPECT_EQ(both.frames[1].value[18], 7);
+  EXPECT_EQ(both.frames[1].value[20], 8);
+  ASSERT_EQ(both.notes.size(), 1u);
+  EXPECT_NE(both.notes[0].find("both.fap:2: a 69-flag mask line read as FAPs 1-68, then one extra flag"),
+            std::string::npos)
+      << both.notes[0];
 }
 
 TEST(FapFile, ShortenedVisemesAndExpressionsReadTheOneWayTheyCan) {
@@ -165,10 +247,10 @@ TEST(FapFile, MalformedFilesAreClearErrors) {
   EXPECT_NE(formatError(head + mask({3, 4}) + "0 10\n" + mask({3}) + "1 5\n").find("t.fap:3:"), std::string::npos);
   EXPECT_NE(formatError(head + mask({3}) + "0 ten\n" + mask({3}) + "1 5\n").find("'ten'"), std::string::npos);
   EXPECT_NE(formatError(head + "0 1 2\n0\n").find("68 flags"), std::string::npos);
-  formatError("2.1 t 25 99999999999\n");  // huge frame count: refused up front
-  formatError("2.1 t 0 1\n" + mask({}) + "0\n");      // zero fps
-  formatError("2.1 t 25 1.5\n");                       // fractional frame count
-  formatError("2.1 25 1\n");                           // header too short
+  formatError("2.1 t 25 99999999999\n");          // huge frame count: refused up front
+  formatError("2.1 t 0 1\n" + mask({}) + "0\n");  // zero fps
+  formatError("2.1 t 25 1.5\n");                  // fractional frame count
+  formatError("2.1 25 1\n");                      // header too short
   formatError(head + std::string(67 * 2, '0') + "2\n0\n");
   formatError(head + mask({3}) + "0 1e300\n" + mask({3}) + "1 0\n");  // out of range
   formatError(head + mask({1}) + "0 15 0 0 0\n" + mask({}) + "1\n");  // viseme 15 does not exist
@@ -291,7 +373,7 @@ TEST(FapClock, PlaysAtTheStreamRateWithSpeedPauseStepAndLoop) {
   c.setPaused(false);
   c.setSpeed(1.0);
   c.advance(0.2);
-  EXPECT_EQ(c.frame(), 4u);   // looped past the end
+  EXPECT_EQ(c.frame(), 4u);  // looped past the end
   c.setLoop(false);
   c.advance(100.0);
   EXPECT_EQ(c.frame(), 99u);  // without looping it stays on the last frame

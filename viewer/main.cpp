@@ -183,6 +183,7 @@ int run(const Options& options) {
                                    "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
   // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
   FapStream stream = options.fap.empty() ? syntheticTalkStream() : readFap(options.fap);
+  for (const std::string& n : stream.notes) note(n);
   SpeechAnimationOptions speechAnimation;
   if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
   Playback playback(std::move(stream), options.speed, SpeechSession(options.voice, speechAnimation));

@@ -23,7 +23,7 @@ struct Line {
 // a line with more than `maxFields` (no FAP line has more than 77) is refused
 // as soon as it is met, so memory follows the frames, not the bytes.
 class LineCursor {
- public:
+public:
   LineCursor(std::string_view text, const std::string& fileName) : text_(text), file_(fileName) {}
 
   bool next(Line& l, size_t maxFields) {
@@ -57,9 +57,11 @@ class LineCursor {
 
   int lastLine() const { return std::max(number_, 1); }
   // Lines left at most (for reserving frames): the newlines after the cursor.
-  size_t linesLeftAtMost() const { return pos_ >= text_.size() ? 0 : size_t(std::count(text_.begin() + std::ptrdiff_t(pos_), text_.end(), '\n')) + 1; }
+  size_t linesLeftAtMost() const {
+    return pos_ >= text_.size() ? 0 : size_t(std::count(text_.begin() + std::ptrdiff_t(pos_), text_.end(), '\n')) + 1;
+  }
 
- private:
+private:
   std::string_view text_;
   const std::string& file_;
   size_t pos_ = 0;
@@ -86,30 +88,41 @@ struct ValueCounts {
   bool allFaps = false;  // the line carries all 68 FAPs (standard widths), the mask says which count
 };
 
-template <typename Fail>
-ValueCounts valueCounts(bool viseme, bool expression, size_t lowLevel, size_t found, int line, Fail&& fail) {
+// The value counts a line of `found` numbers fits, or why it fits none.
+struct CountsFit {
+  ValueCounts counts;
+  std::string error;  // empty: it fits
+};
+
+CountsFit fitValueCounts(bool viseme, bool expression, size_t lowLevel, size_t found) {
   const size_t full = 1 + 4 + 6 + (kFapCount - 2);
-  if (found == full && (!viseme || !expression || lowLevel != kFapCount - 2)) return {4, 6, true};
+  if (found == full && (!viseme || !expression || lowLevel != kFapCount - 2)) return {{4, 6, true}, {}};
   static constexpr size_t kVisemeWidths[] = {4, 3, 1};
   static constexpr size_t kExpressionWidths[] = {6, 5, 4, 2};
   std::vector<ValueCounts> fits;
   for (size_t a : viseme ? std::span<const size_t>(kVisemeWidths) : std::span<const size_t>(kVisemeWidths).first(1))
-    for (size_t b : expression ? std::span<const size_t>(kExpressionWidths) : std::span<const size_t>(kExpressionWidths).first(1))
+    for (size_t b :
+         expression ? std::span<const size_t>(kExpressionWidths) : std::span<const size_t>(kExpressionWidths).first(1))
       if (1 + (viseme ? a : 0) + (expression ? b : 0) + lowLevel == found) fits.push_back({a, b, false});
   const size_t standard = 1 + (viseme ? 4 : 0) + (expression ? 6 : 0) + lowLevel;
   if (fits.empty())
-    fail(line, "expected " + std::to_string(standard) + " numbers (frame number and the masked FAPs), found " +
-                   std::to_string(found));
+    return {{},
+            "expected " + std::to_string(standard) + " numbers (frame number and the masked FAPs), found " +
+                std::to_string(found)};
   // The standard reading, when it fits, is the reading.
   for (const ValueCounts& c : fits)
-    if (c.viseme == 4 && c.expression == 6) return c;
+    if (c.viseme == 4 && c.expression == 6) return {c, {}};
   if (fits.size() > 1)
-    fail(line, std::to_string(found) + " numbers with FAP 1 and FAP 2 both shortened read two ways (e.g. FAP 1 with " +
-                   std::to_string(fits[0].viseme) + " values and FAP 2 with " + std::to_string(fits[0].expression) +
-                   ", or " + std::to_string(fits[1].viseme) + " and " + std::to_string(fits[1].expression) +
-                   "): ambiguous; write them in full (4 and 6)");
-  return fits[0];
+    return {{},
+            std::to_string(found) + " numbers with FAP 1 and FAP 2 both shortened read two ways (e.g. FAP 1 with " +
+                std::to_string(fits[0].viseme) + " values and FAP 2 with " + std::to_string(fits[0].expression) +
+                ", or " + std::to_string(fits[1].viseme) + " and " + std::to_string(fits[1].expression) +
+                "): ambiguous; write them in full (4 and 6)"};
+  return {fits[0], {}};
 }
+
+// The FAPs a mask sets beyond FAP 1 and FAP 2 (each takes one value).
+size_t lowLevelCount(std::span<const bool> flags) { return size_t(std::count(flags.begin() + 2, flags.end(), true)); }
 
 }  // namespace
 
@@ -121,7 +134,8 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
   LineCursor cursor(text, fileName);
   Line h;
   if (!cursor.next(h, kMaxHeaderFields))
-    throw Error(ErrorKind::Format, fileName + ":" + std::to_string(cursor.lastLine()) + ": the file ends before its header (empty FAP file)");
+    throw Error(ErrorKind::Format, fileName + ":" + std::to_string(cursor.lastLine()) +
+                                       ": the file ends before its header (empty FAP file)");
 
   FapStream s;
   if (h.tokens.size() < 4) fail(h.number, "header must be 'version name fps frames'");
@@ -131,8 +145,8 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
   if (!toNumber(h.tokens.back(), frames) || frames < 0 || frames != std::floor(frames))
     fail(h.number, "frame count '" + std::string(h.tokens.back()) + "' must be a whole number");
   if (frames > double(limits.maxFrames))
-    fail(h.number, "frame count " + std::string(h.tokens.back()) + " exceeds the limit of " +
-                       std::to_string(limits.maxFrames));
+    fail(h.number,
+         "frame count " + std::string(h.tokens.back()) + " exceeds the limit of " + std::to_string(limits.maxFrames));
   s.version = std::string(h.tokens[0]);
   s.name.clear();
   for (size_t i = 1; i + 2 < h.tokens.size(); ++i) s.name += (s.name.empty() ? "" : " ") + std::string(h.tokens[i]);
@@ -141,31 +155,36 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
   s.frames.reserve(std::min<size_t>(declared, (cursor.linesLeftAtMost() + 1) / 2));
 
   Line maskLine, valueLine;
-  size_t maskWidth = 0;  // the first mask line's: 68, or 69 with an unused FAP 0 slot ahead
+  size_t maskWidth = 0;  // the first mask line's: 68, or 69 (FAPs 1-68, then one extra flag)
+  bool toldOfTheOtherReading =
+      false;  // the note on a 69-flag line that a leading FAP 0 slot would also fit: once a file
+  std::array<bool, kFapCount + 1> flags{};
   while (cursor.next(maskLine, kMaxFrameFields)) {
     if (s.frames.size() >= declared)
       fail(maskLine.number, "more frames than the " + std::to_string(declared) + " the header declares");
     FapFrame f;
     const size_t width = maskLine.tokens.size();
     if (width != kFapCount && width != kFapCount + 1)
-      fail(maskLine.number, "mask line must have 68 flags (or 69, with an unused slot for FAP 0 first), found " +
-                                std::to_string(width));
+      fail(maskLine.number,
+           "mask line must have 68 flags (or 69: FAPs 1-68, then one extra flag), found " + std::to_string(width));
     if (maskWidth == 0) maskWidth = width;
     if (width != maskWidth)
       fail(maskLine.number, "mask line has " + std::to_string(width) + " flags, the first mask line " +
                                 std::to_string(maskWidth) + " (a file uses one width)");
-    const size_t skip = width - kFapCount;
-    if (skip == 1 && maskLine.tokens[0] != "0")
-      fail(maskLine.number, "a 69-flag mask line's first flag (FAP 0, which does not exist) must be 0, found '" +
-                                std::string(maskLine.tokens[0]) + "'");
-    size_t lowLevel = 0;
-    for (size_t k = 0; k < kFapCount; ++k) {
-      const std::string_view t = maskLine.tokens[k + skip];
-      if (t != "0" && t != "1") fail(maskLine.number, "mask flag " + std::to_string(k + 1) + " is '" + std::string(t) + "', not 0 or 1");
-      f.mask[k] = t == "1";
-      if (f.mask[k] && k >= 2) ++lowLevel;
+    for (size_t k = 0; k < width; ++k) {
+      const std::string_view t = maskLine.tokens[k];
+      if (t != "0" && t != "1")
+        fail(maskLine.number,
+             (k < kFapCount ? "mask flag " + std::to_string(k + 1) : std::string("the extra (69th) mask flag")) +
+                 " is '" + std::string(t) + "', not 0 or 1");
+      flags[k] = t == "1";
     }
-    if (!cursor.next(valueLine, kMaxFrameFields)) fail(maskLine.number, "file ends after a mask line (truncated: no values)");
+    if (width == kFapCount + 1 && flags[kFapCount])
+      fail(maskLine.number, "a 69-flag mask line's last flag (the extra one after FAPs 1-68) must be 0, found '1'");
+    std::copy_n(flags.begin(), kFapCount, f.mask.begin());
+    const size_t lowLevel = lowLevelCount(f.mask);
+    if (!cursor.next(valueLine, kMaxFrameFields))
+      fail(maskLine.number, "file ends after a mask line (truncated: no values)");
     std::vector<double> v;
     v.reserve(valueLine.tokens.size());
     for (std::string_view t : valueLine.tokens) {
@@ -174,7 +193,28 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
       if (std::abs(x) > 2147483647.0) fail(valueLine.number, "value " + std::string(t) + " is out of range");
       v.push_back(x);
     }
-    const ValueCounts counts = valueCounts(f.mask[0], f.mask[1], lowLevel, v.size(), valueLine.number, fail);
+    const CountsFit fit = fitValueCounts(f.mask[0], f.mask[1], lowLevel, v.size());
+    // The other reading of 69 flags, an unused FAP 0 slot first: no producer is
+    // known to write it, so it is never taken; where it would fit, the error or
+    // a note says so (a file that reads two ways is never read silently).
+    bool otherFits = false;
+    if (width == kFapCount + 1 && !flags[0]) {
+      const std::span<const bool> shifted(flags.begin() + 1, kFapCount);
+      otherFits = !std::equal(shifted.begin(), shifted.end(), f.mask.begin()) &&
+                  fitValueCounts(shifted[0], shifted[1], lowLevelCount(shifted), v.size()).error.empty();
+    }
+    if (!fit.error.empty())
+      fail(valueLine.number,
+           fit.error + (otherFits ? " (read with an unused FAP 0 slot before FAPs 1-68, the mask would fit; "
+                                    "69-flag masks are read as FAPs 1-68, then one extra flag)"
+                                  : ""));
+    if (otherFits && !toldOfTheOtherReading) {
+      toldOfTheOtherReading = true;
+      s.notes.push_back(fileName + ":" + std::to_string(maskLine.number) +
+                        ": a 69-flag mask line read as FAPs 1-68, then one extra flag; read with an unused FAP 0 slot "
+                        "first it would fit too (said once a file)");
+    }
+    const ValueCounts counts = fit.counts;
     if (v[0] != std::floor(v[0])) fail(valueLine.number, "frame number must be a whole number");
     f.number = static_cast<long long>(v[0]);
     size_t at = 1;
@@ -192,7 +232,8 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
           if (f.viseme.blend < 0 || f.viseme.blend > 63) fail(valueLine.number, "viseme blend must be 0..63");
         } else if (k == 1) {
           f.expression = {iv(0), iv(1), iv(2), iv(3), iv(4) != 0, true};
-          if (f.expression.select1 < 0 || f.expression.select1 > 6 || f.expression.select2 < 0 || f.expression.select2 > 6)
+          if (f.expression.select1 < 0 || f.expression.select1 > 6 || f.expression.select2 < 0 ||
+              f.expression.select2 > 6)
             fail(valueLine.number, "expression select must be 0..6");
           if (f.expression.intensity1 < 0 || f.expression.intensity1 > 63 || f.expression.intensity2 < 0 ||
               f.expression.intensity2 > 63)
@@ -206,8 +247,9 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
     s.frames.push_back(f);
   }
   if (s.frames.size() != declared)
-    throw Error(ErrorKind::Format, fileName + ":" + std::to_string(cursor.lastLine()) + ": the file ends here; the header (line " +
-                                       std::to_string(h.number) + ") declares " + std::to_string(declared) + " frames, the file has " +
+    throw Error(ErrorKind::Format, fileName + ":" + std::to_string(cursor.lastLine()) +
+                                       ": the file ends here; the header (line " + std::to_string(h.number) +
+                                       ") declares " + std::to_string(declared) + " frames, the file has " +
                                        std::to_string(s.frames.size()) + " (truncated?)");
   return s;
 }
@@ -228,7 +270,8 @@ std::string formatFap(const FapStream& s) {
       else if (k == 1)
         os << ' ' << f.expression.select1 << ' ' << f.expression.intensity1 << ' ' << f.expression.select2 << ' '
            << f.expression.intensity2 << ' ' << (f.expression.initFace ? 1 : 0) << " 0";
-      else os << ' ' << f.value[k];
+      else
+        os << ' ' << f.value[k];
     }
     os << '\n';
   }

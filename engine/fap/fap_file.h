@@ -2,7 +2,8 @@
 // a mask line of 68 flags and a value line (the frame number, then one value
 // per set flag; FAP 1 takes 4 values, FAP 2 takes 6). '#' comment lines.
 // Tolerant of what is unambiguous (tabs, blank and comment lines, any frame
-// numbering, value lines that carry all 68 FAPs), strict about the rest.
+// numbering, value lines that carry all 68 FAPs, 69-flag masks: FAPs 1-68 and
+// one extra flag, always 0), strict about the rest.
 #pragma once
 
 #include "fap/fap_table.h"
@@ -38,6 +39,9 @@ struct FapStream {
   std::string name = "facestyler";
   double fps = 25.0;
   std::vector<FapFrame> frames;
+  // What the reader noticed and a user should hear ("file:line: ..."), for the
+  // programs to print; never part of the stream (not written, not compared).
+  std::vector<std::string> notes;
 };
 
 // Limits that keep a hostile file from exhausting memory.

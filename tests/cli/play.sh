@@ -16,6 +16,16 @@ done
 printf '2.1 bad 25 3\n0 0 1\n' > "$T/bad.fap"
 err=$("$tool" play "$T/bad.fap" --head "$head" 2>&1 >/dev/null) && fail "bad FAP accepted"
 grep -q 'bad.fap:2: mask line must have 68 flags' <<<"$err" || fail "unexpected error: $err"
+# 69 flags (FAPs 1-68, then an extra 0): played; where a leading FAP 0 slot would fit too
+# (FAP 19 and 21, or 18 and 20), the note says so once on stderr, however many frames.
+m69() { for k in $(seq 1 68); do case " $* " in *" $k "*) printf '1 ';; *) printf '0 ';; esac; done; echo 0; }
+{ echo "2.1 wide 25 3"; for f in 0 1 2; do m69 19 21; echo "$f 300 300"; done; } > "$T/wide.fap"
+err=$("$tool" play "$T/wide.fap" --head "$head" --width 160 --height 120 2>&1 >/dev/null) || fail "69-flag file refused: $err"
+[ "$(grep -c 'wide.fap:2: a 69-flag mask line read as FAPs 1-68, then one extra flag' <<<"$err")" -eq 1 ] ||
+  fail "expected one note on stderr, got: $err"
+{ echo "2.1 wide 25 1"; m69 3 68 | sed 's/0$/1/'; echo "0 100 5"; } > "$T/extra.fap"
+err=$("$tool" play "$T/extra.fap" --head "$head" 2>&1 >/dev/null) && fail "an extra flag of 1 accepted"
+grep -q "extra.fap:2: a 69-flag mask line's last flag" <<<"$err" || fail "unexpected error: $err"
 # Not regular files (a FIFO would block an open for ever, a device never ends): refused at once.
 mkfifo "$T/pipe.fap"
 err=$(timeout 30 "$tool" play "$T/pipe.fap" --head "$head" 2>&1 >/dev/null) && fail "a FIFO was played"

@@ -28,9 +28,13 @@ struct ExportArgs {
 int runExport(const ExportArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   if (!std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
-    throw Error(ErrorKind::Io, a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` or `facestyler bake`");
+    throw Error(
+        ErrorKind::Io,
+        a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` or `facestyler bake`");
   std::optional<FapStream> stream;
   if (!a.fap.empty()) stream = readFap(a.fap);  // before any work: a bad file fails at once
+  if (stream)
+    for (const std::string& n : stream->notes) printNote(n);
   const PlayableHead loaded = loadPlayableHead(makeHumanHead(), a.head);
   const HeadBuild& build = loaded.build;
   const AnimationRig& rig = loaded.rig;
@@ -46,8 +50,8 @@ int runExport(const ExportArgs& a) {
   const GltfExportReport r = exportHeadGltf(build.head, build.assets, rig, options, a.output);
   if (!a.semantics.empty()) writeSemantics(a.semantics, build.head);  // the exported head, usable as a generic head
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %zu meshes, %zu vertices, %zu + %zu morph targets (skin + mouth), %zu joints", a.output.c_str(), r.meshes,
-              r.vertices, r.skinTargets, r.mouthTargets, r.joints);
+  std::printf("%s: %zu meshes, %zu vertices, %zu + %zu morph targets (skin + mouth), %zu joints", a.output.c_str(),
+              r.meshes, r.vertices, r.skinTargets, r.mouthTargets, r.joints);
   if (r.frames) std::printf(", %zu animation frames", r.frames);
   std::printf("; %.1f MB in %.2f s\n", double(r.bytes) / 1e6, s);
   return 0;
@@ -57,7 +61,8 @@ int runExport(const ExportArgs& a) {
 
 Command addExportCommand(CLI::App& app, const GlobalOptions&) {
   auto a = std::make_shared<ExportArgs>();
-  CLI::App* sub = app.add_subcommand("export", "Export a baked head as glTF 2.0 (.glb or .gltf + .bin) with FAP morph targets");
+  CLI::App* sub =
+      app.add_subcommand("export", "Export a baked head as glTF 2.0 (.glb or .gltf + .bin) with FAP morph targets");
   sub->add_option("head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();
   sub->add_option("-o,--output", a->output, "head.glb or head.gltf")->required();
   sub->add_option("--fap", a->fap, "Also export this FAP file as an animation");
@@ -66,8 +71,9 @@ Command addExportCommand(CLI::App& app, const GlobalOptions&) {
       ->capture_default_str();
   sub->add_option("--texture-size", a->textureSize, "Downscale maps to at most this many pixels a side (0 = as baked)")
       ->check(CLI::Range(0u, 16384u));
-  sub->add_option("--semantics", a->semantics,
-                  "Also write the head's semantic JSON: with it the .glb loads as a generic head (generic-head --mesh)");
+  sub->add_option(
+      "--semantics", a->semantics,
+      "Also write the head's semantic JSON: with it the .glb loads as a generic head (generic-head --mesh)");
   return {sub, [a] { return runExport(*a); }};
 }
 

@@ -36,7 +36,8 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
     throw Error(ErrorKind::Io, a.head +
                                    ": no baked head here (face.fdp missing); make one with `facestyler demo` "
                                    "or `facestyler bake`, or pass --head");
-  const FapStream stream = readFap(a.fap);                                       // a bad file fails before any work
+  const FapStream stream = readFap(a.fap);  // a bad file fails before any work
+  for (const std::string& n : stream.notes) printNote(n);
   std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, printNote);  // while Vulkan starts
   gpu::Context ctx(contextOptions(global));
   const PlayableHead loaded = loading.get();

@@ -1,5 +1,6 @@
 #include "animation/animation_rig.h"
 #include "bench.h"
+#include "commands.h"
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "fap/synthetic_stream.h"
@@ -28,6 +29,7 @@ std::vector<FrameCell> runFrameBench(gpu::Context& ctx, const Settings& s,
   const AnimationRig& rig = loaded.rig;
   // By default a built-in talking stream as long as the thesis's FAP file.
   const FapStream stream = s.fap.empty() ? syntheticTalkStream() : readFap(s.fap);
+  for (const std::string& n : stream.notes) cli::printNote(n);
   std::vector<FrameCell> cells;
   for (const Resolution& r : s.resolutions) {
     TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
