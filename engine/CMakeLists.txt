@@ -77,7 +77,7 @@ target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GL
 facestyler_module(image
   SOURCES image/image_io.cpp image/png_codec.cpp image/jpeg_codec.cpp image/orientation.cpp
           image/image_limits.cpp image/oiio_module.cpp image/resample.cpp image/compare.cpp
-          image/tiny_text.cpp
+          image/tiny_text.cpp image/colour.cpp
   MODULES core
   PUBLIC glm::glm
   PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS})
@@ -91,6 +91,12 @@ set_target_properties(facestyler_oiio PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 add_dependencies(facestyler_image facestyler_oiio)
 target_compile_definitions(facestyler_image PRIVATE FACESTYLER_IMAGE_MODULE_PATH="$<TARGET_FILE:facestyler_oiio>")
+
+facestyler_module(fill
+  SOURCES fill/map_completion.cpp
+  MODULES core image
+  PUBLIC glm::glm
+  PRIVATE facestyler_opencv Threads::Threads)
 
 facestyler_module(media
   SOURCES media/av_error.cpp media/video_writer.cpp media/media_probe.cpp
@@ -110,7 +116,7 @@ facestyler_module(mesh
 
 facestyler_module(project
   SOURCES project/text_reader.cpp project/fsp.cpp project/fdp_file.cpp project/vrml.cpp
-          project/semantics_file.cpp
+          project/semantics_file.cpp project/lighting_file.cpp
   MODULES core fdp mesh
   PRIVATE nlohmann_json::nlohmann_json)
 
@@ -143,8 +149,13 @@ facestyler_module(calibration
   PRIVATE Eigen3::Eigen)
 
 facestyler_module(projection
-  SOURCES projection/cylinder.cpp projection/view_projection.cpp
+  SOURCES projection/cylinder.cpp projection/cylinder_raster.cpp projection/view_projection.cpp
   MODULES core mesh project)
+
+facestyler_module(lighting
+  SOURCES lighting/sh.cpp lighting/light_fit.cpp
+  MODULES core head image project projection
+  PRIVATE Eigen3::Eigen facestyler_shaders)
 
 facestyler_module(iris
   SOURCES iris/iris.cpp
@@ -162,7 +173,7 @@ facestyler_module(landmarks
   PRIVATE dlib::dlib facestyler_opencv)
 
 facestyler_module(hair
-  SOURCES hair/hair_mesh.cpp hair/hair_fit.cpp
+  SOURCES hair/hair_mesh.cpp hair/hair_fit.cpp hair/hair_style.cpp hair/hair_shell.cpp
   MODULES core fdp head image mesh projection segment)
 
 facestyler_module(animation
@@ -174,12 +185,12 @@ facestyler_module(render
   SOURCES render/offscreen_target.cpp render/mesh_pipeline.cpp render/head_preview.cpp
           render/head_assets.cpp render/environment.cpp render/animated_head.cpp
           render/talking_head.cpp
-  MODULES animation core fap gpu head image mesh projection)
+  MODULES animation core fap gpu head image lighting mesh project projection)
 
 facestyler_module(bake
   SOURCES bake/view_weights.cpp bake/bake_geometry.cpp bake/bake_pipelines.cpp bake/push_pull.cpp
           bake/baker.cpp
-  MODULES core gpu image mesh projection)
+  MODULES core gpu image mesh project projection)
 
 facestyler_module(export
   SOURCES export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp
@@ -191,10 +202,10 @@ target_compile_definitions(facestyler_export PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 
 facestyler_module(pipeline
-  SOURCES pipeline/head_builder.cpp pipeline/project_init.cpp pipeline/playable_head.cpp
+  SOURCES pipeline/head_builder.cpp pipeline/map_finish.cpp pipeline/project_init.cpp pipeline/playable_head.cpp
           pipeline/fap_clock.cpp pipeline/headless_player.cpp pipeline/speech_video.cpp
-  MODULES animation bake calibration core fap gpu hair head image iris landmarks media mesh
-          project projection render segment)
+  MODULES animation bake calibration core fap fill gpu hair head image iris landmarks lighting media
+          mesh project projection render segment)
 
 facestyler_module(embed
   SOURCES embed/fae_api.cpp

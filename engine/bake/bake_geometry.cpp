@@ -44,7 +44,10 @@ BakeGeometry buildBakeGeometry(const TriangleMesh& surface, const CylinderProjec
   auto vertex = [&](size_t k, std::span<const uint32_t> views) {
     BakeVertex v{};
     const uint32_t src = sources[k];
-    for (int a = 0; a < 3; ++a) v.cylinder[a] = unrolled[k].cylinder[a];
+    for (int a = 0; a < 3; ++a) {
+      v.cylinder[a] = unrolled[k].cylinder[a];
+      v.normal[a] = unrolled[k].normal[a];
+    }
     v.cylinder[3] = weights.total[src];
     for (size_t j = 0; j < views.size(); ++j) {
       const glm::vec2 uv = projections[views[j]].textureCoordinate(unrolled[k].position);

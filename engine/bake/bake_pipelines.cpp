@@ -8,8 +8,9 @@
 namespace facestyler {
 
 BakePipelines::BakePipelines(VkDevice device, VkPipelineCache cache) : device_(device), cache_(cache) {
-  photoSet_ = gpu::createDescriptorSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                                       VK_SHADER_STAGE_FRAGMENT_BIT, FS_BAKE_VIEWS_PER_PASS}});
+  photoSet_ = gpu::createDescriptorSetLayout(
+      device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, FS_BAKE_VIEWS_PER_PASS},
+               {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}});
   fillSet_ = gpu::createDescriptorSetLayout(
       device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
@@ -48,7 +49,7 @@ gpu::Pipeline BakePipelines::build(Kind kind, uint32_t views) const {
     if (kind == Kind::Resolve) d.depthFormat = VK_FORMAT_UNDEFINED;  // every texel
     d.cache = cache_;
     d.cache = cache_;
-  return gpu::createGraphicsPipeline(device_, d);
+    return gpu::createGraphicsPipeline(device_, d);
   }
   d.vertexSpirv = shaders::bake_vert;
   d.vertexBindings = {{0, sizeof(BakeVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -59,6 +60,7 @@ gpu::Pipeline BakePipelines::build(Kind kind, uint32_t views) const {
   for (uint32_t i = 0; i < 2; ++i)
     d.vertexAttributes.push_back(
         {5 + i, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(BakeVertex, weight) + i * 4 * sizeof(float))});
+  d.vertexAttributes.push_back({7, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(BakeVertex, normal))});
   switch (kind) {
     case Kind::AccumulateFirst:
     case Kind::AccumulateLater:

@@ -16,7 +16,7 @@ namespace facestyler {
 // blending happens in linear light in float targets.
 inline constexpr VkFormat kBakeMapFormat = VK_FORMAT_R8G8B8A8_UNORM;
 inline constexpr VkFormat kBakeAccumFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-inline constexpr VkFormat kBakeDepthFormat = VK_FORMAT_D32_SFLOAT;  // cylinder depth of the map
+inline constexpr VkFormat kBakeDepthFormat = VK_FORMAT_D32_SFLOAT;        // cylinder depth of the map
 inline constexpr VkFormat kVisibilityDepthFormat = VK_FORMAT_D32_SFLOAT;  // per-view depth maps, read back
 inline constexpr VkFormat kBakePhotoFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
@@ -25,22 +25,24 @@ struct BakeVertex {
   float cylinder[4];  // u, v, depth, coverage (total raw weight)
   float uv[4][4];     // texture coordinate in the pass's views, two per vec4
   float weight[2][4];
+  float normal[4];  // model space (the views' lights are divided out at it), w unused
 };
-static_assert(sizeof(BakeVertex) == 112);
+static_assert(sizeof(BakeVertex) == 128);
 
 class BakePipelines {
 public:
   BakePipelines(VkDevice device, VkPipelineCache cache);
 
-  // Set 0: the pass's photographs. Set 1: the filled pre-bake and the float accumulation.
+  // Set 0: the pass's photographs and their lights (BakeLights). Set 1: the
+  // filled pre-bake and the float accumulation.
   VkDescriptorSetLayout photoSetLayout() const { return photoSet_.get(); }
   VkDescriptorSetLayout fillSetLayout() const { return fillSet_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }  // both sets, BakePush
 
-  VkPipeline accumulate(uint32_t views, bool first);    // float target; later passes add
-  VkPipeline map(uint32_t views, bool fill);            // map target (views 0: the fill alone)
-  VkPipeline fillUncovered();                           // map + depth: far-plane texels take the fill
-  VkPipeline resolve();                                 // map only: float accumulation -> map
+  VkPipeline accumulate(uint32_t views, bool first);  // float target; later passes add
+  VkPipeline map(uint32_t views, bool fill);          // map target (views 0: the fill alone)
+  VkPipeline fillUncovered();                         // map + depth: far-plane texels take the fill
+  VkPipeline resolve();                               // map only: float accumulation -> map
 
 private:
   enum class Kind : uint32_t { AccumulateFirst, AccumulateLater, Map, MapFill, Fill, Resolve };

@@ -223,12 +223,13 @@ struct Baker::Run {
   std::vector<std::vector<uint32_t>> passViews;
   std::vector<VkDescriptorSet> passSets;
   std::map<std::vector<uint32_t>, VkDescriptorSet> drawSets;
+  std::vector<gpu::Buffer> lightBuffers;  // one per photo set: its views' lights in slot order
   VkDescriptorSet fillSet = VK_NULL_HANDLE;
   std::vector<VkPipeline> accumulate, drawPipelines;
   VkPipeline finish = VK_NULL_HANDLE;
 
 private:
-  VkDescriptorSet photoSet(std::span<const uint32_t> ids) const;
+  VkDescriptorSet photoSet(std::span<const uint32_t> ids);
   void push(VkCommandBuffer cmd, uint32_t targetSize) const;
   void bindGeometry(VkCommandBuffer cmd) const;
   void bindPhotos(VkCommandBuffer cmd, VkDescriptorSet set) const;
@@ -251,7 +252,9 @@ Baker::Run::Run(Baker& b, std::span<const BakeView> v, const BakeSettings& s, co
   const gpu::GpuImage& prebake = t.pyramid.levels.front();
   pool = gpu::createDescriptorPool(
       dev, passes + uint32_t(g.draws.size()) + 1,
-      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (passes + uint32_t(g.draws.size())) * kViewsPerPass + 2}});
+      {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (passes + uint32_t(g.draws.size())) * kViewsPerPass + 2},
+       {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, passes + uint32_t(g.draws.size())}});
+  lightBuffers.reserve(passes + g.draws.size());
   passViews.resize(passes);
   for (uint32_t p = 0; p < passes; ++p) {
     for (uint32_t i = p * kViewsPerPass; i < std::min<size_t>(v.size(), (p + 1) * kViewsPerPass); ++i)
@@ -272,13 +275,19 @@ Baker::Run::Run(Baker& b, std::span<const BakeView> v, const BakeSettings& s, co
   finish = onePass ? b.pipelines_.fillUncovered() : b.pipelines_.resolve();
 }
 
-VkDescriptorSet Baker::Run::photoSet(std::span<const uint32_t> ids) const {
+VkDescriptorSet Baker::Run::photoSet(std::span<const uint32_t> ids) {
   const VkDevice dev = baker.ctx_.vkDevice();
   VkDescriptorSet set = gpu::allocateDescriptorSet(dev, pool.get(), baker.pipelines_.photoSetLayout());
-  for (uint32_t k = 0; k < kViewsPerPass; ++k)  // unused slots repeat a valid photo
-    gpu::writeCombinedImageSampler(dev, set, 0,
-                                   views[ids.empty() ? 0 : ids[std::min<size_t>(k, ids.size() - 1)]].photo->view(),
-                                   baker.linear_.get(), k);
+  shader_abi::BakeLights lights{};
+  for (uint32_t k = 0; k < kViewsPerPass; ++k) {  // unused slots repeat a valid photo
+    const BakeView& v = views[ids.empty() ? 0 : ids[std::min<size_t>(k, ids.size() - 1)]];
+    gpu::writeCombinedImageSampler(dev, set, 0, v.photo->view(), baker.linear_.get(), k);
+    for (size_t c = 0; c < 9; ++c) lights.view[k].sh[c] = glm::vec4(v.light.c[c], 0.0f);
+    lights.view[k].cap = glm::vec4(v.albedoCap, v.shadingFloor);
+  }
+  lightBuffers.push_back(
+      hostBuffer(baker.ctx_.device(), std::as_bytes(std::span(&lights, 1)), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));
+  gpu::writeBuffer(dev, set, 1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, lightBuffers.back().get());
   return set;
 }
 
@@ -355,16 +364,26 @@ void Baker::Run::recordMap(VkCommandBuffer cmd) const {
   vkCmdEndRendering(cmd);
 }
 
-BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
-                       std::span<const BakeView> views, const BakeSettings& settings) {
+VertexWeights Baker::visibility(const TriangleMesh& surface, const TriangleMesh& occluders,
+                                std::span<const BakeView> views, const BakeSettings& settings, double* gpuMs) {
   checkBakeInputs(views, settings, ctx_.device().limits().maxImageDimension2D);
-  BakeResult result;
-  // 1. Visibility: depth maps on the GPU, then per-vertex weights.
-  double depthMs = -1.0;
-  const std::vector<DepthMap> depthMaps = renderDepthMaps(occluders, views, settings.depthMapSize, &depthMs);
+  const std::vector<DepthMap> depthMaps = renderDepthMaps(occluders, views, settings.depthMapSize, gpuMs);
   std::vector<ViewProjection> projections;
   for (const BakeView& v : views) projections.push_back(v.projection);
-  result.weights = computeVertexWeights(surface, projections, depthMaps, settings.edgeFalloff, settings.depthBias);
+  return computeVertexWeights(surface, projections, depthMaps, settings.edgeFalloff, settings.depthBias);
+}
+
+BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
+                       std::span<const BakeView> views, const BakeSettings& settings, const VertexWeights* weights) {
+  checkBakeInputs(views, settings, ctx_.device().limits().maxImageDimension2D);
+  if (weights && (weights->views != views.size() || weights->total.size() != surface.vertices.size()))
+    throw Error(ErrorKind::InvalidInput, "bake: the weights given are not the surface's in these views");
+  BakeResult result;
+  // 1. Visibility: depth maps on the GPU, then per-vertex weights (unless given).
+  double depthMs = weights ? 0.0 : -1.0;
+  result.weights = weights ? *weights : visibility(surface, occluders, views, settings, &depthMs);
+  std::vector<ViewProjection> projections;
+  for (const BakeView& v : views) projections.push_back(v.projection);
   // 2. The unrolled mesh, each triangle with the views that weigh on it.
   const bool masked = std::any_of(views.begin(), views.end(), [](const BakeView& v) { return v.masked; });
   const BakeGeometry geometry =

@@ -21,6 +21,7 @@
 #include "gpu/gpu_image.h"
 #include "gpu/sampler.h"
 #include "image/image.h"
+#include "project/lighting_file.h"
 
 #include <memory>
 #include <optional>
@@ -42,6 +43,12 @@ struct BakeView {
   // at the silhouette): background pixels weigh nothing, and every texel that
   // could meet one fades into the fill.
   bool masked = false;
+  // The photograph's light (lighting/light_fit.h), divided out of its colours
+  // at each texel's normal, no lower than `shadingFloor`, the result capped at
+  // `albedoCap` (linear): the map holds albedo. Flat: the colours as they are.
+  ShLight light = ShLight::flat();
+  float shadingFloor = 0.0f;
+  glm::vec3 albedoCap{4.0f};
 };
 
 // Uploads a photograph for baking.
@@ -61,7 +68,12 @@ struct BakeSettings {
 };
 
 struct BakeResult {
-  Image8 map;                   // sRGB colour; alpha 255 where some view saw the texel, 0 where filled
+  // Encoded colour (the square root of linear light: the photographs' albedo
+  // where some view saw the texel, the filled pre-bake where none did) and
+  // alpha = how sure: 255 where the views saw the texel well, falling through
+  // grazing views and the person mask's edge to 0 where nothing did. What is
+  // not sure is completed on the CPU (fill/map_completion.h).
+  Image8 map;
   VertexWeights weights;        // per vertex of the surface mesh
   std::optional<double> gpuMs;  // depth maps + pre-bake + map + readback, from timestamps
   // 0: the map was drawn in one pass, each triangle with the views that see it;
@@ -79,10 +91,16 @@ public:
   std::vector<DepthMap> renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views, uint32_t size,
                                         double* gpuMs = nullptr);
 
-  // `surface` is drawn into the map; `occluders` (usually the same mesh, plus
-  // whatever else hides it) decide visibility in each view.
+  // Per-vertex weights of `surface` in each view, hidden where `occluders`
+  // (usually the same mesh, plus whatever else hides it) are nearer.
+  VertexWeights visibility(const TriangleMesh& surface, const TriangleMesh& occluders, std::span<const BakeView> views,
+                           const BakeSettings& settings, double* gpuMs = nullptr);
+
+  // `surface` is drawn into the map; `occluders` decide visibility in each
+  // view (or `weights`, from visibility() with the same meshes and views).
   BakeResult bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
-                  std::span<const BakeView> views, const BakeSettings& settings);
+                  std::span<const BakeView> views, const BakeSettings& settings,
+                  const VertexWeights* weights = nullptr);
 
 private:
   struct Targets;  // the images of one map size, kept for the next bake of that size

@@ -6,10 +6,13 @@
 #include "gpu/context.h"
 #include "gpu/upload.h"
 #include "hair/hair_mesh.h"
+#include "hair/hair_shell.h"
 #include "head/eye_texture.h"
 #include "image/image_io.h"
 #include "image/resample.h"
 #include "iris/iris.h"
+#include "lighting/light_fit.h"
+#include "pipeline/map_finish.h"
 #include "mesh/mesh_import.h"
 #include "render/head_preview.h"
 #include "segment/person_colours.h"
@@ -48,6 +51,25 @@ void assembleAssets(HeadBuild& b, const HairMesh& hair, const CylinderProjection
   b.assets = headAssetsFor(b.head, b.cylinder);
   b.assets.hair = hairRenderMesh(hair, hairCyl);
   b.hairVrml = {*b.assets.hair, "hair.png"};
+}
+
+// The hair as the person wears it (b.hairStyle): the shell over the scalp,
+// the hair map's cylinder spanning it, the thesis's mesh and FDP file mapped
+// on the same cylinder; a bald head shows none.
+void applyHairStyle(HeadBuild& b) {
+  if (!b.hairStyle.hair) {
+    b.assets.hair.reset();
+    b.hairEdge.clear();
+    return;
+  }
+  HairShell shell = buildHairShell(b.head, b.thesisHair, b.hairStyle);
+  b.hairCylinder = shellCylinder(shell, b.cylinder);
+  mapHairShell(shell, b.hairCylinder);
+  b.fdp = fdpOutputs(b.head, b.thesisHair, b.cylinder, b.hairCylinder);
+  b.hairVrml = {hairRenderMesh(b.thesisHair, b.hairCylinder), "hair.png"};
+  b.assets.hair = std::move(shell.mesh);
+  b.assets.hairBlended = true;
+  b.hairEdge = std::move(shell.edge);
 }
 
 }  // namespace
@@ -105,10 +127,11 @@ HeadBuild calibrateHead(const GenericHead& generic, const FeaturePointSet& place
   } else {
     hairPoints = fitHairHemisphere(b.head);
   }
-  const HairMesh hair = buildHairMesh(hairPoints);
-  b.hairCylinder = hairCylinder(hair, b.cylinder);
-  b.fdp = fdpOutputs(b.head, hair, b.cylinder, b.hairCylinder);
-  assembleAssets(b, hair, b.hairCylinder);
+  b.thesisHair = buildHairMesh(hairPoints);
+  b.hairCylinder = hairCylinder(b.thesisHair, b.cylinder);
+  b.fdp = fdpOutputs(b.head, b.thesisHair, b.cylinder, b.hairCylinder);
+  assembleAssets(b, b.thesisHair, b.hairCylinder);
+  b.hairStyle = defaultHairStyle(b.head);
   return b;
 }
 
@@ -152,24 +175,72 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
       frontIndex = i;
   const BakePhoto* front = &photos[frontIndex];
   const PersonColours colours = samplePersonColours(front->pixels, bakeViews[frontIndex].projection, b.head);
+  b.hairStyle = estimateHairStyle(front->pixels, front->masked, bakeViews[frontIndex].projection, b.head, colours.hair,
+                                  colours.skin);
+  applyHairStyle(b);
   Baker baker(ctx);
   BakeSettings face;
   face.size = options.faceMapSize;
   face.fillColour = colours.skin;
-  BakeResult faceMap = baker.bake(b.head.skin, b.head.skin, b.cylinder, bakeViews, face);
+  // Each photograph's light, fitted on the skin it sees, is divided out in the bake.
+  const VertexWeights faceWeights = baker.visibility(b.head.skin, b.head.skin, bakeViews, face);
+  const auto fitStart = Clock::now();
+  std::vector<ViewLighting> lights(photos.size());
+  for (size_t i = 0; i < photos.size(); ++i) {
+    std::vector<float> seen(b.head.skin.vertices.size());
+    for (size_t v = 0; v < seen.size(); ++v) seen[v] = faceWeights.at(v, i) * faceWeights.total[v];
+    const LightFit fit = fitViewLight(b.head, bakeViews[i].projection, photos[i].pixels, seen);
+    lights[i] = fit.lighting;
+    lights[i].view = photos[i].view.name;
+    bakeViews[i].light = fit.lighting.light;
+    bakeViews[i].shadingFloor = fit.shadingFloor;
+    bakeViews[i].albedoCap = fit.albedoCap;
+    if (!fit.note.empty() && options.note)
+      options.note("view \"" + photos[i].view.name + "\": " + fit.note + "; its colours go into the map as they are");
+  }
+  b.lighting.views.push_back(lights[frontIndex]);
+  for (size_t i = 0; i < lights.size(); ++i)
+    if (i != frontIndex) b.lighting.views.push_back(lights[i]);
+  b.assets.light = lights[frontIndex].light;
+  b.timings.lightFitMs = msSince(fitStart);
+  BakeResult faceMap = baker.bake(b.head.skin, b.head.skin, b.cylinder, bakeViews, face, &faceWeights);
   report(options, "bake", 0.6);
+  // The hair map: the shell's (or, for a bald head, the thesis mesh's, for its files alone).
+  const TriangleMesh& hairSurface = b.assets.hair ? *b.assets.hair : b.hairVrml.mesh;
   TriangleMesh occluders = b.head.skin;
   {
     const auto base = uint32_t(occluders.vertices.size());
-    occluders.vertices.insert(occluders.vertices.end(), b.assets.hair->vertices.begin(), b.assets.hair->vertices.end());
-    for (uint32_t i : b.assets.hair->indices) occluders.indices.push_back(base + i);
+    occluders.vertices.insert(occluders.vertices.end(), hairSurface.vertices.begin(), hairSurface.vertices.end());
+    for (uint32_t i : hairSurface.indices) occluders.indices.push_back(base + i);
   }
   BakeSettings hairSettings;
   hairSettings.size = options.hairMapSize;
   if (front->masked) hairSettings.fillColour = colours.hair;  // unmasked, "hair" pixels may be background
-  BakeResult hairMap = baker.bake(*b.assets.hair, occluders, b.hairCylinder, bakeViews, hairSettings);
-  b.assets.faceMap = std::move(faceMap.map);
-  b.assets.hairMap = std::move(hairMap.map);
+  BakeResult hairMap = baker.bake(hairSurface, occluders, b.hairCylinder, bakeViews, hairSettings);
+  // What the photographs did not see well, completed in albedo; the face map shaded again for face.png.
+  const auto completionStart = Clock::now();
+  FinishOptions faceFinish;
+  faceFinish.regions = &b.head.region;
+  FinishOptions hairFinish;
+  hairFinish.vertical = true;
+  hairFinish.detail = 1.2f;
+  hairFinish.detailScale = 4.0f;  // strands, not pores
+  if (b.assets.hair) {
+    hairFinish.edge = &b.hairEdge;
+    if (colours.skin) hairFinish.transparentNear = *colours.skin * *colours.skin;
+  }
+  if (hairSettings.fillColour) hairFinish.prior = *hairSettings.fillColour * *hairSettings.fillColour;
+  hairFinish.seed = 2;
+  auto hairDone = std::async(
+      std::launch::async, [&] { return finishMap(hairMap, hairSurface, b.hairCylinder, b.assets.light, hairFinish); });
+  FinishedMap faceDone = finishMap(faceMap, b.head.skin, b.cylinder, b.assets.light, faceFinish);
+  FinishedMap hairFinished = hairDone.get();
+  b.timings.completionMs = msSince(completionStart);
+  b.assets.faceMap = std::move(faceDone.albedo);
+  b.shadedFaceMap = std::move(faceDone.shaded);
+  b.coverage = std::move(faceDone.coverage);
+  b.assets.hairMap = std::move(hairFinished.albedo);
+  b.shadedHairMap = std::move(hairFinished.shaded);
   b.faceWeights = std::move(faceMap.weights);
   if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
   b.timings.gpuBakeMs = msSince(t);
@@ -195,9 +266,10 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
 
 const std::vector<std::string>& headFileNames() {
   static const std::vector<std::string> names = {
-      "face.fdp", "face.png",  "face.ppm",  "hair.png",          "hair.ppm",
-      "hair.wrl", "iris.png",  "iris.ppm",  "eyeball.png",       "eyeball.ppm",
-      "head.obj", "mouth.obj", "mouth.png", "preview_front.png", "preview_three_quarter.png"};
+      "face.fdp",       "face.png",  "face.ppm",  "albedo.png",        "coverage.png",
+      "lighting.txt",   "hair.png",  "hair.ppm",  "hair_albedo.png",   "hair.wrl",
+      "hair_shell.wrl", "iris.png",  "iris.ppm",  "eyeball.png",       "eyeball.ppm",
+      "head.obj",       "mouth.obj", "mouth.png", "preview_front.png", "preview_three_quarter.png"};
   return names;
 }
 
@@ -218,12 +290,27 @@ std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std:
       };
       writeFdpFile(staging / "face.fdp", b.fdp);
       names.push_back("face.fdp");
-      image("face.png", b.assets.faceMap);
-      image("face.ppm", b.assets.faceMap);  // the classic engine loads only PPM
-      image("hair.png", b.assets.hairMap);
-      image("hair.ppm", b.assets.hairMap);
+      // face.png keeps the photograph's shading (what the thesis's tools show);
+      // albedo.png and lighting.txt are what this engine lights again.
+      const Image8& shaded = b.shadedFaceMap.empty() ? b.assets.faceMap : b.shadedFaceMap;
+      image("face.png", shaded);
+      image("face.ppm", shaded);  // the classic engine loads only PPM
+      if (!b.shadedFaceMap.empty()) image("albedo.png", b.assets.faceMap);
+      image("coverage.png", b.coverage);
+      if (!b.lighting.views.empty()) {
+        writeLighting(staging / "lighting.txt", b.lighting);
+        names.push_back("lighting.txt");
+      }
+      const Image8& hairShaded = b.shadedHairMap.empty() ? b.assets.hairMap : b.shadedHairMap;
+      image("hair.png", hairShaded);
+      image("hair.ppm", hairShaded);
+      if (!b.shadedHairMap.empty()) image("hair_albedo.png", b.assets.hairMap);
       writeHairVrml(staging / "hair.wrl", b.hairVrml);
       names.push_back("hair.wrl");
+      if (b.assets.hair && b.assets.hairBlended) {  // the hair drawn (a bald head has none)
+        writeHairVrml(staging / "hair_shell.wrl", {*b.assets.hair, "hair.png"});
+        names.push_back("hair_shell.wrl");
+      }
       image("iris.png", b.iris);
       image("iris.ppm", b.iris);
       image("eyeball.png", b.head.eyeTexture);
@@ -252,30 +339,56 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   const std::filesystem::path dir = resolveOutputSet(headDir);  // one set, even while a bake switches it
   HeadBuild b;
   b.fdp = readFdpFile(dir / "face.fdp");
-  // The face map (the largest file) decodes on its own thread while the head is calibrated.
-  std::future<std::pair<std::vector<std::byte>, Image8>> face = std::async(std::launch::async, [&dir] {
-    std::vector<std::byte> file = readImageFile(dir / "face.png");
-    Image8 image = decodeImage8(file, (dir / "face.png").string());
-    return std::pair(std::move(file), std::move(image));
-  });
+  std::error_code ec;
+  // With its light: the albedo map is what the skin shows; without (an older bake): face.png under a flat light.
+  const bool lit = std::filesystem::exists(dir / "lighting.txt", ec) && std::filesystem::exists(dir / "albedo.png", ec);
+  if (lit) b.lighting = readLighting(dir / "lighting.txt");
+  // The maps (the largest files) decode on their own threads while the head is calibrated.
+  auto decode = [&dir](const char* name) {
+    return std::async(std::launch::async, [path = dir / name] {
+      std::vector<std::byte> file = readImageFile(path);
+      Image8 image = decodeImage8(file, path.string());
+      return std::pair(std::move(file), std::move(image));
+    });
+  };
+  // (face.png, the shaded map, is not needed to play a lit head: read by who wants it.)
+  std::future<std::pair<std::vector<std::byte>, Image8>> face = decode(lit ? "albedo.png" : "face.png");
   CalibratedHead calibrated = calibrate(generic, b.fdp.points);
   b.head = std::move(calibrated.head);
   b.points = calibrated.points;
   b.cylinder = CylinderProjection::fit(b.head.skin);
   b.assets = headAssetsFor(b.head, b.cylinder);
-  std::error_code ec;
   if (std::filesystem::exists(dir / "eyeball.png", ec)) b.assets.eyeTexture = loadImage8(dir / "eyeball.png");
   if (std::filesystem::exists(dir / "hair.wrl", ec)) {
     b.hairVrml = readHairVrml(dir / "hair.wrl");
     b.assets.hair = b.hairVrml.mesh;
     b.hairMapFile = readImageFile(dir / b.hairVrml.textureUrl);
     b.assets.hairMap = decodeImage8(b.hairMapFile, (dir / b.hairVrml.textureUrl).string());
+    if (lit && std::filesystem::exists(dir / "hair_albedo.png", ec)) {
+      b.shadedHairMap = std::move(b.assets.hairMap);
+      b.assets.hairMap = loadImage8(dir / "hair_albedo.png");
+    }
+    // A lit bake draws its hair shell, or no hair for a bald head; an older one the thesis's mesh.
+    if (lit) {
+      b.assets.hair.reset();
+      if (std::filesystem::exists(dir / "hair_shell.wrl", ec)) {
+        b.assets.hair = readHairVrml(dir / "hair_shell.wrl").mesh;
+        b.assets.hairBlended = true;
+      }
+    }
   }
   if (std::filesystem::exists(dir / "iris.png", ec)) {
     b.iris = loadImage8(dir / "iris.png");
     b.assets.eyeTexture = composeEye(b.assets.eyeTexture, b.iris);
   }
-  std::tie(b.faceMapFile, b.assets.faceMap) = face.get();
+  if (lit) {
+    std::tie(b.albedoMapFile, b.assets.faceMap) = face.get();
+    b.assets.light = b.lighting.views.front().light;
+  } else {
+    std::tie(b.faceMapFile, b.assets.faceMap) = face.get();
+    b.assets.light = ShLight::flat();
+  }
+  if (std::filesystem::exists(dir / "coverage.png", ec)) b.coverage = loadImage8(dir / "coverage.png");
   return b;
 }
 

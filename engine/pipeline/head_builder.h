@@ -4,6 +4,8 @@
 #pragma once
 
 #include "bake/baker.h"
+#include "hair/hair_mesh.h"
+#include "hair/hair_style.h"
 #include "bake/view_weights.h"
 #include "projection/cylinder.h"
 #include "project/vrml.h"
@@ -30,10 +32,12 @@ struct BuildOptions {
   uint32_t previewSize = 512;
   bool previews = true;
   std::function<void(const std::string& stage, double fraction)> progress;
+  std::function<void(const std::string&)> note;  // what a user should hear (a photograph not delit)
 };
 
 struct BuildTimings {
   double loadMs = 0, calibrateMs = 0, gpuBakeMs = 0, gpuBakeDeviceMs = -1, writeMs = 0, totalMs = 0;
+  double lightFitMs = 0, completionMs = 0;  // parts of gpuBakeMs: the lighting fits, the maps' completion
 };
 
 struct HeadBuild {
@@ -41,12 +45,22 @@ struct HeadBuild {
   FeaturePointSet points;  // the complete set calibrated to (derived points filled in)
   CylinderProjection cylinder;
   CylinderProjection hairCylinder;
-  FdpFile fdp;  // positions and texture coordinates
-  HeadAssets assets;
-  // loadHeadBuild: face.png and the hair map as read (what assets.faceMap and
-  // assets.hairMap were decoded from), for exports that embed them as they are.
-  std::vector<std::byte> faceMapFile, hairMapFile;
-  VrmlHair hairVrml;
+  FdpFile fdp;            // positions and texture coordinates
+  HeadAssets assets;      // faceMap: the albedo map, light: the front photograph's
+  Image8 shadedFaceMap;   // face.png: the albedo shaded by that light (the photograph's look, for the thesis's tools)
+  Image8 coverage;        // coverage.png: the bake's per-texel confidence (grey)
+  Image8 shadedHairMap;   // hair.png: the hair's albedo (assets.hairMap, hair_albedo.png) shaded likewise
+  LightingFile lighting;  // lighting.txt: every view's light, the front's first
+  // loadHeadBuild: the map the skin shows as read (albedo.png of a lit head,
+  // else face.png) and the hair map's, for exports that embed them as they are.
+  std::vector<std::byte> faceMapFile, albedoMapFile, hairMapFile;
+  VrmlHair hairVrml;    // the thesis's hair (hair.wrl): the 101 points' 180 triangles
+  HairMesh thesisHair;  // the same, by hair point
+  HairStyle hairStyle;  // read from the front photograph (buildHead)
+  // The hair drawn and exported (assets.hair, hair_shell.wrl): a finer shell
+  // where the person has hair, with per-vertex softness at its edge; none
+  // (and no assets.hair) for a bald person.
+  std::vector<float> hairEdge;
   Image8 iris;
   double irisVisible = 0.0;
   // buildHead: each photograph's share of each skin vertex (the views with an image, in project order).

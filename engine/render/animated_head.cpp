@@ -35,10 +35,10 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   sampler_ = gpu::createLinearSampler(dev, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   textureLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
-  animationLayout_ =
-      gpu::createDescriptorSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-                                           {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-                                           {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
+  animationLayout_ = gpu::createDescriptorSetLayout(
+      dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+            {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+            {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
   pool_ = gpu::createDescriptorPool(dev, 4 + framesInFlight,
                                     {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4},
                                      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * framesInFlight},
@@ -60,6 +60,12 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   desc.cullMode = VK_CULL_MODE_BACK_BIT;
   desc.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   pipeline_ = gpu::createGraphicsPipeline(dev, desc);
+  hairBlended_ = assets.hairBlended;
+  if (hairBlended_) {
+    desc.blend = gpu::Blend::Alpha;
+    desc.cullMode = VK_CULL_MODE_NONE;  // where the shell overhangs, its inside shows
+    blendedHair_ = gpu::createGraphicsPipeline(dev, desc);
+  }
 
   skin_ = GpuMesh(ctx, assets.skin);
   leftEye_ = GpuMesh(ctx, assets.leftEye);
@@ -96,14 +102,25 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
     gpu::writeBuffer(dev, set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, influenceBuffer_.get());
     animationSets_.push_back(set);
   }
+  photoLight_ = assets.light;
+  setLightMode(LightMode::Photo);
+  for (uint32_t i = 0; i < framesInFlight; ++i) update(i, FapValues{});  // at rest, lit
   const Bounds b = boundsOf(assets.skin);
   center_ = b.center();
   radius_ = 0.5f * glm::length(b.size());
 }
 
 void AnimatedHead::update(uint32_t slot, const FapValues& values) {
-  static_assert(sizeof(shader_abi::FrameUniforms) == sizeof(float) * 68);
-  frameBuffers_[slot % frameBuffers_.size()].write(std::as_bytes(std::span(values)));
+  shader_abi::FrameUniforms u{};
+  static_assert(sizeof(u.fap) == sizeof(float) * 68);
+  std::memcpy(u.fap, values.data(), sizeof(u.fap));
+  for (size_t k = 0; k < 9; ++k) u.light[k] = glm::vec4(light_.c[k], 0.0f);
+  frameBuffers_[slot % frameBuffers_.size()].write(std::as_bytes(std::span(&u, 1)));
+}
+
+void AnimatedHead::setLightMode(LightMode mode) {
+  lightMode_ = mode;
+  light_ = sceneLight(mode, photoLight_);
 }
 
 void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
@@ -123,27 +140,33 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 1, 1, &animation, 0, nullptr);
   shader_abi::AnimatedPush push{};
   push.viewProj = viewProj;
-  push.lightDir = glm::vec4(glm::normalize(glm::vec3(0.3f, 0.5f, 1.0f)), 0.45f);
   push.tint = textured ? glm::vec4(1.0f) : glm::vec4(0.85f, 0.75f, 0.68f, 0.0f);
   auto drawPart = [&](const Texture& t, const GpuMesh& mesh, uint32_t part) {
     if (!mesh) return;
-    const bool twoSided = part == FS_PART_HAIR || part == FS_PART_MOUTH;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, twoSided ? twoSided_.get() : pipeline_.get());
+    const bool blended = part == FS_PART_HAIR && hairBlended_;
+    const bool twoSided = (part == FS_PART_HAIR && !blended) || part == FS_PART_MOUTH;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      blended    ? blendedHair_.get()
+                      : twoSided ? twoSided_.get()
+                                 : pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &t.set, 0, nullptr);
-    push.part = glm::uvec4(part, part == FS_PART_MOUTH ? mouthInfluenceBase_ : 0u, 0, 0);
+    push.part = glm::uvec4(part, part == FS_PART_MOUTH ? mouthInfluenceBase_ : 0u, blended ? 1u : 0u, 0);
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
                        &push);
     mesh.draw(cmd);
   };
-  // Nearest first, so early depth testing skips what they hide: hair over the
-  // skull, then the skin, then the eyes inside it.
-  if (parts & Hair) drawPart(hairTexture_, hair_, FS_PART_HAIR);
+  // Nearest first, so early depth testing skips what they hide: opaque hair
+  // over the skull, then the skin, then the eyes inside it; hair with soft
+  // edges goes last, blended over what is under it (a shell: from outside one
+  // layer faces the camera, so no sorting is needed).
+  if ((parts & Hair) && !hairBlended_) drawPart(hairTexture_, hair_, FS_PART_HAIR);
   if (parts & Skin) drawPart(face_, skin_, FS_PART_SKIN);
   if (parts & Eyes) {
     drawPart(eye_, leftEye_, FS_PART_LEFT_EYE);
     drawPart(eye_, rightEye_, FS_PART_RIGHT_EYE);
   }
   if (parts & Mouth) drawPart(mouthTexture_, mouth_, FS_PART_MOUTH);  // inside the skin: seen through the lips only
+  if ((parts & Hair) && hairBlended_) drawPart(hairTexture_, hair_, FS_PART_HAIR);
 }
 
 size_t AnimatedHead::triangleCount() const { return triangles_; }

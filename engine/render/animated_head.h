@@ -11,6 +11,7 @@
 #include "gpu/pipeline.h"
 #include "gpu/sampler.h"
 #include "gpu/gpu_mesh.h"
+#include "lighting/sh.h"
 #include "render/head_assets.h"
 
 #include <vector>
@@ -31,8 +32,13 @@ public:
   AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, VkFormat colorFormat,
                VkFormat depthFormat, uint32_t framesInFlight);
 
-  // Writes this frame slot's FAP values.
+  // Writes this frame slot's FAP values and the light.
   void update(uint32_t slot, const FapValues& values);
+  // The light on the albedo from the next update() on: the photograph's
+  // (assets.light), the studio's or flat (lighting/sh.h).
+  void setLightMode(LightMode mode);
+  LightMode lightMode() const { return lightMode_; }
+  const ShLight& light() const { return light_; }
   // Standard texture mode: records the re-upload of every texture (outside a pass).
   void recordTextureUploads(VkCommandBuffer cmd);
   enum Part : uint32_t { Skin = 1, Eyes = 2, Hair = 4, Mouth = 8, All = 15 };
@@ -61,14 +67,18 @@ private:
   gpu::DescriptorSetLayout textureLayout_, animationLayout_;
   gpu::DescriptorPool pool_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;      // skin and eyes: back faces culled
-  gpu::Pipeline twoSided_;      // hair: seen from inside too
+  gpu::Pipeline pipeline_;     // skin and eyes: back faces culled
+  gpu::Pipeline twoSided_;     // the thesis's hair and the mouth: seen from inside too
+  gpu::Pipeline blendedHair_;  // the hair shell: its map's alpha blended over the head, last, both sides
+  bool hairBlended_ = false;
   GpuMesh skin_, hair_, leftEye_, rightEye_, mouth_;
   Texture face_, hairTexture_, eye_, mouthTexture_;
   uint32_t mouthInfluenceBase_ = 0;
   gpu::Buffer rigBuffer_, influenceBuffer_;
   std::vector<gpu::Buffer> frameBuffers_;
   std::vector<VkDescriptorSet> animationSets_;
+  ShLight photoLight_ = ShLight::flat(), light_ = ShLight::flat();
+  LightMode lightMode_ = LightMode::Photo;
   glm::vec3 center_{0.0f};
   float radius_ = 1.0f;
   size_t triangles_ = 0;

@@ -4,6 +4,7 @@
 
 #include "image/image.h"
 #include "mesh/triangle_mesh.h"
+#include "project/lighting_file.h"
 
 #include <optional>
 
@@ -14,9 +15,14 @@ struct CylinderProjection;
 
 struct HeadAssets {
   TriangleMesh skin;  // uv = face-map coordinates (u may pass 1 across the seam)
+  // The map the skin shows: albedo (the light divided out) when `light` is the
+  // photograph's, or a map with its shading in it (an older bake, a host's
+  // map) under a flat light.
   Image8 faceMap;
+  ShLight light = ShLight::flat();  // the front photograph's light, attached to the world
   std::optional<TriangleMesh> hair;
   Image8 hairMap;
+  bool hairBlended = false;  // the hair map's alpha is the hair's opacity (soft edges), drawn blended over the head
   TriangleMesh leftEye, rightEye;
   Image8 eyeTexture;
   std::optional<TriangleMesh> mouth;  // teeth, cavity, tongue (buildMouthInterior), uv = mouthMap

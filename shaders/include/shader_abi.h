@@ -36,6 +36,17 @@ struct MeshPush {
 struct PushPullPush {
   vec4 prior;  // linear colour; w = 1 on the step from the coarsest level when a prior is given
 };
+// Each view's light as the bake divides it out (bake_views.h): 9 RGB
+// spherical-harmonic coefficients (sh_light.h), the albedo cap (rgb, linear)
+// and the floor of the shading (w). A flat light (c0 = 1 / Y00, floor 0, cap
+// above 1) leaves the photograph as it is.
+struct BakeViewLight {
+  vec4 sh[9];
+  vec4 cap;
+};
+struct BakeLights {
+  BakeViewLight view[FS_BAKE_VIEWS_PER_PASS];
+};
 // Push constants of the bake's fragment shaders.
 struct BakePush {
   float seenWeight;  // total raw view weight at which a texel is fully confident
@@ -81,6 +92,7 @@ struct RigUniforms {
 };
 struct FrameUniforms {
   vec4 fap[FS_FAP_VEC4S];  // the 68 FAP values, FAP n at [(n-1)/4][(n-1)%4]
+  vec4 light[9];           // the scene's light on the albedo: SH coefficients (sh_light.h), rgb, world space
 };
 struct VertexInfluences {
   uvec4 fap[2];  // up to 8 FAP numbers (0 = none)
@@ -95,9 +107,8 @@ struct VertexInfluences {
 #define FS_PART_MOUTH 4u  // deformed like the skin, by the influences from part.y on
 struct AnimatedPush {
   mat4 viewProj;
-  vec4 lightDir;  // world space; w = ambient
-  vec4 tint;      // a = texture weight
-  uvec4 part;     // x = FS_PART_*, y = first influence of the mesh (skin 0, mouth after the skin)
+  vec4 tint;   // a = texture weight
+  uvec4 part;  // x = FS_PART_*, y = first influence of the mesh (skin 0, mouth after the skin)
 };
 
 // Push constants of the depth-only pipeline (depth.vert).
@@ -110,12 +121,14 @@ static_assert(sizeof(MeshPush) == 96, "MeshPush must match the GLSL std430 layou
 static_assert(sizeof(DepthPush) == 64, "DepthPush must match std430");
 static_assert(sizeof(PushPullPush) == 16, "PushPullPush must match std430");
 static_assert(sizeof(BakePush) == 8, "BakePush must match std430");
+static_assert(sizeof(BakeViewLight) == 160 && sizeof(BakeLights) == 160 * FS_BAKE_VIEWS_PER_PASS,
+              "BakeLights must match std140");
 static_assert(sizeof(EnvFitPush) == 16 && sizeof(BlurPush) == 16, "environment push constants must match std430");
 static_assert(FS_FAP_VEC4S * 4 == FS_FAP_COUNT, "four FAPs to a vec4");
 static_assert(sizeof(FapRule) == 32 && sizeof(RigUniforms) == FS_FAP_COUNT * 32 + 48, "RigUniforms must match std140");
-static_assert(sizeof(FrameUniforms) == 272, "FrameUniforms must match std140");
+static_assert(sizeof(FrameUniforms) == 272 + 144, "FrameUniforms must match std140");
 static_assert(sizeof(VertexInfluences) == 80, "VertexInfluences must match std430");
-static_assert(sizeof(AnimatedPush) == 112, "AnimatedPush must fit 128 bytes");
+static_assert(sizeof(AnimatedPush) == 96, "AnimatedPush must fit 128 bytes");
 }  // namespace facestyler::shader_abi
 #endif
 #endif

@@ -16,7 +16,6 @@ namespace facestyler::cli {
 
 namespace fs = std::filesystem;
 
-
 void printInitReport(const InitReport& report) {
   for (const std::string& l : report.lines) std::printf("%s\n", l.c_str());
   for (const std::string& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -28,18 +27,23 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const 
   options.faceMapSize = request.faceMapSize;
   options.hairMapSize = request.hairMapSize;
   options.previews = request.previews;
+  options.note = [](const std::string& note) { printNote(note); };
   options.progress = [&](const std::string& stage, double f) {
-    static const std::map<std::string, std::pair<double, double>> span = {
-        {"load", {0.0, 0.15}}, {"calibrate", {0.15, 0.25}}, {"bake", {0.25, 0.85}}, {"preview", {0.85, 0.97}}, {"done", {1.0, 1.0}}};
+    static const std::map<std::string, std::pair<double, double>> span = {{"load", {0.0, 0.15}},
+                                                                          {"calibrate", {0.15, 0.25}},
+                                                                          {"bake", {0.25, 0.85}},
+                                                                          {"preview", {0.85, 0.97}},
+                                                                          {"done", {1.0, 1.0}}};
     const auto it = span.find(stage);
     const auto [a, z] = it == span.end() ? std::pair{0.0, 1.0} : it->second;
     bar.update(stage, a + (z - a) * f);
   };
   HeadBuild build = buildHead(ctx, generic, request.project, options);
   const auto writeStart = std::chrono::steady_clock::now();
-  const std::vector<fs::path> files =
-      writeHeadBuild(build, request.output, [](const std::string& note) { std::fprintf(stderr, "\n%s\n", note.c_str()); });
-  build.timings.writeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count();
+  const std::vector<fs::path> files = writeHeadBuild(
+      build, request.output, [](const std::string& note) { std::fprintf(stderr, "\n%s\n", note.c_str()); });
+  build.timings.writeMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count();
   build.timings.totalMs += build.timings.writeMs;
   bar.finish();
 
@@ -52,12 +56,20 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const 
   size_t seen = 0;
   for (size_t i = 3; i < build.assets.faceMap.pixels.size(); i += 4) seen += build.assets.faceMap.pixels[i] == 255;
   j["face_map"]["seen_fraction"] = double(seen) / double(build.assets.faceMap.pixels.size() / 4);
-  j["hair"] = {{"points", kHairPointCount}, {"triangles", build.assets.hair->triangleCount()}};
+  j["hair"] = {{"points", kHairPointCount},
+               {"triangles", build.hairVrml.mesh.triangleCount()},
+               {"shell_triangles", build.assets.hair ? build.assets.hair->triangleCount() : 0},
+               {"style", build.hairStyle.hair ? std::string(toString(build.hairStyle.length)) : "none (bald)"},
+               {"evidence", build.hairStyle.evidence}};
+  j["lighting"] = nlohmann::json::array();
+  for (const ViewLighting& v : build.lighting.views)
+    j["lighting"].push_back({{"view", v.view}, {"delit", v.delit}, {"samples", v.samples}, {"residual", v.residual}});
   j["iris_visible_fraction"] = build.irisVisible;
   j["triangles"] = build.head.skin.triangleCount();
-  j["timings_ms"] = {{"load", build.timings.loadMs},         {"calibrate", build.timings.calibrateMs},
-                     {"gpu_bake", build.timings.gpuBakeMs},  {"gpu_bake_device", build.timings.gpuBakeDeviceMs},
-                     {"write", build.timings.writeMs},       {"total", build.timings.totalMs}};
+  j["timings_ms"] = {{"load", build.timings.loadMs},          {"calibrate", build.timings.calibrateMs},
+                     {"gpu_bake", build.timings.gpuBakeMs},   {"gpu_bake_device", build.timings.gpuBakeDeviceMs},
+                     {"light_fit", build.timings.lightFitMs}, {"completion", build.timings.completionMs},
+                     {"write", build.timings.writeMs},        {"total", build.timings.totalMs}};
   j["files"] = nlohmann::json::array();
   for (const fs::path& f : files) j["files"].push_back(f.filename().string());
   return j;

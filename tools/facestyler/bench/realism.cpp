@@ -317,7 +317,7 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
     const View v = viewCenteredOn(centre, {std::sin(y) * std::cos(p), std::sin(p), std::cos(y) * std::cos(p)}, height);
     const ViewProjection vp = makeViewProjection(v, kViewSize, kViewSize);
     const Image8 want = renderer.render(person.textured, person.texture, vp, centre, radius, kViewSize, magenta);
-    const Image8 got = renderer.render(build.assets.skin, build.assets.faceMap, vp, centre, radius, kViewSize, magenta);
+    const Image8 got = renderer.render(build.assets.skin, build.shadedFaceMap, vp, centre, radius, kViewSize, magenta);
     NovelView nv = compare(want, got);
     nv.yaw = yaw;
     nv.pitch = pitch;

@@ -1,0 +1,61 @@
+// The unseen part of a cylinder map, completed (on the CPU, in linear-light
+// albedo): what the photographs saw well is kept; what they saw only in part
+// or not at all is filled so that it meets every seen texel without a step,
+// across the map's wrap-around too (its left and right edges are one line at
+// the back of the head), and carries texture rather than one flat colour.
+//
+// 1. The guide: where a texel's mirror image (u -> 1 - u: the head is nearly
+//    symmetric) was seen well, the mirror's colour; elsewhere the prior
+//    colour plus detail synthesized from the seen texels `detailSource`
+//    marks (skin, hair): their high frequencies, copied in windowed patches
+//    into two periodic tiles of unrelated sizes (variance kept), summed.
+// 2. The membrane: the difference between the seen texels and the guide,
+//    spread over the gaps by a screened Laplace solve (periodic across the
+//    wrap-around; multigrid from coarse to fine), so guide + difference meets
+//    every seen texel at the boundary and fades to the guide far from it.
+// 3. Each texel: confidence x its photographs' colour + (1 - confidence) x
+//    the fill.
+// The fill is worked out at up to `workingSide` texels a side and
+// interpolated; the seen texels stay as they are at full size.
+#pragma once
+
+#include "image/image.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <span>
+
+namespace facestyler {
+
+struct CompletionOptions {
+  // What the fill fades to far from everything seen (linear light); none:
+  // the mean of what was seen.
+  std::optional<glm::vec3> prior;
+  bool mirror = true;        // the map is left-right symmetric about its middle
+  float detail = 1.0f;       // strength of the synthesized detail (0: none)
+  float reach = 1.0f / 6;    // how far (of the width) the seen colours carry into the prior
+  bool vertical = false;     // detail patches keep their orientation (strands): no flips
+  int workingSide = 1024;    // the fill's resolution at most
+  float detailScale = 0.0f;  // the detail's coarsest scale (blur sigma, working texels); 0: width / 512
+  uint32_t seed = 1;
+};
+
+struct CompletionStats {
+  double seen = 0, mirrored = 0, detailed = 0;  // shares of the map's texels
+};
+
+// `map`: encoded as the bake writes it (the square root of linear light),
+// alpha = confidence (255: seen well). `detailSource`: one byte a texel of
+// `map` (non-zero: its detail may be copied), or empty. Returns the completed
+// map, encoded likewise, alpha as given. Error(InvalidInput) for a
+// `detailSource` of another size.
+Image8 completeMap(const Image8& map, std::span<const uint8_t> detailSource, const CompletionOptions& options,
+                   CompletionStats* stats = nullptr);
+
+// Encoding of the bake's maps: 8-bit value <-> linear light (its square).
+float decodeMapValue(uint8_t v);
+uint8_t encodeMapValue(float linear);
+
+}  // namespace facestyler
