@@ -60,7 +60,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(dlib REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d photo)
 pkg_check_modules(FFmpeg REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
 pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)
 # glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
@@ -140,7 +140,7 @@ facestyler_module(gpu
 
 facestyler_module(head
   SOURCES head/makehuman.cpp head/head_cache.cpp head/head_regions.cpp head/eye_texture.cpp
-          head/mouth.cpp head/head_semantics.cpp
+          head/mouth.cpp head/head_semantics.cpp head/bust.cpp
   MODULES core fdp image mesh project)
 
 facestyler_module(calibration
@@ -163,7 +163,7 @@ facestyler_module(iris
 
 facestyler_module(segment
   SOURCES segment/person_mask.cpp segment/person_colours.cpp segment/profile_align.cpp
-          segment/head_raster.cpp
+          segment/head_raster.cpp segment/colour_model.cpp segment/body_mask.cpp
   MODULES core head image mesh project projection
   PUBLIC facestyler_opencv)  # head_raster.h hands out cv::Mat
 
@@ -177,8 +177,8 @@ facestyler_module(hair
   MODULES core fdp head image mesh projection segment)
 
 facestyler_module(animation
-  SOURCES animation/fapu.cpp animation/animation_rig.cpp
-  MODULES core fap head
+  SOURCES animation/fapu.cpp animation/animation_rig.cpp animation/eyewear.cpp
+  MODULES core fap head image mesh
   PUBLIC facestyler_shaders)
 
 facestyler_module(render
@@ -209,7 +209,7 @@ facestyler_module(pipeline
 
 facestyler_module(embed
   SOURCES embed/fae_api.cpp
-  MODULES animation calibration core gpu head image project projection render)
+  MODULES animation calibration core gpu head image lighting project projection render)
 
 # Every module left out of the code above would be a folder nothing builds.
 get_property(built GLOBAL PROPERTY FACESTYLER_MODULES)

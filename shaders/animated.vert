@@ -59,6 +59,8 @@ void main() {
     }
     p += moved;
     headWeight = inf.extra.x;
+  } else if (pc.part.x == FS_PART_BUST) {
+    headWeight = 0.0;
   } else if (pc.part.x == FS_PART_LEFT_EYE || pc.part.x == FS_PART_RIGHT_EYE) {
     bool left = pc.part.x == FS_PART_LEFT_EYE;
     vec4 eye = left ? rig.leftEye : rig.rightEye;

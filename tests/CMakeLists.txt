@@ -29,6 +29,7 @@ add_executable(facestyler_unit_tests
   test_fap.cpp
   test_speech.cpp
   test_editor_document.cpp
+  test_lighting.cpp
   speech_timing.cpp
   leak_check.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine facestyler_editor_core GTest::gtest_main facestyler_warnings)
@@ -64,6 +65,7 @@ add_executable(facestyler_gpu_tests
   test_real_photos.cpp
   test_profile_align.cpp
   test_ui_renderer.cpp
+  test_light_fit.cpp
   leak_check.cpp
   ${PROJECT_SOURCE_DIR}/tools/facestyler/bench/realism.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine facestyler_editor_ui GTest::gtest_main facestyler_warnings)

@@ -133,10 +133,10 @@ TEST(FapFile, A69FlagMaskLineIsTheStandardFlagsThenAnExtraOne) {
       {56, -60}, {57, -40}, {58, -40}, {59, 50}, {60, 50}, {61, 20},  {62, 20},  {63, 10}};
   ASSERT_EQ(unit.size(), 28u);
   std::string flags(68 * 2, ' ');
-  for (int k = 0; k < 68; ++k) flags[size_t(2 * k)] = '0';
+  for (size_t k = 0; k < 68; ++k) flags[2 * k] = '0';
   std::string values = "0";
   for (const auto& [fap, value] : unit) {
-    flags[size_t(2 * (fap - 1))] = '1';
+    flags[2 * size_t(fap - 1)] = '1';
     values += " " + std::to_string(value);
   }
   const std::string au = "2.1 au 25 1\n" + flags + "0\n" + values + "\n";
@@ -481,4 +481,29 @@ TEST(GenericHeadMouth, LipsOpenFromCornerToCorner) {
   // Skin across a sealed mouth stretches by the whole opening (more than the chin drops); the
   // open mouth only stretches the lips towards their corners, as lips do.
   EXPECT_LT(worst, 0.9f * drop) << "skin stretched across the mouth";
+}
+
+// Rounded visemes (O, U) round and push the lips; the nose and the cheeks
+// above the nostrils stay where they are (the lip FAPs' reach is confined by
+// the head's regions).
+TEST(AnimationRig, RoundedVisemesLeaveTheNoseAndUpperCheeksStill) {
+  const AnimationRig rig = buildAnimationRig(generic());
+  const float noseBase = generic().point({9, 15}).y;
+  for (int viseme : {13, 14}) {
+    const std::vector<glm::vec3> p = deformSkin(generic(), rig, visemeFaps(viseme));
+    float nose = 0.0f, cheeks = 0.0f;
+    size_t counted = 0;
+    for (size_t v = 0; v < p.size(); ++v) {
+      const float moved = glm::length(p[v] - generic().skin.vertices[v].position);
+      const Region r = generic().region[v];
+      if (r == Region::Nose) nose = std::max(nose, moved), ++counted;
+      if ((r == Region::LeftCheek || r == Region::RightCheek) && generic().skin.vertices[v].position.y > noseBase)
+        cheeks = std::max(cheeks, moved);
+    }
+    EXPECT_GT(counted, 50u);
+    EXPECT_LE(nose, 0.0005f) << "viseme " << viseme;
+    EXPECT_LE(cheeks, 0.0005f) << "viseme " << viseme;
+    const auto lip = size_t(generic().fdpVertex[fdpIndex({8, 1})]);
+    EXPECT_GT(glm::length(p[lip] - generic().skin.vertices[lip].position), 0.001f) << "the lips must move";
+  }
 }

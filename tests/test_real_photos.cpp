@@ -8,11 +8,14 @@
 #include "landmarks/face_landmarks.h"
 #include "pipeline/head_builder.h"
 #include "pipeline/project_init.h"
+#include "animation/eyewear.h"
+#include "pipeline/playable_head.h"
 #include "render/head_preview.h"
 #include "image/resample.h"
 #include "segment/person_mask.h"
 
 #include <algorithm>
+#include <map>
 #include <filesystem>
 #include <vector>
 
@@ -77,23 +80,62 @@ TEST_F(RealPhotos, PortraitsBecomeHeadsThatLookRightFromEveryAngle) {
     options.hairMapSize = 512;
     options.previews = false;
     const HeadBuild build = buildHead(ctx(), generic, init.output, options);
-    const AnimationRig rig = buildAnimationRig(build.head);
+    const AnimationRig rig = headRig(build);
     FapValues open{};
     open[2] = 1000;  // open_jaw
-    const Image8 front = renderHeadPreview(ctx(), build.assets, rig, 0.0f, 256);
-    const Image8 left = renderHeadPreview(ctx(), build.assets, rig, 45.0f, 256);
-    const Image8 right = renderHeadPreview(ctx(), build.assets, rig, -45.0f, 256);
-    const Image8 mouth = renderHeadPreview(ctx(), build.assets, rig, 20.0f, 256, open);
+    // Every side: the front, three-quarters, profiles, the back, from above and below, the mouth open.
+    struct Still {
+      const char* name;
+      float yaw, pitch;
+      const FapValues* values;
+    };
+    const FapValues rest{};
+    const Still stills[] = {{"front", 0, 3, &rest},    {"left45", 45, 3, &rest},   {"right45", -45, 3, &rest},
+                            {"left90", 90, 3, &rest},  {"right90", -90, 3, &rest}, {"back180", 180, 3, &rest},
+                            {"above30", 0, 30, &rest}, {"below30", 0, -30, &rest}, {"open_mouth", 20, 3, &open}};
+    std::map<std::string, Image8> images;
     const std::string n = std::string("real_") + portrait.name;
-    for (const auto& [image, view] :
-         {std::pair{&front, "front"}, {&left, "left45"}, {&right, "right45"}, {&mouth, "open_mouth"}}) {
-      saveImage(dir / (std::string(view) + ".png"), *image);
-      EXPECT_TRUE(test::matchesGoldenFile(*image, n + "_" + view));
+    for (const Still& st : stills) {
+      images[st.name] = renderHeadStill(ctx(), build.assets, rig, st.yaw, st.pitch, 256, *st.values);
+      saveImage(dir / (std::string(st.name) + ".png"), images[st.name]);
+      EXPECT_TRUE(test::matchesGoldenFile(images[st.name], n + "_" + st.name));
+    }
+    const Image8 &front = images["front"], &left = images["left45"], &right = images["right45"],
+                 &mouth = images["open_mouth"];
+    // The head from every side: hair over the back (the cap and white hair,
+    // or hair to below the ears), shoulders under it.
+    EXPECT_TRUE(build.hairStyle.hair) << build.hairStyle.evidence;
+    EXPECT_TRUE(build.assets.bust.has_value());
+    EXPECT_FALSE(build.background.empty());
+    if (std::string(portrait.name) == "astronaut") {
+      EXPECT_NE(build.hairStyle.length, HairLength::Short) << build.hairStyle.evidence;
+      EXPECT_TRUE(build.hairStyle.overEars) << build.hairStyle.evidence;
+    }
+    // Glasses: Grace Hopper's frames are found and the blink leaves them where they are.
+    const Eyewear eyewear = detectEyewear(build.assets.faceMap, build.assets.skin, build.head);
+    EXPECT_EQ(eyewear.found(), std::string(portrait.name) == "grace_hopper");
+    if (eyewear.found()) {
+      const AnimationRig plain = buildAnimationRig(build.head);
+      FapValues blink{};
+      for (int f : {19, 20, 21, 22}) blink[size_t(f - 1)] = 1024;
+      const std::vector<glm::vec3> loose = deformSkin(build.head, plain, blink),
+                                   held = deformSkin(build.head, rig, blink);
+      size_t still = 0;
+      for (size_t v = 0; v < held.size(); ++v) {
+        const float before = glm::length(loose[v] - build.head.skin.vertices[v].position);
+        const float now = glm::length(held[v] - build.head.skin.vertices[v].position);
+        EXPECT_LE(now, before + 1e-6f);
+        if (before > 0.0005f && now < 1e-6f) ++still;  // moved by the blink before, held now
+      }
+      EXPECT_GT(still, 10u) << "no lid vertex on the rims was held";
+      const Image8 blinking = renderHeadStill(ctx(), build.assets, rig, 0.0f, 3.0f, 256, blink);
+      EXPECT_TRUE(test::matchesGoldenFile(blinking, n + "_blink"));
     }
     const Image8 photo = loadImage8(portrait.path);
     rows.push_back(figureRow(photo,
                              loadPersonMask(dir / "project" / *report.project.views[0].mask, photo.width, photo.height),
-                             {&right, &front, &left, &mouth}));
+                             {&images["right90"], &right, &front, &left, &images["left90"], &images["back180"],
+                              &images["above30"], &images["below30"], &mouth}));
     // No background in the head: the map's seen texels are the person's (not the flag's or the sky's blue).
     size_t seen = 0, blue = 0;
     const Image8& map = build.assets.faceMap;

@@ -78,6 +78,7 @@ Actions Controls::poll() {
     a.toggleLoop = pressed(GLFW_KEY_L);
     a.toggleTextured = pressed(GLFW_KEY_T);
     a.toggleEnvironment = pressed(GLFW_KEY_E);
+    a.nextLight = pressed(GLFW_KEY_I);
     if (pressed(GLFW_KEY_B))
       a.blurDelta = glfwGetKey(window_.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? -2.0f : 2.0f;
     a.resetCamera = pressed(GLFW_KEY_R);

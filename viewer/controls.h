@@ -15,6 +15,7 @@ class Window;
 struct Actions {
   bool quit = false;
   bool togglePause = false, toggleLoop = false, toggleTextured = false, toggleEnvironment = false;
+  bool nextLight = false;  // I: the photograph's light, a studio's, none
   bool resetCamera = false, screenshot = false;
   int step = 0;                              // single frames, -1 / +1
   double speedFactor = 1.0;                  // x1.25 or /1.25

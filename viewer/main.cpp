@@ -3,7 +3,7 @@
 // eyes) into each swapchain image.
 //
 // Keys: space pause, left/right single step, +/- speed, L loop, T textured,
-// E environment, B / shift-B blur, S screenshot, R reset camera, Enter type a
+// E environment, B / shift-B blur, I light (photo, studio, flat), S screenshot, R reset camera, Enter type a
 // line for the head to say (Enter speaks it, Esc cancels), Esc quit.
 // Mouse: drag to orbit, wheel to zoom.
 #include "core/atomic_file.h"
@@ -14,6 +14,7 @@
 #include "gpu/readback.h"
 #include "gpu/render_pass.h"
 #include "image/image_io.h"
+#include "lighting/sh.h"
 #include "pipeline/playable_head.h"
 #include "render/talking_head.h"
 #include "controls.h"
@@ -49,7 +50,9 @@ struct Options {
   std::string benchJson;
   std::string head = "facestyler-demo/head";
   std::string fap;
-  std::string environment;
+  std::string environment;  // a file, or "photo": the head's photograph without the person
+  std::string light = "photo";
+  bool headOnly = false;
   float blur = 8.0f;
   float speed = 1.0f;
   std::string device;
@@ -115,6 +118,12 @@ int runBench(const Options& options, gpu::Context& ctx, Window& window, Presente
 void applyToScene(const Actions& a, TalkingHead& scene) {
   if (a.toggleTextured) scene.options().textured = !scene.options().textured;
   if (a.toggleEnvironment) scene.options().environment = !scene.options().environment;
+  if (a.nextLight) {
+    const LightMode m = scene.head().lightMode();
+    scene.head().setLightMode(m == LightMode::Photo    ? LightMode::Studio
+                              : m == LightMode::Studio ? LightMode::Flat
+                                                       : LightMode::Photo);
+  }
   if (a.blurDelta != 0.0f) scene.environment().setBlurRadius(scene.environment().blurRadius() + a.blurDelta);
   OrbitCamera& camera = scene.camera();
   if (a.resetCamera) camera = OrbitCamera{};
@@ -207,7 +216,9 @@ int run(const Options& options) {
   const PlayableHead loaded = loading.get();
   const VkFormat colorFormat = presenter.swapchain().format();
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, colorFormat, Presenter::kDepthFormat, Presenter::kInFlight);
-  if (!options.environment.empty()) scene.environment().load(options.environment);
+  if (!options.environment.empty()) scene.environment().load(environmentFile(options.environment, options.head));
+  scene.head().setLightMode(lightModeFromName(options.light));
+  scene.options().bust = !options.headOnly;
   scene.environment().setBlurRadius(options.blur);
   FpsOverlay overlay(ctx, colorFormat, Presenter::kDepthFormat);
   if (!options.bench.empty()) return runBench(options, ctx, window, presenter, scene, overlay, playback.stream());
@@ -289,7 +300,20 @@ int runMain(int argc, char** argv) {
   CLI::App app{"Face Styler viewer: plays MPEG-4 FAP animation on a baked head"};
   app.add_option("--head", options.head, "Baked head directory (facestyler bake / demo)")->capture_default_str();
   app.add_option("--fap", options.fap, "MPEG-4 FAP file to play, looped (default: a built-in talking stream)");
-  app.add_option("--environment", options.environment, "Background image (any format OpenImageIO reads)");
+  app.add_option(
+      "--environment", options.environment,
+      "Background image (any format OpenImageIO reads), or 'photo': the head's own photograph without the person");
+  app.add_option("--light", options.light, "Light on the head: photo (the photograph's own), studio or flat (key I)")
+      ->check([](const std::string& name) {
+        try {
+          facestyler::lightModeFromName(name);
+          return std::string();
+        } catch (const facestyler::Error& e) {
+          return std::string(e.what());
+        }
+      })
+      ->capture_default_str();
+  app.add_flag("--head-only", options.headOnly, "The head alone, without the neck and shoulders");
   app.add_option("--blur", options.blur, "Background blur radius in pixels")->check(CLI::Range(0.0f, 200.0f));
   app.add_option("--speed", options.speed, "Playback speed factor")->check(CLI::Range(0.05f, 20.0f));
   app.add_option("--width", options.width, "Window width")->check(CLI::Range(64, 16384));

@@ -123,7 +123,8 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
   // Rotations of eyeballs (23-26) and head (48-50) are applied whole in the shader; pupils
   // (29-30) have no geometry to move. The tongue (43-46 translate its tip or body) rolls
   // (47) about its centre line.
-  for (int n : {23, 24, 25, 26, 29, 30, 48, 49, 50, 27, 28}) rig.uniforms.rules[size_t(n - 1)].direction.w = FS_RULE_OFF;
+  for (int n : {23, 24, 25, 26, 29, 30, 48, 49, 50, 27, 28})
+    rig.uniforms.rules[size_t(n - 1)].direction.w = FS_RULE_OFF;
   rig.uniforms.rules[46] = {glm::vec4(0, 0, 1, FS_RULE_ROTATE), glm::vec4(P(6, 2), u.AU)};
   rig.uniforms.headPivot = glm::vec4(P(7, 1), 0.0f);
   rig.uniforms.leftEye = glm::vec4(head.leftEyeCenter, u.ES);
@@ -137,6 +138,22 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
   for (int f : {4, 8, 9, 51, 55, 56, 17}) b.radial(f, 0.45f * mw0, upper);
   for (int f : {5, 10, 11, 52, 57, 58, 16}) b.radial(f, 0.45f * mw0, lower);
   for (int f : {6, 7, 12, 13, 53, 54, 59, 60}) b.radial(f, 0.5f * mw0, corners);
+  // The lips' reach confined by the head's regions: the nose never, the
+  // cheeks only below the nostrils (fading in down to the mouth's corners),
+  // so rounding and stretching the lips leaves the nose and the upper cheeks still.
+  {
+    const float noseBase = P(9, 15).y, corners = 0.5f * (P(8, 3).y + P(8, 4).y);
+    for (size_t v = 0; v < b.raw.size(); ++v) {
+      const Region r = b.region(v);
+      float keep = 1.0f;
+      if (r == R::Nose) keep = 0.0f;
+      else if (r == R::LeftCheek || r == R::RightCheek)
+        keep = std::clamp((noseBase - b.pos(v).y) / std::max(noseBase - corners, 1e-4f), 0.0f, 1.0f);
+      if (keep >= 1.0f) continue;
+      for (int f : {4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 16, 17, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60})
+        if (auto it = b.raw[v].find(f); it != b.raw[v].end()) it->second *= keep * keep;
+    }
+  }
   b.normalise({4, 8, 9, 51, 55, 56});
   b.normalise({5, 10, 11, 52, 57, 58});
   b.normalise({6, 53});
@@ -144,8 +161,8 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
   b.normalise({12, 59});
   b.normalise({13, 60});
   b.radial(18, 0.5f * mw0, {R::Jaw, R::LowerLip});
-  const std::initializer_list<R> brows = {R::LeftEyebrow, R::RightEyebrow, R::Forehead, R::LeftUpperEyelid,
-                                          R::RightUpperEyelid, R::Skull};
+  const std::initializer_list<R> brows = {R::LeftEyebrow,     R::RightEyebrow,     R::Forehead,
+                                          R::LeftUpperEyelid, R::RightUpperEyelid, R::Skull};
   for (int f : {31, 32, 33, 34, 35, 36}) b.radial(f, 0.35f * es0, brows);
   b.normalise({31, 33, 35});
   b.normalise({32, 34, 36});
@@ -173,10 +190,14 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
     const float alongLip = std::clamp(toCorner / (0.25f * mw0), 0.0f, 1.0f) * insideCorners;
     if (r == R::Jaw)  // all of it below the lips; beside them, fading up to the corners' height as the cheeks do
       jaw = std::max(belowMouth, 1.0f - std::clamp((std::abs(p.x) - std::abs(P(8, 3).x)) / 0.012f, 0.0f, 1.0f));
-    else if (r == R::LowerLip) jaw = belowMouth + (1.0f - belowMouth) * alongLip;
-    else if (r == R::UpperLip) jaw = belowMouth * (1.0f - alongLip);
-    else if (r == R::LeftCheek || r == R::RightCheek) jaw = belowMouth;
-    else if (r == R::Neck && p.z > P(10, 5).z) jaw = std::clamp((p.y - (P(2, 1).y - 0.04f)) / 0.04f, 0.0f, 1.0f);
+    else if (r == R::LowerLip)
+      jaw = belowMouth + (1.0f - belowMouth) * alongLip;
+    else if (r == R::UpperLip)
+      jaw = belowMouth * (1.0f - alongLip);
+    else if (r == R::LeftCheek || r == R::RightCheek)
+      jaw = belowMouth;
+    else if (r == R::Neck && p.z > P(10, 5).z)
+      jaw = std::clamp((p.y - (P(2, 1).y - 0.04f)) / 0.04f, 0.0f, 1.0f);
     b.set(3, v, jaw);
     b.set(14, v, jaw);
     b.set(15, v, jaw);
@@ -273,7 +294,8 @@ glm::vec3 deformVertex(glm::vec3 p, const shader_abi::VertexInfluences& inf, con
 
 std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const FapValues& values) {
   std::vector<glm::vec3> out(head.skin.vertices.size());
-  for (size_t v = 0; v < out.size(); ++v) out[v] = deformVertex(head.skin.vertices[v].position, rig.influences[v], rig, values);
+  for (size_t v = 0; v < out.size(); ++v)
+    out[v] = deformVertex(head.skin.vertices[v].position, rig.influences[v], rig, values);
   return out;
 }
 

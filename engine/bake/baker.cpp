@@ -284,6 +284,7 @@ VkDescriptorSet Baker::Run::photoSet(std::span<const uint32_t> ids) {
     gpu::writeCombinedImageSampler(dev, set, 0, v.photo->view(), baker.linear_.get(), k);
     for (size_t c = 0; c < 9; ++c) lights.view[k].sh[c] = glm::vec4(v.light.c[c], 0.0f);
     lights.view[k].cap = glm::vec4(v.albedoCap, v.shadingFloor);
+    lights.view[k].flags = glm::vec4(v.useMask ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
   }
   lightBuffers.push_back(
       hostBuffer(baker.ctx_.device(), std::as_bytes(std::span(&lights, 1)), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));

@@ -49,6 +49,9 @@ struct BakeView {
   ShLight light = ShLight::flat();
   float shadingFloor = 0.0f;
   glm::vec3 albedoCap{4.0f};
+  // False: the photograph's alpha is ignored (a bake of what the mask leaves
+  // out, such as the clothes under the head).
+  bool useMask = true;
 };
 
 // Uploads a photograph for baking.

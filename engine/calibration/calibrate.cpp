@@ -25,8 +25,8 @@ bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y
 
 void requireOrder(const FeaturePointSet& s, FdpId a, FdpId b, int axis, const char* what) {
   if (s.at(a)[axis] <= s.at(b)[axis])
-    throw Error(ErrorKind::InvalidInput, "feature points are inconsistent: " + toString(a) + " must be " + what + " " +
-                                             toString(b));
+    throw Error(ErrorKind::InvalidInput,
+                "feature points are inconsistent: " + toString(a) + " must be " + what + " " + toString(b));
 }
 
 void checkPlausible(const FeaturePointSet& s) {
@@ -57,7 +57,8 @@ CalibratedHead calibrate(const GenericHead& generic, const FeaturePointSet& plac
       missing += (missing.empty() ? "" : ", ") + toString(info.id);
       continue;
     }
-    if (!finite(*p)) throw Error(ErrorKind::InvalidInput, "feature point " + toString(info.id) + " is not a finite number");
+    if (!finite(*p))
+      throw Error(ErrorKind::InvalidInput, "feature point " + toString(info.id) + " is not a finite number");
     controls.push_back(generic.fdp[i]);
     targets.push_back(*p);
     ids.push_back(info.id);
@@ -67,8 +68,8 @@ CalibratedHead calibrate(const GenericHead& generic, const FeaturePointSet& plac
   for (size_t i = 0; i < targets.size(); ++i)
     for (size_t j = i + 1; j < targets.size(); ++j)
       if (glm::length(targets[i] - targets[j]) < 1e-5f * size)
-        throw Error(ErrorKind::InvalidInput, "feature points " + toString(ids[i]) + " and " + toString(ids[j]) +
-                                                 " are at the same position");
+        throw Error(ErrorKind::InvalidInput,
+                    "feature points " + toString(ids[i]) + " and " + toString(ids[j]) + " are at the same position");
   checkPlausible(placed);
 
   const RbfDeformation f(controls, targets);
@@ -91,9 +92,36 @@ CalibratedHead calibrate(const GenericHead& generic, const FeaturePointSet& plac
 
   const size_t flipped = countFlippedTriangles(generic.skin, out.head.skin);
   if (flipped * 200 > generic.skin.triangleCount())
-    throw Error(ErrorKind::InvalidInput, "feature points are inconsistent: calibration folds " + std::to_string(flipped) +
-                                             " triangles of the head");
+    throw Error(ErrorKind::InvalidInput, "feature points are inconsistent: calibration folds " +
+                                             std::to_string(flipped) + " triangles of the head");
   computeNormals(out.head.skin);
+
+  // The bust: the deformation in full at the neck, fading within 8 cm below
+  // it to the neck ring's mean motion and the head's width (the RBF's reach
+  // grows with distance; the shoulders keep their shape).
+  if (!out.head.bust.vertices.empty()) {
+    float ringY = 1e30f;
+    for (const Vertex& v : generic.skin.vertices) ringY = std::min(ringY, v.position.y);
+    glm::vec3 ringMotion(0.0f), ringCentre(0.0f);
+    size_t ring = 0;
+    for (const Vertex& v : generic.skin.vertices)
+      if (v.position.y < ringY + 0.002f) {
+        ringMotion += f(v.position) - v.position;
+        ringCentre += v.position;
+        ++ring;
+      }
+    ringMotion /= float(std::max<size_t>(ring, 1));
+    ringCentre /= float(std::max<size_t>(ring, 1));
+    const float widen = std::clamp(f.linear()[0][0], 0.85f, 1.2f);
+    for (Vertex& v : out.head.bust.vertices) {
+      const float t = std::clamp((ringY - v.position.y) / 0.08f, 0.0f, 1.0f);
+      const float s = t * t * (3.0f - 2.0f * t);
+      glm::vec3 rigid = v.position + ringMotion;
+      rigid.x = ringCentre.x + ringMotion.x + (v.position.x - ringCentre.x) * widen;
+      v.position = glm::mix(f(v.position), rigid, s);
+    }
+    computeNormals(out.head.bust);
+  }
 
   // Eyes: rigid (translation + uniform scale) so each pupil lands on 3.5 / 3.6.
   auto placeEye = [&](TriangleMesh& eye, glm::vec3& center, FdpId pupil, FdpId outer, FdpId inner) {

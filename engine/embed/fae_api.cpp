@@ -8,6 +8,8 @@
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/readback.h"
+#include "lighting/sh.h"
+#include "project/lighting_file.h"
 #include "project/vrml.h"
 #include "head/eye_texture.h"
 #include "head/generic_head.h"
@@ -40,6 +42,8 @@ struct Session {
   std::optional<AnimationRig> rig;
   std::optional<VrmlHair> hair;
   Image8 hairMap, faceMap, iris;
+  ShLight photoLight = ShLight::flat();
+  LightMode lightMode = LightMode::Photo;
   std::unique_ptr<AnimatedHead> head;  // rebuilt when face, FDP, iris or hair change
   bool headDirty = true;
   FapValues faps{};
@@ -85,7 +89,9 @@ void rebuildHead(Session& s) {
     assets.hairMap = s.hairMap;
   }
   s.ctx->device().waitIdle();  // the old head may be in the host's frames (the policy: gpu/device.h)
+  assets.light = s.photoLight;
   s.head = std::make_unique<AnimatedHead>(*s.ctx, assets, *s.rig, kColor, kDepth, 1);
+  s.head->setLightMode(s.lightMode);
 }
 
 // A new face map goes straight into the live head's GPU cache, or waits for its build.
@@ -229,6 +235,28 @@ int FS_FAE_LoadIris(const char* fileName) {
     Session& s = *session();
     s.iris = loadImage8(fileName);
     s.headDirty = true;
+    return true;
+  });
+}
+
+int FS_FAE_LoadLighting(const char* fileName) {
+  if (!ready()) return 0;
+  return guarded([&] {
+    if (!fileName) return fail("FS_FAE_LoadLighting: no file name");
+    Session& s = *session();
+    s.photoLight = readLighting(fileName).views.front().light;  // a bad file changes nothing
+    s.headDirty = true;
+    return true;
+  });
+}
+
+int FS_FAE_SetLight(const char* name) {
+  if (!ready()) return 0;
+  return guarded([&] {
+    if (!name) return fail("FS_FAE_SetLight: no light name");
+    Session& s = *session();
+    s.lightMode = lightModeFromName(name);
+    if (s.head) s.head->setLightMode(s.lightMode);
     return true;
   });
 }

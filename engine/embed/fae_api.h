@@ -53,6 +53,10 @@ void FS_FAE_DisplayHair(VkCommandBuffer cmd);
 int FS_FAE_LoadFdp(const char* fileName);  /* calibrates the generic head to an FDP file */
 int FS_FAE_LoadFace(const char* fileName); /* the face map (any image format) */
 int FS_FAE_LoadIris(const char* fileName); /* the iris cut from the front photo (iris.png), put in both eyes */
+/* The photograph's light (lighting.txt, beside albedo.png: load that as the face map to light it again). */
+int FS_FAE_LoadLighting(const char* fileName);
+/* The light on the head: "photo" (the loaded lighting.txt; flat until one is), "studio" or "flat". */
+int FS_FAE_SetLight(const char* name);
 void FS_FAE_DisplayFace(VkCommandBuffer cmd);
 
 /* The FAP values of the frame (68 floats, FAP n at values[n - 1], MPEG-4 units). */

@@ -100,9 +100,11 @@ std::shared_future<std::vector<std::byte>> encodeLater(const Image8& img, const 
     asIs.set_value(*png);
     return asIs.get_future().share();
   }
-  return std::async(std::launch::async, [&img, format, maxSide, shrink] {
-           return encodeImage(shrink ? boxDownsample(img, int(maxSide)) : img, format);
-         }).share();
+  return std::async(std::launch::async,
+                    [&img, format, maxSide, shrink] {
+                      return encodeImage(shrink ? boxDownsample(img, int(maxSide)) : img, format);
+                    })
+      .share();
 }
 
 int addImage(tinygltf::Model& m, BufferBuilder& buf, const std::string& name,
@@ -119,7 +121,8 @@ int addImage(tinygltf::Model& m, BufferBuilder& buf, const std::string& name,
   return int(m.textures.size() - 1);
 }
 
-int addMaterial(tinygltf::Model& m, const std::string& name, int texture, bool blend, bool doubleSided, double roughness) {
+int addMaterial(tinygltf::Model& m, const std::string& name, int texture, bool blend, bool doubleSided,
+                double roughness) {
   tinygltf::Material mat;
   mat.name = name;
   mat.pbrMetallicRoughness.baseColorTexture.index = texture;
@@ -246,7 +249,8 @@ void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOption
 GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& assets, const AnimationRig& rig,
                                 const GltfExportOptions& options, const std::filesystem::path& out) {
   const std::string ext = out.extension().string();
-  if (ext != ".glb" && ext != ".gltf") throwFileError(ErrorKind::InvalidInput, out.string(), "the output must end in .glb or .gltf");
+  if (ext != ".glb" && ext != ".gltf")
+    throwFileError(ErrorKind::InvalidInput, out.string(), "the output must end in .glb or .gltf");
   if (options.textureFormat != "png" && options.textureFormat != "jpeg")
     throw Error(ErrorKind::InvalidInput, "--texture-format must be png or jpeg, not " + options.textureFormat);
   if (assets.faceMap.empty()) throw Error(ErrorKind::InvalidInput, "the head has no face map to export");
@@ -281,13 +285,16 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
     skinInfluences.push_back(rig.influences[source[v]]);
     skinRest.push_back(assets.skin.vertices[v].position);
   }
-  const std::vector<MorphTarget> skinTargets = buildMorphTargets(skinRest, skinInfluences, rig, [&](const FapValues& values) {
-    const std::vector<glm::vec3> moved = deformSkin(head, rig, values);
-    std::vector<glm::vec3> all(source.size());
-    for (size_t v = 0; v < source.size(); ++v) all[v] = moved[source[v]] + (skinRest[v] - head.skin.vertices[source[v]].position);
-    return all;
-  });
-  MeshPart skinPart{"skin", &assets.skin, addMaterial(m, "skin", addImage(m, buf, "face", faceBytes, format), false, false, 0.6)};
+  const std::vector<MorphTarget> skinTargets =
+      buildMorphTargets(skinRest, skinInfluences, rig, [&](const FapValues& values) {
+        const std::vector<glm::vec3> moved = deformSkin(head, rig, values);
+        std::vector<glm::vec3> all(source.size());
+        for (size_t v = 0; v < source.size(); ++v)
+          all[v] = moved[source[v]] + (skinRest[v] - head.skin.vertices[source[v]].position);
+        return all;
+      });
+  MeshPart skinPart{"skin", &assets.skin,
+                    addMaterial(m, "skin", addImage(m, buf, "face", faceBytes, format), false, false, 0.6)};
   for (const auto& inf : skinInfluences) {
     skinPart.joints.emplace_back();
     skinPart.weights.emplace_back();
@@ -304,12 +311,15 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   std::vector<MorphTarget> mouthTargets;
   if (hasMouth) {
     const MouthInterior mouth = buildMouthInterior(head);
-    if (mouth.mesh.vertices.size() != assets.mouth->vertices.size() || rig.mouthInfluences.size() != mouth.mesh.vertices.size())
+    if (mouth.mesh.vertices.size() != assets.mouth->vertices.size() ||
+        rig.mouthInfluences.size() != mouth.mesh.vertices.size())
       throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
     std::vector<glm::vec3> rest;
     for (const Vertex& v : mouth.mesh.vertices) rest.push_back(v.position);
-    mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig, [&](const FapValues& values) { return deformMouth(mouth, rig, values); });
-    MeshPart part{"mouth", &*assets.mouth, addMaterial(m, "mouth", addImage(m, buf, "mouth", mouthBytes, format), false, true, 0.4)};
+    mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig,
+                                     [&](const FapValues& values) { return deformMouth(mouth, rig, values); });
+    MeshPart part{"mouth", &*assets.mouth,
+                  addMaterial(m, "mouth", addImage(m, buf, "mouth", mouthBytes, format), false, true, 0.4)};
     for (size_t v = 0; v < rest.size(); ++v) {
       part.joints.emplace_back();
       part.weights.emplace_back();
@@ -331,6 +341,11 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   if (hasHair)
     rigid("hair", *assets.hair, addMaterial(m, "hair", addImage(m, buf, "hair", hairBytes, "png"), true, true, 0.8),
           kHeadTurnSteps);
+  if (assets.bust && !assets.bustMap.empty()) {  // still: on the first joint, which head rotation does not turn
+    const auto bustBytes = encodeLater(assets.bustMap, format, options.textureSize);
+    rigid("bust", *assets.bust, addMaterial(m, "bust", addImage(m, buf, "bust", bustBytes, format), false, false, 0.8),
+          0);
+  }
   const int eyeMaterial = addMaterial(m, "eye", addImage(m, buf, "eye", eyeBytes, format), false, false, 0.1);
   rigid("eye_left_ball", assets.leftEye, eyeMaterial, s.leftEyeJoint);
   rigid("eye_right_ball", assets.rightEye, eyeMaterial, s.rightEyeJoint);
@@ -353,7 +368,8 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   if (!binary) binData = std::move(m.buffers[0].data), m.buffers[0].data.clear();
   tinygltf::TinyGLTF writer;
   std::ostringstream stream;
-  if (!writer.WriteGltfSceneToStream(&m, stream, false, binary)) throwFileError(ErrorKind::Io, out.string(), "the glTF writer failed");
+  if (!writer.WriteGltfSceneToStream(&m, stream, false, binary))
+    throwFileError(ErrorKind::Io, out.string(), "the glTF writer failed");
   if (binary) {
     writeFileAtomically(out, stream.str());
     report.bytes = stream.str().size();
@@ -363,7 +379,8 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   doc["buffers"][0] = {{"byteLength", binData.size()}, {"uri", bin.filename().string()}};
   const std::string text = doc.dump(1);
   FileBatch batch;  // the .bin first, the .gltf that names it last
-  batch.write(bin, [&](const std::filesystem::path& tmp) { writeBytesAtomically(tmp, std::as_bytes(std::span(binData))); });
+  batch.write(bin,
+              [&](const std::filesystem::path& tmp) { writeBytesAtomically(tmp, std::as_bytes(std::span(binData))); });
   batch.write(out, [&](const std::filesystem::path& tmp) { writeFileAtomically(tmp, text); });
   batch.commit();
   report.bytes = text.size() + binData.size();

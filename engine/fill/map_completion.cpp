@@ -434,7 +434,9 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
 
 float decodeMapValue(uint8_t v) { return decodeTable()[v]; }
 
-uint8_t encodeMapValue(float linear) { return uint8_t(std::sqrt(std::clamp(linear, 0.0f, 1.0f)) * 255.0f + 0.5f); }
+uint8_t encodeMapValue(float linear) {
+  return uint8_t(std::lround(std::sqrt(std::clamp(linear, 0.0f, 1.0f)) * 255.0f));
+}
 
 Image8 completeMap(const Image8& map, std::span<const uint8_t> detailSource, const CompletionOptions& options,
                    CompletionStats* stats) {
@@ -459,6 +461,16 @@ Image8 completeMap(const Image8& map, std::span<const uint8_t> detailSource, con
   work.detail = options.detail;
   work.detailScale = options.detailScale;
   const std::vector<glm::vec3> fill = fillOf(work, options, st);
+  // Specks: sure texels in runs of one or two (a grazing view's stray
+  // texels, an ear's fold) are no boundary the fill keeps to: they are
+  // filled like the rest, at half their confidence.
+  {
+    cv::Mat sure(map.height, map.width, CV_8U), opened;
+    for (size_t i = 0; i < n; ++i) sure.data[i] = map.pixels[4 * i + 3] == 255 ? 255 : 0;
+    cv::morphologyEx(sure, opened, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+    for (size_t i = 0; i < n; ++i)
+      if (sure.data[i] && !opened.data[i]) out.pixels[4 * i + 3] = 128;
+  }
   // 3. At full size: confidence x the photographs + (1 - confidence) x the fill (bilinear, wrapping in x).
   const auto& decode = decodeTable();
   const int ww = work.width, wh = work.height;

@@ -41,13 +41,16 @@ std::string_view toString(Region r);
 inline constexpr int32_t kOffSurface = -1;  // an FDP with no skin vertex (pupil, teeth, tongue, 7.1, 11.5)
 
 struct GenericHead {
-  TriangleMesh skin;               // welded, head and neck, <= 10,000 triangles
-  std::vector<Region> region;      // per skin vertex
-  TriangleMesh leftEye, rightEye;  // person's left (+x) and right eyeballs, with their UVs
-  Image8 eyeTexture;               // the default eyeball texture
-  std::array<glm::vec3, kFaceFdpCount> fdp{};          // model space (metres; y up, face towards +z)
-  std::array<int32_t, kFaceFdpCount> fdpVertex{};      // skin vertex, or kOffSurface
-  glm::vec3 leftEyeCenter{0.0f}, rightEyeCenter{0.0f}; // eyeball rotation centres
+  TriangleMesh skin;                                    // welded, head and neck, <= 10,000 triangles
+  std::vector<Region> region;                           // per skin vertex
+  TriangleMesh leftEye, rightEye;                       // person's left (+x) and right eyeballs, with their UVs
+  Image8 eyeTexture;                                    // the default eyeball texture
+  std::array<glm::vec3, kFaceFdpCount> fdp{};           // model space (metres; y up, face towards +z)
+  std::array<int32_t, kFaceFdpCount> fdpVertex{};       // skin vertex, or kOffSurface
+  glm::vec3 leftEyeCenter{0.0f}, rightEyeCenter{0.0f};  // eyeball rotation centres
+  // Neck and shoulders below the skin's neck ring (head/bust.h), not yet
+  // joined to it; empty for a head that comes without a body.
+  TriangleMesh bust;
 
   const glm::vec3& point(FdpId id) const { return fdp[fdpIndex(id)]; }
 };

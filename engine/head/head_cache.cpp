@@ -14,7 +14,7 @@ constexpr std::uint64_t kMaxCacheBytes = 256ull << 20;
 constexpr std::uint64_t kMaxElements = 1ull << 26;
 
 class Writer {
- public:
+public:
   template <typename T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -37,12 +37,12 @@ class Writer {
     return std::move(out_);
   }
 
- private:
+private:
   std::vector<std::byte> out_;
 };
 
 class Reader {
- public:
+public:
   explicit Reader(std::span<const std::byte> bytes) : bytes_(bytes) {}
   template <typename T>
   T pod() {
@@ -74,7 +74,7 @@ class Reader {
   size_t left() const { return bytes_.size() - pos_; }
   [[noreturn]] static void fail(const std::string& what) { throw Error(ErrorKind::Format, what); }
 
- private:
+private:
   void need(std::uint64_t n, const char* what) {
     if (n > left()) fail(std::string("ends inside ") + what);
   }
@@ -105,6 +105,7 @@ std::vector<std::byte> serializeGenericHead(const GenericHead& h, std::uint64_t 
   w.pod(h.fdpVertex);
   w.pod(h.leftEyeCenter);
   w.pod(h.rightEyeCenter);
+  w.mesh(h.bust);
   return w.finish();
 }
 
@@ -138,6 +139,7 @@ GenericHead deserializeGenericHead(std::span<const std::byte> bytes, std::uint64
     if (v != kOffSurface && (v < 0 || size_t(v) >= h.skin.vertices.size())) Reader::fail("has an FDP off its skin");
   h.leftEyeCenter = r.pod<glm::vec3>();
   h.rightEyeCenter = r.pod<glm::vec3>();
+  h.bust = r.mesh("the bust");
   if (r.left()) Reader::fail("has bytes past its end");
   return h;
 }

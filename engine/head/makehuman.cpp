@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "head/generic_head.h"
 #include "head/eye_texture.h"
+#include "head/bust.h"
 #include "head/eyelid_contour.h"
 #include "head/head_regions.h"
 #include "mesh/mesh_import.h"
@@ -157,6 +158,7 @@ void cutHeadAndNeck(Derivation& d, const ImportedMesh& body) {
   if (!d.mouth) throwFileError(ErrorKind::Format, d.path.string(), "no lip-line seam found");
   TriangleMesh welded = weldVertices(body.mesh, 1e-5f, nullptr, d.mouth->points);
   head.skin = extractTriangles(welded, inHead);
+  head.bust = cutBust(welded, cutY);
   // The inside of the mouth (a closed bag behind the lips, now apart from
   // them) goes: the mouth interior (mouth.h) takes its place.
   keepLargestComponent(head.skin);

@@ -1,6 +1,7 @@
 #include "lighting/light_fit.h"
 
 #include "image/resample.h"
+#include "lighting/sh.h"
 #include "sh_light.h"
 
 #include <Eigen/Dense>
@@ -126,6 +127,17 @@ LightFit fitViewLight(const GenericHead& head, const ViewProjection& view, const
     // A mild ridge on the directional bands: one view sees half the sphere.
     const double scale = m.trace() / 9.0;
     for (int k = 1; k < 9; ++k) m(k, k) += scale * (k < 4 ? 1e-3 : 5e-3);
+    // Drawn towards the prior's directional terms, at this photograph's level.
+    if (options.prior && light.c[0].x > 0.0f) {
+      for (int k = 1; k < 9; ++k) {
+        const double w = scale * double(options.priorWeight);
+        m(k, k) += w;
+        for (int ch = 0; ch < 3; ++ch) {
+          const double gain = double(light.c[0][ch]) / std::max(1e-6, double(options.prior->c[0][ch]));
+          rhs(k, ch) += w * gain * double(options.prior->c[size_t(k)][ch]);
+        }
+      }
+    }
     const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> solver(m);
     if (solver.info() != Eigen::Success || !(scale > 0.0)) return false;
     const Eigen::Matrix<double, 9, 3> c = solver.solve(rhs);
@@ -184,6 +196,34 @@ LightFit fitViewLight(const GenericHead& head, const ViewProjection& view, const
     if (!solve(unseen)) return notDelit(fit, "the lighting fit is degenerate");
   }
 
+  // Evidence: how much of the skin's variation (luminance, robust weights) the
+  // light explains beyond one flat level. A light that explains little is the
+  // skin's own shading read as light (an evenly lit or unlit photograph): its
+  // directional terms shrink towards flat, gone below a tenth explained.
+  {
+    double sw = 0.0, mean = 0.0;
+    for (size_t s = 0; s < samples.size(); ++s) {
+      const double w = double(samples[s].weight) * double(robust[s]);
+      sw += w;
+      mean += w * double(luminance(samples[s].colour));
+    }
+    if (sw > 0.0) {
+      mean /= sw;
+      double flat = 0.0, fitted = 0.0;
+      for (size_t s = 0; s < samples.size(); ++s) {
+        const double w = double(samples[s].weight) * double(robust[s]);
+        const double y = double(luminance(samples[s].colour));
+        const glm::vec3 e(irradianceOf(light, samples[s], 0), irradianceOf(light, samples[s], 1),
+                          irradianceOf(light, samples[s], 2));
+        flat += w * (y - mean) * (y - mean);
+        fitted += w * (y - double(luminance(e))) * (y - double(luminance(e)));
+      }
+      fit.explained = flat > 0.0 ? float(std::max(0.0, 1.0 - fitted / flat)) : 0.0f;
+      const float keep = std::clamp((fit.explained - 0.1f) / 0.2f, 0.0f, 1.0f);
+      for (size_t k = 1; k < 9; ++k) light.c[k] *= keep;
+    }
+  }
+
   // Scaled so E averages 1 over the skin kept; refused if it is not positive there.
   double sumW = 0.0;
   glm::dvec3 meanE(0.0), meanI(0.0);
@@ -225,6 +265,37 @@ LightFit fitViewLight(const GenericHead& head, const ViewProjection& view, const
     fit.albedoCap[ch] =
         albedo[size_t(ch)].empty() ? 1.0f : std::clamp(1.3f * quantile(albedo[size_t(ch)], 0.95f), 0.05f, 1.0f);
   return fit;
+}
+
+glm::vec3 matchLightLevel(const GenericHead& head, LitPhoto& photo, const LitPhoto& reference) {
+  std::array<std::vector<float>, 3> ratio;
+  const TriangleMesh& skin = head.skin;
+  for (size_t v = 0; v < skin.vertices.size(); ++v) {
+    if (v >= photo.visibility.size() || v >= reference.visibility.size()) break;
+    if (photo.visibility[v] < 0.15f || reference.visibility[v] < 0.15f || !fitsSkin(head.region[v])) continue;
+    const glm::vec3 p = skin.vertices[v].position, n = glm::normalize(skin.vertices[v].normal);
+    auto albedo = [&](const LitPhoto& l, bool& ok) {
+      const glm::vec2 uv = l.view->textureCoordinate(p);
+      ok = uv.x > 0.0f && uv.y > 0.0f && uv.x < 1.0f && uv.y < 1.0f;
+      if (!ok) return glm::vec3(0.0f);
+      const glm::vec4 c = sampleBilinear(*l.photo, uv * glm::vec2(l.photo->width, l.photo->height));
+      ok = c.a >= 0.9f * 255.0f;
+      const glm::vec3 e = glm::vec3(c) / 255.0f;
+      return e * e / glm::max(shIrradiance(l.light, n), glm::vec3(0.05f));
+    };
+    bool okA = false, okB = false;
+    const glm::vec3 a = albedo(photo, okA), b = albedo(reference, okB);
+    if (!okA || !okB) continue;
+    for (int c = 0; c < 3; ++c)
+      if (a[c] > 1e-4f && b[c] > 1e-4f) ratio[size_t(c)].push_back(a[c] / b[c]);
+  }
+  glm::vec3 scale(1.0f);
+  for (int c = 0; c < 3; ++c) {
+    if (ratio[size_t(c)].size() < 50) return glm::vec3(1.0f);
+    scale[c] = std::clamp(median(ratio[size_t(c)]), 0.2f, 5.0f);
+  }
+  for (glm::vec3& k : photo.light.c) k *= scale;  // E x s: the albedo divided by s
+  return scale;
 }
 
 }  // namespace facestyler

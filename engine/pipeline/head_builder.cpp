@@ -5,8 +5,11 @@
 #include "core/output_set.h"
 #include "gpu/context.h"
 #include "gpu/upload.h"
+#include "animation/eyewear.h"
 #include "hair/hair_mesh.h"
 #include "hair/hair_shell.h"
+#include "head/bust.h"
+#include "segment/body_mask.h"
 #include "head/eye_texture.h"
 #include "image/image_io.h"
 #include "image/resample.h"
@@ -51,6 +54,45 @@ void assembleAssets(HeadBuild& b, const HairMesh& hair, const CylinderProjection
   b.assets = headAssetsFor(b.head, b.cylinder);
   b.assets.hair = hairRenderMesh(hair, hairCyl);
   b.hairVrml = {*b.assets.hair, "hair.png"};
+}
+
+// The bust's shoulders as wide as the person's in `body` (the front
+// photograph's mask of the body), where the photograph shows them whole: the
+// generic shoulders scaled about the neck's axis, fully from 6 cm below the
+// neck's ring, not at all at the ring; then joined to the neck again.
+void fitBustToShoulders(HeadBuild& b, const Image8& body, const ViewProjection& view) {
+  TriangleMesh bust = b.head.bust;
+  if (bust.vertices.empty()) return;
+  float ringY = 1e30f, low = 1e30f;
+  for (const Vertex& v : b.head.skin.vertices) ringY = std::min(ringY, v.position.y);
+  for (const Vertex& v : bust.vertices) low = std::min(low, v.position.y);
+  const float shoulderY = std::max(low + 0.01f, ringY - 0.09f);
+  float lo = 1e30f, hi = -1e30f, axisX = 0.0f;
+  size_t n = 0;
+  for (const Vertex& v : bust.vertices) {
+    if (std::abs(v.position.y - shoulderY) > 0.01f) continue;
+    const float x = view.textureCoordinate(v.position).x * float(body.width);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+    axisX += v.position.x;
+    ++n;
+  }
+  const glm::vec2 mid = view.textureCoordinate(glm::vec3(b.head.point({2, 1}).x, shoulderY, b.head.point({2, 1}).z)) *
+                        glm::vec2(body.width, body.height);
+  const int width = personWidthAt(body, int(mid.x), int(mid.y));
+  if (n == 0 || hi <= lo || width <= 0 || width >= body.width - 2) return;  // not seen, or cut by the frame
+  const float scale = std::clamp(float(width) / (hi - lo), 0.8f, 1.35f);
+  axisX /= float(n);
+  for (Vertex& v : bust.vertices) {
+    const float t = std::clamp((ringY - v.position.y) / 0.06f, 0.0f, 1.0f);
+    const float s = 1.0f + (scale - 1.0f) * t * t * (3.0f - 2.0f * t);
+    v.position.x = axisX + (v.position.x - axisX) * s;
+  }
+  computeNormals(bust);
+  b.head.bust = bust;
+  TriangleMesh joined = joinBust(bust, b.head.skin);
+  if (!joined.vertices.empty()) b.assets.bust = withCylinderUvs(joined, bustCylinder(joined));
+  b.shoulderScale = scale;
 }
 
 // The hair as the person wears it (b.hairStyle): the shell over the scalp,
@@ -186,10 +228,29 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   const VertexWeights faceWeights = baker.visibility(b.head.skin, b.head.skin, bakeViews, face);
   const auto fitStart = Clock::now();
   std::vector<ViewLighting> lights(photos.size());
-  for (size_t i = 0; i < photos.size(); ++i) {
-    std::vector<float> seen(b.head.skin.vertices.size());
+  // The front first: the other views' directional terms are drawn towards its light.
+  std::vector<size_t> order{frontIndex};
+  for (size_t i = 0; i < photos.size(); ++i)
+    if (i != frontIndex) order.push_back(i);
+  std::optional<ShLight> frontLight;
+  std::vector<std::vector<float>> seenBy(photos.size());
+  for (const size_t i : order) {
+    std::vector<float>& seen = seenBy[i];
+    seen.resize(b.head.skin.vertices.size());
     for (size_t v = 0; v < seen.size(); ++v) seen[v] = faceWeights.at(v, i) * faceWeights.total[v];
-    const LightFit fit = fitViewLight(b.head, bakeViews[i].projection, photos[i].pixels, seen);
+    LightFitOptions fitOptions;
+    if (frontLight) fitOptions.prior = &*frontLight;
+    LightFit fit = fitViewLight(b.head, bakeViews[i].projection, photos[i].pixels, seen, fitOptions);
+    if (i == frontIndex && fit.lighting.delit) frontLight = fit.lighting.light;
+    if (i != frontIndex && frontLight) {  // one albedo where the front and this view see the same skin
+      LitPhoto self{&bakeViews[i].projection, &photos[i].pixels, seen, fit.lighting.light};
+      const LitPhoto front{&bakeViews[frontIndex].projection, &photos[frontIndex].pixels, seenBy[frontIndex],
+                           *frontLight};
+      const glm::vec3 scale = matchLightLevel(b.head, self, front);
+      fit.lighting.light = self.light;
+      fit.albedoCap /= scale;
+      fit.shadingFloor *= (scale.r + scale.g + scale.b) / 3.0f;
+    }
     lights[i] = fit.lighting;
     lights[i].view = photos[i].view.name;
     bakeViews[i].light = fit.lighting.light;
@@ -217,6 +278,41 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   hairSettings.size = options.hairMapSize;
   if (front->masked) hairSettings.fillColour = colours.hair;  // unmasked, "hair" pixels may be background
   BakeResult hairMap = baker.bake(hairSurface, occluders, b.hairCylinder, bakeViews, hairSettings);
+  // The bust: fitted to the front photograph's shoulders, baked from it with
+  // the body's mask (the person masks hold the head, not the clothes).
+  std::optional<BakeResult> bustMap;
+  CylinderProjection bustCyl;
+  std::optional<gpu::GpuImage> bodyPhoto;
+  if (b.assets.bust && options.bust) {
+    const ViewProjection& frontView = bakeViews[frontIndex].projection;
+    Image8 body = front->masked ? segmentBody(front->pixels, *b.assets.bust, frontView) : Image8();
+    if (!body.empty()) {
+      fitBustToShoulders(b, body, frontView);
+      b.background = removePerson(front->pixels, body, int(std::clamp(options.faceMapSize / 2, 256u, 1024u)));
+    }
+    bustCyl = bustCylinder(*b.assets.bust);
+    TriangleMesh bustOccluders = occluders;
+    const auto base = uint32_t(bustOccluders.vertices.size());
+    bustOccluders.vertices.insert(bustOccluders.vertices.end(), b.assets.bust->vertices.begin(),
+                                  b.assets.bust->vertices.end());
+    for (uint32_t i : b.assets.bust->indices) bustOccluders.indices.push_back(base + i);
+    BakeView bustView = bakeViews[frontIndex];
+    if (!body.empty()) {
+      Image8 pixels = front->pixels;
+      applyPersonMask(pixels, body);
+      bodyPhoto = uploadBakePhoto(ctx, pixels);
+      bustView.photo = &*bodyPhoto;
+      bustView.masked = true;
+    } else {
+      bustView.useMask = false;  // no mask of the body: the photograph as it is
+      bustView.masked = false;
+    }
+    BakeSettings bustSettings;
+    bustSettings.size = options.bustMapSize ? options.bustMapSize : std::max(64u, options.faceMapSize / 2);
+    bustMap = baker.bake(*b.assets.bust, bustOccluders, bustCyl, std::span(&bustView, 1), bustSettings);
+  } else {
+    b.assets.bust.reset();
+  }
   // What the photographs did not see well, completed in albedo; the face map shaded again for face.png.
   const auto completionStart = Clock::now();
   FinishOptions faceFinish;
@@ -234,6 +330,13 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   auto hairDone = std::async(
       std::launch::async, [&] { return finishMap(hairMap, hairSurface, b.hairCylinder, b.assets.light, hairFinish); });
   FinishedMap faceDone = finishMap(faceMap, b.head.skin, b.cylinder, b.assets.light, faceFinish);
+  if (bustMap) {
+    FinishOptions bustFinish;
+    bustFinish.mirror = true;
+    bustFinish.seed = 3;
+    b.assets.bustMap = finishMap(*bustMap, *b.assets.bust, bustCyl, b.assets.light, bustFinish).albedo;
+    for (size_t i = 3; i < b.assets.bustMap.pixels.size(); i += 4) b.assets.bustMap.pixels[i] = 255;
+  }
   FinishedMap hairFinished = hairDone.get();
   b.timings.completionMs = msSince(completionStart);
   b.assets.faceMap = std::move(faceDone.albedo);
@@ -253,7 +356,8 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
 
   if (options.previews) {
     report(options, "preview", 0.0);
-    const AnimationRig rig = buildAnimationRig(b.head);
+    AnimationRig rig = buildAnimationRig(b.head);
+    holdEyewearStill(rig, detectEyewear(b.assets.faceMap, b.assets.skin, b.head), b.assets.skin);
     const float yaws[] = {0.0f, 35.0f};
     std::vector<Image8> stills = renderHeadPreviews(ctx, b.assets, rig, yaws, options.previewSize);
     b.previewFront = std::move(stills[0]);
@@ -266,10 +370,11 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
 
 const std::vector<std::string>& headFileNames() {
   static const std::vector<std::string> names = {
-      "face.fdp",       "face.png",  "face.ppm",  "albedo.png",        "coverage.png",
-      "lighting.txt",   "hair.png",  "hair.ppm",  "hair_albedo.png",   "hair.wrl",
-      "hair_shell.wrl", "iris.png",  "iris.ppm",  "eyeball.png",       "eyeball.ppm",
-      "head.obj",       "mouth.obj", "mouth.png", "preview_front.png", "preview_three_quarter.png"};
+      "face.fdp",       "face.png",  "face.ppm",      "albedo.png",        "coverage.png",
+      "lighting.txt",   "hair.png",  "hair.ppm",      "hair_albedo.png",   "hair.wrl",
+      "hair_shell.wrl", "iris.png",  "iris.ppm",      "eyeball.png",       "eyeball.ppm",
+      "head.obj",       "mouth.obj", "mouth.png",     "preview_front.png", "preview_three_quarter.png",
+      "bust.png",       "bust.wrl",  "background.png"};
   return names;
 }
 
@@ -311,6 +416,12 @@ std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std:
         writeHairVrml(staging / "hair_shell.wrl", {*b.assets.hair, "hair.png"});
         names.push_back("hair_shell.wrl");
       }
+      if (b.assets.bust) {  // the bust: fitted to the shoulders and joined to the neck, with its albedo
+        writeHairVrml(staging / "bust.wrl", {*b.assets.bust, "bust.png"});
+        names.push_back("bust.wrl");
+        image("bust.png", b.assets.bustMap);
+      }
+      image("background.png", b.background);
       image("iris.png", b.iris);
       image("iris.ppm", b.iris);
       image("eyeball.png", b.head.eyeTexture);
@@ -389,6 +500,12 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
     b.assets.light = ShLight::flat();
   }
   if (std::filesystem::exists(dir / "coverage.png", ec)) b.coverage = loadImage8(dir / "coverage.png");
+  b.assets.bust.reset();
+  if (std::filesystem::exists(dir / "bust.wrl", ec)) {
+    const VrmlHair bust = readHairVrml(dir / "bust.wrl");
+    b.assets.bust = bust.mesh;
+    b.assets.bustMap = loadImage8(dir / bust.textureUrl);
+  }
   return b;
 }
 

@@ -28,6 +28,8 @@ namespace facestyler {
 struct BuildOptions {
   uint32_t faceMapSize = 2048;
   uint32_t hairMapSize = 1024;
+  uint32_t bustMapSize = 0;      // 0: half the face map's
+  bool bust = true;              // bake the neck and shoulders (false: the head alone, as the thesis's)
   uint32_t maxPhotoSize = 4096;  // larger photographs are box-filtered down ("Prepare Images")
   uint32_t previewSize = 512;
   bool previews = true;
@@ -61,6 +63,8 @@ struct HeadBuild {
   // where the person has hair, with per-vertex softness at its edge; none
   // (and no assets.hair) for a bald person.
   std::vector<float> hairEdge;
+  float shoulderScale = 1.0f;  // the bust's shoulders fitted to the front photograph's (1: as the generic body)
+  Image8 background;           // background.png: the front photograph with the person taken out (inpainted)
   Image8 iris;
   double irisVisible = 0.0;
   // buildHead: each photograph's share of each skin vertex (the views with an image, in project order).

@@ -36,6 +36,41 @@ float valueNoise(float u, float v, int fu, int fv, uint32_t seed) {
 
 }  // namespace
 
+Image8 shadeMap(const Image8& albedo, const TriangleMesh& mesh, const ShLight& light) {
+  Image8 out = albedo;
+  const int w = albedo.width, h = albedo.height;
+  if (albedo.empty()) return out;
+  std::vector<uint8_t> done(size_t(w) * size_t(h), 0);
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const Vertex* v[3] = {&mesh.vertices[mesh.indices[t]], &mesh.vertices[mesh.indices[t + 1]],
+                          &mesh.vertices[mesh.indices[t + 2]]};
+    const glm::vec2 a = v[0]->uv * glm::vec2(w, h), b = v[1]->uv * glm::vec2(w, h), c = v[2]->uv * glm::vec2(w, h);
+    const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (std::abs(area) < 1e-9f) continue;
+    const int x0 = int(std::floor(std::min({a.x, b.x, c.x}))), x1 = int(std::ceil(std::max({a.x, b.x, c.x})));
+    const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))),
+              y1 = std::min(h - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int xs = x0; xs <= x1; ++xs) {
+        const glm::vec2 p(float(xs) + 0.5f, float(y) + 0.5f);
+        const float w1 = ((p.x - a.x) * (c.y - a.y) - (p.y - a.y) * (c.x - a.x)) / area;
+        const float w2 = ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / area;
+        const float w0 = 1.0f - w1 - w2;
+        if (w0 < -1e-4f || w1 < -1e-4f || w2 < -1e-4f) continue;
+        const int x = ((xs % w) + w) % w;
+        const size_t i = size_t(y) * size_t(w) + size_t(x);
+        if (done[i]) continue;
+        done[i] = 1;
+        glm::vec3 n = w0 * v[0]->normal + w1 * v[1]->normal + w2 * v[2]->normal;
+        if (glm::length(n) < 1e-8f) continue;
+        const glm::vec3 e = glm::max(shIrradiance(light, glm::normalize(n)), glm::vec3(0.0f));
+        uint8_t* px = out.at(x, y);
+        for (int k = 0; k < 3; ++k) px[k] = encodeMapValue(decodeMapValue(px[k]) * e[k]);
+      }
+  }
+  return out;
+}
+
 FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, const CylinderProjection& cylinder,
                       const ShLight& light, const FinishOptions& options) {
   const Image8& map = baked.map;
@@ -78,6 +113,7 @@ FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, cons
     completion.prior = median;
   }
   completion.vertical = options.vertical;
+  completion.mirror = options.mirror;
   completion.detail = options.detail;
   completion.detailScale = options.detailScale;
   completion.seed = options.seed;
@@ -111,7 +147,7 @@ FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, cons
         c[k] = map.at(x, y)[3];
       }
       c[3] = 255;
-      a[3] = s[3] = map.at(x, y)[3] == 255 ? 255 : 0;  // alpha: seen, as the thesis's maps
+      a[3] = s[3] = a[3] == 255 ? 255 : 0;  // alpha: seen (specks not), as the thesis's maps
     }
   }
   if (options.edge && options.edge->size() == surface.vertices.size()) {

@@ -27,6 +27,7 @@ struct FinishOptions {
   // Face: regions of the skin whose seen texels lend their detail (forehead,
   // cheeks, chin); none given: every seen texel (hair).
   const std::vector<Region>* regions = nullptr;
+  bool mirror = true;              // the map is left-right symmetric (CompletionOptions::mirror)
   std::optional<glm::vec3> prior;  // linear; none: the median of the detail texels
   bool vertical = false;           // detail keeps its orientation (hair strands)
   float detail = 0.9f;
@@ -40,6 +41,10 @@ struct FinishOptions {
   const std::vector<float>* edge = nullptr;
   std::optional<glm::vec3> transparentNear;
 };
+
+// `albedo` shaded by `light` at each texel's normal, the texels found through
+// `mesh`'s uv (u past 1 wraps around); texels no triangle covers stay as they are.
+Image8 shadeMap(const Image8& albedo, const TriangleMesh& mesh, const ShLight& light);
 
 FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, const CylinderProjection& cylinder,
                       const ShLight& light, const FinishOptions& options);

@@ -1,19 +1,38 @@
 #include "pipeline/playable_head.h"
 
+#include "animation/eyewear.h"
+#include "core/error.h"
+#include "core/output_set.h"
 #include "head/head_cache.h"
 
 namespace facestyler {
 
 PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem::path& headDir) {
   PlayableHead p{loadHeadBuild(generic, headDir), {}};
-  p.rig = buildAnimationRig(p.build.head);
+  p.rig = headRig(p.build);
   return p;
+}
+
+AnimationRig headRig(const HeadBuild& build) {
+  AnimationRig rig = buildAnimationRig(build.head);
+  holdEyewearStill(rig, detectEyewear(build.assets.faceMap, build.assets.skin, build.head), build.assets.skin);
+  return rig;
 }
 
 std::future<PlayableHead> loadPlayableHeadAsync(std::filesystem::path headDir, CacheNote note) {
   return std::async(std::launch::async, [dir = std::move(headDir), note = std::move(note)] {
     return loadPlayableHead(loadMakeHumanHeadCached(kMakeHumanPath, note), dir);
   });
+}
+
+std::filesystem::path environmentFile(const std::string& spec, const std::filesystem::path& headDir) {
+  if (spec != "photo") return spec;
+  std::filesystem::path file = resolveOutputSet(headDir) / "background.png";
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    throwFileError(ErrorKind::InvalidInput, headDir.string(),
+                   "has no background.png for --environment photo (bake it again from a masked photograph)");
+  return file;
 }
 
 }  // namespace facestyler

@@ -20,9 +20,18 @@ struct PlayableHead {
 
 PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem::path& headDir);
 
+// The animation rig of a built or loaded head: the calibrated head's, with the
+// eyelids confined inside the rims of glasses its face map shows (animation/eyewear.h).
+AnimationRig headRig(const HeadBuild& build);
+
 // The MakeHuman head through its cache (notes to `note`), then the baked head,
 // on a thread of its own: a program starts Vulkan meanwhile and waits on the
 // future when it needs the head (errors come out of get()).
 std::future<PlayableHead> loadPlayableHeadAsync(std::filesystem::path headDir, CacheNote note = {});
+
+// An environment given by name: "photo" is the head's own photograph with the
+// person taken out (background.png, written by the bake); anything else is a
+// file. Error(InvalidInput) naming the head when it has no background.png.
+std::filesystem::path environmentFile(const std::string& spec, const std::filesystem::path& headDir);
 
 }  // namespace facestyler

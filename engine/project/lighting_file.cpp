@@ -91,8 +91,7 @@ LightingFile parseLighting(std::string_view text, const std::string& fileName) {
     for (int ch = 0; ch < 3; ++ch) {
       const char want[2] = {"rgb"[ch], 0};
       const Token label = r.next();
-      if (label.kind == Token::End)
-        r.failAt(label.line, "the file ends inside view " + v.view + " (expected its '" + want + "' line)");
+      if (label.kind == Token::End) r.failAt(line, "view " + v.view + ": the file ends before its '" + want + "' line");
       if (label.text != want) r.failAt(label.line, std::string("expected the '") + want + "' line of view " + v.view);
       for (size_t k = 0; k < 9; ++k) {
         const Token n = r.next();

@@ -39,8 +39,8 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
       dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
             {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
             {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
-  pool_ = gpu::createDescriptorPool(dev, 4 + framesInFlight,
-                                    {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4},
+  pool_ = gpu::createDescriptorPool(dev, 5 + framesInFlight,
+                                    {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 5},
                                      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * framesInFlight},
                                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, framesInFlight}});
   const VkDescriptorSetLayout sets[] = {textureLayout_.get(), animationLayout_.get()};
@@ -76,12 +76,15 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
       throw Error(ErrorKind::InvalidInput, "animation rig does not match the mouth mesh");
     mouth_ = GpuMesh(ctx, *assets.mouth);
   }
+  if (assets.bust) bust_ = GpuMesh(ctx, *assets.bust);
   triangles_ = assets.skin.triangleCount() + assets.leftEye.triangleCount() + assets.rightEye.triangleCount() +
-               (assets.hair ? assets.hair->triangleCount() : 0) + (assets.mouth ? assets.mouth->triangleCount() : 0);
+               (assets.hair ? assets.hair->triangleCount() : 0) + (assets.mouth ? assets.mouth->triangleCount() : 0) +
+               (assets.bust ? assets.bust->triangleCount() : 0);
   face_ = makeTexture(assets.faceMap, 200);
   hairTexture_ = makeTexture(assets.hairMap, 60);
   eye_ = makeTexture(assets.eyeTexture, 240);
   mouthTexture_ = makeTexture(assets.mouthMap, 90);
+  bustTexture_ = makeTexture(assets.bustMap, 110);
 
   // The skin drawn with cylinder UVs may have seam duplicates past the rig's
   // vertices: they take the influences of the vertex they copy.
@@ -124,7 +127,7 @@ void AnimatedHead::setLightMode(LightMode mode) {
 }
 
 void AnimatedHead::recordTextureUploads(VkCommandBuffer cmd) {
-  for (Texture* t : {&face_, &hairTexture_, &eye_, &mouthTexture_})
+  for (Texture* t : {&face_, &hairTexture_, &eye_, &mouthTexture_, &bustTexture_})
     gpu::recordImageUpload(cmd, t->staging, t->image, gpu::state::ShaderRead, gpu::state::ShaderRead);
 }
 
@@ -166,13 +169,15 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
     drawPart(eye_, rightEye_, FS_PART_RIGHT_EYE);
   }
   if (parts & Mouth) drawPart(mouthTexture_, mouth_, FS_PART_MOUTH);  // inside the skin: seen through the lips only
+  if (parts & Bust) drawPart(bustTexture_, bust_, FS_PART_BUST);
   if ((parts & Hair) && hairBlended_) drawPart(hairTexture_, hair_, FS_PART_HAIR);
 }
 
 size_t AnimatedHead::triangleCount() const { return triangles_; }
 
 size_t AnimatedHead::textureBytes() const {
-  return face_.staging.size() + hairTexture_.staging.size() + eye_.staging.size() + mouthTexture_.staging.size();
+  return face_.staging.size() + hairTexture_.staging.size() + eye_.staging.size() + mouthTexture_.staging.size() +
+         bustTexture_.staging.size();
 }
 
 }  // namespace facestyler

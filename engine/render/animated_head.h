@@ -41,7 +41,7 @@ public:
   const ShLight& light() const { return light_; }
   // Standard texture mode: records the re-upload of every texture (outside a pass).
   void recordTextureUploads(VkCommandBuffer cmd);
-  enum Part : uint32_t { Skin = 1, Eyes = 2, Hair = 4, Mouth = 8, All = 15 };
+  enum Part : uint32_t { Skin = 1, Eyes = 2, Hair = 4, Mouth = 8, Bust = 16, Head = 15, All = 31 };
   // Inside a rendering pass.
   void draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& viewProj, bool textured, uint32_t parts = All) const;
   // Replaces the face map (same GPU cache: uploaded once here, never per frame).
@@ -71,8 +71,8 @@ private:
   gpu::Pipeline twoSided_;     // the thesis's hair and the mouth: seen from inside too
   gpu::Pipeline blendedHair_;  // the hair shell: its map's alpha blended over the head, last, both sides
   bool hairBlended_ = false;
-  GpuMesh skin_, hair_, leftEye_, rightEye_, mouth_;
-  Texture face_, hairTexture_, eye_, mouthTexture_;
+  GpuMesh skin_, hair_, leftEye_, rightEye_, mouth_, bust_;
+  Texture face_, hairTexture_, eye_, mouthTexture_, bustTexture_;
   uint32_t mouthInfluenceBase_ = 0;
   gpu::Buffer rigBuffer_, influenceBuffer_;
   std::vector<gpu::Buffer> frameBuffers_;

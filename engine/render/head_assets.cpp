@@ -1,5 +1,7 @@
 #include "render/head_assets.h"
 
+#include "head/bust.h"
+
 #include "head/generic_head.h"
 #include "head/mouth.h"
 #include "projection/cylinder.h"
@@ -14,7 +16,11 @@ HeadAssets headAssetsFor(const GenericHead& calibrated, const CylinderProjection
   a.eyeTexture = calibrated.eyeTexture;
   a.mouth = buildMouthInterior(calibrated).mesh;  // derived from the FDPs, as the rig's
   a.mouthMap = mouthTexture();
+  TriangleMesh bust = joinBust(calibrated.bust, calibrated.skin);
+  if (!bust.vertices.empty()) a.bust = withCylinderUvs(bust, bustCylinder(bust));
   return a;
 }
+
+CylinderProjection bustCylinder(const TriangleMesh& joinedBust) { return CylinderProjection::fit(joinedBust); }
 
 }  // namespace facestyler

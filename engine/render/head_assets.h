@@ -27,6 +27,10 @@ struct HeadAssets {
   Image8 eyeTexture;
   std::optional<TriangleMesh> mouth;  // teeth, cavity, tongue (buildMouthInterior), uv = mouthMap
   Image8 mouthMap;
+  // Neck and shoulders joined to the skin's neck ring (head/bust.h), uv = its
+  // own cylinder (bustCylinder); the albedo map baked from the photographs.
+  std::optional<TriangleMesh> bust;
+  Image8 bustMap;
 };
 
 // The parts every head has, from its calibrated geometry, assembled one way
@@ -35,5 +39,8 @@ struct HeadAssets {
 // derived from the FDPs and its atlas. The face map and the hair are the
 // caller's (baked, read from files, or handed over).
 HeadAssets headAssetsFor(const GenericHead& calibrated, const CylinderProjection& cylinder);
+
+// The cylinder the bust's map is unrolled on (fitted to the joined bust).
+CylinderProjection bustCylinder(const TriangleMesh& joinedBust);
 
 }  // namespace facestyler

@@ -8,7 +8,8 @@ namespace facestyler {
 
 namespace {
 
-Image8 renderStill(gpu::Context& ctx, TalkingHead& scene, OffscreenTarget& target, float yawDegrees, const FapValues& values) {
+Image8 renderStill(gpu::Context& ctx, TalkingHead& scene, OffscreenTarget& target, float yawDegrees,
+                   const FapValues& values) {
   scene.camera().yaw = glm::radians(yawDegrees);
   scene.head().update(0, values);
   ctx.immediate([&](VkCommandBuffer cmd) {
@@ -26,6 +27,14 @@ Image8 renderHeadPreview(gpu::Context& ctx, const HeadAssets& assets, const Anim
                          uint32_t size, const FapValues& values) {
   OffscreenTarget target(ctx, size, size);
   TalkingHead scene(ctx, assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 1);
+  return renderStill(ctx, scene, target, yawDegrees, values);
+}
+
+Image8 renderHeadStill(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, float yawDegrees,
+                       float pitchDegrees, uint32_t size, const FapValues& values) {
+  OffscreenTarget target(ctx, size, size);
+  TalkingHead scene(ctx, assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 1);
+  scene.camera().pitch = glm::radians(pitchDegrees);
   return renderStill(ctx, scene, target, yawDegrees, values);
 }
 

@@ -18,6 +18,10 @@ namespace facestyler {
 Image8 renderHeadPreview(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, float yawDegrees,
                          uint32_t size, const FapValues& values = {});
 
+// The same from `pitchDegrees` above (negative: from below).
+Image8 renderHeadStill(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig, float yawDegrees,
+                       float pitchDegrees, uint32_t size, const FapValues& values = {});
+
 // Several stills at rest, one per yaw, from one scene (the pipelines are built once).
 std::vector<Image8> renderHeadPreviews(gpu::Context& ctx, const HeadAssets& assets, const AnimationRig& rig,
                                        std::span<const float> yawDegrees, uint32_t size);

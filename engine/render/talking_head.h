@@ -25,6 +25,7 @@ struct SceneOptions {
   bool textured = true;
   bool environment = true;  // draw the environment (when one is loaded)
   bool hair = true;
+  bool bust = true;  // neck and shoulders under the head (false: the head alone)
   TextureMode textures = TextureMode::Cached;
 };
 

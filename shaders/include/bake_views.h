@@ -33,12 +33,12 @@ layout(push_constant) uniform Push { BakePush pc; };
 // silhouette and over the background; 1 everywhere for unmasked photos). Its
 // colour, decoded, is divided by its view's light at the texel's normal (no
 // lower than the floor) and capped: albedo.
-#define FS_VIEW(i)                                                                \
-  if (kViewCount > i) {                                                           \
-    vec4 c = texture(photos[i], FS_UV(i));                                        \
-    float w = inWeight[i / 4][i % 4] * c.a;                                       \
-    vec3 e = max(shIrradiance(lights.view[i].sh, n), vec3(lights.view[i].cap.w)); \
-    sum += vec4(min(c.rgb * c.rgb / e, lights.view[i].cap.rgb) * w, w);           \
+#define FS_VIEW(i)                                                                 \
+  if (kViewCount > i) {                                                            \
+    vec4 c = texture(photos[i], FS_UV(i));                                         \
+    float w = inWeight[i / 4][i % 4] * (lights.view[i].flags.x > 0.5 ? c.a : 1.0); \
+    vec3 e = max(shIrradiance(lights.view[i].sh, n), vec3(lights.view[i].cap.w));  \
+    sum += vec4(min(c.rgb * c.rgb / e, lights.view[i].cap.rgb) * w, w);            \
   }
 
 // This pass's views blended: (linear-light colour x weight, weight). Without

@@ -43,6 +43,7 @@ struct PushPullPush {
 struct BakeViewLight {
   vec4 sh[9];
   vec4 cap;
+  vec4 flags;  // x = 1: the photograph's alpha is its person mask (0: the whole photograph counts)
 };
 struct BakeLights {
   BakeViewLight view[FS_BAKE_VIEWS_PER_PASS];
@@ -105,6 +106,7 @@ struct VertexInfluences {
 #define FS_PART_RIGHT_EYE 2u
 #define FS_PART_HAIR 3u
 #define FS_PART_MOUTH 4u  // deformed like the skin, by the influences from part.y on
+#define FS_PART_BUST 5u   // neck and shoulders: still (the head turns above the neck's ring)
 struct AnimatedPush {
   mat4 viewProj;
   vec4 tint;   // a = texture weight
@@ -121,7 +123,7 @@ static_assert(sizeof(MeshPush) == 96, "MeshPush must match the GLSL std430 layou
 static_assert(sizeof(DepthPush) == 64, "DepthPush must match std430");
 static_assert(sizeof(PushPullPush) == 16, "PushPullPush must match std430");
 static_assert(sizeof(BakePush) == 8, "BakePush must match std430");
-static_assert(sizeof(BakeViewLight) == 160 && sizeof(BakeLights) == 160 * FS_BAKE_VIEWS_PER_PASS,
+static_assert(sizeof(BakeViewLight) == 176 && sizeof(BakeLights) == 176 * FS_BAKE_VIEWS_PER_PASS,
               "BakeLights must match std140");
 static_assert(sizeof(EnvFitPush) == 16 && sizeof(BlurPush) == 16, "environment push constants must match std430");
 static_assert(FS_FAP_VEC4S * 4 == FS_FAP_COUNT, "four FAPs to a vec4");

@@ -1,6 +1,7 @@
 // facestyler demo: the embedded default, end to end with no manual step:
 // the Grace Hopper portrait (Debian's python-matplotlib-data) -> project -> baked head.
 #include "commands.h"
+#include "core/output_set.h"
 #include "landmarks/face_landmarks.h"
 #include "core/error.h"
 #include "gpu/context.h"
@@ -32,7 +33,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             InitRequest init;
             init.front = *photo;
             init.output = root / "project" / "demo.fsp";
-            preloadLandmarkModel();  // while the generic head loads
+            preloadLandmarkModel();                       // while the generic head loads
             const GenericHead generic = makeHumanHead();  // once, for every stage
             printInitReport(initProject(generic, init));
             gpu::Context ctx(contextOptions(global));
@@ -45,9 +46,10 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
                         ctx.device().info().properties.deviceName);
             // A few stills of it talking (the built-in stream: visemes, expressions, blinks).
             const PlayableHead head = loadPlayableHead(generic, bake.output);
-            TalkingHead scene(ctx, head.build.assets, head.rig, VK_FORMAT_R8G8B8A8_SRGB,
-                              VK_FORMAT_D32_SFLOAT, 2);
-            scene.environment().load(*photo);
+            TalkingHead scene(ctx, head.build.assets, head.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
+            // Behind it, its own photograph with the person taken out (or the photograph, unmasked).
+            const std::filesystem::path background = resolveOutputSet(bake.output) / "background.png";
+            scene.environment().load(std::filesystem::exists(background) ? background : std::filesystem::path(*photo));
             scene.environment().setBlurRadius(12.0f);
             const FapStream talk = syntheticTalkStream(120);
             PlayOptions play;
@@ -62,8 +64,8 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             playHeadless(ctx, scene, talk, play);
             std::printf("look at %s/preview_front.png, preview_three_quarter.png and %s/talking_*.png\n",
                         bake.output.string().c_str(), stills.string().c_str());
-            std::printf("watch it: build/viewer/facestyler-viewer --head %s --environment %s\n",
-                        bake.output.string().c_str(), photo->c_str());
+            std::printf("watch it: build/viewer/facestyler-viewer --head %s --environment photo\n",
+                        bake.output.string().c_str());
             return validationExit(ctx);
           }};
 }

@@ -6,7 +6,12 @@
 #include "export/head_gltf.h"
 #include "fap/fap_file.h"
 #include "head/generic_head.h"
+#include "core/output_set.h"
+#include "image/image_io.h"
+#include "lighting/sh.h"
+#include "pipeline/map_finish.h"
 #include "pipeline/playable_head.h"
+#include "scene_args.h"
 
 #include <chrono>
 #include <cstdio>
@@ -23,6 +28,8 @@ struct ExportArgs {
   std::string textureFormat = "png";
   uint32_t textureSize = 0;
   std::string semantics;
+  std::string light = "photo";
+  bool headOnly = false;
 };
 
 int runExport(const ExportArgs& a) {
@@ -35,19 +42,43 @@ int runExport(const ExportArgs& a) {
   if (!a.fap.empty()) stream = readFap(a.fap);  // before any work: a bad file fails at once
   if (stream)
     for (const std::string& n : stream->notes) printNote(n);
+  const LightMode light = lightModeFromName(a.light);
   const PlayableHead loaded = loadPlayableHead(makeHumanHead(), a.head);
   const HeadBuild& build = loaded.build;
   const AnimationRig& rig = loaded.rig;
+  // The maps as the light asks: the photograph's shading baked in (face.png,
+  // hair.png), the albedo (flat: for viewers that light it themselves), or the
+  // albedo under the studio's light. An older bake has its shading in its maps.
+  HeadAssets assets = build.assets;
+  std::vector<std::byte> facePng, hairPng;
+  if (build.lighting.views.empty()) {
+    facePng = build.faceMapFile;
+    hairPng = build.hairMapFile;
+  } else if (light == LightMode::Flat) {
+    facePng = build.albedoMapFile;
+  } else if (light == LightMode::Photo) {
+    const std::filesystem::path shaded = resolveOutputSet(a.head) / "face.png";
+    facePng = readImageFile(shaded);
+    assets.faceMap = decodeImage8(facePng, shaded.string());
+    if (!build.shadedHairMap.empty()) assets.hairMap = build.shadedHairMap, hairPng = build.hairMapFile;
+    if (assets.bust) assets.bustMap = shadeMap(assets.bustMap, *assets.bust, assets.light);
+  } else {
+    const ShLight studio = studioLight();
+    assets.faceMap = shadeMap(assets.faceMap, assets.skin, studio);
+    if (assets.hair) assets.hairMap = shadeMap(assets.hairMap, *assets.hair, studio);
+    if (assets.bust) assets.bustMap = shadeMap(assets.bustMap, *assets.bust, studio);
+  }
+  if (a.headOnly) assets.bust.reset();
   GltfExportOptions options;
   options.textureFormat = a.textureFormat;
   options.textureSize = a.textureSize;
-  options.faceMapPng = &build.faceMapFile;
-  if (!build.hairMapFile.empty()) options.hairMapPng = &build.hairMapFile;
+  options.faceMapPng = &facePng;
+  if (!hairPng.empty()) options.hairMapPng = &hairPng;
   if (stream) {
     options.animation = &*stream;
     options.animationName = std::filesystem::path(a.fap).stem().string();
   }
-  const GltfExportReport r = exportHeadGltf(build.head, build.assets, rig, options, a.output);
+  const GltfExportReport r = exportHeadGltf(build.head, assets, rig, options, a.output);
   if (!a.semantics.empty()) writeSemantics(a.semantics, build.head);  // the exported head, usable as a generic head
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%s: %zu meshes, %zu vertices, %zu + %zu morph targets (skin + mouth), %zu joints", a.output.c_str(),
@@ -71,6 +102,12 @@ Command addExportCommand(CLI::App& app, const GlobalOptions&) {
       ->capture_default_str();
   sub->add_option("--texture-size", a->textureSize, "Downscale maps to at most this many pixels a side (0 = as baked)")
       ->check(CLI::Range(0u, 16384u));
+  sub->add_option("--light", a->light,
+                  "Light baked into the maps: photo (the photograph's shading), studio, or flat (the albedo, for "
+                  "viewers that light it)")
+      ->check(checkLightName)
+      ->capture_default_str();
+  sub->add_flag("--head-only", a->headOnly, "The head alone, without the neck and shoulders");
   sub->add_option(
       "--semantics", a->semantics,
       "Also write the head's semantic JSON: with it the .glb loads as a generic head (generic-head --mesh)");

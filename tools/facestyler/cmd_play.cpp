@@ -45,7 +45,7 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   const AnimationRig& rig = loaded.rig;
   TalkingHead scene(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
   scene.options().textured = !a.smooth;
-  applySceneArgs(scene, a.scene);
+  applySceneArgs(scene, a.scene, a.head);
   PlayOptions options;
   options.width = a.width;
   options.height = a.height;

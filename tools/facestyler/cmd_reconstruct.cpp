@@ -55,7 +55,7 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const 
   j["face_map"] = {{"size", request.faceMapSize}};
   size_t seen = 0;
   for (size_t i = 3; i < build.assets.faceMap.pixels.size(); i += 4) seen += build.assets.faceMap.pixels[i] == 255;
-  j["face_map"]["seen_fraction"] = double(seen) / double(build.assets.faceMap.pixels.size() / 4);
+  j["face_map"]["seen_fraction"] = double(seen) / (double(build.assets.faceMap.pixels.size()) / 4.0);
   j["hair"] = {{"points", kHairPointCount},
                {"triangles", build.hairVrml.mesh.triangleCount()},
                {"shell_triangles", build.assets.hair ? build.assets.hair->triangleCount() : 0},

@@ -100,7 +100,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   gpu::Context ctx(contextOptions(global));
   const PlayableHead loaded = loading.get();
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
-  applySceneArgs(scene, a.scene);
+  applySceneArgs(scene, a.scene, a.head);
   ProgressBar bar;
   SpeechVideoOptions options;
   options.width = a.width;

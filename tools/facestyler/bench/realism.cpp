@@ -1,6 +1,7 @@
 #include "bench/realism.h"
 
 #include "projection/cylinder.h"
+#include "projection/cylinder_raster.h"
 #include "projection/view_projection.h"
 #include "calibration/calibrate.h"
 #include "gpu/context.h"
@@ -8,7 +9,11 @@
 #include "gpu/upload.h"
 #include "image/image_io.h"
 #include "mesh/mesh_ops.h"
+#include "image/colour.h"
 #include "pipeline/head_builder.h"
+#include "pipeline/playable_head.h"
+#include "pipeline/project_init.h"
+#include "render/head_preview.h"
 #include "project/project.h"
 #include "gpu/gpu_mesh.h"
 #include "render/mesh_pipeline.h"
@@ -18,6 +23,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -109,8 +115,9 @@ public:
   explicit Renderer(gpu::Context& ctx) : ctx_(ctx), pipeline_(ctx, options()) {
     sampler_ = gpu::createLinearSampler(ctx.vkDevice(), VK_SAMPLER_ADDRESS_MODE_REPEAT);
   }
+  // `light`: xyz towards the light (model space), w = ambient; (0, 0, 1, 1): unlit.
   Image8 render(const TriangleMesh& mesh, const Image8& texture, const ViewProjection& vp, const glm::vec3& centre,
-                float radius, int size, glm::vec4 clear) {
+                float radius, int size, glm::vec4 clear, glm::vec4 light = glm::vec4(0, 0, 1, 1)) {
     const GpuMesh gpuMesh(ctx_, mesh);
     const gpu::GpuImage image = gpu::uploadTexture(ctx_, texture);
     const VkDescriptorSet set = pipeline_.textureSet(image.view(), sampler_.get());
@@ -120,7 +127,7 @@ public:
       pipeline_.bind(cmd, set);
       shader_abi::MeshPush push{};
       push.mvp = glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1)) * vp.depthClipFromModel(centre, radius);
-      push.lightDir = glm::vec4(0, 0, 1, 1.0f);  // ambient 1: unlit
+      push.lightDir = light;
       push.tint = glm::vec4(1.0f);
       pipeline_.push(cmd, push);
       gpuMesh.draw(cmd);
@@ -210,6 +217,14 @@ Image8 sideBySide(const Image8& a, const Image8& b) {
   return out;
 }
 
+// Where the skin covers the map (its texels of a surface, not the eye openings').
+std::vector<uint8_t> surfaceMask(const TriangleMesh& skin, const CylinderProjection& cylinder, int size) {
+  const CylinderRaster raster = rasterizeOnCylinder(skin, cylinder, size);
+  std::vector<uint8_t> m(raster.triangle.size());
+  for (size_t i = 0; i < m.size(); ++i) m[i] = raster.triangle[i] >= 0 ? 1 : 0;
+  return m;
+}
+
 }  // namespace
 
 std::vector<RealismCondition> standardConditions() {
@@ -228,6 +243,19 @@ std::vector<RealismCondition> standardConditions() {
   c[5].distance = 1.0f;
   c[6].name = "e_noise_1.5mm";
   c[6].noiseMm = 1.5f;
+  RealismCondition f3;
+  f3.name = "f_world_light_three_views";
+  f3.directional = 0.55f;
+  RealismCondition f1 = f3;
+  f1.name = "f_world_light_one_view";
+  f1.views = 1;
+  RealismCondition g;
+  g.name = "g_turned_25_one_view";
+  g.views = 1;
+  g.cameraYaw = 25.0f;
+  c.push_back(f3);
+  c.push_back(f1);
+  c.push_back(g);
   return c;
 }
 
@@ -259,10 +287,15 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
 
   // The photographs.
   Project project;
+  const float turn = glm::radians(condition.cameraYaw);
+  const glm::vec3 frontDir(std::sin(turn), 0.0f, std::cos(turn));
   const std::vector<std::pair<std::string, glm::vec3>> cameras =
-      condition.views == 1 ? std::vector<std::pair<std::string, glm::vec3>>{{"front", {0, 0, 1}}}
+      condition.views == 1 ? std::vector<std::pair<std::string, glm::vec3>>{{"front", frontDir}}
                            : std::vector<std::pair<std::string, glm::vec3>>{
-                                 {"front", {0, 0, 1}}, {"left", {1, 0, 0}}, {"right", {-1, 0, 0}}};
+                                 {"front", frontDir}, {"left", {1, 0, 0}}, {"right", {-1, 0, 0}}};
+  const glm::vec4 light = condition.directional > 0.0f
+                              ? glm::vec4(glm::normalize(condition.lightDirection), 1.0f - condition.directional)
+                              : glm::vec4(0, 0, 1, 1);
   for (const auto& [name, dir] : cameras) {
     View v = viewCenteredOn(centre, dir, height);
     v.name = name;
@@ -270,7 +303,8 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
     v.image = name + ".png";
     if (condition.distance > 0.0f) v.focalLength = (condition.distance + glm::dot(centre, dir)) / v.imageScale.y;
     const ViewProjection vp = makeViewProjection(v, kPhotoSize, kPhotoSize);
-    Image8 photo = renderer.render(person.textured, person.texture, vp, centre, radius, kPhotoSize, glm::vec4(0.0f));
+    Image8 photo =
+        renderer.render(person.textured, person.texture, vp, centre, radius, kPhotoSize, glm::vec4(0.0f), light);
     if (condition.background) paintBackground(photo);
     for (size_t i = 0; i < photo.pixels.size(); i += 4)  // photographs are opaque; a plain background is dark grey
       if (photo.pixels[i + 3] == 0) photo.pixels[i] = photo.pixels[i + 1] = photo.pixels[i + 2] = 24;
@@ -309,14 +343,18 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
   result.leakedFraction = seen ? double(leaked) / double(seen) : 0.0;
   result.leakedAnywhere = double(anywhere) / (double(map.pixels.size()) / 4.0);
 
-  // New angles: both heads unlit, skin only.
+  result.seams =
+      measureSeams(build.assets.faceMap, surfaceMask(build.head.skin, build.cylinder, build.assets.faceMap.width));
+  // New angles, skin only: the person under the photographs' light (attached
+  // to the world), the reconstruction as the player shows it (its albedo under
+  // the front photograph's fitted light: the shaded map, for a head at rest).
   const glm::vec4 magenta(1.0f, 0.0f, 1.0f, 1.0f);
-  for (const auto& [yaw, pitch] :
-       std::vector<std::pair<float, float>>{{0, 0}, {-30, 0}, {30, 0}, {-60, 0}, {60, 0}, {0, -20}, {0, 20}}) {
+  for (const auto& [yaw, pitch] : std::vector<std::pair<float, float>>{
+           {0, 0}, {-30, 0}, {30, 0}, {-45, 0}, {45, 0}, {-60, 0}, {60, 0}, {0, -20}, {0, 20}}) {
     const float y = glm::radians(yaw), p = glm::radians(pitch);
     const View v = viewCenteredOn(centre, {std::sin(y) * std::cos(p), std::sin(p), std::cos(y) * std::cos(p)}, height);
     const ViewProjection vp = makeViewProjection(v, kViewSize, kViewSize);
-    const Image8 want = renderer.render(person.textured, person.texture, vp, centre, radius, kViewSize, magenta);
+    const Image8 want = renderer.render(person.textured, person.texture, vp, centre, radius, kViewSize, magenta, light);
     const Image8 got = renderer.render(build.assets.skin, build.shadedFaceMap, vp, centre, radius, kViewSize, magenta);
     NovelView nv = compare(want, got);
     nv.yaw = yaw;
@@ -329,7 +367,129 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
   }
   result.psnrAt30 = 0.5 * (result.views[1].psnr + result.views[2].psnr);
   result.ssimAt30 = 0.5 * (result.views[1].ssim + result.views[2].ssim);
+  result.psnrAt45 = 0.5 * (result.views[3].psnr + result.views[4].psnr);
+  result.psnrAt60 = 0.5 * (result.views[5].psnr + result.views[6].psnr);
   return result;
+}
+
+SeamStats measureSeams(const Image8& map, const std::vector<uint8_t>& surface) {
+  SeamStats st;
+  const int w = map.width, h = map.height;
+  if (map.empty()) return st;
+  cv::Mat seen(h, w, CV_8U), unseen(h, w, CV_8U);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool s = map.at(x, y)[3] == 255;
+      const bool there = surface.empty() || surface[size_t(y) * size_t(w) + size_t(x)] != 0;
+      seen.at<uchar>(y, x) = s ? 255 : 0;
+      unseen.at<uchar>(y, x) = !s && there ? 255 : 0;
+    }
+  // The unseen regions that count: half a percent of the map or more.
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(unseen, labels, stats, centroids, 4, CV_32S);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l > 0 && l < n && stats.at<int>(l, cv::CC_STAT_AREA) < w * h / 200) unseen.at<uchar>(y, x) = 0;
+    }
+  // Bands a few texels wide each side of the boundary (in texels of a 1024 map).
+  const int band = std::max(2, w / 256);
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * band + 1, 2 * band + 1));
+  cv::Mat nearSeen, nearUnseen;
+  cv::dilate(seen, nearSeen, kernel);
+  cv::dilate(unseen, nearUnseen, kernel);
+  const cv::Mat inside = seen & nearUnseen, outside = unseen & nearSeen;
+  auto lab = [&](int x, int y) {
+    const uint8_t* p = map.at(x, y);
+    return glm::dvec3(p[0], p[1], p[2]) / 255.0;
+  };
+  const int win = std::max(8, w / 64);
+  std::vector<double> d;
+  for (int y0 = 0; y0 < h; y0 += win)
+    for (int x0 = 0; x0 < w; x0 += win) {
+      glm::dvec3 a(0.0), b(0.0);
+      int na = 0, nb = 0;
+      for (int y = y0; y < std::min(h, y0 + win); ++y)
+        for (int x = x0; x < std::min(w, x0 + win); ++x) {
+          if (inside.at<uchar>(y, x)) a += lab(x, y), ++na;
+          if (outside.at<uchar>(y, x)) b += lab(x, y), ++nb;
+        }
+      if (na < win / 2 || nb < win / 2) continue;
+      d.push_back(deltaE2000(srgbToLab(glm::vec3(a / double(na))), srgbToLab(glm::vec3(b / double(nb)))));
+    }
+  auto quantile = [](std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
+  };
+  st.windows = d.size();
+  st.median = quantile(d, 0.5);
+  st.p95 = quantile(d, 0.95);
+  // The wrap-around: the map's last columns against its first, row window by row window.
+  std::vector<double> wrap;
+  for (int y0 = 0; y0 < h; y0 += win) {
+    glm::dvec3 a(0.0), b(0.0);
+    int n = 0;
+    for (int y = y0; y < std::min(h, y0 + win); ++y)
+      for (int k = 0; k < band; ++k) {
+        a += lab(w - 1 - k, y);
+        b += lab(k, y);
+        ++n;
+      }
+    wrap.push_back(deltaE2000(srgbToLab(glm::vec3(a / double(n))), srgbToLab(glm::vec3(b / double(n)))));
+  }
+  st.wrapMedian = quantile(wrap, 0.5);
+  st.wrapP95 = quantile(wrap, 0.95);
+  return st;
+}
+
+PortraitResult evaluatePortrait(gpu::Context& ctx, const GenericHead& generic, const std::string& name,
+                                const std::filesystem::path& photo, const std::filesystem::path& workDir,
+                                uint32_t mapSize) {
+  namespace fs = std::filesystem;
+  PortraitResult r;
+  r.name = name;
+  fs::remove_all(workDir);
+  InitRequest init;
+  init.front = photo;
+  init.output = workDir / "project" / "p.fsp";
+  initProject(generic, init);
+  BuildOptions options;
+  options.faceMapSize = mapSize;
+  options.hairMapSize = mapSize / 2;
+  options.previews = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const HeadBuild build = buildHead(ctx, generic, init.output, options);
+  r.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.seams =
+      measureSeams(build.assets.faceMap, surfaceMask(build.head.skin, build.cylinder, build.assets.faceMap.width));
+  r.hairStyle = build.hairStyle.hair ? std::string(toString(build.hairStyle.length)) : "none (bald)";
+  r.hairEvidence = build.hairStyle.evidence;
+  // From behind: the head's silhouette, and where the hair covers it (the
+  // pixels that change when the hair is drawn).
+  AnimationRig rig = headRig(build);
+  HeadAssets whole = build.assets, bare = build.assets;
+  whole.bust.reset();
+  bare.bust.reset();
+  bare.hair.reset();
+  const Image8 withHair = renderHeadPreview(ctx, whole, rig, 180.0f, 384);
+  const Image8 without = renderHeadPreview(ctx, bare, rig, 180.0f, 384);
+  saveImage(workDir / "back_with_hair.png", withHair);
+  saveImage(workDir / "back_without_hair.png", without);
+  const uint8_t* bg = withHair.at(0, 0);
+  size_t head = 0, covered = 0;
+  for (int y = 0; y < withHair.height; ++y)
+    for (int x = 0; x < withHair.width; ++x) {
+      const uint8_t *a = withHair.at(x, y), *b = without.at(x, y);
+      const bool inA =
+          std::abs(int(a[0]) - int(bg[0])) + std::abs(int(a[1]) - int(bg[1])) + std::abs(int(a[2]) - int(bg[2])) > 6;
+      if (!inA) continue;
+      ++head;
+      covered +=
+          std::abs(int(a[0]) - int(b[0])) + std::abs(int(a[1]) - int(b[1])) + std::abs(int(a[2]) - int(b[2])) > 12;
+    }
+  r.hairCoverBack = head ? double(covered) / double(head) : 0.0;
+  return r;
 }
 
 }  // namespace facestyler::bench

@@ -12,6 +12,10 @@
 
 #include "head/generic_head.h"
 
+#include "image/image.h"
+
+#include <glm/glm.hpp>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,11 +33,18 @@ struct RealismCondition {
   bool background = false;  // textured, coloured background instead of a plain dark one
   bool masks = true;        // segment the photos, as `facestyler init` does
   float noiseMm = 0.0f;     // feature-point noise, standard deviation per axis
+  // A light attached to the world (the photographs and the new views alike):
+  // ambient plus this share from `lightDirection`; 0 = unlit.
+  float directional = 0.0f;
+  glm::vec3 lightDirection{0.5f, 0.45f, 0.75f};
+  float cameraYaw = 0.0f;  // degrees: the photographs taken this far round (a turned head)
 };
 
 // (a) three views, (b) one front view, (c) textured background (with and
 // without masks), (d) perspective at 0.5 m and 1 m (focal length given),
-// (e) 1.5 mm feature-point noise.
+// (e) 1.5 mm feature-point noise, (f) a directional light plus ambient
+// attached to the world, three views and one, (g) one photograph of the head
+// turned 25 degrees.
 std::vector<RealismCondition> standardConditions();
 
 struct NovelView {
@@ -46,14 +57,33 @@ struct NovelView {
   double dark = 0.0;
 };
 
+// The colour difference (CIEDE2000) across the boundary between what the
+// photographs saw and what was filled, in a face map: in windows along the
+// boundary, the mean colour of the seen texels within a few texels of it
+// against the filled ones'; and across the map's wrap-around (its left and
+// right edges), row window by row window.
+struct SeamStats {
+  double median = 0.0, p95 = 0.0;  // across the seen/filled boundary
+  double wrapP95 = 0.0, wrapMedian = 0.0;
+  size_t windows = 0;
+};
+// `map`: alpha 255 where seen (the bake's face map); `surface`: one byte a
+// texel, non-zero where the head's surface covers it (empty: everywhere).
+// Only unseen regions of at least half a percent of the map count (the eyes'
+// openings, nostrils and the lip line, where the surface is hidden or gone,
+// are no seam anyone sees).
+SeamStats measureSeams(const Image8& map, const std::vector<uint8_t>& surface = {});
+
 struct RealismResult {
   RealismCondition condition;
-  std::vector<NovelView> views;           // yaw 0, +-30, +-60; pitch +-20
+  std::vector<NovelView> views;           // yaw 0, +-30, +-45, +-60; pitch +-20
   double psnrAt30 = 0.0, ssimAt30 = 0.0;  // mean of yaw -30 and +30
-  double leakedFraction = 0.0;            // seen face-map texels holding background colour
-  double leakedAnywhere = 0.0;            // all face-map texels (seen or filled) holding background colour
-  double seenFraction = 0.0;              // texels some photograph saw
-  double darkMax = 0.0;                   // the largest dark-rim share of any new view
+  double psnrAt45 = 0.0, psnrAt60 = 0.0;  // likewise
+  SeamStats seams;
+  double leakedFraction = 0.0;  // seen face-map texels holding background colour
+  double leakedAnywhere = 0.0;  // all face-map texels (seen or filled) holding background colour
+  double seenFraction = 0.0;    // texels some photograph saw
+  double darkMax = 0.0;         // the largest dark-rim share of any new view
   double buildMs = 0.0;
 };
 
@@ -61,5 +91,19 @@ struct RealismResult {
 // (reference and result side by side per view).
 RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, const RealismCondition& condition,
                               const std::filesystem::path& workDir, uint32_t mapSize = 1024);
+
+// A real portrait through init and bake: the seams of its face map, how its
+// hair reads, and how much of the head's back silhouette (seen from behind,
+// yaw 180) the hair covers.
+struct PortraitResult {
+  std::string name;
+  SeamStats seams;
+  std::string hairStyle, hairEvidence;
+  double hairCoverBack = 0.0;  // share of the head's silhouette from behind that hair covers
+  double buildMs = 0.0;
+};
+PortraitResult evaluatePortrait(gpu::Context& ctx, const GenericHead& generic, const std::string& name,
+                                const std::filesystem::path& photo, const std::filesystem::path& workDir,
+                                uint32_t mapSize = 1024);
 
 }  // namespace facestyler::bench
