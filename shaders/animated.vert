@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "shader_abi.h"
+#include "sh_light.h"
 // The talking head, deformed on the GPU by the frame's 68 FAP values: skin by
 // its per-vertex FAP influences (translations and rotations: jaw, eyelids),
 // eyeballs turning about their centres, everything (the neck in part) turning
@@ -14,8 +15,9 @@ layout(set = 1, binding = 2, std430) readonly buffer Influences { VertexInfluenc
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
-layout(location = 0) out vec3 outNormal;
+layout(location = 0) out vec3 outLightFront;  // the scene's light at the normal, and at its opposite
 layout(location = 1) out vec2 outUv;
+layout(location = 2) out vec3 outLightBack;
 
 float fapValue(uint n) { return frame.fap[(n - 1u) / 4u][(n - 1u) % 4u]; }
 
@@ -73,6 +75,12 @@ void main() {
   p = rig.headPivot.xyz + head * (p - rig.headPivot.xyz);
   n = head * n;
   gl_Position = pc.viewProj * vec4(p, 1.0);
-  outNormal = n;
+  // The light per vertex (it varies slowly over a surface; lavapipe shades
+  // each fragment on the CPU): world space, so it stays as the head turns.
+  // Where the photograph's fit was never seen (the back of the head) it may
+  // run far: kept within what a lit surface shows.
+  vec3 un = normalize(n);
+  outLightFront = clamp(shIrradiance(frame.light, un), vec3(0.05), vec3(1.6));
+  outLightBack = clamp(shIrradiance(frame.light, -un), vec3(0.05), vec3(1.6));
   outUv = inUv;
 }

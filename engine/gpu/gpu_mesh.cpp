@@ -27,6 +27,12 @@ void GpuMesh::draw(VkCommandBuffer cmd) const {
   vkCmdDrawIndexed(cmd, indexCount_, 1, 0, 0, 0);
 }
 
+void GpuMesh::draw(VkCommandBuffer cmd, uint32_t firstIndex, uint32_t indexCount) const {
+  if (indexCount == 0) return;
+  bind(cmd);
+  vkCmdDrawIndexed(cmd, indexCount, 1, firstIndex, 0, 0);
+}
+
 std::vector<VkVertexInputBindingDescription> GpuMesh::bindings() {
   return {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
 }

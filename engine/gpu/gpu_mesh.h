@@ -18,7 +18,8 @@ public:
   GpuMesh(gpu::Context& ctx, const TriangleMesh& mesh);
 
   void bind(VkCommandBuffer cmd) const;
-  void draw(VkCommandBuffer cmd) const;  // bind + drawIndexed
+  void draw(VkCommandBuffer cmd) const;                                            // bind + drawIndexed
+  void draw(VkCommandBuffer cmd, uint32_t firstIndex, uint32_t indexCount) const;  // bind + a range of the indices
   uint32_t indexCount() const { return indexCount_; }
   explicit operator bool() const { return bool(vertices_); }
 

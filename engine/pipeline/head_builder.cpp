@@ -329,14 +329,17 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   hairFinish.seed = 2;
   auto hairDone = std::async(
       std::launch::async, [&] { return finishMap(hairMap, hairSurface, b.hairCylinder, b.assets.light, hairFinish); });
+  std::future<Image8> bustDone;
+  if (bustMap)
+    bustDone = std::async(std::launch::async, [&] {
+      FinishOptions bustFinish;
+      bustFinish.seed = 3;
+      Image8 m = finishMap(*bustMap, *b.assets.bust, bustCyl, b.assets.light, bustFinish).albedo;
+      for (size_t i = 3; i < m.pixels.size(); i += 4) m.pixels[i] = 255;
+      return m;
+    });
   FinishedMap faceDone = finishMap(faceMap, b.head.skin, b.cylinder, b.assets.light, faceFinish);
-  if (bustMap) {
-    FinishOptions bustFinish;
-    bustFinish.mirror = true;
-    bustFinish.seed = 3;
-    b.assets.bustMap = finishMap(*bustMap, *b.assets.bust, bustCyl, b.assets.light, bustFinish).albedo;
-    for (size_t i = 3; i < b.assets.bustMap.pixels.size(); i += 4) b.assets.bustMap.pixels[i] = 255;
-  }
+  if (bustDone.valid()) b.assets.bustMap = bustDone.get();
   FinishedMap hairFinished = hairDone.get();
   b.timings.completionMs = msSince(completionStart);
   b.assets.faceMap = std::move(faceDone.albedo);

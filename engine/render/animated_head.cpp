@@ -6,6 +6,8 @@
 #include "gpu/upload.h"
 #include "mesh/mesh_ops.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace facestyler {
@@ -35,10 +37,10 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   sampler_ = gpu::createLinearSampler(dev, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   textureLayout_ = gpu::createDescriptorSetLayout(
       dev, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
-  animationLayout_ = gpu::createDescriptorSetLayout(
-      dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
-            {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-            {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
+  animationLayout_ =
+      gpu::createDescriptorSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+                                           {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+                                           {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
   pool_ = gpu::createDescriptorPool(dev, 5 + framesInFlight,
                                     {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 5},
                                      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * framesInFlight},
@@ -66,11 +68,44 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
     desc.cullMode = VK_CULL_MODE_NONE;  // where the shell overhangs, its inside shows
     blendedHair_ = gpu::createGraphicsPipeline(dev, desc);
   }
+  if (assets.hair && hairBlended_) {
+    // Opaque triangles first: drawn before the skin, they hide the skull from
+    // early depth testing; only the soft rest is blended, last.
+    TriangleMesh ordered = *assets.hair;
+    const Image8& map = assets.hairMap;
+    auto soft = [&](size_t t) {
+      if (map.empty()) return false;
+      glm::vec2 lo(1e9f), hi(-1e9f);
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec2 uv = assets.hair->vertices[assets.hair->indices[t + size_t(k)]].uv;
+        lo = glm::min(lo, uv);
+        hi = glm::max(hi, uv);
+      }
+      const int x0 = int(std::floor(lo.x * float(map.width))) - 1, x1 = int(std::ceil(hi.x * float(map.width))) + 1;
+      const int y0 = std::max(0, int(std::floor(lo.y * float(map.height))) - 1);
+      const int y1 = std::min(map.height - 1, int(std::ceil(hi.y * float(map.height))) + 1);
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+          if (map.at(((x % map.width) + map.width) % map.width, y)[3] < 250) return true;
+      return false;
+    };
+    std::vector<uint32_t> opaque, rest;
+    for (size_t t = 0; t + 2 < assets.hair->indices.size(); t += 3) {
+      std::vector<uint32_t>& to = soft(t) ? rest : opaque;
+      to.insert(to.end(), assets.hair->indices.begin() + std::ptrdiff_t(t),
+                assets.hair->indices.begin() + std::ptrdiff_t(t + 3));
+    }
+    hairOpaqueIndices_ = uint32_t(opaque.size());
+    ordered.indices = std::move(opaque);
+    ordered.indices.insert(ordered.indices.end(), rest.begin(), rest.end());
+    hair_ = GpuMesh(ctx, ordered);
+  } else if (assets.hair) {
+    hair_ = GpuMesh(ctx, *assets.hair);
+  }
 
   skin_ = GpuMesh(ctx, assets.skin);
   leftEye_ = GpuMesh(ctx, assets.leftEye);
   rightEye_ = GpuMesh(ctx, assets.rightEye);
-  if (assets.hair) hair_ = GpuMesh(ctx, *assets.hair);
   if (assets.mouth) {
     if (assets.mouth->vertices.size() != rig.mouthInfluences.size())
       throw Error(ErrorKind::InvalidInput, "animation rig does not match the mouth mesh");
@@ -144,10 +179,12 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
   shader_abi::AnimatedPush push{};
   push.viewProj = viewProj;
   push.tint = textured ? glm::vec4(1.0f) : glm::vec4(0.85f, 0.75f, 0.68f, 0.0f);
-  auto drawPart = [&](const Texture& t, const GpuMesh& mesh, uint32_t part) {
+  auto drawPart = [&](const Texture& t, const GpuMesh& mesh, uint32_t part, bool blended = false,
+                      uint32_t firstIndex = 0, uint32_t indexCount = UINT32_MAX) {
     if (!mesh) return;
-    const bool blended = part == FS_PART_HAIR && hairBlended_;
-    const bool twoSided = (part == FS_PART_HAIR && !blended) || part == FS_PART_MOUTH;
+    // (The thesis's hair is seen from inside too; the shell's opaque core, a
+    // closed cap over the skull, only from outside.)
+    const bool twoSided = (part == FS_PART_HAIR && !blended && !hairBlended_) || part == FS_PART_MOUTH;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       blended    ? blendedHair_.get()
                       : twoSided ? twoSided_.get()
@@ -156,13 +193,16 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
     push.part = glm::uvec4(part, part == FS_PART_MOUTH ? mouthInfluenceBase_ : 0u, blended ? 1u : 0u, 0);
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
                        &push);
-    mesh.draw(cmd);
+    if (indexCount == UINT32_MAX) mesh.draw(cmd);
+    else
+      mesh.draw(cmd, firstIndex, indexCount);
   };
   // Nearest first, so early depth testing skips what they hide: opaque hair
   // over the skull, then the skin, then the eyes inside it; hair with soft
   // edges goes last, blended over what is under it (a shell: from outside one
   // layer faces the camera, so no sorting is needed).
   if ((parts & Hair) && !hairBlended_) drawPart(hairTexture_, hair_, FS_PART_HAIR);
+  if ((parts & Hair) && hairBlended_) drawPart(hairTexture_, hair_, FS_PART_HAIR, false, 0, hairOpaqueIndices_);
   if (parts & Skin) drawPart(face_, skin_, FS_PART_SKIN);
   if (parts & Eyes) {
     drawPart(eye_, leftEye_, FS_PART_LEFT_EYE);
@@ -170,7 +210,8 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
   }
   if (parts & Mouth) drawPart(mouthTexture_, mouth_, FS_PART_MOUTH);  // inside the skin: seen through the lips only
   if (parts & Bust) drawPart(bustTexture_, bust_, FS_PART_BUST);
-  if ((parts & Hair) && hairBlended_) drawPart(hairTexture_, hair_, FS_PART_HAIR);
+  if ((parts & Hair) && hairBlended_)
+    drawPart(hairTexture_, hair_, FS_PART_HAIR, true, hairOpaqueIndices_, hair_.indexCount() - hairOpaqueIndices_);
 }
 
 size_t AnimatedHead::triangleCount() const { return triangles_; }

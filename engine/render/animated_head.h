@@ -69,8 +69,11 @@ private:
   gpu::PipelineLayout layout_;
   gpu::Pipeline pipeline_;     // skin and eyes: back faces culled
   gpu::Pipeline twoSided_;     // the thesis's hair and the mouth: seen from inside too
-  gpu::Pipeline blendedHair_;  // the hair shell: its map's alpha blended over the head, last, both sides
+  gpu::Pipeline blendedHair_;  // the hair shell's soft triangles: its map's alpha blended over the head, last
   bool hairBlended_ = false;
+  // The shell's triangles whose texels are all opaque come first (drawn first,
+  // like opaque hair), the soft ones (edges, strands) after them.
+  uint32_t hairOpaqueIndices_ = 0;
   GpuMesh skin_, hair_, leftEye_, rightEye_, mouth_, bust_;
   Texture face_, hairTexture_, eye_, mouthTexture_, bustTexture_;
   uint32_t mouthInfluenceBase_ = 0;

@@ -42,8 +42,8 @@ void TalkingHead::begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment
 void TalkingHead::draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const {
   const float aspect = float(extent.width) / float(std::max(extent.height, 1u));
   head_.draw(cmd, slot, camera_.viewProj(aspect, head_.center(), head_.radius()), options_.textured,
-             (options_.hair ? AnimatedHead::Head : AnimatedHead::Skin | AnimatedHead::Eyes) |
-                 (options_.bust ? AnimatedHead::Bust : 0u));
+             options_.hair ? AnimatedHead::Head | (options_.bust ? AnimatedHead::Bust : 0u)
+                           : AnimatedHead::Skin | AnimatedHead::Eyes);
 }
 
 }  // namespace facestyler

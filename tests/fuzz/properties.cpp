@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "project/vrml.h"
+#include "project/lighting_file.h"
 #include "project/semantics_file.h"
 #include "image/jpeg_codec.h"
 #include "image/orientation.h"
@@ -86,6 +87,11 @@ void semantics(std::span<const std::uint8_t> input) {
                            textOf(input));
 }
 
+void lighting(std::span<const std::uint8_t> input) {
+  writtenTextIsAFixedPoint([](std::string_view t) { return parseLighting(t, kFileName); }, formatLighting,
+                           textOf(input));
+}
+
 void checkDecoded(const ImageInfo& info, const Image8& image) {
   if (image.width != info.width || image.height != info.height)
     broken("decoded sides differ from the header's", std::to_string(image.width) + "x" + std::to_string(image.height) +
@@ -130,6 +136,7 @@ constexpr std::array kProperties{
     Property{"fdp", fdp},
     Property{"vrml", vrml},
     Property{"semantics", semantics},
+    Property{"lighting", lighting},
     Property{"image", image},
 };
 
