@@ -26,6 +26,18 @@ err=$("$tool" play "$T/wide.fap" --head "$head" --width 160 --height 120 2>&1 >/
 { echo "2.1 wide 25 1"; m69 3 68 | sed 's/0$/1/'; echo "0 100 5"; } > "$T/extra.fap"
 err=$("$tool" play "$T/extra.fap" --head "$head" 2>&1 >/dev/null) && fail "an extra flag of 1 accepted"
 grep -q "extra.fap:2: a 69-flag mask line's last flag" <<<"$err" || fail "unexpected error: $err"
+# The light and the environment by name: an unknown light lists the known ones; the head's
+# own photograph without the person plays; a head without one says so.
+err=$("$tool" play "$xface/joy.fap" --head "$head" --frames 1 --light sunset 2>&1 >/dev/null) && fail "an unknown light was accepted"
+grep -q "unknown light 'sunset' (the lights are photo, studio, flat)" <<<"$err" || fail "unexpected error: $err"
+for light in photo studio flat; do
+  "$tool" --validate play "$xface/joy.fap" --head "$head" --frames 2 --width 160 --height 120 --light $light \
+    --environment photo --head-only > /dev/null || fail "play --light $light --environment photo --head-only"
+done
+mkdir -p "$T/bare"
+cp -rL "$head/." "$T/bare/" && find "$T/bare" -name background.png -delete
+err=$("$tool" play "$xface/joy.fap" --head "$T/bare" --frames 1 --environment photo 2>&1 >/dev/null) && fail "no background.png, yet played"
+grep -q "has no background.png for --environment photo" <<<"$err" || fail "unexpected error: $err"
 # Not regular files (a FIFO would block an open for ever, a device never ends): refused at once.
 mkfifo "$T/pipe.fap"
 err=$(timeout 30 "$tool" play "$T/pipe.fap" --head "$head" 2>&1 >/dev/null) && fail "a FIFO was played"
