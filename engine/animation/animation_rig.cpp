@@ -142,13 +142,13 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
   // cheeks only below the nostrils (fading in down to the mouth's corners),
   // so rounding and stretching the lips leaves the nose and the upper cheeks still.
   {
-    const float noseBase = P(9, 15).y, corners = 0.5f * (P(8, 3).y + P(8, 4).y);
+    const float noseBase = P(9, 15).y, cornerY = 0.5f * (P(8, 3).y + P(8, 4).y);
     for (size_t v = 0; v < b.raw.size(); ++v) {
       const Region r = b.region(v);
       float keep = 1.0f;
       if (r == R::Nose) keep = 0.0f;
       else if (r == R::LeftCheek || r == R::RightCheek)
-        keep = std::clamp((noseBase - b.pos(v).y) / std::max(noseBase - corners, 1e-4f), 0.0f, 1.0f);
+        keep = std::clamp((noseBase - b.pos(v).y) / std::max(noseBase - cornerY, 1e-4f), 0.0f, 1.0f);
       if (keep >= 1.0f) continue;
       for (int f : {4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 16, 17, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60})
         if (auto it = b.raw[v].find(f); it != b.raw[v].end()) it->second *= keep * keep;

@@ -85,10 +85,10 @@ EyeRim findRim(const Image8& map, const TriangleMesh& skin, const GenericHead& h
   // A rim is a ring: where neighbouring rays both meet it, its distance changes smoothly.
   int jumps = 0, pairs = 0;
   for (int k = 0; k < kRimRays; ++k) {
-    const float a = at[size_t(k)], b = at[size_t((k + 1) % kRimRays)];
-    if (a <= 0.0f || b <= 0.0f) continue;
+    const float here = at[size_t(k)], next = at[size_t((k + 1) % kRimRays)];
+    if (here <= 0.0f || next <= 0.0f) continue;
     ++pairs;
-    jumps += std::abs(a - b) > 0.35f * half;
+    jumps += std::abs(here - next) > 0.35f * half;
   }
   rim.found = pairs > 0 && jumps * 5 <= pairs * 2;
   return rim;

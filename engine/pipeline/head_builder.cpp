@@ -244,9 +244,9 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
     if (i == frontIndex && fit.lighting.delit) frontLight = fit.lighting.light;
     if (i != frontIndex && frontLight) {  // one albedo where the front and this view see the same skin
       LitPhoto self{&bakeViews[i].projection, &photos[i].pixels, seen, fit.lighting.light};
-      const LitPhoto front{&bakeViews[frontIndex].projection, &photos[frontIndex].pixels, seenBy[frontIndex],
-                           *frontLight};
-      const glm::vec3 scale = matchLightLevel(b.head, self, front);
+      const LitPhoto reference{&bakeViews[frontIndex].projection, &photos[frontIndex].pixels, seenBy[frontIndex],
+                               *frontLight};
+      const glm::vec3 scale = matchLightLevel(b.head, self, reference);
       fit.lighting.light = self.light;
       fit.albedoCap /= scale;
       fit.shadingFloor *= (scale.r + scale.g + scale.b) / 3.0f;

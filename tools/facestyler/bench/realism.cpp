@@ -429,14 +429,14 @@ SeamStats measureSeams(const Image8& map, const std::vector<uint8_t>& surface) {
   std::vector<double> wrap;
   for (int y0 = 0; y0 < h; y0 += win) {
     glm::dvec3 a(0.0), b(0.0);
-    int n = 0;
+    int count = 0;
     for (int y = y0; y < std::min(h, y0 + win); ++y)
       for (int k = 0; k < band; ++k) {
         a += lab(w - 1 - k, y);
         b += lab(k, y);
-        ++n;
+        ++count;
       }
-    wrap.push_back(deltaE2000(srgbToLab(glm::vec3(a / double(n))), srgbToLab(glm::vec3(b / double(n)))));
+    wrap.push_back(deltaE2000(srgbToLab(glm::vec3(a / double(count))), srgbToLab(glm::vec3(b / double(count)))));
   }
   st.wrapMedian = quantile(wrap, 0.5);
   st.wrapP95 = quantile(wrap, 0.95);
