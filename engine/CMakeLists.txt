@@ -5,9 +5,9 @@
 # headers: its include root (build/engine/module_include/<module>/) holds links
 # to itself and the modules it links, directly or through them, and nothing
 # else, so including a higher module's header is "No such file" at compile
-# time. tests/cli/module_targets.sh checks that, and that the graph CMake
+# time. tests/cli/module_targets.py checks that, and that the graph CMake
 # builds (cmake --graphviz) is the include graph and the figure in
-# ARCHITECTURE.md (docs/module_graph.dot). Programs and tests link
+# ARCHITECTURE.md (its mermaid block). Programs and tests link
 # facestyler_engine: every module, included from engine/ as before.
 
 file(STRINGS layers.txt layer_lines REGEX "^[a-z]")

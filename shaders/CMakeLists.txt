@@ -16,6 +16,8 @@ facestyler_embed_shaders(
     pushpull_up.comp
     animated.vert
     animated.frag
+    animated_soft.frag
+    animated_culled.frag
     fullscreen.vert
     background.frag
     env_fit.comp

@@ -191,6 +191,32 @@ TEST(MapCompletion, TakesTheMirrorWhereOnlyTheOtherSideWasSeen) {
   EXPECT_LT(int(plain.at(size - 1 - 95, 128)[1]), int(plain.at(size - 1 - 95, 128)[0]));
 }
 
+TEST(MapCompletion, RunsOverSmallIslandsOfSeenTexels) {
+  // A dark island of sure texels (an ear's rim seen at a grazing angle) far
+  // out in the fill: no boundary the fill keeps to. It keeps half its weight
+  // and the fill around it is the fill's, not the island's colour; the face
+  // (one big seen patch) stays exactly as it was.
+  const int size = 512;
+  Image8 map = syntheticMap(size, 0.35f, 0.65f, 3);
+  for (int y = 250; y < 262; ++y)
+    for (int x = 60; x < 66; ++x) {
+      uint8_t* p = map.at(x, y);
+      p[0] = 40, p[1] = 30, p[2] = 20, p[3] = 255;
+    }
+  CompletionOptions o;
+  o.detail = 0.0f;
+  o.mirror = false;
+  o.prior = glm::vec3(0.3f, 0.2f, 0.15f);
+  const Image8 done = completeMap(map, {}, o);
+  EXPECT_EQ(done.at(62, 255)[3], 128);
+  const int g = done.at(62, 255)[1];
+  EXPECT_GT(g, 30 + 20) << "the island kept whole";
+  // Four texels beside it: within a few levels of the fill further away.
+  EXPECT_NEAR(int(done.at(56, 255)[1]), int(done.at(40, 255)[1]), 6);
+  for (int y = size / 4; y < 3 * size / 4; y += 9)
+    for (int x = size / 2 - 20; x < size / 2 + 20; ++x) ASSERT_EQ(done.at(x, y)[3], map.at(x, y)[3]);
+}
+
 TEST(MapCompletion, RefusesAMaskOfAnotherSize) {
   const Image8 map = syntheticMap(64, 0.4f, 0.6f, 1);
   std::vector<uint8_t> source(10, 1);

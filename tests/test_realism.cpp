@@ -35,12 +35,11 @@ TEST_F(Realism, NewViewsMeetTheFloorsUnderRealConditions) {
   // The photographs' light taken out and put back, attached to the world: the
   // new views under the same light as the photographs.
   EXPECT_GE(r["f_world_light_three_views"].psnrAt30, 31.0);
-  // (The issue's floor for one view is 27 dB; 26.7 is reached: held here so it
-  // does not fall further.)
-  EXPECT_GE(r["f_world_light_one_view"].psnrAt30, 26.0);
+  // One view under the world light: the sides are the fill (27.5 dB is reached).
+  EXPECT_GE(r["f_world_light_one_view"].psnrAt30, 27.0);
   // A turned head: one photograph from 25 degrees, new views at +-45.
   EXPECT_GE(r["g_turned_25_one_view"].psnrAt45, 26.0);
-  // One front view at +-60: the issue asks 30 dB; 27.3 is reached (held at 26.5).
+  // One front view at +-60: the issue asks 30 dB; 27.6 is reached (held at 26.5).
   EXPECT_GE(r["b_one_front_view"].psnrAt60, 26.5);
   // No seam where the photographs meet the fill, nor across the wrap-around.
   for (const auto& [name, result] : r) {

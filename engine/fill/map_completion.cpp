@@ -299,7 +299,9 @@ cv::Mat mirrorWeights(const Work& in, int ps) {
       const int fy = std::min(h - 1, y * h / qh + h / qh / 2), fx = std::min(w - 1, x * w / qw + w / qw / 2);
       quarter.at<float>(y, x) = smoothstep(0.6f, 0.98f, in.confidence[size_t(fy) * size_t(w) + size_t(w - 1 - fx)]);
     }
-  quarter = blurWrapped(quarter, std::max(1.0, double(ps) / 12.0));
+  // Wide enough that the guide's change from the mirror to the prior is no
+  // step of its own (the membrane only keeps the fill to the seen texels).
+  quarter = blurWrapped(quarter, std::max(1.0, double(ps) / 3.0));
   cv::Mat full;
   cv::resize(quarter, full, cv::Size(w, h), 0, 0, cv::INTER_LINEAR);
   return full;
@@ -430,6 +432,26 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
   return fill;
 }
 
+// Islands: sure texels in patches under a 500th of the map (what a grazing
+// view sees of an ear's rim or of hair beside it, a collar below the jaw).
+// Their colours may be right, but they are no boundary for the fill to keep
+// to: the fill runs over them and they keep half their weight.
+Image8 withoutIslands(const Image8& map) {
+  const int w = map.width, h = map.height;
+  const size_t n = size_t(w) * size_t(h);
+  cv::Mat sure(h, w, CV_8U), labels, stats, centroids;
+  for (size_t i = 0; i < n; ++i) sure.data[i] = map.pixels[4 * i + 3] == 255 ? 255 : 0;
+  const int count = cv::connectedComponentsWithStats(sure, labels, stats, centroids, 8, CV_32S);
+  Image8 out = map;
+  for (size_t i = 0; i < n; ++i) {
+    if (!sure.data[i]) continue;
+    const int l = labels.at<int>(int(i / size_t(w)), int(i % size_t(w)));
+    if (l > 0 && l < count && double(stats.at<int>(l, cv::CC_STAT_AREA)) * 500.0 >= double(n)) continue;
+    out.pixels[4 * i + 3] = 128;
+  }
+  return out;
+}
+
 }  // namespace
 
 float decodeMapValue(uint8_t v) { return decodeTable()[v]; }
@@ -438,16 +460,17 @@ uint8_t encodeMapValue(float linear) {
   return uint8_t(std::lround(std::sqrt(std::clamp(linear, 0.0f, 1.0f)) * 255.0f));
 }
 
-Image8 completeMap(const Image8& map, std::span<const uint8_t> detailSource, const CompletionOptions& options,
+Image8 completeMap(const Image8& input, std::span<const uint8_t> detailSource, const CompletionOptions& options,
                    CompletionStats* stats) {
-  const auto n = size_t(map.width) * size_t(map.height);
-  if (map.empty()) throw Error(ErrorKind::InvalidInput, "map completion: the map is empty");
+  const auto n = size_t(input.width) * size_t(input.height);
+  if (input.empty()) throw Error(ErrorKind::InvalidInput, "map completion: the map is empty");
   if (!detailSource.empty() && detailSource.size() != n)
     throw Error(ErrorKind::InvalidInput, "map completion: the detail mask is not the map's size");
-  if (map.width > 65535 || map.height > 65535)
+  if (input.width > 65535 || input.height > 65535)
     throw Error(ErrorKind::Limit, "map completion: the map is larger than 65535 texels a side");
   CompletionStats local;
   CompletionStats& st = stats ? *stats : local;
+  const Image8 map = withoutIslands(input);
   Image8 out = map;
   bool anyUnsure = false;
   for (size_t i = 3; i < map.pixels.size() && !anyUnsure; i += 4) anyUnsure = map.pixels[i] != 255;

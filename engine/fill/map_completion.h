@@ -16,7 +16,9 @@
 // 3. Each texel: confidence x its photographs' colour + (1 - confidence) x
 //    the fill.
 // The fill is worked out at up to `workingSide` texels a side and
-// interpolated; the seen texels stay as they are at full size.
+// interpolated; the seen texels stay as they are at full size, except islands
+// of them under a 500th of the map (an ear's rim seen at a grazing angle),
+// which the fill runs over, keeping half their weight.
 #pragma once
 
 #include "image/image.h"

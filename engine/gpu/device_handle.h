@@ -1,6 +1,6 @@
 // Move-only owner of one Vulkan object that a VkDevice destroys. Each object
 // kind gets its own small header naming this template with its destroy call
-// (sampler.h, fence.h, ...); kinds with more state (buffers, images) have their
+// (sampler.h, sync.h, pipeline.h, ...); kinds with more state (buffers, images) have their
 // own classes.
 #pragma once
 
@@ -34,7 +34,7 @@ public:
   VkDevice device() const { return device_; }
   explicit operator bool() const { return handle_ != T(VK_NULL_HANDLE); }
 
-  // Gives up ownership (for the deferred-destruction queue).
+  // Gives up ownership: the caller destroys the handle.
   T release() { return std::exchange(handle_, T(VK_NULL_HANDLE)); }
 
   void reset() {

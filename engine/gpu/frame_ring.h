@@ -20,7 +20,7 @@ public:
   FrameRing(const FrameRing&) = delete;
   FrameRing& operator=(const FrameRing&) = delete;
 
-  // Waits for this slot's last submission, collects its deletions, begins recording.
+  // Waits for this slot's last submission, then begins recording its command buffer.
   VkCommandBuffer begin();
   // Ends recording and submits; signals the slot's fence.
   void submit(VkSemaphore wait = VK_NULL_HANDLE, VkPipelineStageFlags2 waitStage = 0,

@@ -61,11 +61,13 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   // Counter-clockwise from outside (the y-up viewport keeps the GL convention).
   desc.cullMode = VK_CULL_MODE_BACK_BIT;
   desc.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  desc.fragmentSpirv = shaders::animated_culled_frag;  // seen from outside only: one light to read
   pipeline_ = gpu::createGraphicsPipeline(dev, desc);
   hairBlended_ = assets.hairBlended;
   if (hairBlended_) {
     desc.blend = gpu::Blend::Alpha;
-    desc.cullMode = VK_CULL_MODE_NONE;  // where the shell overhangs, its inside shows
+    desc.fragmentSpirv = shaders::animated_soft_frag;  // the only variant that discards
+    desc.cullMode = VK_CULL_MODE_NONE;                 // where the shell overhangs, its inside shows
     blendedHair_ = gpu::createGraphicsPipeline(dev, desc);
   }
   if (assets.hair && hairBlended_) {
@@ -190,7 +192,7 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
                       : twoSided ? twoSided_.get()
                                  : pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &t.set, 0, nullptr);
-    push.part = glm::uvec4(part, part == FS_PART_MOUTH ? mouthInfluenceBase_ : 0u, blended ? 1u : 0u, 0);
+    push.part = glm::uvec4(part, part == FS_PART_MOUTH ? mouthInfluenceBase_ : 0u, 0u, 0u);
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
                        &push);
     if (indexCount == UINT32_MAX) mesh.draw(cmd);

@@ -18,6 +18,7 @@ namespace {
 struct RealArgs {
   std::string output = "facestyler-bench-real";
   uint32_t size = 1024;
+  bool portraitsOnly = false;
 };
 
 int runRealBench(const GlobalOptions& global, const RealArgs& a) {
@@ -33,6 +34,7 @@ int runRealBench(const GlobalOptions& global, const RealArgs& a) {
       "condition,yaw,pitch,psnr_db,ssim,overlap,dark_fraction,leaked_fraction,leaked_anywhere,seen_fraction,build_ms\n";
   nlohmann::json json = nlohmann::json::array();
   for (const bench::RealismCondition& c : bench::standardConditions()) {
+    if (a.portraitsOnly) break;
     const bench::RealismResult r = bench::evaluateRealism(ctx, generic, c, out / c.name, a.size);
     std::printf("%-26s", c.name.c_str());
     nlohmann::json views = nlohmann::json::array();
@@ -106,6 +108,7 @@ Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global) {
       app.add_subcommand("bench-real", "Reconstruction quality under real conditions (synthetic person, new views)");
   sub->add_option("-o,--output", a->output, "Output directory");
   sub->add_option("--size", a->size, "Face map size")->check(CLI::Range(256, 4096));
+  sub->add_flag("--portraits-only", a->portraitsOnly, "Only the Debian portraits (seams, hair from behind)");
   return {sub, [&global, a] { return runRealBench(global, *a); }};
 }
 
