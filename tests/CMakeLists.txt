@@ -170,6 +170,13 @@ add_test(NAME cli_export_gltf_validated
           ${FACESTYLER_SHARED_DIR}/data/fap/xface ${CMAKE_BINARY_DIR}/gltf-validator)
 set_tests_properties(cli_export_gltf_validated PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 
+# facestyler batch here and on a one-node Slurm cluster started by the test:
+# bad files refused whole, resume, a killed run and a cancelled array task
+# resumed to byte-identical outputs.
+add_test(NAME cli_batch_local_and_slurm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.sh $<TARGET_FILE:facestyler>)
+set_tests_properties(cli_batch_local_and_slurm PROPERTIES TIMEOUT 600)
+
 add_test(NAME cli_bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
 set_tests_properties(cli_bench_smoke PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 600)

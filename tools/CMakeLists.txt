@@ -20,9 +20,19 @@ add_executable(facestyler
   facestyler/bench/spawn.cpp
   facestyler/bench/bench_say.cpp
   facestyler/cmd_bench_real.cpp
-  facestyler/bench/realism.cpp)
+  facestyler/bench/realism.cpp
+  facestyler/cmd_batch.cpp
+  facestyler/batch/batch_jobs.cpp
+  facestyler/batch/batch_hash.cpp
+  facestyler/batch/batch_task.cpp
+  facestyler/batch/batch_run.cpp
+  facestyler/batch/batch_slurm.cpp
+  facestyler/batch/process.cpp)
 target_include_directories(facestyler PRIVATE facestyler)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_include_directories(facestyler SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler PRIVATE ${OpenCV_LIBS})
+find_package(OpenSSL REQUIRED)  # SHA-256 of a batch job's inputs (batch/batch_hash.cpp)
+target_link_libraries(facestyler PRIVATE OpenSSL::Crypto)
+target_compile_definitions(facestyler PRIVATE FACESTYLER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(facestyler PRIVATE facestyler_engine CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)

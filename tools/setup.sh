@@ -19,6 +19,8 @@ PACKAGES=(
   libsdl2-dev                                            # the viewer's sound
   libimgui-dev                                           # the editor's panels (Dear ImGui)
   sox                                                    # a test oracle for the WAV files
+  libssl-dev                                             # SHA-256 of a batch job's inputs (facestyler batch)
+  slurm-wlm munge python3-yaml                           # batch --slurm on a one-node cluster (tools/slurm_local.sh)
   python-matplotlib-data python3-skimage
   xvfb xauth view3dscene
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for tools/fuzz.sh

@@ -13,7 +13,8 @@ namespace facestyler {
 
 FileLock::FileLock(const std::filesystem::path& path, const std::function<void()>& onWait) {
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throwFileError(ErrorKind::Io, path.string(), std::string("cannot open the lock file: ") + std::strerror(errno));
+  if (fd_ < 0)
+    throwFileError(ErrorKind::Io, path.string(), std::string("cannot open the lock file: ") + std::strerror(errno));
   int r = ::flock(fd_, LOCK_EX | LOCK_NB);
   if (r != 0 && errno == EWOULDBLOCK) {
     if (onWait) onWait();
@@ -24,6 +25,20 @@ FileLock::FileLock(const std::filesystem::path& path, const std::function<void()
     const std::string why = std::strerror(errno);
     ::close(fd_);
     throwFileError(ErrorKind::Io, path.string(), "cannot lock: " + why);
+  }
+}
+
+FileLock::FileLock(const std::filesystem::path& path, const std::string& heldBy) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throwFileError(ErrorKind::Io, path.string(), std::string("cannot open the lock file: ") + std::strerror(errno));
+  int r = 0;
+  do r = ::flock(fd_, LOCK_EX | LOCK_NB);
+  while (r != 0 && errno == EINTR);
+  if (r != 0) {
+    const std::string why = errno == EWOULDBLOCK ? heldBy : "cannot lock: " + std::string(std::strerror(errno));
+    ::close(fd_);
+    throwFileError(ErrorKind::Io, path.string(), why);
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace facestyler {
 
@@ -13,6 +14,9 @@ public:
   // Takes the lock on `path` (created if missing). When another process holds
   // it, calls `onWait` once and waits for it to be released.
   FileLock(const std::filesystem::path& path, const std::function<void()>& onWait);
+  // Takes the lock only if it is free; otherwise throws Error(Io)
+  // "<path>: <heldBy>" (e.g. "in use by another running batch").
+  FileLock(const std::filesystem::path& path, const std::string& heldBy);
   FileLock(const FileLock&) = delete;
   FileLock& operator=(const FileLock&) = delete;
   ~FileLock();

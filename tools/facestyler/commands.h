@@ -50,5 +50,6 @@ Command addGenericHeadCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global);
 Command addExportCommand(CLI::App& app, const GlobalOptions& global);
 Command addSayCommand(CLI::App& app, const GlobalOptions& global);
+Command addBatchCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli
