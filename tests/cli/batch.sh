@@ -103,6 +103,9 @@ grep -q "^FAP" "$T/a/grace-hello/speech.fap" 2>/dev/null || head -1 "$T/a/grace-
 # Rerun: nothing to do. A changed input: that job and what needs it.
 "$tool" batch "$J/jobs.jsonl" -o "$T/a" > "$T/r.out" 2>&1 || fail "rerun: $(cat "$T/r.out")"
 grep -q "^0 done, 9 skipped" "$T/r.out" || fail "the rerun redid work: $(cat "$T/r.out")"
+# On a terminal: one bar with done, failed, skipped, left and an ETA.
+script -qec "'$tool' batch '$J/jobs.jsonl' -o '$T/a'" /dev/null > "$T/tty.out" 2>&1 || fail "batch on a terminal"
+grep -q "\] 0 done, 0 failed, 9 skipped, 0 left, ETA 0:00" "$T/tty.out" || fail "no progress bar: $(cat "$T/tty.out")"
 sed -i 's/I am Grace\./I am Grace Hopper./' "$J/jobs.jsonl"
 echo "- Hello, from orbit." > "$J/hi.txt"
 "$tool" batch "$J/jobs.jsonl" -o "$T/a" > "$T/r.out" 2>&1 || fail "rerun: $(cat "$T/r.out")"
@@ -190,6 +193,9 @@ grep -q "astronaut  *head  *failed  .*no result from Slurm array task ${array}_$
 grep -q "astronaut-hi  *say  *failed  .*its head job 'astronaut' has not completed" "$T/s.out" \
   || fail "the cancelled task's dependant: $(cat "$T/s.out")"
 grep -q "^7 done, 0 skipped (up to date), 2 failed" "$T/s.out" || fail "Slurm summary: $(cat "$T/s.out")"
+"$tool" batch "$J/jobs.jsonl" -o "$T/s" --summary > "$T/sum.out" 2>&1; rc=$?
+[ $rc -eq 1 ] && grep -q "^7 done, 0 skipped (up to date), 2 failed" "$T/sum.out" \
+  || fail "--summary should say the same (exit 1): $rc $(cat "$T/sum.out")"
 "$tool" batch --slurm --wait "$J/jobs.jsonl" -o "$T/s" > "$T/s2.out" 2> "$T/s2.err" \
   || fail "the Slurm rerun: $(cat "$T/s2.out" "$T/s2.err")"
 grep -q "2 of 9 jobs submitted to Slurm" "$T/s2.err" || fail "the rerun should submit only what failed: $(cat "$T/s2.err")"
