@@ -99,7 +99,7 @@ facestyler_module(fill
   PRIVATE facestyler_opencv Threads::Threads)
 
 facestyler_module(media
-  SOURCES media/av_error.cpp media/video_writer.cpp media/media_probe.cpp
+  SOURCES media/av_error.cpp media/video_writer.cpp media/media_probe.cpp media/audio_decode.cpp
   MODULES core image
   PRIVATE PkgConfig::FFmpeg Threads::Threads)
 
@@ -125,9 +125,9 @@ facestyler_module(fap
   MODULES core fdp project)
 
 facestyler_module(speech
-  SOURCES speech/synthesis.cpp speech/phoneme_visemes.cpp speech/speech_animation.cpp
+  SOURCES speech/synthesis.cpp speech/phoneme_visemes.cpp speech/speech_animation.cpp speech/forced_alignment.cpp
   MODULES core fap
-  PRIVATE PkgConfig::EspeakNg)
+  PRIVATE PkgConfig::EspeakNg facestyler_opencv)
 
 facestyler_module(gpu
   SOURCES gpu/pipeline_cache.cpp gpu/check.cpp gpu/validation_log.cpp gpu/instance.cpp

@@ -28,6 +28,7 @@ add_executable(facestyler_unit_tests
   test_segmentation.cpp
   test_fap.cpp
   test_speech.cpp
+  test_forced_alignment.cpp
   test_editor_document.cpp
   test_lighting.cpp
   speech_timing.cpp

@@ -2,8 +2,9 @@
 # facestyler batch, here and on a real one-node Slurm cluster started inside
 # this test from Debian's packages (munge, slurmctld, slurmd):
 #   - a bad jobs file is refused whole, every line's problems named, nothing run;
-#   - 9 jobs (5 heads from the Debian portraits and generated variants, one
-#     baked again from another's project, two say videos, one export) with
+#   - 10 jobs (5 heads from the Debian portraits and generated variants, one
+#     baked again from another's project, three say videos, one of them lip-synced
+#     to a recording, one export) with
 #     --jobs 2: all done, summary and table written;
 #   - a rerun skips everything; a changed input reruns that job and its dependants;
 #   - a job that fails at run time is marked failed with its error, the rest go on, exit 1;
@@ -48,8 +49,10 @@ cat > "$J/jobs.jsonl" << EOF
 {"name": "grace-hello", "kind": "say", "head": "grace", "text": "Hello, I am Grace.", "width": 160, "height": 120, "fap": true}
 {"name": "astronaut-hi", "kind": "say", "head": "astronaut", "text_file": "hi.txt", "width": 160, "height": 120}
 {"name": "grace-glb", "kind": "export", "head": "grace-512", "texture_size": 256}
+{"name": "grace-recorded", "kind": "say", "head": "grace", "audio": "recorded.wav", "text": "This line was recorded.", "width": 160, "height": 120}
 EOF
 echo "- Hi, from orbit." > "$J/hi.txt"
+"$tool" say "This line was recorded." --voice en+m3 --rate 140 --wav "$J/recorded.wav" > /dev/null || fail "the recording"
 
 # A bad file: every line's problem, with its line number; nothing starts.
 cat > "$J/bad.jsonl" << 'EOF'
@@ -82,7 +85,7 @@ done
 $py - "$T/a/batch.json" << 'EOF' || fail "summary: $(cat "$T/a.out")"
 import json, os, sys
 s = json.load(open(sys.argv[1]))
-assert s["counts"] == {"done": 9, "skipped": 0, "failed": 0}, s["counts"]
+assert s["counts"] == {"done": 10, "skipped": 0, "failed": 0}, s["counts"]
 assert s["workers"] == 2
 for j in s["jobs"]:
     assert j["state"] == "done", j
@@ -92,9 +95,9 @@ for j in s["jobs"]:
 names = [j["name"] for j in s["jobs"]]
 assert names.index("grace-512") > names.index("grace") and names.index("grace-glb") > names.index("grace-512")
 EOF
-grep -q "^9 done, 0 skipped (up to date), 0 failed" "$T/a/batch.txt" || fail "no table: $(cat "$T/a/batch.txt")"
+grep -q "^10 done, 0 skipped (up to date), 0 failed" "$T/a/batch.txt" || fail "no table: $(cat "$T/a/batch.txt")"
 grep -q "grace-hello  *say  *done" "$T/a.out" || fail "the table is not printed: $(cat "$T/a.out")"
-grep -q "batch: \[9/9\]" "$T/a.err" || fail "no progress lines: $(cat "$T/a.err")"
+grep -q "batch: \[10/10\]" "$T/a.err" || fail "no progress lines: $(cat "$T/a.err")"
 head -c 12 "$T/a/grace-hello/video.mp4" | grep -q ftyp || fail "video.mp4 is not an MP4"
 head -c 4 "$T/a/grace-glb/head.glb" | grep -q glTF || fail "head.glb is not a GLB"
 grep -q "^FAP" "$T/a/grace-hello/speech.fap" 2>/dev/null || head -1 "$T/a/grace-hello/speech.fap" | grep -q . \
@@ -102,20 +105,20 @@ grep -q "^FAP" "$T/a/grace-hello/speech.fap" 2>/dev/null || head -1 "$T/a/grace-
 
 # Rerun: nothing to do. A changed input: that job and what needs it.
 "$tool" batch "$J/jobs.jsonl" -o "$T/a" > "$T/r.out" 2>&1 || fail "rerun: $(cat "$T/r.out")"
-grep -q "^0 done, 9 skipped" "$T/r.out" || fail "the rerun redid work: $(cat "$T/r.out")"
+grep -q "^0 done, 10 skipped" "$T/r.out" || fail "the rerun redid work: $(cat "$T/r.out")"
 # On a terminal: one bar with done, failed, skipped, left and an ETA.
 script -qec "'$tool' batch '$J/jobs.jsonl' -o '$T/a'" /dev/null > "$T/tty.out" 2>&1 || fail "batch on a terminal"
-grep -q "\] 0 done, 0 failed, 9 skipped, 0 left, ETA 0:00" "$T/tty.out" || fail "no progress bar: $(cat "$T/tty.out")"
+grep -q "\] 0 done, 0 failed, 10 skipped, 0 left, ETA 0:00" "$T/tty.out" || fail "no progress bar: $(cat "$T/tty.out")"
 sed -i 's/I am Grace\./I am Grace Hopper./' "$J/jobs.jsonl"
 echo "- Hello, from orbit." > "$J/hi.txt"
 "$tool" batch "$J/jobs.jsonl" -o "$T/a" > "$T/r.out" 2>&1 || fail "rerun: $(cat "$T/r.out")"
-grep -q "^2 done, 7 skipped" "$T/r.out" || fail "a changed text should redo two say jobs: $(cat "$T/r.out")"
+grep -q "^2 done, 8 skipped" "$T/r.out" || fail "a changed text should redo two say jobs: $(cat "$T/r.out")"
 cp "$J/grace_small.png" "$J/keep.png"
 $py -c "from PIL import Image; Image.open('$J/grace.jpg').rotate(3).save('$J/grace.jpg', quality=90)"
 "$tool" batch "$J/jobs.jsonl" -o "$T/a" > "$T/r.out" 2>&1 || fail "rerun: $(cat "$T/r.out")"
-grep -q "^4 done, 5 skipped" "$T/r.out" || fail "a changed photo should redo grace and its three dependants: $(cat "$T/r.out")"
+grep -q "^5 done, 5 skipped" "$T/r.out" || fail "a changed photo should redo grace and its four dependants: $(cat "$T/r.out")"
 "$tool" batch "$J/jobs.jsonl" -o "$T/a" --force > "$T/r.out" 2>&1 || fail "forced: $(cat "$T/r.out")"
-grep -q "^9 done, 0 skipped" "$T/r.out" || fail "--force should redo all: $(cat "$T/r.out")"
+grep -q "^10 done, 0 skipped" "$T/r.out" || fail "--force should redo all: $(cat "$T/r.out")"
 
 # A job that fails at run time: failed with its error, the others go on, exit 1.
 head -c 3000 /dev/urandom > "$J/broken.jpg"
@@ -124,7 +127,7 @@ head -c 3000 /dev/urandom > "$J/broken.jpg"
   echo '{"name": "broken-hi", "kind": "say", "head": "broken", "text": "Hi"}'; } > "$J/failing.jsonl"
 "$tool" batch "$J/failing.jsonl" -o "$T/a" > "$T/f.out" 2>&1; rc=$?
 [ $rc -eq 1 ] || fail "a failed job should make the batch exit 1, got $rc"
-grep -q "^0 done, 9 skipped (up to date), 2 failed" "$T/f.out" || fail "failure summary: $(cat "$T/f.out")"
+grep -q "^0 done, 10 skipped (up to date), 2 failed" "$T/f.out" || fail "failure summary: $(cat "$T/f.out")"
 grep -q "broken  *head  *failed .*broken.jpg" "$T/f.out" || fail "the failed job's error names no photo: $(cat "$T/f.out")"
 grep -q "broken-hi  *say  *failed  .*not run: its head job 'broken' failed" "$T/f.out" \
   || fail "the dependant of a failed job: $(cat "$T/f.out")"
@@ -138,7 +141,7 @@ compare() {  # the outputs of two batch folders, file by file
     cmp -s "$1/$job/batch-job.json" "$2/$job/batch-job.json" || fail "$job's record differs"
   done
   for f in grace/project/project.fsp grace-hello/video.mp4 grace-hello/speech.fap astronaut-hi/video.mp4 \
-           grace-glb/head.glb; do
+           grace-glb/head.glb grace-recorded/video.mp4; do
     cmp -s "$1/$f" "$2/$f" || fail "$f differs between $1 and $2"
   done
 }
@@ -167,7 +170,7 @@ $py - "$T/k8s.yaml" << 'EOF' || fail "k8s manifest: $(cat "$T/k8s.yaml")"
 import sys, yaml
 docs = [d for d in yaml.safe_load_all(open(sys.argv[1])) if d]
 assert [d["metadata"]["name"] for d in docs] == ["facestyler-batch-level-%d" % i for i in range(3)], docs
-assert [d["spec"]["completions"] for d in docs] == [5, 3, 1]
+assert [d["spec"]["completions"] for d in docs] == [5, 4, 1]
 for d in docs:
     assert d["spec"]["completionMode"] == "Indexed"
     assert "JOB_COMPLETION_INDEX" in d["spec"]["template"]["spec"]["containers"][0]["command"][2]
@@ -192,13 +195,13 @@ grep -q "astronaut  *head  *failed  .*no result from Slurm array task ${array}_$
   || fail "the cancelled task is not reported: $(cat "$T/s.out")"
 grep -q "astronaut-hi  *say  *failed  .*its head job 'astronaut' has not completed" "$T/s.out" \
   || fail "the cancelled task's dependant: $(cat "$T/s.out")"
-grep -q "^7 done, 0 skipped (up to date), 2 failed" "$T/s.out" || fail "Slurm summary: $(cat "$T/s.out")"
+grep -q "^8 done, 0 skipped (up to date), 2 failed" "$T/s.out" || fail "Slurm summary: $(cat "$T/s.out")"
 "$tool" batch "$J/jobs.jsonl" -o "$T/s" --summary > "$T/sum.out" 2>&1; rc=$?
-[ $rc -eq 1 ] && grep -q "^7 done, 0 skipped (up to date), 2 failed" "$T/sum.out" \
+[ $rc -eq 1 ] && grep -q "^8 done, 0 skipped (up to date), 2 failed" "$T/sum.out" \
   || fail "--summary should say the same (exit 1): $rc $(cat "$T/sum.out")"
 "$tool" batch --slurm --wait "$J/jobs.jsonl" -o "$T/s" > "$T/s2.out" 2> "$T/s2.err" \
   || fail "the Slurm rerun: $(cat "$T/s2.out" "$T/s2.err")"
-grep -q "2 of 9 jobs submitted to Slurm" "$T/s2.err" || fail "the rerun should submit only what failed: $(cat "$T/s2.err")"
-grep -q "^2 done, 7 skipped (up to date), 0 failed" "$T/s2.out" || fail "Slurm rerun summary: $(cat "$T/s2.out")"
+grep -q "2 of 10 jobs submitted to Slurm" "$T/s2.err" || fail "the rerun should submit only what failed: $(cat "$T/s2.err")"
+grep -q "^2 done, 8 skipped (up to date), 0 failed" "$T/s2.out" || fail "Slurm rerun summary: $(cat "$T/s2.out")"
 compare "$T/a" "$T/s"
 echo "batch: local, killed and resumed, and Slurm runs agree"

@@ -31,6 +31,21 @@ out=$("$tool" say "Only sound." --fap "$T/only.fap" --wav "$T/only.wav" --voice 
 printf 'Read from a file.\n' > "$T/text.txt"
 "$tool" say --text-file "$T/text.txt" --wav "$T/file.wav" > /dev/null || fail "--text-file"
 
+# Lip sync to a recording of the text: another voice, slower; the stream as long as the recording.
+"$tool" say "Hello, this is a recorded line." --voice en+m3 --rate 130 --wav "$T/recorded.wav" > /dev/null \
+  || fail "the recording"
+out=$("$tool" say "Hello, this is a recorded line." --audio "$T/recorded.wav" --fap "$T/recorded.fap" --wav "$T/back.wav") \
+  || fail "say --audio: $out"
+grep -q "s of speech" <<<"$out" || fail "say --audio printed: $out"
+cmp -s "$T/recorded.wav" "$T/back.wav" || fail "say --audio did not keep the recording's sound"
+rec=$(sox --i -D "$T/recorded.wav")
+frames=$(head -1 "$T/recorded.fap" | awk '{print $4}')
+awk -v f="$frames" -v s="$rec" 'BEGIN { exit !(f >= s * 25 - 1 && f <= s * 25 + 2) }' \
+  || fail "the stream has $frames frames for $rec s of recording"
+out=$("$tool" say "Hello, this is a recorded line." --audio "$T/recorded.wav" --head "$head" --width 64 --height 48 \
+  -o "$T/recorded.mp4") || fail "say --audio -o: $out"
+grep -q "$(printf '%.3f' "$rec") s of speech" <<<"$out" || fail "the video is not as long as the recording ($rec s): $out"
+
 cp "$T/hello.mp4" "$T/keep.mp4"
 expect_error() {  # expect_error PATTERN ARGS...: fails with PATTERN in its one-line error
   local pattern="$1"; shift
@@ -47,7 +62,10 @@ expect_error "must be even" "Hello" --head "$head" --width 321 -o "$T/odd.mp4"
 expect_error "nothing to write" "Hello"
 expect_error "no baked head here" "Hello" --head "$T/nohead" -o "$T/nohead.mp4"
 expect_error "text.txt.missing: no such file" --text-file "$T/text.txt.missing" --wav "$T/m.wav"
-for f in empty.mp4 voice.mp4 e.wav odd.mp4 nohead.mp4 m.wav; do [ -e "$T/$f" ] && fail "$f written by a failed run"; done
+expect_error "recorded.wav: say --audio needs the recording's transcript" --audio "$T/recorded.wav" --fap "$T/a.fap"
+expect_error "nosuch.wav: no such file" "Hello" --audio "$T/nosuch.wav" --fap "$T/a.fap"
+expect_error "text.txt: cannot open" "Hello" --audio "$T/text.txt" --fap "$T/a.fap"
+for f in a.fap empty.mp4 voice.mp4 e.wav odd.mp4 nohead.mp4 m.wav; do [ -e "$T/$f" ] && fail "$f written by a failed run"; done
 # A failure while writing (injected at the first durable-write step) leaves the earlier video as it was.
 FACESTYLER_TEST_FAULT=fail@1 "$tool" say "Another line." --head "$head" --width 64 --height 48 -o "$T/keep.mp4" \
   > /dev/null 2>&1 && fail "the injected failure was not reported"

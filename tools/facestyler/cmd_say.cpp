@@ -10,6 +10,8 @@
 #include "progress.h"
 #include "scene_args.h"
 #include "render/talking_head.h"
+#include "media/audio_decode.h"
+#include "speech/forced_alignment.h"
 #include "speech/speech_animation.h"
 #include "speech/synthesis.h"
 
@@ -29,6 +31,7 @@ struct SayArgs {
   std::string textFile;
   std::string head = "facestyler-demo/head";
   std::string output, fap, wav;
+  std::string audio;  // a recording to lip-sync to, instead of the synthetic voice
   std::string voice = "en";
   int rate = 175;
   int fps = 25;
@@ -81,10 +84,22 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   animation.fps = a.fps;
   if (!a.emotion.empty()) animation.emotion = parseEmotion(a.emotion);
   const std::string text = readText(a);
+  if (!a.audio.empty() && text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw Error(ErrorKind::InvalidInput,
+                a.audio +
+                    ": say --audio needs the recording's transcript (the text or --text-file); "
+                    "lip sync without one is not built yet");
 
   std::future<PlayableHead> loading;
   if (!a.output.empty()) loading = loadPlayableHeadAsync(a.head, printNote);  // while espeak-ng speaks
   Speech speech = synthesize(text, SpeechOptions{a.voice, a.rate});
+  if (!a.audio.empty()) {  // the transcript's phonemes placed on the recording
+    MonoAudio recording = decodeAudioFile(a.audio, speech.sampleRate);
+    ProgressBar bar;
+    AlignmentOptions align;
+    align.progress = [&](double f) { bar.update("align", f); };
+    speech = alignToRecording(speech, std::move(recording.samples), align);
+  }
   const FapStream stream = speechFapStream(visemeTrack(speech), speech.seconds(), animation);
   const double synthesis = std::chrono::duration<double>(Clock::now() - start).count();
   MonoAudio audio{std::move(speech.samples), speech.sampleRate};
@@ -126,6 +141,8 @@ Command addSayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("text", a->text, "What the head says (UTF-8)");
   sub->add_option("--text-file", a->textFile, "Read the text from this file");
   sub->add_option("-o,--output", a->output, "Video file (.mp4, .mov or .mkv)");
+  sub->add_option("--audio", a->audio,
+                  "Lip-sync to this recording (WAV, MP3, Ogg, FLAC, ...) of the text, instead of the synthetic voice");
   sub->add_option("--fap", a->fap, "Also write the FAP stream here");
   sub->add_option("--wav", a->wav, "Also write the sound here (16-bit PCM WAV)");
   sub->add_option("--head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();

@@ -68,6 +68,7 @@ std::string jobHash(const BatchFile& file, size_t index, const std::string& salt
   for (const fs::path& p : job.photos) h.addFile(p);
   if (!job.textFile.empty()) h.addFile(job.textFile);
   if (!job.fapFile.empty()) h.addFile(job.fapFile);
+  if (!job.audioFile.empty()) h.addFile(job.audioFile);
   if (job.needs) h.add(jobHash(file, *job.needs, salt));
   if (!job.headFolder.empty()) {  // a baked head made elsewhere: its files
     const fs::path set = resolveOutputSet(job.headFolder);

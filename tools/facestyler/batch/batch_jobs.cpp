@@ -37,17 +37,10 @@ const std::map<std::string, KeySpec>& keysOf(JobKind kind) {
       {"focal", {Type::Number, 1, 5000}},   {"orthographic", {Type::Bool}}, {"mask", {Type::Bool}},
   };
   static const std::map<std::string, KeySpec> say = {
-      {"head", {Type::String}},
-      {"text", {Type::String}},
-      {"text_file", {Type::String}},
-      {"voice", {Type::String}},
-      {"rate", {Type::Int, 80, 450}},
-      {"fps", {Type::Int, 1, 120}},
-      {"emotion", {Type::String}},
-      {"width", {Type::Int, 16, 4096}},
-      {"height", {Type::Int, 16, 4096}},
-      {"fap", {Type::Bool}},
-      {"wav", {Type::Bool}},
+      {"head", {Type::String}},    {"text", {Type::String}},         {"text_file", {Type::String}},
+      {"voice", {Type::String}},   {"rate", {Type::Int, 80, 450}},   {"fps", {Type::Int, 1, 120}},
+      {"emotion", {Type::String}}, {"width", {Type::Int, 16, 4096}}, {"height", {Type::Int, 16, 4096}},
+      {"fap", {Type::Bool}},       {"audio", {Type::String}},        {"wav", {Type::Bool}},
   };
   static const std::map<std::string, KeySpec> exportKeys = {
       {"head", {Type::String}},
@@ -270,6 +263,10 @@ BatchFile readBatchFile(const fs::path& path) {
           else if (job.textFile = fromFile(base, obj["text_file"].get<std::string>());
                    !inputProblem(job.textFile).empty())
             problem(lineNo, inputProblem(job.textFile));
+          if (obj.contains("audio")) {
+            job.audioFile = fromFile(base, obj["audio"].get<std::string>());
+            if (const std::string bad = inputProblem(job.audioFile); !bad.empty()) problem(lineNo, bad);
+          }
           if ((obj.value("width", 640) % 2) != 0 || (obj.value("height", 480) % 2) != 0)
             problem(lineNo, "a video's \"width\" and \"height\" must be even");
           [[fallthrough]];

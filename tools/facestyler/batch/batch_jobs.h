@@ -33,6 +33,8 @@ struct Job {
   // say: the text, given inline or read from a file when the job runs.
   std::string text;
   std::filesystem::path textFile;
+  // say: a recording of the text to lip-sync to, instead of the synthetic voice.
+  std::filesystem::path audioFile;
   // export: an optional FAP file exported as an animation.
   std::filesystem::path fapFile;
 

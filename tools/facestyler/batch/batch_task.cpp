@@ -75,6 +75,7 @@ std::vector<std::vector<std::string>> commandsFor(const BatchFile& file, size_t 
                                                                                       {"width", "--width"},
                                                                                       {"height", "--height"}})
         opt(say, key, flag);
+      if (!job.audioFile.empty()) say.insert(say.end(), {"--audio", job.audioFile.string()});
       if (!job.textFile.empty()) say.insert(say.end(), {"--text-file", job.textFile.string()});
       else
         say.insert(say.end(), {"--", job.text});  // text that starts with '-' stays text

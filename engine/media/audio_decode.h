@@ -1,0 +1,15 @@
+// A recording read with FFmpeg's libraries (WAV, MP3, Ogg, FLAC, the sound of
+// an MP4, ...): its best audio stream, decoded, mixed to mono and resampled.
+#pragma once
+
+#include "media/video_writer.h"
+
+#include <filesystem>
+
+namespace facestyler {
+
+// Throws Error naming the file: Io if it cannot be opened, Format if it holds
+// no audio or does not decode, Limit past `maxSeconds`.
+MonoAudio decodeAudioFile(const std::filesystem::path& path, int sampleRate, double maxSeconds = 3600.0);
+
+}  // namespace facestyler
