@@ -61,6 +61,12 @@ find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(dlib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d photo)
+# CMU Flite, the second speech engine: its library, US English front end and four voices.
+set(FLITE_LIBRARIES)
+foreach(lib flite_cmu_us_slt flite_cmu_us_rms flite_cmu_us_awb flite_cmu_us_kal16 flite_usenglish flite_cmulex flite)
+  find_library(FLITE_LIB_${lib} ${lib} REQUIRED)
+  list(APPEND FLITE_LIBRARIES ${FLITE_LIB_${lib}})
+endforeach()
 pkg_check_modules(FFmpeg REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
 pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)
 # glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
@@ -126,8 +132,9 @@ facestyler_module(fap
 
 facestyler_module(speech
   SOURCES speech/synthesis.cpp speech/phoneme_visemes.cpp speech/speech_animation.cpp speech/forced_alignment.cpp
+          speech/flite_synthesis.cpp
   MODULES core fap
-  PRIVATE PkgConfig::EspeakNg facestyler_opencv)
+  PRIVATE PkgConfig::EspeakNg facestyler_opencv ${FLITE_LIBRARIES})
 
 facestyler_module(gpu
   SOURCES gpu/pipeline_cache.cpp gpu/check.cpp gpu/validation_log.cpp gpu/instance.cpp

@@ -29,6 +29,8 @@ add_executable(facestyler_unit_tests
   test_fap.cpp
   test_speech.cpp
   test_forced_alignment.cpp
+  test_languages.cpp
+  test_flite.cpp
   test_editor_document.cpp
   test_lighting.cpp
   speech_timing.cpp

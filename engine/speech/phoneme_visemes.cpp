@@ -22,6 +22,11 @@ char32_t firstSound(std::string_view s, size_t& next) {
     else if ((c >> 3) == 0x1E && i + 3 < s.size())
       cp = ((c & 0x07u) << 18) | ((s[i + 1] & 0x3Fu) << 12) | ((s[i + 2] & 0x3Fu) << 6) | (s[i + 3] & 0x3Fu), len = 4;
     i += len;
+    if (cp == '(') {  // espeak-ng's language switch, "(en)": no sound
+      const size_t close = s.find(')', i);
+      i = close == std::string_view::npos ? s.size() : close + 1;
+      continue;
+    }
     // ˈ ˌ ː ˑ and espeak's own marks ("-", "'", ",", ":") are not sounds.
     if (cp == 0x2C8 || cp == 0x2CC || cp == 0x2D0 || cp == 0x2D1 || cp == '-' || cp == '\'' || cp == ',' || cp == ':' ||
         cp == '_')
@@ -115,6 +120,7 @@ constexpr std::pair<char32_t, int> kVisemes[] = {
     {'i', 12},
     {0x26A, 12} /* ɪ */,
     {'j', 12},
+    {0x2B2, 12} /* ʲ, palatalisation espeak-ng reports on its own (Polish, Russian) */,
     {0x268, 12} /* ɨ */,
     // 13 Q: rounded back and front-rounded mid vowels
     {'o', 13},
@@ -138,21 +144,23 @@ constexpr std::pair<char32_t, int> kVisemes[] = {
 
 }  // namespace
 
-int visemeForPhoneme(std::string_view ipa) {
+int visemeForPhoneme(std::string_view ipa) { return lookUpViseme(ipa).viseme; }
+
+VisemeMatch lookUpViseme(std::string_view ipa) {
   size_t next = 0;
   const char32_t sound = firstSound(ipa, next);
-  if (sound == 0) return 0;
+  if (sound == 0) return {0, true};
   if (sound == 't' || sound == 'd') {  // affricates: tʃ dʒ take the fricative's shape, ts dz the sibilant's
     size_t after = 0;
     const char32_t second = firstSound(ipa.substr(next), after);
     if (second == 0x283 || second == 0x292 || second == 0x255 || second == 0x291 || second == 0x282 || second == 0x290)
-      return 6;
-    if (second == 's' || second == 'z') return 7;
+      return {6, true};
+    if (second == 's' || second == 'z') return {7, true};
   }
-  if (sound == 'h' || sound == 0x294 /* ʔ */ || sound == 0x266 /* ɦ */) return -1;
+  if (sound == 'h' || sound == 0x294 /* ʔ */ || sound == 0x266 /* ɦ */) return {-1, true};
   for (const auto& [cp, viseme] : kVisemes)
-    if (cp == sound) return viseme;
-  return 11;  // an unlisted sound: a neutral, half-open mouth
+    if (cp == sound) return {viseme, true};
+  return {11, false};  // an unlisted sound: a neutral, half-open mouth
 }
 
 }  // namespace facestyler

@@ -12,4 +12,10 @@ namespace facestyler {
 // caller takes the next phoneme's.
 int visemeForPhoneme(std::string_view ipa);
 
+struct VisemeMatch {
+  int viseme = 0;     // as visemeForPhoneme
+  bool known = true;  // false: a sound the table does not list, given a neutral, half-open mouth (11)
+};
+VisemeMatch lookUpViseme(std::string_view ipa);
+
 }  // namespace facestyler

@@ -1,6 +1,7 @@
 #include "speech/synthesis.h"
 
 #include "core/error.h"
+#include "speech/flite_synthesis.h"
 
 #include <espeak-ng/speak_lib.h>
 
@@ -58,6 +59,8 @@ Speech synthesize(std::string_view text, const SpeechOptions& options) {
       !std::all_of(options.voice.begin(), options.voice.end(), [](unsigned char c) { return std::isgraph(c); }))
     throw Error(ErrorKind::InvalidInput, "voice '" + options.voice + "' is not a voice name");
 
+  if (options.voice.rfind("flite:", 0) == 0) return synthesizeWithFlite(text, options.voice.substr(6), options.rate);
+
   std::lock_guard lock(engineMutex());
   Speech speech;
   speech.sampleRate = initialisedRate();
@@ -77,6 +80,21 @@ Speech synthesize(std::string_view text, const SpeechOptions& options) {
   const auto last = int64_t(speech.samples.size());
   for (TimedPhoneme& p : speech.phonemes) p.sample = std::clamp<int64_t>(p.sample, 0, last);
   return speech;
+}
+
+std::vector<VoiceInfo> listVoices() {
+  std::vector<VoiceInfo> out;
+  {
+    std::lock_guard lock(engineMutex());
+    initialisedRate();
+    for (const espeak_VOICE** v = espeak_ListVoices(nullptr); v && *v; ++v) {
+      const char* languages = (*v)->languages;  // priority byte, then a name, repeated
+      const std::string language = languages && *languages ? std::string(languages + 1) : "";
+      if (!language.empty()) out.push_back({language, "espeak-ng", language, (*v)->name ? (*v)->name : ""});
+    }
+  }
+  for (VoiceInfo& v : fliteVoices()) out.push_back(std::move(v));
+  return out;
 }
 
 }  // namespace facestyler

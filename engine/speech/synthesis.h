@@ -28,9 +28,21 @@ struct Speech {
   double seconds() const { return sampleRate > 0 ? double(samples.size()) / sampleRate : 0.0; }
 };
 
-// Synthesises `text` (UTF-8). Throws facestyler::Error on empty text, an
-// unknown voice, a rate out of range, or espeak-ng failing (its data missing).
-// espeak-ng is one process-wide engine: calls are serialised.
+// Synthesises `text` (UTF-8). The voice picks the engine: "flite:NAME" is
+// CMU Flite's voice NAME (speech/flite_synthesis.h), anything else an
+// espeak-ng voice or language. Throws facestyler::Error on empty text, an
+// unknown voice, a rate out of range, or the engine failing (its data
+// missing). Each engine is one process-wide instance: calls are serialised.
 Speech synthesize(std::string_view text, const SpeechOptions& options = {});
+
+struct VoiceInfo {
+  std::string name;      // what SpeechOptions::voice takes
+  std::string engine;    // "espeak-ng" or "flite"
+  std::string language;  // e.g. "de", "en-us"
+  std::string description;
+};
+
+// Every voice of every engine: espeak-ng's (languages and variants' bases), then Flite's.
+std::vector<VoiceInfo> listVoices();
 
 }  // namespace facestyler

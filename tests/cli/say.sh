@@ -31,6 +31,18 @@ out=$("$tool" say "Only sound." --fap "$T/only.fap" --wav "$T/only.wav" --voice 
 printf 'Read from a file.\n' > "$T/text.txt"
 "$tool" say --text-file "$T/text.txt" --wav "$T/file.wav" > /dev/null || fail "--text-file"
 
+# Voices of both engines: listed, and Flite's speaks at its own rate (16 kHz).
+voices=$("$tool" say --voices) || fail "say --voices"
+for v in "flite      flite:slt" "espeak-ng  de " "espeak-ng  cmn-latn-pinyin"; do
+  grep -qF -- "$v" <<<"$voices" || fail "say --voices lacks '$v': $voices"
+done
+"$tool" say "Good morning, my friend." --voice flite:slt --wav "$T/flite.wav" --fap "$T/flite.fap" > /dev/null \
+  || fail "say --voice flite:slt"
+[ "$(sox --i -r "$T/flite.wav")" = 16000 ] || fail "flite.wav is not 16 kHz"
+out=$("$tool" say "妈妈" --voice cmn --wav "$T/cmn.wav" 2>&1 >/dev/null) || fail "say --voice cmn: $out"
+grep -q "note: espeak-ng read part of the text in another language (en)" <<<"$out" \
+  || fail "no note for espeak-ng's switch to English: $out"
+
 # Lip sync to a recording of the text: another voice, slower; the stream as long as the recording.
 "$tool" say "Hello, this is a recorded line." --voice en+m3 --rate 130 --wav "$T/recorded.wav" > /dev/null \
   || fail "the recording"

@@ -12,12 +12,14 @@
 #include "render/talking_head.h"
 #include "media/audio_decode.h"
 #include "speech/forced_alignment.h"
+#include "speech/phoneme_visemes.h"
 #include "speech/speech_animation.h"
 #include "speech/synthesis.h"
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <unistd.h>
@@ -33,6 +35,7 @@ struct SayArgs {
   std::string output, fap, wav;
   std::string audio;  // a recording to lip-sync to, instead of the synthetic voice
   std::string voice = "en";
+  bool voices = false;  // --voices: list them and stop
   int rate = 175;
   int fps = 25;
   std::string emotion;
@@ -67,7 +70,37 @@ void checkWritable(const std::string& path) {
   if (::access(dir.c_str(), W_OK) != 0) throwFileError(ErrorKind::Io, path, "its folder is not writable");
 }
 
+// The phonemes the viseme table does not list, as one note ("" when none).
+std::string unknownSoundsNote(const Speech& speech, const std::string& voice) {
+  std::map<std::string, int> unknown;
+  size_t count = 0;
+  for (const TimedPhoneme& p : speech.phonemes)
+    if (!lookUpViseme(p.ipa).known) unknown[p.ipa]++, ++count;
+  std::map<std::string, int> switches;
+  for (const TimedPhoneme& p : speech.phonemes)
+    if (p.ipa.size() > 2 && p.ipa.front() == '(' && p.ipa.back() == ')') switches[p.ipa]++;
+  switches.erase("(" + voice + ")");
+  if (!switches.empty()) {
+    std::string list;
+    for (const auto& [marker, n] : switches) list += (list.empty() ? "" : ", ") + marker;
+    printNote("espeak-ng read part of the text in another language " + list +
+              " (digits, or a script the voice reads as another language)");
+  }
+  if (unknown.empty()) return "";
+  std::string list;
+  for (const auto& [ipa, n] : unknown) list += (list.empty() ? "'" : ", '") + ipa + "' x" + std::to_string(n);
+  return std::to_string(count) + " of " + std::to_string(speech.phonemes.size()) +
+         " phonemes are not in the viseme table (" + list + "); they take a neutral, half-open mouth";
+}
+
+int listVoicesTable() {
+  for (const VoiceInfo& v : listVoices())
+    std::printf("%-10s %-16s %-8s %s\n", v.engine.c_str(), v.name.c_str(), v.language.c_str(), v.description.c_str());
+  return 0;
+}
+
 int runSay(const GlobalOptions& global, const SayArgs& a) {
+  if (a.voices) return listVoicesTable();
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   if (a.output.empty() && a.fap.empty() && a.wav.empty())
@@ -93,6 +126,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   std::future<PlayableHead> loading;
   if (!a.output.empty()) loading = loadPlayableHeadAsync(a.head, printNote);  // while espeak-ng speaks
   Speech speech = synthesize(text, SpeechOptions{a.voice, a.rate});
+  if (const std::string note = unknownSoundsNote(speech, a.voice); !note.empty()) printNote(note);
   if (!a.audio.empty()) {  // the transcript's phonemes placed on the recording
     MonoAudio recording = decodeAudioFile(a.audio, speech.sampleRate);
     ProgressBar bar;
@@ -146,7 +180,9 @@ Command addSayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--fap", a->fap, "Also write the FAP stream here");
   sub->add_option("--wav", a->wav, "Also write the sound here (16-bit PCM WAV)");
   sub->add_option("--head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();
-  sub->add_option("--voice", a->voice, "espeak-ng voice or language (espeak-ng --voices)")->capture_default_str();
+  sub->add_option("--voice", a->voice, "espeak-ng voice or language, or flite:slt|rms|awb|kal16 (see --voices)")
+      ->capture_default_str();
+  sub->add_flag("--voices", a->voices, "List every voice of every engine and stop");
   sub->add_option("--rate", a->rate, "Speaking rate, words per minute")
       ->check(CLI::Range(80, 450))
       ->capture_default_str();
