@@ -19,6 +19,7 @@ add_executable(facestyler
   facestyler/bench/window_run.cpp
   facestyler/bench/spawn.cpp
   facestyler/bench/bench_say.cpp
+  facestyler/bench/bench_align.cpp
   facestyler/cmd_bench_real.cpp
   facestyler/bench/realism.cpp
   facestyler/cmd_batch.cpp

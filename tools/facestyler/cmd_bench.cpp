@@ -1,6 +1,7 @@
 // facestyler bench: frame rate by resolution and mode, and bake time by map
 // size and views, with the environment recorded; table, CSV, JSON and PNG.
 #include "bench/bench.h"
+#include "bench/bench_align.h"
 #include "bench/bench_say.h"
 #include "bench/window_run.h"
 #include "commands.h"
@@ -32,6 +33,7 @@ struct BenchArgs {
   bool noBake = false, noFrames = false;
   bool window = false;
   bool say = false;
+  bool align = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -43,7 +45,18 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+void runAlignment(const BenchArgs& a) {
+  std::printf("\nforced alignment (recordings in other voices against the transcript's espeak-ng en @ 175):\n");
+  std::fflush(stdout);
+  const bench::AlignmentReport report = bench::runAlignmentBench(a.output);
+  std::printf("\n%s\nwrote %s/align.csv, align.json\n", bench::alignmentTable(report).c_str(), a.output.c_str());
+}
+
 int runBench(const GlobalOptions& global, const BenchArgs& a) {
+  if (a.align && !a.say) {  // no GPU needed
+    runAlignment(a);
+    return 0;
+  }
   bench::Settings s;
   s.output = a.output;
   s.fap = a.fap;
@@ -119,6 +132,7 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
     const auto audio = bench::runFirstAudioBench(s.head, 3, a.output);
     bench::writeSayReports(cells, audio, env["device"].get<std::string>(), a.output);
     std::printf("\n%s\nwrote %s/say.csv, say.json\n", bench::sayTable(cells, audio).c_str(), a.output.c_str());
+    runAlignment(a);
   }
   return validationExit(ctx);
 }
@@ -147,7 +161,10 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
                 "display's present-only ceiling and this run's headless rate");
   sub->add_flag("--say", a->say,
                 "Also measure `say` (synthesis, render, readback, encode of a 10 s sentence at 640x480 and 1280x720) "
-                "and the viewer's time to first audio");
+                "and the viewer's time to first audio, and the forced alignment (--align)");
+  sub->add_flag("--align", a->align,
+                "Measure only the forced alignment of recordings to transcripts (onset errors, viseme match, drift, "
+                "speed); no GPU");
   return {sub, [&global, a] { return runBench(global, *a); }};
 }
 

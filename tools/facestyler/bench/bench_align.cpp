@@ -1,0 +1,191 @@
+#include "bench/bench_align.h"
+
+#include "core/atomic_file.h"
+#include "media/audio_decode.h"
+#include "media/video_writer.h"
+#include "speech/forced_alignment.h"
+#include "speech/phoneme_visemes.h"
+#include "speech/speech_animation.h"
+#include "speech/synthesis.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+namespace facestyler::bench {
+
+namespace {
+
+constexpr const char* kLines[] = {
+    "The museum opens at nine and closes at five in the evening.",
+    "Every lesson in this course has its own narrator and its own pictures.",
+    "Turn left at the second door, then take the stairs up to the top floor.",
+    "She bought fresh bread, warm milk and a bowl of ripe plums.",
+    "Please move the blue boxes over by the window before we leave.",
+    "When the wind blows from the west, the boats stay safely in the harbour.",
+};
+
+struct Voice {
+  const char* name;
+  int rate;
+};
+constexpr Voice kVoices[] = {{"flite:slt", 175}, {"flite:rms", 175}, {"flite:awb", 175},
+                             {"en+f3", 135},     {"en+m3", 220},     {"en-us", 175}};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(std::llround(q * double(v.size() - 1))))];
+}
+
+// The recording as a user gives it: written to a WAV file and decoded at the transcript's rate.
+Speech recorded(const Speech& voice, int rate, const std::filesystem::path& dir) {
+  const std::filesystem::path wav = dir / "align_recording.wav";
+  writeWav(wav, MonoAudio{voice.samples, voice.sampleRate});
+  Speech out;
+  out.samples = decodeAudioFile(wav, rate).samples;
+  out.sampleRate = rate;
+  const double scale = double(rate) / voice.sampleRate;
+  for (const TimedPhoneme& p : voice.phonemes) out.phonemes.push_back({p.ipa, std::llround(double(p.sample) * scale)});
+  for (int64_t w : voice.wordStarts) out.wordStarts.push_back(std::llround(double(w) * scale));
+  std::error_code ec;
+  std::filesystem::remove(wav, ec);
+  return out;
+}
+
+int visemeAt(const std::vector<VisemeKey>& track, double t) {
+  int v = 0;
+  for (const VisemeKey& k : track) {
+    if (k.seconds > t) break;
+    v = k.viseme;
+  }
+  return v;
+}
+
+// The viseme classes: lips closed, lips to teeth, rounded, open, the rest (tongue, teeth, rest).
+int classOf(int viseme) {
+  if (viseme == 1 || viseme == 2) return viseme;
+  if (viseme == 13 || viseme == 14) return 13;
+  if (viseme == 10 || viseme == 11 || viseme == 12) return 10;
+  return viseme == 0 ? 0 : 3;
+}
+
+}  // namespace
+
+AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
+  std::filesystem::create_directories(output);
+  AlignmentReport report;
+  for (const Voice& v : kVoices) {
+    AlignmentRow row;
+    row.voice = std::string(v.name) + " @ " + std::to_string(v.rate);
+    size_t frames = 0, matching = 0;
+    for (const char* line : kLines) {
+      const Speech transcript = synthesize(line);
+      const Speech truth = recorded(synthesize(line, {v.name, v.rate}), transcript.sampleRate, output);
+      const Speech aligned = alignToRecording(transcript, truth.samples);
+      ++row.lines;
+      const double rate = truth.sampleRate;
+      if (aligned.wordStarts.size() == truth.wordStarts.size())
+        for (size_t w = 1; w < truth.wordStarts.size(); ++w)  // the first word starts at 0, in the silence
+          row.wordErrorsS.push_back(std::abs(double(aligned.wordStarts[w] - truth.wordStarts[w])) / rate);
+      if (aligned.phonemes.size() == truth.phonemes.size())
+        for (size_t p = 0; p < truth.phonemes.size(); ++p)
+          if (!truth.phonemes[p].ipa.empty() && truth.phonemes[p].ipa == aligned.phonemes[p].ipa)
+            row.phonemeErrorsS.push_back(std::abs(double(aligned.phonemes[p].sample - truth.phonemes[p].sample)) /
+                                         rate);
+      const std::vector<VisemeKey> a = visemeTrack(aligned), t = visemeTrack(truth);
+      for (double s = 0.0; s < truth.seconds(); s += 0.01, ++frames)
+        matching += classOf(visemeAt(a, s)) == classOf(visemeAt(t, s));
+    }
+    row.visemeMatch = frames ? double(matching) / double(frames) : 0.0;
+    report.rows.push_back(std::move(row));
+    std::printf("  aligned %s\n", report.rows.back().voice.c_str());
+    std::fflush(stdout);
+  }
+
+  // Five minutes in one piece: drift and speed.
+  std::string text;
+  while (text.size() < 4300)
+    for (const char* line : kLines) text += std::string(line) + " ";
+  const Speech transcript = synthesize(text);
+  const Speech truth = recorded(synthesize(text, {"en+f3", 150}), transcript.sampleRate, output);
+  const auto start = std::chrono::steady_clock::now();
+  const Speech aligned = alignToRecording(transcript, truth.samples);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.longSeconds = truth.seconds();
+  report.alignPer60S = took / (report.longSeconds / 60.0);
+  std::vector<double> at, error, absolute;
+  if (aligned.wordStarts.size() == truth.wordStarts.size())
+    for (size_t w = 1; w < truth.wordStarts.size(); ++w) {
+      at.push_back(double(truth.wordStarts[w]) / truth.sampleRate);
+      error.push_back(double(aligned.wordStarts[w] - truth.wordStarts[w]) / truth.sampleRate);
+      absolute.push_back(std::abs(error.back()));
+    }
+  if (at.size() > 2) {
+    const double mx = std::accumulate(at.begin(), at.end(), 0.0) / double(at.size());
+    const double my = std::accumulate(error.begin(), error.end(), 0.0) / double(error.size());
+    double sxy = 0, sxx = 0;
+    for (size_t i = 0; i < at.size(); ++i) sxy += (at[i] - mx) * (error[i] - my), sxx += (at[i] - mx) * (at[i] - mx);
+    report.driftS = sxx > 0 ? sxy / sxx * report.longSeconds : 0.0;
+  }
+  report.longMedianS = quantile(absolute, 0.5);
+  report.longP90S = quantile(absolute, 0.9);
+
+  nlohmann::json j = {{"transcript_voice", "en @ 175"}, {"voices", nlohmann::json::array()}};
+  std::string csv = "voice,lines,word_median_s,word_p90_s,phoneme_median_s,phoneme_p90_s,viseme_class_match\n";
+  for (const AlignmentRow& r : report.rows) {
+    j["voices"].push_back({{"voice", r.voice},
+                           {"lines", r.lines},
+                           {"words", r.wordErrorsS.size()},
+                           {"word_median_s", quantile(r.wordErrorsS, 0.5)},
+                           {"word_p90_s", quantile(r.wordErrorsS, 0.9)},
+                           {"phonemes", r.phonemeErrorsS.size()},
+                           {"phoneme_median_s", quantile(r.phonemeErrorsS, 0.5)},
+                           {"phoneme_p90_s", quantile(r.phonemeErrorsS, 0.9)},
+                           {"viseme_class_match", r.visemeMatch}});
+    char line[256];
+    std::snprintf(line, sizeof line, "%s,%d,%.4f,%.4f,%.4f,%.4f,%.3f\n", r.voice.c_str(), r.lines,
+                  quantile(r.wordErrorsS, 0.5), quantile(r.wordErrorsS, 0.9), quantile(r.phonemeErrorsS, 0.5),
+                  quantile(r.phonemeErrorsS, 0.9), r.visemeMatch);
+    csv += line;
+  }
+  j["long"] = {{"seconds", report.longSeconds},
+               {"drift_s", report.driftS},
+               {"word_median_s", report.longMedianS},
+               {"word_p90_s", report.longP90S},
+               {"align_s_per_60s", report.alignPer60S}};
+  writeFileAtomically(output / "align.json", j.dump(2) + "\n");
+  writeFileAtomically(output / "align.csv", csv);
+  return report;
+}
+
+std::string alignmentTable(const AlignmentReport& report) {
+  std::string s =
+      "| recording's voice | word onset median | p90 | phoneme onset median | p90 | viseme class match |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const AlignmentRow& r : report.rows) {
+    char line[256];
+    const bool phonemes = !r.phonemeErrorsS.empty();
+    std::snprintf(
+        line, sizeof line, "| %s | %.0f ms | %.0f ms | %s | %s | %.0f%% |\n", r.voice.c_str(),
+        quantile(r.wordErrorsS, 0.5) * 1000, quantile(r.wordErrorsS, 0.9) * 1000,
+        phonemes ? (std::to_string(int(std::lround(quantile(r.phonemeErrorsS, 0.5) * 1000))) + " ms").c_str()
+                 : "(other phone set)",
+        phonemes ? (std::to_string(int(std::lround(quantile(r.phonemeErrorsS, 0.9) * 1000))) + " ms").c_str() : "",
+        r.visemeMatch * 100);
+    s += line;
+  }
+  char tail[256];
+  std::snprintf(
+      tail, sizeof tail,
+      "\n%.0f s in one piece: word onsets %.0f ms median, %.0f ms p90, drift %.0f ms; aligning 60 s takes %.2f s\n",
+      report.longSeconds, report.longMedianS * 1000, report.longP90S * 1000, report.driftS * 1000, report.alignPer60S);
+  s += tail;
+  return s;
+}
+
+}  // namespace facestyler::bench

@@ -1,0 +1,36 @@
+// `facestyler bench --say` (and `--align` alone): forced alignment measured on
+// voices the features were not made from. Each voice (three of Flite's,
+// espeak-ng at other rates and pitches) speaks lines whose phoneme and word
+// times it reports; the recording goes through a WAV file and the decoder, is
+// aligned against the transcript's espeak-ng synthesis, and each onset is
+// compared with the truth. Also: the share of 10 ms frames whose viseme class
+// matches the truth's, the drift over a 5-minute recording, and the time to
+// align 60 s of sound. align.json / align.csv.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace facestyler::bench {
+
+struct AlignmentRow {
+  std::string voice;  // the recording's voice, "engine voice @ rate"
+  int lines = 0;
+  std::vector<double> wordErrorsS;     // |aligned - true| word onsets
+  std::vector<double> phonemeErrorsS;  // phoneme onsets, where both engines name the same phonemes
+  double visemeMatch = 0;              // share of frames with the true viseme class
+};
+
+struct AlignmentReport {
+  std::vector<AlignmentRow> rows;
+  double longSeconds = 0;  // the long recording's length
+  double driftS = 0;       // the least-squares slope of the onset error over it, times its length
+  double longMedianS = 0, longP90S = 0;
+  double alignPer60S = 0;  // seconds to align 60 s of sound (decoded, features, matching)
+};
+
+AlignmentReport runAlignmentBench(const std::filesystem::path& output);
+std::string alignmentTable(const AlignmentReport& report);
+
+}  // namespace facestyler::bench
