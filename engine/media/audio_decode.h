@@ -9,7 +9,7 @@
 namespace facestyler {
 
 // Throws Error naming the file: Io if it cannot be opened, Format if it holds
-// no audio or does not decode, Limit past `maxSeconds`.
-MonoAudio decodeAudioFile(const std::filesystem::path& path, int sampleRate, double maxSeconds = 3600.0);
+// no audio or does not decode, Limit past `maxSeconds` (default two hours).
+MonoAudio decodeAudioFile(const std::filesystem::path& path, int sampleRate, double maxSeconds = 7200.0);
 
 }  // namespace facestyler
