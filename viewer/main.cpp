@@ -57,7 +57,8 @@ struct Options {
   float speed = 1.0f;
   std::string device;
   bool validation = false;
-  std::string say;  // --say: speak this at start
+  std::string say;    // --say: speak this at start
+  std::string audio;  // --audio: play this recording at start, --say (or --text) its transcript
   SpeechOptions voice;
   std::string emotion;
   bool quitAfterSpeech = false;
@@ -196,7 +197,7 @@ int run(const Options& options) {
   SpeechAnimationOptions speechAnimation;
   if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
   Playback playback(std::move(stream), options.speed, SpeechSession(options.voice, speechAnimation));
-  if (!options.say.empty()) playback.say(options.say);  // synthesised while the window and Vulkan start
+  if (!options.say.empty()) playback.say(options.say, options.audio);  // made while the window and Vulkan start
   std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // likewise
 
   Window window(options.width, options.height, "Face Styler");
@@ -329,7 +330,12 @@ int runMain(int argc, char** argv) {
   app.add_option("--bench-frames", options.benchFrames, "Frames per measurement")->check(CLI::Range(10L, 100000L));
   app.add_option("--bench-json", options.benchJson, "Also write the measurements here as JSON");
   app.add_flag("--validate", options.validation, "Enable the Vulkan validation layer");
-  app.add_option("--say", options.say, "Say this (espeak-ng), lip-synced, with sound; Enter types another line");
+  app.add_option("--say,--text", options.say,
+                 "Say this (espeak-ng), lip-synced, with sound; with --audio, the recording's transcript; Enter types "
+                 "another line");
+  app.add_option("--audio", options.audio,
+                 "Play this recording (WAV, MP3, Ogg, FLAC, ...) lip-synced to its transcript (--text) on the audio "
+                 "clock");
   app.add_option("--voice", options.voice.voice, "espeak-ng voice or language")->capture_default_str();
   app.add_option("--rate", options.voice.rate, "Speaking rate, words per minute")->check(CLI::Range(80, 450));
   app.add_option("--emotion", options.emotion,
@@ -339,6 +345,10 @@ int runMain(int argc, char** argv) {
   app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!options.audio.empty() && options.say.empty())
+      throw facestyler::Error(
+          facestyler::ErrorKind::InvalidInput,
+          options.audio + ": --audio needs the recording's transcript (--text); lip sync without one is not built yet");
     // WxH,WxH,...
     for (size_t at = 0; !bench.empty() && at <= bench.size();) {
       const size_t end = std::min(bench.find(',', at), bench.size());

@@ -22,8 +22,8 @@ Playback::Playback(FapStream stream, double speed, SpeechSession speech)
   clock_.setSpeed(speed);
 }
 
-void Playback::say(const std::string& line) {
-  speech_.say(line);
+void Playback::say(const std::string& line, const std::string& recording) {
+  speech_.say(line, recording);
   speechMode_ = true;
 }
 

@@ -22,7 +22,7 @@ class Playback {
 public:
   Playback(FapStream stream, double speed, SpeechSession speech);
 
-  void say(const std::string& line);   // switches to speech for good
+  void say(const std::string& line, const std::string& recording = {});  // switches to speech for good
   void apply(const Actions& actions);  // pause, step, speed, loop (the FAP file's clock)
   void advance(double wallSeconds);    // since the last call
   // The values for the frame about to be drawn.

@@ -1,5 +1,8 @@
 #include "speech_session.h"
 
+#include "media/audio_decode.h"
+#include "speech/forced_alignment.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -12,12 +15,17 @@ constexpr double kIdleSeconds = 60.0;  // looped
 SpeechSession::SpeechSession(SpeechOptions voice, SpeechAnimationOptions animation)
     : voice_(std::move(voice)), animation_(animation), idle_(speechFapStream({}, kIdleSeconds, animation)) {}
 
-void SpeechSession::say(std::string text) {
-  job_ = std::async(std::launch::async, [text = std::move(text), voice = voice_, animation = animation_] {
-    Line line{synthesize(text, voice), {}};
-    line.stream = speechFapStream(visemeTrack(line.speech), line.speech.seconds(), animation);
-    return line;
-  });
+void SpeechSession::say(std::string text, std::string recording) {
+  job_ = std::async(std::launch::async,
+                    [text = std::move(text), recording = std::move(recording), voice = voice_, animation = animation_] {
+                      Line line{synthesize(text, voice), {}};
+                      if (!recording.empty()) {
+                        MonoAudio sound = decodeAudioFile(recording, line.speech.sampleRate);
+                        line.speech = alignToRecording(line.speech, std::move(sound.samples));
+                      }
+                      line.stream = speechFapStream(visemeTrack(line.speech), line.speech.seconds(), animation);
+                      return line;
+                    });
 }
 
 bool SpeechSession::startIfReady(const std::function<void(const std::string&)>& note) {

@@ -22,7 +22,9 @@ class SpeechSession {
 public:
   SpeechSession(SpeechOptions voice, SpeechAnimationOptions animation);
 
-  void say(std::string text);
+  // Says `text`; with `recording`, plays that file instead, the text its
+  // transcript, the phonemes aligned onto it (speech/forced_alignment.h).
+  void say(std::string text, std::string recording = {});
   bool pending() const { return job_.valid(); }
   // Once the line being synthesised is ready: opens the audio output on the
   // first line (`note` says once if there is none), starts the line's sound,

@@ -22,6 +22,23 @@ read -r last total < <(sed -n 's/.*frames up to \([0-9]*\) of \([0-9]*\) shown.*
 [ -n "$total" ] && [ "$total" -gt 30 ] || fail "no line frames reported: $out"
 [ "$last" -ge $(( total - 3 )) ] || fail "the head stopped at frame $last of $total"
 
+# A recording of the line in another voice, slower: the device plays the recording, the head its aligned frames.
+"$tool" say "$line" --voice en+f3 --rate 130 --wav "$T/recorded.wav" > /dev/null || fail "say --wav (recording)"
+recorded=$(soxi -s "$T/recorded.wav")
+out=$(SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE="$T/heard2.raw" xvfb-run -a "$viewer" --validate --head "$head" \
+  --audio "$T/recorded.wav" --text "$line" --quit-after-speech --width 320 --height 240 2>&1) || fail "viewer --audio: $out"
+grep -q "spoke 1 line(s) through disk" <<<"$out" || fail "the recording was not played through the device: $out"
+heard=$(( $(stat -c %s "$T/heard2.raw") / 2 ))
+[ "$heard" -ge "$recorded" ] || fail "the device played $heard samples of the recording's $recorded"
+read -r last total < <(sed -n 's/.*frames up to \([0-9]*\) of \([0-9]*\) shown.*/\1 \2/p' <<<"$out")
+expected=$(( recorded * 25 / 22050 ))
+[ -n "$total" ] && [ "$total" -ge $(( expected - 2 )) ] && [ "$total" -le $(( expected + 2 )) ] \
+  || fail "the stream has ${total:-no} frames for the recording's $expected: $out"
+[ "$last" -ge $(( total - 3 )) ] || fail "the head stopped at frame $last of $total"
+err=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --head "$head" --audio "$T/recorded.wav" 2>&1) &&
+  fail "--audio without a transcript was accepted"
+grep -q "recorded.wav: --audio needs the recording's transcript" <<<"$err" || fail "unexpected error: $err"
+
 out=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --validate --head "$head" --say "$line" --quit-after-speech \
   --width 320 --height 240 2>&1) || fail "viewer --say without a device: $out"
 [ "$(grep -c "speaking silently" <<<"$out")" -eq 1 ] || fail "expected one note about speaking silently: $out"
