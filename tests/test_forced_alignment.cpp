@@ -136,3 +136,37 @@ TEST(ForcedAlignment, RefusesWhatCannotBeAligned) {
   const Speech transcript = synthesize("Hello there.");
   expectError([&] { alignToRecording(transcript, {}); }, ErrorKind::InvalidInput, "the recording holds no sound");
 }
+
+TEST(ForcedAlignment, SaysWhenTheRecordingDoesNotSpeakTheTranscript) {
+  const Speech transcript = synthesize(kText);
+  AlignmentQuality same, otherVoice, otherEngine, otherText, noise;
+  alignToRecording(transcript, synthesize(kText, SpeechOptions{"en+f3", 135}).samples, {}, &otherVoice);
+  alignToRecording(transcript, synthesize(kText, SpeechOptions{"en", 175}).samples, {}, &same);
+  const Speech flite = synthesize(kText, SpeechOptions{"flite:rms", 175});
+  const fs::path wav = scratch("flite.wav");
+  writeWav(wav, MonoAudio{flite.samples, flite.sampleRate});
+  AlignmentQuality otherEngineFlite;
+  alignToRecording(transcript, decodeAudioFile(wav, transcript.sampleRate).samples, {}, &otherEngineFlite);
+  fs::remove_all(wav.parent_path());
+  alignToRecording(transcript, synthesize(kText, SpeechOptions{"en-us", 200}).samples, {}, &otherEngine);
+  alignToRecording(transcript,
+                   synthesize("Bright yellow taxis queue outside the railway station every single morning, honking.",
+                              SpeechOptions{"en+m3", 160})
+                       .samples,
+                   {}, &otherText);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> white(0.0f, 3000.0f);
+  std::vector<int16_t> hiss(transcript.samples.size());
+  for (int16_t& s : hiss) s = int16_t(std::clamp(white(rng), -32768.0f, 32767.0f));
+  alignToRecording(transcript, hiss, {}, &noise);
+  for (const auto& [name, q] :
+       {std::pair{"same", same}, std::pair{"other voice", otherVoice}, std::pair{"en-us", otherEngine},
+        std::pair{"other text", otherText}, std::pair{"noise", noise}, std::pair{"flite:rms", otherEngineFlite}})
+    std::printf("%s: mean cost %.2f, diagonal %.2f\n", name, q.meanCost, q.diagonal);
+  EXPECT_TRUE(otherEngineFlite.confident);
+  EXPECT_TRUE(same.confident);
+  EXPECT_TRUE(otherVoice.confident);
+  EXPECT_TRUE(otherEngine.confident);
+  EXPECT_FALSE(otherText.confident);
+  EXPECT_FALSE(noise.confident);
+}

@@ -16,6 +16,13 @@ namespace {
 
 constexpr int kMelBands = 26;
 constexpr int kCepstra = 13;
+// A match is confident when at least this share of its steps are diagonal
+// (both sounds advancing together): the same words in another voice keep
+// ~0.7, a different sentence wanders in runs of one sound against many (~0.4).
+constexpr double kConfidentDiagonal = 0.55;
+// ... and its frames are closer than this on average (the normalised features
+// of unrelated sounds, noise, lie about sqrt(2 x 26) = 7.2 apart).
+constexpr double kConfidentCost = 6.45;
 
 double hzToMel(double hz) { return 2595.0 * std::log10(1.0 + hz / 700.0); }
 double melToHz(double mel) { return 700.0 * (std::pow(10.0, mel / 2595.0) - 1.0); }
@@ -89,12 +96,18 @@ std::vector<std::vector<float>> speechFeatures(const std::vector<int16_t>& sampl
   return out;
 }
 
-Speech alignToRecording(const Speech& synthetic, std::vector<int16_t> recording, const AlignmentOptions& options) {
-  if (recording.empty()) throw Error(ErrorKind::InvalidInput, "the recording holds no sound");
-  const int rate = synthetic.sampleRate;
-  const int hop = hopOf(rate);
-  const std::vector<std::vector<float>> a = speechFeatures(recording, rate);          // the recording: rows i
-  const std::vector<std::vector<float>> b = speechFeatures(synthetic.samples, rate);  // the synthesis: columns j
+namespace {
+
+struct Match {
+  std::vector<int64_t> firstRow;  // for each column j, the first row matched to it
+  double meanCost = 0.0;          // the mean frame distance along the match
+  double diagonal = 0.0;          // the share of diagonal steps
+};
+
+using Features = std::vector<std::vector<float>>;
+
+// The cheapest monotone match of rows a to columns b within the band.
+Match match(const Features& a, const Features& b, const AlignmentOptions& options, bool report) {
   const int64_t n = int64_t(a.size()), m = int64_t(b.size());
   // The band: |j - i*m/n| <= w.
   const int64_t w = int64_t(options.bandSeconds * 100.0) + std::abs(n - m) / 4 + 2;
@@ -137,23 +150,50 @@ Speech alignToRecording(const Speech& synthetic, std::vector<int16_t> recording,
       step[size_t(i * width + k)] = from;
     }
     std::swap(previous, current);
-    if (options.progress && (i % 1000 == 0 || i == n - 1)) options.progress(double(i + 1) / double(n));
+    if (report && options.progress && (i % 1000 == 0 || i == n - 1)) options.progress(double(i + 1) / double(n));
   }
-  // Back from (n-1, m-1): for each synthetic frame j, the first recording frame i matched to it.
-  std::vector<int64_t> firstRow(size_t(m), -1);
+  // Back from (n-1, m-1).
+  Match out;
+  out.firstRow.assign(size_t(m), -1);
   int64_t i = n - 1, j = m - 1;
   if (std::abs(j - centre(i)) > w)
     throw Error(ErrorKind::InvalidInput, "the recording and its transcript cannot be aligned");
+  const double total = previous[size_t(j - (centre(i) - w))];
+  int64_t steps = 1, diagonals = 0;
   while (i >= 0 && j >= 0) {
-    firstRow[size_t(j)] = i;
+    out.firstRow[size_t(j)] = i;
     if (i == 0 && j == 0) break;
     const uint8_t from = step[size_t(i * width + (j - (centre(i) - w)))];
+    diagonals += from == 0;
     if (from == 0) --i, --j;
     else if (from == 1)
       --i;
     else
       --j;
+    ++steps;
   }
+  out.meanCost = total / double(steps);
+  out.diagonal = double(diagonals) / double(steps);
+  return out;
+}
+
+}  // namespace
+
+Speech alignToRecording(const Speech& synthetic, std::vector<int16_t> recording, const AlignmentOptions& options,
+                        AlignmentQuality* quality) {
+  if (recording.empty()) throw Error(ErrorKind::InvalidInput, "the recording holds no sound");
+  const int rate = synthetic.sampleRate;
+  const int hop = hopOf(rate);
+  const Features a = speechFeatures(recording, rate);          // the recording: rows i
+  const Features b = speechFeatures(synthetic.samples, rate);  // the synthesis: columns j
+  const int64_t m = int64_t(b.size());
+  Match found = match(a, b, options, true);
+  if (quality) {
+    quality->meanCost = found.meanCost;
+    quality->diagonal = found.diagonal;
+    quality->confident = found.diagonal >= kConfidentDiagonal && found.meanCost <= kConfidentCost;
+  }
+  std::vector<int64_t>& firstRow = found.firstRow;
   for (int64_t jj = 1; jj < m; ++jj)  // columns the path skipped keep the order
     if (firstRow[size_t(jj)] < 0) firstRow[size_t(jj)] = firstRow[size_t(jj - 1)];
   for (int64_t& r : firstRow) r = std::max<int64_t>(r, 0);

@@ -26,7 +26,20 @@ struct AlignmentOptions {
 // `synthetic` is the transcript's synthesis; `recording` mono samples at
 // synthetic.sampleRate. Returns the recording's Speech: its samples, with the
 // synthetic phonemes and word starts placed on them.
-Speech alignToRecording(const Speech& synthetic, std::vector<int16_t> recording, const AlignmentOptions& options = {});
+// How well the two sounds matched: the mean distance between the normalised
+// features of matched frames, and the share of the match's steps that are
+// diagonal (both sounds advancing together). `confident` is false when too
+// few are (the match wanders, holding one sound against many, as it does when
+// the recording says something else) or the frames lie as far apart as
+// unrelated sounds do (noise).
+struct AlignmentQuality {
+  double meanCost = 0.0;
+  double diagonal = 0.0;
+  bool confident = true;
+};
+
+Speech alignToRecording(const Speech& synthetic, std::vector<int16_t> recording, const AlignmentOptions& options = {},
+                        AlignmentQuality* quality = nullptr);
 
 // The MFCC features alignToRecording matches (one row of 26 per 10 ms frame),
 // normalised; for the tests and the bench.

@@ -49,6 +49,15 @@ grep -q "note: espeak-ng read part of the text in another language (en)" <<<"$ou
 out=$("$tool" say "Hello, this is a recorded line." --audio "$T/recorded.wav" --fap "$T/recorded.fap" --wav "$T/back.wav") \
   || fail "say --audio: $out"
 grep -q "s of speech" <<<"$out" || fail "say --audio printed: $out"
+# A recording of another sentence: aligned all the same, with a note that it does not seem to say the transcript.
+"$tool" say "Bright yellow taxis queue outside the railway station every single morning." --voice en+m3 \
+  --wav "$T/other.wav" > /dev/null || fail "the other recording"
+err=$("$tool" say "Hello, this is a recorded line." --audio "$T/other.wav" --fap "$T/other.fap" 2>&1 >/dev/null) \
+  || fail "say --audio (another sentence): $err"
+grep -q "other.wav: low confidence: the recording does not seem to say the transcript" <<<"$err" \
+  || fail "no low-confidence note: $err"
+err=$("$tool" say "Hello, this is a recorded line." --audio "$T/recorded.wav" --fap "$T/recorded2.fap" 2>&1 >/dev/null)
+grep -q "low confidence" <<<"$err" && fail "a matching recording was called low confidence: $err"
 cmp -s "$T/recorded.wav" "$T/back.wav" || fail "say --audio did not keep the recording's sound"
 rec=$(sox --i -D "$T/recorded.wav")
 frames=$(head -1 "$T/recorded.fap" | awk '{print $4}')

@@ -132,7 +132,16 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
     ProgressBar bar;
     AlignmentOptions align;
     align.progress = [&](double f) { bar.update("align", f); };
-    speech = alignToRecording(speech, std::move(recording.samples), align);
+    AlignmentQuality quality;
+    speech = alignToRecording(speech, std::move(recording.samples), align, &quality);
+    bar.finish();
+    if (!quality.confident) {
+      char share[96];
+      std::snprintf(share, sizeof share, "%.0f%% diagonal, mean distance %.1f", quality.diagonal * 100.0,
+                    quality.meanCost);
+      printNote(a.audio + ": low confidence: the recording does not seem to say the transcript (its match: " + share +
+                "); the mouth may not follow it");
+    }
   }
   const FapStream stream = speechFapStream(visemeTrack(speech), speech.seconds(), animation);
   const double synthesis = std::chrono::duration<double>(Clock::now() - start).count();

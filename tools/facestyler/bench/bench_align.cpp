@@ -86,8 +86,12 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
     for (const char* line : kLines) {
       const Speech transcript = synthesize(line);
       const Speech truth = recorded(synthesize(line, {v.name, v.rate}), transcript.sampleRate, output);
-      const Speech aligned = alignToRecording(transcript, truth.samples);
+      AlignmentQuality quality;
+      const Speech aligned = alignToRecording(transcript, truth.samples, {}, &quality);
       ++row.lines;
+      row.minDiagonal = std::min(row.minDiagonal, quality.diagonal);
+      row.maxCost = std::max(row.maxCost, quality.meanCost);
+      row.lowConfidence += quality.confident ? 0 : 1;
       const double rate = truth.sampleRate;
       if (aligned.wordStarts.size() == truth.wordStarts.size())
         for (size_t w = 1; w < truth.wordStarts.size(); ++w)  // the first word starts at 0, in the silence
@@ -146,7 +150,10 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
                            {"phonemes", r.phonemeErrorsS.size()},
                            {"phoneme_median_s", quantile(r.phonemeErrorsS, 0.5)},
                            {"phoneme_p90_s", quantile(r.phonemeErrorsS, 0.9)},
-                           {"viseme_class_match", r.visemeMatch}});
+                           {"viseme_class_match", r.visemeMatch},
+                           {"min_diagonal", r.minDiagonal},
+                           {"max_mean_cost", r.maxCost},
+                           {"low_confidence_lines", r.lowConfidence}});
     char line[256];
     std::snprintf(line, sizeof line, "%s,%d,%.4f,%.4f,%.4f,%.4f,%.3f\n", r.voice.c_str(), r.lines,
                   quantile(r.wordErrorsS, 0.5), quantile(r.wordErrorsS, 0.9), quantile(r.phonemeErrorsS, 0.5),
@@ -165,19 +172,18 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
 
 std::string alignmentTable(const AlignmentReport& report) {
   std::string s =
-      "| recording's voice | word onset median | p90 | phoneme onset median | p90 | viseme class match |\n"
-      "|---|---|---|---|---|---|\n";
+      "| recording's voice | word onset median | p90 | phoneme onset median | p90 | viseme class match | "
+      "confidence: least diagonal, most distant line |\n"
+      "|---|---|---|---|---|---|---|\n";
+  const auto ms = [](double seconds) { return std::to_string(int(std::lround(seconds * 1000))) + " ms"; };
   for (const AlignmentRow& r : report.rows) {
-    char line[256];
     const bool phonemes = !r.phonemeErrorsS.empty();
-    std::snprintf(
-        line, sizeof line, "| %s | %.0f ms | %.0f ms | %s | %s | %.0f%% |\n", r.voice.c_str(),
-        quantile(r.wordErrorsS, 0.5) * 1000, quantile(r.wordErrorsS, 0.9) * 1000,
-        phonemes ? (std::to_string(int(std::lround(quantile(r.phonemeErrorsS, 0.5) * 1000))) + " ms").c_str()
-                 : "(other phone set)",
-        phonemes ? (std::to_string(int(std::lround(quantile(r.phonemeErrorsS, 0.9) * 1000))) + " ms").c_str() : "",
-        r.visemeMatch * 100);
-    s += line;
+    char match[96];
+    std::snprintf(match, sizeof match, "%.0f%% | %.0f%%, %.1f", r.visemeMatch * 100, r.minDiagonal * 100, r.maxCost);
+    s += "| " + r.voice + " | " + ms(quantile(r.wordErrorsS, 0.5)) + " | " + ms(quantile(r.wordErrorsS, 0.9)) + " | " +
+         (phonemes ? ms(quantile(r.phonemeErrorsS, 0.5)) : "(other phone set)") + " | " +
+         (phonemes ? ms(quantile(r.phonemeErrorsS, 0.9)) : "") + " | " + match +
+         (r.lowConfidence ? " (" + std::to_string(r.lowConfidence) + " called low)" : "") + " |\n";
   }
   char tail[256];
   std::snprintf(

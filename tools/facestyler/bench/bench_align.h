@@ -17,9 +17,11 @@ namespace facestyler::bench {
 struct AlignmentRow {
   std::string voice;  // the recording's voice, "engine voice @ rate"
   int lines = 0;
-  std::vector<double> wordErrorsS;     // |aligned - true| word onsets
-  std::vector<double> phonemeErrorsS;  // phoneme onsets, where both engines name the same phonemes
-  double visemeMatch = 0;              // share of frames with the true viseme class
+  std::vector<double> wordErrorsS;      // |aligned - true| word onsets
+  std::vector<double> phonemeErrorsS;   // phoneme onsets, where both engines name the same phonemes
+  double visemeMatch = 0;               // share of frames with the true viseme class
+  double minDiagonal = 1, maxCost = 0;  // the least confident line's (AlignmentQuality)
+  int lowConfidence = 0;                // lines the check would call low confidence
 };
 
 struct AlignmentReport {
