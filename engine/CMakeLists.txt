@@ -67,6 +67,17 @@ foreach(lib flite_cmu_us_slt flite_cmu_us_rms flite_cmu_us_awb flite_cmu_us_kal1
   find_library(FLITE_LIB_${lib} ${lib} REQUIRED)
   list(APPEND FLITE_LIBRARIES ${FLITE_LIB_${lib}})
 endforeach()
+# PocketSphinx, phoneme recognition (say --audio without a transcript). Found by
+# hand: Debian 12's pocketsphinx.pc names /usr/include/sphinxbase, which does
+# not exist (its headers are under the multiarch include folder).
+find_path(POCKETSPHINX_INCLUDE_DIR pocketsphinx.h PATH_SUFFIXES pocketsphinx REQUIRED)
+find_path(SPHINXBASE_INCLUDE_DIR sphinxbase/cmd_ln.h PATHS /usr/include/${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
+find_library(POCKETSPHINX_LIBRARY pocketsphinx REQUIRED)
+find_library(SPHINXBASE_LIBRARY sphinxbase REQUIRED)
+add_library(facestyler_pocketsphinx INTERFACE)
+target_include_directories(facestyler_pocketsphinx SYSTEM INTERFACE ${POCKETSPHINX_INCLUDE_DIR} ${SPHINXBASE_INCLUDE_DIR}
+                           ${SPHINXBASE_INCLUDE_DIR}/sphinxbase)
+target_link_libraries(facestyler_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARY} ${SPHINXBASE_LIBRARY})
 pkg_check_modules(FFmpeg REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
 pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)
 # glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
@@ -132,9 +143,9 @@ facestyler_module(fap
 
 facestyler_module(speech
   SOURCES speech/synthesis.cpp speech/phoneme_visemes.cpp speech/speech_animation.cpp speech/forced_alignment.cpp
-          speech/flite_synthesis.cpp
-  MODULES core fap
-  PRIVATE PkgConfig::EspeakNg facestyler_opencv ${FLITE_LIBRARIES})
+          speech/flite_synthesis.cpp speech/phoneme_recognition.cpp speech/recorded_speech.cpp
+  MODULES core media fap
+  PRIVATE PkgConfig::EspeakNg facestyler_pocketsphinx facestyler_opencv ${FLITE_LIBRARIES})
 
 facestyler_module(gpu
   SOURCES gpu/pipeline_cache.cpp gpu/check.cpp gpu/validation_log.cpp gpu/instance.cpp

@@ -31,6 +31,7 @@ add_executable(facestyler_unit_tests
   test_forced_alignment.cpp
   test_languages.cpp
   test_flite.cpp
+  test_recognition.cpp
   test_editor_document.cpp
   test_lighting.cpp
   speech_timing.cpp

@@ -16,6 +16,7 @@ PACKAGES=(
   libopencv-dev libtinygltf-dev nodejs
   libespeak-ng-dev espeak-ng-data                        # text to speech (facestyler say, viewer --say)
   flite1-dev                                             # the second speech engine: CMU Flite's voices (say --voice flite:slt)
+  libpocketsphinx-dev pocketsphinx-en-us                 # phoneme recognition: lip sync to a recording without its transcript
   libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev  # MP4: H.264 + AAC
   libsdl2-dev                                            # the viewer's sound
   libimgui-dev                                           # the editor's panels (Dear ImGui)

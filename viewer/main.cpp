@@ -197,7 +197,8 @@ int run(const Options& options) {
   SpeechAnimationOptions speechAnimation;
   if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
   Playback playback(std::move(stream), options.speed, SpeechSession(options.voice, speechAnimation));
-  if (!options.say.empty()) playback.say(options.say, options.audio);  // made while the window and Vulkan start
+  if (!options.say.empty() || !options.audio.empty())
+    playback.say(options.say, options.audio);  // made while the window and Vulkan start
   std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // likewise
 
   Window window(options.width, options.height, "Face Styler");
@@ -268,7 +269,8 @@ int run(const Options& options) {
     if (shot) saveScreenshot(presenter, *shot, presented, frame);
     if (!swapchain.present(*image)) presenter.recreate();
     if (frame == 0) times.firstFrame = secondsSince(processStart());
-    playback.afterPresent(note, !options.say.empty());  // a line's sound starts once the head is on screen
+    playback.afterPresent(
+        note, !options.say.empty() || !options.audio.empty());  // a line's sound starts once the head is on screen
     if (options.quitAfterSpeech && playback.speechDone()) break;
     ++frame;
     ++framesSinceTitle;
@@ -334,8 +336,8 @@ int runMain(int argc, char** argv) {
                  "Say this (espeak-ng), lip-synced, with sound; with --audio, the recording's transcript; Enter types "
                  "another line");
   app.add_option("--audio", options.audio,
-                 "Play this recording (WAV, MP3, Ogg, FLAC, ...) lip-synced to its transcript (--text) on the audio "
-                 "clock");
+                 "Play this recording (WAV, MP3, Ogg, FLAC, ...) lip-synced on the audio clock: aligned to its "
+                 "transcript (--text), else its phonemes recognised (English) or its loudness");
   app.add_option("--voice", options.voice.voice, "espeak-ng voice or language")->capture_default_str();
   app.add_option("--rate", options.voice.rate, "Speaking rate, words per minute")->check(CLI::Range(80, 450));
   app.add_option("--emotion", options.emotion,
@@ -345,10 +347,6 @@ int runMain(int argc, char** argv) {
   app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (!options.audio.empty() && options.say.empty())
-      throw facestyler::Error(
-          facestyler::ErrorKind::InvalidInput,
-          options.audio + ": --audio needs the recording's transcript (--text); lip sync without one is not built yet");
     // WxH,WxH,...
     for (size_t at = 0; !bench.empty() && at <= bench.size();) {
       const size_t end = std::min(bench.find(',', at), bench.size());

@@ -1,7 +1,8 @@
 #include "speech_session.h"
 
-#include "media/audio_decode.h"
-#include "speech/forced_alignment.h"
+#include "speech/recorded_speech.h"
+
+#include <cstdio>
 
 #include <chrono>
 #include <cmath>
@@ -16,16 +17,20 @@ SpeechSession::SpeechSession(SpeechOptions voice, SpeechAnimationOptions animati
     : voice_(std::move(voice)), animation_(animation), idle_(speechFapStream({}, kIdleSeconds, animation)) {}
 
 void SpeechSession::say(std::string text, std::string recording) {
-  job_ = std::async(std::launch::async,
-                    [text = std::move(text), recording = std::move(recording), voice = voice_, animation = animation_] {
-                      Line line{synthesize(text, voice), {}};
-                      if (!recording.empty()) {
-                        MonoAudio sound = decodeAudioFile(recording, line.speech.sampleRate);
-                        line.speech = alignToRecording(line.speech, std::move(sound.samples));
-                      }
-                      line.stream = speechFapStream(visemeTrack(line.speech), line.speech.seconds(), animation);
-                      return line;
-                    });
+  job_ = std::async(std::launch::async, [text = std::move(text), recording = std::move(recording), voice = voice_,
+                                         animation = animation_] {
+    Line line;
+    if (recording.empty()) {
+      line.speech = synthesize(text, voice);
+    } else {
+      RecordingOptions options;
+      options.voice = voice;
+      options.note = [](const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); };
+      line.speech = speechFromRecording(recording, text, options);
+    }
+    line.stream = speechFapStream(visemeTrack(line.speech), line.speech.seconds(), animation);
+    return line;
+  });
 }
 
 bool SpeechSession::startIfReady(const std::function<void(const std::string&)>& note) {

@@ -23,7 +23,7 @@ public:
   SpeechSession(SpeechOptions voice, SpeechAnimationOptions animation);
 
   // Says `text`; with `recording`, plays that file instead, the text its
-  // transcript, the phonemes aligned onto it (speech/forced_alignment.h).
+  // transcript (or none), its phonemes found by speechFromRecording.
   void say(std::string text, std::string recording = {});
   bool pending() const { return job_.valid(); }
   // Once the line being synthesised is ready: opens the audio output on the

@@ -49,6 +49,12 @@ grep -q "note: espeak-ng read part of the text in another language (en)" <<<"$ou
 out=$("$tool" say "Hello, this is a recorded line." --audio "$T/recorded.wav" --fap "$T/recorded.fap" --wav "$T/back.wav") \
   || fail "say --audio: $out"
 grep -q "s of speech" <<<"$out" || fail "say --audio printed: $out"
+# Without its transcript: the words recognised (English), then aligned; in German, the loudness.
+err=$("$tool" say --audio "$T/recorded.wav" --fap "$T/heard.fap" 2>&1 >/dev/null) || fail "say --audio, no text: $err"
+grep -q "recorded.wav: no transcript: recognised as \"" <<<"$err" || fail "no recognition note: $err"
+[ "$(head -1 "$T/heard.fap" | awk '{print $4}')" = "$(head -1 "$T/recorded.fap" | awk '{print $4}')" ] || fail "the recognised stream's length differs"
+err=$("$tool" say --audio "$T/recorded.wav" --voice de --fap "$T/loud.fap" 2>&1 >/dev/null) || fail "say --audio --voice de: $err"
+grep -q "'de' is not English: the mouth follows the sound's loudness" <<<"$err" || fail "no loudness note: $err"
 # A recording of another sentence: aligned all the same, with a note that it does not seem to say the transcript.
 "$tool" say "Bright yellow taxis queue outside the railway station every single morning." --voice en+m3 \
   --wav "$T/other.wav" > /dev/null || fail "the other recording"
@@ -83,7 +89,6 @@ expect_error "must be even" "Hello" --head "$head" --width 321 -o "$T/odd.mp4"
 expect_error "nothing to write" "Hello"
 expect_error "no baked head here" "Hello" --head "$T/nohead" -o "$T/nohead.mp4"
 expect_error "text.txt.missing: no such file" --text-file "$T/text.txt.missing" --wav "$T/m.wav"
-expect_error "recorded.wav: say --audio needs the recording's transcript" --audio "$T/recorded.wav" --fap "$T/a.fap"
 expect_error "nosuch.wav: no such file" "Hello" --audio "$T/nosuch.wav" --fap "$T/a.fap"
 expect_error "text.txt: cannot open" "Hello" --audio "$T/text.txt" --fap "$T/a.fap"
 for f in a.fap empty.mp4 voice.mp4 e.wav odd.mp4 nohead.mp4 m.wav; do [ -e "$T/$f" ] && fail "$f written by a failed run"; done

@@ -35,9 +35,10 @@ expected=$(( recorded * 25 / 22050 ))
 [ -n "$total" ] && [ "$total" -ge $(( expected - 2 )) ] && [ "$total" -le $(( expected + 2 )) ] \
   || fail "the stream has ${total:-no} frames for the recording's $expected: $out"
 [ "$last" -ge $(( total - 3 )) ] || fail "the head stopped at frame $last of $total"
-err=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --head "$head" --audio "$T/recorded.wav" 2>&1) &&
-  fail "--audio without a transcript was accepted"
-grep -q "recorded.wav: --audio needs the recording's transcript" <<<"$err" || fail "unexpected error: $err"
+out=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --head "$head" --audio "$T/recorded.wav" --quit-after-speech \
+  --width 320 --height 240 2>&1) || fail "viewer --audio without a transcript: $out"
+grep -q "recorded.wav: no transcript: recognised as" <<<"$out" || fail "no recognition note: $out"
+grep -q "spoke 1 line(s)" <<<"$out" || fail "the recording was not played: $out"
 
 out=$(SDL_AUDIODRIVER=nosuchdriver xvfb-run -a "$viewer" --validate --head "$head" --say "$line" --quit-after-speech \
   --width 320 --height 240 2>&1) || fail "viewer --say without a device: $out"

@@ -10,8 +10,7 @@
 #include "progress.h"
 #include "scene_args.h"
 #include "render/talking_head.h"
-#include "media/audio_decode.h"
-#include "speech/forced_alignment.h"
+#include "speech/recorded_speech.h"
 #include "speech/phoneme_visemes.h"
 #include "speech/speech_animation.h"
 #include "speech/synthesis.h"
@@ -117,32 +116,23 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   animation.fps = a.fps;
   if (!a.emotion.empty()) animation.emotion = parseEmotion(a.emotion);
   const std::string text = readText(a);
-  if (!a.audio.empty() && text.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw Error(ErrorKind::InvalidInput,
-                a.audio +
-                    ": say --audio needs the recording's transcript (the text or --text-file); "
-                    "lip sync without one is not built yet");
-
   std::future<PlayableHead> loading;
   if (!a.output.empty()) loading = loadPlayableHeadAsync(a.head, printNote);  // while espeak-ng speaks
-  Speech speech = synthesize(text, SpeechOptions{a.voice, a.rate});
-  if (const std::string note = unknownSoundsNote(speech, a.voice); !note.empty()) printNote(note);
-  if (!a.audio.empty()) {  // the transcript's phonemes placed on the recording
-    MonoAudio recording = decodeAudioFile(a.audio, speech.sampleRate);
+  Speech speech;
+  if (a.audio.empty()) {
+    speech = synthesize(text, SpeechOptions{a.voice, a.rate});
+  } else {  // the recording, its phonemes aligned to the text, recognised, or from its loudness
     ProgressBar bar;
-    AlignmentOptions align;
-    align.progress = [&](double f) { bar.update("align", f); };
-    AlignmentQuality quality;
-    speech = alignToRecording(speech, std::move(recording.samples), align, &quality);
-    bar.finish();
-    if (!quality.confident) {
-      char share[96];
-      std::snprintf(share, sizeof share, "%.0f%% diagonal, mean distance %.1f", quality.diagonal * 100.0,
-                    quality.meanCost);
-      printNote(a.audio + ": low confidence: the recording does not seem to say the transcript (its match: " + share +
-                "); the mouth may not follow it");
-    }
+    RecordingOptions recording;
+    recording.voice = SpeechOptions{a.voice, a.rate};
+    recording.align.progress = [&](double f) { bar.update("align", f); };
+    recording.note = [&](const std::string& n) {
+      bar.finish();
+      printNote(n);
+    };
+    speech = speechFromRecording(a.audio, text, recording);
   }
+  if (const std::string note = unknownSoundsNote(speech, a.voice); !note.empty()) printNote(note);
   const FapStream stream = speechFapStream(visemeTrack(speech), speech.seconds(), animation);
   const double synthesis = std::chrono::duration<double>(Clock::now() - start).count();
   MonoAudio audio{std::move(speech.samples), speech.sampleRate};

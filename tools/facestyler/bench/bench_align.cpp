@@ -5,6 +5,7 @@
 #include "media/video_writer.h"
 #include "speech/forced_alignment.h"
 #include "speech/phoneme_visemes.h"
+#include "speech/recorded_speech.h"
 #include "speech/speech_animation.h"
 #include "speech/synthesis.h"
 
@@ -74,6 +75,24 @@ int classOf(int viseme) {
   return viseme == 0 ? 0 : 3;
 }
 
+// Each change to a viseme class in `truth`, to the nearest change to that class in `found`.
+void shapeErrors(const std::vector<VisemeKey>& truth, const std::vector<VisemeKey>& found, std::vector<double>& out) {
+  int previous = -1;
+  for (const VisemeKey& k : truth) {
+    const int c = classOf(k.viseme);
+    if (c == previous) continue;
+    previous = c;
+    double best = 0.5;
+    int foundPrevious = -1;
+    for (const VisemeKey& f : found) {
+      const int fc = classOf(f.viseme);
+      if (fc != foundPrevious && fc == c) best = std::min(best, std::abs(f.seconds - k.seconds));
+      foundPrevious = fc;
+    }
+    out.push_back(best);
+  }
+}
+
 }  // namespace
 
 AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
@@ -82,7 +101,7 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
   for (const Voice& v : kVoices) {
     AlignmentRow row;
     row.voice = std::string(v.name) + " @ " + std::to_string(v.rate);
-    size_t frames = 0, matching = 0;
+    size_t frames = 0, matching = 0, recognisedMatching = 0;
     for (const char* line : kLines) {
       const Speech transcript = synthesize(line);
       const Speech truth = recorded(synthesize(line, {v.name, v.rate}), transcript.sampleRate, output);
@@ -104,8 +123,23 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
       const std::vector<VisemeKey> a = visemeTrack(aligned), t = visemeTrack(truth);
       for (double s = 0.0; s < truth.seconds(); s += 0.01, ++frames)
         matching += classOf(visemeAt(a, s)) == classOf(visemeAt(t, s));
+      shapeErrors(t, a, row.shapeErrorsS);
+      // Without the transcript.
+      const std::filesystem::path wav = output / "align_recording.wav";
+      writeWav(wav, MonoAudio{truth.samples, truth.sampleRate});
+      const auto start = std::chrono::steady_clock::now();
+      const Speech heard = speechFromRecording(wav, "", RecordingOptions{});
+      row.recogniseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      row.soundSeconds += truth.seconds();
+      std::error_code ec;
+      std::filesystem::remove(wav, ec);
+      const std::vector<VisemeKey> h = visemeTrack(heard);
+      for (double s = 0.0; s < truth.seconds(); s += 0.01)
+        recognisedMatching += classOf(visemeAt(h, s)) == classOf(visemeAt(t, s));
+      shapeErrors(t, h, row.recognisedShapeErrorsS);
     }
     row.visemeMatch = frames ? double(matching) / double(frames) : 0.0;
+    row.recognisedMatch = frames ? double(recognisedMatching) / double(frames) : 0.0;
     report.rows.push_back(std::move(row));
     std::printf("  aligned %s\n", report.rows.back().voice.c_str());
     std::fflush(stdout);
@@ -153,7 +187,14 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
                            {"viseme_class_match", r.visemeMatch},
                            {"min_diagonal", r.minDiagonal},
                            {"max_mean_cost", r.maxCost},
-                           {"low_confidence_lines", r.lowConfidence}});
+                           {"low_confidence_lines", r.lowConfidence},
+                           {"shape_change_median_s", quantile(r.shapeErrorsS, 0.5)},
+                           {"shape_change_p90_s", quantile(r.shapeErrorsS, 0.9)},
+                           {"no_transcript",
+                            {{"shape_change_median_s", quantile(r.recognisedShapeErrorsS, 0.5)},
+                             {"shape_change_p90_s", quantile(r.recognisedShapeErrorsS, 0.9)},
+                             {"viseme_class_match", r.recognisedMatch},
+                             {"seconds_per_60s", r.soundSeconds > 0 ? r.recogniseSeconds / r.soundSeconds * 60 : 0}}}});
     char line[256];
     std::snprintf(line, sizeof line, "%s,%d,%.4f,%.4f,%.4f,%.4f,%.3f\n", r.voice.c_str(), r.lines,
                   quantile(r.wordErrorsS, 0.5), quantile(r.wordErrorsS, 0.9), quantile(r.phonemeErrorsS, 0.5),
@@ -185,11 +226,22 @@ std::string alignmentTable(const AlignmentReport& report) {
          (phonemes ? ms(quantile(r.phonemeErrorsS, 0.9)) : "") + " | " + match +
          (r.lowConfidence ? " (" + std::to_string(r.lowConfidence) + " called low)" : "") + " |\n";
   }
+  s += "\n| recording's voice | shape changes with the transcript: median | p90 | without it (recognised): median | "
+       "p90 | viseme class match | seconds per 60 s |\n|---|---|---|---|---|---|---|\n";
+  for (const AlignmentRow& r : report.rows) {
+    char line[192];
+    std::snprintf(line, sizeof line, " | %.0f%% | %.1f |\n", r.recognisedMatch * 100,
+                  r.soundSeconds > 0 ? r.recogniseSeconds / r.soundSeconds * 60 : 0.0);
+    s += "| " + r.voice + " | " + ms(quantile(r.shapeErrorsS, 0.5)) + " | " + ms(quantile(r.shapeErrorsS, 0.9)) +
+         " | " + ms(quantile(r.recognisedShapeErrorsS, 0.5)) + " | " + ms(quantile(r.recognisedShapeErrorsS, 0.9)) +
+         line;
+  }
   char tail[256];
   std::snprintf(
       tail, sizeof tail,
       "\n%.0f s in one piece: word onsets %.0f ms median, %.0f ms p90, drift %.0f ms; aligning 60 s takes %.2f s\n",
-      report.longSeconds, report.longMedianS * 1000, report.longP90S * 1000, report.driftS * 1000, report.alignPer60S);
+      report.longSeconds, report.longMedianS * 1000, report.longP90S * 1000,
+      std::abs(report.driftS) < 5e-4 ? 0.0 : report.driftS * 1000, report.alignPer60S);
   s += tail;
   return s;
 }

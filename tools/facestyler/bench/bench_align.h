@@ -22,6 +22,12 @@ struct AlignmentRow {
   double visemeMatch = 0;               // share of frames with the true viseme class
   double minDiagonal = 1, maxCost = 0;  // the least confident line's (AlignmentQuality)
   int lowConfidence = 0;                // lines the check would call low confidence
+  // Without the transcript: the words recognised (PocketSphinx), then aligned.
+  // Each change of viseme class in the truth, to the nearest change to the
+  // same class in the result (at most 0.5 s).
+  std::vector<double> shapeErrorsS, recognisedShapeErrorsS;
+  double recognisedMatch = 0;  // share of frames with the true viseme class
+  double recogniseSeconds = 0, soundSeconds = 0;
 };
 
 struct AlignmentReport {

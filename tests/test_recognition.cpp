@@ -1,0 +1,106 @@
+// Lip sync to a recording without its transcript: PocketSphinx's speech
+// recognition, then alignment (English), and the loudness stand-in (other
+// languages), checked against the phonemes the recording's own engine reports.
+#include "core/error.h"
+#include "expect_error.h"
+#include "media/audio_decode.h"
+#include "media/video_writer.h"
+#include "speech/phoneme_recognition.h"
+#include "speech/phoneme_visemes.h"
+#include "speech/recorded_speech.h"
+#include "speech/speech_animation.h"
+#include "speech/synthesis.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+using namespace facestyler;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kLine = "Please move the blue boxes over by the window before we leave for the beach.";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("facestyler_recognition_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+int visemeAt(const std::vector<VisemeKey>& track, double t) {
+  int v = 0;
+  for (const VisemeKey& k : track) {
+    if (k.seconds > t) break;
+    v = k.viseme;
+  }
+  return v;
+}
+
+bool closed(int viseme) { return viseme == 1; }
+
+}  // namespace
+
+TEST(Recognition, FindsTheLipClosuresOfAnEnglishRecordingWithoutItsText) {
+  const Speech truth = synthesize(kLine, {"flite:slt", 160});
+  const fs::path wav = scratch("line.wav");
+  writeWav(wav, MonoAudio{truth.samples, truth.sampleRate});
+  std::vector<std::string> notes;
+  RecordingOptions options;
+  options.note = [&](const std::string& n) { notes.push_back(n); };
+  const Speech found = speechFromRecording(wav, "", options);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find(": no transcript: recognised as \"please"), std::string::npos) << notes[0];
+  std::printf("%s\n", notes[0].c_str());
+  EXPECT_NEAR(found.seconds(), truth.seconds(), 0.01);
+  ASSERT_GT(found.phonemes.size(), 20u);
+  // Each lip closure (p, b, m) the recording's own engine reports is met by a
+  // closure of the recognised words, aligned, within 80 ms.
+  const std::vector<VisemeKey> said = visemeTrack(truth), heard = visemeTrack(found);
+  int closures = 0, met = 0;
+  for (const VisemeKey& k : said) {
+    if (!closed(k.viseme)) continue;
+    ++closures;
+    bool near = false;
+    for (const VisemeKey& h : heard) near = near || (closed(h.viseme) && std::abs(h.seconds - k.seconds) <= 0.08);
+    met += near;
+  }
+  std::printf("lip closures met: %d of %d\n", met, closures);
+  EXPECT_GE(closures, 6);
+  EXPECT_GE(met * 10, closures * 7);
+  // Silence where the recording is silent, sound where it speaks.
+  int agree = 0, frames = 0;
+  for (double t = 0.0; t < truth.seconds(); t += 0.01, ++frames)
+    agree += (visemeAt(said, t) == 0) == (visemeAt(heard, t) == 0);
+  std::printf("speech/silence agreement: %.0f%%\n", 100.0 * agree / frames);
+  EXPECT_GE(agree * 10, frames * 8);
+  fs::remove_all(wav.parent_path());
+}
+
+TEST(Recognition, OtherLanguagesFollowTheLoudness) {
+  const Speech truth = synthesize("Guten Morgen. Wie geht es Ihnen heute?", {"de", 175});
+  const fs::path wav = scratch("de.wav");
+  writeWav(wav, MonoAudio{truth.samples, truth.sampleRate});
+  std::string note;
+  RecordingOptions options;
+  options.voice.voice = "de";
+  options.note = [&](const std::string& n) { note = n; };
+  const Speech found = speechFromRecording(wav, "", options);
+  EXPECT_NE(note.find("the mouth follows the sound's loudness"), std::string::npos) << note;
+  const std::vector<VisemeKey> said = visemeTrack(truth), heard = visemeTrack(found);
+  int agree = 0, frames = 0;
+  for (double t = 0.0; t < truth.seconds(); t += 0.01, ++frames)
+    agree += (visemeAt(said, t) == 0) == (visemeAt(heard, t) == 0);
+  std::printf("speech/silence agreement: %.0f%%\n", 100.0 * agree / frames);
+  EXPECT_GE(agree * 10, frames * 8);
+  fs::remove_all(wav.parent_path());
+}
+
+TEST(Recognition, RefusesEmptySound) {
+  std::string message;
+  EXPECT_EQ(errorKindOf([] { recognizeWords({}); }, &message), ErrorKind::InvalidInput);
+  EXPECT_EQ(errorKindOf([] { phonemesFromLoudness({}, 22050); }, &message), ErrorKind::InvalidInput);
+}
