@@ -72,6 +72,11 @@ awk -v f="$frames" -v s="$rec" 'BEGIN { exit !(f >= s * 25 - 1 && f <= s * 25 + 
 out=$("$tool" say "Hello, this is a recorded line." --audio "$T/recorded.wav" --head "$head" --width 64 --height 48 \
   -o "$T/recorded.mp4") || fail "say --audio -o: $out"
 grep -q "$(printf '%.3f' "$rec") s of speech" <<<"$out" || fail "the video is not as long as the recording ($rec s): $out"
+# The sound of a video (AAC in MP4) is a recording too.
+err=$("$tool" say --audio "$T/recorded.mp4" "Hello, this is a recorded line." --fap "$T/from_mp4.fap" 2>&1 >/dev/null) \
+  || fail "say --audio VIDEO: $err"
+[ "$(head -1 "$T/from_mp4.fap" | awk '{print $4}')" -ge "$(head -1 "$T/recorded.fap" | awk '{print $4}')" ] \
+  || fail "the video's sound is shorter than the recording"
 
 cp "$T/hello.mp4" "$T/keep.mp4"
 expect_error() {  # expect_error PATTERN ARGS...: fails with PATTERN in its one-line error
