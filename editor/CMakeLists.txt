@@ -18,8 +18,7 @@ if(FACESTYLER_BUILD_VIEWER)
   add_executable(facestyler-editor main.cpp app.cpp app_panels.cpp app_views.cpp app_head.cpp script.cpp)
   # The package builds its backends into libimgui.a; the GLFW one's header sits in backends/.
   pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
-  target_include_directories(facestyler-editor PRIVATE ${IMGUI_INCLUDEDIR}/backends
-    ${PROJECT_SOURCE_DIR}/tools/facestyler)  # statistics.h, the commands' percentiles
+  target_include_directories(facestyler-editor PRIVATE ${IMGUI_INCLUDEDIR}/backends)
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(facestyler-editor PRIVATE facestyler_editor_ui facestyler_window CLI11::CLI11
     nlohmann_json::nlohmann_json facestyler_warnings)

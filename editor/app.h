@@ -11,6 +11,7 @@
 #include "ui_renderer.h"
 #include "view_edit.h"
 
+#include "pipeline/head_builder.h"
 #include "render/offscreen_target.h"
 #include "render/talking_head.h"
 
@@ -42,7 +43,7 @@ inline constexpr ImGuiWindowFlags kPanelFlags =
 inline constexpr float kPanelBackgroundLinear = 0.0049f;
 
 struct AppOptions {
-  uint32_t faceMapSize = 2048, hairMapSize = 1024;  // the full bake ("Bake" and the outputs)
+  uint32_t faceMapSize = kDefaultFaceMapSize, hairMapSize = kDefaultHairMapSize;  // the full bake ("Bake", outputs)
   // After each edit: a quick bake at these sizes, then the full one (not written) that refines it.
   uint32_t quickFaceMapSize = 1024, quickHairMapSize = 512, quickPhotoSize = 1024;
   uint32_t fullPhotoSize = 4096;

@@ -7,9 +7,10 @@
 // (Debian's libimgui-dev: its GLFW input backend, our renderer).
 #include "app.h"
 #include "script.h"
-#include "statistics.h"
+#include "core/statistics.h"
 #include "ui_renderer.h"
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "gpu/command_pool.h"
 #include "gpu/context.h"
@@ -32,7 +33,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <future>
 
 namespace facestyler::editor {
@@ -52,9 +52,6 @@ struct Options {
 
 void note(const std::string& n) { std::fprintf(stderr, "facestyler-editor: note: %s\n", n.c_str()); }
 
-using cli::median;  // the commands' statistics (tools/facestyler/statistics.h)
-using cli::percentile;
-
 void writeBench(const std::string& path, const EditorApp& app, const gpu::Context& ctx) {
   const LiveTimings& t = app.timings();
   nlohmann::json j;
@@ -69,7 +66,7 @@ void writeBench(const std::string& path, const EditorApp& app, const gpu::Contex
   j["quick_bake_ms"] = {{"median", median(t.quickBakeMs)}, {"size", app.options().quickFaceMapSize}};
   j["full_bake_ms"] = {{"median", median(t.refineBakeMs)}, {"size", app.options().faceMapSize}};
   j["drag_end_to_full_maps_ms"] = {{"median", median(t.dragEndToFullMapsMs)}, {"all", t.dragEndToFullMapsMs}};
-  std::ofstream(path) << j.dump(2) << "\n";
+  writeFileAtomically(path, j.dump(2) + "\n");
 }
 
 Document openOrInit(const OpenRequest& o, const GenericHead& generic) {

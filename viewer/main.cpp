@@ -8,6 +8,7 @@
 // Mouse: drag to orbit, wheel to zoom.
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/extent_list.h"
 #include "fap/fap_file.h"
 #include "fap/synthetic_stream.h"
 #include "gpu/context.h"
@@ -187,10 +188,7 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
 }
 
 int run(const Options& options) {
-  if (!std::filesystem::exists(std::filesystem::path(options.head) / "face.fdp"))
-    throw Error(ErrorKind::Io, options.head +
-                                   ": no baked head here (face.fdp missing); make one with "
-                                   "`build/tools/facestyler demo` or `facestyler bake`, or pass --head");
+  requireBakedHead(options.head);
   // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
   FapStream stream = options.fap.empty() ? syntheticTalkStream() : readFap(options.fap);
   for (const std::string& n : stream.notes) note(n);
@@ -347,17 +345,11 @@ int runMain(int argc, char** argv) {
   app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
   CLI11_PARSE(app, argc, argv);
   try {
-    // WxH,WxH,...
-    for (size_t at = 0; !bench.empty() && at <= bench.size();) {
-      const size_t end = std::min(bench.find(',', at), bench.size());
-      const std::string cell = bench.substr(at, end - at);
-      unsigned w = 0, h = 0;
-      char extra = 0;
-      if (std::sscanf(cell.c_str(), "%ux%u%c", &w, &h, &extra) != 2 || w < 64 || h < 64 || w > 16384 || h > 16384)
-        throw facestyler::Error(facestyler::ErrorKind::InvalidInput,
-                                "--bench: '" + cell + "' is not a window size WIDTHxHEIGHT (64 to 16384 each)");
-      options.bench.push_back({w, h});
-      at = end + 1;
+    try {
+      for (const facestyler::TextExtent& e : facestyler::parseExtentList(bench))
+        options.bench.push_back({e.width, e.height});
+    } catch (const facestyler::Error& e) {
+      throw facestyler::Error(e.kind(), std::string("--bench: ") + e.what());
     }
     return facestyler::viewer::run(options);
   } catch (const facestyler::Error& e) {

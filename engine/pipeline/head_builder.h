@@ -25,9 +25,13 @@ class Context;
 
 namespace facestyler {
 
+// The map sizes a head is baked at unless asked otherwise: every program's default.
+inline constexpr uint32_t kDefaultFaceMapSize = 2048;
+inline constexpr uint32_t kDefaultHairMapSize = 1024;
+
 struct BuildOptions {
-  uint32_t faceMapSize = 2048;
-  uint32_t hairMapSize = 1024;
+  uint32_t faceMapSize = kDefaultFaceMapSize;
+  uint32_t hairMapSize = kDefaultHairMapSize;
   uint32_t bustMapSize = 0;      // 0: half the face map's
   bool bust = true;              // bake the neck and shoulders (false: the head alone, as the thesis's)
   uint32_t maxPhotoSize = 4096;  // larger photographs are box-filtered down ("Prepare Images")

@@ -7,6 +7,14 @@
 
 namespace facestyler {
 
+void requireBakedHead(const std::filesystem::path& headDir) {
+  std::error_code ec;
+  if (!std::filesystem::exists(headDir / "face.fdp", ec))
+    throw Error(ErrorKind::Io, headDir.string() +
+                                   ": no baked head here (face.fdp missing); make one with `facestyler demo` or "
+                                   "`facestyler bake`");
+}
+
 PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem::path& headDir) {
   PlayableHead p{loadHeadBuild(generic, headDir), {}};
   p.rig = headRig(p.build);

@@ -20,6 +20,10 @@ struct PlayableHead {
 
 PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem::path& headDir);
 
+// The one check every program makes before minutes of work on a head folder:
+// Error(Io) "<dir>: no baked head here (face.fdp missing); ..." unless it holds one.
+void requireBakedHead(const std::filesystem::path& headDir);
+
 // The animation rig of a built or loaded head: the calibrated head's, with the
 // eyelids confined inside the rims of glasses its face map shows (animation/eyewear.h).
 AnimationRig headRig(const HeadBuild& build);

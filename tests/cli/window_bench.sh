@@ -17,5 +17,5 @@ for size in '"width": 320, "height": 240' '"width": 640, "height": 480'; do
 done
 grep -q '"device": "' "$T/w.json" || fail "the device is not named"
 err=$("$xvfb" -a "$viewer" --head "$head" --bench 640x 2>&1) && fail "a bad size was accepted"
-grep -q "'640x' is not a window size" <<<"$err" || fail "unexpected error: $err"
+grep -qF -- "--bench: '640x' is not a size WIDTHxHEIGHT (16 to 16384 each)" <<<"$err" || fail "unexpected error: $err"
 echo "window bench: all checks passed"

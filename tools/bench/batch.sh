@@ -9,13 +9,10 @@
 # batch_bench.json here).
 # Usage: tools/bench/batch.sh [HEADS] [VIDEOS] [OUT]
 set -eu
-here="$(cd "$(dirname "$0")/../.." && pwd)"
-tool="${FACESTYLER:-$here/build/tools/facestyler}"
+source "$(dirname "$0")/common.sh"
 heads="${1:-6}"; videos="${2:-6}"; out="${3:-batch_bench.json}"
 py=/usr/bin/python3
-T=$(mktemp -d)
-trap '"$here/tools/slurm_local.sh" stop "$T/slurm" > /dev/null 2>&1 || true; rm -rf "$T"' EXIT
-export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$T/xdg}"; mkdir -p "$XDG_RUNTIME_DIR"
+bench_on_exit+=('"$here/tools/slurm_local.sh" stop "$T/slurm" > /dev/null 2>&1')
 astronaut=$($py -c 'import os, skimage; print(os.path.join(os.path.dirname(skimage.__file__), "data", "astronaut.png"))')
 $py - "$T" "$heads" /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg "$astronaut" << 'EOF'
 import sys

@@ -9,13 +9,9 @@
 # that refine it are. Medians; JSON in OUT (default: editor.json here).
 # Usage: tools/bench/editor.sh [DRAGS] [EVENTS] [OUT]
 set -eu
-here="$(cd "$(dirname "$0")/../.." && pwd)"
-tool="${FACESTYLER:-$here/build/tools/facestyler}"
-editor="${FACESTYLER_EDITOR:-$here/build/editor/facestyler-editor}"
+source "$(dirname "$0")/common.sh"
 drags="${1:-8}"; events="${2:-20}"; out="${3:-editor.json}"
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$T/xdg}"; mkdir -p "$XDG_RUNTIME_DIR"
-display=(); [ -n "${DISPLAY:-}" ] || display=(xvfb-run -a -s "-screen 0 1600x900x24")
+bench_display 1600x900x24
 "$tool" init /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg -o "$T/p.fsp" > /dev/null
 points=(9.3 3.5 8.3 2.10 4.3 11.1 20.5 10.1)
 script="wait"

@@ -4,13 +4,10 @@
 # Usage: tools/bench/export.sh [HEAD_DIR] [RUNS] [extra export options...]
 # (default: the demo head, 9 runs, with the xface joy.fap animation).
 set -eu
-here="$(cd "$(dirname "$0")/../.." && pwd)"
-tool="${FACESTYLER:-$here/build/tools/facestyler}"
+source "$(dirname "$0")/common.sh"
 head="${1:-facestyler-demo/head}"; runs="${2:-9}"; shift $(( $# > 2 ? 2 : $# ))
-fap="$here/../shared/data/fap/xface/joy.fap"
-[ -f "$fap" ] || fap="$here/tests/data/shared/data/fap/xface/joy.fap"  # the copy in the tree
 args=(); [ -f "$fap" ] && args+=(--fap "$fap")
-out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
+out="$T"
 times=()
 for i in $(seq "$runs"); do
   t0=$(date +%s%N)

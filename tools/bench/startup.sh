@@ -6,16 +6,10 @@
 # pipeline cache) and warm (the caches of the run before), RUNS times, medians.
 # Usage: tools/bench/startup.sh [HEAD_DIR] [RUNS]
 set -eu
-here="$(cd "$(dirname "$0")/../.." && pwd)"
-tool="${FACESTYLER:-$here/build/tools/facestyler}"
-viewer="${FACESTYLER_VIEWER:-$here/build/viewer/facestyler-viewer}"
+source "$(dirname "$0")/common.sh"
 head="${1:-facestyler-demo/head}"; runs="${2:-7}"
-fap="$here/../shared/data/fap/xface/joy.fap"
-[ -f "$fap" ] || fap="$here/tests/data/shared/data/fap/xface/joy.fap"  # the copy in the tree
 [ -f "$fap" ] || { echo "startup: no FAP file at $fap"; exit 1; }
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$T/xdg}"; mkdir -p "$XDG_RUNTIME_DIR"
-display=(); [ -n "${DISPLAY:-}" ] || display=(xvfb-run -a)
+bench_display
 
 median() { sort -n | awk '{a[NR]=$1} END {printf "%.3f", a[int((NR+1)/2)]}'; }
 wall() {  # seconds of one run of "$@"

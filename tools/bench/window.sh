@@ -6,17 +6,11 @@
 # Usage: tools/bench/window.sh [HEAD_DIR] [FRAMES] [SIZES]
 # (default: the demo head, 300 frames, 800x600,1024x768,1280x1024,1280x720,1920x1080).
 set -eu
-here="$(cd "$(dirname "$0")/../.." && pwd)"
-tool="${FACESTYLER:-$here/build/tools/facestyler}"
-viewer="${FACESTYLER_VIEWER:-$here/build/viewer/facestyler-viewer}"
+source "$(dirname "$0")/common.sh"
 head="${1:-facestyler-demo/head}"; frames="${2:-300}"
 sizes="${3:-800x600,1024x768,1280x1024,1280x720,1920x1080}"
 env_image=/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg
-fap="$here/../shared/data/fap/xface/joy.fap"
-[ -f "$fap" ] || fap="$here/tests/data/shared/data/fap/xface/joy.fap"  # the copy in the tree
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$T/xdg}"; mkdir -p "$XDG_RUNTIME_DIR"
-display=(); [ -n "${DISPLAY:-}" ] || display=(xvfb-run -a -s "-screen 0 1920x1200x24")
+bench_display 1920x1200x24
 "${display[@]}" "$viewer" --head "$head" --environment "$env_image" --bench "$sizes" --bench-frames "$frames" \
   --bench-json "$T/window.json" > "$T/window.txt"
 printf '%-10s %12s %14s %10s %18s %16s\n' size window_fps present_only headless window/ceiling window/min

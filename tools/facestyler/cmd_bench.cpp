@@ -2,10 +2,12 @@
 // size and views, with the environment recorded; table, CSV, JSON and PNG.
 #include "bench/bench.h"
 #include "bench/bench_align.h"
+#include "pipeline/playable_head.h"
 #include "bench/bench_say.h"
 #include "bench/window_run.h"
 #include "commands.h"
 #include "core/error.h"
+#include "core/extent_list.h"
 #include "fap/synthetic_stream.h"
 #include "gpu/context.h"
 #include "head/generic_head.h"
@@ -62,11 +64,10 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   s.fap = a.fap;
   s.environment = a.environment;
   s.frames = a.frames;
-  for (const std::string& r : split(a.resolutions)) {
-    unsigned w = 0, h = 0;
-    if (std::sscanf(r.c_str(), "%ux%u", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
-      throw Error(ErrorKind::InvalidInput, "bad resolution '" + r + "' (use WIDTHxHEIGHT)");
-    s.resolutions.push_back({w, h});
+  try {
+    for (const TextExtent& e : parseExtentList(a.resolutions)) s.resolutions.push_back({e.width, e.height});
+  } catch (const Error& e) {
+    throw Error(e.kind(), std::string("--resolutions: ") + e.what());
   }
   for (bool textured : {true, false})
     for (bool cached : {true, false})
@@ -87,7 +88,7 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   // The demo head, built on first use.
   s.head = a.head.empty() ? std::filesystem::path(a.output) / "demo" / "head" : std::filesystem::path(a.head);
   if (!std::filesystem::exists(s.head / "face.fdp")) {
-    if (!a.head.empty()) throwFileError(ErrorKind::Io, (s.head / "face.fdp").string(), "no baked head here");
+    if (!a.head.empty()) requireBakedHead(s.head);
     InitRequest init;
     init.front = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
     init.output = std::filesystem::path(a.output) / "demo" / "project" / "demo.fsp";

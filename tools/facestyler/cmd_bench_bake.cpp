@@ -2,7 +2,7 @@
 // repeated, median reported (the engine's part of the bake benchmark).
 #include "bake/baker.h"
 #include "commands.h"
-#include "statistics.h"
+#include "core/statistics.h"
 #include "gpu/context.h"
 #include "gpu/upload.h"
 #include "head/generic_head.h"
@@ -58,10 +58,11 @@ int runBakeBench(const GlobalOptions& global, const BakeBenchArgs& a) {
     wall.push_back(ms);
     if (result.gpuMs) device.push_back(*result.gpuMs);
   }
-  std::printf("bake %ux%u from %d views of %dx%d on %s: median %.1f ms wall, %.1f ms GPU (min %.1f, max %.1f, %d runs)\n",
-              a.size, a.size, a.views, a.width, a.height, ctx.device().info().properties.deviceName, median(wall),
-              median(device), *std::min_element(wall.begin(), wall.end()), *std::max_element(wall.begin(), wall.end()),
-              a.repeats);
+  std::printf(
+      "bake %ux%u from %d views of %dx%d on %s: median %.1f ms wall, %.1f ms GPU (min %.1f, max %.1f, %d runs)\n",
+      a.size, a.size, a.views, a.width, a.height, ctx.device().info().properties.deviceName, median(wall),
+      median(device), *std::min_element(wall.begin(), wall.end()), *std::max_element(wall.begin(), wall.end()),
+      a.repeats);
   return validationExit(ctx);
 }
 

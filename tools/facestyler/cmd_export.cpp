@@ -34,10 +34,7 @@ struct ExportArgs {
 
 int runExport(const ExportArgs& a) {
   const auto start = std::chrono::steady_clock::now();
-  if (!std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
-    throw Error(
-        ErrorKind::Io,
-        a.head + ": no baked head here (face.fdp missing); make one with `facestyler demo` or `facestyler bake`");
+  requireBakedHead(a.head);
   std::optional<FapStream> stream;
   if (!a.fap.empty()) stream = readFap(a.fap);  // before any work: a bad file fails at once
   if (stream)

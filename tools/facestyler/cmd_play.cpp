@@ -8,7 +8,7 @@
 #include "image/image_io.h"
 #include "pipeline/head_builder.h"
 #include "pipeline/playable_head.h"
-#include "statistics.h"
+#include "core/statistics.h"
 #include "pipeline/headless_player.h"
 #include "render/talking_head.h"
 
@@ -32,10 +32,7 @@ struct PlayArgs {
 };
 
 int runPlay(const GlobalOptions& global, const PlayArgs& a) {
-  if (!std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
-    throw Error(ErrorKind::Io, a.head +
-                                   ": no baked head here (face.fdp missing); make one with `facestyler demo` "
-                                   "or `facestyler bake`, or pass --head");
+  requireBakedHead(a.head);
   const FapStream stream = readFap(a.fap);  // a bad file fails before any work
   for (const std::string& n : stream.notes) printNote(n);
   std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, printNote);  // while Vulkan starts

@@ -108,10 +108,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
     throw Error(ErrorKind::InvalidInput, "a video's width and height must be even (" + std::to_string(a.width) + "x" +
                                              std::to_string(a.height) + ")");
   for (const std::string& out : {a.output, a.fap, a.wav}) checkWritable(out);
-  if (!a.output.empty() && !std::filesystem::exists(std::filesystem::path(a.head) / "face.fdp"))
-    throw Error(ErrorKind::Io, a.head +
-                                   ": no baked head here (face.fdp missing); make one with `facestyler demo` "
-                                   "or `facestyler bake`, or pass --head");
+  if (!a.output.empty()) requireBakedHead(a.head);
   SpeechAnimationOptions animation;
   animation.fps = a.fps;
   if (!a.emotion.empty()) animation.emotion = parseEmotion(a.emotion);

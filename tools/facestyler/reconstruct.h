@@ -1,6 +1,7 @@
 // The reconstruction commands' shared pieces (init, bake, demo).
 #pragma once
 
+#include "pipeline/head_builder.h"
 #include "pipeline/project_init.h"
 
 #include <nlohmann/json.hpp>
@@ -24,8 +25,8 @@ void printInitReport(const InitReport& report);
 struct BakeRequest {
   std::filesystem::path project;
   std::filesystem::path output;
-  uint32_t faceMapSize = 2048;
-  uint32_t hairMapSize = 1024;
+  uint32_t faceMapSize = kDefaultFaceMapSize;
+  uint32_t hairMapSize = kDefaultHairMapSize;
   bool previews = true;
 };
 nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request);

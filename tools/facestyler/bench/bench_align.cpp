@@ -1,6 +1,7 @@
 #include "bench/bench_align.h"
 
 #include "core/atomic_file.h"
+#include "core/statistics.h"
 #include "media/audio_decode.h"
 #include "media/video_writer.h"
 #include "speech/forced_alignment.h"
@@ -36,12 +37,6 @@ struct Voice {
 };
 constexpr Voice kVoices[] = {{"flite:slt", 175}, {"flite:rms", 175}, {"flite:awb", 175},
                              {"en+f3", 135},     {"en+m3", 220},     {"en-us", 175}};
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, size_t(std::llround(q * double(v.size() - 1))))];
-}
 
 // The recording as a user gives it: written to a WAV file and decoded at the transcript's rate.
 Speech recorded(const Speech& voice, int rate, const std::filesystem::path& dir) {
@@ -170,8 +165,8 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
     for (size_t i = 0; i < at.size(); ++i) sxy += (at[i] - mx) * (error[i] - my), sxx += (at[i] - mx) * (at[i] - mx);
     report.driftS = sxx > 0 ? sxy / sxx * report.longSeconds : 0.0;
   }
-  report.longMedianS = quantile(absolute, 0.5);
-  report.longP90S = quantile(absolute, 0.9);
+  report.longMedianS = percentile(absolute, 0.5);
+  report.longP90S = percentile(absolute, 0.9);
 
   nlohmann::json j = {{"transcript_voice", "en @ 175"}, {"voices", nlohmann::json::array()}};
   std::string csv = "voice,lines,word_median_s,word_p90_s,phoneme_median_s,phoneme_p90_s,viseme_class_match\n";
@@ -179,26 +174,26 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
     j["voices"].push_back({{"voice", r.voice},
                            {"lines", r.lines},
                            {"words", r.wordErrorsS.size()},
-                           {"word_median_s", quantile(r.wordErrorsS, 0.5)},
-                           {"word_p90_s", quantile(r.wordErrorsS, 0.9)},
+                           {"word_median_s", percentile(r.wordErrorsS, 0.5)},
+                           {"word_p90_s", percentile(r.wordErrorsS, 0.9)},
                            {"phonemes", r.phonemeErrorsS.size()},
-                           {"phoneme_median_s", quantile(r.phonemeErrorsS, 0.5)},
-                           {"phoneme_p90_s", quantile(r.phonemeErrorsS, 0.9)},
+                           {"phoneme_median_s", percentile(r.phonemeErrorsS, 0.5)},
+                           {"phoneme_p90_s", percentile(r.phonemeErrorsS, 0.9)},
                            {"viseme_class_match", r.visemeMatch},
                            {"min_diagonal", r.minDiagonal},
                            {"max_mean_cost", r.maxCost},
                            {"low_confidence_lines", r.lowConfidence},
-                           {"shape_change_median_s", quantile(r.shapeErrorsS, 0.5)},
-                           {"shape_change_p90_s", quantile(r.shapeErrorsS, 0.9)},
+                           {"shape_change_median_s", percentile(r.shapeErrorsS, 0.5)},
+                           {"shape_change_p90_s", percentile(r.shapeErrorsS, 0.9)},
                            {"no_transcript",
-                            {{"shape_change_median_s", quantile(r.recognisedShapeErrorsS, 0.5)},
-                             {"shape_change_p90_s", quantile(r.recognisedShapeErrorsS, 0.9)},
+                            {{"shape_change_median_s", percentile(r.recognisedShapeErrorsS, 0.5)},
+                             {"shape_change_p90_s", percentile(r.recognisedShapeErrorsS, 0.9)},
                              {"viseme_class_match", r.recognisedMatch},
                              {"seconds_per_60s", r.soundSeconds > 0 ? r.recogniseSeconds / r.soundSeconds * 60 : 0}}}});
     char line[256];
     std::snprintf(line, sizeof line, "%s,%d,%.4f,%.4f,%.4f,%.4f,%.3f\n", r.voice.c_str(), r.lines,
-                  quantile(r.wordErrorsS, 0.5), quantile(r.wordErrorsS, 0.9), quantile(r.phonemeErrorsS, 0.5),
-                  quantile(r.phonemeErrorsS, 0.9), r.visemeMatch);
+                  percentile(r.wordErrorsS, 0.5), percentile(r.wordErrorsS, 0.9), percentile(r.phonemeErrorsS, 0.5),
+                  percentile(r.phonemeErrorsS, 0.9), r.visemeMatch);
     csv += line;
   }
   j["long"] = {{"seconds", report.longSeconds},
@@ -221,9 +216,9 @@ std::string alignmentTable(const AlignmentReport& report) {
     const bool phonemes = !r.phonemeErrorsS.empty();
     char match[96];
     std::snprintf(match, sizeof match, "%.0f%% | %.0f%%, %.1f", r.visemeMatch * 100, r.minDiagonal * 100, r.maxCost);
-    s += "| " + r.voice + " | " + ms(quantile(r.wordErrorsS, 0.5)) + " | " + ms(quantile(r.wordErrorsS, 0.9)) + " | " +
-         (phonemes ? ms(quantile(r.phonemeErrorsS, 0.5)) : "(other phone set)") + " | " +
-         (phonemes ? ms(quantile(r.phonemeErrorsS, 0.9)) : "") + " | " + match +
+    s += "| " + r.voice + " | " + ms(percentile(r.wordErrorsS, 0.5)) + " | " + ms(percentile(r.wordErrorsS, 0.9)) +
+         " | " + (phonemes ? ms(percentile(r.phonemeErrorsS, 0.5)) : "(other phone set)") + " | " +
+         (phonemes ? ms(percentile(r.phonemeErrorsS, 0.9)) : "") + " | " + match +
          (r.lowConfidence ? " (" + std::to_string(r.lowConfidence) + " called low)" : "") + " |\n";
   }
   s += "\n| recording's voice | shape changes with the transcript: median | p90 | without it (recognised): median | "
@@ -232,8 +227,8 @@ std::string alignmentTable(const AlignmentReport& report) {
     char line[192];
     std::snprintf(line, sizeof line, " | %.0f%% | %.1f |\n", r.recognisedMatch * 100,
                   r.soundSeconds > 0 ? r.recogniseSeconds / r.soundSeconds * 60 : 0.0);
-    s += "| " + r.voice + " | " + ms(quantile(r.shapeErrorsS, 0.5)) + " | " + ms(quantile(r.shapeErrorsS, 0.9)) +
-         " | " + ms(quantile(r.recognisedShapeErrorsS, 0.5)) + " | " + ms(quantile(r.recognisedShapeErrorsS, 0.9)) +
+    s += "| " + r.voice + " | " + ms(percentile(r.shapeErrorsS, 0.5)) + " | " + ms(percentile(r.shapeErrorsS, 0.9)) +
+         " | " + ms(percentile(r.recognisedShapeErrorsS, 0.5)) + " | " + ms(percentile(r.recognisedShapeErrorsS, 0.9)) +
          line;
   }
   char tail[256];

@@ -7,15 +7,13 @@
 #include "gpu/context.h"
 #include "pipeline/head_builder.h"
 #include "pipeline/playable_head.h"
-#include "statistics.h"
+#include "core/statistics.h"
 #include "pipeline/headless_player.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace facestyler::bench {
-
-using cli::percentile;
 
 std::string FrameMode::name() const {
   return std::string(textured ? "textured" : "smooth") + (textured ? (cached ? "/cached" : "/standard") : "") +

@@ -10,7 +10,7 @@
 #include "render/talking_head.h"
 #include "speech/speech_animation.h"
 #include "speech/synthesis.h"
-#include "statistics.h"
+#include "core/statistics.h"
 
 #include <nlohmann/json.hpp>
 
@@ -60,11 +60,11 @@ std::vector<SayCell> runSayBench(gpu::Context& ctx, const GenericHead& generic, 
       readback.push_back(t.readbackSeconds);
       encode.push_back(t.encodeSeconds);
     }
-    cell.synthesisS = cli::median(synthesis);
-    cell.renderS = cli::median(render);
-    cell.readbackS = cli::median(readback);
-    cell.encodeS = cli::median(encode);
-    cell.totalS = cli::median(total);
+    cell.synthesisS = median(synthesis);
+    cell.renderS = median(render);
+    cell.readbackS = median(readback);
+    cell.encodeS = median(encode);
+    cell.totalS = median(total);
     cells.push_back(cell);
   }
   return cells;

@@ -1,11 +1,11 @@
-// The statistics the commands report: percentiles of timings (nearest rank).
+// The statistics the programs report: percentiles of timings (nearest rank).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace facestyler::cli {
+namespace facestyler {
 
 // The value at fraction p (0 = the least, 1 = the largest); 0 for no values.
 inline double percentile(std::vector<double> v, double p) {
@@ -17,4 +17,4 @@ inline double percentile(std::vector<double> v, double p) {
 
 inline double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
-}  // namespace facestyler::cli
+}  // namespace facestyler
