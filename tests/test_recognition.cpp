@@ -31,13 +31,15 @@ fs::path scratch(const std::string& name) {
   return dir / name;
 }
 
-int visemeAt(const std::vector<VisemeKey>& track, double t) {
-  int v = 0;
-  for (const VisemeKey& k : track) {
-    if (k.seconds > t) break;
-    v = k.viseme;
-  }
-  return v;
+// The share of 10 ms frames where both tracks agree on speaking or silence.
+double speechAgreement(const Speech& truth, const Speech& found) {
+  const std::vector<VisemeKey> said = visemeTrack(truth), heard = visemeTrack(found);
+  int agree = 0, frames = 0;
+  for (double t = 0.0; t < truth.seconds(); t += 0.01, ++frames)
+    agree += (visemeAt(said, t) == 0) == (visemeAt(heard, t) == 0);
+  const double share = frames ? double(agree) / frames : 0.0;
+  std::printf("speech/silence agreement: %.0f%%\n", 100.0 * share);
+  return share;
 }
 
 bool closed(int viseme) { return viseme == 1; }
@@ -72,11 +74,7 @@ TEST(Recognition, FindsTheLipClosuresOfAnEnglishRecordingWithoutItsText) {
   EXPECT_GE(closures, 6);
   EXPECT_GE(met * 10, closures * 7);
   // Silence where the recording is silent, sound where it speaks.
-  int agree = 0, frames = 0;
-  for (double t = 0.0; t < truth.seconds(); t += 0.01, ++frames)
-    agree += (visemeAt(said, t) == 0) == (visemeAt(heard, t) == 0);
-  std::printf("speech/silence agreement: %.0f%%\n", 100.0 * agree / frames);
-  EXPECT_GE(agree * 10, frames * 8);
+  EXPECT_GE(speechAgreement(truth, found), 0.8);
   fs::remove_all(wav.parent_path());
 }
 
@@ -90,12 +88,7 @@ TEST(Recognition, OtherLanguagesFollowTheLoudness) {
   options.note = [&](const std::string& n) { note = n; };
   const Speech found = speechFromRecording(wav, "", options);
   EXPECT_NE(note.find("the mouth follows the sound's loudness"), std::string::npos) << note;
-  const std::vector<VisemeKey> said = visemeTrack(truth), heard = visemeTrack(found);
-  int agree = 0, frames = 0;
-  for (double t = 0.0; t < truth.seconds(); t += 0.01, ++frames)
-    agree += (visemeAt(said, t) == 0) == (visemeAt(heard, t) == 0);
-  std::printf("speech/silence agreement: %.0f%%\n", 100.0 * agree / frames);
-  EXPECT_GE(agree * 10, frames * 8);
+  EXPECT_GE(speechAgreement(truth, found), 0.8);
   fs::remove_all(wav.parent_path());
 }
 

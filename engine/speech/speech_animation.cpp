@@ -13,6 +13,15 @@
 
 namespace facestyler {
 
+int visemeAt(const std::vector<VisemeKey>& track, double seconds) {
+  int viseme = 0;
+  for (const VisemeKey& k : track) {
+    if (k.seconds > seconds) break;
+    viseme = k.viseme;
+  }
+  return viseme;
+}
+
 std::vector<VisemeKey> visemeTrack(const Speech& speech) {
   const double rate = speech.sampleRate > 0 ? double(speech.sampleRate) : 22050.0;
   std::vector<VisemeKey> keys;

@@ -23,6 +23,9 @@ struct VisemeKey {
 // phonemes take the next phoneme's shape; the last key is silence.
 std::vector<VisemeKey> visemeTrack(const Speech& speech);
 
+// The viseme in force at `seconds` on a track: the last key at or before it (0 before the first).
+int visemeAt(const std::vector<VisemeKey>& track, double seconds);
+
 struct Emotion {
   int expression = 0;      // 0 = none, 1..6 as FAP 2 (joy, sadness, anger, fear, disgust, surprise)
   double intensity = 0.0;  // 0..1

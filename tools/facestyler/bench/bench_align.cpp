@@ -53,15 +53,6 @@ Speech recorded(const Speech& voice, int rate, const std::filesystem::path& dir)
   return out;
 }
 
-int visemeAt(const std::vector<VisemeKey>& track, double t) {
-  int v = 0;
-  for (const VisemeKey& k : track) {
-    if (k.seconds > t) break;
-    v = k.viseme;
-  }
-  return v;
-}
-
 // The viseme classes: lips closed, lips to teeth, rounded, open, the rest (tongue, teeth, rest).
 int classOf(int viseme) {
   if (viseme == 1 || viseme == 2) return viseme;
