@@ -101,6 +101,9 @@ add_test(NAME engine_module_layers
 add_test(NAME engine_module_targets
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/module_targets.py ${CMAKE_BINARY_DIR})
 
+# The engine knows no command line: no engine string names a CLI flag.
+add_test(NAME engine_messages_name_no_cli_flag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/engine_messages.py)
+
 # Every C++ file changed since the formatting baseline is as clang-format writes it.
 add_test(NAME format_of_changed_files COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
 

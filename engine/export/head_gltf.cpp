@@ -252,7 +252,7 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   if (ext != ".glb" && ext != ".gltf")
     throwFileError(ErrorKind::InvalidInput, out.string(), "the output must end in .glb or .gltf");
   if (options.textureFormat != "png" && options.textureFormat != "jpeg")
-    throw Error(ErrorKind::InvalidInput, "--texture-format must be png or jpeg, not " + options.textureFormat);
+    throw Error(ErrorKind::InvalidInput, "the texture format must be png or jpeg, not " + options.textureFormat);
   if (assets.faceMap.empty()) throw Error(ErrorKind::InvalidInput, "the head has no face map to export");
 
   const std::string& format = options.textureFormat;

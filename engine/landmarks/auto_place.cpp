@@ -16,18 +16,52 @@ const std::vector<LandmarkMapping>& landmarkToFdp() {
   // 22-26 left brow, 27-35 nose, 36-41 right eye, 42-47 left eye, 48-59 outer
   // lips, 60-67 inner lips.
   static const std::vector<LandmarkMapping> table = {
-      {{2, 1}, {8}},         {{2, 2}, {62}},        {{2, 3}, {66}},        {{2, 4}, {64}},
-      {{2, 5}, {60}},        {{2, 6}, {63}},        {{2, 7}, {61}},        {{2, 8}, {65}},
-      {{2, 9}, {67}},        {{2, 11}, {9, 10}},    {{2, 12}, {6, 7}},     {{2, 13}, {12, 13}},
-      {{2, 14}, {3, 4}},     {{3, 1}, {43, 44}},    {{3, 2}, {37, 38}},    {{3, 3}, {46, 47}},
-      {{3, 4}, {40, 41}},    {{3, 5}, {42, 43, 44, 45, 46, 47}},           {{3, 6}, {36, 37, 38, 39, 40, 41}},
-      {{3, 7}, {45}},        {{3, 8}, {39}},        {{3, 11}, {42}},       {{3, 12}, {36}},
-      {{4, 1}, {22}},        {{4, 2}, {21}},        {{4, 3}, {24}},        {{4, 4}, {19}},
-      {{4, 5}, {26}},        {{4, 6}, {17}},        {{8, 1}, {51}},        {{8, 2}, {57}},
-      {{8, 3}, {54}},        {{8, 4}, {48}},        {{8, 5}, {53}},        {{8, 6}, {49}},
-      {{8, 7}, {55}},        {{8, 8}, {59}},        {{8, 9}, {50}},        {{8, 10}, {52}},
-      {{9, 1}, {35}},        {{9, 2}, {31}},        {{9, 3}, {30}},        {{9, 4}, {32}},
-      {{9, 5}, {34}},        {{9, 12}, {29}},       {{9, 15}, {33}},
+      {{2, 1}, {8}},
+      {{2, 2}, {62}},
+      {{2, 3}, {66}},
+      {{2, 4}, {64}},
+      {{2, 5}, {60}},
+      {{2, 6}, {63}},
+      {{2, 7}, {61}},
+      {{2, 8}, {65}},
+      {{2, 9}, {67}},
+      {{2, 11}, {9, 10}},
+      {{2, 12}, {6, 7}},
+      {{2, 13}, {12, 13}},
+      {{2, 14}, {3, 4}},
+      {{3, 1}, {43, 44}},
+      {{3, 2}, {37, 38}},
+      {{3, 3}, {46, 47}},
+      {{3, 4}, {40, 41}},
+      {{3, 5}, {42, 43, 44, 45, 46, 47}},
+      {{3, 6}, {36, 37, 38, 39, 40, 41}},
+      {{3, 7}, {45}},
+      {{3, 8}, {39}},
+      {{3, 11}, {42}},
+      {{3, 12}, {36}},
+      {{4, 1}, {22}},
+      {{4, 2}, {21}},
+      {{4, 3}, {24}},
+      {{4, 4}, {19}},
+      {{4, 5}, {26}},
+      {{4, 6}, {17}},
+      {{8, 1}, {51}},
+      {{8, 2}, {57}},
+      {{8, 3}, {54}},
+      {{8, 4}, {48}},
+      {{8, 5}, {53}},
+      {{8, 6}, {49}},
+      {{8, 7}, {55}},
+      {{8, 8}, {59}},
+      {{8, 9}, {50}},
+      {{8, 10}, {52}},
+      {{9, 1}, {35}},
+      {{9, 2}, {31}},
+      {{9, 3}, {30}},
+      {{9, 4}, {32}},
+      {{9, 5}, {34}},
+      {{9, 12}, {29}},
+      {{9, 15}, {33}},
   };
   return table;
 }
@@ -109,7 +143,7 @@ AutoPlacement placeFromLandmarks(const GenericHead& generic, const FaceLandmarks
   const RigidPose pose = solvePose(model, image, focalPx, width, height);
   const glm::mat3 Rt = glm::transpose(pose.R);
   const glm::vec3 camX = Rt * glm::vec3(1, 0, 0), camZ = Rt * glm::vec3(0, 0, 1);  // image right, viewing direction
-  const glm::vec3 centre = -(Rt * pose.t);  // the pinhole, in model space
+  const glm::vec3 centre = -(Rt * pose.t);                                         // the pinhole, in model space
 
   AutoPlacement out;
   View& v = out.front;
@@ -135,7 +169,8 @@ AutoPlacement placeFromLandmarks(const GenericHead& generic, const FaceLandmarks
     const glm::vec2 px = glm::vec2(float(focalPx) * cam.x / cam.z + 0.5f * float(width),
                                    float(focalPx) * cam.y / cam.z + 0.5f * float(height));
     const glm::vec2 c((px.x - 0.5f * float(width)) / float(height), (0.5f * float(height) - px.y) / float(height));
-    const glm::vec2 rotated(std::cos(theta) * c.x - std::sin(theta) * c.y, std::sin(theta) * c.x + std::cos(theta) * c.y);
+    const glm::vec2 rotated(std::cos(theta) * c.x - std::sin(theta) * c.y,
+                            std::sin(theta) * c.x + std::cos(theta) * c.y);
     v.imageScale = glm::vec2(s);
     v.imageTranslate = glm::vec2(glm::dot(mean, right), glm::dot(mean, up)) - s * rotated;
   }
@@ -156,7 +191,7 @@ AutoPlacement placeFromLandmarks(const GenericHead& generic, const FaceLandmarks
     throw Error(ErrorKind::InvalidInput, "the head is turned too far for a front photograph (yaw " +
                                              std::to_string(int(out.yawPitchRoll.x)) + ", pitch " +
                                              std::to_string(int(out.yawPitchRoll.y)) +
-                                             " degrees); give a profile as --left or --right");
+                                             " degrees); give a profile as the left or right view");
 
   // Model-space targets: each landmark's FDP moved onto its ray, at the generic head's depth.
   std::vector<glm::vec3> controls, targets;

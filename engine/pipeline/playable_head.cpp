@@ -39,7 +39,7 @@ std::filesystem::path environmentFile(const std::string& spec, const std::filesy
   std::error_code ec;
   if (!std::filesystem::exists(file, ec))
     throwFileError(ErrorKind::InvalidInput, headDir.string(),
-                   "has no background.png for --environment photo (bake it again from a masked photograph)");
+                   "has no background.png for the photo environment (bake it again from a masked photograph)");
   return file;
 }
 

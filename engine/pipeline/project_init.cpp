@@ -61,7 +61,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   const Image8 front = loadImage8(request.front, initLimits());
   const FaceLandmarks landmarks = detectFaceLandmarks(front, request.front.string(), request.face);
   if (landmarks.faces > 1)
-    say("%s: %d faces found; using face %d (%s; numbered left to right, --face N picks another)",
+    say("%s: %d faces found; using face %d (%s; numbered left to right from 1; ask for another by its number)",
         request.front.string().c_str(), landmarks.faces, landmarks.face, request.face ? "asked for" : "the largest");
   // The camera: a pinhole from the focal length (given, or the photo's EXIF), else orthographic.
   std::optional<float> focal;
@@ -76,7 +76,7 @@ InitReport initProject(const GenericHead& generic, const InitRequest& request) {
   try {
     placed = placeFromLandmarks(generic, landmarks, front.width, front.height, focal);
   } catch (const Error& e) {
-    throwFileError(ErrorKind::InvalidInput, request.front.string(), e.what());
+    throwFileError(e.kind(), request.front.string(), e.what());  // the kind kept: a limit stays a limit
   }
   say("%s: head turned %.0f, tilted %.0f, rolled %.0f degrees (landmarks fit to %.1f px); %s camera",
       request.front.string().c_str(), placed.yawPitchRoll.x, placed.yawPitchRoll.y, placed.yawPitchRoll.z,

@@ -28,7 +28,7 @@ std::string formatLighting(const LightingFile& lighting) {
         "# Per channel E(n) = sum_k c_k Y_k(n) over the real SH basis (Y00, Y1-1, Y10, Y11, Y2-2,\n"
         "# Y2-1, Y20, Y21, Y22), n a unit normal in the head's model space (y up, face towards +z).\n"
         "# albedo.png x E(normal) is the photograph's shading; E averages 1 over the fitted skin.\n"
-        "# The first view's light is the one renderers use (--light photo).\n"
+        "# The first view's light is the one renderers use (the photo light).\n"
         "facestyler-lighting 1\n";
   char buf[64];
   for (const ViewLighting& v : lighting.views) {

@@ -66,7 +66,8 @@ Speech synthesize(std::string_view text, const SpeechOptions& options) {
   speech.sampleRate = initialisedRate();
   espeak_SetSynthCallback(collect);
   if (espeak_SetVoiceByName(options.voice.c_str()) != EE_OK)
-    throw Error(ErrorKind::InvalidInput, "unknown voice '" + options.voice + "' (list them with `espeak-ng --voices`)");
+    throw Error(ErrorKind::InvalidInput,
+                "unknown voice '" + options.voice + "' (neither an espeak-ng voice or language nor flite:NAME)");
   espeak_SetParameter(espeakRATE, options.rate, 0);
   const std::string zeroTerminated(text);
   const espeak_ERROR result = espeak_Synth(zeroTerminated.c_str(), zeroTerminated.size() + 1, 0, POS_CHARACTER, 0,

@@ -11,7 +11,7 @@
 namespace facestyler {
 
 struct SpeechOptions {
-  std::string voice = "en";  // an espeak-ng voice or language (`espeak-ng --voices`)
+  std::string voice = "en";  // an espeak-ng voice or language, or "flite:NAME" (listVoices())
   int rate = 175;            // words per minute, 80..450
 };
 

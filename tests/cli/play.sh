@@ -37,7 +37,7 @@ done
 mkdir -p "$T/bare"
 cp -rL "$head/." "$T/bare/" && find "$T/bare" -name background.png -delete
 err=$("$tool" play "$xface/joy.fap" --head "$T/bare" --frames 1 --environment photo 2>&1 >/dev/null) && fail "no background.png, yet played"
-grep -q "has no background.png for --environment photo" <<<"$err" || fail "unexpected error: $err"
+grep -q "has no background.png for the photo environment" <<<"$err" || fail "unexpected error: $err"
 # Not regular files (a FIFO would block an open for ever, a device never ends): refused at once.
 mkfifo "$T/pipe.fap"
 err=$(timeout 30 "$tool" play "$T/pipe.fap" --head "$head" 2>&1 >/dev/null) && fail "a FIFO was played"
