@@ -182,12 +182,11 @@ S="$T/slurm"
 export SLURM_CONF="$S/slurm.conf"
 "$tool" batch --slurm --wait --partition local --array-max 2 "$J/jobs.jsonl" -o "$T/s" > "$T/s.out" 2> "$T/s.err" &
 submitter=$!
-# Kill one array task mid-job: the astronaut's head, once it is running.
-for _ in $(seq 1 300); do grep -qs '"state": "running"' "$T/s/.batch/status/astronaut.json" && break; sleep 0.1; done
-grep -qs '"state": "running"' "$T/s/.batch/status/astronaut.json" || fail "the astronaut's task never ran: $(cat "$T/s.err")"
-sleep 0.5
-array=$($py -c "import json; print(json.load(open('$T/s/.batch/slurm.json'))['arrays'][0]['id'])")
-task=$($py -c "import json; print(json.load(open('$T/s/.batch/status/astronaut.json'))['task'])")
+# Kill one array task mid-job: the astronaut's head, once its first command (init) has started.
+for _ in $(seq 1 600); do grep -qs '^batch: facestyler init' "$T/s/.batch/logs/astronaut.log" && break; sleep 0.05; done
+grep -qs '^batch: facestyler init' "$T/s/.batch/logs/astronaut.log" || fail "the astronaut's task never ran: $(cat "$T/s.err")"
+read -r array task < <($py -c "import json; print(json.load(open('$T/s/.batch/slurm.json'))['arrays'][0]['id'], \
+  json.load(open('$T/s/.batch/status/astronaut.json'))['task'])")
 scancel "${array}_${task}" || fail "scancel"
 wait $submitter; rc=$?
 [ $rc -eq 1 ] || fail "a batch with a cancelled task should exit 1, got $rc: $(cat "$T/s.out" "$T/s.err")"
