@@ -89,14 +89,7 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   s.head = a.head.empty() ? std::filesystem::path(a.output) / "demo" / "head" : std::filesystem::path(a.head);
   if (!std::filesystem::exists(s.head / "face.fdp")) {
     if (!a.head.empty()) requireBakedHead(s.head);
-    InitRequest init;
-    init.front = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
-    init.output = std::filesystem::path(a.output) / "demo" / "project" / "demo.fsp";
-    initProject(generic, init);
-    BakeRequest bake;
-    bake.project = init.output;
-    bake.output = s.head;
-    bakeProject(ctx, generic, bake);
+    buildDemoHead(ctx, generic, std::filesystem::path(a.output) / "demo", kDemoPhoto, false);
   }
   s.bakeProjectFdp = s.head / "face.fdp";
 

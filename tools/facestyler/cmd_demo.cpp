@@ -18,10 +18,6 @@
 
 namespace facestyler::cli {
 
-namespace {
-constexpr const char* kDemoPhoto = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
-}
-
 Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
   auto dir = std::make_shared<std::string>("facestyler-demo");
   auto photo = std::make_shared<std::string>(kDemoPhoto);
@@ -30,25 +26,19 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--photo", *photo, "Front photograph to use instead")->capture_default_str();
   return {sub, [&global, dir, photo] {
             const std::filesystem::path root(*dir);
-            InitRequest init;
-            init.front = *photo;
-            init.output = root / "project" / "demo.fsp";
             preloadLandmarkModel();                       // while the generic head loads
             const GenericHead generic = makeHumanHead();  // once, for every stage
-            printInitReport(initProject(generic, init));
             gpu::Context ctx(contextOptions(global));
-            BakeRequest bake;
-            bake.project = init.output;
-            bake.output = root / "head";
-            const auto summary = bakeProject(ctx, generic, bake);
+            const auto summary = buildDemoHead(ctx, generic, root, *photo, true);
+            const std::filesystem::path headDir = root / "head";
             std::printf("demo head: %s (face map, hair, iris, eyeball, previews) in %.0f ms on %s\n",
-                        bake.output.string().c_str(), summary["timings_ms"]["total"].get<double>(),
+                        headDir.string().c_str(), summary["timings_ms"]["total"].get<double>(),
                         ctx.device().info().properties.deviceName);
             // A few stills of it talking (the built-in stream: visemes, expressions, blinks).
-            const PlayableHead head = loadPlayableHead(generic, bake.output);
+            const PlayableHead head = loadPlayableHead(generic, headDir);
             TalkingHead scene(ctx, head.build.assets, head.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
             // Behind it, its own photograph with the person taken out (or the photograph, unmasked).
-            const std::filesystem::path background = resolveOutputSet(bake.output) / "background.png";
+            const std::filesystem::path background = resolveOutputSet(headDir) / "background.png";
             scene.environment().load(std::filesystem::exists(background) ? background : std::filesystem::path(*photo));
             scene.environment().setBlurRadius(12.0f);
             const FapStream talk = syntheticTalkStream(120);
@@ -63,9 +53,9 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
             };
             playHeadless(ctx, scene, talk, play);
             std::printf("look at %s/preview_front.png, preview_three_quarter.png and %s/talking_*.png\n",
-                        bake.output.string().c_str(), stills.string().c_str());
+                        headDir.string().c_str(), stills.string().c_str());
             std::printf("watch it: build/viewer/facestyler-viewer --head %s --environment photo\n",
-                        bake.output.string().c_str());
+                        headDir.string().c_str());
             return validationExit(ctx);
           }};
 }

@@ -75,4 +75,17 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const 
   return j;
 }
 
+nlohmann::json buildDemoHead(gpu::Context& ctx, const GenericHead& generic, const fs::path& root, const fs::path& photo,
+                             bool report) {
+  InitRequest init;
+  init.front = photo;
+  init.output = root / "project" / "demo.fsp";
+  const InitReport found = initProject(generic, init);
+  if (report) printInitReport(found);
+  BakeRequest bake;
+  bake.project = init.output;
+  bake.output = root / "head";
+  return bakeProject(ctx, generic, bake);
+}
+
 }  // namespace facestyler::cli

@@ -31,4 +31,12 @@ struct BakeRequest {
 };
 nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request);
 
+// The demo's photograph: the Grace Hopper portrait of Debian's python-matplotlib-data.
+inline constexpr const char* kDemoPhoto = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+
+// The demo head, as `demo` and `bench` make it: `photo` set up as root/project/demo.fsp
+// (what init found printed when `report`), baked into root/head. Returns the bake's summary.
+nlohmann::json buildDemoHead(gpu::Context& ctx, const GenericHead& generic, const std::filesystem::path& root,
+                             const std::filesystem::path& photo, bool report);
+
 }  // namespace facestyler::cli
