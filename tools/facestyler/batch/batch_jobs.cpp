@@ -365,7 +365,11 @@ BatchFile readBatchFile(const fs::path& path) {
 
 std::vector<std::string> jobOutputs(const Job& job) {
   switch (job.kind) {
-    case JobKind::Head: return {"face.fdp", "face.png", "hair.wrl", "iris.png", "eyeball.png", "project/project.fsp"};
+    case JobKind::Head: {
+      std::vector<std::string> out{"face.fdp", "face.png", "hair.wrl", "iris.png", "eyeball.png"};
+      if (!job.photos.empty()) out.emplace_back("project/project.fsp");  // a "from" job bakes another's project
+      return out;
+    }
     case JobKind::Say: {
       std::vector<std::string> out{"video.mp4"};
       if (job.spec.value("fap", false)) out.emplace_back("speech.fap");

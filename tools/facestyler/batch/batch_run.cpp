@@ -89,18 +89,23 @@ json resultOf(const BatchFile& file, size_t index, const fs::path& out, const st
   json status = readStatus(out, job.name);
   const bool ours =
       status.is_object() && status.value("run", "") == run && status.contains("state") && status["state"] != "running";
-  if (ours) return status;
-  return {{"name", job.name},
-          {"kind", toString(job.kind)},
-          {"line", job.line},
-          {"task", index},
-          {"run", run},
-          {"state", "failed"},
-          {"error", missing},
-          {"seconds", 0.0},
-          {"max_rss_kb", 0},
-          {"outputs", json::array()},
-          {"log", logPath(out, job.name).string()}};
+  return ours ? status : plainResult(file, index, out, run, missing);
+}
+
+json plainResult(const BatchFile& file, size_t index, const fs::path& out, const std::string& run,
+                 const std::string& error) {
+  const Job& job = file.jobs[index];
+  json outputs = json::array();
+  if (error.empty())
+    for (const std::string& f : jobOutputs(job))
+      if (fs::exists(out / job.name / f)) outputs.push_back((out / job.name / f).string());
+  json result = {{"name", job.name},   {"kind", toString(job.kind)},
+                 {"line", job.line},   {"task", index},
+                 {"run", run},         {"state", error.empty() ? "skipped" : "failed"},
+                 {"seconds", 0.0},     {"max_rss_kb", 0},
+                 {"outputs", outputs}, {"log", logPath(out, job.name).string()}};
+  if (!error.empty()) result["error"] = error;
+  return result;
 }
 
 int runLocal(const BatchFile& file, const fs::path& out, const TaskOptions& options, unsigned workers) {
@@ -123,21 +128,7 @@ int runLocal(const BatchFile& file, const fs::path& out, const TaskOptions& opti
   };
   // Up-to-date jobs are skipped here, without a process each.
   for (size_t i = 0; i < n && !options.force; ++i) {
-    if (!isCurrent(file, i, out, taskHash(file, i, options))) continue;
-    const Job& job = file.jobs[i];
-    json outputs = json::array();
-    for (const std::string& f : jobOutputs(job))
-      if (fs::exists(out / job.name / f)) outputs.push_back((out / job.name / f).string());
-    settle(i, {{"name", job.name},
-               {"kind", toString(job.kind)},
-               {"line", job.line},
-               {"task", i},
-               {"run", options.run},
-               {"state", "skipped"},
-               {"seconds", 0.0},
-               {"max_rss_kb", 0},
-               {"outputs", outputs},
-               {"log", logPath(out, job.name).string()}});
+    if (isCurrent(file, i, out, taskHash(file, i, options))) settle(i, plainResult(file, i, out, options.run));
   }
   while (true) {
     for (size_t i = 0; i < n && running.size() < workers; ++i) {

@@ -26,6 +26,11 @@ std::vector<std::string> taskCommand(const BatchFile& file, size_t index, const 
 // code: 0 if every job succeeded (done or skipped), else 1.
 int runLocal(const BatchFile& file, const std::filesystem::path& out, const TaskOptions& options, unsigned workers);
 
+// A job's result in one run with no process of its own: skipped (up to date,
+// its outputs as they are), or failed with `error`.
+nlohmann::json plainResult(const BatchFile& file, size_t index, const std::filesystem::path& out,
+                           const std::string& run, const std::string& error = {});
+
 // A job's result in one run: its status file when the run wrote it, else a
 // failure saying why there is none.
 nlohmann::json resultOf(const BatchFile& file, size_t index, const std::filesystem::path& out, const std::string& run,

@@ -78,18 +78,6 @@ std::string slurmLog(const fs::path& out, const std::string& array, size_t task)
   return (metaDir(out) / "logs" / ("slurm-" + array + "_" + std::to_string(task) + ".out")).string();
 }
 
-json skippedResult(const BatchFile& file, size_t i, const fs::path& out, const std::string& run) {
-  const Job& job = file.jobs[i];
-  json outputs = json::array();
-  for (const std::string& f : jobOutputs(job))
-    if (fs::exists(out / job.name / f)) outputs.push_back((out / job.name / f).string());
-  return {{"name", job.name},   {"kind", toString(job.kind)},
-          {"line", job.line},   {"task", i},
-          {"run", run},         {"state", "skipped"},
-          {"seconds", 0.0},     {"max_rss_kb", 0},
-          {"outputs", outputs}, {"log", logPath(out, job.name).string()}};
-}
-
 // The results of a run described by a slurm.json record.
 std::vector<json> collect(const BatchFile& file, const fs::path& out, const json& record) {
   const std::string run = record.value("run", "");
@@ -99,7 +87,7 @@ std::vector<json> collect(const BatchFile& file, const fs::path& out, const json
   std::vector<json> results;
   for (size_t i = 0; i < file.jobs.size(); ++i) {
     const auto it = arrayOf.find(i);
-    if (it == arrayOf.end()) results.push_back(skippedResult(file, i, out, run));
+    if (it == arrayOf.end()) results.push_back(plainResult(file, i, out, run));
     else
       results.push_back(resultOf(file, i, out, run,
                                  "no result from Slurm array task " + it->second + "_" + std::to_string(i) +

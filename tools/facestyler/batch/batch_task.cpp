@@ -96,12 +96,6 @@ std::vector<std::vector<std::string>> commandsFor(const BatchFile& file, size_t 
   return commands;
 }
 
-std::vector<std::string> outputsOf(const Job& job) {
-  std::vector<std::string> outputs = jobOutputs(job);
-  if (job.kind == JobKind::Head && job.photos.empty()) outputs.pop_back();  // baked "from" another's project
-  return outputs;
-}
-
 }  // namespace
 
 std::string utcNow(const char* format) {
@@ -126,7 +120,7 @@ bool isCurrent(const BatchFile& file, size_t index, const fs::path& out, const s
   const json record = readJson(recordPath(out, job.name));
   if (!record.is_object() || record.value("hash", "") != hash) return false;
   std::error_code ec;
-  for (const std::string& f : outputsOf(job))
+  for (const std::string& f : jobOutputs(job))
     if (!fs::is_regular_file(out / job.name / f, ec)) return false;
   return true;
 }
@@ -166,7 +160,7 @@ int runTask(const BatchFile& file, size_t index, const fs::path& out, const Task
     if (!error.empty()) status["error"] = error;
     json outputs = json::array();
     if (state == "done" || state == "skipped")
-      for (const std::string& f : outputsOf(job)) outputs.push_back((out / job.name / f).string());
+      for (const std::string& f : jobOutputs(job)) outputs.push_back((out / job.name / f).string());
     status["outputs"] = outputs;
     writeFileAtomically(statusPath(out, job.name), status.dump(2) + "\n");
     return state == "failed" ? 1 : 0;
@@ -210,10 +204,10 @@ int runTask(const BatchFile& file, size_t index, const fs::path& out, const Task
       return finish("failed", why.empty() ? command[0] + " " + exit->describe() : why, maxRss);
     }
   }
-  for (const std::string& f : outputsOf(job))
+  for (const std::string& f : jobOutputs(job))
     if (!fs::is_regular_file(out / job.name / f, ec))
       return finish("failed", "its commands succeeded but did not write " + f, maxRss);
-  const json record = {{"hash", hash}, {"kind", toString(job.kind)}, {"outputs", outputsOf(job)}};
+  const json record = {{"hash", hash}, {"kind", toString(job.kind)}, {"outputs", jobOutputs(job)}};
   writeFileAtomically(recordPath(out, job.name), record.dump(2) + "\n");
   return finish("done", "", maxRss);
 }

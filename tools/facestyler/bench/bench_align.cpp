@@ -38,9 +38,8 @@ struct Voice {
 constexpr Voice kVoices[] = {{"flite:slt", 175}, {"flite:rms", 175}, {"flite:awb", 175},
                              {"en+f3", 135},     {"en+m3", 220},     {"en-us", 175}};
 
-// The recording as a user gives it: written to a WAV file and decoded at the transcript's rate.
-Speech recorded(const Speech& voice, int rate, const std::filesystem::path& dir) {
-  const std::filesystem::path wav = dir / "align_recording.wav";
+// The recording as a user gives it: written to `wav` and decoded at the transcript's rate.
+Speech recorded(const Speech& voice, int rate, const std::filesystem::path& wav) {
   writeWav(wav, MonoAudio{voice.samples, voice.sampleRate});
   Speech out;
   out.samples = decodeAudioFile(wav, rate).samples;
@@ -48,8 +47,6 @@ Speech recorded(const Speech& voice, int rate, const std::filesystem::path& dir)
   const double scale = double(rate) / voice.sampleRate;
   for (const TimedPhoneme& p : voice.phonemes) out.phonemes.push_back({p.ipa, std::llround(double(p.sample) * scale)});
   for (int64_t w : voice.wordStarts) out.wordStarts.push_back(std::llround(double(w) * scale));
-  std::error_code ec;
-  std::filesystem::remove(wav, ec);
   return out;
 }
 
@@ -83,6 +80,7 @@ void shapeErrors(const std::vector<VisemeKey>& truth, const std::vector<VisemeKe
 
 AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
   std::filesystem::create_directories(output);
+  const std::filesystem::path wav = output / "align_recording.wav";
   AlignmentReport report;
   for (const Voice& v : kVoices) {
     AlignmentRow row;
@@ -90,7 +88,7 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
     size_t frames = 0, matching = 0, recognisedMatching = 0;
     for (const char* line : kLines) {
       const Speech transcript = synthesize(line);
-      const Speech truth = recorded(synthesize(line, {v.name, v.rate}), transcript.sampleRate, output);
+      const Speech truth = recorded(synthesize(line, {v.name, v.rate}), transcript.sampleRate, wav);
       AlignmentQuality quality;
       const Speech aligned = alignToRecording(transcript, truth.samples, {}, &quality);
       ++row.lines;
@@ -110,15 +108,11 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
       for (double s = 0.0; s < truth.seconds(); s += 0.01, ++frames)
         matching += classOf(visemeAt(a, s)) == classOf(visemeAt(t, s));
       shapeErrors(t, a, row.shapeErrorsS);
-      // Without the transcript.
-      const std::filesystem::path wav = output / "align_recording.wav";
-      writeWav(wav, MonoAudio{truth.samples, truth.sampleRate});
+      // Without the transcript: the same file.
       const auto start = std::chrono::steady_clock::now();
       const Speech heard = speechFromRecording(wav, "", RecordingOptions{});
       row.recogniseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       row.soundSeconds += truth.seconds();
-      std::error_code ec;
-      std::filesystem::remove(wav, ec);
       const std::vector<VisemeKey> h = visemeTrack(heard);
       for (double s = 0.0; s < truth.seconds(); s += 0.01)
         recognisedMatching += classOf(visemeAt(h, s)) == classOf(visemeAt(t, s));
@@ -136,7 +130,9 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
   while (text.size() < 4300)
     for (const char* line : kLines) text += std::string(line) + " ";
   const Speech transcript = synthesize(text);
-  const Speech truth = recorded(synthesize(text, {"en+f3", 150}), transcript.sampleRate, output);
+  const Speech truth = recorded(synthesize(text, {"en+f3", 150}), transcript.sampleRate, wav);
+  std::error_code ec;
+  std::filesystem::remove(wav, ec);
   const auto start = std::chrono::steady_clock::now();
   const Speech aligned = alignToRecording(transcript, truth.samples);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
