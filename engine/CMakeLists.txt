@@ -143,7 +143,8 @@ facestyler_module(fap
 
 facestyler_module(speech
   SOURCES speech/synthesis.cpp speech/phoneme_visemes.cpp speech/speech_animation.cpp speech/forced_alignment.cpp
-          speech/flite_synthesis.cpp speech/phoneme_recognition.cpp speech/recorded_speech.cpp
+          speech/speech_features.cpp
+          speech/flite_synthesis.cpp speech/word_recognition.cpp speech/loudness_speech.cpp speech/recorded_speech.cpp
   MODULES core media fap
   PRIVATE PkgConfig::EspeakNg facestyler_pocketsphinx facestyler_opencv ${FLITE_LIBRARIES})
 

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <random>
+#include <string>
 #include <unistd.h>
 
 using namespace facestyler;
@@ -100,6 +101,44 @@ TEST(ForcedAlignment, PlacesTheWordsOnAnotherVoicesSlowerNoisyRecording) {
     EXPECT_GE(aligned.phonemes[k].sample, aligned.phonemes[k - 1].sample);
 }
 
+// Three and a half minutes with a speaker's 20 s silence in the middle (a
+// match kept near proportional timing cannot cross it): coarse to fine, the
+// words still land, in a step table that grows with the length, not its square.
+TEST(ForcedAlignment, AlignsALongRecordingAcrossALongPauseInLinearMemory) {
+  std::string text;
+  for (int k = 0; k < 12; ++k) text += std::string(kText) + " ";
+  const Speech transcript = synthesize(text);
+  Speech recording = synthesize(text, SpeechOptions{"en+f3", 135});
+  ASSERT_EQ(recording.wordStarts.size(), transcript.wordStarts.size());
+  const size_t middle = recording.wordStarts.size() / 2;
+  const int64_t at = recording.wordStarts[middle], n = int64_t(20.0 * recording.sampleRate);
+  recording.samples.insert(recording.samples.begin() + at, size_t(n), int16_t(0));
+  for (size_t w = middle; w < recording.wordStarts.size(); ++w) recording.wordStarts[w] += n;
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.0f, 300.0f);
+  for (int16_t& s : recording.samples) s = int16_t(std::clamp(float(s) + noise(rng), -32768.0f, 32767.0f));
+
+  std::vector<double> reported;
+  AlignmentOptions options;
+  options.progress = [&](double f) { reported.push_back(f); };
+  AlignmentQuality quality;
+  const Speech aligned = alignToRecording(transcript, recording.samples, options, &quality);
+  ASSERT_EQ(aligned.wordStarts.size(), recording.wordStarts.size());
+  const Errors e = errorsOf(aligned.wordStarts, recording.wordStarts, recording.sampleRate);
+  const double frames = recording.seconds() * 100.0;
+  std::printf("%.0f s: word starts median %.3f s, p90 %.3f s, max %.3f s; step table %.0f bytes a frame; %s\n",
+              recording.seconds(), e.median, e.p90, e.max, double(quality.tableBytes) / frames,
+              quality.confident ? "confident" : "low confidence");
+  EXPECT_LE(e.median, 0.040);
+  EXPECT_LE(e.p90, 0.080);
+  EXPECT_LE(e.max, 0.200);
+  EXPECT_TRUE(quality.confident);
+  EXPECT_LE(double(quality.tableBytes), 150.0 * frames);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_DOUBLE_EQ(reported.back(), 1.0);
+}
+
 TEST(AudioDecode, ReadsAWavExactlyAndResamplesIt) {
   const Speech s = synthesize("Hello there.");
   const fs::path wav = scratch("hello.wav");
@@ -129,6 +168,24 @@ TEST(AudioDecode, NamesTheFileAndWhatIsWrong) {
   writeWav(wav, MonoAudio{s.samples, s.sampleRate});
   expectError([&] { decodeAudioFile(wav, 22050, 0.5); }, ErrorKind::Limit,
               wav.string() + ": is longer than 0 s of sound");
+  // An AU header claiming 687,873,856 samples a second (the resampler would
+  // build its filter for minutes), and a playlist that would open other files.
+  const fs::path au = scratch("fast.au");
+  {
+    std::ofstream out(au, std::ios::binary);
+    const unsigned char header[24] = {'.', 's', 'n', 'd', 0,    0, 0,    24,   0, 0, 0x06, 0x40,
+                                      0,   0,   0,   3,   0x29, 0, 0x1f, 0x40, 0, 0, 0,    1};
+    out.write(reinterpret_cast<const char*>(header), sizeof header);
+    for (int i = 0; i < 800; ++i) out.put(char(i * 7));
+  }
+  expectError([&] { decodeAudioFile(au, 16000); }, ErrorKind::Format,
+              au.string() + ": its sound's sample rate (687873856 Hz) is outside 1000-768000 Hz");
+  const fs::path list = scratch("list.ffconcat");
+  std::ofstream(list) << "ffconcat version 1.0\nfile '" << wav.string() << "'\n";
+  expectError([&] { decodeAudioFile(list, 16000); }, ErrorKind::Format,
+              list.string() +
+                  ": is not a sound file read here (WAV, MP3, Ogg, FLAC, MP4/M4A, Matroska/WebM, AAC, "
+                  "AIFF, ...)");
   fs::remove_all(wav.parent_path());
 }
 

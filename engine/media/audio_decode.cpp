@@ -9,6 +9,7 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/channel_layout.h>
+#include <libavutil/dict.h>
 #include <libavutil/opt.h>
 #include <libswresample/swresample.h>
 }
@@ -21,12 +22,31 @@ namespace facestyler {
 
 namespace {
 
+constexpr const char* kReadableFormats =
+    "wav,w64,rf64,mp3,ogg,flac,mov,mp4,m4a,3gp,matroska,webm,aac,loas,aiff,au,caf,amr,amrnb,amrwb,ape,wv,tta,mpc,"
+    "mpc8,asf,avi,flv,mpegts,mpeg,ac3,eac3,dts,truehd,voc,gsm,ircam,sox,oma,shn,tak,xwma,dsf,nistsphere";
+
 struct InputDeleter {
   void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
 };
 struct ResamplerDeleter {
   void operator()(SwrContext* s) const { swr_free(&s); }
 };
+
+// What the resampler is asked to take: a rate of a few hundred million hertz
+// in a header would have it build its filter for minutes.
+constexpr int kLowestRate = 1000, kHighestRate = 768000, kMostChannels = 64;
+
+void checkSound(const std::filesystem::path& path, int rate, int channels) {
+  if (rate < kLowestRate || rate > kHighestRate)
+    throwFileError(ErrorKind::Format, path.string(),
+                   "its sound's sample rate (" + std::to_string(rate) + " Hz) is outside " +
+                       std::to_string(kLowestRate) + "-" + std::to_string(kHighestRate) + " Hz");
+  if (channels > kMostChannels)
+    throwFileError(ErrorKind::Format, path.string(),
+                   "its sound has " + std::to_string(channels) + " channels (at most " + std::to_string(kMostChannels) +
+                       " are read)");
+}
 
 class Decoding {
 public:
@@ -45,7 +65,12 @@ public:
   }
 
   void convert(const AVFrame* frame) {
+    if (frame) checkSound(path_, frame->sample_rate, frame->ch_layout.nb_channels);
+    if (frame && swr_ && (frame->sample_rate != inRate_ || frame->ch_layout.nb_channels != inChannels_))
+      throwFileError(ErrorKind::Format, path_.string(), "changes its sample rate or channels mid-stream");
     if (!swr_) {
+      inRate_ = frame->sample_rate;
+      inChannels_ = frame->ch_layout.nb_channels;
       SwrContext* s = nullptr;
       AVChannelLayout mono = AV_CHANNEL_LAYOUT_MONO;
       AVChannelLayout in{};
@@ -89,6 +114,7 @@ private:
   int rate_;
   size_t maxSamples_;
   std::unique_ptr<SwrContext, ResamplerDeleter> swr_;
+  int inRate_ = 0, inChannels_ = 0;
   MonoAudio out_;
 };
 
@@ -98,7 +124,18 @@ MonoAudio decodeAudioFile(const std::filesystem::path& path, int sampleRate, dou
   checkInputFile(path);
   av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an Error naming the file
   AVFormatContext* raw = nullptr;
-  media::checkAv(avformat_open_input(&raw, path.c_str(), nullptr, nullptr), path, "cannot open");
+  // Containers that hold their own sound, read from this one file: not a
+  // playlist or manifest (HLS, DASH, concat, SDP) that would make FFmpeg open
+  // other files or the network.
+  AVDictionary* open = nullptr;
+  av_dict_set(&open, "format_whitelist", kReadableFormats, 0);
+  av_dict_set(&open, "protocol_whitelist", "file", 0);
+  const int opened = avformat_open_input(&raw, path.c_str(), nullptr, &open);
+  av_dict_free(&open);
+  if (opened == AVERROR(EINVAL))
+    throwFileError(ErrorKind::Format, path.string(),
+                   "is not a sound file read here (WAV, MP3, Ogg, FLAC, MP4/M4A, Matroska/WebM, AAC, AIFF, ...)");
+  media::checkAv(opened, path, "cannot open");
   std::unique_ptr<AVFormatContext, InputDeleter> format(raw);
   media::checkAv(avformat_find_stream_info(raw, nullptr), path, "cannot read the streams");
   const int index = av_find_best_stream(raw, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
@@ -109,6 +146,7 @@ MonoAudio decodeAudioFile(const std::filesystem::path& path, int sampleRate, dou
     throwFileError(ErrorKind::MissingFeature, path.string(),
                    std::string("no decoder for its ") + avcodec_get_name(p->codec_id) + " audio");
   media::CodecPtr decoder(avcodec_alloc_context3(codec));
+  if (p->sample_rate > 0) checkSound(path, p->sample_rate, p->ch_layout.nb_channels);  // 0: known once decoded
   media::checkAv(avcodec_parameters_to_context(decoder.get(), p), path, "audio parameters");
   decoder->pkt_timebase = raw->streams[index]->time_base;
   media::checkAv(avcodec_open2(decoder.get(), codec, nullptr), path, "cannot open the audio decoder");
@@ -131,6 +169,33 @@ MonoAudio decodeAudioFile(const std::filesystem::path& path, int sampleRate, dou
   MonoAudio audio = decoding.take();
   if (audio.samples.empty()) throwFileError(ErrorKind::Format, path.string(), "holds no decodable sound");
   return audio;
+}
+
+MonoAudio resampled(const MonoAudio& audio, int sampleRate) {
+  if (audio.sampleRate == sampleRate) return audio;
+  SwrContext* raw = nullptr;
+  AVChannelLayout mono = AV_CHANNEL_LAYOUT_MONO;
+  if (swr_alloc_set_opts2(&raw, &mono, AV_SAMPLE_FMT_S16, sampleRate, &mono, AV_SAMPLE_FMT_S16, audio.sampleRate, 0,
+                          nullptr) < 0 ||
+      swr_init(raw) < 0) {
+    swr_free(&raw);
+    throw Error(ErrorKind::InvalidInput, "cannot resample sound from " + std::to_string(audio.sampleRate) + " Hz to " +
+                                             std::to_string(sampleRate) + " Hz");
+  }
+  std::unique_ptr<SwrContext, ResamplerDeleter> swr(raw);
+  MonoAudio out;
+  out.sampleRate = sampleRate;
+  out.samples.resize(size_t(swr_get_out_samples(raw, int(audio.samples.size()))) + 64);
+  auto* dst = reinterpret_cast<uint8_t*>(out.samples.data());
+  const auto* src = reinterpret_cast<const uint8_t*>(audio.samples.data());
+  const int got = swr_convert(raw, &dst, int(out.samples.size()), &src, int(audio.samples.size()));
+  if (got < 0) throw Error(ErrorKind::InvalidInput, "cannot resample sound");
+  size_t total = size_t(got);
+  dst = reinterpret_cast<uint8_t*>(out.samples.data() + total);
+  const int tail = swr_convert(raw, &dst, int(out.samples.size() - total), nullptr, 0);  // the filter's delay
+  if (tail > 0) total += size_t(tail);
+  out.samples.resize(total);
+  return out;
 }
 
 }  // namespace facestyler

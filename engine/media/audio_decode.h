@@ -12,4 +12,7 @@ namespace facestyler {
 // no audio or does not decode, Limit past `maxSeconds` (default two hours).
 MonoAudio decodeAudioFile(const std::filesystem::path& path, int sampleRate, double maxSeconds = 7200.0);
 
+// The same sound at another rate (libswresample).
+MonoAudio resampled(const MonoAudio& audio, int sampleRate);
+
 }  // namespace facestyler

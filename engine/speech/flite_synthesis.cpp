@@ -11,7 +11,9 @@ cst_voice* register_cmu_us_kal16(const char* voxdir);
 }
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <string>
 #include <map>
 #include <mutex>
 
@@ -95,14 +97,21 @@ Speech synthesizeWithFlite(std::string_view text, const std::string& voiceName, 
     speech.phonemes.push_back({ipaOf(name), std::llround(start * speech.sampleRate)});
     start = item_feat_float(s, "end");
   }
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  size_t searched = 0;  // the words' names found in the text in order: where each begins
   for (cst_item* w = relation_head(utt_relation(utt, "Word")); w; w = item_next(w)) {
     const cst_item* first = flite_path_to_item(w, "R:SylStructure.daughter1.daughter1.R:Segment");
     if (!first) continue;
     const cst_item* before = item_prev(first);
     const double at = before ? item_feat_float(before, "end") : 0.0;
     speech.wordStarts.push_back(std::llround(at * speech.sampleRate));
+    const size_t found = lower.find(item_feat_string(w, "name"), searched);
+    speech.wordOffsets.push_back(found == std::string::npos ? -1 : int(found));
+    if (found != std::string::npos) searched = found + 1;
   }
   delete_utterance(utt);
+  speech.text = text;
   if (speech.samples.empty())
     throw Error(ErrorKind::InvalidInput, "nothing to say: flite produced no sound for the text");
   const auto last = int64_t(speech.samples.size());

@@ -3,9 +3,15 @@
 // and where they fall in the synthetic sound; the recording and the synthetic
 // rendition are turned into MFCC features (25 ms frames every 10 ms, 26 mel
 // bands, 13 cepstra and their deltas, each utterance normalised to zero mean
-// and unit variance), and dynamic time warping finds the cheapest monotone
-// match between the two within a band around the diagonal. Each phoneme and
-// word start is carried through that match onto the recording.
+// and unit variance; speech/speech_features.h), and dynamic time warping finds
+// the cheapest monotone match between the two, coarse to fine (FastDTW): both
+// sounds halved until they are short enough to match whole, then each finer
+// level matched in a corridor of +-24 of its frames around the coarser path.
+// Time and memory are linear in the length: the step table holds ~85 bytes a
+// 10 ms frame, the features and the path ~350 (together ~45 kB a second of
+// sound, beside the two sounds' own 44 kB each), so an hour aligns as a
+// minute does, sixty times over. Each phoneme and word start is carried through that match
+// onto the recording.
 #pragma once
 
 #include "speech/synthesis.h"
@@ -17,9 +23,6 @@
 namespace facestyler {
 
 struct AlignmentOptions {
-  // How far (seconds) the match may stray from the two sounds' proportional
-  // timing, beyond their length difference: memory is frames x band.
-  double bandSeconds = 4.0;
   std::function<void(double)> progress;  // 0..1 while matching
 };
 
@@ -36,13 +39,10 @@ struct AlignmentQuality {
   double meanCost = 0.0;
   double diagonal = 0.0;
   bool confident = true;
+  size_t tableBytes = 0;  // the largest step table the match held (one byte a cell)
 };
 
 Speech alignToRecording(const Speech& synthetic, std::vector<int16_t> recording, const AlignmentOptions& options = {},
                         AlignmentQuality* quality = nullptr);
-
-// The MFCC features alignToRecording matches (one row of 26 per 10 ms frame),
-// normalised; for the tests and the bench.
-std::vector<std::vector<float>> speechFeatures(const std::vector<int16_t>& samples, int sampleRate);
 
 }  // namespace facestyler

@@ -1,7 +1,8 @@
 #include "speech/recorded_speech.h"
 
 #include "media/audio_decode.h"
-#include "speech/phoneme_recognition.h"
+#include "speech/loudness_speech.h"
+#include "speech/word_recognition.h"
 
 #include <cmath>
 #include <cstdio>
@@ -23,26 +24,26 @@ Speech speechFromRecording(const std::filesystem::path& path, const std::string&
   };
   std::string text = transcript;
   const SpeechOptions& voice = options.voice;
+  MonoAudio sound = decodeAudioFile(path, kRate);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     if (!english(voice.voice)) {
       note(path.string() + ": no transcript, and '" + voice.voice +
            "' is not English: the mouth follows the sound's loudness");
-      MonoAudio sound = decodeAudioFile(path, kRate);
       return phonemesFromLoudness(sound.samples, kRate);
     }
-    text = recognizeWords(decodeAudioFile(path, 16000).samples);
+    text = recognizeWords(resampled(sound, 16000).samples, options.recognize);
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
       note(path.string() + ": no transcript, and no words recognised: the mouth follows the sound's loudness");
-      MonoAudio sound = decodeAudioFile(path, kRate);
       return phonemesFromLoudness(sound.samples, kRate);
     }
     const std::string quoted = text.size() > 80 ? text.substr(0, 77) + "..." : text;
     note(path.string() + ": no transcript: recognised as \"" + quoted + "\" (PocketSphinx, US English)");
   }
   Speech synthetic = synthesize(text, voice);
-  MonoAudio sound = decodeAudioFile(path, synthetic.sampleRate);
+  if (synthetic.sampleRate != kRate) sound = resampled(sound, synthetic.sampleRate);
   AlignmentQuality quality;
   Speech aligned = alignToRecording(synthetic, std::move(sound.samples), options.align, &quality);
+  if (options.quality) *options.quality = quality;
   if (!quality.confident) {
     char match[96];
     std::snprintf(match, sizeof match, "%.0f%% diagonal, mean distance %.1f", quality.diagonal * 100.0,

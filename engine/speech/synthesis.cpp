@@ -39,6 +39,7 @@ int collect(short* wav, int count, espeak_EVENT* events) {
       speech->phonemes.push_back({std::string(s, strnlen(s, sizeof e->id.string)), int64_t(e->sample)});
     } else if (e->type == espeakEVENT_WORD) {
       speech->wordStarts.push_back(int64_t(e->sample));
+      speech->wordOffsets.push_back(e->text_position);  // a character (1-based) for now
     }
   }
   return 0;
@@ -80,6 +81,12 @@ Speech synthesize(std::string_view text, const SpeechOptions& options) {
   // Events arrive in order; keep them inside the sound.
   const auto last = int64_t(speech.samples.size());
   for (TimedPhoneme& p : speech.phonemes) p.sample = std::clamp<int64_t>(p.sample, 0, last);
+  std::vector<int> byteOfCharacter;  // UTF-8: the characters' first bytes
+  for (size_t b = 0; b < text.size(); ++b)
+    if ((static_cast<unsigned char>(text[b]) & 0xC0) != 0x80) byteOfCharacter.push_back(int(b));
+  for (int& o : speech.wordOffsets)
+    o = o >= 1 && size_t(o) <= byteOfCharacter.size() ? byteOfCharacter[size_t(o) - 1] : -1;
+  speech.text = text;
   return speech;
 }
 

@@ -25,6 +25,8 @@ struct Speech {
   int sampleRate = 22050;
   std::vector<TimedPhoneme> phonemes;  // in order
   std::vector<int64_t> wordStarts;     // sample of each word's start
+  std::vector<int> wordOffsets;        // beside each, the byte of `text` where that word begins (-1: unknown)
+  std::string text;                    // what is said, where known (the synthesised or recognised text)
   double seconds() const { return sampleRate > 0 ? double(samples.size()) / sampleRate : 0.0; }
 };
 

@@ -8,7 +8,13 @@
 #include "image/jpeg_codec.h"
 #include "image/orientation.h"
 #include "image/png_codec.h"
+#include "media/audio_decode.h"
 #include "project/project.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include <array>
 
@@ -130,6 +136,31 @@ void image(std::span<const std::uint8_t> input) {
   }
 }
 
+// The audio reader (FFmpeg's demuxers and decoders behind it) on a file of
+// these bytes: it decodes at most 30 s into mono at 16 kHz, or throws an
+// Error naming the file; nothing else.
+void audio(std::span<const std::uint8_t> input) {
+  static const std::filesystem::path dir = [] {
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("facestyler_fuzz_audio_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  const std::filesystem::path file = dir / kFileName;
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(input.data()), std::streamsize(input.size()));
+  }
+  constexpr double kSeconds = 30.0;
+  readsOrNamesTheFile([&] {
+    const MonoAudio sound = decodeAudioFile(file, 16000, kSeconds);
+    if (sound.sampleRate != 16000 || sound.samples.empty())
+      broken("decoded sound without samples or at another rate", std::to_string(sound.sampleRate));
+    if (double(sound.samples.size()) > (kSeconds + 1.0) * 16000.0)
+      broken("decoded past the limit", std::to_string(sound.samples.size()) + " samples");
+  });
+}
+
 constexpr std::array kProperties{
     Property{"fap", fap},
     Property{"fsp", fsp},
@@ -138,6 +169,7 @@ constexpr std::array kProperties{
     Property{"semantics", semantics},
     Property{"lighting", lighting},
     Property{"image", image},
+    Property{"audio", audio},
 };
 
 }  // namespace

@@ -123,6 +123,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
     RecordingOptions recording;
     recording.voice = SpeechOptions{a.voice, a.rate};
     recording.align.progress = [&](double f) { bar.update("align", f); };
+    recording.recognize = [&](double f) { bar.update("recognise", f); };
     recording.note = [&](const std::string& n) {
       bar.finish();
       printNote(n);

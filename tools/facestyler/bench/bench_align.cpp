@@ -12,10 +12,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numeric>
 
 namespace facestyler::bench {
@@ -47,7 +51,67 @@ Speech recorded(const Speech& voice, int rate, const std::filesystem::path& wav)
   const double scale = double(rate) / voice.sampleRate;
   for (const TimedPhoneme& p : voice.phonemes) out.phonemes.push_back({p.ipa, std::llround(double(p.sample) * scale)});
   for (int64_t w : voice.wordStarts) out.wordStarts.push_back(std::llround(double(w) * scale));
+  out.wordOffsets = voice.wordOffsets;
+  out.text = voice.text;
   return out;
+}
+
+// Each word both engines report, paired by where it begins in the text (the
+// engines split a line into words differently: "second door," may be two
+// events or three), but for the first, which espeak-ng puts at 0, in the
+// leading silence.
+void wordErrors(const Speech& truth, const Speech& found, std::vector<double>& out) {
+  const auto starts = [](const Speech& s) {
+    std::map<int, int64_t> at;
+    for (size_t w = 0; w < s.wordStarts.size() && w < s.wordOffsets.size(); ++w)
+      if (s.wordOffsets[w] >= 0) at.emplace(s.wordOffsets[w], s.wordStarts[w]);
+    return at;
+  };
+  const std::map<int, int64_t> t = starts(truth), f = starts(found);
+  for (auto it = t.begin(); it != t.end(); ++it)
+    if (const auto m = f.find(it->first); it != t.begin() && m != f.end())
+      out.push_back(std::abs(double(m->second - it->second)) / truth.sampleRate);
+}
+
+// The words of two different texts (what was said, what was heard) paired
+// by their longest common subsequence: the onset error of each word heard
+// right.
+void heardWordErrors(const Speech& truth, const Speech& heard, std::vector<double>& out, size_t& words, size_t& right) {
+  struct Word {
+    std::string name;
+    int64_t start;
+  };
+  const auto wordsOf = [](const Speech& s) {
+    std::vector<Word> list;
+    for (size_t w = 0; w < s.wordStarts.size() && w < s.wordOffsets.size(); ++w) {
+      if (s.wordOffsets[w] < 0 || (!list.empty() && s.wordOffsets[w] == s.wordOffsets[w - 1])) continue;
+      std::string name;
+      for (size_t c = size_t(s.wordOffsets[w]);
+           c < s.text.size() && std::isalpha(static_cast<unsigned char>(s.text[c])); ++c)
+        name += char(std::tolower(static_cast<unsigned char>(s.text[c])));
+      if (!name.empty()) list.push_back({name, s.wordStarts[w]});
+    }
+    return list;
+  };
+  const std::vector<Word> t = wordsOf(truth), h = wordsOf(heard);
+  std::vector<std::vector<int>> lcs(t.size() + 1, std::vector<int>(h.size() + 1, 0));
+  for (size_t i = t.size(); i-- > 0;)
+    for (size_t j = h.size(); j-- > 0;)
+      lcs[i][j] = t[i].name == h[j].name ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+  words += t.size() - 1;
+  for (size_t i = 0, j = 0; i < t.size() && j < h.size();) {
+    if (t[i].name == h[j].name) {
+      if (i > 0) {  // the first word: at 0 for espeak-ng, in the silence
+        out.push_back(std::abs(double(h[j].start - t[i].start)) / truth.sampleRate);
+        ++right;
+      }
+      ++i, ++j;
+    } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
 }
 
 // The viseme classes: lips closed, lips to teeth, rounded, open, the rest (tongue, teeth, rest).
@@ -96,9 +160,7 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
       row.maxCost = std::max(row.maxCost, quality.meanCost);
       row.lowConfidence += quality.confident ? 0 : 1;
       const double rate = truth.sampleRate;
-      if (aligned.wordStarts.size() == truth.wordStarts.size())
-        for (size_t w = 1; w < truth.wordStarts.size(); ++w)  // the first word starts at 0, in the silence
-          row.wordErrorsS.push_back(std::abs(double(aligned.wordStarts[w] - truth.wordStarts[w])) / rate);
+      wordErrors(truth, aligned, row.wordErrorsS);
       if (aligned.phonemes.size() == truth.phonemes.size())
         for (size_t p = 0; p < truth.phonemes.size(); ++p)
           if (!truth.phonemes[p].ipa.empty() && truth.phonemes[p].ipa == aligned.phonemes[p].ipa)
@@ -117,6 +179,7 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
       for (double s = 0.0; s < truth.seconds(); s += 0.01)
         recognisedMatching += classOf(visemeAt(h, s)) == classOf(visemeAt(t, s));
       shapeErrors(t, h, row.recognisedShapeErrorsS);
+      heardWordErrors(truth, heard, row.heardWordErrorsS, row.spokenWords, row.heardWords);
     }
     row.visemeMatch = frames ? double(matching) / double(frames) : 0.0;
     row.recognisedMatch = frames ? double(recognisedMatching) / double(frames) : 0.0;
@@ -125,26 +188,62 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
     std::fflush(stdout);
   }
 
-  // Five minutes in one piece: drift and speed.
+  // A minute of sound, from its file, with and without the transcript (all
+  // of speechFromRecording: decoding, recognition, synthesis, matching).
+  for (const char* voice : {"flite:rms", "en-us"}) {
+    std::string text;
+    while (text.size() < 900)
+      for (const char* line : kLines) text += std::string(line) + " ";
+    const Speech minute = synthesize(text, {voice, 175});
+    writeWav(wav, MonoAudio{minute.samples, minute.sampleRate});
+    SpeedRow speed;
+    speed.voice = std::string(voice) + " @ 175";
+    speed.seconds = minute.seconds();
+    for (const bool withText : {true, false}) {
+      const auto start = std::chrono::steady_clock::now();
+      speechFromRecording(wav, withText ? text : "", RecordingOptions{});
+      (withText ? speed.withText : speed.without) =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / speed.seconds * 60.0;
+    }
+    report.speed.push_back(speed);
+  }
+
+  // Ten minutes in one piece, from its file: drift, time and memory.
   std::string text;
-  while (text.size() < 4300)
+  while (text.size() < 9000)
     for (const char* line : kLines) text += std::string(line) + " ";
-  const Speech transcript = synthesize(text);
-  const Speech truth = recorded(synthesize(text, {"en+f3", 150}), transcript.sampleRate, wav);
+  const Speech truth = recorded(synthesize(text, {"en+f3", 150}), 22050, wav);
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  RecordingOptions options;
+  AlignmentQuality quality;
+  options.quality = &quality;
+  size_t reports = 0;
+  options.align.progress = [&](double) { ++reports; };
+  const auto start = std::chrono::steady_clock::now();
+  const Speech aligned = speechFromRecording(wav, text, options);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
   std::error_code ec;
   std::filesystem::remove(wav, ec);
-  const auto start = std::chrono::steady_clock::now();
-  const Speech aligned = alignToRecording(transcript, truth.samples);
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.longSeconds = truth.seconds();
   report.alignPer60S = took / (report.longSeconds / 60.0);
+  report.longPeakRssMb = double(after.ru_maxrss) / 1024.0;
+  report.peakRssBeforeMb = double(before.ru_maxrss) / 1024.0;
+  report.progressReports = reports;
+  report.longTableMb = double(quality.tableBytes) / 1e6;
   std::vector<double> at, error, absolute;
-  if (aligned.wordStarts.size() == truth.wordStarts.size())
-    for (size_t w = 1; w < truth.wordStarts.size(); ++w) {
-      at.push_back(double(truth.wordStarts[w]) / truth.sampleRate);
-      error.push_back(double(aligned.wordStarts[w] - truth.wordStarts[w]) / truth.sampleRate);
-      absolute.push_back(std::abs(error.back()));
-    }
+  {
+    std::map<int, int64_t> found;
+    for (size_t w = 0; w < aligned.wordStarts.size(); ++w) found.emplace(aligned.wordOffsets[w], aligned.wordStarts[w]);
+    for (size_t w = 1; w < truth.wordStarts.size(); ++w)
+      if (const auto m = found.find(truth.wordOffsets[w]); m != found.end() && truth.wordOffsets[w] > 0) {
+        at.push_back(double(truth.wordStarts[w]) / truth.sampleRate);
+        error.push_back(double(m->second - truth.wordStarts[w]) / truth.sampleRate);
+        absolute.push_back(std::abs(error.back()));
+      }
+  }
   if (at.size() > 2) {
     const double mx = std::accumulate(at.begin(), at.end(), 0.0) / double(at.size());
     const double my = std::accumulate(error.begin(), error.end(), 0.0) / double(error.size());
@@ -176,6 +275,10 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
                             {{"shape_change_median_s", percentile(r.recognisedShapeErrorsS, 0.5)},
                              {"shape_change_p90_s", percentile(r.recognisedShapeErrorsS, 0.9)},
                              {"viseme_class_match", r.recognisedMatch},
+                             {"words_spoken", r.spokenWords},
+                             {"words_heard_right", r.heardWords},
+                             {"word_median_s", percentile(r.heardWordErrorsS, 0.5)},
+                             {"word_p90_s", percentile(r.heardWordErrorsS, 0.9)},
                              {"seconds_per_60s", r.soundSeconds > 0 ? r.recogniseSeconds / r.soundSeconds * 60 : 0}}}});
     char line[256];
     std::snprintf(line, sizeof line, "%s,%d,%.4f,%.4f,%.4f,%.4f,%.3f\n", r.voice.c_str(), r.lines,
@@ -187,7 +290,17 @@ AlignmentReport runAlignmentBench(const std::filesystem::path& output) {
                {"drift_s", report.driftS},
                {"word_median_s", report.longMedianS},
                {"word_p90_s", report.longP90S},
-               {"align_s_per_60s", report.alignPer60S}};
+               {"align_s_per_60s", report.alignPer60S},
+               {"peak_rss_mb", report.longPeakRssMb},
+               {"peak_rss_before_mb", report.peakRssBeforeMb},
+               {"step_table_mb", report.longTableMb},
+               {"progress_reports", report.progressReports}};
+  j["minute"] = nlohmann::json::array();
+  for (const SpeedRow& r : report.speed)
+    j["minute"].push_back({{"voice", r.voice},
+                           {"seconds", r.seconds},
+                           {"with_transcript_s_per_60s", r.withText},
+                           {"without_transcript_s_per_60s", r.without}});
   writeFileAtomically(output / "align.json", j.dump(2) + "\n");
   writeFileAtomically(output / "align.csv", csv);
   return report;
@@ -208,22 +321,33 @@ std::string alignmentTable(const AlignmentReport& report) {
          (phonemes ? ms(percentile(r.phonemeErrorsS, 0.9)) : "") + " | " + match +
          (r.lowConfidence ? " (" + std::to_string(r.lowConfidence) + " called low)" : "") + " |\n";
   }
-  s += "\n| recording's voice | shape changes with the transcript: median | p90 | without it (recognised): median | "
-       "p90 | viseme class match | seconds per 60 s |\n|---|---|---|---|---|---|---|\n";
+  s += "\n| recording's voice | words heard right | their onsets: median | p90 | shape changes: median | p90 | "
+       "(with the transcript: median | p90) | viseme class match |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const AlignmentRow& r : report.rows) {
     char line[192];
-    std::snprintf(line, sizeof line, " | %.0f%% | %.1f |\n", r.recognisedMatch * 100,
-                  r.soundSeconds > 0 ? r.recogniseSeconds / r.soundSeconds * 60 : 0.0);
-    s += "| " + r.voice + " | " + ms(percentile(r.shapeErrorsS, 0.5)) + " | " + ms(percentile(r.shapeErrorsS, 0.9)) +
-         " | " + ms(percentile(r.recognisedShapeErrorsS, 0.5)) + " | " + ms(percentile(r.recognisedShapeErrorsS, 0.9)) +
-         line;
+    std::snprintf(line, sizeof line, "| %s | %zu of %zu (%.0f%%) | ", r.voice.c_str(), r.heardWords, r.spokenWords,
+                  r.spokenWords ? 100.0 * double(r.heardWords) / double(r.spokenWords) : 0.0);
+    char match[32];
+    std::snprintf(match, sizeof match, " | %.0f%% |\n", r.recognisedMatch * 100);
+    s += line + ms(percentile(r.heardWordErrorsS, 0.5)) + " | " + ms(percentile(r.heardWordErrorsS, 0.9)) + " | " +
+         ms(percentile(r.recognisedShapeErrorsS, 0.5)) + " | " + ms(percentile(r.recognisedShapeErrorsS, 0.9)) +
+         " | (" + ms(percentile(r.shapeErrorsS, 0.5)) + " | " + ms(percentile(r.shapeErrorsS, 0.9)) + ")" + match;
+  }
+  s += "\n| a minute of sound, from its file | seconds with the transcript | without |\n|---|---|---|\n";
+  for (const SpeedRow& r : report.speed) {
+    char line[160];
+    std::snprintf(line, sizeof line, "| %s, %.0f s | %.1f | %.1f |\n", r.voice.c_str(), r.seconds, r.withText,
+                  r.without);
+    s += line;
   }
   char tail[256];
   std::snprintf(
       tail, sizeof tail,
-      "\n%.0f s in one piece: word onsets %.0f ms median, %.0f ms p90, drift %.0f ms; aligning 60 s takes %.2f s\n",
+      "\n%.0f s from its file, in one piece: word onsets %.0f ms median, %.0f ms p90, drift %.0f ms; %.2f s a minute; "
+      "step table %.1f MB, the process's peak memory %.0f MB before it, %.0f MB after; %zu progress reports\n",
       report.longSeconds, report.longMedianS * 1000, report.longP90S * 1000,
-      std::abs(report.driftS) < 5e-4 ? 0.0 : report.driftS * 1000, report.alignPer60S);
+      std::abs(report.driftS) < 5e-4 ? 0.0 : report.driftS * 1000, report.alignPer60S, report.longTableMb,
+      report.peakRssBeforeMb, report.longPeakRssMb, report.progressReports);
   s += tail;
   return s;
 }

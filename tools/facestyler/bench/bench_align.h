@@ -4,8 +4,9 @@
 // times it reports; the recording goes through a WAV file and the decoder, is
 // aligned against the transcript's espeak-ng synthesis, and each onset is
 // compared with the truth. Also: the share of 10 ms frames whose viseme class
-// matches the truth's, the drift over a 5-minute recording, and the time to
-// align 60 s of sound. align.json / align.csv.
+// matches the truth's; without the transcript, the words heard right and
+// their onsets; a minute from its file with and without the transcript, timed;
+// and a 10-minute recording's drift, time and memory. align.json / align.csv.
 #pragma once
 
 #include <filesystem>
@@ -28,6 +29,17 @@ struct AlignmentRow {
   std::vector<double> shapeErrorsS, recognisedShapeErrorsS;
   double recognisedMatch = 0;  // share of frames with the true viseme class
   double recogniseSeconds = 0, soundSeconds = 0;
+  // The words heard right (the longest common subsequence of the spoken and
+  // the heard words), and their onset errors.
+  size_t spokenWords = 0, heardWords = 0;
+  std::vector<double> heardWordErrorsS;
+};
+
+// A minute of sound from its file: seconds per 60 s, all of it (decoding,
+// recognition, synthesis, matching).
+struct SpeedRow {
+  std::string voice;
+  double seconds = 0, withText = 0, without = 0;
 };
 
 struct AlignmentReport {
@@ -36,6 +48,9 @@ struct AlignmentReport {
   double driftS = 0;       // the least-squares slope of the onset error over it, times its length
   double longMedianS = 0, longP90S = 0;
   double alignPer60S = 0;  // seconds to align 60 s of sound (decoded, features, matching)
+  double longPeakRssMb = 0, peakRssBeforeMb = 0, longTableMb = 0;
+  size_t progressReports = 0;
+  std::vector<SpeedRow> speed;
 };
 
 AlignmentReport runAlignmentBench(const std::filesystem::path& output);
