@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/filesystem_error.h"
 #include "gpu/command_pool.h"
 #include "gpu/context.h"
 #include "gpu/query_pool.h"
@@ -264,6 +265,9 @@ int runMain(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return runMain(argc, argv);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "facestyler-editor: %s\n", facestyler::fileSystemError(e).what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "facestyler-editor: unexpected error: %s\n", e.what());
     return 1;

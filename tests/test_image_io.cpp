@@ -1,4 +1,5 @@
 #include "core/error.h"
+#include "core/filesystem_error.h"
 #include "expect_error.h"
 #include "image/image_io.h"
 
@@ -33,10 +34,7 @@ Image8 gradient(int w, int h) {
   return img;
 }
 
-void writeBytes(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary) << bytes;
-}
-
+void writeBytes(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
 }  // namespace
 
@@ -129,7 +127,8 @@ TEST(ImageIo, FloatPathKeepsValuesAboveOne) {
   saveImage(p, img);
   const ImageF back = loadImageF(p);
   ASSERT_EQ(back.width, 8);
-  for (size_t i = 0; i < img.pixels.size(); ++i) EXPECT_NEAR(back.pixels[i], img.pixels[i], 1e-2f * img.pixels[i] + 1e-3f);
+  for (size_t i = 0; i < img.pixels.size(); ++i)
+    EXPECT_NEAR(back.pixels[i], img.pixels[i], 1e-2f * img.pixels[i] + 1e-3f);
 }
 
 TEST(ImageIo, GrayscaleExpandsToRgba) {
@@ -223,4 +222,25 @@ TEST(ImageIo, FifosAndDevicesAreRefusedWithoutOpening) {
   EXPECT_EQ(errorKindOf([&] { loadImage8("/dev/zero"); }, &msg), ErrorKind::Io);
   EXPECT_NE(msg.find("/dev/zero: is not a regular file"), std::string::npos) << msg;
   fs::remove(fifo);
+}
+
+// A loop of symbolic links is named for what it is, not "no such file"; and
+// a filesystem_error the library throws anywhere becomes an Io Error naming
+// the path, as the programs print it.
+TEST(ImageIo, ALoopOfLinksIsNamedAndFilesystemErrorsNameTheirPath) {
+  const fs::path loop = tempDir() / "loop.jpg";
+  fs::remove(loop);
+  fs::create_symlink(loop.filename(), loop);
+  std::string msg;
+  EXPECT_EQ(errorKindOf([&] { loadImage8(loop); }, &msg), ErrorKind::Io);
+  EXPECT_EQ(msg, loop.string() + ": cannot be read: Too many levels of symbolic links");
+  try {
+    (void)fs::canonical(loop);
+    ADD_FAILURE() << "canonical() resolved a loop";
+  } catch (const fs::filesystem_error& e) {
+    const Error named = fileSystemError(e);
+    EXPECT_EQ(named.kind(), ErrorKind::Io);
+    EXPECT_EQ(std::string(named.what()), loop.string() + ": Too many levels of symbolic links");
+  }
+  fs::remove(loop);
 }

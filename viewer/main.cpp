@@ -8,6 +8,7 @@
 // Mouse: drag to orbit, wheel to zoom.
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/filesystem_error.h"
 #include "core/extent_list.h"
 #include "fap/fap_file.h"
 #include "fap/synthetic_stream.h"
@@ -363,6 +364,9 @@ int runMain(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return runMain(argc, argv);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "facestyler-viewer: %s\n", facestyler::fileSystemError(e).what());
+    return 1;
   } catch (const std::exception& e) {  // anything but a facestyler::Error (those are reported above)
     std::fprintf(stderr, "facestyler-viewer: unexpected error: %s\n", e.what());
     return 1;

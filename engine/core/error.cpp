@@ -1,4 +1,5 @@
 #include "core/error.h"
+#include "core/filesystem_error.h"
 
 namespace facestyler {
 
@@ -21,6 +22,13 @@ void throwFileError(ErrorKind kind, std::string_view path, std::string_view what
   message += ": ";
   message += what;
   throw Error(kind, message);
+}
+
+Error fileSystemError(const std::filesystem::filesystem_error& e) {
+  std::string where = e.path1().string();
+  if (!e.path2().empty()) where += " -> " + e.path2().string();
+  if (where.empty()) where = "a file";
+  return Error(ErrorKind::Io, where + ": " + e.code().message());
 }
 
 }  // namespace facestyler

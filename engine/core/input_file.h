@@ -7,8 +7,9 @@
 
 namespace facestyler {
 
-// Throws Error(Io) "<path>: no such file" / "is a directory" / "is not a
-// regular file (a FIFO, device or socket)".
+// Throws Error(Io) "<path>: no such file" / "cannot be read: <why>" (a loop
+// of symbolic links, a folder it may not enter) / "is a directory" / "is not
+// a regular file (a FIFO, device or socket)".
 void checkInputFile(const std::filesystem::path& path);
 
 }  // namespace facestyler

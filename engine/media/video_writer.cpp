@@ -241,6 +241,12 @@ void VideoWriter::State::run() {
   }
 }
 
+void checkVideoName(const std::filesystem::path& path) {
+  if (!av_guess_format(nullptr, path.c_str(), nullptr))
+    throwFileError(ErrorKind::InvalidInput, path.string(),
+                   "no video container for this file name (use .mp4, .mov or .mkv)");
+}
+
 VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings& settings, MonoAudio audio)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
@@ -258,6 +264,7 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings&
     throwFileError(ErrorKind::InvalidInput, path.string(),
                    "sample rate " + std::to_string(s.audio.sampleRate) + " is outside 8000..192000");
   av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an Error naming the file
+  checkVideoName(path);
   AVFormatContext* format = nullptr;
   const int r = avformat_alloc_output_context2(&format, nullptr, nullptr, path.c_str());
   if (r < 0 || !format)

@@ -31,6 +31,11 @@ struct VideoTimes {
   double waitSeconds = 0.0;    // caller time spent waiting for a free queue slot
 };
 
+// Throws Error(InvalidInput) naming `path` unless its name picks a container
+// FFmpeg writes (.mp4, .mov, .mkv, ...): before any frame is rendered, and
+// naming the user's file, not the temporary one the video is written to.
+void checkVideoName(const std::filesystem::path& path);
+
 class VideoWriter {
 public:
   // Throws facestyler::Error naming `path` if it cannot be opened or the

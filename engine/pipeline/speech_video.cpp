@@ -18,6 +18,7 @@ SpeechVideoTimes writeSpeechVideo(gpu::Context& ctx, TalkingHead& scene, const F
   if (std::abs(stream.fps - fps) > 1e-6 || fps < 1.0 || fps > 240.0)
     throwFileError(ErrorKind::InvalidInput, output.string(),
                    "a video needs a whole frame rate in 1..240; the stream's is " + std::to_string(stream.fps));
+  checkVideoName(output);
   SpeechVideoTimes times;
   writeAtomically(output, [&](const std::filesystem::path& tmp) {
     VideoSettings settings;

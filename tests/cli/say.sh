@@ -96,7 +96,12 @@ expect_error "no baked head here" "Hello" --head "$T/nohead" -o "$T/nohead.mp4"
 expect_error "text.txt.missing: no such file" --text-file "$T/text.txt.missing" --wav "$T/m.wav"
 expect_error "nosuch.wav: no such file" "Hello" --audio "$T/nosuch.wav" --fap "$T/a.fap"
 expect_error "text.txt: cannot open" "Hello" --audio "$T/text.txt" --fap "$T/a.fap"
-for f in a.fap empty.mp4 voice.mp4 e.wav odd.mp4 nohead.mp4 m.wav; do [ -e "$T/$f" ] && fail "$f written by a failed run"; done
+expect_error "^facestyler: $T/clip.avi1: no video container for this file name" "Hello" --head "$head" -o "$T/clip.avi1"
+printf "ffconcat version 1.0\nfile '%s'\n" "$T/recorded.wav" > "$T/list.ffconcat"
+expect_error "list.ffconcat: is not a sound file read here" "Hello" --audio "$T/list.ffconcat" --fap "$T/a.fap"
+ln -s loop.wav "$T/loop.wav"
+expect_error "loop.wav: cannot be read: Too many levels of symbolic links" "Hello" --audio "$T/loop.wav" --fap "$T/a.fap"
+for f in a.fap empty.mp4 voice.mp4 e.wav odd.mp4 nohead.mp4 m.wav clip.avi1; do [ -e "$T/$f" ] && fail "$f written by a failed run"; done
 # A failure while writing (injected at the first durable-write step) leaves the earlier video as it was.
 FACESTYLER_TEST_FAULT=fail@1 "$tool" say "Another line." --head "$head" --width 64 --height 48 -o "$T/keep.mp4" \
   > /dev/null 2>&1 && fail "the injected failure was not reported"

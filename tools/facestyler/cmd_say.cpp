@@ -108,6 +108,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
     throw Error(ErrorKind::InvalidInput, "a video's width and height must be even (" + std::to_string(a.width) + "x" +
                                              std::to_string(a.height) + ")");
   for (const std::string& out : {a.output, a.fap, a.wav}) checkWritable(out);
+  if (!a.output.empty()) checkVideoName(a.output);
   if (!a.output.empty()) requireBakedHead(a.head);
   SpeechAnimationOptions animation;
   animation.fps = a.fps;

@@ -1,6 +1,7 @@
 // facestyler: the command-line front end of the Face Styler engine.
 #include "commands.h"
 #include "core/error.h"
+#include "core/filesystem_error.h"
 
 #include <cstdio>
 #include <vector>
@@ -35,6 +36,9 @@ int runMain(int argc, char** argv) {
       if (command.sub->parsed()) return command.run();
   } catch (const Error& e) {
     std::fprintf(stderr, "facestyler: %s\n", e.what());
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "facestyler: %s\n", facestyler::fileSystemError(e).what());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "facestyler: unexpected error: %s\n", e.what());
