@@ -9,6 +9,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -146,32 +147,37 @@ std::string recognizeWords(const std::vector<int16_t>& samples16k, const std::fu
   bounds.insert(bounds.begin(), 0);
   bounds.push_back(samples16k.size());
   const size_t utterances = bounds.size() - 1;
+  // One recording at a time, and every decoder made before any decodes:
+  // PocketSphinx's log file is global, and making a decoder resets it.
+  static std::mutex oneAtATime;
+  std::lock_guard recognising(oneAtATime);
+  const size_t threads =
+      std::min<size_t>(utterances, std::clamp(std::thread::hardware_concurrency(), 1u, kMostDecoders));
+  std::vector<std::unique_ptr<Decoder>> taken;
+  for (size_t t = 0; t < threads; ++t) taken.push_back(decoders().take());
   std::vector<std::string> heard(utterances);
   std::atomic<size_t> next{0}, doneSamples{0};
   std::mutex reporting;
   std::exception_ptr failure;
-  const auto work = [&] {
+  const auto work = [&](Decoder& decoder) {
     try {
-      std::unique_ptr<Decoder> decoder = decoders().take();
       for (size_t k; (k = next++) < utterances;) {
-        heard[k] = decoder->decode(samples16k.data() + bounds[k], bounds[k + 1] - bounds[k]);
+        heard[k] = decoder.decode(samples16k.data() + bounds[k], bounds[k + 1] - bounds[k]);
         const size_t done = doneSamples += bounds[k + 1] - bounds[k];
         std::lock_guard lock(reporting);
         if (progress) progress(double(done) / double(samples16k.size()));
       }
-      decoders().give(std::move(decoder));
     } catch (...) {
       std::lock_guard lock(reporting);
       if (!failure) failure = std::current_exception();
       next = utterances;
     }
   };
-  const unsigned threads =
-      unsigned(std::min<size_t>(utterances, std::clamp(std::thread::hardware_concurrency(), 1u, kMostDecoders)));
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(*taken[t]));
+  work(*taken[0]);
   for (std::thread& t : pool) t.join();
+  for (std::unique_ptr<Decoder>& d : taken) decoders().give(std::move(d));
   if (failure) std::rethrow_exception(failure);
   std::string words;
   for (const std::string& h : heard)
