@@ -141,6 +141,11 @@ facestyler_module(fap
   SOURCES fap/fap_table.cpp fap/fap_file.cpp fap/high_level.cpp fap/synthetic_stream.cpp
   MODULES core fdp project)
 
+facestyler_module(control
+  SOURCES control/protocol.cpp control/channel.cpp
+  MODULES core
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+
 facestyler_module(speech
   SOURCES speech/synthesis.cpp speech/phoneme_visemes.cpp speech/speech_animation.cpp speech/forced_alignment.cpp
           speech/speech_features.cpp

@@ -147,6 +147,10 @@ if(TARGET facestyler-viewer)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_say.sh $<TARGET_FILE:facestyler-viewer> $<TARGET_FILE:facestyler>
             ${FACESTYLER_TEST_DEMO}/head)
   set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  add_test(NAME viewer_control_channel
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_control.py $<TARGET_FILE:facestyler-viewer>
+            ${FACESTYLER_TEST_DEMO}/head)
+  set_tests_properties(viewer_control_channel PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 if(TARGET facestyler-editor)
   add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)

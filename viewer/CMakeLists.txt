@@ -10,6 +10,7 @@ add_executable(facestyler-viewer
   window_bench.cpp
   audio_output.cpp
   speech_session.cpp
+  control_session.cpp
   controls.cpp
   playback.cpp)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)

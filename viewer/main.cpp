@@ -19,6 +19,7 @@
 #include "lighting/sh.h"
 #include "pipeline/playable_head.h"
 #include "render/talking_head.h"
+#include "control_session.h"
 #include "controls.h"
 #include "fps_overlay.h"
 #include "playback.h"
@@ -64,6 +65,9 @@ struct Options {
   SpeechOptions voice;
   std::string emotion;
   bool quitAfterSpeech = false;
+  std::string control;       // --control: stdin | unix:PATH | tcp:127.0.0.1:PORT
+  std::string controlToken;  // --control-token: TCP's token file
+  bool allowRemote = false;
   std::string reportJson;  // --report-json: the run's timings (benches)
 };
 
@@ -160,7 +164,9 @@ struct RunTimes {
 void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const Playback& playback,
             const RunTimes& t) {
   const char* device = ctx.device().info().properties.deviceName;
-  std::printf(
+  std::FILE* out = options.control == "stdin" ? stderr : stdout;  // standard output carries the events then
+  std::fprintf(
+      out,
       "%ld frames in %.2f s (%.1f fps) on %s; environment blurred %llu time(s); first frame presented %.3f s after "
       "start\n",
       t.frames, t.seconds, double(t.frames) / t.seconds, device,
@@ -169,11 +175,11 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
   const std::string driver = speech.audio() && speech.audio()->available() ? speech.audio()->driver() : "none";
   const double firstAudio = playback.firstAudioSeconds().value_or(-1.0);
   if (speech.linesSpoken())
-    std::printf(
-        "spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
-        "last line: frames up to %zu of %zu shown on its audio clock\n",
-        speech.linesSpoken(), driver == "none" ? "no device (silently)" : driver.c_str(), firstAudio,
-        firstAudio - t.firstFrame, playback.lastLineFrameShown(), playback.lastLineFrames());
+    std::fprintf(out,
+                 "spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
+                 "last line: frames up to %zu of %zu shown on its audio clock\n",
+                 speech.linesSpoken(), driver == "none" ? "no device (silently)" : driver.c_str(), firstAudio,
+                 firstAudio - t.firstFrame, playback.lastLineFrameShown(), playback.lastLineFrames());
   if (options.reportJson.empty()) return;
   nlohmann::json j = {{"device", device},
                       {"frames", t.frames},
@@ -200,6 +206,15 @@ int run(const Options& options) {
     playback.say(options.say, options.audio);  // made while the window and Vulkan start
   std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // likewise
 
+  std::optional<ControlSession> controlSession;  // listening before the window opens: a wrong spec fails at once
+  if (!options.control.empty()) {
+    control::ChannelOptions channel;
+    channel.spec = options.control;
+    channel.tokenFile = options.controlToken;
+    channel.allowRemote = options.allowRemote;
+    channel.note = note;
+    controlSession.emplace(std::move(channel));
+  }
   Window window(options.width, options.height, "Face Styler");
   // The viewer owns the instance and the window's surface; the context borrows them.
   gpu::Instance instance(
@@ -238,6 +253,7 @@ int run(const Options& options) {
     const Actions actions = controls.poll();
     if (actions.quit) break;
     if (actions.say) playback.say(*actions.say);
+    if (controlSession && !controlSession->poll(playback, scene)) break;
     playback.apply(actions);
     applyToScene(actions, scene);
     const auto now = Clock::now();
@@ -344,6 +360,14 @@ int runMain(int argc, char** argv) {
   app.add_option("--report-json", options.reportJson,
                  "Write the run's frame count and start-up timings here (benches)");
   app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
+  app.add_option("--control", options.control,
+                 "Let other programs drive the head: JSON lines on stdin, unix:PATH (a socket, mode 0600) or "
+                 "tcp:127.0.0.1:PORT (a token first); see docs/control.md");
+  app.add_option("--control-token", options.controlToken,
+                 "TCP: read the token from this file, or write a new one here (0600); default "
+                 "$XDG_RUNTIME_DIR/facestyler-control-PORT.token");
+  app.add_flag("--allow-remote", options.allowRemote,
+               "TCP: listen on an address other than loopback (the token is still required)");
   CLI11_PARSE(app, argc, argv);
   try {
     try {

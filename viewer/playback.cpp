@@ -27,6 +27,11 @@ void Playback::say(const std::string& line, const std::string& recording) {
   speechMode_ = true;
 }
 
+void Playback::say(LineRequest line) {
+  speech_.say(std::move(line));
+  speechMode_ = true;
+}
+
 void Playback::apply(const Actions& a) {
   if (a.togglePause) clock_.setPaused(!clock_.paused());
   if (a.step) clock_.step(a.step);
@@ -40,7 +45,7 @@ const FapValues& Playback::values(double secondsSinceStart) {
   if (!speechMode_) return sequencer_.values(clock_.frame());
   // The frame of the sample being heard.
   const FapStream& line = speech_.stream();
-  if (&line != speechStream_) speechSequencer_.emplace(line), speechStream_ = &line;
+  if (&line != speechStream_) speechSequencer_.emplace(line), speechStream_ = &line, lastLineFrame_ = 0;
   const size_t shown = speech_.frame(secondsSinceStart);
   if (speech_.speaking()) lineFrames_ = line.frames.size(), lastLineFrame_ = std::max(lastLineFrame_, shown);
   return speechSequencer_->values(shown);

@@ -23,6 +23,7 @@ public:
   Playback(FapStream stream, double speed, SpeechSession speech);
 
   void say(const std::string& line, const std::string& recording = {});  // switches to speech for good
+  void say(LineRequest line);                                            // likewise
   void apply(const Actions& actions);  // pause, step, speed, loop (the FAP file's clock)
   void advance(double wallSeconds);    // since the last call
   // The values for the frame about to be drawn.
@@ -36,6 +37,7 @@ public:
   std::string status() const;  // for the title bar
   const FapStream& stream() const { return stream_; }
   const SpeechSession& speech() const { return speech_; }
+  SpeechSession& speech() { return speech_; }
   std::optional<double> firstAudioSeconds() const { return firstAudio_; }  // since the process started
   size_t lastLineFrames() const { return lineFrames_; }
   size_t lastLineFrameShown() const { return lastLineFrame_; }

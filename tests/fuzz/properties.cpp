@@ -1,5 +1,6 @@
 #include "properties.h"
 
+#include "control/protocol.h"
 #include "core/error.h"
 #include "fap/fap_file.h"
 #include "project/vrml.h"
@@ -15,6 +16,8 @@
 
 #include <filesystem>
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include <array>
 
@@ -161,6 +164,29 @@ void audio(std::span<const std::uint8_t> input) {
   });
 }
 
+// The control channel's parser on any line: a message or a reason, never an
+// exception; the event that answers it is one line of JSON that reads back
+// with the same id; a message's id is JSON.
+void control(std::span<const std::uint8_t> input) {
+  const std::string_view line = textOf(input);
+  control::Parsed parsed;
+  try {
+    parsed = control::parseLine(line);
+  } catch (const std::exception& e) {
+    broken("the control parser threw", e.what());
+  }
+  if (parsed.message.has_value() == !parsed.error.empty())
+    broken("a line is both a message and an error, or neither", std::string(line.substr(0, 200)));
+  const std::string answer =
+      parsed.message ? control::event("ok", parsed.message->id) : control::errorEvent(parsed.id, parsed.error);
+  if (answer.find('\n') != std::string::npos) broken("an event of more than one line", answer);
+  const nlohmann::json back = nlohmann::json::parse(answer, nullptr, false);
+  if (back.is_discarded() || !back.is_object() || !back.contains("id"))
+    broken("an event that is not a JSON object with an id", answer);
+  if (back["id"].dump() != (parsed.message ? parsed.message->id : parsed.id) && !(back["id"].is_null()))
+    broken("an event with another id", answer + " vs " + parsed.id);
+}
+
 constexpr std::array kProperties{
     Property{"fap", fap},
     Property{"fsp", fsp},
@@ -170,6 +196,7 @@ constexpr std::array kProperties{
     Property{"lighting", lighting},
     Property{"image", image},
     Property{"audio", audio},
+    Property{"control", control},
 };
 
 }  // namespace
