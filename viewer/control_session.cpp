@@ -13,7 +13,7 @@ namespace facestyler::viewer {
 ControlSession::ControlSession(control::ChannelOptions options) : channel_(std::move(options)) {}
 
 std::string ControlSession::tagFor(int client, const std::string& id) {
-  const std::string tag = std::to_string(nextTag_++);
+  std::string tag = std::to_string(nextTag_++);
   tags_[tag] = {client, id};
   return tag;
 }

@@ -88,7 +88,7 @@ SpeechFeatures speechFeatures(const std::vector<int16_t>& samples, int sampleRat
     for (int k = 0; k < kCepstra; ++k) {
       const auto c = [&](int64_t g) { return at(size_t(std::clamp<int64_t>(g, 0, int64_t(frames) - 1)), size_t(k)); };
       const int64_t g = int64_t(f);
-      at(f, size_t(kCepstra + k)) = float((c(g + 1) - c(g - 1) + 2.0 * (c(g + 2) - c(g - 2))) / 10.0);
+      at(f, size_t(kCepstra) + size_t(k)) = float((c(g + 1) - c(g - 1) + 2.0 * (c(g + 2) - c(g - 2))) / 10.0);
     }
   // Each dimension to zero mean, unit variance: speaker and channel apart.
   for (size_t d = 0; d < size_t(SpeechFeatures::kDims); ++d) {
