@@ -8,7 +8,9 @@ cd "$(dirname "$0")/.."
 build="${1:-build}"
 command -v clang-tidy > /dev/null || { echo "tidy: clang-tidy is not installed (tools/setup.sh)"; exit 1; }
 [ -f "$build/compile_commands.json" ] || { echo "tidy: no $build/compile_commands.json (configure with tools/setup.sh)"; exit 1; }
-base=$(cat tools/format-base)
+# tools/tidy-base: the last commit whose changed sources all passed (moved on
+# once a landing's CI passed), else the formatting baseline.
+base=$(cat tools/tidy-base 2>/dev/null || cat tools/format-base)
 if git rev-parse -q --verify "$base^{commit}" > /dev/null; then
   mapfile -t files < <({ git diff --name-only --diff-filter=ACMR "$base" -- '*.cpp';
                          git ls-files --others --exclude-standard -- '*.cpp'; } | sort -u)
