@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # clang-tidy (.clang-tidy's checks, every finding an error) on the C++ sources
-# changed since the formatting baseline (tools/format-base), with the compile
-# commands of a configured build folder.
+# changed since tools/tidy-base (else the formatting baseline, tools/format-base),
+# with the compile commands of a configured build folder.
 #   tools/tidy.sh [BUILD_DIR]     default build/
 set -euo pipefail
 cd "$(dirname "$0")/.."
