@@ -45,7 +45,14 @@ const FapValues& Playback::values(double secondsSinceStart) {
   if (!speechMode_) return sequencer_.values(clock_.frame());
   // The frame of the sample being heard.
   const FapStream& line = speech_.stream();
-  if (&line != speechStream_) speechSequencer_.emplace(line), speechStream_ = &line, lastLineFrame_ = 0;
+  // A new stream, or the next line in the same place (queued lines follow each other directly).
+  const size_t lineNumber = speech_.speaking() ? speech_.linesSpoken() : 0;  // 0: the idle head
+  if (&line != speechStream_ || lineNumber != shownLine_) {
+    speechSequencer_.emplace(line);
+    speechStream_ = &line;
+    if (lineNumber != 0 && lineNumber != shownLine_) lastLineFrame_ = 0;  // counted afresh for each line
+    shownLine_ = lineNumber;
+  }
   const size_t shown = speech_.frame(secondsSinceStart);
   if (speech_.speaking()) lineFrames_ = line.frames.size(), lastLineFrame_ = std::max(lastLineFrame_, shown);
   return speechSequencer_->values(shown);

@@ -50,6 +50,7 @@ private:
   bool speechMode_ = false;
   const FapStream* speechStream_ = nullptr;
   std::optional<FapSequencer> speechSequencer_;
+  size_t shownLine_ = 0;  // the line the sequencer plays (its number), 0 the idle head
   std::optional<double> firstAudio_;
   size_t lineFrames_ = 0, lastLineFrame_ = 0;  // the last line's length and the furthest frame of it shown
 };
