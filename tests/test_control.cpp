@@ -161,6 +161,24 @@ TEST(ControlChannel, CarriesTwoClientsOnAUnixSocketWithinItsLimits) {
     EXPECT_LE(passed.size(), 45u);
     EXPECT_EQ(refused, 100 - int(passed.size()));
     ::close(a);
+
+    // Events for a client that went away without reading them: dropped, and no
+    // SIGPIPE takes the program down.
+    const int d = connectTo(path);
+    write(d, R"({"id": 1, "op": "stop"})"
+             "\n");
+    const std::vector<control::Incoming> fromD = takeSome(channel, 1);
+    ASSERT_EQ(fromD.size(), 1u);
+    for (int k = 0; k < 45; ++k) channel.send(fromD[0].client, std::string(20000, 'x'));  // more than it holds
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ::close(d);  // with ~700 kB still to write to it
+    for (int k = 0; k < 5; ++k) channel.send(fromD[0].client, std::string(20000, 'x'));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const int e = connectTo(path);  // and the channel still serves
+    write(e, R"({"id": 2, "op": "quit"})"
+             "\n");
+    EXPECT_EQ(takeSome(channel, 1).size(), 1u);
+    ::close(e);
   }
   EXPECT_FALSE(fs::exists(path)) << "the socket was left behind";
   fs::remove_all(dir);

@@ -7,6 +7,8 @@
 #include <netdb.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
@@ -60,9 +62,10 @@ struct Client {
   int authFailures = 0;
   double tokens = 0;
   Clock::time_point refilled = Clock::now();
-  std::string outbox;      // guarded by State::mutex
-  bool closing = false;    // to be dropped: it left, or does not read what it is sent
-  bool inputDone = false;  // standard input closed: its events still go to standard output
+  std::string outbox;       // guarded by State::mutex
+  bool closing = false;     // to be dropped: it left (written by the poll thread, under State::mutex)
+  bool overflowed = false;  // to be dropped: it does not read what it is sent (under State::mutex)
+  bool inputDone = false;   // standard input closed: its events still go to standard output
 };
 
 }  // namespace
@@ -88,13 +91,17 @@ struct Channel::State {
     [[maybe_unused]] const ssize_t w = ::write(wake[1], &c, 1);
   }
   void queue(Client& c, const std::string& line) {  // under mutex
-    if (c.closing) return;
+    if (c.closing || c.overflowed) return;
     if (c.outbox.size() + line.size() + 1 > options.maxOutbox) {
-      c.closing = true;  // it does not read what it is sent
+      c.overflowed = true;
       return;
     }
     c.outbox += line;
     c.outbox += '\n';
+  }
+  void close(Client& c) {
+    std::lock_guard lock(mutex);
+    c.closing = true;
   }
   void reply(Client& c, const std::string& line) {
     std::lock_guard lock(mutex);
@@ -130,7 +137,7 @@ struct Channel::State {
         reply(c, event("ok", m.id));
       } else {
         reply(c, errorEvent(m.id, "auth: wrong token"));
-        if (++c.authFailures >= 3) c.closing = true;
+        if (++c.authFailures >= 3) close(c);
       }
       return;
     }
@@ -150,7 +157,7 @@ struct Channel::State {
     const ssize_t n = ::read(c.in, buffer, sizeof buffer);
     if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
       if (c.socket) {
-        c.closing = true;
+        close(c);
       } else {
         c.inputDone = true;
         inputClosed = true;
@@ -192,10 +199,13 @@ struct Channel::State {
     }
     size_t done = 0;
     while (done < pending.size()) {
-      const ssize_t w = ::write(c.out, pending.data() + done, pending.size() - done);
+      const ssize_t w = put(c, pending.data() + done, pending.size() - done);
       if (w < 0) {
         if (errno == EINTR) continue;
-        if (errno != EAGAIN) c.closing = true;
+        if (errno != EAGAIN) {  // it is gone: what it was sent goes nowhere
+          close(c);
+          return;
+        }
         break;
       }
       done += size_t(w);
@@ -206,6 +216,12 @@ struct Channel::State {
     }
   }
 
+  // A socket never raises SIGPIPE (MSG_NOSIGNAL); standard output's is blocked
+  // in the poll thread, so a reader that went away is an EPIPE there too.
+  static ssize_t put(const Client& c, const char* data, size_t size) {
+    return c.socket ? ::send(c.out, data, size, MSG_NOSIGNAL) : ::write(c.out, data, size);
+  }
+
   void accept() {
     const int fd = ::accept(listener, nullptr, nullptr);
     if (fd < 0) return;
@@ -214,7 +230,7 @@ struct Channel::State {
     if (int(clients.size()) >= options.maxClients) {
       const std::string full =
           errorEvent("null", "too many clients: at most " + std::to_string(options.maxClients)) + "\n";
-      [[maybe_unused]] const ssize_t w = ::write(fd, full.data(), full.size());
+      [[maybe_unused]] const ssize_t w = ::send(fd, full.data(), full.size(), MSG_NOSIGNAL);
       ::close(fd);
       return;
     }
@@ -227,6 +243,10 @@ struct Channel::State {
   }
 
   void loop() {
+    sigset_t pipe;
+    sigemptyset(&pipe);
+    sigaddset(&pipe, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe, nullptr);
     while (!stop) {
       std::vector<pollfd> fds{{wake[0], POLLIN, 0}};
       std::vector<int> ids{0};
@@ -263,8 +283,7 @@ struct Channel::State {
           if (fds[k].revents & POLLOUT) write(*c);
           if (fds[k].fd == c->in && !c->closing && !c->inputDone && (fds[k].revents & (POLLIN | POLLHUP | POLLERR)))
             read(ids[k], *c);
-          if (fds[k].fd == c->out && (fds[k].revents & (POLLHUP | POLLERR)) && !(fds[k].revents & POLLOUT))
-            c->closing = true, c->outbox.clear();
+          if (fds[k].fd == c->out && (fds[k].revents & (POLLHUP | POLLERR)) && !(fds[k].revents & POLLOUT)) close(*c);
         }
       }
       std::lock_guard lock(mutex);
@@ -272,7 +291,8 @@ struct Channel::State {
         Client& c = it->second;
         // A socket goes once what it was sent is written (or it reads nothing); standard
         // output stays open for the events after standard input closed.
-        if (c.socket && c.closing && (c.outbox.empty() || c.outbox.size() > options.maxOutbox / 2)) {
+        if (c.socket &&
+            (c.overflowed || (c.closing && (c.outbox.empty() || c.outbox.size() > options.maxOutbox / 2)))) {
           ::close(c.in);
           note("control: client " + std::to_string(it->first) + " left");
           it = clients.erase(it);
@@ -408,20 +428,22 @@ Channel::~Channel() {
   s.stop = true;
   s.wakeUp();
   if (s.thread.joinable()) s.thread.join();
-  for (auto& [id, c] : s.clients) {
-    if (!c.socket) {  // what is left for standard output, written now
+  // What is left, written now, on a thread of its own (so SIGPIPE can stay blocked there).
+  std::thread([&s] {
+    sigset_t pipe;
+    sigemptyset(&pipe);
+    sigaddset(&pipe, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe, nullptr);
+    for (auto& [id, c] : s.clients) {
       size_t done = 0;
       while (done < c.outbox.size()) {
-        const ssize_t w = ::write(c.out, c.outbox.data() + done, c.outbox.size() - done);
+        const ssize_t w = State::put(c, c.outbox.data() + done, c.outbox.size() - done);
         if (w <= 0) break;
         done += size_t(w);
       }
-      continue;
+      if (c.socket) ::close(c.in);
     }
-    if (!c.outbox.empty()) [[maybe_unused]]
-      const ssize_t w = ::write(c.out, c.outbox.data(), c.outbox.size());
-    ::close(c.in);
-  }
+  }).join();
   if (s.listener >= 0) ::close(s.listener);
   if (!s.unixPath.empty()) ::unlink(s.unixPath.c_str());
   ::close(s.wake[0]);
