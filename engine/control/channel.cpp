@@ -467,16 +467,6 @@ void Channel::send(int client, const std::string& line) {
   state_->wakeUp();
 }
 
-void Channel::broadcast(const std::string& line) {
-  {
-    std::lock_guard lock(state_->mutex);
-    for (auto& [id, c] : state_->clients) state_->queue(c, line);
-  }
-  state_->wakeUp();
-}
-
 bool Channel::inputClosed() const { return state_->inputClosed; }
-const std::string& Channel::tokenFile() const { return state_->tokenPath; }
-std::string Channel::address() const { return state_->address; }
 
 }  // namespace facestyler::control

@@ -47,10 +47,7 @@ public:
 
   std::vector<Incoming> take();                    // what arrived since the last call, in order of arrival
   void send(int client, const std::string& line);  // an event line (the newline is added); ignored once it left
-  void broadcast(const std::string& line);
-  bool inputClosed() const;              // stdin: the other side closed it
-  const std::string& tokenFile() const;  // TCP: where the token is
-  std::string address() const;           // what it listens on, as a spec ("tcp:127.0.0.1:40123")
+  bool inputClosed() const;                        // stdin: the other side closed it
 
 private:
   struct State;

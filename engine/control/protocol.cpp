@@ -226,11 +226,4 @@ std::string wordEvent(std::string_view id, size_t index, double seconds) {
   return j.dump();
 }
 
-std::string visemeEvent(std::string_view id, int viseme, double seconds) {
-  json j = head("viseme", id);
-  j["viseme"] = viseme;
-  j["time"] = std::round(seconds * 1000.0) / 1000.0;
-  return j.dump();
-}
-
 }  // namespace facestyler::control

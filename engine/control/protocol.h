@@ -47,6 +47,5 @@ Parsed parseLine(std::string_view line);
 std::string event(std::string_view name, std::string_view id);
 std::string errorEvent(std::string_view id, std::string_view reason);
 std::string wordEvent(std::string_view id, size_t index, double seconds);
-std::string visemeEvent(std::string_view id, int viseme, double seconds);
 
 }  // namespace facestyler::control
