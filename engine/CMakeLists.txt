@@ -116,7 +116,7 @@ facestyler_module(fill
   PRIVATE facestyler_opencv Threads::Threads)
 
 facestyler_module(media
-  SOURCES media/av_error.cpp media/video_writer.cpp media/media_probe.cpp media/audio_decode.cpp
+  SOURCES media/av_error.cpp media/video_writer.cpp media/media_probe.cpp media/audio_decode.cpp media/base64.cpp
   MODULES core image
   PRIVATE PkgConfig::FFmpeg Threads::Threads)
 
@@ -138,7 +138,7 @@ facestyler_module(project
   PRIVATE nlohmann_json::nlohmann_json)
 
 facestyler_module(fap
-  SOURCES fap/fap_table.cpp fap/fap_file.cpp fap/high_level.cpp fap/synthetic_stream.cpp
+  SOURCES fap/fap_table.cpp fap/fap_file.cpp fap/high_level.cpp fap/synthetic_stream.cpp fap/fap_sequencer.cpp
   MODULES core fdp project)
 
 facestyler_module(control
@@ -152,6 +152,11 @@ facestyler_module(speech
           speech/flite_synthesis.cpp speech/word_recognition.cpp speech/loudness_speech.cpp speech/recorded_speech.cpp
   MODULES core media fap
   PRIVATE PkgConfig::EspeakNg facestyler_pocketsphinx facestyler_opencv ${FLITE_LIBRARIES})
+
+facestyler_module(live
+  SOURCES live/audio_sink.cpp live/phrases.cpp live/speech_session.cpp live/gaze.cpp live/fap_feed.cpp
+  MODULES core fap media speech
+  PRIVATE Threads::Threads)
 
 facestyler_module(gpu
   SOURCES gpu/pipeline_cache.cpp gpu/check.cpp gpu/validation_log.cpp gpu/instance.cpp

@@ -30,6 +30,7 @@ add_executable(facestyler_unit_tests
   test_speech.cpp
   test_forced_alignment.cpp
   test_control.cpp
+  test_live.cpp
   test_languages.cpp
   test_flite.cpp
   test_recognition.cpp

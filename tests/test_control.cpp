@@ -55,8 +55,42 @@ TEST(ControlProtocol, ReadsMessagesAndNamesWhatIsWrong) {
             "4 say: \"mode\" must be \"queue\" or \"interrupt\", not \"now\"");
   EXPECT_EQ(reason(R"({"id": 5, "op": "emotion", "name": "joy", "intensity": 2})"),
             "5 emotion: \"intensity\" must lie in 0..1");
-  EXPECT_EQ(reason(R"({"id": 6, "op": "say", "text": "a", "stream": true})"),
-            "6 say: \"stream\": streamed text is not supported yet; send whole lines");
+  EXPECT_EQ(reason(R"({"id": 6, "op": "say", "stream": true})"),
+            "6 say: \"text\" is missing (a stream's piece, or \"end\": true)");
+  EXPECT_EQ(reason(R"({"id": 6, "op": "say", "text": "a", "end": true})"),
+            "6 say: \"end\" is for a stream's pieces (\"stream\": true)");
+  EXPECT_EQ(reason(R"({"id": 9, "op": "say_audio", "data": "a$b="})"),
+            "9 say_audio: \"data\" is not base64 (the letters, digits, '+' and '/', then up to two '=')");
+  EXPECT_EQ(reason(R"({"id": 9, "op": "say_audio", "data": "abcde"})"),
+            "9 say_audio: \"data\" is not base64 (its length is wrong)");
+  EXPECT_EQ(reason(R"({"id": 9, "op": "say_audio", "data": "QQ==", "path": "a.wav"})"),
+            "9 say_audio: give \"path\" or \"data\", not both");
+  EXPECT_EQ(reason(R"({"id": 9, "op": "say_audio"})"),
+            "9 say_audio: \"path\" (a sound file) or \"data\" (its bytes, base64) is missing");
+  EXPECT_EQ(reason(R"({"id": 10, "op": "look"})"),
+            "10 look: give \"yaw\" and \"pitch\" (degrees), \"camera\": true or \"free\": true");
+  EXPECT_EQ(reason(R"({"id": 10, "op": "look", "yaw": 120})"), "10 look: \"yaw\" must lie in -90..90");
+  EXPECT_EQ(reason(R"({"id": 11, "op": "fap"})"), "11 fap: \"frames\" is missing");
+  // Streams, sound in the message, gaze.
+  const control::Parsed piece = control::parseLine(R"({"id": 12, "op": "say", "stream": true, "text": " and"})");
+  ASSERT_TRUE(piece.message) << piece.error;
+  EXPECT_TRUE(piece.message->stream);
+  EXPECT_FALSE(piece.message->end);
+  EXPECT_EQ(piece.message->text, " and");
+  const control::Parsed last = control::parseLine(R"({"id": 12, "op": "say", "stream": true, "end": true})");
+  ASSERT_TRUE(last.message) << last.error;
+  EXPECT_TRUE(last.message->end);
+  const control::Parsed data =
+      control::parseLine(R"({"id": 13, "op": "say_audio", "data": "UklGRg", "visemes": true})");
+  ASSERT_TRUE(data.message) << data.error;
+  EXPECT_EQ(data.message->data, "UklGRg");
+  EXPECT_TRUE(data.message->visemes);
+  const control::Parsed look = control::parseLine(R"({"id": 14, "op": "look", "yaw": -20, "pitch": 5})");
+  ASSERT_TRUE(look.message) << look.error;
+  EXPECT_EQ(look.message->yaw, -20);
+  EXPECT_EQ(look.message->pitch, 5);
+  EXPECT_EQ(control::visemeEvent("1", 10, "A", 0.25),
+            R"({"event":"viseme","id":1,"name":"A","time":0.25,"viseme":10})");
   const std::string huge(control::kMaxLine + 1, 'x');
   EXPECT_EQ(reason(huge), "null the line is 65537 bytes; at most 65536");
   const std::string longOp = R"({"id": 8, "op": ")" + std::string(500, 'q') + R"("})";

@@ -9,7 +9,6 @@ add_executable(facestyler-viewer
   fps_overlay.cpp
   window_bench.cpp
   audio_output.cpp
-  speech_session.cpp
   control_session.cpp
   controls.cpp
   playback.cpp)

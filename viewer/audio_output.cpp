@@ -74,7 +74,39 @@ void AudioOutput::play(std::vector<int16_t> samples) {
   silentStart_ = Clock::now();
 }
 
-void AudioOutput::stop() { play({}); }
+size_t AudioOutput::append(const std::vector<int16_t>& samples) {
+  if (device_) SDL_LockAudioDevice(device_);
+  size_t gap = 0;
+  {
+    std::lock_guard lock(shared_->mutex);
+    std::vector<int16_t>& clip = shared_->samples;
+    // The silence heard since the clip ran out: handed to the device (played
+    // counts it), or, with no device, the wall-clock time past its end.
+    const size_t heard =
+        device_ ? shared_->played : size_t(std::chrono::duration<double>(Clock::now() - silentStart_).count() * rate_);
+    gap = heard > clip.size() ? heard - clip.size() : 0;
+    clip.resize(clip.size() + gap, 0);
+    clip.insert(clip.end(), samples.begin(), samples.end());
+  }
+  if (device_) SDL_UnlockAudioDevice(device_);
+  return gap;
+}
+
+void AudioOutput::stop() {
+  if (device_) SDL_LockAudioDevice(device_);
+  {
+    // What the device takes next fades out over 5 ms, and the clip ends there.
+    std::lock_guard lock(shared_->mutex);
+    std::vector<int16_t>& clip = shared_->samples;
+    const size_t heard =
+        device_ ? shared_->played : size_t(std::chrono::duration<double>(Clock::now() - silentStart_).count() * rate_);
+    const size_t from = std::min(heard, clip.size());
+    const size_t to = std::min(clip.size(), from + size_t(rate_ / 200));
+    for (size_t i = from; i < to; ++i) clip[i] = int16_t(double(clip[i]) * double(to - i) / double(to - from + 1));
+    clip.resize(to);
+  }
+  if (device_) SDL_UnlockAudioDevice(device_);
+}
 
 double AudioOutput::clipSeconds() const {
   std::lock_guard lock(shared_->mutex);
@@ -92,7 +124,5 @@ double AudioOutput::position() const {
   const double buffer = double(bufferSamples_) / rate_;
   return std::clamp(handed - buffer + std::min(since, buffer), 0.0, length);
 }
-
-bool AudioOutput::finished() const { return position() >= clipSeconds(); }
 
 }  // namespace facestyler::viewer

@@ -1,8 +1,10 @@
 // The viewer's sound: one mono clip at a time through the default audio
 // device (SDL2), and the audio clock, the position of the sample being heard,
-// which lip sync follows. With no audio device the clip "plays" silently on
-// the wall clock, and available() says so.
+// which lip sync follows (a live::AudioSink). With no audio device the clip
+// "plays" silently on the wall clock, and available() says so.
 #pragma once
+
+#include "live/audio_sink.h"
 
 #include <chrono>
 #include <cstdint>
@@ -12,25 +14,24 @@
 
 namespace facestyler::viewer {
 
-class AudioOutput {
+class AudioOutput final : public live::AudioSink {
 public:
   explicit AudioOutput(int sampleRate);
-  ~AudioOutput();
+  ~AudioOutput() override;
   AudioOutput(const AudioOutput&) = delete;
   AudioOutput& operator=(const AudioOutput&) = delete;
 
   bool available() const { return device_ != 0; }
-  const std::string& unavailableReason() const { return reason_; }
+  std::string unavailable() const override { return reason_; }
   std::string driver() const;
 
-  // Replaces whatever plays with `samples` (at the constructor's rate), from its start.
-  void play(std::vector<int16_t> samples);
-  void stop();
-  // Seconds into the clip of the sample being heard now (device latency
-  // accounted for); stays at the clip's end once it has played.
-  double position() const;
-  bool finished() const;
-  double clipSeconds() const;
+  void play(std::vector<int16_t> samples) override;  // at the constructor's rate
+  size_t append(const std::vector<int16_t>& samples) override;
+  void stop() override;
+  // Device latency accounted for.
+  double position() const override;
+  double clipSeconds() const override;
+  int sampleRate() const override { return rate_; }
 
 private:
   struct Shared;

@@ -1,16 +1,28 @@
 #include "control_session.h"
 
 #include "core/error.h"
+#include "fap/high_level.h"
+#include "media/base64.h"
 #include "playback.h"
 #include "render/talking_head.h"
 #include "speech/speech_animation.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <numbers>
 
 namespace facestyler::viewer {
 
 ControlSession::ControlSession(control::ChannelOptions options) : channel_(std::move(options)) {}
+
+ControlSession::~ControlSession() {
+  if (soundDir_.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove_all(soundDir_, ec);
+}
 
 std::string ControlSession::tagFor(int client, const std::string& id) {
   std::string tag = std::to_string(nextTag_++);
@@ -18,7 +30,87 @@ std::string ControlSession::tagFor(int client, const std::string& id) {
   return tag;
 }
 
-void ControlSession::act(int client, const control::Message& m, Playback& playback, TalkingHead& scene) {
+std::pair<std::string, std::shared_ptr<void>> ControlSession::soundFile(const std::string& base64,
+                                                                        const std::string& id) {
+  std::vector<uint8_t> bytes = decodeBase64(base64, "say_audio " + id + ": \"data\"");
+  if (*soundBytes_ + bytes.size() > kMaxSoundBytes)
+    throw Error(ErrorKind::Limit, "sound sent in messages and not yet played is over " +
+                                      std::to_string(kMaxSoundBytes >> 20) + " MiB; wait for it to play");
+  if (soundDir_.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "facestyler-control-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw Error(ErrorKind::Io, "cannot make a private folder for sent sound");
+    soundDir_ = pattern;
+  }
+  const std::filesystem::path path = soundDir_ / ("sound-" + std::to_string(soundFiles_++));
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    if (!out) throw Error(ErrorKind::Io, path.string() + ": cannot be written");
+  }
+  *soundBytes_ += bytes.size();
+  auto counter = soundBytes_;
+  const size_t size = bytes.size();
+  std::shared_ptr<void> keep(nullptr, [path, counter, size](void*) {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+    *counter -= size;
+  });
+  return {path.string(), std::move(keep)};
+}
+
+void ControlSession::say(int client, const control::Message& m, Playback& playback) {
+  live::SpeechSession& speech = playback.speech();
+  const auto refuse = [&](const std::string& why) {
+    channel_.send(client, control::errorEvent(m.id, std::string(control::nameOf(m.op)) + ": " + why));
+  };
+  if (speech.waitingText() + m.text.size() > kMaxWaitingText || speech.waitingSeconds() > kMaxWaitingSeconds)
+    return refuse("too much speech waits (" + std::to_string(speech.waitingText()) + " bytes, ~" +
+                  std::to_string(int(speech.waitingSeconds())) + " s; at most " + std::to_string(kMaxWaitingText) +
+                  " bytes and " + std::to_string(int(kMaxWaitingSeconds)) + " s); wait for it or stop it");
+  std::string recording = m.path;
+  std::shared_ptr<void> keep;
+  if (!m.data.empty()) {
+    try {
+      std::tie(recording, keep) = soundFile(m.data, m.id);
+    } catch (const Error& e) {
+      return refuse(e.what());
+    }
+  }
+  // A piece of a line streaming: joins it.
+  const auto key = std::make_pair(client, m.id);
+  if (m.stream)
+    if (const auto it = streams_.find(key); it != streams_.end() && speech.streaming(it->second)) {
+      speech.append(it->second, m.text, recording, m.end, std::move(keep));
+      if (m.end) streams_.erase(it);
+      channel_.send(client, control::event("ok", m.id));
+      return;
+    }
+  if (speech.waitingLines() >= kMaxWaitingLines)
+    return refuse("too many lines wait (" + std::to_string(kMaxWaitingLines) + "); wait for them or stop them");
+  live::LineRequest line;
+  line.text = m.text;
+  line.recording = recording;
+  line.keep = std::move(keep);
+  line.voice = m.voice;
+  line.rate = m.rate;
+  line.stream = m.stream && !m.end;
+  line.visemes = m.visemes;
+  if (!m.emotion.empty()) {
+    try {
+      line.emotion = parseEmotion(m.emotion);
+    } catch (const Error& e) {
+      return refuse(e.what());
+    }
+  }
+  if (m.interrupt) speech.interrupt();
+  line.tag = tagFor(client, m.id);
+  if (line.stream) streams_[key] = line.tag;
+  channel_.send(client, control::event("ok", m.id));
+  playback.say(std::move(line));
+}
+
+void ControlSession::act(int client, const control::Message& m, Playback& playback, TalkingHead& scene,
+                         double seconds) {
   using control::Op;
   const auto ok = [&] { channel_.send(client, control::event("ok", m.id)); };
   const auto refuse = [&](const std::string& why) {
@@ -26,26 +118,7 @@ void ControlSession::act(int client, const control::Message& m, Playback& playba
   };
   switch (m.op) {
     case Op::Say:
-    case Op::SayAudio: {
-      LineRequest line;
-      line.text = m.text;
-      line.recording = m.path;
-      line.voice = m.voice;
-      line.rate = m.rate;
-      if (!m.emotion.empty()) {
-        try {
-          line.emotion = parseEmotion(m.emotion);
-        } catch (const Error& e) {
-          refuse(e.what());
-          return;
-        }
-      }
-      if (m.interrupt) playback.speech().interrupt();
-      line.tag = tagFor(client, m.id);
-      ok();
-      playback.say(std::move(line));
-      return;
-    }
+    case Op::SayAudio: say(client, m, playback); return;
     case Op::Stop:
       ok();
       playback.speech().interrupt();
@@ -56,6 +129,26 @@ void ControlSession::act(int client, const control::Message& m, Playback& playba
         e.intensity = m.intensity;
         playback.speech().setEmotion(e);
       } catch (const Error& e) {
+        refuse(e.what());
+        return;
+      }
+      ok();
+      return;
+    }
+    case Op::Look:
+      if (m.lookFree) playback.gaze().look(live::Gaze::Mode::Idle);
+      else if (m.atCamera)
+        playback.gaze().look(live::Gaze::Mode::Camera);
+      else
+        playback.gaze().look(live::Gaze::Mode::Fixed, m.yaw, m.pitch);
+      ok();
+      return;
+    case Op::Fap: {
+      const std::string tag = tagFor(client, m.id);
+      try {
+        playback.feed().push(m.fap, "fap " + m.id, tag, seconds);
+      } catch (const Error& e) {
+        tags_.erase(tag);
         refuse(e.what());
         return;
       }
@@ -80,31 +173,42 @@ void ControlSession::act(int client, const control::Message& m, Playback& playba
       ok();
       quit_ = true;
       return;
-    case Op::Look: refuse("not supported yet: the head's gaze follows its own idle motion"); return;
-    case Op::Fap: refuse("not supported yet: play a FAP file with --fap"); return;
     case Op::Auth: ok(); return;  // (the channel answers these itself)
   }
 }
 
-bool ControlSession::poll(Playback& playback, TalkingHead& scene) {
+bool ControlSession::poll(Playback& playback, TalkingHead& scene, double seconds) {
   const bool closed = channel_.inputClosed();  // first: what arrived before it closed is taken below
   for (const control::Incoming& in : channel_.take()) {
-    if (in.message) act(in.client, *in.message, playback, scene);
+    if (in.message) act(in.client, *in.message, playback, scene, seconds);
     else
       channel_.send(in.client, control::errorEvent(in.id, in.error));
   }
-  for (const LineEvent& e : playback.speech().takeEvents()) {
+  using Kind = live::LineEvent::Kind;
+  for (const live::LineEvent& e : playback.speech().takeEvents()) {
     const auto it = tags_.find(e.tag);
     if (it == tags_.end()) continue;
     const auto& [client, id] = it->second;
     switch (e.kind) {
-      case LineEvent::Kind::Started: channel_.send(client, control::event("started", id)); break;
-      case LineEvent::Kind::Word: channel_.send(client, control::wordEvent(id, e.word, e.seconds)); break;
-      case LineEvent::Kind::Finished: channel_.send(client, control::event("finished", id)); break;
-      case LineEvent::Kind::Interrupted: channel_.send(client, control::event("interrupted", id)); break;
-      case LineEvent::Kind::Failed: channel_.send(client, control::errorEvent(id, e.reason)); break;
+      case Kind::Started: channel_.send(client, control::event("started", id)); break;
+      case Kind::Word: channel_.send(client, control::wordEvent(id, e.index, e.seconds)); break;
+      case Kind::Viseme:
+        channel_.send(client, control::visemeEvent(id, int(e.index), visemeName(int(e.index)), e.seconds));
+        break;
+      case Kind::Finished: channel_.send(client, control::event("finished", id)); break;
+      case Kind::Interrupted: channel_.send(client, control::event("interrupted", id)); break;
+      case Kind::Failed: channel_.send(client, control::errorEvent(id, e.reason)); break;
     }
-    if (e.kind != LineEvent::Kind::Started && e.kind != LineEvent::Kind::Word) tags_.erase(it);
+    if (e.kind == Kind::Finished || e.kind == Kind::Interrupted || e.kind == Kind::Failed) {
+      std::erase_if(streams_, [&](const auto& s) { return s.second == e.tag; });
+      tags_.erase(it);
+    }
+  }
+  for (const std::string& tag : playback.feed().takeFinished()) {
+    const auto it = tags_.find(tag);
+    if (it == tags_.end()) continue;
+    channel_.send(it->second.first, control::event("finished", it->second.second));
+    tags_.erase(it);
   }
   return !quit_ && !closed;
 }

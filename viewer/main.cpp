@@ -19,6 +19,7 @@
 #include "lighting/sh.h"
 #include "pipeline/playable_head.h"
 #include "render/talking_head.h"
+#include "audio_output.h"
 #include "control_session.h"
 #include "controls.h"
 #include "fps_overlay.h"
@@ -171,8 +172,9 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
       "start\n",
       t.frames, t.seconds, double(t.frames) / t.seconds, device,
       static_cast<unsigned long long>(scene.environment().preparedCount()), t.firstFrame);
-  const SpeechSession& speech = playback.speech();
-  const std::string driver = speech.audio() && speech.audio()->available() ? speech.audio()->driver() : "none";
+  const live::SpeechSession& speech = playback.speech();
+  const auto* audio = dynamic_cast<const AudioOutput*>(speech.sink());
+  const std::string driver = audio && audio->available() ? audio->driver() : "none";
   const double firstAudio = playback.firstAudioSeconds().value_or(-1.0);
   if (speech.linesSpoken())
     std::fprintf(out,
@@ -190,6 +192,9 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
     j["audio_driver"] = driver;
     j["first_audio_s"] = firstAudio;
     j["first_audio_after_first_frame_s"] = firstAudio - t.firstFrame;
+    j["pieces_joined"] = speech.stats().piecesJoined;
+    j["silence_inserted_s"] = speech.stats().silenceInserted;
+    j["longest_silence_s"] = speech.stats().longestSilence;
   }
   writeFileAtomically(options.reportJson, j.dump(2) + "\n");
 }
@@ -201,7 +206,9 @@ int run(const Options& options) {
   for (const std::string& n : stream.notes) note(n);
   SpeechAnimationOptions speechAnimation;
   if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
-  Playback playback(std::move(stream), options.speed, SpeechSession(options.voice, speechAnimation));
+  Playback playback(std::move(stream), options.speed, live::SpeechSession(options.voice, speechAnimation, [](int rate) {
+                      return std::make_unique<AudioOutput>(rate);
+                    }));
   if (!options.say.empty() || !options.audio.empty())
     playback.say(options.say, options.audio);  // made while the window and Vulkan start
   std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // likewise
@@ -253,7 +260,9 @@ int run(const Options& options) {
     const Actions actions = controls.poll();
     if (actions.quit) break;
     if (actions.say) playback.say(*actions.say);
-    if (controlSession && !controlSession->poll(playback, scene)) break;
+    if (controlSession &&
+        !controlSession->poll(playback, scene, std::chrono::duration<double>(Clock::now() - start).count()))
+      break;
     playback.apply(actions);
     applyToScene(actions, scene);
     const auto now = Clock::now();
@@ -270,7 +279,7 @@ int run(const Options& options) {
       presenter.recreate();
       continue;
     }
-    scene.head().update(slot, playback.values(std::chrono::duration<double>(now - start).count()));
+    scene.head().update(slot, playback.values(std::chrono::duration<double>(now - start).count(), scene.camera()));
     gpu::ImageState colorState = gpu::state::Undefined;
     recordFrame(cmd, presenter, scene, overlay, slot, *image, true, colorState);
     const gpu::ReadbackImage presented(swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, swapchain.extent().width,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 
 namespace facestyler::viewer {
 
@@ -14,7 +15,7 @@ const auto startedAt = std::chrono::steady_clock::now();
 
 std::chrono::steady_clock::time_point processStart() { return startedAt; }
 
-Playback::Playback(FapStream stream, double speed, SpeechSession speech)
+Playback::Playback(FapStream stream, double speed, live::SpeechSession speech)
     : stream_(std::move(stream)),
       clock_(stream_.fps, stream_.frames.size()),
       sequencer_(stream_),
@@ -23,11 +24,13 @@ Playback::Playback(FapStream stream, double speed, SpeechSession speech)
 }
 
 void Playback::say(const std::string& line, const std::string& recording) {
-  speech_.say(line, recording);
-  speechMode_ = true;
+  live::LineRequest request;
+  request.text = line;
+  request.recording = recording;
+  say(std::move(request));
 }
 
-void Playback::say(LineRequest line) {
+void Playback::say(live::LineRequest line) {
   speech_.say(std::move(line));
   speechMode_ = true;
 }
@@ -41,26 +44,27 @@ void Playback::apply(const Actions& a) {
 
 void Playback::advance(double wallSeconds) { clock_.advance(wallSeconds); }
 
-const FapValues& Playback::values(double secondsSinceStart) {
-  if (!speechMode_) return sequencer_.values(clock_.frame());
-  // The frame of the sample being heard.
-  const FapStream& line = speech_.stream();
-  // A new stream, or the next line in the same place (queued lines follow each other directly).
+const FapValues& Playback::values(double secondsSinceStart, const OrbitCamera& camera) {
+  out_ = speechMode_ ? speechValues(secondsSinceStart) : sequencer_.values(clock_.frame());
+  feed_.apply(out_, secondsSinceStart);
+  constexpr double kDegrees = 180.0 / std::numbers::pi;
+  gaze_.apply(out_, secondsSinceStart, camera.yaw * kDegrees, camera.pitch * kDegrees);
+  return out_;
+}
+
+const FapValues& Playback::speechValues(double secondsSinceStart) {
+  // The frame of the sample being heard (the idle head between lines).
+  const FapValues& v = speech_.values(secondsSinceStart);
   const size_t lineNumber = speech_.speaking() ? speech_.linesSpoken() : 0;  // 0: the idle head
-  if (&line != speechStream_ || lineNumber != shownLine_) {
-    speechSequencer_.emplace(line);
-    speechStream_ = &line;
-    if (lineNumber != 0 && lineNumber != shownLine_) lastLineFrame_ = 0;  // counted afresh for each line
-    shownLine_ = lineNumber;
-  }
-  const size_t shown = speech_.frame(secondsSinceStart);
-  if (speech_.speaking()) lineFrames_ = line.frames.size(), lastLineFrame_ = std::max(lastLineFrame_, shown);
-  return speechSequencer_->values(shown);
+  if (lineNumber != 0 && lineNumber != shownLine_) lastLineFrame_ = 0;       // counted afresh for each line
+  shownLine_ = lineNumber;
+  if (lineNumber) lineFrames_ = speech_.lineFrames(), lastLineFrame_ = std::max(lastLineFrame_, speech_.lineFrame());
+  return v;
 }
 
 void Playback::afterPresent(const std::function<void(const std::string&)>& note, bool firstLineMustWork) {
   try {
-    if (speech_.startIfReady(note) && !firstAudio_)
+    if (speech_.update(note) && !firstAudio_)
       firstAudio_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - startedAt).count();
   } catch (const Error& e) {
     if (!speech_.linesSpoken() && firstLineMustWork) throw;  // --say itself is wrong: say so and quit

@@ -8,7 +8,10 @@
 #include "fap/high_level.h"
 #include "pipeline/fap_clock.h"
 #include "pipeline/headless_player.h"
-#include "speech_session.h"
+#include "live/fap_feed.h"
+#include "live/gaze.h"
+#include "live/speech_session.h"
+#include "render/talking_head.h"
 
 #include <chrono>
 #include <optional>
@@ -20,14 +23,16 @@ struct Actions;
 
 class Playback {
 public:
-  Playback(FapStream stream, double speed, SpeechSession speech);
+  Playback(FapStream stream, double speed, live::SpeechSession speech);
 
   void say(const std::string& line, const std::string& recording = {});  // switches to speech for good
-  void say(LineRequest line);                                            // likewise
+  void say(live::LineRequest line);                                      // likewise
   void apply(const Actions& actions);  // pause, step, speed, loop (the FAP file's clock)
   void advance(double wallSeconds);    // since the last call
-  // The values for the frame about to be drawn.
-  const FapValues& values(double secondsSinceStart);
+  // The values for the frame about to be drawn: the FAP file's or the speech
+  // session's, then the FAP frames sent, then the gaze (`camera` is where it
+  // looks in "look at the camera").
+  const FapValues& values(double secondsSinceStart, const OrbitCamera& camera);
   // After a frame is presented: starts a line's sound once it is ready (its
   // sound waits for the head to be on screen). Notes go to `note`; a failed
   // --say line (the first) rethrows its Error, a typed one is a note.
@@ -36,21 +41,26 @@ public:
 
   std::string status() const;  // for the title bar
   const FapStream& stream() const { return stream_; }
-  const SpeechSession& speech() const { return speech_; }
-  SpeechSession& speech() { return speech_; }
+  const live::SpeechSession& speech() const { return speech_; }
+  live::SpeechSession& speech() { return speech_; }
+  live::Gaze& gaze() { return gaze_; }
+  live::FapFeed& feed() { return feed_; }
   std::optional<double> firstAudioSeconds() const { return firstAudio_; }  // since the process started
   size_t lastLineFrames() const { return lineFrames_; }
   size_t lastLineFrameShown() const { return lastLineFrame_; }
 
 private:
+  const FapValues& speechValues(double secondsSinceStart);
+
   FapStream stream_;
   FapClock clock_;
   FapSequencer sequencer_;
-  SpeechSession speech_;
+  live::SpeechSession speech_;
+  live::Gaze gaze_;
+  live::FapFeed feed_;
+  FapValues out_{};
   bool speechMode_ = false;
-  const FapStream* speechStream_ = nullptr;
-  std::optional<FapSequencer> speechSequencer_;
-  size_t shownLine_ = 0;  // the line the sequencer plays (its number), 0 the idle head
+  size_t shownLine_ = 0;  // the line last shown (its number), 0 the idle head
   std::optional<double> firstAudio_;
   size_t lineFrames_ = 0, lastLineFrame_ = 0;  // the last line's length and the furthest frame of it shown
 };

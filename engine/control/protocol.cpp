@@ -85,6 +85,24 @@ struct Reader {
     }
     out = v->get<bool>();
   }
+  // Base64 (RFC 4648, padded or not; no line breaks): its characters checked here, decoded by who plays it.
+  void base64(const char* key, std::string& out) {
+    text(key, out);
+    if (!error.empty() || !field(key)) return;
+    size_t pad = 0;
+    for (char c : out) {
+      const bool letter =
+          (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+      if (c == '=') ++pad;
+      else if (!letter || pad) {
+        fail(std::string("\"") + key + "\" is not base64 (the letters, digits, '+' and '/', then up to two '=')");
+        return;
+      }
+    }
+    if (pad > 2 || out.size() % 4 == 1) fail(std::string("\"") + key + "\" is not base64 (its length is wrong)");
+    else if (out.empty())
+      fail(std::string("\"") + key + "\" is empty");
+  }
   void mode(bool& interrupt) {
     std::string m;
     text("mode", m);
@@ -156,21 +174,37 @@ Parsed parseLine(std::string_view line) {
   switch (m.op) {
     case Op::Auth: r.text("token", m.token, true); break;
     case Op::Say:
-      r.text("text", m.text, true);
       r.text("voice", m.voice);
       r.number("rate", rate, 80, 450);
       m.rate = int(std::lround(rate));
       r.text("emotion", m.emotion);
       r.mode(m.interrupt);
-      if (const json* s = r.field("stream"); s && !(s->is_boolean() && !s->get<bool>()))
-        r.fail("\"stream\": streamed text is not supported yet; send whole lines");
+      r.flag("visemes", m.visemes);
+      r.flag("stream", m.stream);
+      r.flag("end", m.end);
+      // A stream's piece may be empty (its end said alone), or only spaces (between words).
+      if (m.stream) {
+        r.text("text", m.text);
+        if (!r.field("text") && !m.end) r.fail("\"text\" is missing (a stream's piece, or \"end\": true)");
+      } else {
+        r.text("text", m.text, true);
+        if (r.field("end")) r.fail("\"end\" is for a stream's pieces (\"stream\": true)");
+      }
       break;
     case Op::SayAudio:
-      if (r.field("data")) r.fail("\"data\": sound in the message is not supported yet; give \"path\"");
-      r.text("path", m.path, true);
+      r.text("path", m.path);
+      r.base64("data", m.data);
       r.text("transcript", m.text);
       r.text("voice", m.voice);
       r.mode(m.interrupt);
+      r.flag("visemes", m.visemes);
+      r.flag("stream", m.stream);
+      r.flag("end", m.end);
+      if (r.field("path") && r.field("data")) r.fail("give \"path\" or \"data\", not both");
+      else if (!r.field("path") && !r.field("data") && !(m.stream && m.end))
+        r.fail("\"path\" (a sound file) or \"data\" (its bytes, base64) is missing");
+      else if (!m.stream && r.field("end"))
+        r.fail("\"end\" is for a stream's pieces (\"stream\": true)");
       break;
     case Op::Stop:
     case Op::Quit: break;
@@ -181,8 +215,12 @@ Parsed parseLine(std::string_view line) {
       break;
     case Op::Look:
       r.flag("camera", m.atCamera);
+      r.flag("free", m.lookFree);
       r.number("yaw", m.yaw, -90.0, 90.0);
       r.number("pitch", m.pitch, -60.0, 60.0);
+      if (m.atCamera && m.lookFree) r.fail("\"camera\" and \"free\" together");
+      else if (!m.atCamera && !m.lookFree && !r.field("yaw") && !r.field("pitch"))
+        r.fail("give \"yaw\" and \"pitch\" (degrees), \"camera\": true or \"free\": true");
       break;
     case Op::Camera:
       r.number("yaw", m.yaw, -180.0, 180.0);
@@ -222,6 +260,14 @@ std::string errorEvent(std::string_view id, std::string_view reason) {
 std::string wordEvent(std::string_view id, size_t index, double seconds) {
   json j = head("word", id);
   j["index"] = index;
+  j["time"] = std::round(seconds * 1000.0) / 1000.0;
+  return j.dump();
+}
+
+std::string visemeEvent(std::string_view id, int viseme, std::string_view name, double seconds) {
+  json j = head("viseme", id);
+  j["viseme"] = viseme;
+  j["name"] = std::string(name);
   j["time"] = std::round(seconds * 1000.0) / 1000.0;
   return j.dump();
 }

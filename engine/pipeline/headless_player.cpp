@@ -12,19 +12,6 @@
 
 namespace facestyler {
 
-const FapValues& FapSequencer::values(size_t index) {
-  if (stream_.frames.empty()) return current_;
-  index %= stream_.frames.size();
-  if (index == currentIndex_) return current_;
-  if (index < next_) {  // looped or stepped back: replay from the start (unmasked FAPs carry state)
-    state_ = {};
-    next_ = 0;
-  }
-  while (next_ <= index) current_ = expandFrame(stream_.frames[next_++], state_);
-  currentIndex_ = index;
-  return current_;
-}
-
 PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& stream, const PlayOptions& options) {
   using Clock = std::chrono::steady_clock;
   const size_t frames = options.frames ? options.frames : stream.frames.size();

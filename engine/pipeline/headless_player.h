@@ -4,6 +4,7 @@
 #pragma once
 
 #include "fap/fap_file.h"
+#include "fap/fap_sequencer.h"
 #include "render/talking_head.h"
 
 #include <functional>
@@ -29,22 +30,6 @@ struct PlayStats {
   std::vector<double> readbackMs;  // per read-back frame: copying it out of the mapped buffer
   std::vector<double> consumerMs;  // per read-back frame: time spent in onFrame
   double totalSeconds = 0.0;
-};
-
-// The player's per-frame CPU work, shared with the viewer: the FAP values of
-// frame `index` of `stream` (frames are expanded in order; `state` carries
-// unmasked values between frames).
-class FapSequencer {
-public:
-  explicit FapSequencer(const FapStream& stream) : stream_(stream) {}
-  const FapValues& values(size_t index);  // cached per frame index
-
-private:
-  const FapStream& stream_;
-  FapValues state_{};
-  FapValues current_{};
-  size_t next_ = 0;
-  size_t currentIndex_ = size_t(-1);
 };
 
 PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& stream, const PlayOptions& options);

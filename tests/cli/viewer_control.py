@@ -4,13 +4,18 @@
 Under Xvfb, with validation on: on a Unix socket (mode 0600) a client says a
 line (ok, started, words in order, finished), bad messages are error events
 with their ids and the connection stays usable, a second client at once gets
-its own replies, stop interrupts a line, a flood is refused in part and the
+its own replies, stop interrupts a line, a line streamed in pieces 200 ms
+apart is one line with its visemes, look and FAP frames are taken, sound sent
+in a message plays, a flood is refused in part and the
 channel works after it; over TCP a wrong token is refused and the right one
 accepted; on standard input the same protocol; quit ends the viewer cleanly.
 
   viewer_control.py VIEWER HEAD
 """
+import base64
+import io
 import json
+import math
 import os
 import socket
 import stat
@@ -18,6 +23,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import wave
 
 viewer, head = sys.argv[1], sys.argv[2]
 tmp = tempfile.mkdtemp(prefix="facestyler_control_")
@@ -143,6 +149,69 @@ events = a.until(11, ("finished",))
 if not any(e["event"] == "interrupted" and e["id"] == 10 for e in events):
     fail(f"mode interrupt: {events}")
 
+# A stream: pieces 200 ms apart, as a chatbot's tokens, are one line: an ok each, one started, the
+# words in order, viseme events asked for, one finished.
+a.send({"id": 20, "op": "say", "stream": True, "text": "Well, I think", "visemes": True})
+pieces = [" that the answer", " is forty-two.", " It always", " was, and it", " will be."]
+for piece in pieces:
+    time.sleep(0.2)
+    a.send({"id": 20, "op": "say", "stream": True, "text": piece})
+a.send({"id": 20, "op": "say", "stream": True, "end": True})
+events = [e for e in a.until(20, ("finished", "error", "interrupted")) if e.get("id") == 20]
+kinds = [e["event"] for e in events]
+if kinds.count("ok") != len(pieces) + 2 or kinds.count("started") != 1 or kinds[-1] != "finished":
+    fail(f"a stream: {kinds}")
+words = [e["index"] for e in events if e["event"] == "word"]
+if len(words) < 12 or words != list(range(len(words))):
+    fail(f"a stream's words: {words}")
+visemes = [e for e in events if e["event"] == "viseme"]
+if len(visemes) < 15 or not all(isinstance(e["name"], str) and 0 <= e["viseme"] <= 14 for e in visemes):
+    fail(f"a stream's visemes: {visemes[:5]}")
+stream_words = len(words)
+# A stream stopped in the middle is interrupted, once.
+a.send({"id": 21, "op": "say", "stream": True, "text": "This stream is cut, and"})
+a.until(21, ("started",))
+a.send({"id": 22, "op": "stop"})
+a.send({"id": 21, "op": "say", "stream": True, "text": " this is a new line."})  # the old one is gone
+events = a.until(21, ("interrupted",))
+a.send({"id": 21, "op": "say", "stream": True, "end": True})
+events = [e for e in a.until(21, ("finished",)) if e.get("id") == 21]
+if [e["event"] for e in events].count("started") != 1:
+    fail(f"a stream after stop: {events}")
+
+# Gaze and FAP frames: ok; a FAP message's frames finish; bad frames are errors naming the message.
+for mid, look in ((30, {"yaw": 25, "pitch": 5}), (31, {"camera": True}), (32, {"free": True})):
+    a.send(dict({"id": mid, "op": "look"}, **look))
+    if a.event() != {"event": "ok", "id": mid}:
+        fail(f"look {look}")
+mask = " ".join("1" if i == 2 else "0" for i in range(68))
+frames = "".join(f"{mask}\n{i} {300 + 40 * i}\n" for i in range(10))
+a.send({"id": 33, "op": "fap", "frames": frames})
+events = a.until(33, ("finished", "error"))
+if [e["event"] for e in events] != ["ok", "finished"]:
+    fail(f"fap frames: {events}")
+a.send({"id": 34, "op": "fap", "frames": "1 0 1"})
+e = a.event()
+if e["event"] != "error" or e["id"] != 34 or "pairs of lines" not in e["reason"]:
+    fail(f"bad fap frames: {e}")
+
+# Sound inside the message: a WAV, base64 (lip-synced to its loudness: a German voice, no transcript).
+buf = io.BytesIO()
+with wave.open(buf, "wb") as w:
+    w.setnchannels(1)
+    w.setsampwidth(2)
+    w.setframerate(16000)
+    w.writeframes(b"".join(int(8000 * math.sin(i * 0.07) * (0.5 + 0.5 * math.sin(i / 900))).to_bytes(
+        2, "little", signed=True) for i in range(12000)))
+a.send({"id": 35, "op": "say_audio", "data": base64.b64encode(buf.getvalue()).decode(), "voice": "de"})
+events = a.until(35, ("finished", "error"))
+if [e["event"] for e in events if e.get("id") == 35] != ["ok", "started", "finished"]:
+    fail(f"sound in the message: {events}")
+a.send({"id": 36, "op": "say_audio", "data": base64.b64encode(b"not a sound at all").decode()})
+events = a.until(36, ("finished", "error"))
+if events[-1]["event"] != "error" or "sound-" not in events[-1]["reason"]:
+    fail(f"bad sound in the message: {events}")
+
 # A flood: 400 messages at once; some are refused as too many, every one is answered, and after
 # a second the channel answers again.
 for k in range(400):
@@ -169,7 +238,8 @@ a.sock.close()
 err = finish(proc, "unix")
 if os.path.exists(sock_path):
     fail("the socket was left behind")
-print(f"unix: {len(words)} words, {refused} of 400 flood messages refused")
+print(f"unix: a line, a stream of {stream_words} words in {len(pieces) + 2} pieces, look, FAP frames, sound "
+      f"in a message; {refused} of 400 flood messages refused")
 
 # --- TCP: the token -----------------------------------------------------------
 probe = socket.socket()
