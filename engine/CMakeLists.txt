@@ -236,6 +236,10 @@ facestyler_module(pipeline
   MODULES animation bake calibration core fap fill gpu hair head image iris landmarks lighting media
           mesh project projection render segment)
 
+facestyler_module(serve
+  SOURCES serve/control_session.cpp serve/live_server.cpp
+  MODULES control core fap gpu live media pipeline render speech)
+
 facestyler_module(embed
   SOURCES embed/fae_api.cpp
   MODULES animation calibration core gpu head image lighting project projection render)

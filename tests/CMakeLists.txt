@@ -72,6 +72,8 @@ add_executable(facestyler_gpu_tests
   test_profile_align.cpp
   test_ui_renderer.cpp
   test_light_fit.cpp
+  test_live_server.cpp
+  speech_timing.cpp
   leak_check.cpp
   ${PROJECT_SOURCE_DIR}/tools/facestyler/bench/realism.cpp)
 target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine facestyler_editor_ui GTest::gtest_main facestyler_warnings)
@@ -154,6 +156,9 @@ if(TARGET facestyler-viewer)
             ${FACESTYLER_TEST_DEMO}/head)
   set_tests_properties(viewer_control_channel PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
+add_test(NAME serve_control_channel
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_control.py $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
+set_tests_properties(serve_control_channel PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 if(TARGET facestyler-editor)
   add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)
   target_link_libraries(facestyler_golden_check PRIVATE facestyler_engine GTest::gtest facestyler_warnings)

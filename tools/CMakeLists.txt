@@ -9,6 +9,7 @@ add_executable(facestyler
   facestyler/cmd_bench_bake.cpp
   facestyler/cmd_play.cpp
   facestyler/cmd_say.cpp
+  facestyler/cmd_serve.cpp
   facestyler/scene_args.cpp
   facestyler/cmd_export.cpp
   facestyler/cmd_bench.cpp

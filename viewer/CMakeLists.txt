@@ -9,7 +9,6 @@ add_executable(facestyler-viewer
   fps_overlay.cpp
   window_bench.cpp
   audio_output.cpp
-  control_session.cpp
   controls.cpp
   playback.cpp)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)

@@ -32,6 +32,8 @@ public:
   double position() const override;
   double clipSeconds() const override;
   int sampleRate() const override { return rate_; }
+  // The device takes a buffer when it asks for one, then plays it: up to two buffers.
+  double latency() const override { return device_ ? 2.0 * bufferSamples_ / rate_ : 0.0; }
 
 private:
   struct Shared;

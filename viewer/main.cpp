@@ -20,10 +20,10 @@
 #include "pipeline/playable_head.h"
 #include "render/talking_head.h"
 #include "audio_output.h"
-#include "control_session.h"
 #include "controls.h"
 #include "fps_overlay.h"
 #include "playback.h"
+#include "serve/control_session.h"
 #include "presenter.h"
 #include "surface.h"
 #include "window.h"
@@ -159,11 +159,18 @@ void saveScreenshot(Presenter& presenter, const gpu::Buffer& buffer, const gpu::
 struct RunTimes {
   long frames = 0;
   double seconds = 0.0;
-  double firstFrame = 0.0;  // since the process started
+  double firstFrame = 0.0;     // since the process started
+  std::vector<int> perSecond;  // frames presented in each whole second of the run
 };
 
-void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const Playback& playback,
-            const RunTimes& t) {
+nlohmann::json secondsJson(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(std::round(x * 1e5) / 1e5);
+  return a;
+}
+
+void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const Playback& playback, const RunTimes& t,
+            const serve::ControlSession* control) {
   const char* device = ctx.device().info().properties.deviceName;
   std::FILE* out = options.control == "stdin" ? stderr : stdout;  // standard output carries the events then
   std::fprintf(
@@ -196,6 +203,13 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
     j["silence_inserted_s"] = speech.stats().silenceInserted;
     j["longest_silence_s"] = speech.stats().longestSilence;
   }
+  j["frames_per_second"] = t.perSecond;
+  if (control)
+    j["control"] = {{"say_to_sound_s", secondsJson(control->times().sayToSound)},
+                    {"say_to_screen_s", secondsJson(control->times().sayToScreen)},
+                    {"stop_to_screen_s", secondsJson(control->times().stopToScreen)},
+                    {"stop_to_silence_s", secondsJson(control->times().stopToSilence)},
+                    {"stop_frames", control->times().stopFrames}};
   writeFileAtomically(options.reportJson, j.dump(2) + "\n");
 }
 
@@ -213,7 +227,7 @@ int run(const Options& options) {
     playback.say(options.say, options.audio);  // made while the window and Vulkan start
   std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // likewise
 
-  std::optional<ControlSession> controlSession;  // listening before the window opens: a wrong spec fails at once
+  std::optional<serve::ControlSession> controlSession;  // listening before the window opens: a wrong spec fails at once
   if (!options.control.empty()) {
     control::ChannelOptions channel;
     channel.spec = options.control;
@@ -221,6 +235,7 @@ int run(const Options& options) {
     channel.allowRemote = options.allowRemote;
     channel.note = note;
     controlSession.emplace(std::move(channel));
+    if (options.fap.empty()) playback.listen();  // the idle head until a client speaks, not the built-in stream
   }
   Window window(options.width, options.height, "Face Styler");
   // The viewer owns the instance and the window's surface; the context borrows them.
@@ -260,9 +275,6 @@ int run(const Options& options) {
     const Actions actions = controls.poll();
     if (actions.quit) break;
     if (actions.say) playback.say(*actions.say);
-    if (controlSession &&
-        !controlSession->poll(playback, scene, std::chrono::duration<double>(Clock::now() - start).count()))
-      break;
     playback.apply(actions);
     applyToScene(actions, scene);
     const auto now = Clock::now();
@@ -279,6 +291,10 @@ int run(const Options& options) {
       presenter.recreate();
       continue;
     }
+    // The control channel last of all before the frame is drawn: a stop is on this frame, not the next.
+    const bool quitting =
+        controlSession &&
+        !controlSession->poll(playback.live(), scene, std::chrono::duration<double>(Clock::now() - start).count());
     scene.head().update(slot, playback.values(std::chrono::duration<double>(now - start).count(), scene.camera()));
     gpu::ImageState colorState = gpu::state::Undefined;
     recordFrame(cmd, presenter, scene, overlay, slot, *image, true, colorState);
@@ -292,10 +308,14 @@ int run(const Options& options) {
                               swapchain.renderFinished(*image));
     if (shot) saveScreenshot(presenter, *shot, presented, frame);
     if (!swapchain.present(*image)) presenter.recreate();
+    if (controlSession) controlSession->presented(Clock::now());
     if (frame == 0) times.firstFrame = secondsSince(processStart());
+    const auto second = size_t(secondsSince(start));
+    if (times.perSecond.size() <= second) times.perSecond.resize(second + 1, 0);
+    ++times.perSecond[second];
     playback.afterPresent(
         note, !options.say.empty() || !options.audio.empty());  // a line's sound starts once the head is on screen
-    if (options.quitAfterSpeech && playback.speechDone()) break;
+    if (quitting || (options.quitAfterSpeech && playback.speechDone())) break;
     ++frame;
     ++framesSinceTitle;
     if (controls.typing()) {
@@ -313,7 +333,7 @@ int run(const Options& options) {
   presenter.frames().waitAll();
   ctx.device().waitIdle();
   times.seconds = secondsSince(start);
-  report(options, ctx, scene, playback, times);
+  report(options, ctx, scene, playback, times, controlSession ? &*controlSession : nullptr);
   return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
 

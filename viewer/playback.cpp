@@ -19,7 +19,7 @@ Playback::Playback(FapStream stream, double speed, live::SpeechSession speech)
     : stream_(std::move(stream)),
       clock_(stream_.fps, stream_.frames.size()),
       sequencer_(stream_),
-      speech_(std::move(speech)) {
+      live_(std::move(speech)) {
   clock_.setSpeed(speed);
 }
 
@@ -31,7 +31,7 @@ void Playback::say(const std::string& line, const std::string& recording) {
 }
 
 void Playback::say(live::LineRequest line) {
-  speech_.say(std::move(line));
+  speech().say(std::move(line));
   speechMode_ = true;
 }
 
@@ -45,40 +45,39 @@ void Playback::apply(const Actions& a) {
 void Playback::advance(double wallSeconds) { clock_.advance(wallSeconds); }
 
 const FapValues& Playback::values(double secondsSinceStart, const OrbitCamera& camera) {
-  out_ = speechMode_ ? speechValues(secondsSinceStart) : sequencer_.values(clock_.frame());
-  feed_.apply(out_, secondsSinceStart);
+  out_ = speechMode() ? speechValues(secondsSinceStart) : sequencer_.values(clock_.frame());
   constexpr double kDegrees = 180.0 / std::numbers::pi;
-  gaze_.apply(out_, secondsSinceStart, camera.yaw * kDegrees, camera.pitch * kDegrees);
+  live_.over(out_, secondsSinceStart, camera.yaw * kDegrees, camera.pitch * kDegrees);
   return out_;
 }
 
 const FapValues& Playback::speechValues(double secondsSinceStart) {
   // The frame of the sample being heard (the idle head between lines).
-  const FapValues& v = speech_.values(secondsSinceStart);
-  const size_t lineNumber = speech_.speaking() ? speech_.linesSpoken() : 0;  // 0: the idle head
-  if (lineNumber != 0 && lineNumber != shownLine_) lastLineFrame_ = 0;       // counted afresh for each line
+  const FapValues& v = speech().values(secondsSinceStart);
+  const size_t lineNumber = speech().speaking() ? speech().linesSpoken() : 0;  // 0: the idle head
+  if (lineNumber != 0 && lineNumber != shownLine_) lastLineFrame_ = 0;         // counted afresh for each line
   shownLine_ = lineNumber;
-  if (lineNumber) lineFrames_ = speech_.lineFrames(), lastLineFrame_ = std::max(lastLineFrame_, speech_.lineFrame());
+  if (lineNumber) lineFrames_ = speech().lineFrames(), lastLineFrame_ = std::max(lastLineFrame_, speech().lineFrame());
   return v;
 }
 
 void Playback::afterPresent(const std::function<void(const std::string&)>& note, bool firstLineMustWork) {
   try {
-    if (speech_.update(note) && !firstAudio_)
+    if (speech().update(note) && !firstAudio_)
       firstAudio_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - startedAt).count();
   } catch (const Error& e) {
-    if (!speech_.linesSpoken() && firstLineMustWork) throw;  // --say itself is wrong: say so and quit
-    note(std::string("cannot say that: ") + e.what());       // a typed line: the viewer goes on
+    if (!speech().linesSpoken() && firstLineMustWork) throw;  // --say itself is wrong: say so and quit
+    note(std::string("cannot say that: ") + e.what());        // a typed line: the viewer goes on
   }
 }
 
 std::string Playback::status() const {
   char text[96];
-  if (speechMode_)
+  if (speechMode())
     std::snprintf(text, sizeof text, "%s",
-                  speech_.pending()    ? "thinking..."
-                  : speech_.speaking() ? "speaking"
-                                       : "listening (Enter to type a line)");
+                  speech().pending()    ? "thinking..."
+                  : speech().speaking() ? "speaking"
+                                        : "listening (Enter to type a line)");
   else
     std::snprintf(text, sizeof text, "frame %zu/%zu%s - speed %.2fx", clock_.frame(), stream_.frames.size(),
                   clock_.paused() ? " (paused)" : "", clock_.speed());

@@ -8,9 +8,7 @@
 #include "fap/high_level.h"
 #include "pipeline/fap_clock.h"
 #include "pipeline/headless_player.h"
-#include "live/fap_feed.h"
-#include "live/gaze.h"
-#include "live/speech_session.h"
+#include "live/live_head.h"
 #include "render/talking_head.h"
 
 #include <chrono>
@@ -27,6 +25,9 @@ public:
 
   void say(const std::string& line, const std::string& recording = {});  // switches to speech for good
   void say(live::LineRequest line);                                      // likewise
+  void listen() { speechMode_ = true; }  // the idle head (blinks, sway) until a line comes
+  // Speech once any line was asked for (here or through live()), else the FAP file.
+  bool speechMode() const { return speechMode_ || live_.speech().pending() || live_.speech().linesSpoken(); }
   void apply(const Actions& actions);  // pause, step, speed, loop (the FAP file's clock)
   void advance(double wallSeconds);    // since the last call
   // The values for the frame about to be drawn: the FAP file's or the speech
@@ -37,14 +38,13 @@ public:
   // sound waits for the head to be on screen). Notes go to `note`; a failed
   // --say line (the first) rethrows its Error, a typed one is a note.
   void afterPresent(const std::function<void(const std::string&)>& note, bool firstLineMustWork);
-  bool speechDone() const { return speech_.linesSpoken() && !speech_.pending() && !speech_.speaking(); }
+  bool speechDone() const { return speech().linesSpoken() && !speech().pending() && !speech().speaking(); }
 
   std::string status() const;  // for the title bar
   const FapStream& stream() const { return stream_; }
-  const live::SpeechSession& speech() const { return speech_; }
-  live::SpeechSession& speech() { return speech_; }
-  live::Gaze& gaze() { return gaze_; }
-  live::FapFeed& feed() { return feed_; }
+  const live::SpeechSession& speech() const { return live_.speech(); }
+  live::SpeechSession& speech() { return live_.speech(); }
+  live::LiveHead& live() { return live_; }
   std::optional<double> firstAudioSeconds() const { return firstAudio_; }  // since the process started
   size_t lastLineFrames() const { return lineFrames_; }
   size_t lastLineFrameShown() const { return lastLineFrame_; }
@@ -55,9 +55,7 @@ private:
   FapStream stream_;
   FapClock clock_;
   FapSequencer sequencer_;
-  live::SpeechSession speech_;
-  live::Gaze gaze_;
-  live::FapFeed feed_;
+  live::LiveHead live_;
   FapValues out_{};
   bool speechMode_ = false;
   size_t shownLine_ = 0;  // the line last shown (its number), 0 the idle head

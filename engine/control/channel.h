@@ -9,6 +9,7 @@
 
 #include "control/protocol.h"
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -34,6 +35,7 @@ struct Incoming {
   std::optional<Message> message;
   std::string id = "null";  // the message's, where the line had one
   std::string error;        // why the line is not a message
+  std::chrono::steady_clock::time_point arrived = std::chrono::steady_clock::now();  // read off its connection
 };
 
 class Channel {

@@ -29,6 +29,10 @@ std::vector<int16_t> ManualSink::advance(double seconds) {
   carry_ += std::max(seconds, 0.0) * rate_;
   const auto n = size_t(std::floor(carry_));
   carry_ -= double(n);
+  return advanceSamples(n);
+}
+
+std::vector<int16_t> ManualSink::advanceSamples(size_t n) {
   std::vector<int16_t> out(n, 0);
   for (size_t i = 0; i < n; ++i)
     if (at_ + i < clip_.size()) out[i] = clip_[at_ + i];

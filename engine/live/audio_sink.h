@@ -29,6 +29,8 @@ public:
   virtual double clipSeconds() const = 0;
   bool finished() const { return position() >= clipSeconds(); }
   virtual int sampleRate() const = 0;
+  // Seconds from a sample handed over (play, append) to when it can first be heard.
+  virtual double latency() const { return 0.0; }
   // Why nothing is heard (no audio device: the clip plays silently on the wall clock), "" if it is.
   virtual std::string unavailable() const { return {}; }
 };
@@ -47,6 +49,7 @@ public:
   int sampleRate() const override { return rate_; }
   // Hears `seconds` more; returns the samples heard (silence past the clip's end).
   std::vector<int16_t> advance(double seconds);
+  std::vector<int16_t> advanceSamples(size_t n);  // exactly n samples more
 
 private:
   int rate_;

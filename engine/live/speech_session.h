@@ -45,6 +45,7 @@ struct LineEvent {
   size_t index = 0;    // Word: its index in the line; Viseme: the viseme (0..14)
   double seconds = 0;  // Word, Viseme: where it starts in the line
   std::string reason;  // Failed
+  std::chrono::steady_clock::time_point at = std::chrono::steady_clock::now();  // Started: its sound handed to the sink
 };
 
 // What the sound did: for the bench and the viewer's summary.

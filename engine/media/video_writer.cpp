@@ -86,11 +86,13 @@ struct VideoWriter::State {
   FramePtr yuv, pcm;
   int64_t framesEncoded = 0;
   int64_t samplesEncoded = 0;
+  int64_t audioBase = 0;  // live: the sample audio.samples[0] is (those encoded are let go)
   bool headerWritten = false;
+  bool draining = false;  // finish(): the worker is done, the last sound may be a short frame
 
   std::mutex mutex;
   std::condition_variable changed;
-  std::deque<Image8> queue;
+  std::deque<std::pair<Image8, std::vector<int16_t>>> queue;
   bool closing = false;
   std::exception_ptr failure;
   VideoTimes times;
@@ -104,11 +106,13 @@ struct VideoWriter::State {
 };
 
 void VideoWriter::State::openVideo() {
-  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
-  if (!codec) codec = avcodec_find_encoder(AV_CODEC_ID_H264);
+  const bool raw = settings.container == "nut";
+  const AVCodec* codec = raw ? avcodec_find_encoder(AV_CODEC_ID_RAWVIDEO) : avcodec_find_encoder_by_name("libx264");
+  if (!codec && !raw) codec = avcodec_find_encoder(AV_CODEC_ID_H264);
   if (!codec)
-    throwFileError(ErrorKind::MissingFeature, path.string(),
-                   "FFmpeg has no H.264 encoder (install libavcodec59 with libx264)");
+    throwFileError(
+        ErrorKind::MissingFeature, path.string(),
+        raw ? "FFmpeg has no raw video encoder" : "FFmpeg has no H.264 encoder (install libavcodec59 with libx264)");
   video.codec.reset(avcodec_alloc_context3(codec));
   AVCodecContext* c = video.codec.get();
   c->width = settings.width;
@@ -116,7 +120,7 @@ void VideoWriter::State::openVideo() {
   c->time_base = {1, settings.fps};
   c->framerate = {settings.fps, 1};
   c->pix_fmt = AV_PIX_FMT_YUV420P;
-  c->gop_size = 2 * settings.fps;
+  c->gop_size = settings.live ? settings.fps : 2 * settings.fps;
   // The frames are sRGB converted with BT.601 coefficients in limited range (swscale's default).
   c->color_range = AVCOL_RANGE_MPEG;
   c->colorspace = AVCOL_SPC_SMPTE170M;
@@ -127,6 +131,7 @@ void VideoWriter::State::openVideo() {
   if (std::strcmp(codec->name, "libx264") == 0) {
     av_dict_set(&options, "preset", settings.preset, 0);
     av_dict_set_int(&options, "crf", settings.crf, 0);
+    if (settings.live) av_dict_set(&options, "tune", "zerolatency", 0);
   }
   const int r = avcodec_open2(c, codec, &options);
   av_dict_free(&options);
@@ -147,13 +152,16 @@ void VideoWriter::State::openVideo() {
 }
 
 void VideoWriter::State::openAudio() {
-  const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_AAC);
-  if (!codec) throwFileError(ErrorKind::MissingFeature, path.string(), "FFmpeg has no AAC encoder");
+  const bool raw = settings.container == "nut";
+  const AVCodec* codec = avcodec_find_encoder(raw ? AV_CODEC_ID_PCM_S16LE : AV_CODEC_ID_AAC);
+  if (!codec)
+    throwFileError(ErrorKind::MissingFeature, path.string(),
+                   raw ? "FFmpeg has no PCM encoder" : "FFmpeg has no AAC encoder");
   sound.codec.reset(avcodec_alloc_context3(codec));
   AVCodecContext* c = sound.codec.get();
-  c->sample_fmt = AV_SAMPLE_FMT_FLTP;
+  c->sample_fmt = raw ? AV_SAMPLE_FMT_S16 : AV_SAMPLE_FMT_FLTP;
   c->sample_rate = audio.sampleRate;
-  c->bit_rate = 96000;
+  if (!raw) c->bit_rate = 96000;
   av_channel_layout_default(&c->ch_layout, 1);
   c->time_base = {1, audio.sampleRate};
   if (format->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
@@ -193,16 +201,19 @@ void VideoWriter::State::encodeFrame(const Image8& rgba) {
 
 void VideoWriter::State::encodeAudioUntil(int64_t until) {
   if (!sound.codec) return;
-  until = std::min<int64_t>(until, int64_t(audio.samples.size()));
+  const int64_t end = audioBase + int64_t(audio.samples.size());
+  until = std::min<int64_t>(until, end);
   const int n = pcm->nb_samples;
-  while (samplesEncoded < until) {  // whole frames; the last one padded with silence
+  // Live, only whole frames until the end (more sound comes); else the last one short or padded.
+  while (samplesEncoded < until && (!settings.live || end - samplesEncoded >= n || draining)) {
     media::checkAv(av_frame_make_writable(pcm.get()), path, "audio frame");
-    const int64_t count = std::min<int64_t>(n, int64_t(audio.samples.size()) - samplesEncoded);
+    const int64_t count = std::min<int64_t>(n, end - samplesEncoded);
     // The last frame is short where the encoder allows it, else padded with silence.
-    const bool shortLast = count < n && (sound.codec->codec->capabilities & AV_CODEC_CAP_SMALL_LAST_FRAME);
+    const bool shortLast = count < n && (sound.codec->codec->capabilities &
+                                         (AV_CODEC_CAP_SMALL_LAST_FRAME | AV_CODEC_CAP_VARIABLE_FRAME_SIZE));
     pcm->nb_samples = shortLast ? int(count) : n;
     int16_t block[kMaxAudioFrame] = {};
-    std::memcpy(block, audio.samples.data() + samplesEncoded, size_t(count) * sizeof(int16_t));
+    std::memcpy(block, audio.samples.data() + (samplesEncoded - audioBase), size_t(count) * sizeof(int16_t));
     const uint8_t* in[1] = {reinterpret_cast<const uint8_t*>(block)};
     media::checkAv(swr_convert(resample.get(), pcm->data, pcm->nb_samples, in, pcm->nb_samples), path,
                    "audio conversion");
@@ -211,19 +222,26 @@ void VideoWriter::State::encodeAudioUntil(int64_t until) {
     encode(format.get(), sound, pcm.get(), path);
     pcm->nb_samples = n;
   }
+  if (settings.live && samplesEncoded > audioBase) {
+    audio.samples.erase(audio.samples.begin(), audio.samples.begin() + (samplesEncoded - audioBase));
+    audioBase = samplesEncoded;
+  }
 }
 
 void VideoWriter::State::run() {
   try {
     for (;;) {
       Image8 frame;
+      std::vector<int16_t> heard;
       {
         std::unique_lock lock(mutex);
         changed.wait(lock, [&] { return closing || !queue.empty(); });
         if (queue.empty()) return;
-        frame = std::move(queue.front());
+        frame = std::move(queue.front().first);
+        heard = std::move(queue.front().second);
         queue.pop_front();
       }
+      audio.samples.insert(audio.samples.end(), heard.begin(), heard.end());
       changed.notify_all();
       const auto start = std::chrono::steady_clock::now();
       encodeFrame(frame);
@@ -242,6 +260,7 @@ void VideoWriter::State::run() {
 }
 
 void checkVideoName(const std::filesystem::path& path) {
+  if (path == "-") return;  // a pipe: its container is named
   if (!av_guess_format(nullptr, path.c_str(), nullptr))
     throwFileError(ErrorKind::InvalidInput, path.string(),
                    "no video container for this file name (use .mp4, .mov or .mkv)");
@@ -260,22 +279,33 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, const VideoSettings&
   if (settings.fps <= 0 || settings.fps > 240)
     throwFileError(ErrorKind::InvalidInput, path.string(),
                    "frame rate " + std::to_string(settings.fps) + " is outside 1..240");
-  if (!s.audio.samples.empty() && (s.audio.sampleRate < 8000 || s.audio.sampleRate > 192000))
+  if (settings.live) s.audio = MonoAudio{{}, settings.liveSampleRate};
+  if (!settings.container.empty() && settings.container != "fmp4" && settings.container != "nut")
+    throwFileError(ErrorKind::InvalidInput, path.string(),
+                   "container \"" + settings.container + "\": give fmp4 or nut");
+  if (path == "-" && settings.container.empty())
+    throwFileError(ErrorKind::InvalidInput, path.string(), "a pipe needs its container named (fmp4 or nut)");
+  const bool withSound = settings.live || !s.audio.samples.empty();
+  if (withSound && (s.audio.sampleRate < 8000 || s.audio.sampleRate > 192000))
     throwFileError(ErrorKind::InvalidInput, path.string(),
                    "sample rate " + std::to_string(s.audio.sampleRate) + " is outside 8000..192000");
   av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an Error naming the file
   checkVideoName(path);
+  const std::string target = path == "-" ? "pipe:1" : path.string();
+  const char* container = settings.container == "fmp4" ? "mp4" : settings.container == "nut" ? "nut" : nullptr;
   AVFormatContext* format = nullptr;
-  const int r = avformat_alloc_output_context2(&format, nullptr, nullptr, path.c_str());
+  const int r = avformat_alloc_output_context2(&format, nullptr, container, target.c_str());
   if (r < 0 || !format)
     throwFileError(ErrorKind::InvalidInput, path.string(),
                    "no video container for this file name (use .mp4, .mov or .mkv)");
   s.format.reset(format);
   s.openVideo();
-  if (!s.audio.samples.empty()) s.openAudio();
-  media::checkAv(avio_open(&format->pb, path.c_str(), AVIO_FLAG_WRITE), path, "cannot open for writing");
+  if (withSound) s.openAudio();
+  media::checkAv(avio_open(&format->pb, target.c_str(), AVIO_FLAG_WRITE), path, "cannot open for writing");
   AVDictionary* options = nullptr;
-  if (std::strcmp(format->oformat->name, "mp4") == 0 || std::strcmp(format->oformat->name, "mov") == 0)
+  if (settings.container == "fmp4")  // a fragment each key frame, the header first and never rewritten
+    av_dict_set(&options, "movflags", "+frag_keyframe+empty_moov+delay_moov+default_base_moof", 0);
+  else if (std::strcmp(format->oformat->name, "mp4") == 0 || std::strcmp(format->oformat->name, "mov") == 0)
     av_dict_set(&options, "movflags", "+faststart", 0);  // the index first: plays while it downloads
   const int header = avformat_write_header(format, &options);
   av_dict_free(&options);
@@ -294,7 +324,7 @@ VideoWriter::~VideoWriter() {
   if (state_->worker.joinable()) state_->worker.join();
 }
 
-void VideoWriter::addFrame(Image8 frame) {
+void VideoWriter::addFrame(Image8 frame, std::vector<int16_t> sound) {
   State& s = *state_;
   const auto start = std::chrono::steady_clock::now();
   std::unique_lock lock(s.mutex);
@@ -302,7 +332,7 @@ void VideoWriter::addFrame(Image8 frame) {
   s.times.waitSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (s.failure) std::rethrow_exception(s.failure);
   if (s.closing) throwFileError(ErrorKind::InvalidInput, s.path.string(), "frame added after finish()");
-  s.queue.push_back(std::move(frame));
+  s.queue.emplace_back(std::move(frame), std::move(sound));
   lock.unlock();
   s.changed.notify_all();
 }
@@ -317,7 +347,8 @@ void VideoWriter::finish() {
   if (s.worker.joinable()) s.worker.join();
   if (s.failure) std::rethrow_exception(s.failure);
   const auto start = std::chrono::steady_clock::now();
-  s.encodeAudioUntil(int64_t(s.audio.samples.size()));
+  s.draining = true;
+  s.encodeAudioUntil(s.audioBase + int64_t(s.audio.samples.size()));
   encode(s.format.get(), s.video, nullptr, s.path);
   if (s.sound.codec) encode(s.format.get(), s.sound, nullptr, s.path);
   media::checkAv(av_write_trailer(s.format.get()), s.path, "cannot write the index");

@@ -1,8 +1,11 @@
 // Video files with FFmpeg's libraries: H.264 (libx264) and AAC in MP4 (or
 // MOV/MKV by extension), frames encoded on a worker thread while the caller
 // renders the next ones. Audio is given whole up front and interleaved with
-// the video as frames arrive. The writer writes `path` directly: callers
-// that must not leave a half-written file wrap it in writeAtomically.
+// the video as frames arrive; or, live, it comes with each frame, and the
+// file (or a pipe: "-") is fragmented MP4, readable as it is written, or raw
+// frames and PCM in NUT for a media server. The writer writes `path`
+// directly: callers that must not leave a half-written file wrap it in
+// writeAtomically.
 #pragma once
 
 #include "image/image.h"
@@ -10,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace facestyler {
@@ -19,6 +23,15 @@ struct VideoSettings {
   int fps = 25;
   int crf = 20;  // x264 quality: 0 lossless .. 51 worst
   const char* preset = "veryfast";
+  // Live: the sound comes with each frame (addFrame's second argument) at
+  // `liveSampleRate`, the encoder waits for no frames ahead (x264's
+  // zerolatency), a key frame each second.
+  bool live = false;
+  int liveSampleRate = 22050;
+  // "" the container the name picks; "fmp4" fragmented MP4 (a fragment each
+  // key frame, no index to seek back for: a pipe can carry it); "nut" raw
+  // frames (YUV 4:2:0) and 16-bit PCM in FFmpeg's NUT container.
+  std::string container;
 };
 
 struct MonoAudio {
@@ -45,8 +58,9 @@ public:
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Queues frame n (RGBA, the settings' size); blocks while 3 frames wait.
-  void addFrame(Image8 frame);
+  // Queues frame n (RGBA, the settings' size) and, live, the sound heard
+  // with it; blocks while 3 frames wait.
+  void addFrame(Image8 frame, std::vector<int16_t> sound = {});
   // Encodes the rest of the audio, flushes both encoders, writes the index.
   // Rethrows the first encoding error.
   void finish();

@@ -13,8 +13,21 @@
 namespace facestyler {
 
 PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& stream, const PlayOptions& options) {
-  using Clock = std::chrono::steady_clock;
   const size_t frames = options.frames ? options.frames : stream.frames.size();
+  FapSequencer sequencer(stream);
+  return playHeadless(
+      ctx, scene,
+      [&](size_t f, FapValues& values) {
+        if (f >= frames) return false;
+        values = sequencer.values(f);
+        return true;
+      },
+      options);
+}
+
+PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const std::function<bool(size_t, FapValues&)>& next,
+                       const PlayOptions& options) {
+  using Clock = std::chrono::steady_clock;
   OffscreenTarget target(ctx, options.width, options.height);
   constexpr uint32_t kInFlight = 2;
   gpu::FrameRing ring(ctx.device(), kInFlight);
@@ -26,10 +39,8 @@ PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& s
   std::vector<gpu::Buffer> readback(options.readBack ? kInFlight : 0);
   for (gpu::Buffer& b : readback) b = gpu::createReadbackBuffer(ctx.device(), target.color());
   std::vector<long long> pending(kInFlight, -1);
-  FapSequencer sequencer(stream);
   PlayStats stats;
-  stats.frameMs.reserve(frames);
-  stats.cpuMs.reserve(frames);
+  FapValues values{};
   const auto ms = [](Clock::time_point from, Clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
   };
@@ -45,15 +56,16 @@ PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& s
   };
   const auto start = Clock::now();
   auto last = start;
-  for (size_t f = 0; f < frames; ++f) {
+  for (size_t f = 0;; ++f) {
+    const auto cpuStart = Clock::now();
+    if (!next(f, values)) break;
     VkCommandBuffer cmd = ring.begin();
     const uint32_t slot = ring.slot();
     if (timed[slot]) {
       if (auto t = timers[slot].elapsedMs(0, 1)) stats.gpuMs.push_back(*t);
     }
     if (options.readBack) deliver(slot);
-    const auto cpuStart = Clock::now();
-    scene.head().update(slot, sequencer.values(f));
+    scene.head().update(slot, values);
     stats.cpuMs.push_back(ms(cpuStart, Clock::now()));
     timers[slot].reset(cmd);
     timers[slot].write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);

@@ -5,6 +5,7 @@
 
 #include "fap/fap_file.h"
 #include "fap/fap_sequencer.h"
+#include "fap/high_level.h"
 #include "render/talking_head.h"
 
 #include <functional>
@@ -33,5 +34,9 @@ struct PlayStats {
 };
 
 PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const FapStream& stream, const PlayOptions& options);
+// Frames until `next(f, values)` returns false, each filling frame f's values
+// (options.frames unused): a head driven as it plays.
+PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const std::function<bool(size_t, FapValues&)>& next,
+                       const PlayOptions& options);
 
 }  // namespace facestyler

@@ -50,6 +50,7 @@ Command addGenericHeadCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global);
 Command addExportCommand(CLI::App& app, const GlobalOptions& global);
 Command addSayCommand(CLI::App& app, const GlobalOptions& global);
+Command addServeCommand(CLI::App& app, const GlobalOptions& global);
 Command addBatchCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

@@ -1,9 +1,9 @@
-#include "control_session.h"
+#include "serve/control_session.h"
 
 #include "core/error.h"
 #include "fap/high_level.h"
 #include "media/base64.h"
-#include "playback.h"
+#include "live/live_head.h"
 #include "render/talking_head.h"
 #include "speech/speech_animation.h"
 
@@ -14,7 +14,7 @@
 #include <fstream>
 #include <numbers>
 
-namespace facestyler::viewer {
+namespace facestyler::serve {
 
 ControlSession::ControlSession(control::ChannelOptions options) : channel_(std::move(options)) {}
 
@@ -58,8 +58,10 @@ std::pair<std::string, std::shared_ptr<void>> ControlSession::soundFile(const st
   return {path.string(), std::move(keep)};
 }
 
-void ControlSession::say(int client, const control::Message& m, Playback& playback) {
-  live::SpeechSession& speech = playback.speech();
+void ControlSession::say(const control::Incoming& in, live::LiveHead& head) {
+  const int client = in.client;
+  const control::Message& m = *in.message;
+  live::SpeechSession& speech = head.speech();
   const auto refuse = [&](const std::string& why) {
     channel_.send(client, control::errorEvent(m.id, std::string(control::nameOf(m.op)) + ": " + why));
   };
@@ -104,13 +106,15 @@ void ControlSession::say(int client, const control::Message& m, Playback& playba
   }
   if (m.interrupt) speech.interrupt();
   line.tag = tagFor(client, m.id);
+  arrived_[line.tag] = in.arrived;
   if (line.stream) streams_[key] = line.tag;
   channel_.send(client, control::event("ok", m.id));
-  playback.say(std::move(line));
+  speech.say(std::move(line));
 }
 
-void ControlSession::act(int client, const control::Message& m, Playback& playback, TalkingHead& scene,
-                         double seconds) {
+void ControlSession::act(const control::Incoming& in, live::LiveHead& head, TalkingHead& scene, double seconds) {
+  const int client = in.client;
+  const control::Message& m = *in.message;
   using control::Op;
   const auto ok = [&] { channel_.send(client, control::event("ok", m.id)); };
   const auto refuse = [&](const std::string& why) {
@@ -118,16 +122,24 @@ void ControlSession::act(int client, const control::Message& m, Playback& playba
   };
   switch (m.op) {
     case Op::Say:
-    case Op::SayAudio: say(client, m, playback); return;
+    case Op::SayAudio: say(in, head); return;
     case Op::Stop:
       ok();
-      playback.speech().interrupt();
+      if (head.speech().speaking()) {
+        stopToScreen_.push_back(in.arrived);
+        head.speech().interrupt();
+        const double latency = head.speech().sink() ? head.speech().sink()->latency() : 0.0;
+        times_.stopToSilence.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - in.arrived).count() + latency);
+      } else {
+        head.speech().interrupt();
+      }
       return;
     case Op::Emotion: {
       try {
         Emotion e = parseEmotion(m.emotion);
         e.intensity = m.intensity;
-        playback.speech().setEmotion(e);
+        head.speech().setEmotion(e);
       } catch (const Error& e) {
         refuse(e.what());
         return;
@@ -136,17 +148,17 @@ void ControlSession::act(int client, const control::Message& m, Playback& playba
       return;
     }
     case Op::Look:
-      if (m.lookFree) playback.gaze().look(live::Gaze::Mode::Idle);
+      if (m.lookFree) head.gaze().look(live::Gaze::Mode::Idle);
       else if (m.atCamera)
-        playback.gaze().look(live::Gaze::Mode::Camera);
+        head.gaze().look(live::Gaze::Mode::Camera);
       else
-        playback.gaze().look(live::Gaze::Mode::Fixed, m.yaw, m.pitch);
+        head.gaze().look(live::Gaze::Mode::Fixed, m.yaw, m.pitch);
       ok();
       return;
     case Op::Fap: {
       const std::string tag = tagFor(client, m.id);
       try {
-        playback.feed().push(m.fap, "fap " + m.id, tag, seconds);
+        head.feed().push(m.fap, "fap " + m.id, tag, seconds);
       } catch (const Error& e) {
         tags_.erase(tag);
         refuse(e.what());
@@ -177,20 +189,27 @@ void ControlSession::act(int client, const control::Message& m, Playback& playba
   }
 }
 
-bool ControlSession::poll(Playback& playback, TalkingHead& scene, double seconds) {
+bool ControlSession::poll(live::LiveHead& head, TalkingHead& scene, double seconds) {
   const bool closed = channel_.inputClosed();  // first: what arrived before it closed is taken below
   for (const control::Incoming& in : channel_.take()) {
-    if (in.message) act(in.client, *in.message, playback, scene, seconds);
+    if (in.message) act(in, head, scene, seconds);
     else
       channel_.send(in.client, control::errorEvent(in.id, in.error));
   }
   using Kind = live::LineEvent::Kind;
-  for (const live::LineEvent& e : playback.speech().takeEvents()) {
+  for (const live::LineEvent& e : head.speech().takeEvents()) {
     const auto it = tags_.find(e.tag);
     if (it == tags_.end()) continue;
     const auto& [client, id] = it->second;
     switch (e.kind) {
-      case Kind::Started: channel_.send(client, control::event("started", id)); break;
+      case Kind::Started:
+        channel_.send(client, control::event("started", id));
+        if (const auto a = arrived_.find(e.tag); a != arrived_.end()) {
+          const double latency = head.speech().sink() ? head.speech().sink()->latency() : 0.0;
+          times_.sayToSound.push_back(std::chrono::duration<double>(e.at - a->second).count() + latency);
+          toScreen_.push_back(a->second);
+        }
+        break;
       case Kind::Word: channel_.send(client, control::wordEvent(id, e.index, e.seconds)); break;
       case Kind::Viseme:
         channel_.send(client, control::visemeEvent(id, int(e.index), visemeName(int(e.index)), e.seconds));
@@ -201,10 +220,11 @@ bool ControlSession::poll(Playback& playback, TalkingHead& scene, double seconds
     }
     if (e.kind == Kind::Finished || e.kind == Kind::Interrupted || e.kind == Kind::Failed) {
       std::erase_if(streams_, [&](const auto& s) { return s.second == e.tag; });
+      arrived_.erase(e.tag);
       tags_.erase(it);
     }
   }
-  for (const std::string& tag : playback.feed().takeFinished()) {
+  for (const std::string& tag : head.feed().takeFinished()) {
     const auto it = tags_.find(tag);
     if (it == tags_.end()) continue;
     channel_.send(it->second.first, control::event("finished", it->second.second));
@@ -213,4 +233,15 @@ bool ControlSession::poll(Playback& playback, TalkingHead& scene, double seconds
   return !quit_ && !closed;
 }
 
-}  // namespace facestyler::viewer
+void ControlSession::presented(std::chrono::steady_clock::time_point at) {
+  for (const Time& t : toScreen_) times_.sayToScreen.push_back(std::chrono::duration<double>(at - t).count());
+  for (const Time& t : stopToScreen_) {
+    times_.stopToScreen.push_back(std::chrono::duration<double>(at - t).count());
+    times_.stopFrames.push_back(lastPresented_ > t ? 2 : 1);  // a frame presented between its arrival and its poll
+  }
+  lastPresented_ = at;
+  toScreen_.clear();
+  stopToScreen_.clear();
+}
+
+}  // namespace facestyler::serve
