@@ -238,7 +238,7 @@ facestyler_module(pipeline
 
 facestyler_module(serve
   SOURCES serve/control_session.cpp serve/live_server.cpp
-  MODULES control core fap gpu live media pipeline render speech)
+  MODULES control core fap live media pipeline render speech)
 
 facestyler_module(embed
   SOURCES embed/fae_api.cpp
