@@ -3,6 +3,7 @@
 // gap, a cut line's mouth closing, the gaze and streamed FAP frames.
 #include "core/error.h"
 #include "fap/fap_file.h"
+#include "fap/high_level.h"
 #include "live/audio_sink.h"
 #include "live/fap_feed.h"
 #include "live/gaze.h"
@@ -77,14 +78,16 @@ struct LiveRun {
     session.values(now);
     for (LineEvent& e : session.takeEvents()) events.push_back(std::move(e));
   }
-  // Frames until `done`, the synthesis thread given real time too.
+  // Frames until `done`, each at least its own length of real time (as a
+  // viewer's are): the synthesis thread is never given less time than the
+  // clock moves, however slow the build (a sanitizer's).
   template <typename F>
-  bool until(F done, double seconds = 30.0) {
+  bool until(F done, double seconds = 60.0) {
     const auto give = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!done()) {
       if (std::chrono::steady_clock::now() > give) return false;
-      if (!sink || session.pending()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      frame(0.01);
     }
     return true;
   }
@@ -280,4 +283,23 @@ TEST(FapFeed, PlaysSentFramesOverTheHeadAndHandsBack) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("fap 5"), std::string::npos) << e.what();
   }
+}
+
+TEST(SpeechSession, ANewEmotionFadesInOnTheIdleHead) {
+  SpeechSession s(SpeechOptions{}, SpeechAnimationOptions{}, {});
+  const FapValues& joy = expressionFaps(1);
+  size_t k = 2;
+  for (size_t i = 2; i < joy.size(); ++i)
+    if (std::abs(joy[i]) > std::abs(joy[k])) k = i;
+  const float before = s.values(1.0)[k];
+  s.setEmotion(Emotion{1, 1.0}, 0.4);
+  const float start = s.values(1.0)[k];
+  const float mid = s.values(1.2)[k];
+  const float after = s.values(1.5)[k];
+  EXPECT_NEAR(start, before, 1e-3f);  // no jump
+  EXPECT_GT(std::abs(after - before), 0.5f * std::abs(joy[k]));
+  EXPECT_GT(std::abs(mid - before), 0.2f * std::abs(after - before));  // on its way
+  EXPECT_LT(std::abs(mid - before), 0.8f * std::abs(after - before));
+  s.setEmotion(Emotion{}, 0.0);  // no fade: at once
+  EXPECT_NEAR(s.values(1.6)[k], before, 0.05f * std::abs(joy[k]));
 }

@@ -96,7 +96,10 @@ struct SpeechSession::Shown {
   FapValues last{};         // the values shown last
   FapValues from{};         // a blend's start
   double blendStart = -1.0, blendSeconds = 0.0;
-  bool releaseNext = false;  // a line cut: its mouth closes over kReleaseSeconds from the next frame
+  bool releaseNext = false;                   // a line cut: its mouth closes over kReleaseSeconds from the next frame
+  std::optional<FapSequencer> fadeSequencer;  // the idle head before a new emotion
+  double fadeStart = -1.0;
+  FapValues faded{};
   FapValues out{};
 };
 
@@ -262,8 +265,15 @@ void SpeechSession::interrupt() {
   queue_.clear();
 }
 
-void SpeechSession::setEmotion(Emotion emotion) {
+void SpeechSession::setEmotion(Emotion emotion, double fadeSeconds) {
   animation_.emotion = emotion;
+  fadingFrom_.reset();
+  shown_->fadeSequencer.reset();
+  if (fadeSeconds > 0.0) {
+    fadingFrom_ = std::make_unique<FapStream>(std::move(idle_));
+    fadeSeconds_ = fadeSeconds;
+    shown_->fadeStart = -1.0;  // from the next frame
+  }
   idle_ = speechFapStream({}, kIdleSeconds, animation_);
   ++shown_->idleRevision;
 }
@@ -400,7 +410,22 @@ const FapValues& SpeechSession::values(double idleSeconds) {
     f = size_t(std::fmod(std::max(idleSeconds, 0.0), kIdleSeconds) * stream.fps) % stream.frames.size();
   }
   lineFrame_ = line ? f : 0;
-  const FapValues& target = sh.sequencer->values(f);
+  const FapValues* target = &sh.sequencer->values(f);
+  // A new emotion on the idle head fades in from the old one.
+  if (fadingFrom_) {
+    if (sh.fadeStart < 0.0) sh.fadeStart = idleSeconds;
+    const double u = (idleSeconds - sh.fadeStart) / fadeSeconds_;
+    if (u >= 1.0) {
+      fadingFrom_.reset();
+      sh.fadeSequencer.reset();
+    } else if (!line) {
+      if (!sh.fadeSequencer) sh.fadeSequencer.emplace(*fadingFrom_);
+      const FapValues& old = sh.fadeSequencer->values(f);
+      const auto w = float(u);
+      for (size_t i = 0; i < sh.faded.size(); ++i) sh.faded[i] = old[i] + ((*target)[i] - old[i]) * w;
+      target = &sh.faded;
+    }
+  }
   // A switch between a line and the idle head blends from what was shown.
   if (line != sh.line || sh.releaseNext) {
     sh.from = sh.last;
@@ -412,9 +437,9 @@ const FapValues& SpeechSession::values(double idleSeconds) {
   const double t = sh.blendSeconds > 0 ? (idleSeconds - sh.blendStart) / sh.blendSeconds : 1.0;
   if (t >= 0.0 && t < 1.0) {
     const auto w = float(t * t * (3.0 - 2.0 * t));
-    for (size_t i = 0; i < sh.out.size(); ++i) sh.out[i] = sh.from[i] + (target[i] - sh.from[i]) * w;
+    for (size_t i = 0; i < sh.out.size(); ++i) sh.out[i] = sh.from[i] + ((*target)[i] - sh.from[i]) * w;
   } else {
-    sh.out = target;
+    sh.out = *target;
   }
   sh.last = sh.out;
   return sh.out;

@@ -73,7 +73,8 @@ public:
   // Cuts the sound and the mouth now (the mouth then closes over 150 ms);
   // what was queued or being made is dropped.
   void interrupt();
-  void setEmotion(Emotion emotion);  // for the lines made from now on, and the idle head
+  // For the lines made from now on, and the idle head (which turns to it over `fadeSeconds`).
+  void setEmotion(Emotion emotion, double fadeSeconds = 0.0);
   bool pending() const { return job_.valid() || made_ || !queue_.empty(); }
   // What waits to be said: lines, bytes of text, and that text's length at the speaking rate (estimated).
   size_t waitingLines() const { return queue_.size(); }
@@ -135,6 +136,8 @@ private:
   SpeechAnimationOptions animation_;
   SinkFactory sinks_;
   FapStream idle_;
+  std::unique_ptr<FapStream> fadingFrom_;  // the idle head before the last emotion, while it fades
+  double fadeSeconds_ = 0.0;
   std::unique_ptr<Current> current_;
   std::future<Piece> job_;
   uint64_t jobSerial_ = 0;

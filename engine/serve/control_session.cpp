@@ -139,7 +139,7 @@ void ControlSession::act(const control::Incoming& in, live::LiveHead& head, Talk
       try {
         Emotion e = parseEmotion(m.emotion);
         e.intensity = m.intensity;
-        head.speech().setEmotion(e);
+        head.speech().setEmotion(e, m.fade);
       } catch (const Error& e) {
         refuse(e.what());
         return;
