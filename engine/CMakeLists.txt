@@ -88,7 +88,8 @@ target_link_libraries(facestyler_opencv INTERFACE ${OpenCV_LIBS})
 
 facestyler_module(core
   SOURCES core/error.cpp core/atomic_file.cpp core/durable_file.cpp core/fault_injection.cpp
-          core/file_lock.cpp core/output_set.cpp core/cache_dir.cpp core/input_file.cpp core/extent_list.cpp)
+          core/file_lock.cpp core/output_set.cpp core/cache_dir.cpp core/input_file.cpp core/extent_list.cpp
+          core/quote.cpp)
 target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
 facestyler_module(image
@@ -100,7 +101,7 @@ facestyler_module(image
   PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS})
 # OpenImageIO, in a module the engine opens on first use (image/oiio_module.h):
 # linked into every program, its ~260 libraries cost each start ~0.45 s.
-add_library(facestyler_oiio MODULE image/oiio_plugin.cpp image/image_limits.cpp core/error.cpp)
+add_library(facestyler_oiio MODULE image/oiio_plugin.cpp image/image_limits.cpp core/error.cpp core/quote.cpp)
 target_include_directories(facestyler_oiio PRIVATE ${FACESTYLER_MODULE_INCLUDE_ROOT}/image)
 target_link_libraries(facestyler_oiio PRIVATE PkgConfig::OpenImageIO glm::glm facestyler_warnings)
 set_target_properties(facestyler_oiio PROPERTIES

@@ -133,15 +133,13 @@ add_test(NAME cli_say_writes_video_stream_and_sound
 set_tests_properties(cli_say_writes_video_stream_and_sound PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 
 # The viewer in a real (virtual) X window: 300 frames of a FAP file on the demo
-# head with its environment, resize events, validation on; any validation
-# message makes it exit non-zero.
+# head with its environment, resize events, validation on (any validation
+# message makes it exit non-zero), and its screenshot checked.
 if(TARGET facestyler-viewer)
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME viewer_xvfb_300_frames_with_resizes
-    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:facestyler-viewer> --validate --frames 300 --resize-every 40 --screenshot-frame 250
-            --width 640 --height 480 --head ${FACESTYLER_TEST_DEMO}/head
-            --fap ${FACESTYLER_SHARED_DIR}/data/fap/xface/joy.fap
-            --environment /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg)
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_screenshot.py $<TARGET_FILE:facestyler-viewer>
+            ${FACESTYLER_TEST_DEMO}/head ${FACESTYLER_SHARED_DIR}/data/fap/xface)
   set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_window_bench_smoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/window_bench.sh ${XVFB_RUN} $<TARGET_FILE:facestyler-viewer>

@@ -1,5 +1,7 @@
 #include "gpu_test.h"
 
+#include "golden.h"
+
 #include <cstdio>
 #include <memory>
 
@@ -35,6 +37,7 @@ gpu::Context& GpuTest::ctx() {
     options.instance.validation = true;
     options.diskPipelineCache = false;  // tests of the disk cache make their own (test_gpu_core.cpp)
     context = std::make_unique<gpu::Context>(options);
+    setGoldenDevice(context->device().info().properties.deviceName);
     std::printf("GPU tests on %s, validation on%s\n", context->device().info().properties.deviceName,
                 options.instance.syncValidation ? " with synchronization validation" : "");
   }

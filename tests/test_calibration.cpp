@@ -2,6 +2,8 @@
 #include "calibration/rbf.h"
 #include "core/error.h"
 #include "mesh/mesh_ops.h"
+#include "pipeline/head_builder.h"
+#include "project/project.h"
 
 #include <gtest/gtest.h>
 
@@ -81,7 +83,8 @@ TEST(Calibration, FeaturePointsLandOnTheirTargets) {
 
 TEST(Calibration, AnisotropicProportionChangeFoldsNothing) {
   const glm::vec3 c = boundsOf(generic().skin).center();
-  for (const glm::vec3 scale : {glm::vec3(1.15f, 0.85f, 1.0f), glm::vec3(0.85f, 1.15f, 1.15f), glm::vec3(1.0f, 0.85f, 0.85f)}) {
+  for (const glm::vec3 scale :
+       {glm::vec3(1.15f, 0.85f, 1.0f), glm::vec3(0.85f, 1.15f, 1.15f), glm::vec3(1.0f, 0.85f, 0.85f)}) {
     FeaturePointSet s = featurePointsOf(generic());
     for (auto& p : s.face) p = c + (*p - c) * scale;
     const CalibratedHead out = calibrate(generic(), s);
@@ -89,7 +92,8 @@ TEST(Calibration, AnisotropicProportionChangeFoldsNothing) {
     const float size = headSize(generic());
     for (size_t i = 0; i < kFaceFdpCount; ++i)
       if (generic().fdpVertex[i] >= 0 && faceFdps()[i].source == FdpSource::Placed)
-        EXPECT_LT(glm::length(out.head.skin.vertices[size_t(generic().fdpVertex[i])].position - *s.face[i]), 1e-4f * size);
+        EXPECT_LT(glm::length(out.head.skin.vertices[size_t(generic().fdpVertex[i])].position - *s.face[i]),
+                  1e-4f * size);
   }
 }
 
@@ -102,7 +106,8 @@ TEST(Calibration, EyesMoveRigidly) {
   const float d0 = glm::length(a[0].position - a[a.size() / 2].position);
   const float d1 = glm::length(b[0].position - b[b.size() / 2].position);
   EXPECT_NEAR(d1, d0, 1e-6f);
-  const glm::vec3 pupil = std::max_element(b.begin(), b.end(), [](auto& x, auto& y) { return x.position.z < y.position.z; })->position;
+  const glm::vec3 pupil =
+      std::max_element(b.begin(), b.end(), [](auto& x, auto& y) { return x.position.z < y.position.z; })->position;
   EXPECT_LT(glm::length(pupil - *s[{3, 5}]), 1e-4f);
 }
 
@@ -145,4 +150,53 @@ TEST(Calibration, WildPointFoldsAndIsRejected) {
   FeaturePointSet s = featurePointsOf(generic());
   s[{5, 1}] = *s[{5, 1}] + glm::vec3(-0.09f, 0.0f, -0.09f);  // cheek pulled through the head
   EXPECT_NE(errorOf(s).find("inconsistent"), std::string::npos);
+}
+
+// A refusal read from a file names the file and the line of the point at
+// fault: "face.fdp:LINE: feature points ..." (the FDP file's own lines).
+TEST(Calibration, RefusalsNameTheFdpFileAndTheLine) {
+  FdpFile file;
+  file.points = featurePointsOf(generic());
+  for (size_t i = 0; i < kFaceFdpCount; ++i)
+    if (faceFdps()[i].source != FdpSource::Placed) file.points.face[i].reset();
+  const auto lineOf = [](const std::string& text, const std::string& id) {
+    int n = 0;
+    for (size_t at = 0, next; at < text.size(); at = next + 1) {
+      next = text.find('\n', at);
+      if (next == std::string::npos) next = text.size();
+      ++n;
+      if (text.compare(at, id.size() + 1, id + " ") == 0) return n;
+    }
+    return 0;
+  };
+  const auto refusal = [&](FdpFile bad) {
+    const std::string text = formatFdpFile(bad);
+    const FdpFile read = parseFdpFile(text, "face.fdp");
+    try {
+      calibrate(generic(), read.points);
+    } catch (const FeaturePointError& e) {
+      return std::pair{std::string(featurePointErrorIn(e, read, "face.fdp").what()), text};
+    }
+    ADD_FAILURE() << "expected a refusal";
+    return std::pair{std::string(), text};
+  };
+  {  // 11.4 (the top of the head) below the eye
+    FdpFile bad = file;
+    bad.points[FdpId{11, 4}]->y = bad.points[FdpId{3, 5}]->y - 0.05f;
+    const auto [message, text] = refusal(bad);
+    EXPECT_EQ(message, "face.fdp:" + std::to_string(lineOf(text, "11.4")) +
+                           ": feature points are inconsistent: 11.4 must be above 3.5");
+  }
+  {  // 2.2 on top of 2.1: the line of the later one
+    FdpFile bad = file;
+    bad.points[FdpId{2, 2}] = bad.points[FdpId{2, 1}];
+    const auto [message, text] = refusal(bad);
+    EXPECT_EQ(message, "face.fdp:" + std::to_string(lineOf(text, "2.2")) +
+                           ": feature points 2.1 and 2.2 are at the same position");
+  }
+  {  // missing points have no line: the file alone
+    FdpFile bad = file;
+    bad.points[FdpId{2, 1}].reset();
+    EXPECT_EQ(refusal(bad).first, "face.fdp: feature points missing: 2.1");
+  }
 }

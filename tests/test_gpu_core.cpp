@@ -7,6 +7,7 @@
 #include "gpu/query_pool.h"
 #include "gpu/readback.h"
 #include "gpu/upload.h"
+#include "gpu/check.h"
 #include "gpu_test.h"
 
 #include <cstring>
@@ -263,4 +264,15 @@ TEST_F(GpuCore, PipelineCacheIsKeptOnDiskAndBadFilesAreNotes) {
   EXPECT_NE(notes[0].find("cannot keep a cache"), std::string::npos) << notes[0];
   ::unsetenv("FACESTYLER_CACHE_DIR");
   std::filesystem::remove_all(dir);
+}
+
+// Every VkResult of the headers has its name in messages; a newer one its number.
+TEST(VulkanResults, NamesEveryCodeOfTheHeaders) {
+  EXPECT_STREQ(gpu::resultName(VK_ERROR_DEVICE_LOST), "VK_ERROR_DEVICE_LOST");
+  EXPECT_STREQ(gpu::resultName(VK_ERROR_UNKNOWN), "VK_ERROR_UNKNOWN");
+  EXPECT_STREQ(gpu::resultName(VK_PIPELINE_COMPILE_REQUIRED), "VK_PIPELINE_COMPILE_REQUIRED");
+  EXPECT_STREQ(gpu::resultName(VK_ERROR_COMPRESSION_EXHAUSTED_EXT), "VK_ERROR_COMPRESSION_EXHAUSTED_EXT");
+  EXPECT_EQ(gpu::resultName(VkResult(-1234567)), nullptr);
+  EXPECT_EQ(gpu::resultText(VkResult(-1234567)), "VkResult -1234567");
+  EXPECT_EQ(gpu::resultText(VK_TIMEOUT), "VK_TIMEOUT");
 }

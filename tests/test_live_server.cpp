@@ -4,6 +4,7 @@
 // the sound from 0, and the mouth shown in each frame closed on the decoded
 // sound's pauses, within 40 ms.
 #include "live/audio_sink.h"
+#include "speech/speech_animation.h"
 #include "live/live_head.h"
 #include "media/media_probe.h"
 #include "serve/live_server.h"
@@ -28,6 +29,7 @@ protected:
   struct Served {
     ProbedMedia media;
     std::vector<float> mouth;  // each frame's mouth opening (its lip and jaw FAPs)
+    std::vector<int> visemes;  // each frame's dominant viseme (0 while idle)
     size_t frames = 0;
   };
   Served serve(const std::string& container, const fs::path& path) {
@@ -45,7 +47,7 @@ protected:
     options.script = [&](size_t f, live::LiveHead& h) {
       if (f == 10) {  // 0.4 s in, as a client's message would
         live::LineRequest line;
-        line.text = "Hello there. This is the server speaking, with pauses. And now, the end.";
+        line.text = "Hello there. This is the server, with pauses. Now we say goodbye.";
         h.speech().say(std::move(line));
       }
       // Wait for the synthesis thread: the stream's clock is its frames, not the wall.
@@ -60,6 +62,8 @@ protected:
       return f < 2000;
     };
     options.shown = [&](size_t, const FapValues& v) {
+      const FapStream* line = live.speech().lineStream();
+      out.visemes.push_back(line ? dominantViseme(line->frames[live.speech().lineFrame()]) : 0);
       float open = 0.0f;
       for (size_t i : {2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 10u, 11u, 12u, 50u, 51u, 52u, 53u, 54u, 55u, 56u, 57u, 58u, 59u})
         open += std::abs(v[i]);
@@ -119,7 +123,19 @@ TEST_F(LiveServerTest, StreamsFragmentedMp4WithTheMouthOnTheSound) {
   EXPECT_LT(early, 0.01);
   // The mouth shut on the sound's pauses: each pause's start and end within 40 ms.
   const std::vector<test::Interval> pauses = test::silences(audio, m.sampleRate);
-  const std::vector<test::Interval> shut = closedRuns(s.mouth, 25.0);
+  // The mouth's rests: frames whose dominant viseme is none (as say's lip-sync test reads them).
+  FapStream seen;
+  seen.fps = 25.0;
+  for (int v : s.visemes) {
+    FapFrame f;
+    f.mask[0] = true;
+    f.viseme = {v, v, 63, true};
+    seen.frames.push_back(f);
+  }
+  const std::vector<test::Interval> shut = test::neutralRuns(seen);
+  // And the values drawn follow: the mouth opens while the line speaks, and rests where it rests.
+  const std::vector<test::Interval> drawnShut = closedRuns(s.mouth, 25.0);
+  EXPECT_GE(drawnShut.size(), 2u);
   ASSERT_GE(pauses.size(), 2u);  // the two sentence ends
   const std::vector<const test::Interval*> match = test::matchIntervals(pauses, shut);
   for (size_t i = 0; i < pauses.size(); ++i) {

@@ -6,6 +6,7 @@
 // have no lines, are cut short and overwritten at many places, and every
 // refusal must name the file.
 #include "core/error.h"
+#include "core/quote.h"
 #include "fap/fap_file.h"
 #include "project/vrml.h"
 #include "project/semantics_file.h"
@@ -154,6 +155,44 @@ TEST(ParseMessages, ProjectFilesNameTheLineOfEveryRejection) {
   const std::string valid = formatFsp(p);
   ASSERT_NO_THROW(parseFsp(valid, "me.fsp"));
   EXPECT_GE(checkMessages(valid, "me.fsp", [](const std::string& t) { parseFsp(t, "me.fsp"); }).rejected, 50);
+}
+
+// What a message repeats of its input is cut to about 80 characters with its
+// length: a 10 MB token (an id, a number, a key, a word) makes a short message.
+TEST(ParseMessages, HugeTokensAreQuotedShort) {
+  const std::string huge(10u << 20, '7');
+  const auto refusal = [](const std::function<void()>& parse) {
+    try {
+      parse();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "accepted";
+    return std::string();
+  };
+  const std::vector<std::string> messages = {
+      refusal([&] { parseFdpFile("FDP 1.0\n" + huge + " 0 0 0\n", "me.fdp"); }),
+      refusal([&] { parseFdpFile("FDP 1.0\n2.1 0 x" + huge + " 0\n", "me.fdp"); }),
+      refusal([&] { parseFsp("FaceStyler 1.0\nView \"front\" = { k" + huge + " = 1 }\n", "me.fsp"); }),
+      refusal([&] { parseFsp("FaceStyler " + huge + "\n", "me.fsp"); }),
+      refusal([&] {
+        std::string mask;
+        for (int i = 0; i < 68; ++i) mask += i == 2 ? "1 " : "0 ";
+        parseFap("2.1 talk 25 1\n" + mask + "\n0 x" + huge + "\n", "t.fap");
+      }),
+      refusal([&] { throwFileError(ErrorKind::Io, "/" + huge, "cannot be read"); }),
+  };
+  for (const std::string& m : messages) {
+    EXPECT_LT(m.size(), 300u) << m.substr(0, 300);
+    EXPECT_NE(m.find(" bytes)"), std::string::npos) << m.substr(0, 300);
+  }
+  EXPECT_EQ(quoteInput("short"), "'short'");
+  EXPECT_EQ(quoteInput(std::string(100, 'a')), "'" + std::string(60, 'a') + "...' (100 bytes)");
+  // A UTF-8 character is never cut in two: 'é' is two bytes.
+  std::string accents;
+  for (int i = 0; i < 50; ++i) accents += "\xC3\xA9";
+  EXPECT_EQ(quoteInput(accents), "'" + accents.substr(0, 60) + "...' (100 bytes)");
+  EXPECT_EQ(quoteInput("x" + accents).substr(0, 61), "'x" + accents.substr(0, 58) + ".");
 }
 
 TEST(ParseMessages, HairFilesNameTheLineOfEveryRejection) {

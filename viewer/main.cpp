@@ -186,9 +186,10 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
   if (speech.linesSpoken())
     std::fprintf(out,
                  "spoke %zu line(s) through %s; first audio %.3f s after start, %.3f s after the first frame; "
-                 "last line: frames up to %zu of %zu shown on its audio clock\n",
+                 "last line: %zu samples, frames up to %zu of %zu shown on its audio clock\n",
                  speech.linesSpoken(), driver == "none" ? "no device (silently)" : driver.c_str(), firstAudio,
-                 firstAudio - t.firstFrame, playback.lastLineFrameShown(), playback.lastLineFrames());
+                 firstAudio - t.firstFrame, playback.lastLineSamples(), playback.lastLineFrameShown(),
+                 playback.lastLineFrames());
   if (options.reportJson.empty()) return;
   nlohmann::json j = {{"device", device},
                       {"frames", t.frames},

@@ -57,7 +57,11 @@ const FapValues& Playback::speechValues(double secondsSinceStart) {
   const size_t lineNumber = speech().speaking() ? speech().linesSpoken() : 0;  // 0: the idle head
   if (lineNumber != 0 && lineNumber != shownLine_) lastLineFrame_ = 0;         // counted afresh for each line
   shownLine_ = lineNumber;
-  if (lineNumber) lineFrames_ = speech().lineFrames(), lastLineFrame_ = std::max(lastLineFrame_, speech().lineFrame());
+  if (lineNumber) {
+    lineFrames_ = speech().lineFrames();
+    lineSamples_ = speech().lineSamples();
+    lastLineFrame_ = std::max(lastLineFrame_, speech().lineFrame());
+  }
   return v;
 }
 

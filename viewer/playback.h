@@ -48,6 +48,7 @@ public:
   std::optional<double> firstAudioSeconds() const { return firstAudio_; }  // since the process started
   size_t lastLineFrames() const { return lineFrames_; }
   size_t lastLineFrameShown() const { return lastLineFrame_; }
+  size_t lastLineSamples() const { return lineSamples_; }
 
 private:
   const FapValues& speechValues(double secondsSinceStart);
@@ -61,6 +62,7 @@ private:
   size_t shownLine_ = 0;  // the line last shown (its number), 0 the idle head
   std::optional<double> firstAudio_;
   size_t lineFrames_ = 0, lastLineFrame_ = 0;  // the last line's length and the furthest frame of it shown
+  size_t lineSamples_ = 0;                     // and its sound
 };
 
 // When the process started (start-up times are measured from it).

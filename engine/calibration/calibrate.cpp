@@ -25,8 +25,8 @@ bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y
 
 void requireOrder(const FeaturePointSet& s, FdpId a, FdpId b, int axis, const char* what) {
   if (s.at(a)[axis] <= s.at(b)[axis])
-    throw Error(ErrorKind::InvalidInput,
-                "feature points are inconsistent: " + toString(a) + " must be " + what + " " + toString(b));
+    throw FeaturePointError("feature points are inconsistent: " + toString(a) + " must be " + what + " " + toString(b),
+                            {a, b});
 }
 
 void checkPlausible(const FeaturePointSet& s) {
@@ -49,32 +49,35 @@ CalibratedHead calibrate(const GenericHead& generic, const FeaturePointSet& plac
   std::vector<glm::vec3> controls, targets;
   std::vector<FdpId> ids;
   std::string missing;
+  std::vector<FdpId> missingIds;
   for (size_t i = 0; i < kFaceFdpCount; ++i) {
     const FdpInfo& info = faceFdps()[i];
     if (info.source != FdpSource::Placed) continue;
     const auto& p = placed.face[i];
     if (!p) {
       missing += (missing.empty() ? "" : ", ") + toString(info.id);
+      missingIds.push_back(info.id);
       continue;
     }
     if (!finite(*p))
-      throw Error(ErrorKind::InvalidInput, "feature point " + toString(info.id) + " is not a finite number");
+      throw FeaturePointError("feature point " + toString(info.id) + " is not a finite number", {info.id});
     controls.push_back(generic.fdp[i]);
     targets.push_back(*p);
     ids.push_back(info.id);
   }
-  if (!missing.empty()) throw Error(ErrorKind::InvalidInput, "feature points missing: " + missing);
+  if (!missing.empty()) throw FeaturePointError("feature points missing: " + missing, missingIds);
   // Distinct targets (two FDPs on one spot cannot be met by a smooth deformation).
   for (size_t i = 0; i < targets.size(); ++i)
     for (size_t j = i + 1; j < targets.size(); ++j)
       if (glm::length(targets[i] - targets[j]) < 1e-5f * size)
-        throw Error(ErrorKind::InvalidInput,
-                    "feature points " + toString(ids[i]) + " and " + toString(ids[j]) + " are at the same position");
+        throw FeaturePointError(
+            "feature points " + toString(ids[i]) + " and " + toString(ids[j]) + " are at the same position",
+            {ids[j], ids[i]});
   checkPlausible(placed);
 
   const RbfDeformation f(controls, targets);
   if (glm::determinant(f.linear()) <= 0.0f)
-    throw Error(ErrorKind::InvalidInput, "feature points are inconsistent: they describe a mirrored or collapsed head");
+    throw FeaturePointError("feature points are inconsistent: they describe a mirrored or collapsed head", {});
 
   CalibratedHead out{generic, placed};
   for (Vertex& v : out.head.skin.vertices) v.position = f(v.position);
@@ -92,8 +95,8 @@ CalibratedHead calibrate(const GenericHead& generic, const FeaturePointSet& plac
 
   const size_t flipped = countFlippedTriangles(generic.skin, out.head.skin);
   if (flipped * 200 > generic.skin.triangleCount())
-    throw Error(ErrorKind::InvalidInput, "feature points are inconsistent: calibration folds " +
-                                             std::to_string(flipped) + " triangles of the head");
+    throw FeaturePointError(
+        "feature points are inconsistent: calibration folds " + std::to_string(flipped) + " triangles of the head", {});
   computeNormals(out.head.skin);
 
   // The bust: the deformation in full at the neck, fading within 8 cm below

@@ -1,4 +1,5 @@
 #include "core/error.h"
+#include "core/quote.h"
 #include "core/filesystem_error.h"
 
 namespace facestyler {
@@ -18,7 +19,8 @@ std::string_view toString(ErrorKind kind) {
 }
 
 void throwFileError(ErrorKind kind, std::string_view path, std::string_view what) {
-  std::string message(path);
+  // A path past PATH_MAX names no file a system opens: its start and length are enough.
+  std::string message = path.size() > 4096 ? excerptOf(path) : std::string(path);
   message += ": ";
   message += what;
   throw Error(kind, message);

@@ -1,6 +1,7 @@
 #include "core/extent_list.h"
 
 #include "core/error.h"
+#include "core/quote.h"
 
 #include <charconv>
 #include <string>
@@ -28,10 +29,7 @@ std::vector<TextExtent> parseExtentList(std::string_view list) {
     const size_t x = cell.find('x');
     TextExtent e;
     if (x == std::string_view::npos || !side(cell.substr(0, x), e.width) || !side(cell.substr(x + 1), e.height)) {
-      const std::string quoted =
-          cell.size() > 80 ? std::string(cell.substr(0, 77)) + "... (" + std::to_string(cell.size()) + " characters)"
-                           : std::string(cell);
-      throw Error(ErrorKind::InvalidInput, "'" + quoted + "' is not a size WIDTHxHEIGHT (" +
+      throw Error(ErrorKind::InvalidInput, quoteInput(cell) + " is not a size WIDTHxHEIGHT (" +
                                                std::to_string(kMinTextExtent) + " to " +
                                                std::to_string(kMaxTextExtent) + " each)");
     }

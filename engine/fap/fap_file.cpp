@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/quote.h"
 #include "project/text_reader.h"
 
 #include <algorithm>
@@ -189,7 +190,7 @@ FapStream parseFap(std::string_view text, const std::string& fileName, const Fap
     v.reserve(valueLine.tokens.size());
     for (std::string_view t : valueLine.tokens) {
       double x = 0;
-      if (!toNumber(t, x)) fail(valueLine.number, "'" + std::string(t) + "' is not a number");
+      if (!toNumber(t, x)) fail(valueLine.number, quoteInput(t) + " is not a number");
       if (std::abs(x) > 2147483647.0) fail(valueLine.number, "value " + std::string(t) + " is out of range");
       v.push_back(x);
     }

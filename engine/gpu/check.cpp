@@ -34,21 +34,47 @@ const char* resultName(VkResult result) {
     FS_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
     FS_CASE(VK_SUBOPTIMAL_KHR)
     FS_CASE(VK_ERROR_OUT_OF_DATE_KHR)
+    FS_CASE(VK_ERROR_UNKNOWN)
+    FS_CASE(VK_ERROR_INVALID_EXTERNAL_HANDLE)
+    FS_CASE(VK_ERROR_FRAGMENTATION)
+    FS_CASE(VK_ERROR_INVALID_OPAQUE_CAPTURE_ADDRESS)
+    FS_CASE(VK_PIPELINE_COMPILE_REQUIRED)
+    FS_CASE(VK_ERROR_INCOMPATIBLE_DISPLAY_KHR)
+    FS_CASE(VK_ERROR_VALIDATION_FAILED_EXT)
+    FS_CASE(VK_ERROR_INVALID_SHADER_NV)
+    FS_CASE(VK_ERROR_IMAGE_USAGE_NOT_SUPPORTED_KHR)
+    FS_CASE(VK_ERROR_VIDEO_PICTURE_LAYOUT_NOT_SUPPORTED_KHR)
+    FS_CASE(VK_ERROR_VIDEO_PROFILE_OPERATION_NOT_SUPPORTED_KHR)
+    FS_CASE(VK_ERROR_VIDEO_PROFILE_FORMAT_NOT_SUPPORTED_KHR)
+    FS_CASE(VK_ERROR_VIDEO_PROFILE_CODEC_NOT_SUPPORTED_KHR)
+    FS_CASE(VK_ERROR_VIDEO_STD_VERSION_NOT_SUPPORTED_KHR)
+    FS_CASE(VK_ERROR_INVALID_DRM_FORMAT_MODIFIER_PLANE_LAYOUT_EXT)
+    FS_CASE(VK_ERROR_NOT_PERMITTED_KHR)
+    FS_CASE(VK_ERROR_FULL_SCREEN_EXCLUSIVE_MODE_LOST_EXT)
+    FS_CASE(VK_THREAD_IDLE_KHR)
+    FS_CASE(VK_THREAD_DONE_KHR)
+    FS_CASE(VK_OPERATION_DEFERRED_KHR)
+    FS_CASE(VK_OPERATION_NOT_DEFERRED_KHR)
+    FS_CASE(VK_ERROR_COMPRESSION_EXHAUSTED_EXT)
 #undef FS_CASE
-    default: return "VK_ERROR_(unknown)";
+    default: return nullptr;
   }
+}
+
+std::string resultText(VkResult result) {
+  if (const char* name = resultName(result)) return name;
+  return "VkResult " + std::to_string(int(result));  // newer than this build's headers
 }
 
 void throwVulkanError(VkResult result, const char* call, const char* file, int line) {
   ErrorKind kind = ErrorKind::Vulkan;
-  if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED)
-    kind = ErrorKind::NoVulkan;
+  if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED) kind = ErrorKind::NoVulkan;
   else if (result == VK_ERROR_FEATURE_NOT_PRESENT || result == VK_ERROR_EXTENSION_NOT_PRESENT ||
            result == VK_ERROR_LAYER_NOT_PRESENT)
     kind = ErrorKind::MissingFeature;
   std::string callText(call);
   if (const auto paren = callText.find('('); paren != std::string::npos) callText.resize(paren);
-  throw Error(kind, callText + " failed with " + resultName(result) + " (" +
+  throw Error(kind, callText + " failed with " + resultText(result) + " (" +
                         std::filesystem::path(file).filename().string() + ":" + std::to_string(line) + ")");
 }
 

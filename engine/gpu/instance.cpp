@@ -94,8 +94,8 @@ Instance::Instance(const InstanceOptions& options) {
 
   const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
-    throw Error(ErrorKind::NoVulkan, std::string("no Vulkan driver is available (vkCreateInstance: ") +
-                                         resultName(r) + "); install mesa-vulkan-drivers for lavapipe");
+    throw Error(ErrorKind::NoVulkan, std::string("no Vulkan driver is available (vkCreateInstance: ") + resultText(r) +
+                                         "); install mesa-vulkan-drivers for lavapipe");
   FS_VK_CHECK(r);
 
   if (validation) {

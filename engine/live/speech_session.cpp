@@ -25,6 +25,22 @@ constexpr double kStreamIdle = 5.0;       // a stream with no piece for this lon
 constexpr double kLeadKept = 0.01;        // silence kept before a piece that joins sound playing
 constexpr double kTrailKept = 0.03;       // and after one cut between words
 constexpr int kQuiet = 300;               // |sample| at or below it is silence
+// The pauses espeak-ng makes inside one line at 175 words a minute, after a
+// sentence and after a comma: a line made in pieces keeps them between pieces.
+constexpr double kSentencePause = 0.31, kPhrasePause = 0.16;
+
+// The pause the end of `text` (a piece cut from a line) asks before the next piece, at `rate`.
+double pauseAfter(std::string_view text, int rate) {
+  const size_t last = text.find_last_not_of(" \t\r\n");
+  if (last == std::string_view::npos) return 0.0;
+  const double scale = 175.0 / std::max(rate, 80);
+  const std::string_view end = text.substr(0, last + 1);
+  for (std::string_view m : {".", "!", "?", "\xE3\x80\x82", "\xEF\xBC\x81", "\xEF\xBC\x9F"})
+    if (end.ends_with(m)) return kSentencePause * scale;
+  for (std::string_view m : {",", ";", ":", "\xE2\x80\x94", "\xE2\x80\x93", "\xEF\xBC\x8C", "\xE3\x80\x81"})
+    if (end.ends_with(m)) return kPhrasePause * scale;
+  return text.find('\n') != std::string_view::npos ? kSentencePause * scale : 0.0;
+}
 
 template <typename T>
 bool ready(const std::future<T>& f) {
@@ -76,7 +92,8 @@ struct SpeechSession::Current {
   FapStream stream;
   SpeechAnimationOptions animation;
   bool visemeEvents = false;
-  size_t revision = 0;  // each piece joined
+  bool betweenWords = false;  // its last piece was cut between words
+  size_t revision = 0;        // each piece joined
   size_t nextWord = 0, nextViseme = 0;
   bool reported = false;  // its end reported
 
@@ -196,8 +213,11 @@ void SpeechSession::startJob() {
     std::string text = w.text.substr(0, n);
     w.text.erase(0, n);
     if (n && !blank(text)) {
+      piece.pauseBefore = w.begun ? w.pauseNext : 0.0;
+      w.pauseNext = betweenWords ? 0.0 : pauseAfter(text, voice.rate);
       w.begun = true;
       jobSerial_ = w.serial;
+      piece.betweenWords = betweenWords;
       job_ = std::async(std::launch::async,
                         [text = std::move(text), voice, betweenWords, piece = std::move(piece)]() mutable {
                           piece.speech = synthesize(text, voice);
@@ -308,7 +328,25 @@ bool SpeechSession::join(Piece& piece) {
   Current& c = *current_;
   Speech& s = piece.speech;
   toRate(s, sink_->sampleRate());
-  trimLead(s, kLeadKept);
+  // After a cut between words the sound goes straight on; after a sentence or
+  // a phrase, the synthesiser's own pause stays.
+  if (c.betweenWords) trimLead(s, kLeadKept);
+  c.betweenWords = piece.betweenWords;
+  // The pause a sentence or a phrase ends with: what silence there is (the
+  // line's end, the piece's start), made up to it.
+  if (piece.pauseBefore > 0.0) {
+    const auto last = std::find_if(c.speech.samples.rbegin(), c.speech.samples.rend(), loud);
+    const auto first = std::find_if(s.samples.begin(), s.samples.end(), loud);
+    const auto have = size_t(last - c.speech.samples.rbegin()) + size_t(first - s.samples.begin());
+    const auto want = size_t(piece.pauseBefore * s.sampleRate);
+    if (have < want) {
+      const auto pad = int64_t(want - have);
+      s.samples.insert(s.samples.begin(), size_t(pad), int16_t(0));
+      for (TimedPhoneme& p : s.phonemes) p.sample += pad;
+      for (int64_t& w : s.wordStarts) w += pad;
+      s.phonemes.insert(s.phonemes.begin(), TimedPhoneme{"", 0});
+    }
+  }
   const size_t gap = sink_->append(s.samples);
   const double gapSeconds = double(gap) / sink_->sampleRate();
   stats_.silenceInserted += gapSeconds;
@@ -341,6 +379,7 @@ void SpeechSession::start(Piece piece) {
   c->tag = piece.tag;
   c->animation = piece.animation;
   c->visemeEvents = piece.visemes;
+  c->betweenWords = piece.betweenWords;
   c->speech = std::move(piece.speech);
   c->animate();
   sink_->play(c->speech.samples);
@@ -390,6 +429,10 @@ bool SpeechSession::update(const std::function<void(const std::string&)>& note) 
 }
 
 size_t SpeechSession::lineFrames() const { return speaking() ? current_->stream.frames.size() : 0; }
+
+const FapStream* SpeechSession::lineStream() const { return speaking() ? &current_->stream : nullptr; }
+
+size_t SpeechSession::lineSamples() const { return current_ ? current_->speech.samples.size() : 0; }
 
 bool SpeechSession::speaking() const { return current_ && sink_ && !sink_->finished(); }
 

@@ -94,6 +94,9 @@ public:
   // The line's frame shown by the last values() and its length (0 while idle).
   size_t lineFrame() const { return lineFrame_; }
   size_t lineFrames() const;
+  size_t lineSamples() const;
+  const FapStream* lineStream()
+      const;  // the line playing's FAP stream (nullptr while idle)  // the sound of the line playing (all its pieces so far), at the sink's rate
   size_t linesSpoken() const { return stats_.linesStarted; }
   const SpeechStats& stats() const { return stats_; }
   const AudioSink* sink() const { return sink_.get(); }
@@ -113,6 +116,7 @@ private:
     std::deque<Recording> recordings;  // recordings not yet made into pieces
     bool open = false;                 // streamed, and its end not yet said
     bool begun = false;                // a piece of it made
+    double pauseNext = 0.0;            // the pause the last piece's end asks of the next (seconds)
     Clock::time_point lastChunk;
   };
   struct Piece {  // what a job makes
@@ -121,6 +125,8 @@ private:
     std::string tag;
     bool first = true;  // the line's first piece (else it joins the line playing)
     bool visemes = false;
+    bool betweenWords = false;  // cut after a whole word, mid-phrase: the next piece follows with no pause
+    double pauseBefore = 0.0;   // seconds of silence it follows the piece before with (a sentence's, a comma's)
     SpeechAnimationOptions animation;
   };
   struct Current;  // the line playing

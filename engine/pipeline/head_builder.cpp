@@ -114,7 +114,20 @@ void applyHairStyle(HeadBuild& b) {
   b.hairEdge = std::move(shell.edge);
 }
 
+// A fault in one view (its numbers put the eyes off its photo): the view named;
+// buildHead from a project file names the project too.
+struct ViewError : Error {
+  using Error::Error;
+};
+
 }  // namespace
+
+Error featurePointErrorIn(const FeaturePointError& e, const FdpFile& file, const std::string& fileName) {
+  int line = 0;
+  if (!e.points().empty())
+    if (const auto i = faceFdpIndex(e.points().front())) line = file.faceLine[*i];
+  return Error(e.kind(), fileName + (line ? ":" + std::to_string(line) : std::string()) + ": " + e.what());
+}
 
 Project readBakeProject(const std::filesystem::path& projectFile, FdpFile& placed) {
   Project project = readFsp(projectFile);
@@ -186,7 +199,15 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   const uint32_t maxSide = std::min(options.maxPhotoSize, ctx.device().limits().maxImageDimension2D);
   const std::vector<BakePhoto> photos = loadBakePhotos(project, projectFile, maxSide, options);
   const double loadMs = msSince(start);
-  HeadBuild b = buildHead(ctx, generic, placed.points, photos, options);
+  HeadBuild b = [&] {
+    try {
+      return buildHead(ctx, generic, placed.points, photos, options);
+    } catch (const FeaturePointError& e) {  // the FDP file named, and the line of the point at fault
+      throw featurePointErrorIn(e, placed, resolveProjectPath(projectFile, project.views.front().fdp).string());
+    } catch (const ViewError& e) {
+      throw Error(e.kind(), projectFile.string() + ": " + e.what());
+    }
+  }();
   b.timings.loadMs = loadMs;
   b.timings.totalMs = msSince(start);
   return b;
@@ -351,8 +372,14 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
   b.timings.gpuBakeMs = msSince(t);
 
-  const IrisResult iris = extractIris(
-      front->pixels, makeViewProjection(front->view, front->pixels.width, front->pixels.height), b.points, 256);
+  const IrisResult iris = [&] {
+    try {
+      return extractIris(front->pixels, makeViewProjection(front->view, front->pixels.width, front->pixels.height),
+                         b.points, 256);
+    } catch (const Error& e) {
+      throw ViewError(e.kind(), "view \"" + front->view.name + "\": " + e.what());
+    }
+  }();
   b.iris = iris.iris;
   b.irisVisible = iris.visibleFraction;
   b.assets.eyeTexture = composeEye(b.head.eyeTexture, b.iris);

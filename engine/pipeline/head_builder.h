@@ -4,6 +4,7 @@
 #pragma once
 
 #include "bake/baker.h"
+#include "calibration/calibrate.h"
 #include "hair/hair_mesh.h"
 #include "hair/hair_style.h"
 #include "bake/view_weights.h"
@@ -90,6 +91,9 @@ struct BakePhoto {
   Image8 pixels;
   bool masked = false;
 };
+// A calibration's refusal as a user reads it: "FILE:LINE: feature points ..."
+// (the line of the first point at fault, where it has one).
+Error featurePointErrorIn(const FeaturePointError& e, const FdpFile& file, const std::string& fileName);
 // the project and the FDP file its views share (Error(Format) naming the file otherwise);
 Project readBakeProject(const std::filesystem::path& projectFile, FdpFile& placed);
 // every view's photograph, paths resolved against `projectFile`;

@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/quote.h"
 #include "project/project.h"
 #include "project/text_reader.h"
 
@@ -34,7 +35,7 @@ FdpFile parseFdpFile(std::string_view text, const std::string& fileName) {
     if (!header) {
       if (r.peek().text != "FDP") fail("expected the header 'FDP 1.0'");
       r.next();
-      if (r.peek().text != "1.0") fail("unsupported FDP file version '" + r.peek().text + "'");
+      if (r.peek().text != "1.0") fail("unsupported FDP file version " + quoteInput(r.peek().text));
       r.next();
       if (!r.atEnd()) fail("unexpected text after the header");
       header = true;
@@ -42,11 +43,12 @@ FdpFile parseFdpFile(std::string_view text, const std::string& fileName) {
     }
     const Token idToken = r.next();
     const auto id = parseFdpId(idToken.text);
-    if (!id) fail("unknown feature point '" + idToken.text + "'");
+    if (!id) fail("unknown feature point " + quoteInput(idToken.text));
     std::vector<double> values;
     while (!r.atEnd()) {
       const Token t = r.next();
-      if (t.kind != Token::Number) fail("feature point " + idToken.text + ": '" + t.text + "' is not a number");
+      if (t.kind != Token::Number)
+        fail("feature point " + idToken.text + ": " + quoteInput(t.text) + " is not a number");
       values.push_back(t.number);
     }
     if (values.size() != 3 && values.size() != 5)
@@ -55,10 +57,12 @@ FdpFile parseFdpFile(std::string_view text, const std::string& fileName) {
     auto& slot = file.points[*id];
     if (slot) fail("feature point " + idToken.text + " appears twice");
     slot = glm::vec3(float(values[0]), float(values[1]), float(values[2]));
+    if (auto i = faceFdpIndex(*id)) file.faceLine[*i] = lineNo;
     if (values.size() == 5) {
       const glm::vec2 uv{float(values[3]), float(values[4])};
       if (auto i = faceFdpIndex(*id)) file.faceUv[*i] = uv;
-      else file.hairUv[*hairPointIndex(*id)] = uv;
+      else
+        file.hairUv[*hairPointIndex(*id)] = uv;
     }
   }
   if (!header)

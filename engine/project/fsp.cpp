@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/quote.h"
 #include "project/project.h"
 #include "project/text_reader.h"
 
@@ -39,7 +40,7 @@ Project parseFsp(std::string_view text, const std::string& fileName) {
   r.expectWord("FaceStyler");
   const Token version = r.next();
   if (version.kind != Token::Number || version.text != "1.0")
-    r.failAt(version.line, "unsupported FaceStyler version '" + version.text + "' (expected 1.0)");
+    r.failAt(version.line, "unsupported FaceStyler version " + quoteInput(version.text) + " (expected 1.0)");
   Project project;
   std::set<std::string> names;
   while (!r.atEnd()) {
@@ -56,24 +57,32 @@ Project parseFsp(std::string_view text, const std::string& fileName) {
       if (r.atEnd()) r.fail("view \"" + view.name + "\" is not closed with '}'");
       const int keyLine = r.peek().line;
       const std::string key = r.expectWord();
-      if (!seen.insert(key).second) r.failAt(keyLine, "duplicate key '" + key + "'");
+      if (!seen.insert(key).second) r.failAt(keyLine, "duplicate key " + quoteInput(key));
       r.expectSymbol('=');
       if (key == "cameraPos") view.cameraPos = readVec3(r);
-      else if (key == "pan") view.pan = readVec3(r);
-      else if (key == "zoom") view.zoom = readVec3(r);
-      else if (key == "fdp") view.fdp = r.expectString();
-      else if (key == "image") view.image = r.expectString();
-      else if (key == "imageTranslate") view.imageTranslate = readVec2(r);
-      else if (key == "imageScale") view.imageScale = readVec2(r);
-      else if (key == "imageRotate") view.imageRotate = float(r.expectNumber());
-      else if (key == "mask") view.mask = r.expectString();
+      else if (key == "pan")
+        view.pan = readVec3(r);
+      else if (key == "zoom")
+        view.zoom = readVec3(r);
+      else if (key == "fdp")
+        view.fdp = r.expectString();
+      else if (key == "image")
+        view.image = r.expectString();
+      else if (key == "imageTranslate")
+        view.imageTranslate = readVec2(r);
+      else if (key == "imageScale")
+        view.imageScale = readVec2(r);
+      else if (key == "imageRotate")
+        view.imageRotate = float(r.expectNumber());
+      else if (key == "mask")
+        view.mask = r.expectString();
       else if (key == "focalLength") {
         const double f = r.expectNumber();
         if (!(f > 0.0) || !std::isfinite(f))
           r.failAt(keyLine, "view \"" + view.name + "\": focalLength must be a positive number of image heights");
         view.focalLength = float(f);
-      }
-      else r.failAt(keyLine, "unknown view key '" + key + "'");
+      } else
+        r.failAt(keyLine, "unknown view key " + quoteInput(key));
     }
     if (glm::length(view.cameraPos) <= 0.0f) r.failAt(line, "view \"" + view.name + "\": cameraPos must not be zero");
     if (view.imageScale.x == 0.0f || view.imageScale.y == 0.0f)

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/quote.h"
 #include "project/text_reader.h"
 
 #include <cmath>
@@ -58,13 +59,13 @@ LightingFile parseLighting(std::string_view text, const std::string& fileName) {
   if (r.atEnd()) r.fail("empty lighting file (expected 'facestyler-lighting 1')");
   if (r.peek().text != "facestyler-lighting") r.fail("expected the header 'facestyler-lighting 1'");
   r.next();
-  if (r.peek().text != "1") r.fail("unsupported lighting file version '" + r.peek().text + "'");
+  if (r.peek().text != "1") r.fail("unsupported lighting file version " + quoteInput(r.peek().text));
   r.next();
   LightingFile file;
   while (!r.atEnd()) {
     const int line = r.peek().line;
     if (r.peek().text != "view")
-      r.fail("expected 'view NAME delit|not-delit samples N residual R', found '" + r.peek().text + "'");
+      r.fail("expected 'view NAME delit|not-delit samples N residual R', found " + quoteInput(r.peek().text));
     r.next();
     ViewLighting v;
     const Token name = r.next();
@@ -87,7 +88,8 @@ LightingFile parseLighting(std::string_view text, const std::string& fileName) {
         v.residual = float(n.number);
       }
     }
-    if (!r.atEnd() && r.peek().line == line) r.fail("unexpected '" + r.peek().text + "' after the view's line");
+    if (!r.atEnd() && r.peek().line == line)
+      r.fail("unexpected " + quoteInput(r.peek().text) + " after the view's line");
     for (int ch = 0; ch < 3; ++ch) {
       const char want[2] = {"rgb"[ch], 0};
       const Token label = r.next();
@@ -97,7 +99,8 @@ LightingFile parseLighting(std::string_view text, const std::string& fileName) {
         const Token n = r.next();
         if (n.line != label.line || n.kind != Token::Number)
           r.failAt(label.line, std::string("the '") + want + "' line needs 9 numbers, found " + std::to_string(k));
-        if (std::abs(n.number) > 1e6) r.failAt(label.line, "coefficient " + n.text + " is out of range (|c| <= 1e6)");
+        if (std::abs(n.number) > 1e6)
+          r.failAt(label.line, "coefficient " + excerptOf(n.text) + " is out of range (|c| <= 1e6)");
         v.light.c[k][ch] = float(n.number);
       }
       if (!r.atEnd() && r.peek().line == label.line)

@@ -53,6 +53,7 @@ struct FdpFile {
   FeaturePointSet points;
   std::array<std::optional<glm::vec2>, kFaceFdpCount> faceUv{};
   std::array<std::optional<glm::vec2>, kHairPointCount> hairUv{};
+  std::array<int, kFaceFdpCount> faceLine{};  // the line each face point was read from (0: none)
 };
 FdpFile readFdpFile(const std::filesystem::path& path);
 FdpFile parseFdpFile(std::string_view text, const std::string& fileName);

@@ -1,6 +1,7 @@
 #include "project/text_reader.h"
 
 #include "core/error.h"
+#include "core/quote.h"
 #include "core/input_file.h"
 
 #include <cctype>
@@ -20,7 +21,9 @@ TextReader::TextReader(std::string_view src, std::string fileName, char commentC
   size_t i = 0;
   while (i < src.size()) {
     if (tokens_.size() == maxTokens)
-      failAt(line, "more than " + std::to_string(maxTokens) + (maxTokens == kMaxTokens ? " tokens (a project or hair file has a few thousand)" : " fields on one line"));
+      failAt(line, "more than " + std::to_string(maxTokens) +
+                       (maxTokens == kMaxTokens ? " tokens (a project or hair file has a few thousand)"
+                                                : " fields on one line"));
     const char c = src[i];
     if (c == '\n') {
       ++line;
@@ -79,8 +82,8 @@ namespace {
 std::string describe(const Token& t) {
   switch (t.kind) {
     case Token::End: return "end of file";
-    case Token::String: return "\"" + t.text + "\"";
-    default: return "'" + t.text + "'";
+    case Token::String: return quoteInput(t.text, '"');
+    default: return quoteInput(t.text);
   }
 }
 }  // namespace
@@ -123,7 +126,8 @@ std::string readTextFile(const std::string& path, size_t maxBytes) {
   checkInputFile(path);
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throwFileError(ErrorKind::Io, path, "cannot read: " + ec.message());
-  if (size > maxBytes) throwFileError(ErrorKind::Limit, path, "file is larger than " + std::to_string(maxBytes >> 20) + " MiB");
+  if (size > maxBytes)
+    throwFileError(ErrorKind::Limit, path, "file is larger than " + std::to_string(maxBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throwFileError(ErrorKind::Io, path, "cannot open");
   std::ostringstream ss;

@@ -49,4 +49,15 @@ mkdir -p "$T/fifohead"
 cp -rL "$head/face.fdp" "$T/fifohead/" && mkfifo "$T/fifohead/face.png"
 err=$(timeout 30 "$tool" play "$xface/joy.fap" --head "$T/fifohead" --frames 1 2>&1 >/dev/null) && fail "a FIFO face map was read"
 grep -q 'face.png: is not a regular file' <<<"$err" || fail "unexpected error: $err"
+# A cache that cannot be kept (its folder under a file): one note, after the work, when the
+# command succeeds; none when it fails (its error alone).
+touch "$T/notadir"
+err=$(FACESTYLER_CACHE_DIR="$T/notadir/cache" "$tool" play "$xface/joy.fap" --head "$head" --frames 2 --width 64 \
+  --height 48 2>&1 >/dev/null) || fail "play with an unwritable cache: $err"
+[ "$(grep -c 'note: cannot keep a cache' <<<"$err")" -eq 1 ] || fail "expected one cache note: $err"
+[ "$(grep -c 'note:' <<<"$err")" -eq 1 ] || fail "expected only the cache note: $err"
+err=$(FACESTYLER_CACHE_DIR="$T/notadir/cache" "$tool" play "$T/bad.fap" --head "$head" 2>&1 >/dev/null) &&
+  fail "bad FAP accepted"
+grep -q 'bad.fap:2: mask line must have 68 flags' <<<"$err" || fail "unexpected error: $err"
+grep -q 'note:' <<<"$err" && fail "a failing command noted its cache: $err"
 echo ok

@@ -16,8 +16,13 @@ out=$(SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE="$T/heard.raw" xvfb-run -a "$viewer
   --quit-after-speech --width 320 --height 240 2>&1) || fail "viewer --say: $out"
 echo "$out" | tail -2
 grep -q "spoke 1 line(s) through disk" <<<"$out" || fail "not spoken through the device: $out"
+# The viewer makes a line a sentence at a time (each sentence's pause its own): its sound is
+# within a tenth of the whole line's, and the device played all of it.
+made=$(sed -n 's/.*last line: \([0-9]*\) samples.*/\1/p' <<<"$out")
+[ -n "$made" ] && [ $(( made * 10 )) -ge $(( samples * 9 )) ] && [ $(( made * 10 )) -le $(( samples * 11 )) ] ||
+  fail "the line's sound is ${made:-not reported} samples, the whole line's $samples: $out"
 heard=$(( $(stat -c %s "$T/heard.raw") / 2 ))
-[ "$heard" -ge "$samples" ] || fail "the device played $heard samples of $samples"
+[ "$heard" -ge "$made" ] || fail "the device played $heard samples of $made"
 read -r last total < <(sed -n 's/.*frames up to \([0-9]*\) of \([0-9]*\) shown.*/\1 \2/p' <<<"$out")
 [ -n "$total" ] && [ "$total" -gt 30 ] || fail "no line frames reported: $out"
 [ "$last" -ge $(( total - 3 )) ] || fail "the head stopped at frame $last of $total"
@@ -30,6 +35,7 @@ out=$(SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE="$T/heard2.raw" xvfb-run -a "$viewe
 grep -q "spoke 1 line(s) through disk" <<<"$out" || fail "the recording was not played through the device: $out"
 heard=$(( $(stat -c %s "$T/heard2.raw") / 2 ))
 [ "$heard" -ge "$recorded" ] || fail "the device played $heard samples of the recording's $recorded"
+grep -q "last line: $recorded samples" <<<"$out" || fail "the line is not the recording's $recorded samples: $out"
 read -r last total < <(sed -n 's/.*frames up to \([0-9]*\) of \([0-9]*\) shown.*/\1 \2/p' <<<"$out")
 expected=$(( recorded * 25 / 22050 ))
 [ -n "$total" ] && [ "$total" -ge $(( expected - 2 )) ] && [ "$total" -le $(( expected + 2 )) ] \

@@ -8,6 +8,8 @@
 #include "reconstruct.h"
 
 #include <cstdio>
+#include <mutex>
+#include <optional>
 #include <future>
 #include <iostream>
 #include <memory>
@@ -18,13 +20,33 @@ gpu::ContextOptions contextOptions(const GlobalOptions& g) {
   gpu::ContextOptions o;
   o.instance = gpu::instanceOptionsFromEnvironment({g.validation, false, {}});
   o.device = g.device;
-  o.note = printNote;
+  o.note = cacheNote;
   return o;
 }
 
 void printNote(const std::string& note) { std::fprintf(stderr, "facestyler: note: %s\n", note.c_str()); }
 
-GenericHead makeHumanHead() { return loadMakeHumanHeadCached(kMakeHumanPath, printNote); }
+namespace {
+std::mutex cacheNotesMutex;
+std::optional<std::string> firstCacheNote;  // the first; the others say the same of other files
+size_t cacheNotes = 0;
+}  // namespace
+
+void cacheNote(const std::string& note) {
+  std::lock_guard lock(cacheNotesMutex);
+  if (!firstCacheNote) firstCacheNote = note;
+  ++cacheNotes;
+}
+
+void flushCacheNotes() {
+  std::lock_guard lock(cacheNotesMutex);
+  if (!firstCacheNote) return;
+  printNote(*firstCacheNote + (cacheNotes > 1 ? " (and " + std::to_string(cacheNotes - 1) + " more like it)" : ""));
+  firstCacheNote.reset();
+  cacheNotes = 0;
+}
+
+GenericHead makeHumanHead() { return loadMakeHumanHeadCached(kMakeHumanPath, cacheNote); }
 
 int validationExit(gpu::Context& ctx) {
   for (const std::string& m : ctx.validationLog().messages()) std::fprintf(stderr, "[validation] %s\n", m.c_str());
@@ -44,9 +66,11 @@ Command addInitCommand(CLI::App& app, const GlobalOptions&) {
   auto noMask = std::make_shared<bool>(false);
   sub->add_option("--face", *face, "In a group photo, which face (numbered left to right from 1; default: the largest)")
       ->check(CLI::Range(1, 1000));
-  sub->add_option("--focal", *focal, "Focal length of the front camera, 35 mm equivalent, in mm (default: the photo's EXIF)")
+  sub->add_option("--focal", *focal,
+                  "Focal length of the front camera, 35 mm equivalent, in mm (default: the photo's EXIF)")
       ->check(CLI::Range(1.0f, 5000.0f));
-  sub->add_flag("--orthographic", request->orthographic, "Treat the photographs as orthographic (ignore EXIF focal length)");
+  sub->add_flag("--orthographic", request->orthographic,
+                "Treat the photographs as orthographic (ignore EXIF focal length)");
   sub->add_flag("--no-mask", *noMask, "Do not segment the photographs (every pixel may reach the maps)");
   return {sub, [request, left, right, face, focal, noMask] {
             if (*face > 0) request->face = *face;

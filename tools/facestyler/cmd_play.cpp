@@ -35,7 +35,7 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
   requireBakedHead(a.head);
   const FapStream stream = readFap(a.fap);  // a bad file fails before any work
   for (const std::string& n : stream.notes) printNote(n);
-  std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, printNote);  // while Vulkan starts
+  std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, cacheNote);  // while Vulkan starts
   gpu::Context ctx(contextOptions(global));
   const PlayableHead loaded = loading.get();
   const HeadBuild& build = loaded.build;

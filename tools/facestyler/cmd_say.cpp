@@ -115,7 +115,7 @@ int runSay(const GlobalOptions& global, const SayArgs& a) {
   if (!a.emotion.empty()) animation.emotion = parseEmotion(a.emotion);
   const std::string text = readText(a);
   std::future<PlayableHead> loading;
-  if (!a.output.empty()) loading = loadPlayableHeadAsync(a.head, printNote);  // while espeak-ng speaks
+  if (!a.output.empty()) loading = loadPlayableHeadAsync(a.head, cacheNote);  // while espeak-ng speaks
   Speech speech;
   if (a.audio.empty()) {
     speech = synthesize(text, SpeechOptions{a.voice, a.rate});

@@ -70,7 +70,7 @@ int runServe(const GlobalOptions& global, const ServeArgs& a) {
   const int rate = options.sampleRate;
   live::LiveHead head(live::SpeechSession(SpeechOptions{a.voice, a.rate}, animation,
                                           [rate](int) { return std::make_unique<live::ManualSink>(rate); }));
-  std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, printNote);
+  std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, cacheNote);
   std::optional<serve::ControlSession> control;  // listening before the GPU starts: a wrong spec fails at once
   if (!a.control.empty()) {
     control::ChannelOptions channel;

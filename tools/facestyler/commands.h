@@ -32,6 +32,11 @@ gpu::ContextOptions contextOptions(const GlobalOptions& g);
 
 // "facestyler: note: ..." on stderr.
 void printNote(const std::string& note);
+// A cache that could not be kept or read (never needed: the work is done
+// again): said once a run, after the command succeeds, and not at all when it
+// fails (its error is what matters then). flushCacheNotes() says it.
+void cacheNote(const std::string& note);
+void flushCacheNotes();
 // The MakeHuman head, through its cache (head/head_cache.h); notes to stderr.
 GenericHead makeHumanHead();
 

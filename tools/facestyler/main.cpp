@@ -34,7 +34,11 @@ int runMain(int argc, char** argv) {
   }
   try {
     for (const cli::Command& command : commands)
-      if (command.sub->parsed()) return command.run();
+      if (command.sub->parsed()) {
+        const int rc = command.run();
+        if (rc == 0) cli::flushCacheNotes();
+        return rc;
+      }
   } catch (const Error& e) {
     std::fprintf(stderr, "facestyler: %s\n", e.what());
     return 1;
