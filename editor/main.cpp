@@ -11,6 +11,7 @@
 #include "ui_renderer.h"
 
 #include "core/atomic_file.h"
+#include "core/cache_dir.h"
 #include "core/error.h"
 #include "core/filesystem_error.h"
 #include "gpu/command_pool.h"
@@ -52,6 +53,7 @@ struct Options {
 };
 
 void note(const std::string& n) { std::fprintf(stderr, "facestyler-editor: note: %s\n", n.c_str()); }
+CacheNotes cacheNotes;  // said once, after a run that succeeded
 
 void writeBench(const std::string& path, const EditorApp& app, const gpu::Context& ctx) {
   const LiveTimings& t = app.timings();
@@ -85,7 +87,7 @@ Document openOrInit(const OpenRequest& o, const GenericHead& generic) {
 
 int run(const Options& options) {
   std::future<GenericHead> generic =
-      std::async(std::launch::async, [] { return loadMakeHumanHeadCached(kMakeHumanPath, note); });
+      std::async(std::launch::async, [] { return loadMakeHumanHeadCached(kMakeHumanPath, cacheNotes.collector()); });
   if (!options.front.empty()) preloadLandmarkModel();
   const std::vector<ScriptCommand> script = parseScript(options.script);  // errors before any window opens
 
@@ -97,7 +99,7 @@ int run(const Options& options) {
   ctxOptions.device = options.app.device;
   ctxOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   ctxOptions.presentTo = surface.get();
-  ctxOptions.note = note;
+  ctxOptions.note = cacheNotes.collector();
   gpu::Context ctx(instance, ctxOptions);
   ctx.validationLog().setEcho(true);
   viewer::Presenter presenter(ctx, surface.get(), window);
@@ -253,7 +255,9 @@ int runMain(int argc, char** argv) {
                               "give a project to open, or --front PHOTO -o NEW.fsp to start one");
     if (!o.front.empty() && o.output.empty())
       throw facestyler::Error(facestyler::ErrorKind::InvalidInput, "--front needs -o NEW.fsp (where the project goes)");
-    return facestyler::editor::run(o);
+    const int rc = facestyler::editor::run(o);
+    if (const auto n = facestyler::editor::cacheNotes.summary(); n && rc == 0) facestyler::editor::note(*n);
+    return rc;
   } catch (const facestyler::Error& e) {
     std::fprintf(stderr, "facestyler-editor: %s\n", e.what());
     return 1;

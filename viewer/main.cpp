@@ -7,6 +7,7 @@
 // line for the head to say (Enter speaks it, Esc cancels), Esc quit.
 // Mouse: drag to orbit, wheel to zoom.
 #include "core/atomic_file.h"
+#include "core/cache_dir.h"
 #include "core/error.h"
 #include "core/filesystem_error.h"
 #include "core/extent_list.h"
@@ -75,6 +76,7 @@ struct Options {
 using Clock = std::chrono::steady_clock;
 
 void note(const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); }
+CacheNotes cacheNotes;  // said once, after a run that succeeded
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -226,7 +228,7 @@ int run(const Options& options) {
                     }));
   if (!options.say.empty() || !options.audio.empty())
     playback.say(options.say, options.audio);  // made while the window and Vulkan start
-  std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, note);  // likewise
+  std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, cacheNotes.collector());  // likewise
 
   std::optional<serve::ControlSession> controlSession;  // listening before the window opens: a wrong spec fails at once
   if (!options.control.empty()) {
@@ -247,7 +249,7 @@ int run(const Options& options) {
   ctxOptions.device = options.device;
   ctxOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   ctxOptions.presentTo = surface.get();
-  ctxOptions.note = note;
+  ctxOptions.note = cacheNotes.collector();
   gpu::Context ctx(instance, ctxOptions);
   ctx.validationLog().setEcho(true);
   Presenter presenter(ctx, surface.get(), window);
@@ -406,7 +408,9 @@ int runMain(int argc, char** argv) {
     } catch (const facestyler::Error& e) {
       throw facestyler::Error(e.kind(), std::string("--bench: ") + e.what());
     }
-    return facestyler::viewer::run(options);
+    const int rc = facestyler::viewer::run(options);
+    if (const auto n = facestyler::viewer::cacheNotes.summary(); n && rc == 0) facestyler::viewer::note(*n);
+    return rc;
   } catch (const facestyler::Error& e) {
     std::fprintf(stderr, "facestyler-viewer: %s\n", e.what());
     return 1;

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 
 namespace facestyler {
 namespace {
@@ -36,6 +37,7 @@ int findBuildId(dl_phdr_info* info, size_t, void* data) {
   for (int i = 0; i < info->dlpi_phnum; ++i) {
     const ElfW(Phdr)& ph = info->dlpi_phdr[i];
     if (ph.p_type != PT_NOTE) continue;
+    // The loader gives segment addresses as integers. NOLINTNEXTLINE(performance-no-int-to-ptr)
     const auto* p = reinterpret_cast<const unsigned char*>(info->dlpi_addr + ph.p_vaddr);
     const unsigned char* end = p + ph.p_memsz;
     while (p + sizeof(ElfW(Nhdr)) <= end) {
@@ -59,6 +61,31 @@ int findBuildId(dl_phdr_info* info, size_t, void* data) {
 }
 
 }  // namespace
+
+struct CacheNotesState {
+  std::mutex mutex;
+  std::optional<std::string> first;
+  size_t count = 0;
+};
+
+std::shared_ptr<CacheNotesState> CacheNotes::makeState() { return std::make_shared<CacheNotesState>(); }
+
+CacheNote CacheNotes::collector() {
+  return [state = state_](const std::string& note) {
+    std::lock_guard lock(state->mutex);
+    if (!state->first) state->first = note;
+    ++state->count;
+  };
+}
+
+std::optional<std::string> CacheNotes::summary() {
+  std::lock_guard lock(state_->mutex);
+  std::optional<std::string> out = state_->first;
+  if (out && state_->count > 1) *out += " (and " + std::to_string(state_->count - 1) + " more like it)";
+  state_->first.reset();
+  state_->count = 0;
+  return out;
+}
 
 std::optional<std::filesystem::path> cacheDirectory() {
   if (env("FACESTYLER_NO_CACHE") == "1") return std::nullopt;
@@ -87,7 +114,8 @@ std::optional<std::vector<std::byte>> readCacheFile(const std::string& name, std
   if (size > maxBytes) return say("larger than " + std::to_string(maxBytes) + " bytes");
   std::vector<std::byte> bytes(size);
   std::ifstream in(path, std::ios::binary);
-  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)) || in.gcount() != std::streamsize(size))
+  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)) ||
+      in.gcount() != std::streamsize(size))
     return say("cannot read it");
   return bytes;
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -18,13 +19,26 @@ namespace facestyler {
 
 using CacheNote = std::function<void(const std::string&)>;
 
+// What a program's caches had to say, said once after it succeeded: the first
+// note and how many more (a cache is never needed; when the program fails,
+// its error is what matters). Thread-safe: the head loads on its own thread.
+class CacheNotes {
+public:
+  CacheNote collector();                 // keeps the first note, counts the rest
+  std::optional<std::string> summary();  // that note (and "N more like it"), then forgotten
+private:
+  std::shared_ptr<struct CacheNotesState> state_ = makeState();
+  static std::shared_ptr<struct CacheNotesState> makeState();
+};
+
 // $FACESTYLER_CACHE_DIR, else $XDG_CACHE_HOME/facestyler, else
 // $HOME/.cache/facestyler; none with FACESTYLER_NO_CACHE=1 or no HOME.
 std::optional<std::filesystem::path> cacheDirectory();
 
 // The bytes of the cache file `name`, or nothing: absent (silently), or
 // unreadable, not a regular file or over `maxBytes` (with a note).
-std::optional<std::vector<std::byte>> readCacheFile(const std::string& name, std::uint64_t maxBytes, const CacheNote& note);
+std::optional<std::vector<std::byte>> readCacheFile(const std::string& name, std::uint64_t maxBytes,
+                                                    const CacheNote& note);
 
 // Writes the cache file atomically, creating the folder; a failure is a note.
 // Files beside it whose names start with `prefix` beyond the `keep` newest

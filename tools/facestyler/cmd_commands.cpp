@@ -1,5 +1,6 @@
 // Registration of init, bake and demo.
 #include "commands.h"
+#include "core/cache_dir.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "head/generic_head.h"
@@ -8,8 +9,6 @@
 #include "reconstruct.h"
 
 #include <cstdio>
-#include <mutex>
-#include <optional>
 #include <future>
 #include <iostream>
 #include <memory>
@@ -27,23 +26,19 @@ gpu::ContextOptions contextOptions(const GlobalOptions& g) {
 void printNote(const std::string& note) { std::fprintf(stderr, "facestyler: note: %s\n", note.c_str()); }
 
 namespace {
-std::mutex cacheNotesMutex;
-std::optional<std::string> firstCacheNote;  // the first; the others say the same of other files
-size_t cacheNotes = 0;
+CacheNotes& cacheNotes() {
+  static CacheNotes notes;
+  return notes;
+}
 }  // namespace
 
 void cacheNote(const std::string& note) {
-  std::lock_guard lock(cacheNotesMutex);
-  if (!firstCacheNote) firstCacheNote = note;
-  ++cacheNotes;
+  static const CacheNote collect = cacheNotes().collector();
+  collect(note);
 }
 
 void flushCacheNotes() {
-  std::lock_guard lock(cacheNotesMutex);
-  if (!firstCacheNote) return;
-  printNote(*firstCacheNote + (cacheNotes > 1 ? " (and " + std::to_string(cacheNotes - 1) + " more like it)" : ""));
-  firstCacheNote.reset();
-  cacheNotes = 0;
+  if (const auto n = cacheNotes().summary()) printNote(*n);
 }
 
 GenericHead makeHumanHead() { return loadMakeHumanHeadCached(kMakeHumanPath, cacheNote); }
