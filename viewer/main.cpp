@@ -232,12 +232,8 @@ int run(const Options& options) {
 
   std::optional<serve::ControlSession> controlSession;  // listening before the window opens: a wrong spec fails at once
   if (!options.control.empty()) {
-    control::ChannelOptions channel;
-    channel.spec = options.control;
-    channel.tokenFile = options.controlToken;
-    channel.allowRemote = options.allowRemote;
-    channel.note = note;
-    controlSession.emplace(std::move(channel));
+    controlSession.emplace(control::ChannelOptions{
+        .spec = options.control, .tokenFile = options.controlToken, .allowRemote = options.allowRemote, .note = note});
     if (options.fap.empty()) playback.listen();  // the idle head until a client speaks, not the built-in stream
   }
   Window window(options.width, options.height, "Face Styler");

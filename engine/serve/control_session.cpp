@@ -120,6 +120,17 @@ void ControlSession::act(const control::Incoming& in, live::LiveHead& head, Talk
   const auto refuse = [&](const std::string& why) {
     channel_.send(client, control::errorEvent(m.id, std::string(control::nameOf(m.op)) + ": " + why));
   };
+  // Does it; answered ok, or refused with the Error it threw (false then).
+  const auto attempt = [&](const auto& action) {
+    try {
+      action();
+    } catch (const Error& e) {
+      refuse(e.what());
+      return false;
+    }
+    ok();
+    return true;
+  };
   switch (m.op) {
     case Op::Say:
     case Op::SayAudio: say(in, head); return;
@@ -135,18 +146,13 @@ void ControlSession::act(const control::Incoming& in, live::LiveHead& head, Talk
         head.speech().interrupt();
       }
       return;
-    case Op::Emotion: {
-      try {
+    case Op::Emotion:
+      attempt([&] {
         Emotion e = parseEmotion(m.emotion);
         e.intensity = m.intensity;
         head.speech().setEmotion(e, m.fade);
-      } catch (const Error& e) {
-        refuse(e.what());
-        return;
-      }
-      ok();
+      });
       return;
-    }
     case Op::Look:
       if (m.lookFree) head.gaze().look(live::Gaze::Mode::Idle);
       else if (m.atCamera)
@@ -157,14 +163,7 @@ void ControlSession::act(const control::Incoming& in, live::LiveHead& head, Talk
       return;
     case Op::Fap: {
       const std::string tag = tagFor(client, m.id);
-      try {
-        head.feed().push(m.fap, "fap " + m.id, tag, seconds);
-      } catch (const Error& e) {
-        tags_.erase(tag);
-        refuse(e.what());
-        return;
-      }
-      ok();
+      if (!attempt([&] { head.feed().push(m.fap, "fap " + m.id, tag, seconds); })) tags_.erase(tag);
       return;
     }
     case Op::Camera: {
@@ -174,13 +173,7 @@ void ControlSession::act(const control::Incoming& in, live::LiveHead& head, Talk
       ok();
       return;
     }
-    case Op::Environment: try { scene.environment().load(m.path);
-      } catch (const Error& e) {
-        refuse(e.what());
-        return;
-      }
-      ok();
-      return;
+    case Op::Environment: attempt([&] { scene.environment().load(m.path); }); return;
     case Op::Quit:
       ok();
       quit_ = true;

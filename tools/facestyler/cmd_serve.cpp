@@ -72,14 +72,9 @@ int runServe(const GlobalOptions& global, const ServeArgs& a) {
                                           [rate](int) { return std::make_unique<live::ManualSink>(rate); }));
   std::future<PlayableHead> loading = loadPlayableHeadAsync(a.head, cacheNote);
   std::optional<serve::ControlSession> control;  // listening before the GPU starts: a wrong spec fails at once
-  if (!a.control.empty()) {
-    control::ChannelOptions channel;
-    channel.spec = a.control;
-    channel.tokenFile = a.controlToken;
-    channel.allowRemote = a.allowRemote;
-    channel.note = printNote;
-    control.emplace(std::move(channel));
-  }
+  if (!a.control.empty())
+    control.emplace(control::ChannelOptions{
+        .spec = a.control, .tokenFile = a.controlToken, .allowRemote = a.allowRemote, .note = printNote});
   gpu::Context ctx(contextOptions(global));
   const PlayableHead loaded = loading.get();
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
