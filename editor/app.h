@@ -92,6 +92,7 @@ public:
 
   // What the panels do, callable from a script (tests, benches).
   Document& document() { return doc_; }
+  const Document& document() const { return doc_; }
   std::vector<FdpId>& selection() { return selection_; }
   size_t viewIndex(const std::string& name) const;  // throws for an unknown view
   // A drag of the selection by `pixels` in view `view`, as `steps` mouse events.

@@ -11,21 +11,16 @@
 #include "ui_renderer.h"
 
 #include "core/atomic_file.h"
-#include "core/cache_dir.h"
 #include "core/error.h"
-#include "core/filesystem_error.h"
+#include "core/program.h"
 #include "gpu/command_pool.h"
 #include "gpu/context.h"
 #include "gpu/query_pool.h"
-#include "gpu/readback.h"
 #include "gpu/render_pass.h"
 #include "head/head_cache.h"
-#include "image/image_io.h"
 #include "landmarks/face_landmarks.h"
 #include "pipeline/project_init.h"
-#include "presenter.h"
-#include "surface.h"
-#include "window.h"
+#include "shell.h"
 
 #include <CLI/CLI.hpp>
 #include <imgui.h>
@@ -52,8 +47,8 @@ struct Options {
   AppOptions app;
 };
 
-void note(const std::string& n) { std::fprintf(stderr, "facestyler-editor: note: %s\n", n.c_str()); }
-CacheNotes cacheNotes;  // said once, after a run that succeeded
+Program program("facestyler-editor");
+void note(const std::string& n) { program.note(n); }
 
 void writeBench(const std::string& path, const EditorApp& app, const gpu::Context& ctx) {
   const LiveTimings& t = app.timings();
@@ -85,130 +80,134 @@ Document openOrInit(const OpenRequest& o, const GenericHead& generic) {
   return Document::open(o.project);
 }
 
-int run(const Options& options) {
-  std::future<GenericHead> generic =
-      std::async(std::launch::async, [] { return loadMakeHumanHeadCached(kMakeHumanPath, cacheNotes.collector()); });
-  if (!options.front.empty()) preloadLandmarkModel();
-  const std::vector<ScriptCommand> script = parseScript(options.script);  // errors before any window opens
+// Dear ImGui's context and its GLFW input backend, for the window's lifetime.
+class ImGuiSession {
+public:
+  explicit ImGuiSession(viewer::Window& window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
+  }
+  ~ImGuiSession() {
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiSession(const ImGuiSession&) = delete;
+  ImGuiSession& operator=(const ImGuiSession&) = delete;
+};
 
-  viewer::Window window(options.width, options.height, "Face Styler");
-  gpu::Instance instance(
-      gpu::instanceOptionsFromEnvironment({options.validation, false, viewer::Window::requiredInstanceExtensions()}));
-  const viewer::Surface surface(instance.get(), window);
-  gpu::ContextOptions ctxOptions;
-  ctxOptions.device = options.app.device;
-  ctxOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
-  ctxOptions.presentTo = surface.get();
-  ctxOptions.note = cacheNotes.collector();
-  gpu::Context ctx(instance, ctxOptions);
-  ctx.validationLog().setEcho(true);
-  viewer::Presenter presenter(ctx, surface.get(), window);
+// Per frame in flight: two timestamps round the frame's GPU work while a
+// point is dragged, read when the slot comes round again.
+class DragStamps {
+public:
+  explicit DragStamps(const gpu::Device& device) {
+    for (uint32_t i = 0; i < viewer::Presenter::kInFlight; ++i) stamps_.emplace_back(device, 2);
+  }
+  void begin(VkCommandBuffer cmd, uint32_t slot, EditorApp& app) {
+    if (stamped_[slot]) {
+      if (const auto ms = stamps_[slot].elapsedMs(0, 1)) app.recordDragGpu(*ms);
+      stamped_[slot] = false;
+    }
+    stamps_[slot].reset(cmd);
+    stamps_[slot].write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+  }
+  void end(VkCommandBuffer cmd, uint32_t slot, bool dragging) {
+    stamps_[slot].write(cmd, 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+    stamped_[slot] = dragging;
+  }
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
-  int rc = 0;
-  {
-    UiRenderer ui(ctx, presenter.swapchain().format(), viewer::Presenter::kInFlight);
-    const GenericHead head = generic.get();
+private:
+  std::vector<gpu::TimestampPool> stamps_;
+  std::vector<bool> stamped_ = std::vector<bool>(viewer::Presenter::kInFlight, false);
+};
+
+double msSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The editor's windows, one after another (File > Open replaces the app), and
+// the script that drives them in tests and benchmarks.
+class EditorLoop {
+public:
+  EditorLoop(const Options& options, viewer::WindowShell& shell, UiRenderer& ui, const GenericHead& head,
+             const std::vector<ScriptCommand>& script)
+      : options_(options), shell_(shell), ui_(ui), head_(head), runner_(script), stamps_(shell.context().device()) {
     const OpenRequest first{options.front.empty() ? options.project : options.output, options.front, options.left,
                             options.right};
-    auto editor = std::make_unique<EditorApp>(ctx, instance, ui, head, openOrInit(first, head), options.app);
-    ScriptRunner runner(script);
-    // Per frame in flight: two timestamps round the frame's GPU work, read when the slot comes round again.
-    std::vector<gpu::TimestampPool> stamps;
-    std::vector<bool> stampedDrag(viewer::Presenter::kInFlight, false);
-    for (uint32_t i = 0; i < viewer::Presenter::kInFlight; ++i) stamps.emplace_back(ctx.device(), 2);
-    for (long frame = 0; !editor->quitRequested() && (options.frames == 0 || frame < options.frames); ++frame) {
-      EditorApp& app = *editor;
-      const auto frameStart = std::chrono::steady_clock::now();
-      if (window.shouldClose()) {  // the close button: asks first about unsaved changes
-        window.cancelClose();
-        app.closeRequested();
-      }
-      // Idle, the editor sleeps until the user acts: a bake in the background
-      // gets the processor (woken each 30 ms to show its progress).
-      if (runner.idle() && !app.animating()) window.waitEvents(app.baking() || app.liveMapsPending() ? 0.03 : 0.25);
-      else
-        window.poll();
-      presenter.followWindow();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      const std::string shot = runner.step(app);
-      const bool dragging = app.dragging();
-      app.frame();
-      ImGui::Render();
+    editor_ =
+        std::make_unique<EditorApp>(shell.context(), shell.instance(), ui, head, openOrInit(first, head), options.app);
+  }
 
-      VkCommandBuffer cmd = presenter.frames().begin();
-      const uint32_t slot = presenter.frames().slot();
-      if (stampedDrag[slot]) {
-        if (const auto ms = stamps[slot].elapsedMs(0, 1)) app.recordDragGpu(*ms);
-        stampedDrag[slot] = false;
-      }
-      stamps[slot].reset(cmd);
-      stamps[slot].write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-      const VkSemaphore available = presenter.imageAvailable()[slot].get();
-      viewer::Swapchain& swapchain = presenter.swapchain();
-      const std::optional<uint32_t> image = swapchain.acquire(available);
-      if (!image) {
-        gpu::end(cmd);
-        presenter.recreate();
-        continue;
-      }
-      app.recordOffscreen(cmd, slot);
-      gpu::ImageState colorState = gpu::state::Undefined;
-      beginPass(cmd, swapchain.extent(), {swapchain.image(*image), swapchain.view(*image), &colorState}, {},
-                glm::vec4(glm::vec3(kPanelBackgroundLinear), 1.0f));
-      ui.record(cmd, *ImGui::GetDrawData(), slot);
-      vkCmdEndRendering(cmd);
-      const gpu::ReadbackImage presented(swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, swapchain.extent().width,
-                                         swapchain.extent().height, swapchain.format());
-      std::optional<gpu::Buffer> readback;
-      if (!shot.empty()) {
-        readback = gpu::createReadbackBuffer(ctx.device(), presented);
-        gpu::recordReadback(cmd, presented, colorState, *readback);
-      }
-      gpu::imageBarrier(cmd, swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
-      stamps[slot].write(cmd, 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
-      stampedDrag[slot] = dragging;
-      const double cpuMs =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
-      presenter.frames().submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                swapchain.renderFinished(*image));
-      if (readback) {
-        presenter.frames().waitAll();
-        saveImage(shot, gpu::unpackImage8(*readback, presented));
-        std::printf("screenshot: %s\n", shot.c_str());
-      }
-      if (!swapchain.present(*image)) presenter.recreate();
-      if (dragging)
-        app.recordDragFrame(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count(), cpuMs);
-      if (std::optional<OpenRequest> next = app.takeOpenRequest()) {
-        try {
-          Document doc = openOrInit(*next, head);
-          presenter.frames().waitAll();
-          AppOptions appOptions = options.app;
-          appOptions.bakeOutput.clear();  // beside the new project
-          auto opened = std::make_unique<EditorApp>(ctx, instance, ui, head, std::move(doc), appOptions);
-          editor = std::move(opened);  // the old one (and its bake thread) goes once the new one stands
-        } catch (const Error& e) {
-          app.setStatus(e.what());
-        }
-      }
+  int run() {
+    for (long frame = 0; !editor_->quitRequested() && (options_.frames == 0 || frame < options_.frames); ++frame) {
+      step();
+      openNext();
     }
-    EditorApp& app = *editor;
-    presenter.frames().waitAll();
-    ctx.device().waitIdle();
-    if (!runner.done()) {
-      std::fprintf(stderr, "facestyler-editor: the window closed before the script finished\n");
-      rc = 1;
+    shell_.waitIdle();
+    return report();
+  }
+
+private:
+  // Input, the script's step, the UI, and the frame drawn and presented.
+  void step() {
+    EditorApp& app = *editor_;
+    viewer::Window& window = shell_.window();
+    const auto frameStart = std::chrono::steady_clock::now();
+    if (window.shouldClose()) {  // the close button: asks first about unsaved changes
+      window.cancelClose();
+      app.closeRequested();
     }
+    // Idle, the editor sleeps until the user acts: a bake in the background
+    // gets the processor (woken each 30 ms to show its progress).
+    if (runner_.idle() && !app.animating()) window.waitEvents(app.baking() || app.liveMapsPending() ? 0.03 : 0.25);
+    else
+      window.poll();
+    shell_.presenter().followWindow();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const std::string shot = runner_.step(app);
+    const bool dragging = app.dragging();
+    app.frame();
+    ImGui::Render();
+
+    double cpuMs = 0.0;
+    const bool drawn = shell_.frame([&](viewer::ShellFrame& f) {
+      stamps_.begin(f.cmd, f.slot, app);
+      app.recordOffscreen(f.cmd, f.slot);
+      beginPass(f.cmd, f.extent, f.color, {}, glm::vec4(glm::vec3(kPanelBackgroundLinear), 1.0f));
+      ui_.record(f.cmd, *ImGui::GetDrawData(), f.slot);
+      vkCmdEndRendering(f.cmd);
+      stamps_.end(f.cmd, f.slot, dragging);
+      f.screenshot = shot;
+      cpuMs = msSince(frameStart);
+    });
+    if (drawn && dragging) app.recordDragFrame(msSince(frameStart), cpuMs);
+  }
+
+  // A project the user asked to open replaces the app once it stands.
+  void openNext() {
+    std::optional<OpenRequest> next = editor_->takeOpenRequest();
+    if (!next) return;
+    try {
+      Document doc = openOrInit(*next, head_);
+      shell_.presenter().frames().waitAll();
+      AppOptions appOptions = options_.app;
+      appOptions.bakeOutput.clear();  // beside the new project
+      auto opened =
+          std::make_unique<EditorApp>(shell_.context(), shell_.instance(), ui_, head_, std::move(doc), appOptions);
+      editor_ = std::move(opened);  // the old one (and its bake thread) goes once the new one stands
+    } catch (const Error& e) {
+      editor_->setStatus(e.what());
+    }
+  }
+
+  int report() const {
+    const EditorApp& app = *editor_;
     std::printf("project: %s\n", app.document().path().string().c_str());
     if (!app.status().empty()) std::printf("status: %s\n", app.status().c_str());
-    if (!options.benchJson.empty()) writeBench(options.benchJson, app, ctx);
+    if (!options_.benchJson.empty()) writeBench(options_.benchJson, app, shell_.context());
     const LiveTimings& t = app.timings();
     if (!t.dragEventMs.empty())
       std::printf(
@@ -216,10 +215,38 @@ int run(const Options& options) {
           "submit + %.1f ms on the GPU, %.1f ms presented; drag end to new maps %.0f ms, to full-size maps %.0f ms\n",
           t.dragEventMs.size(), median(t.dragEventMs), median(t.calibrateMs), median(t.dragCpuMs), median(t.dragGpuMs),
           median(t.dragFrameMs), median(t.dragEndToMapsMs), median(t.dragEndToFullMapsMs));
+    if (!runner_.done()) {
+      std::fprintf(stderr, "facestyler-editor: the window closed before the script finished\n");
+      return 1;
+    }
+    return 0;
   }
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  return rc ? rc : ctx.validationLog().exitCode();
+
+  const Options& options_;
+  viewer::WindowShell& shell_;
+  UiRenderer& ui_;
+  const GenericHead& head_;
+  ScriptRunner runner_;
+  DragStamps stamps_;
+  std::unique_ptr<EditorApp> editor_;
+};
+
+int run(const Options& options) {
+  std::future<GenericHead> generic =
+      std::async(std::launch::async, [] { return loadMakeHumanHeadCached(kMakeHumanPath, program.cacheNote()); });
+  if (!options.front.empty()) preloadLandmarkModel();
+  const std::vector<ScriptCommand> script = parseScript(options.script);  // errors before any window opens
+
+  viewer::WindowShell shell({.width = options.width,
+                             .height = options.height,
+                             .device = options.app.device,
+                             .validation = options.validation,
+                             .note = program.cacheNote()});
+  const ImGuiSession imgui(shell.window());
+  UiRenderer ui(shell.context(), shell.swapchain().format(), viewer::Presenter::kInFlight);
+  const GenericHead head = generic.get();
+  const int rc = EditorLoop(options, shell, ui, head, script).run();
+  return rc ? rc : shell.context().validationLog().exitCode();
 }
 
 }  // namespace
@@ -249,34 +276,16 @@ int runMain(int argc, char** argv) {
   app.add_option("--device", o.app.device, "Vulkan device: index or part of its name");
   app.add_flag("--validate", o.validation, "Enable the Vulkan validation layer");
   CLI11_PARSE(app, argc, argv);
-  try {
-    if (o.project.empty() == o.front.empty())
-      throw facestyler::Error(facestyler::ErrorKind::InvalidInput,
-                              "give a project to open, or --front PHOTO -o NEW.fsp to start one");
-    if (!o.front.empty() && o.output.empty())
-      throw facestyler::Error(facestyler::ErrorKind::InvalidInput, "--front needs -o NEW.fsp (where the project goes)");
-    const int rc = facestyler::editor::run(o);
-    if (const auto n = facestyler::editor::cacheNotes.summary(); n && rc == 0) facestyler::editor::note(*n);
-    return rc;
-  } catch (const facestyler::Error& e) {
-    std::fprintf(stderr, "facestyler-editor: %s\n", e.what());
-    return 1;
-  }
+  if (o.project.empty() == o.front.empty())
+    throw facestyler::Error(facestyler::ErrorKind::InvalidInput,
+                            "give a project to open, or --front PHOTO -o NEW.fsp to start one");
+  if (!o.front.empty() && o.output.empty())
+    throw facestyler::Error(facestyler::ErrorKind::InvalidInput, "--front needs -o NEW.fsp (where the project goes)");
+  return facestyler::editor::run(o);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return runMain(argc, argv);
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::fprintf(stderr, "facestyler-editor: %s\n", facestyler::fileSystemError(e).what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "facestyler-editor: unexpected error: %s\n", e.what());
-    return 1;
-  } catch (...) {
-    std::fprintf(stderr, "facestyler-editor: unexpected error\n");
-    return 1;
-  }
+  return facestyler::editor::program.run([&] { return runMain(argc, argv); });
 }

@@ -89,7 +89,7 @@ target_link_libraries(facestyler_opencv INTERFACE ${OpenCV_LIBS})
 facestyler_module(core
   SOURCES core/error.cpp core/atomic_file.cpp core/durable_file.cpp core/fault_injection.cpp
           core/file_lock.cpp core/output_set.cpp core/cache_dir.cpp core/input_file.cpp core/extent_list.cpp
-          core/quote.cpp)
+          core/quote.cpp core/program.cpp)
 target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
 facestyler_module(image

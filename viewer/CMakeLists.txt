@@ -1,6 +1,6 @@
 find_package(glfw3 REQUIRED)
-# The window, its surface, swapchain and frames in flight: the viewer's and the editor's.
-add_library(facestyler_window STATIC window.cpp swapchain.cpp surface.cpp presenter.cpp)
+# The window programs' shell: the window, its surface, swapchain, frames in flight and the frame loop.
+add_library(facestyler_window STATIC window.cpp swapchain.cpp surface.cpp presenter.cpp shell.cpp)
 target_include_directories(facestyler_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facestyler_window PUBLIC facestyler_engine glfw PRIVATE facestyler_warnings)
 

@@ -7,16 +7,13 @@
 // line for the head to say (Enter speaks it, Esc cancels), Esc quit.
 // Mouse: drag to orbit, wheel to zoom.
 #include "core/atomic_file.h"
-#include "core/cache_dir.h"
 #include "core/error.h"
-#include "core/filesystem_error.h"
+#include "core/program.h"
 #include "core/extent_list.h"
 #include "fap/fap_file.h"
 #include "fap/synthetic_stream.h"
 #include "gpu/context.h"
-#include "gpu/readback.h"
 #include "gpu/render_pass.h"
-#include "image/image_io.h"
 #include "lighting/sh.h"
 #include "pipeline/playable_head.h"
 #include "render/talking_head.h"
@@ -25,9 +22,7 @@
 #include "fps_overlay.h"
 #include "playback.h"
 #include "serve/control_session.h"
-#include "presenter.h"
-#include "surface.h"
-#include "window.h"
+#include "shell.h"
 #include "window_bench.h"
 
 #include <CLI/CLI.hpp>
@@ -75,52 +70,45 @@ struct Options {
 
 using Clock = std::chrono::steady_clock;
 
-void note(const std::string& n) { std::fprintf(stderr, "facestyler-viewer: note: %s\n", n.c_str()); }
-CacheNotes cacheNotes;  // said once, after a run that succeeded
+Program program("facestyler-viewer");
+void note(const std::string& n) { program.note(n); }
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Records the frame into acquired image `image`: the scene with the frame-rate
+// Records the frame into its acquired image: the scene with the frame-rate
 // overlay, or (the bench's present-only ceiling) just a clear. Ends outside the pass.
-void recordFrame(VkCommandBuffer cmd, Presenter& presenter, TalkingHead& scene, FpsOverlay& overlay, uint32_t slot,
-                 uint32_t image, bool withScene, gpu::ImageState& colorState) {
-  Swapchain& swapchain = presenter.swapchain();
-  const VkExtent2D extent = swapchain.extent();
-  const Attachment color{swapchain.image(image), swapchain.view(image), &colorState};
+void recordFrame(ShellFrame& f, Presenter& presenter, TalkingHead& scene, FpsOverlay& overlay, bool withScene) {
   if (withScene) {
     gpu::ImageState depthState = gpu::state::Undefined;
-    overlay.recordUpload(cmd);
-    scene.begin(cmd, extent, color, {presenter.depth().get(), presenter.depth().view(), &depthState}, kSceneBackground);
-    scene.draw(cmd, slot, extent);
-    overlay.draw(cmd, extent);
+    overlay.recordUpload(f.cmd);
+    scene.begin(f.cmd, f.extent, f.color, {presenter.depth().get(), presenter.depth().view(), &depthState},
+                kSceneBackground);
+    scene.draw(f.cmd, f.slot, f.extent);
+    overlay.draw(f.cmd, f.extent);
   } else {
-    beginPass(cmd, extent, color, {}, kSceneBackground);
+    beginPass(f.cmd, f.extent, f.color, {}, kSceneBackground);
   }
-  vkCmdEndRendering(cmd);
+  vkCmdEndRendering(f.cmd);
 }
 
 // --bench: the windowed rate and the present-only ceiling at each size, then quit.
-int runBench(const Options& options, gpu::Context& ctx, Window& window, Presenter& presenter, TalkingHead& scene,
-             FpsOverlay& overlay, const FapStream& stream) {
+int runBench(const Options& options, WindowShell& shell, TalkingHead& scene, FpsOverlay& overlay,
+             const FapStream& stream) {
   FapSequencer sequencer(stream);
   WindowBenchHooks hooks{
-      [&] { presenter.recreate(); },
-      [&](VkCommandBuffer cmd, uint32_t slot, uint32_t image, bool withScene, gpu::ImageState& color) {
-        recordFrame(cmd, presenter, scene, overlay, slot, image, withScene, color);
-      },
+      [&](ShellFrame& f, bool withScene) { recordFrame(f, shell.presenter(), scene, overlay, withScene); },
       [&](uint32_t slot, size_t f) { scene.head().update(slot, sequencer.values(f % stream.frames.size())); }};
-  Swapchain& swapchain = presenter.swapchain();
-  const auto rows = runWindowBench(window, swapchain, presenter.frames(), presenter.imageAvailable(), options.bench,
-                                   options.benchFrames, hooks);
+  const auto rows = runWindowBench(shell, options.bench, options.benchFrames, hooks);
+  Swapchain& swapchain = shell.swapchain();
   const VkPresentModeKHR mode = swapchain.presentMode();
   const std::string modeName = mode == VK_PRESENT_MODE_IMMEDIATE_KHR ? "immediate"
                                : mode == VK_PRESENT_MODE_MAILBOX_KHR ? "mailbox"
                                                                      : "fifo";
+  gpu::Context& ctx = shell.context();
   if (!options.benchJson.empty())
     writeFileAtomically(options.benchJson, windowBenchJson(rows, ctx.device().info().properties.deviceName, modeName,
                                                            swapchain.imageCount(), options.benchFrames));
-  presenter.frames().waitAll();
-  ctx.device().waitIdle();
+  shell.waitIdle();
   return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
 
@@ -140,22 +128,6 @@ void applyToScene(const Actions& a, TalkingHead& scene) {
   camera.yaw += a.orbitYaw;
   camera.pitch = std::clamp(camera.pitch + a.orbitPitch, -1.2f, 1.2f);
   if (a.zoomSteps != 0.0) camera.zoom = std::clamp(camera.zoom * float(std::pow(1.1, a.zoomSteps)), 0.3f, 5.0f);
-}
-
-// The frame's screenshot, through the one readback path (gpu/readback.h): recorded after the scene...
-std::optional<gpu::Buffer> recordScreenshot(VkCommandBuffer cmd, gpu::Context& ctx, const gpu::ReadbackImage& image,
-                                            const gpu::ImageState& state) {
-  gpu::Buffer buffer = gpu::createReadbackBuffer(ctx.device(), image);
-  gpu::recordReadback(cmd, image, state, buffer);
-  return buffer;
-}
-
-// ...and saved once the frame is done.
-void saveScreenshot(Presenter& presenter, const gpu::Buffer& buffer, const gpu::ReadbackImage& image, long frame) {
-  presenter.frames().waitAll();
-  const std::string name = "facestyler_screenshot_" + std::to_string(frame) + ".png";
-  saveImage(name, gpu::unpackImage8(buffer, image));
-  std::printf("screenshot: %s\n", name.c_str());
 }
 
 struct RunTimes {
@@ -216,50 +188,12 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
   writeFileAtomically(options.reportJson, j.dump(2) + "\n");
 }
 
-int run(const Options& options) {
-  requireBakedHead(options.head);
-  // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
-  FapStream stream = options.fap.empty() ? syntheticTalkStream() : readFap(options.fap);
-  for (const std::string& n : stream.notes) note(n);
-  SpeechAnimationOptions speechAnimation;
-  if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
-  Playback playback(std::move(stream), options.speed, live::SpeechSession(options.voice, speechAnimation, [](int rate) {
-                      return std::make_unique<AudioOutput>(rate);
-                    }));
-  if (!options.say.empty() || !options.audio.empty())
-    playback.say(options.say, options.audio);  // made while the window and Vulkan start
-  std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, cacheNotes.collector());  // likewise
-
-  std::optional<serve::ControlSession> controlSession;  // listening before the window opens: a wrong spec fails at once
-  if (!options.control.empty()) {
-    controlSession.emplace(control::ChannelOptions{
-        .spec = options.control, .tokenFile = options.controlToken, .allowRemote = options.allowRemote, .note = note});
-    if (options.fap.empty()) playback.listen();  // the idle head until a client speaks, not the built-in stream
-  }
-  Window window(options.width, options.height, "Face Styler");
-  // The viewer owns the instance and the window's surface; the context borrows them.
-  gpu::Instance instance(
-      gpu::instanceOptionsFromEnvironment({options.validation, false, Window::requiredInstanceExtensions()}));
-  const Surface surface(instance.get(), window);
-  gpu::ContextOptions ctxOptions;
-  ctxOptions.device = options.device;
-  ctxOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
-  ctxOptions.presentTo = surface.get();
-  ctxOptions.note = cacheNotes.collector();
-  gpu::Context ctx(instance, ctxOptions);
-  ctx.validationLog().setEcho(true);
-  Presenter presenter(ctx, surface.get(), window);
-
-  const PlayableHead loaded = loading.get();
-  const VkFormat colorFormat = presenter.swapchain().format();
-  TalkingHead scene(ctx, loaded.build.assets, loaded.rig, colorFormat, Presenter::kDepthFormat, Presenter::kInFlight);
-  if (!options.environment.empty()) scene.environment().load(environmentFile(options.environment, options.head));
-  scene.head().setLightMode(lightModeFromName(options.light));
-  scene.options().bust = !options.headOnly;
-  scene.environment().setBlurRadius(options.blur);
-  FpsOverlay overlay(ctx, colorFormat, Presenter::kDepthFormat);
-  if (!options.bench.empty()) return runBench(options, ctx, window, presenter, scene, overlay, playback.stream());
-
+// The frame loop: input, the playback's clock, the control channel, one frame
+// drawn and presented, until the window closes or the run's end.
+RunTimes runFrames(const Options& options, WindowShell& shell, TalkingHead& scene, FpsOverlay& overlay,
+                   Playback& playback, serve::ControlSession* controlSession) {
+  Window& window = shell.window();
+  Presenter& presenter = shell.presenter();
   Controls controls(window);
   RunTimes times;
   const auto start = Clock::now();
@@ -280,33 +214,17 @@ int run(const Options& options) {
     playback.advance(std::chrono::duration<double>(now - lastTick).count());
     lastTick = now;
 
-    VkCommandBuffer cmd = presenter.frames().begin();
-    const uint32_t slot = presenter.frames().slot();
-    const VkSemaphore available = presenter.imageAvailable()[slot].get();
-    Swapchain& swapchain = presenter.swapchain();
-    const std::optional<uint32_t> image = swapchain.acquire(available);
-    if (!image) {
-      gpu::end(cmd);
-      presenter.recreate();
-      continue;
-    }
-    // The control channel last of all before the frame is drawn: a stop is on this frame, not the next.
-    const bool quitting =
-        controlSession &&
-        !controlSession->poll(playback.live(), scene, std::chrono::duration<double>(Clock::now() - start).count());
-    scene.head().update(slot, playback.values(std::chrono::duration<double>(now - start).count(), scene.camera()));
-    gpu::ImageState colorState = gpu::state::Undefined;
-    recordFrame(cmd, presenter, scene, overlay, slot, *image, true, colorState);
-    const gpu::ReadbackImage presented(swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, swapchain.extent().width,
-                                       swapchain.extent().height, swapchain.format());
-    std::optional<gpu::Buffer> shot;
-    if (actions.screenshot || frame == options.screenshotFrame)
-      shot = recordScreenshot(cmd, ctx, presented, colorState);
-    gpu::imageBarrier(cmd, swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, colorState, gpu::state::Present);
-    presenter.frames().submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                              swapchain.renderFinished(*image));
-    if (shot) saveScreenshot(presenter, *shot, presented, frame);
-    if (!swapchain.present(*image)) presenter.recreate();
+    bool quitting = false;
+    const bool drawn = shell.frame([&](ShellFrame& f) {
+      // The control channel last of all before the frame is drawn: a stop is on this frame, not the next.
+      quitting = controlSession && !controlSession->poll(playback.live(), scene,
+                                                         std::chrono::duration<double>(Clock::now() - start).count());
+      scene.head().update(f.slot, playback.values(std::chrono::duration<double>(now - start).count(), scene.camera()));
+      recordFrame(f, presenter, scene, overlay, true);
+      if (actions.screenshot || frame == options.screenshotFrame)
+        f.screenshot = "facestyler_screenshot_" + std::to_string(frame) + ".png";
+    });
+    if (!drawn) continue;
     if (controlSession) controlSession->presented(Clock::now());
     if (frame == 0) times.firstFrame = secondsSince(processStart());
     const auto second = size_t(secondsSince(start));
@@ -329,9 +247,49 @@ int run(const Options& options) {
       framesSinceTitle = 0;
     }
   }
-  presenter.frames().waitAll();
-  ctx.device().waitIdle();
+  shell.waitIdle();
   times.seconds = secondsSince(start);
+  return times;
+}
+
+int run(const Options& options) {
+  requireBakedHead(options.head);
+  // Without a FAP file: the built-in talking stream (visemes, expressions, blinks, head motion).
+  FapStream stream = options.fap.empty() ? syntheticTalkStream() : readFap(options.fap);
+  for (const std::string& n : stream.notes) note(n);
+  SpeechAnimationOptions speechAnimation;
+  if (!options.emotion.empty()) speechAnimation.emotion = parseEmotion(options.emotion);
+  Playback playback(std::move(stream), options.speed, live::SpeechSession(options.voice, speechAnimation, [](int rate) {
+                      return std::make_unique<AudioOutput>(rate);
+                    }));
+  if (!options.say.empty() || !options.audio.empty())
+    playback.say(options.say, options.audio);  // made while the window and Vulkan start
+  std::future<PlayableHead> loading = loadPlayableHeadAsync(options.head, program.cacheNote());  // likewise
+
+  std::optional<serve::ControlSession> controlSession;  // listening before the window opens: a wrong spec fails at once
+  if (!options.control.empty()) {
+    controlSession.emplace(control::ChannelOptions{
+        .spec = options.control, .tokenFile = options.controlToken, .allowRemote = options.allowRemote, .note = note});
+    if (options.fap.empty()) playback.listen();  // the idle head until a client speaks, not the built-in stream
+  }
+  WindowShell shell({.width = options.width,
+                     .height = options.height,
+                     .device = options.device,
+                     .validation = options.validation,
+                     .note = program.cacheNote()});
+  gpu::Context& ctx = shell.context();
+  const PlayableHead loaded = loading.get();
+  const VkFormat colorFormat = shell.swapchain().format();
+  TalkingHead scene(ctx, loaded.build.assets, loaded.rig, colorFormat, Presenter::kDepthFormat, Presenter::kInFlight);
+  if (!options.environment.empty()) scene.environment().load(environmentFile(options.environment, options.head));
+  scene.head().setLightMode(lightModeFromName(options.light));
+  scene.options().bust = !options.headOnly;
+  scene.environment().setBlurRadius(options.blur);
+  FpsOverlay overlay(ctx, colorFormat, Presenter::kDepthFormat);
+  if (!options.bench.empty()) return runBench(options, shell, scene, overlay, playback.stream());
+
+  const RunTimes times =
+      runFrames(options, shell, scene, overlay, playback, controlSession ? &*controlSession : nullptr);
   report(options, ctx, scene, playback, times, controlSession ? &*controlSession : nullptr);
   return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
@@ -398,34 +356,16 @@ int runMain(int argc, char** argv) {
                "TCP: listen on an address other than loopback (the token is still required)");
   CLI11_PARSE(app, argc, argv);
   try {
-    try {
-      for (const facestyler::TextExtent& e : facestyler::parseExtentList(bench))
-        options.bench.push_back({e.width, e.height});
-    } catch (const facestyler::Error& e) {
-      throw facestyler::Error(e.kind(), std::string("--bench: ") + e.what());
-    }
-    const int rc = facestyler::viewer::run(options);
-    if (const auto n = facestyler::viewer::cacheNotes.summary(); n && rc == 0) facestyler::viewer::note(*n);
-    return rc;
+    for (const facestyler::TextExtent& e : facestyler::parseExtentList(bench))
+      options.bench.push_back({e.width, e.height});
   } catch (const facestyler::Error& e) {
-    std::fprintf(stderr, "facestyler-viewer: %s\n", e.what());
-    return 1;
+    throw facestyler::Error(e.kind(), std::string("--bench: ") + e.what());
   }
+  return facestyler::viewer::run(options);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return runMain(argc, argv);
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::fprintf(stderr, "facestyler-viewer: %s\n", facestyler::fileSystemError(e).what());
-    return 1;
-  } catch (const std::exception& e) {  // anything but a facestyler::Error (those are reported above)
-    std::fprintf(stderr, "facestyler-viewer: unexpected error: %s\n", e.what());
-    return 1;
-  } catch (...) {
-    std::fprintf(stderr, "facestyler-viewer: unexpected error\n");
-    return 1;
-  }
+  return facestyler::viewer::program.run([&] { return runMain(argc, argv); });
 }

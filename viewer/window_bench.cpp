@@ -1,7 +1,5 @@
 #include "window_bench.h"
 
-#include <GLFW/glfw3.h>
-
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -10,43 +8,30 @@ namespace facestyler::viewer {
 namespace {
 
 // Frames per second over `n` presented frames, after a few to settle.
-double timeFrames(Swapchain& swapchain, gpu::FrameRing& frames, std::vector<gpu::Semaphore>& imageAvailable, long n,
-                  bool scene, const WindowBenchHooks& hooks, Window& window) {
+double timeFrames(WindowShell& shell, long n, bool scene, const WindowBenchHooks& hooks) {
   constexpr long kSettle = 10;
   std::chrono::steady_clock::time_point start;
   for (long f = 0; f < n + kSettle;) {
     if (f == kSettle) {
-      frames.waitAll();
+      shell.presenter().frames().waitAll();
       start = std::chrono::steady_clock::now();
     }
-    window.poll();
-    VkCommandBuffer cmd = frames.begin();
-    const uint32_t slot = frames.slot();
-    const VkSemaphore available = imageAvailable[slot].get();
-    const std::optional<uint32_t> image = swapchain.acquire(available);
-    if (!image) {
-      gpu::end(cmd);
-      hooks.recreate();
-      continue;
-    }
-    hooks.animate(slot, size_t(f));
-    gpu::ImageState color = gpu::state::Undefined;
-    hooks.record(cmd, slot, *image, scene, color);
-    gpu::imageBarrier(cmd, swapchain.image(*image), VK_IMAGE_ASPECT_COLOR_BIT, color, gpu::state::Present);
-    frames.submit(available, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, swapchain.renderFinished(*image));
-    if (!swapchain.present(*image)) hooks.recreate();
-    ++f;
+    shell.window().poll();
+    if (shell.frame([&](ShellFrame& frame) {
+          hooks.animate(frame.slot, size_t(f));
+          hooks.record(frame, scene);
+        }))
+      ++f;
   }
-  frames.waitAll();
+  shell.presenter().frames().waitAll();
   return double(n) / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
 
-std::vector<WindowBenchRow> runWindowBench(Window& window, Swapchain& swapchain, gpu::FrameRing& frames,
-                                           std::vector<gpu::Semaphore>& imageAvailable,
-                                           const std::vector<VkExtent2D>& sizes, long framesPerCell,
+std::vector<WindowBenchRow> runWindowBench(WindowShell& shell, const std::vector<VkExtent2D>& sizes, long framesPerCell,
                                            const WindowBenchHooks& hooks) {
+  Window& window = shell.window();
   std::vector<WindowBenchRow> rows;
   for (const VkExtent2D& size : sizes) {
     window.requestSize(int(size.width), int(size.height));
@@ -57,11 +42,11 @@ std::vector<WindowBenchRow> runWindowBench(Window& window, Swapchain& swapchain,
       if (got.width == size.width && got.height == size.height) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    hooks.recreate();
+    shell.presenter().recreate();
     WindowBenchRow row;
-    row.size = swapchain.extent();
-    row.presentOnlyFps = timeFrames(swapchain, frames, imageAvailable, framesPerCell, false, hooks, window);
-    row.sceneFps = timeFrames(swapchain, frames, imageAvailable, framesPerCell, true, hooks, window);
+    row.size = shell.swapchain().extent();
+    row.presentOnlyFps = timeFrames(shell, framesPerCell, false, hooks);
+    row.sceneFps = timeFrames(shell, framesPerCell, true, hooks);
     std::printf("window %ux%u: full scene %.1f fps, present-only %.1f fps (scene / ceiling %.2f)%s\n", row.size.width,
                 row.size.height, row.sceneFps, row.presentOnlyFps, row.sceneFps / row.presentOnlyFps,
                 row.size.width != size.width || row.size.height != size.height ? " (the display gave this size)" : "");
@@ -71,14 +56,15 @@ std::vector<WindowBenchRow> runWindowBench(Window& window, Swapchain& swapchain,
   return rows;
 }
 
-std::string windowBenchJson(const std::vector<WindowBenchRow>& rows, const std::string& device, const std::string& presentMode,
-                            uint32_t images, long framesPerCell) {
+std::string windowBenchJson(const std::vector<WindowBenchRow>& rows, const std::string& device,
+                            const std::string& presentMode, uint32_t images, long framesPerCell) {
   std::string s = "{\n  \"device\": \"" + device + "\",\n  \"present_mode\": \"" + presentMode +
                   "\",\n  \"swapchain_images\": " + std::to_string(images) +
                   ",\n  \"frames_per_cell\": " + std::to_string(framesPerCell) + ",\n  \"cells\": [";
   for (size_t i = 0; i < rows.size(); ++i) {
     char line[200];
-    std::snprintf(line, sizeof line, "%s\n    {\"width\": %u, \"height\": %u, \"window_fps\": %.2f, \"present_only_fps\": %.2f}",
+    std::snprintf(line, sizeof line,
+                  "%s\n    {\"width\": %u, \"height\": %u, \"window_fps\": %.2f, \"present_only_fps\": %.2f}",
                   i ? "," : "", rows[i].size.width, rows[i].size.height, rows[i].sceneFps, rows[i].presentOnlyFps);
     s += line;
   }

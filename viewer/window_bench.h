@@ -4,11 +4,7 @@
 // scene), in the same run. `facestyler-viewer --bench 800x600,1280x720`.
 #pragma once
 
-#include "gpu/barrier.h"
-#include "gpu/frame_ring.h"
-#include "gpu/sync.h"
-#include "swapchain.h"
-#include "window.h"
+#include "shell.h"
 
 #include <functional>
 #include <string>
@@ -17,25 +13,22 @@
 namespace facestyler::viewer {
 
 struct WindowBenchRow {
-  VkExtent2D size{};          // as the window got it
-  double sceneFps = 0.0;      // the full scene, presented
+  VkExtent2D size{};            // as the window got it
+  double sceneFps = 0.0;        // the full scene, presented
   double presentOnlyFps = 0.0;  // clear + present
 };
 
 struct WindowBenchHooks {
-  std::function<void()> recreate;  // the swapchain (and depth) for the window's size
-  // Records the frame into acquired image `image` (scene or clear), outside a pass at the end.
-  std::function<void(VkCommandBuffer, uint32_t slot, uint32_t image, bool scene, gpu::ImageState& color)> record;
+  // Records the frame (scene or clear) into its acquired image, outside a pass at the end.
+  std::function<void(ShellFrame&, bool scene)> record;
   std::function<void(uint32_t slot, size_t frame)> animate;  // the frame's FAP values
 };
 
-std::vector<WindowBenchRow> runWindowBench(Window& window, Swapchain& swapchain, gpu::FrameRing& frames,
-                                           std::vector<gpu::Semaphore>& imageAvailable,
-                                           const std::vector<VkExtent2D>& sizes, long framesPerCell,
+std::vector<WindowBenchRow> runWindowBench(WindowShell& shell, const std::vector<VkExtent2D>& sizes, long framesPerCell,
                                            const WindowBenchHooks& hooks);
 
 // A JSON report of the rows (device and present mode named).
-std::string windowBenchJson(const std::vector<WindowBenchRow>& rows, const std::string& device, const std::string& presentMode,
-                            uint32_t images, long framesPerCell);
+std::string windowBenchJson(const std::vector<WindowBenchRow>& rows, const std::string& device,
+                            const std::string& presentMode, uint32_t images, long framesPerCell);
 
 }  // namespace facestyler::viewer

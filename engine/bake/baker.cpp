@@ -41,38 +41,13 @@ constexpr uint32_t kViewsPerPass = FS_BAKE_VIEWS_PER_PASS;
 constexpr gpu::ImageState kFilledRead{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 
-// Colour and depth (cleared to the far plane) attachments, either optional.
-// The colour is cleared to 0, or left undefined where the draws write every
-// texel; the depth is kept only where it is read back.
-enum class Colour { Clear, Overwritten };
-enum class Depth { Discard, Keep };
-void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const gpu::GpuImage* color, const gpu::GpuImage* depth,
-                    Colour colour = Colour::Clear, Depth keep = Depth::Discard) {
-  VkRenderingAttachmentInfo c{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  VkRenderingAttachmentInfo d{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  info.renderArea = {{0, 0}, extent};
-  info.layerCount = 1;
-  if (color) {
-    c.imageView = color->view();
-    c.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    c.loadOp = colour == Colour::Clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    c.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    c.clearValue.color = {{0, 0, 0, 0}};
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &c;
-  }
-  if (depth) {
-    d.imageView = depth->view();
-    d.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    d.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    d.storeOp = keep == Depth::Keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    d.clearValue.depthStencil = {1.0f, 0};
-    info.pDepthAttachment = &d;
-  }
-  vkCmdBeginRendering(cmd, &info);
-  setImageViewport(cmd, extent);
+// The bake's passes: colour cleared to 0 (or not loaded where the draws write
+// every texel), depth cleared to the far plane and kept only where it is read
+// back, Vulkan's own viewport orientation (clip coordinates are texels).
+Attachment attachment(const gpu::GpuImage& image, gpu::ImageState& state) {
+  return {image.get(), image.view(), &state};
 }
+constexpr PassOptions kBakePass{.keepDepth = false, .imageViewport = true};
 
 glm::vec3 boundsCenter(const Bounds& b) { return b.center(); }
 float boundsRadius(const Bounds& b) { return 0.5f * glm::length(b.size()) * 1.05f + 1e-6f; }
@@ -146,8 +121,10 @@ std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std:
   ctx_.immediate([&](VkCommandBuffer cmd) {
     timer.reset(cmd);
     timer.write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-    gpu::imageBarrier(cmd, atlas.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined, gpu::state::DepthAttachment);
-    beginRendering(cmd, atlas.extent(), nullptr, &atlas, Colour::Clear, Depth::Keep);
+    gpu::ImageState atlasState = gpu::state::Undefined;
+    PassOptions keep = kBakePass;
+    keep.keepDepth = true;
+    beginPass(cmd, atlas.extent(), {}, attachment(atlas, atlasState), keep);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depthPipeline_.get());
     for (uint32_t i = 0; i < count; ++i) {
       const VkOffset2D at{int32_t((i % columns) * size), int32_t((i / columns) * size)};
@@ -309,9 +286,8 @@ void Baker::Run::bindPhotos(VkCommandBuffer cmd, VkDescriptorSet set) const {
 }
 
 void Baker::Run::accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target, const gpu::GpuImage& depth) const {
-  gpu::imageBarrier(cmd, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ColorAttachment);
-  gpu::imageBarrier(cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined, gpu::state::DepthAttachment);
-  beginRendering(cmd, target.extent(), &target, &depth);
+  gpu::ImageState targetState = gpu::state::Undefined, depthState = gpu::state::Undefined;
+  beginPass(cmd, target.extent(), attachment(target, targetState), attachment(depth, depthState), kBakePass);
   push(cmd, target.desc().width);
   bindGeometry(cmd);
   for (uint32_t p = 0; p < passes; ++p) {  // later passes add to the first in draw order: no barrier
@@ -339,13 +315,13 @@ void Baker::Run::recordMap(VkCommandBuffer cmd) const {
     accumulateInto(cmd, t.accum, t.depth);
     gpu::imageBarrier(cmd, t.accum.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
                       gpu::state::FragmentRead);
-  } else {
-    gpu::imageBarrier(cmd, t.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, gpu::state::Undefined,
-                      gpu::state::DepthAttachment);
   }
-  gpu::imageBarrier(cmd, t.map.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::Undefined, gpu::state::ColorAttachment);
   // Every texel is written: by its outermost triangle, or by the fill (resolve) at the far plane.
-  beginRendering(cmd, t.map.extent(), &t.map, onePass ? &t.depth : nullptr, Colour::Overwritten);
+  gpu::ImageState mapState = gpu::state::Undefined, depthState = gpu::state::Undefined;
+  PassOptions overwritten = kBakePass;
+  overwritten.colour = PassOptions::Colour::Overwritten;
+  beginPass(cmd, t.map.extent(), attachment(t.map, mapState), onePass ? attachment(t.depth, depthState) : Attachment{},
+            overwritten);
   push(cmd, size);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, baker.pipelines_.layout(), 1, 1, &fillSet, 0, nullptr);
   if (onePass) {

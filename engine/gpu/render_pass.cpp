@@ -1,48 +1,6 @@
 #include "gpu/render_pass.h"
 
 namespace facestyler {
-namespace {
-
-void begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
-           const glm::vec4* clearColor, float clearDepth) {
-  // Cleared contents need not be preserved: transition from UNDEFINED.
-  gpu::ImageState from = *color.state;
-  if (clearColor) from.layout = VK_IMAGE_LAYOUT_UNDEFINED;
-  gpu::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, from, gpu::state::ColorAttachment);
-  *color.state = gpu::state::ColorAttachment;
-
-  VkRenderingAttachmentInfo colorInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  colorInfo.imageView = color.view;
-  colorInfo.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  colorInfo.loadOp = clearColor ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-  colorInfo.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  if (clearColor) colorInfo.clearValue.color = {{clearColor->r, clearColor->g, clearColor->b, clearColor->a}};
-
-  VkRenderingAttachmentInfo depthInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  if (depth.image != VK_NULL_HANDLE) {
-    gpu::ImageState depthFrom = *depth.state;
-    depthFrom.layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    gpu::imageBarrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, depthFrom, gpu::state::DepthAttachment);
-    *depth.state = gpu::state::DepthAttachment;
-    depthInfo.imageView = depth.view;
-    depthInfo.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depthInfo.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depthInfo.clearValue.depthStencil = {clearDepth, 0};
-  }
-
-  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  info.renderArea = {{0, 0}, extent};
-  info.layerCount = 1;
-  info.colorAttachmentCount = 1;
-  info.pColorAttachments = &colorInfo;
-  info.pDepthAttachment = depth.image != VK_NULL_HANDLE ? &depthInfo : nullptr;
-  vkCmdBeginRendering(cmd, &info);
-  setViewportAndScissor(cmd, extent);
-}
-
-}  // namespace
-
 void setImageViewport(VkCommandBuffer cmd, VkExtent2D extent) {
   VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, extent};
@@ -59,13 +17,56 @@ void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
 }
 
 void beginPass(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
+               const PassOptions& o) {
+  using Colour = PassOptions::Colour;
+  VkRenderingAttachmentInfo colorInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  if (color.image != VK_NULL_HANDLE) {
+    // Contents not loaded need not be preserved: transition from UNDEFINED.
+    gpu::ImageState from = *color.state;
+    if (o.colour != Colour::Load) from.layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    gpu::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, from, gpu::state::ColorAttachment);
+    *color.state = gpu::state::ColorAttachment;
+    colorInfo.imageView = color.view;
+    colorInfo.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    colorInfo.loadOp = o.colour == Colour::Clear  ? VK_ATTACHMENT_LOAD_OP_CLEAR
+                       : o.colour == Colour::Load ? VK_ATTACHMENT_LOAD_OP_LOAD
+                                                  : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    colorInfo.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colorInfo.clearValue.color = {{o.clearColor.r, o.clearColor.g, o.clearColor.b, o.clearColor.a}};
+  }
+  VkRenderingAttachmentInfo depthInfo{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  if (depth.image != VK_NULL_HANDLE) {
+    gpu::ImageState depthFrom = *depth.state;
+    depthFrom.layout = VK_IMAGE_LAYOUT_UNDEFINED;  // always cleared
+    gpu::imageBarrier(cmd, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, depthFrom, gpu::state::DepthAttachment);
+    *depth.state = gpu::state::DepthAttachment;
+    depthInfo.imageView = depth.view;
+    depthInfo.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depthInfo.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depthInfo.storeOp = o.keepDepth ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depthInfo.clearValue.depthStencil = {o.clearDepth, 0};
+  }
+
+  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  info.renderArea = {{0, 0}, extent};
+  info.layerCount = 1;
+  info.colorAttachmentCount = color.image != VK_NULL_HANDLE ? 1 : 0;
+  info.pColorAttachments = color.image != VK_NULL_HANDLE ? &colorInfo : nullptr;
+  info.pDepthAttachment = depth.image != VK_NULL_HANDLE ? &depthInfo : nullptr;
+  vkCmdBeginRendering(cmd, &info);
+  if (o.imageViewport) setImageViewport(cmd, extent);
+  else
+    setViewportAndScissor(cmd, extent);
+}
+
+void beginPass(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
                const glm::vec4& clearColor, float clearDepth) {
-  begin(cmd, extent, color, depth, &clearColor, clearDepth);
+  beginPass(cmd, extent, color, depth, {.clearColor = clearColor, .clearDepth = clearDepth});
 }
 
 void beginPassLoad(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
                    float clearDepth) {
-  begin(cmd, extent, color, depth, nullptr, clearDepth);
+  beginPass(cmd, extent, color, depth, {.colour = PassOptions::Colour::Load, .clearDepth = clearDepth});
 }
 
 }  // namespace facestyler

@@ -1,6 +1,7 @@
-// Begins a dynamic-rendering pass over one colour and an optional depth
-// attachment, cleared, with the barriers from each attachment's last state.
-// Shared by offscreen targets and the viewer's swapchain images.
+// Begins a dynamic-rendering pass over an optional colour and an optional
+// depth attachment, with the barriers from each attachment's last state: the
+// one way every pass begins (offscreen targets, the bake's maps, the window
+// programs' swapchain images).
 #pragma once
 
 #include "gpu/barrier.h"
@@ -15,9 +16,22 @@ struct Attachment {
   gpu::ImageState* state = nullptr;  // updated to the attachment state
 };
 
+// What happens to the attachments' contents, and the pass's viewport. An
+// attachment whose image is VK_NULL_HANDLE is not part of the pass.
+struct PassOptions {
+  enum class Colour { Clear, Load, Overwritten };  // Overwritten: every texel is drawn, the old ones are not read
+  Colour colour = Colour::Clear;
+  glm::vec4 clearColor{0.0f};
+  float clearDepth = 1.0f;
+  bool keepDepth = true;       // false: the depth is not stored at the end (no one reads it)
+  bool imageViewport = false;  // Vulkan's orientation (setImageViewport), else y up (setViewportAndScissor)
+};
+
+void beginPass(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
+               const PassOptions& options);
+// The common cases: colour cleared to `clearColor`, or kept (loaded).
 void beginPass(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
                const glm::vec4& clearColor, float clearDepth = 1.0f);
-// Same, keeping the colour contents (load) instead of clearing them.
 void beginPassLoad(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
                    float clearDepth = 1.0f);
 

@@ -1,6 +1,7 @@
 // Registration of init, bake and demo.
 #include "commands.h"
 #include "core/cache_dir.h"
+#include "core/program.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "head/generic_head.h"
@@ -23,23 +24,14 @@ gpu::ContextOptions contextOptions(const GlobalOptions& g) {
   return o;
 }
 
-void printNote(const std::string& note) { std::fprintf(stderr, "facestyler: note: %s\n", note.c_str()); }
-
-namespace {
-CacheNotes& cacheNotes() {
-  static CacheNotes notes;
-  return notes;
-}
-}  // namespace
-
-void cacheNote(const std::string& note) {
-  static const CacheNote collect = cacheNotes().collector();
-  collect(note);
+Program& program() {
+  static Program p("facestyler");
+  return p;
 }
 
-void flushCacheNotes() {
-  if (const auto n = cacheNotes().summary()) printNote(*n);
-}
+void printNote(const std::string& note) { program().note(note); }
+
+void cacheNote(const std::string& note) { program().cacheNote()(note); }
 
 GenericHead makeHumanHead() { return loadMakeHumanHeadCached(kMakeHumanPath, cacheNote); }
 

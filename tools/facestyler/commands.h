@@ -9,6 +9,9 @@
 #include <functional>
 #include <string>
 
+namespace facestyler {
+class Program;
+}
 namespace facestyler::gpu {
 class Context;
 struct ContextOptions;
@@ -30,13 +33,14 @@ struct Command {
 // The Vulkan context every GPU command makes: --device, --validate, notes to stderr.
 gpu::ContextOptions contextOptions(const GlobalOptions& g);
 
+// The program: its notes, its cache's notes and the guard round main (core/program.h).
+Program& program();
 // "facestyler: note: ..." on stderr.
 void printNote(const std::string& note);
 // A cache that could not be kept or read (never needed: the work is done
 // again): said once a run, after the command succeeds, and not at all when it
-// fails (its error is what matters then). flushCacheNotes() says it.
+// fails (its error is what matters then); program().run says it.
 void cacheNote(const std::string& note);
-void flushCacheNotes();
 // The MakeHuman head, through its cache (head/head_cache.h); notes to stderr.
 GenericHead makeHumanHead();
 

@@ -1,9 +1,7 @@
 // facestyler: the command-line front end of the Face Styler engine.
 #include "commands.h"
-#include "core/error.h"
-#include "core/filesystem_error.h"
+#include "core/program.h"
 
-#include <cstdio>
 #include <vector>
 
 namespace {
@@ -32,36 +30,13 @@ int runMain(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
-    for (const cli::Command& command : commands)
-      if (command.sub->parsed()) {
-        const int rc = command.run();
-        if (rc == 0) cli::flushCacheNotes();
-        return rc;
-      }
-  } catch (const Error& e) {
-    std::fprintf(stderr, "facestyler: %s\n", e.what());
-    return 1;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::fprintf(stderr, "facestyler: %s\n", facestyler::fileSystemError(e).what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "facestyler: unexpected error: %s\n", e.what());
-    return 1;
-  }
+  for (const cli::Command& command : commands)
+    if (command.sub->parsed()) return command.run();
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return runMain(argc, argv);
-  } catch (const std::exception& e) {  // setting up the command line itself failed
-    std::fprintf(stderr, "facestyler: unexpected error: %s\n", e.what());
-    return 1;
-  } catch (...) {
-    std::fprintf(stderr, "facestyler: unexpected error\n");
-    return 1;
-  }
+  return facestyler::cli::program().run([&] { return runMain(argc, argv); });
 }
