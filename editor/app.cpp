@@ -147,16 +147,17 @@ std::shared_ptr<const std::vector<BakePhoto>> EditorApp::bakePhotos(uint32_t max
 uint64_t EditorApp::requestBake(uint32_t photoSize, uint32_t faceSize, uint32_t hairSize,
                                 std::optional<std::filesystem::path> out) {
   try {
-    BakeRequest r;
+    BakeJob job;
+    BakeRequest& r = job.request;
     r.placed = doc_.fdp().points;
     r.photos = bakePhotos(photoSize);
     r.options.faceMapSize = faceSize;
     r.options.hairMapSize = hairSize;
     r.options.previews = out.has_value();  // the previews are output files
-    r.out = std::move(out);
-    r.id = nextBakeId_++;
-    const uint64_t id = r.id;
-    worker_->submit(std::move(r));
+    r.output = std::move(out);
+    job.id = nextBakeId_++;
+    const uint64_t id = job.id;
+    worker_->submit(std::move(job));
     return id;
   } catch (const Error& e) {
     report(e.what());

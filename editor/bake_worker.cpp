@@ -19,10 +19,10 @@ BakeWorker::~BakeWorker() {
   thread_.join();
 }
 
-void BakeWorker::submit(BakeRequest request) {
+void BakeWorker::submit(BakeJob job) {
   {
     const std::lock_guard lock(mutex_);
-    pending_ = std::move(request);
+    pending_ = std::move(job);
   }
   wake_.notify_all();
 }
@@ -45,19 +45,19 @@ std::pair<std::string, double> BakeWorker::progress() const {
 void BakeWorker::run() {
   std::unique_ptr<gpu::Context> ctx;  // made on the first bake, on this thread
   for (;;) {
-    BakeRequest request;
+    BakeJob job;
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || pending_.has_value(); });
       if (stop_) return;
-      request = std::move(*pending_);
+      job = std::move(*pending_);
       pending_.reset();
       running_ = true;
       stage_ = "start";
       fraction_ = 0;
     }
     BakeOutcome outcome;
-    outcome.id = request.id;
+    outcome.id = job.id;
     const auto start = std::chrono::steady_clock::now();
     try {
       if (!ctx) {
@@ -65,14 +65,14 @@ void BakeWorker::run() {
         options.device = device_;
         ctx = std::make_unique<gpu::Context>(instance_, options);
       }
-      request.options.progress = [this](const std::string& stage, double f) {
+      job.request.options.progress = [this](const std::string& stage, double f) {
         const std::lock_guard lock(mutex_);
         stage_ = stage;
         fraction_ = f;
       };
-      HeadBuild build = buildHead(*ctx, generic_, request.placed, *request.photos, request.options);
-      if (request.out) outcome.written = writeHeadBuild(build, *request.out);
-      outcome.build = std::move(build);
+      BakedHead baked = bakeHead(*ctx, generic_, job.request);
+      outcome.written = std::move(baked.written);
+      outcome.build = std::move(baked.build);
     } catch (const std::exception& e) {
       outcome.error = e.what();
     }

@@ -23,11 +23,10 @@ class Instance;
 
 namespace facestyler::editor {
 
-struct BakeRequest {
-  FeaturePointSet placed;
-  std::shared_ptr<const std::vector<BakePhoto>> photos;
-  BuildOptions options;                      // map sizes; progress is the worker's
-  std::optional<std::filesystem::path> out;  // write the head here (a full bake)
+// A bake the editor asks for: the engine's request (points and photographs in
+// memory; progress is the worker's) and its number.
+struct BakeJob {
+  BakeRequest request;
   uint64_t id = 0;
 };
 
@@ -46,7 +45,7 @@ public:
   BakeWorker(const BakeWorker&) = delete;
   BakeWorker& operator=(const BakeWorker&) = delete;
 
-  void submit(BakeRequest request);
+  void submit(BakeJob job);
   // A finished bake, once.
   std::optional<BakeOutcome> take();
   bool busy() const;
@@ -60,7 +59,7 @@ private:
   std::string device_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
-  std::optional<BakeRequest> pending_;
+  std::optional<BakeJob> pending_;
   std::optional<BakeOutcome> done_;
   bool running_ = false, stop_ = false;
   std::string stage_;

@@ -213,6 +213,19 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
   return b;
 }
 
+BakedHead bakeHead(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request) {
+  BakedHead r{request.photos ? buildHead(ctx, generic, request.placed, *request.photos, request.options)
+                             : buildHead(ctx, generic, request.project, request.options),
+              {}};
+  if (request.output) {
+    const auto start = Clock::now();
+    r.written = writeHeadBuild(r.build, *request.output, request.options.note);
+    r.build.timings.writeMs = msSince(start);
+    r.build.timings.totalMs += r.build.timings.writeMs;
+  }
+  return r;
+}
+
 HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const FeaturePointSet& placed,
                     std::span<const BakePhoto> photos, const BuildOptions& options) {
   const auto start = Clock::now();

@@ -16,6 +16,8 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -106,6 +108,22 @@ HeadBuild calibrateHead(const GenericHead& generic, const FeaturePointSet& place
 // calibration, bake, iris and previews from photographs already loaded.
 HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const FeaturePointSet& placed,
                     std::span<const BakePhoto> photos, const BuildOptions& options);
+
+// One bake, as every program asks for it: the head's sources (a project file,
+// or feature points and photographs already in memory, as the editor keeps
+// them), the options, and where the head goes (nowhere: kept in memory).
+struct BakeRequest {
+  std::filesystem::path project;                         // read, unless `photos` is given
+  FeaturePointSet placed;                                // with `photos`
+  std::shared_ptr<const std::vector<BakePhoto>> photos;  // in memory: `project` unused
+  BuildOptions options;                                  // its `note` hears the writing's notes too
+  std::optional<std::filesystem::path> output;           // written there as one output set
+};
+struct BakedHead {
+  HeadBuild build;  // its timings include the writing
+  std::vector<std::filesystem::path> written;
+};
+BakedHead bakeHead(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request);
 
 // Every file a baked head may hold.
 const std::vector<std::string>& headFileNames();

@@ -77,13 +77,15 @@ Command addBakeCommand(CLI::App& app, const GlobalOptions& global) {
   auto noPreview = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand("bake", "Calibrate the head and bake face map, hair, iris and eyeball");
   sub->add_option("project", request->project, "Project file (.fsp)")->required();
-  sub->add_option("-o,--output", request->output, "Output directory")->required();
-  sub->add_option("--size", request->faceMapSize, "Face map size (square)")->check(CLI::Range(64, 4096));
-  sub->add_option("--hair-size", request->hairMapSize, "Hair map size (square)")->check(CLI::Range(64, 4096));
+  auto output = std::make_shared<std::filesystem::path>();
+  sub->add_option("-o,--output", *output, "Output directory")->required();
+  sub->add_option("--size", request->options.faceMapSize, "Face map size (square)")->check(CLI::Range(64, 4096));
+  sub->add_option("--hair-size", request->options.hairMapSize, "Hair map size (square)")->check(CLI::Range(64, 4096));
   sub->add_flag("--no-preview", *noPreview, "Skip the preview renders");
   sub->add_flag("--json", *json, "Print a machine-readable summary on stdout");
-  return {sub, [&global, request, json, noPreview] {
-            request->previews = !*noPreview;
+  return {sub, [&global, request, output, json, noPreview] {
+            request->options.previews = !*noPreview;
+            request->output = *output;
             auto generic = std::async(std::launch::async, [] { return makeHumanHead(); });  // while Vulkan starts
             gpu::Context ctx(contextOptions(global));
             const nlohmann::json summary = bakeProject(ctx, generic.get(), *request);
@@ -91,8 +93,8 @@ Command addBakeCommand(CLI::App& app, const GlobalOptions& global) {
               std::cout << summary.dump(2) << "\n";
             } else {
               std::printf("baked %s into %s on %s: %zu files, %.0f ms\n", request->project.string().c_str(),
-                          request->output.string().c_str(), ctx.device().info().properties.deviceName,
-                          summary["files"].size(), summary["timings_ms"]["total"].get<double>());
+                          output->string().c_str(), ctx.device().info().properties.deviceName, summary["files"].size(),
+                          summary["timings_ms"]["total"].get<double>());
             }
             return validationExit(ctx);
           }};

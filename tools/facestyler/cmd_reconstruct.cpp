@@ -21,14 +21,13 @@ void printInitReport(const InitReport& report) {
   for (const std::string& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
-nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request) {
+nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRequest request) {
   ProgressBar bar;
-  BuildOptions options;
-  options.faceMapSize = request.faceMapSize;
-  options.hairMapSize = request.hairMapSize;
-  options.previews = request.previews;
-  options.note = [](const std::string& note) { printNote(note); };
-  options.progress = [&](const std::string& stage, double f) {
+  request.options.note = [&](const std::string& note) {
+    bar.finish();  // the note on a line of its own; the bar is drawn again below it
+    printNote(note);
+  };
+  request.options.progress = [&](const std::string& stage, double f) {
     static const std::map<std::string, std::pair<double, double>> span = {{"load", {0.0, 0.15}},
                                                                           {"calibrate", {0.15, 0.25}},
                                                                           {"bake", {0.25, 0.85}},
@@ -38,21 +37,17 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const 
     const auto [a, z] = it == span.end() ? std::pair{0.0, 1.0} : it->second;
     bar.update(stage, a + (z - a) * f);
   };
-  HeadBuild build = buildHead(ctx, generic, request.project, options);
-  const auto writeStart = std::chrono::steady_clock::now();
-  const std::vector<fs::path> files = writeHeadBuild(
-      build, request.output, [](const std::string& note) { std::fprintf(stderr, "\n%s\n", note.c_str()); });
-  build.timings.writeMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count();
-  build.timings.totalMs += build.timings.writeMs;
+  const BakedHead baked = bakeHead(ctx, generic, request);
+  const HeadBuild& build = baked.build;
+  const std::vector<fs::path>& files = baked.written;
   bar.finish();
 
   nlohmann::json j;
   j["project"] = request.project.string();
-  j["output"] = request.output.string();
+  j["output"] = request.output.value_or(fs::path()).string();
   j["device"] = ctx.device().info().properties.deviceName;
   j["views"] = build.views;
-  j["face_map"] = {{"size", request.faceMapSize}};
+  j["face_map"] = {{"size", request.options.faceMapSize}};
   size_t seen = 0;
   for (size_t i = 3; i < build.assets.faceMap.pixels.size(); i += 4) seen += build.assets.faceMap.pixels[i] == 255;
   j["face_map"]["seen_fraction"] = double(seen) / (double(build.assets.faceMap.pixels.size()) / 4.0);

@@ -22,14 +22,8 @@ namespace facestyler::cli {
 // Prints what init found and did (stdout) and its warnings (stderr).
 void printInitReport(const InitReport& report);
 
-struct BakeRequest {
-  std::filesystem::path project;
-  std::filesystem::path output;
-  uint32_t faceMapSize = kDefaultFaceMapSize;
-  uint32_t hairMapSize = kDefaultHairMapSize;
-  bool previews = true;
-};
-nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request);
+// bakeHead (pipeline/head_builder.h) with a progress bar and notes on stderr; the JSON summary.
+nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRequest request);
 
 // The demo's photograph: the Grace Hopper portrait of Debian's python-matplotlib-data.
 inline constexpr const char* kDemoPhoto = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";

@@ -7,7 +7,6 @@
 #include "mesh/mesh_ops.h"
 #include "pipeline/head_builder.h"
 
-#include <chrono>
 #include <random>
 
 namespace facestyler::bench {
@@ -58,21 +57,21 @@ std::vector<BakeCell> runBakeBench(gpu::Context& ctx, const Settings& s,
       }
       const fs::path project = dir / ("bench_" + std::to_string(views) + ".fsp");
       writeFsp(project, p);
-      BuildOptions options;
-      options.faceMapSize = size;
-      options.hairMapSize = std::max(256u, size / 2);
-      options.previews = false;
-      HeadBuild build = buildHead(ctx, generic, project, options);
-      const auto t = std::chrono::steady_clock::now();
-      writeHeadBuild(build, dir / "out");
+      BakeRequest request;
+      request.project = project;
+      request.options.faceMapSize = size;
+      request.options.hairMapSize = std::max(256u, size / 2);
+      request.options.previews = false;
+      request.output = dir / "out";
+      const HeadBuild build = bakeHead(ctx, generic, request).build;
       BakeCell c;
       c.size = size;
       c.views = views;
       c.loadMs = build.timings.loadMs;
       c.calibrateMs = build.timings.calibrateMs;
       c.gpuBakeMs = build.timings.gpuBakeMs;
-      c.writeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-      c.totalMs = build.timings.totalMs + c.writeMs;
+      c.writeMs = build.timings.writeMs;
+      c.totalMs = build.timings.totalMs;
       cells.push_back(c);
       if (done) done(c);
     }
