@@ -59,11 +59,15 @@ int runInfo(const GlobalOptions& global, bool all) {
 
 }  // namespace
 
+struct InfoArgs {
+  bool all = false;
+};
+
 Command addInfoCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* sub = app.add_subcommand("info", "Print the selected Vulkan device, driver and limits");
-  auto all = std::make_shared<bool>(false);
-  sub->add_flag("--all", *all, "Also list every Vulkan device and why it would be refused");
-  return {sub, [&global, all] { return runInfo(global, *all); }};
+  auto a = std::make_shared<InfoArgs>();
+  sub->add_flag("--all", a->all, "Also list every Vulkan device and why it would be refused");
+  return {sub, [&global, a] { return runInfo(global, a->all); }};
 }
 
 }  // namespace facestyler::cli

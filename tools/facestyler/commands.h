@@ -24,7 +24,9 @@ struct GlobalOptions {
   bool validation = false;  // --validate
 };
 
-// A registered subcommand and what runs it once parsed.
+// A registered subcommand and what runs it once parsed. Each command keeps its
+// options in one struct (`XArgs`), made shared by its add function and bound
+// by CLI11, then read by `run`.
 struct Command {
   CLI::App* sub = nullptr;
   std::function<int()> run;
