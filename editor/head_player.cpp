@@ -19,7 +19,7 @@ void HeadPlayer::record(VkCommandBuffer cmd, uint32_t slot, OffscreenTarget& tar
   scene_->begin(cmd, target.extent(), target.colorAttachment(), target.depthAttachment(), clear);
   scene_->draw(cmd, slot, target.extent());
   target.end(cmd);
-  const Attachment color = target.colorAttachment();
+  const gpu::Attachment color = target.colorAttachment();
   gpu::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, *color.state, gpu::state::FragmentRead);
   *color.state = gpu::state::FragmentRead;
 }

@@ -57,15 +57,15 @@ void HeadView::setWeights(const TriangleMesh& skin, const VertexWeights& weights
     const float w = have ? std::clamp(weights.at(v, view) * weights.total[v] / seen, 0.0f, 1.0f) : 0.0f;
     m.vertices[v].uv = glm::vec2(0.5f / 256.0f + (255.0f / 256.0f) * w, 0.5f);
   }
-  weighted_ = GpuMesh(ctx_, m);
+  weighted_ = gpu::GpuMesh(ctx_, m);
 }
 
 void HeadView::setGeometry(const HeadAssets& assets) {
   ctx_.device().waitIdle();  // frames in flight may draw the old meshes
-  skin_ = GpuMesh(ctx_, assets.skin);
-  hair_ = assets.hair ? GpuMesh(ctx_, *assets.hair) : GpuMesh();
-  leftEye_ = GpuMesh(ctx_, assets.leftEye);
-  rightEye_ = GpuMesh(ctx_, assets.rightEye);
+  skin_ = gpu::GpuMesh(ctx_, assets.skin);
+  hair_ = assets.hair ? gpu::GpuMesh(ctx_, *assets.hair) : gpu::GpuMesh();
+  leftEye_ = gpu::GpuMesh(ctx_, assets.leftEye);
+  rightEye_ = gpu::GpuMesh(ctx_, assets.rightEye);
   const Bounds b = boundsOf(assets.skin);
   center_ = b.center();
   radius_ = 0.5f * glm::length(b.size());
@@ -99,7 +99,7 @@ void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool ha
   shader_abi::MeshPush push{};
   push.mvp = clipFromModel;
   push.lightDir = textured ? glm::vec4(glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f)), 0.75f) : glm::vec4(0, 0, 1, 1);
-  const auto drawWith = [&](const GpuMesh& mesh, VkDescriptorSet set) {
+  const auto drawWith = [&](const gpu::GpuMesh& mesh, VkDescriptorSet set) {
     if (!mesh) return;
     if (!textured) set = VK_NULL_HANDLE;
     push.tint = glm::vec4(glm::vec3(tint), set ? 1.0f : 0.0f);
@@ -123,10 +123,10 @@ void HeadView::draw(VkCommandBuffer cmd, const glm::mat4& clipFromModel, bool ha
 void HeadView::render(VkCommandBuffer cmd, OffscreenTarget& target, const glm::mat4& clipFromModel,
                       const glm::vec4& clear, bool imageViewport, bool hair, Look look, const glm::vec4& tint) const {
   target.begin(cmd, clear);
-  if (imageViewport) setImageViewport(cmd, target.extent());
+  if (imageViewport) gpu::setImageViewport(cmd, target.extent());
   draw(cmd, clipFromModel, hair, look, tint);
   target.end(cmd);
-  const Attachment color = target.colorAttachment();
+  const gpu::Attachment color = target.colorAttachment();
   gpu::imageBarrier(cmd, color.image, VK_IMAGE_ASPECT_COLOR_BIT, *color.state, gpu::state::FragmentRead);
   *color.state = gpu::state::FragmentRead;
 }

@@ -58,7 +58,7 @@ private:
   gpu::Context& ctx_;
   MeshPipeline pipeline_;
   gpu::Sampler sampler_;
-  GpuMesh skin_, hair_, leftEye_, rightEye_, weighted_;
+  gpu::GpuMesh skin_, hair_, leftEye_, rightEye_, weighted_;
   gpu::GpuImage faceMap_, hairMap_, eyeMap_, white_, ramp_;
   VkDescriptorSet faceSet_ = VK_NULL_HANDLE, hairSet_ = VK_NULL_HANDLE, eyeSet_ = VK_NULL_HANDLE;
   VkDescriptorSet whiteSet_ = VK_NULL_HANDLE, rampSet_ = VK_NULL_HANDLE;

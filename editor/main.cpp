@@ -176,7 +176,7 @@ private:
     const bool drawn = shell_.frame([&](viewer::ShellFrame& f) {
       stamps_.begin(f.cmd, f.slot, app);
       app.recordOffscreen(f.cmd, f.slot);
-      beginPass(f.cmd, f.extent, f.color, {}, glm::vec4(glm::vec3(kPanelBackgroundLinear), 1.0f));
+      gpu::beginPass(f.cmd, f.extent, f.color, {}, glm::vec4(glm::vec3(kPanelBackgroundLinear), 1.0f));
       ui_.record(f.cmd, *ImGui::GetDrawData(), f.slot);
       vkCmdEndRendering(f.cmd);
       stamps_.end(f.cmd, f.slot, dragging);

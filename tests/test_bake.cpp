@@ -110,7 +110,7 @@ protected:
     MeshPipelineOptions options;
     options.cullMode = VK_CULL_MODE_NONE;
     MeshPipeline pipeline(ctx(), options);
-    const GpuMesh mesh(ctx(), textured);
+    const gpu::GpuMesh mesh(ctx(), textured);
     const gpu::GpuImage texture = gpu::uploadTexture(ctx(), reference);
     const gpu::Sampler repeat = gpu::createLinearSampler(ctx().vkDevice(), VK_SAMPLER_ADDRESS_MODE_REPEAT);
     const VkDescriptorSet set = pipeline.textureSet(texture.view(), repeat.get());

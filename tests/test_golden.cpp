@@ -35,7 +35,7 @@ Image8 checker(int size, int cells) {
 Image8 renderScene(gpu::Context& ctx, std::vector<int> cubes = {0, 1}) {
   OffscreenTarget target(ctx, 256, 192);
   MeshPipeline pipeline(ctx);
-  const GpuMesh cube(ctx, makeCube(1.0f));
+  const gpu::GpuMesh cube(ctx, makeCube(1.0f));
   const gpu::GpuImage texture = gpu::uploadTexture(ctx, checker(64, 8));
   const gpu::Sampler sampler = gpu::createLinearSampler(ctx.vkDevice());
   const VkDescriptorSet set = pipeline.textureSet(texture.view(), sampler.get());
@@ -44,8 +44,7 @@ Image8 renderScene(gpu::Context& ctx, std::vector<int> cubes = {0, 1}) {
   const glm::mat4 view = glm::lookAt(glm::vec3(0.0f, 0.8f, 4.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
   const std::array<glm::mat4, 2> models{
       glm::rotate(glm::translate(glm::mat4(1), glm::vec3(-0.5f, 0.0f, -1.0f)), 0.6f, glm::vec3(0, 1, 0)),
-      glm::rotate(glm::rotate(glm::translate(glm::mat4(1), glm::vec3(0.45f, -0.1f, 0.3f)), 0.8f,
-                              glm::vec3(0, 1, 0)),
+      glm::rotate(glm::rotate(glm::translate(glm::mat4(1), glm::vec3(0.45f, -0.1f, 0.3f)), 0.8f, glm::vec3(0, 1, 0)),
                   0.4f, glm::vec3(1, 0, 0)),
   };
   ctx.immediate([&](VkCommandBuffer cmd) {

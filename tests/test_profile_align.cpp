@@ -55,7 +55,7 @@ public:
     MeshPipelineOptions options;
     options.cullMode = VK_CULL_MODE_NONE;
     MeshPipeline pipeline(ctx_, options);
-    const GpuMesh mesh(ctx_, scene_);
+    const gpu::GpuMesh mesh(ctx_, scene_);
     const gpu::GpuImage texture = gpu::uploadTexture(ctx_, Image8(8, 8, 200));
     const gpu::Sampler sampler = gpu::createLinearSampler(ctx_.vkDevice());
     const VkDescriptorSet set = pipeline.textureSet(texture.view(), sampler.get());

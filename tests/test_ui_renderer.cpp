@@ -33,8 +33,8 @@ protected:
 Image8 draw(gpu::Context& ctx, editor::UiRenderer& ui, OffscreenTarget& target, uint32_t slot) {
   ImGui::Render();
   ctx.immediate([&](VkCommandBuffer cmd) {
-    Attachment color = target.colorAttachment();
-    beginPass(cmd, target.extent(), color, {}, glm::vec4(0, 0, 0, 1));
+    gpu::Attachment color = target.colorAttachment();
+    gpu::beginPass(cmd, target.extent(), color, {}, glm::vec4(0, 0, 0, 1));
     ui.record(cmd, *ImGui::GetDrawData(), slot);
     vkCmdEndRendering(cmd);
   });

@@ -17,14 +17,14 @@ namespace facestyler::viewer {
 class FpsOverlay {
 public:
   FpsOverlay(gpu::Context& ctx, VkFormat colorFormat, VkFormat depthFormat);
-  void setFps(double fps);                 // redraws the texture if the number changed
-  void recordUpload(VkCommandBuffer cmd);  // outside a pass
+  void setFps(double fps);                                  // redraws the texture if the number changed
+  void recordUpload(VkCommandBuffer cmd);                   // outside a pass
   void draw(VkCommandBuffer cmd, VkExtent2D extent) const;  // inside the pass, over everything
 
 private:
   static constexpr int kWidth = 32, kHeight = 16;
   MeshPipeline pipeline_;
-  GpuMesh quad_;
+  gpu::GpuMesh quad_;
   gpu::GpuImage texture_;
   gpu::Buffer staging_;
   gpu::Sampler sampler_;

@@ -86,7 +86,7 @@ void recordFrame(ShellFrame& f, Presenter& presenter, TalkingHead& scene, FpsOve
     scene.draw(f.cmd, f.slot, f.extent);
     overlay.draw(f.cmd, f.extent);
   } else {
-    beginPass(f.cmd, f.extent, f.color, {}, kSceneBackground);
+    gpu::beginPass(f.cmd, f.extent, f.color, {}, kSceneBackground);
   }
   vkCmdEndRendering(f.cmd);
 }

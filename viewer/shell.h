@@ -37,7 +37,7 @@ struct ShellFrame {
   uint32_t slot = 0;
   uint32_t image = 0;
   VkExtent2D extent{};
-  Attachment color;
+  gpu::Attachment color;
   std::string screenshot;  // set while recording: this frame is saved there once done
 };
 

@@ -44,10 +44,10 @@ constexpr gpu::ImageState kFilledRead{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE
 // The bake's passes: colour cleared to 0 (or not loaded where the draws write
 // every texel), depth cleared to the far plane and kept only where it is read
 // back, Vulkan's own viewport orientation (clip coordinates are texels).
-Attachment attachment(const gpu::GpuImage& image, gpu::ImageState& state) {
+gpu::Attachment attachment(const gpu::GpuImage& image, gpu::ImageState& state) {
   return {image.get(), image.view(), &state};
 }
-constexpr PassOptions kBakePass{.keepDepth = false, .imageViewport = true};
+constexpr gpu::PassOptions kBakePass{.keepDepth = false, .imageViewport = true};
 
 glm::vec3 boundsCenter(const Bounds& b) { return b.center(); }
 float boundsRadius(const Bounds& b) { return 0.5f * glm::length(b.size()) * 1.05f + 1e-6f; }
@@ -67,8 +67,8 @@ Baker::Baker(gpu::Context& ctx)
   depth.vertexSpirv = shaders::depth_vert;
   depth.fragmentSpirv = shaders::depth_frag;
   depth.layout = depthLayout_.get();
-  depth.vertexBindings = GpuMesh::bindings();
-  depth.vertexAttributes = {GpuMesh::attributes()[0]};
+  depth.vertexBindings = gpu::GpuMesh::bindings();
+  depth.vertexAttributes = {gpu::GpuMesh::attributes()[0]};
   depth.depthFormat = kVisibilityDepthFormat;
   depth.cache = ctx.pipelineCache();
   depthPipeline_ = gpu::createGraphicsPipeline(dev, depth);
@@ -100,7 +100,7 @@ Baker::Targets& Baker::targetsFor(uint32_t size, bool accumulate) {
 std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views,
                                              uint32_t size, double* gpuMs) {
   if (views.empty()) return {};
-  const GpuMesh mesh(ctx_, occluders);
+  const gpu::GpuMesh mesh(ctx_, occluders);
   const Bounds bounds = boundsOf(occluders);
   // All views side by side in one atlas: one pass and one copy, whatever the number of views.
   const uint32_t maxDim = ctx_.device().limits().maxImageDimension2D;
@@ -122,9 +122,9 @@ std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std:
     timer.reset(cmd);
     timer.write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
     gpu::ImageState atlasState = gpu::state::Undefined;
-    PassOptions keep = kBakePass;
+    gpu::PassOptions keep = kBakePass;
     keep.keepDepth = true;
-    beginPass(cmd, atlas.extent(), {}, attachment(atlas, atlasState), keep);
+    gpu::beginPass(cmd, atlas.extent(), {}, attachment(atlas, atlasState), keep);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depthPipeline_.get());
     for (uint32_t i = 0; i < count; ++i) {
       const VkOffset2D at{int32_t((i % columns) * size), int32_t((i / columns) * size)};
@@ -287,7 +287,7 @@ void Baker::Run::bindPhotos(VkCommandBuffer cmd, VkDescriptorSet set) const {
 
 void Baker::Run::accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target, const gpu::GpuImage& depth) const {
   gpu::ImageState targetState = gpu::state::Undefined, depthState = gpu::state::Undefined;
-  beginPass(cmd, target.extent(), attachment(target, targetState), attachment(depth, depthState), kBakePass);
+  gpu::beginPass(cmd, target.extent(), attachment(target, targetState), attachment(depth, depthState), kBakePass);
   push(cmd, target.desc().width);
   bindGeometry(cmd);
   for (uint32_t p = 0; p < passes; ++p) {  // later passes add to the first in draw order: no barrier
@@ -318,10 +318,10 @@ void Baker::Run::recordMap(VkCommandBuffer cmd) const {
   }
   // Every texel is written: by its outermost triangle, or by the fill (resolve) at the far plane.
   gpu::ImageState mapState = gpu::state::Undefined, depthState = gpu::state::Undefined;
-  PassOptions overwritten = kBakePass;
-  overwritten.colour = PassOptions::Colour::Overwritten;
-  beginPass(cmd, t.map.extent(), attachment(t.map, mapState), onePass ? attachment(t.depth, depthState) : Attachment{},
-            overwritten);
+  gpu::PassOptions overwritten = kBakePass;
+  overwritten.colour = gpu::PassOptions::Colour::Overwritten;
+  gpu::beginPass(cmd, t.map.extent(), attachment(t.map, mapState),
+                 onePass ? attachment(t.depth, depthState) : gpu::Attachment{}, overwritten);
   push(cmd, size);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, baker.pipelines_.layout(), 1, 1, &fillSet, 0, nullptr);
   if (onePass) {

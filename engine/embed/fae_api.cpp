@@ -105,10 +105,10 @@ void replaceFaceMap(Session& s, Image8 map) {
 void ensurePass(Session& s, VkCommandBuffer cmd) {
   if (s.inPass) return;
   if (s.backgroundCopied)
-    beginPassLoad(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment());
+    gpu::beginPassLoad(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment());
   else
-    beginPass(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment(),
-              glm::vec4(0.0f, 0.0f, 0.4f, 1.0f));  // the FAE's solid blue
+    gpu::beginPass(cmd, s.target->extent(), s.target->colorAttachment(), s.target->depthAttachment(),
+                   glm::vec4(0.0f, 0.0f, 0.4f, 1.0f));  // the FAE's solid blue
   s.inPass = true;
 }
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <span>
 
-namespace facestyler {
+namespace facestyler::gpu {
 
 GpuMesh::GpuMesh(gpu::Context& ctx, const TriangleMesh& mesh) : indexCount_(uint32_t(mesh.indices.size())) {
   if (mesh.vertices.empty() || mesh.indices.empty())
@@ -45,4 +45,4 @@ std::vector<VkVertexInputAttributeDescription> GpuMesh::attributes() {
   };
 }
 
-}  // namespace facestyler
+}  // namespace facestyler::gpu

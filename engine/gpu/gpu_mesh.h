@@ -7,15 +7,13 @@
 #include <vector>
 
 namespace facestyler::gpu {
-class Context;
-}
 
-namespace facestyler {
+class Context;
 
 class GpuMesh {
 public:
   GpuMesh() = default;
-  GpuMesh(gpu::Context& ctx, const TriangleMesh& mesh);
+  GpuMesh(Context& ctx, const TriangleMesh& mesh);
 
   void bind(VkCommandBuffer cmd) const;
   void draw(VkCommandBuffer cmd) const;                                            // bind + drawIndexed
@@ -28,9 +26,9 @@ public:
   static std::vector<VkVertexInputAttributeDescription> attributes();
 
 private:
-  gpu::Buffer vertices_;
-  gpu::Buffer indices_;
+  Buffer vertices_;
+  Buffer indices_;
   uint32_t indexCount_ = 0;
 };
 
-}  // namespace facestyler
+}  // namespace facestyler::gpu

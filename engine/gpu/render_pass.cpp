@@ -1,6 +1,6 @@
 #include "gpu/render_pass.h"
 
-namespace facestyler {
+namespace facestyler::gpu {
 void setImageViewport(VkCommandBuffer cmd, VkExtent2D extent) {
   VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, extent};
@@ -69,4 +69,4 @@ void beginPassLoad(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& col
   beginPass(cmd, extent, color, depth, {.colour = PassOptions::Colour::Load, .clearDepth = clearDepth});
 }
 
-}  // namespace facestyler
+}  // namespace facestyler::gpu

@@ -8,12 +8,12 @@
 
 #include <glm/glm.hpp>
 
-namespace facestyler {
+namespace facestyler::gpu {
 
 struct Attachment {
   VkImage image = VK_NULL_HANDLE;
   VkImageView view = VK_NULL_HANDLE;
-  gpu::ImageState* state = nullptr;  // updated to the attachment state
+  ImageState* state = nullptr;  // updated to the attachment state
 };
 
 // What happens to the attachments' contents, and the pass's viewport. An
@@ -42,4 +42,4 @@ void setImageViewport(VkCommandBuffer cmd, VkExtent2D extent);
 // Viewport (with y pointing up, the usual GL convention) and scissor for `extent`.
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent);
 
-}  // namespace facestyler
+}  // namespace facestyler::gpu

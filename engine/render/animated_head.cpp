@@ -51,8 +51,8 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
   desc.vertexSpirv = shaders::animated_vert;
   desc.fragmentSpirv = shaders::animated_frag;
   desc.layout = layout_.get();
-  desc.vertexBindings = GpuMesh::bindings();
-  desc.vertexAttributes = GpuMesh::attributes();
+  desc.vertexBindings = gpu::GpuMesh::bindings();
+  desc.vertexAttributes = gpu::GpuMesh::attributes();
   desc.colorFormats = {colorFormat};
   desc.depthFormat = depthFormat;
   desc.cullMode = VK_CULL_MODE_NONE;
@@ -100,20 +100,20 @@ AnimatedHead::AnimatedHead(gpu::Context& ctx, const HeadAssets& assets, const An
     hairOpaqueIndices_ = uint32_t(opaque.size());
     ordered.indices = std::move(opaque);
     ordered.indices.insert(ordered.indices.end(), rest.begin(), rest.end());
-    hair_ = GpuMesh(ctx, ordered);
+    hair_ = gpu::GpuMesh(ctx, ordered);
   } else if (assets.hair) {
-    hair_ = GpuMesh(ctx, *assets.hair);
+    hair_ = gpu::GpuMesh(ctx, *assets.hair);
   }
 
-  skin_ = GpuMesh(ctx, assets.skin);
-  leftEye_ = GpuMesh(ctx, assets.leftEye);
-  rightEye_ = GpuMesh(ctx, assets.rightEye);
+  skin_ = gpu::GpuMesh(ctx, assets.skin);
+  leftEye_ = gpu::GpuMesh(ctx, assets.leftEye);
+  rightEye_ = gpu::GpuMesh(ctx, assets.rightEye);
   if (assets.mouth) {
     if (assets.mouth->vertices.size() != rig.mouthInfluences.size())
       throw Error(ErrorKind::InvalidInput, "animation rig does not match the mouth mesh");
-    mouth_ = GpuMesh(ctx, *assets.mouth);
+    mouth_ = gpu::GpuMesh(ctx, *assets.mouth);
   }
-  if (assets.bust) bust_ = GpuMesh(ctx, *assets.bust);
+  if (assets.bust) bust_ = gpu::GpuMesh(ctx, *assets.bust);
   triangles_ = assets.skin.triangleCount() + assets.leftEye.triangleCount() + assets.rightEye.triangleCount() +
                (assets.hair ? assets.hair->triangleCount() : 0) + (assets.mouth ? assets.mouth->triangleCount() : 0) +
                (assets.bust ? assets.bust->triangleCount() : 0);
@@ -181,7 +181,7 @@ void AnimatedHead::draw(VkCommandBuffer cmd, uint32_t slot, const glm::mat4& vie
   shader_abi::AnimatedPush push{};
   push.viewProj = viewProj;
   push.tint = textured ? glm::vec4(1.0f) : glm::vec4(0.85f, 0.75f, 0.68f, 0.0f);
-  auto drawPart = [&](const Texture& t, const GpuMesh& mesh, uint32_t part, bool blended = false,
+  auto drawPart = [&](const Texture& t, const gpu::GpuMesh& mesh, uint32_t part, bool blended = false,
                       uint32_t firstIndex = 0, uint32_t indexCount = UINT32_MAX) {
     if (!mesh) return;
     // (The thesis's hair is seen from inside too; the shell's opaque core, a

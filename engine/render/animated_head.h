@@ -74,7 +74,7 @@ private:
   // The shell's triangles whose texels are all opaque come first (drawn first,
   // like opaque hair), the soft ones (edges, strands) after them.
   uint32_t hairOpaqueIndices_ = 0;
-  GpuMesh skin_, hair_, leftEye_, rightEye_, mouth_, bust_;
+  gpu::GpuMesh skin_, hair_, leftEye_, rightEye_, mouth_, bust_;
   Texture face_, hairTexture_, eye_, mouthTexture_, bustTexture_;
   uint32_t mouthInfluenceBase_ = 0;
   gpu::Buffer rigBuffer_, influenceBuffer_;

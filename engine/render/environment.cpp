@@ -125,7 +125,7 @@ bool Environment::prepare(VkCommandBuffer cmd, VkExtent2D viewport) {
   cached_ = gpu::GpuImage(ctx_.device(), {viewport.width, viewport.height, colorFormat_,
                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
   gpu::ImageState cachedState = gpu::state::Undefined;
-  beginPass(cmd, viewport, {cached_.get(), cached_.view(), &cachedState}, {}, glm::vec4(0.0f));
+  gpu::beginPass(cmd, viewport, {cached_.get(), cached_.view(), &cachedState}, {}, glm::vec4(0.0f));
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_.get());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_.get(), 0, 1, &drawSet_, 0, nullptr);
   vkCmdDraw(cmd, 3, 1, 0, 0);

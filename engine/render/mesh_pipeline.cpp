@@ -17,8 +17,8 @@ MeshPipeline::MeshPipeline(gpu::Context& ctx, const MeshPipelineOptions& options
   desc.vertexSpirv = shaders::mesh_vert;
   desc.fragmentSpirv = shaders::mesh_frag;
   desc.layout = layout_.get();
-  desc.vertexBindings = GpuMesh::bindings();
-  desc.vertexAttributes = GpuMesh::attributes();
+  desc.vertexBindings = gpu::GpuMesh::bindings();
+  desc.vertexAttributes = gpu::GpuMesh::attributes();
   desc.colorFormats = {options.colorFormat};
   desc.depthFormat = options.depthFormat;
   desc.depthWrite = options.depthWrite;

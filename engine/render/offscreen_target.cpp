@@ -18,15 +18,13 @@ OffscreenTarget::OffscreenTarget(gpu::Context& ctx, uint32_t width, uint32_t hei
 }
 
 void OffscreenTarget::begin(VkCommandBuffer cmd, const glm::vec4& clearColor, float clearDepth) {
-  beginPass(cmd, extent(), {color_.get(), color_.view(), &colorState_},
-            {depth_ ? depth_.get() : VK_NULL_HANDLE, depth_ ? depth_.view() : VK_NULL_HANDLE, &depthState_},
-            clearColor, clearDepth);
+  gpu::beginPass(cmd, extent(), {color_.get(), color_.view(), &colorState_},
+                 {depth_ ? depth_.get() : VK_NULL_HANDLE, depth_ ? depth_.view() : VK_NULL_HANDLE, &depthState_},
+                 clearColor, clearDepth);
 }
 
 void OffscreenTarget::end(VkCommandBuffer cmd) { vkCmdEndRendering(cmd); }
 
-Image8 OffscreenTarget::readColor(gpu::Context& ctx) const {
-  return gpu::readbackImage8(ctx, color_, colorState_);
-}
+Image8 OffscreenTarget::readColor(gpu::Context& ctx) const { return gpu::readbackImage8(ctx, color_, colorState_); }
 
 }  // namespace facestyler

@@ -17,15 +17,15 @@ namespace facestyler {
 
 class OffscreenTarget {
 public:
-  OffscreenTarget(gpu::Context& ctx, uint32_t width, uint32_t height,
-                  VkFormat colorFormat = VK_FORMAT_R8G8B8A8_SRGB, VkFormat depthFormat = VK_FORMAT_D32_SFLOAT);
+  OffscreenTarget(gpu::Context& ctx, uint32_t width, uint32_t height, VkFormat colorFormat = VK_FORMAT_R8G8B8A8_SRGB,
+                  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT);
 
   // Transitions, clears and begins dynamic rendering; sets viewport and scissor.
   void begin(VkCommandBuffer cmd, const glm::vec4& clearColor, float clearDepth = 1.0f);
   void end(VkCommandBuffer cmd);
   // The attachments, for passes begun elsewhere (TalkingHead::begin).
-  Attachment colorAttachment() { return {color_.get(), color_.view(), &colorState_}; }
-  Attachment depthAttachment() { return {depth_.get(), depth_.view(), &depthState_}; }
+  gpu::Attachment colorAttachment() { return {color_.get(), color_.view(), &colorState_}; }
+  gpu::Attachment depthAttachment() { return {depth_.get(), depth_.view(), &depthState_}; }
 
   const gpu::GpuImage& color() const { return color_; }
   const gpu::GpuImage& depth() const { return depth_; }

@@ -26,17 +26,17 @@ TalkingHead::TalkingHead(gpu::Context& ctx, const HeadAssets& assets, const Anim
                          VkFormat depthFormat, uint32_t framesInFlight)
     : environment_(ctx, colorFormat, depthFormat), head_(ctx, assets, rig, colorFormat, depthFormat, framesInFlight) {}
 
-void TalkingHead::begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
-                        const glm::vec4& clearColor) {
+void TalkingHead::begin(VkCommandBuffer cmd, VkExtent2D extent, const gpu::Attachment& color,
+                        const gpu::Attachment& depth, const glm::vec4& clearColor) {
   if (options_.textures == TextureMode::Standard) head_.recordTextureUploads(cmd);
   bool background = false;
   if (options_.environment) {
     environment_.prepare(cmd, extent);
     background = environment_.copyTo(cmd, color.image, *color.state);
   }
-  if (background) beginPassLoad(cmd, extent, color, depth);
+  if (background) gpu::beginPassLoad(cmd, extent, color, depth);
   else
-    beginPass(cmd, extent, color, depth, clearColor);
+    gpu::beginPass(cmd, extent, color, depth, clearColor);
 }
 
 void TalkingHead::draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const {

@@ -42,7 +42,7 @@ public:
   // Starts the frame's rendering pass over `color` + `depth`: the environment
   // (blurred once, then copied each frame; the colour image needs TRANSFER_DST
   // usage) or the clear colour behind; standard-mode texture uploads first.
-  void begin(VkCommandBuffer cmd, VkExtent2D extent, const Attachment& color, const Attachment& depth,
+  void begin(VkCommandBuffer cmd, VkExtent2D extent, const gpu::Attachment& color, const gpu::Attachment& depth,
              const glm::vec4& clearColor);
   // Inside the pass: the head.
   void draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const;

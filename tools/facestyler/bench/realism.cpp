@@ -118,7 +118,7 @@ public:
   // `light`: xyz towards the light (model space), w = ambient; (0, 0, 1, 1): unlit.
   Image8 render(const TriangleMesh& mesh, const Image8& texture, const ViewProjection& vp, const glm::vec3& centre,
                 float radius, int size, glm::vec4 clear, glm::vec4 light = glm::vec4(0, 0, 1, 1)) {
-    const GpuMesh gpuMesh(ctx_, mesh);
+    const gpu::GpuMesh gpuMesh(ctx_, mesh);
     const gpu::GpuImage image = gpu::uploadTexture(ctx_, texture);
     const VkDescriptorSet set = pipeline_.textureSet(image.view(), sampler_.get());
     OffscreenTarget target(ctx_, uint32_t(size), uint32_t(size));
