@@ -5,7 +5,9 @@ Each module may include only modules below it in engine/layers.txt (lowest
 first; the build makes each module a library from the same list), so
 the graph has no cycle and every new feature has one place to plug in. Also:
 engine/ has no window-system code (GLFW, a swapchain, a surface), and viewer/,
-tools/ and tests/ include the engine only through its module paths.
+tools/ and tests/ include the engine only through its module paths; and a
+module's private headers (engine/<module>/internal/) are included by that
+module alone, never by another module or a program or test.
 
   tools/check_layers.py              check; print each offending include
   tools/check_layers.py --dot F      also write the module graph (graphviz) to F
@@ -28,6 +30,8 @@ def read_layers(engine):
 
 WINDOW_CODE = re.compile(r'#include\s*[<"](GLFW/|vulkan/vulkan_(xlib|xcb|wayland|win32))|vkCreate\w*SurfaceKHR|VkSwapchainKHR')
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/[^"]+"')
+INTERNAL = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/internal/[^"]+"')
+PROGRAMS = ("viewer", "editor", "tools", "tests")  # beside engine/: they see only public headers
 
 
 def sources(folder):
@@ -65,10 +69,20 @@ def main():
                     hit = INCLUDE.match(line)
                     if not hit or hit.group(1) == m or hit.group(1) not in modules:
                         continue
+                    if INTERNAL.match(line):
+                        problems.append(f"{rel}:{n}: {m} includes a private header of {hit.group(1)}: {line.strip()}")
                     to = hit.group(1)
                     edges.setdefault((m, to), []).append(f"{rel}:{n}")
                     if m in rank and to in rank and rank[to] > rank[m]:
                         problems.append(f"{rel}:{n}: {m} includes {to}, a module above it: {line.strip()}")
+    for folder in PROGRAMS:
+        for path in sources(os.path.join(root, folder)):
+            rel = os.path.relpath(path, root)
+            with open(path, errors="replace") as f:
+                for n, line in enumerate(f, 1):
+                    hit = INTERNAL.match(line)
+                    if hit and hit.group(1) in modules:
+                        problems.append(f"{rel}:{n}: a private header of {hit.group(1)}: {line.strip()}")
     for p in problems:
         print(p)
     if dot:

@@ -1,4 +1,4 @@
-#include "bake/bake_geometry.h"
+#include "bake/internal/bake_geometry.h"
 
 #include "shader_abi.h"
 

@@ -1,4 +1,4 @@
-#include "bake/bake_pipelines.h"
+#include "bake/internal/bake_pipelines.h"
 
 #include "embedded_shaders.h"
 #include "shader_abi.h"

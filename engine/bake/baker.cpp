@@ -1,6 +1,9 @@
 #include "bake/baker.h"
 
-#include "bake/bake_geometry.h"
+#include "bake/internal/bake_geometry.h"
+#include "bake/internal/bake_pipelines.h"
+#include "bake/internal/push_pull.h"
+#include "gpu/sampler.h"
 
 #include "core/error.h"
 #include "embedded_shaders.h"
@@ -24,7 +27,30 @@
 
 namespace facestyler {
 
-struct Baker::Targets {
+// What the bake keeps between bakes: its pipelines, the push-pull fill, and
+// the images of the last map size.
+struct Baker::Impl {
+  explicit Impl(gpu::Context& ctx);
+  struct Targets;  // the images of one map size, kept for the next bake of that size
+  struct Run;      // one bake's geometry, descriptors and pipelines, and its recorded steps
+  Targets& targetsFor(uint32_t size, bool accumulate);
+  std::vector<DepthMap> renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views, uint32_t size,
+                                        double* gpuMs);
+  VertexWeights visibility(const TriangleMesh& surface, const TriangleMesh& occluders, std::span<const BakeView> views,
+                           const BakeSettings& settings, double* gpuMs);
+  BakeResult bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
+                  std::span<const BakeView> views, const BakeSettings& settings, const VertexWeights* weights);
+
+  gpu::Context& ctx_;
+  gpu::Sampler linear_;
+  gpu::PipelineLayout depthLayout_;
+  gpu::Pipeline depthPipeline_;
+  BakePipelines pipelines_;
+  PushPull pushPull_;
+  std::unique_ptr<Targets> targets_;
+};
+
+struct Baker::Impl::Targets {
   uint32_t size = 0;
   gpu::GpuImage map, depth;    // full size
   gpu::Buffer readback;        // of the map
@@ -58,7 +84,7 @@ gpu::GpuImage uploadBakePhoto(gpu::Context& ctx, const Image8& photo) {
   return gpu::uploadTexture(ctx, photo, kBakePhotoFormat);
 }
 
-Baker::Baker(gpu::Context& ctx)
+Baker::Impl::Impl(gpu::Context& ctx)
     : ctx_(ctx), pipelines_(ctx.vkDevice(), ctx.pipelineCache()), pushPull_(ctx.vkDevice(), ctx.pipelineCache()) {
   const VkDevice dev = ctx.vkDevice();
   linear_ = gpu::createLinearSampler(dev);
@@ -74,9 +100,7 @@ Baker::Baker(gpu::Context& ctx)
   depthPipeline_ = gpu::createGraphicsPipeline(dev, depth);
 }
 
-Baker::~Baker() = default;
-
-Baker::Targets& Baker::targetsFor(uint32_t size, bool accumulate) {
+Baker::Impl::Targets& Baker::Impl::targetsFor(uint32_t size, bool accumulate) {
   if (!targets_ || targets_->size != size) {
     const gpu::Device& device = ctx_.device();
     targets_.reset();  // free the old size's memory first
@@ -97,8 +121,8 @@ Baker::Targets& Baker::targetsFor(uint32_t size, bool accumulate) {
   return *targets_;
 }
 
-std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views,
-                                             uint32_t size, double* gpuMs) {
+std::vector<DepthMap> Baker::Impl::renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views,
+                                                   uint32_t size, double* gpuMs) {
   if (views.empty()) return {};
   const gpu::GpuMesh mesh(ctx_, occluders);
   const Bounds bounds = boundsOf(occluders);
@@ -179,8 +203,8 @@ gpu::Buffer hostBuffer(const gpu::Device& device, std::span<const std::byte> byt
 // One bake after visibility: the unrolled mesh on the GPU, the descriptors of
 // the photographs (each pass of all views, each draw's views) and of the
 // filled pre-bake and the accumulation, the pipelines, and the recorded steps.
-struct Baker::Run {
-  Run(Baker& baker, std::span<const BakeView> views, const BakeSettings& settings, const BakeGeometry& geometry);
+struct Baker::Impl::Run {
+  Run(Impl& baker, std::span<const BakeView> views, const BakeSettings& settings, const BakeGeometry& geometry);
 
   // The pre-bake at an eighth of the size, its holes filled by push-pull.
   void recordPrebake(VkCommandBuffer cmd) const;
@@ -188,7 +212,7 @@ struct Baker::Run {
   // the accumulation of all views; every texel written.
   void recordMap(VkCommandBuffer cmd) const;
 
-  const Baker& baker;
+  const Impl& baker;
   std::span<const BakeView> views;
   const BakeSettings& settings;
   const BakeGeometry& geometry;
@@ -214,7 +238,7 @@ private:
   void accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target, const gpu::GpuImage& depth) const;
 };
 
-Baker::Run::Run(Baker& b, std::span<const BakeView> v, const BakeSettings& s, const BakeGeometry& g)
+Baker::Impl::Run::Run(Impl& b, std::span<const BakeView> v, const BakeSettings& s, const BakeGeometry& g)
     : baker(b),
       views(v),
       settings(s),
@@ -252,7 +276,7 @@ Baker::Run::Run(Baker& b, std::span<const BakeView> v, const BakeSettings& s, co
   finish = onePass ? b.pipelines_.fillUncovered() : b.pipelines_.resolve();
 }
 
-VkDescriptorSet Baker::Run::photoSet(std::span<const uint32_t> ids) {
+VkDescriptorSet Baker::Impl::Run::photoSet(std::span<const uint32_t> ids) {
   const VkDevice dev = baker.ctx_.vkDevice();
   VkDescriptorSet set = gpu::allocateDescriptorSet(dev, pool.get(), baker.pipelines_.photoSetLayout());
   shader_abi::BakeLights lights{};
@@ -269,23 +293,24 @@ VkDescriptorSet Baker::Run::photoSet(std::span<const uint32_t> ids) {
   return set;
 }
 
-void Baker::Run::push(VkCommandBuffer cmd, uint32_t targetSize) const {
+void Baker::Impl::Run::push(VkCommandBuffer cmd, uint32_t targetSize) const {
   const shader_abi::BakePush values{settings.seenWeight, 1.0f / float(targetSize)};
   vkCmdPushConstants(cmd, baker.pipelines_.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(values), &values);
 }
 
-void Baker::Run::bindGeometry(VkCommandBuffer cmd) const {
+void Baker::Impl::Run::bindGeometry(VkCommandBuffer cmd) const {
   const VkBuffer vb = vertexBuffer.get();
   const VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
   vkCmdBindIndexBuffer(cmd, indexBuffer.get(), 0, VK_INDEX_TYPE_UINT32);
 }
 
-void Baker::Run::bindPhotos(VkCommandBuffer cmd, VkDescriptorSet set) const {
+void Baker::Impl::Run::bindPhotos(VkCommandBuffer cmd, VkDescriptorSet set) const {
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, baker.pipelines_.layout(), 0, 1, &set, 0, nullptr);
 }
 
-void Baker::Run::accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target, const gpu::GpuImage& depth) const {
+void Baker::Impl::Run::accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target,
+                                      const gpu::GpuImage& depth) const {
   gpu::ImageState targetState = gpu::state::Undefined, depthState = gpu::state::Undefined;
   gpu::beginPass(cmd, target.extent(), attachment(target, targetState), attachment(depth, depthState), kBakePass);
   push(cmd, target.desc().width);
@@ -298,7 +323,7 @@ void Baker::Run::accumulateInto(VkCommandBuffer cmd, const gpu::GpuImage& target
   vkCmdEndRendering(cmd);
 }
 
-void Baker::Run::recordPrebake(VkCommandBuffer cmd) const {
+void Baker::Impl::Run::recordPrebake(VkCommandBuffer cmd) const {
   const gpu::GpuImage& prebake = t.pyramid.levels.front();
   accumulateInto(cmd, prebake, t.prebakeDepth);
   gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ColorAttachment,
@@ -309,7 +334,7 @@ void Baker::Run::recordPrebake(VkCommandBuffer cmd) const {
   gpu::imageBarrier(cmd, prebake.get(), VK_IMAGE_ASPECT_COLOR_BIT, gpu::state::ComputeReadWrite, kFilledRead);
 }
 
-void Baker::Run::recordMap(VkCommandBuffer cmd) const {
+void Baker::Impl::Run::recordMap(VkCommandBuffer cmd) const {
   const uint32_t size = settings.size;
   if (!onePass) {
     accumulateInto(cmd, t.accum, t.depth);
@@ -341,8 +366,8 @@ void Baker::Run::recordMap(VkCommandBuffer cmd) const {
   vkCmdEndRendering(cmd);
 }
 
-VertexWeights Baker::visibility(const TriangleMesh& surface, const TriangleMesh& occluders,
-                                std::span<const BakeView> views, const BakeSettings& settings, double* gpuMs) {
+VertexWeights Baker::Impl::visibility(const TriangleMesh& surface, const TriangleMesh& occluders,
+                                      std::span<const BakeView> views, const BakeSettings& settings, double* gpuMs) {
   checkBakeInputs(views, settings, ctx_.device().limits().maxImageDimension2D);
   const std::vector<DepthMap> depthMaps = renderDepthMaps(occluders, views, settings.depthMapSize, gpuMs);
   std::vector<ViewProjection> projections;
@@ -350,8 +375,9 @@ VertexWeights Baker::visibility(const TriangleMesh& surface, const TriangleMesh&
   return computeVertexWeights(surface, projections, depthMaps, settings.edgeFalloff, settings.depthBias);
 }
 
-BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
-                       std::span<const BakeView> views, const BakeSettings& settings, const VertexWeights* weights) {
+BakeResult Baker::Impl::bake(const TriangleMesh& surface, const TriangleMesh& occluders,
+                             const CylinderProjection& cylinder, std::span<const BakeView> views,
+                             const BakeSettings& settings, const VertexWeights* weights) {
   checkBakeInputs(views, settings, ctx_.device().limits().maxImageDimension2D);
   if (weights && (weights->views != views.size() || weights->total.size() != surface.vertices.size()))
     throw Error(ErrorKind::InvalidInput, "bake: the weights given are not the surface's in these views");
@@ -385,6 +411,24 @@ BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluder
     std::fprintf(stderr, "bake %u (GPU ms): depth maps %.1f, pre-bake + map %.1f, readback %.1f\n", settings.size,
                  depthMs, timer.elapsedMs(0, 1).value_or(-1), timer.elapsedMs(1, 2).value_or(-1));
   return result;
+}
+
+Baker::Baker(gpu::Context& ctx) : impl_(std::make_unique<Impl>(ctx)) {}
+Baker::~Baker() = default;
+
+std::vector<DepthMap> Baker::renderDepthMaps(const TriangleMesh& occluders, std::span<const BakeView> views,
+                                             uint32_t size, double* gpuMs) {
+  return impl_->renderDepthMaps(occluders, views, size, gpuMs);
+}
+
+VertexWeights Baker::visibility(const TriangleMesh& surface, const TriangleMesh& occluders,
+                                std::span<const BakeView> views, const BakeSettings& settings, double* gpuMs) {
+  return impl_->visibility(surface, occluders, views, settings, gpuMs);
+}
+
+BakeResult Baker::bake(const TriangleMesh& surface, const TriangleMesh& occluders, const CylinderProjection& cylinder,
+                       std::span<const BakeView> views, const BakeSettings& settings, const VertexWeights* weights) {
+  return impl_->bake(surface, occluders, cylinder, views, settings, weights);
 }
 
 }  // namespace facestyler

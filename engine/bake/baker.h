@@ -12,14 +12,11 @@
 // Any number of views: up to 8 per pass, more go through a float accumulation.
 #pragma once
 
-#include "bake/bake_pipelines.h"
 #include "projection/cylinder.h"
-#include "bake/push_pull.h"
 #include "projection/view_projection.h"
 #include "bake/view_weights.h"
 #include "gpu/buffer.h"
 #include "gpu/gpu_image.h"
-#include "gpu/sampler.h"
 #include "image/image.h"
 #include "project/lighting_file.h"
 
@@ -88,6 +85,8 @@ class Baker {
 public:
   explicit Baker(gpu::Context& ctx);
   ~Baker();
+  Baker(const Baker&) = delete;
+  Baker& operator=(const Baker&) = delete;
 
   // Renders each view's depth map of `occluders` (clip from model: the
   // returned matrices) and reads them back.
@@ -106,17 +105,8 @@ public:
                   const VertexWeights* weights = nullptr);
 
 private:
-  struct Targets;  // the images of one map size, kept for the next bake of that size
-  struct Run;      // one bake's geometry, descriptors and pipelines, and its recorded steps
-  Targets& targetsFor(uint32_t size, bool accumulate);
-
-  gpu::Context& ctx_;
-  gpu::Sampler linear_;
-  gpu::PipelineLayout depthLayout_;
-  gpu::Pipeline depthPipeline_;
-  BakePipelines pipelines_;
-  PushPull pushPull_;
-  std::unique_ptr<Targets> targets_;
+  struct Impl;  // its pipelines, the push-pull fill and the kept images (baker.cpp)
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace facestyler

@@ -1,6 +1,6 @@
-#include "bake/push_pull.h"
+#include "bake/internal/push_pull.h"
 
-#include "bake/bake_pipelines.h"
+#include "bake/internal/bake_pipelines.h"
 #include "embedded_shaders.h"
 #include "gpu/barrier.h"
 #include "gpu/device.h"
@@ -14,8 +14,9 @@ uint32_t groups(uint32_t n) { return (n + 7) / 8; }
 }  // namespace
 
 PushPull::PushPull(VkDevice device, VkPipelineCache cache) {
-  pushSet_ = gpu::createDescriptorSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
-                                                     {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
+  pushSet_ =
+      gpu::createDescriptorSetLayout(device, {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT},
+                                              {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
   pullSet_ = gpu::createDescriptorSetLayout(
       device, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
                {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
@@ -37,9 +38,9 @@ PushPullPyramid PushPull::makePyramid(const gpu::Device& device, uint32_t size, 
   }
   const auto steps = uint32_t(p.levels.size() - 1);
   const VkDevice dev = device.get();
-  p.pool = gpu::createDescriptorPool(dev, 2 * steps + 1,
-                                     {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 3 * steps + 1},
-                                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, steps + 1}});
+  p.pool = gpu::createDescriptorPool(
+      dev, 2 * steps + 1,
+      {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 3 * steps + 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, steps + 1}});
   for (uint32_t k = 0; k < steps; ++k) {
     VkDescriptorSet push = gpu::allocateDescriptorSet(dev, p.pool.get(), pushSet_.get());
     gpu::writeStorageImage(dev, push, 0, p.levels[k].view());
@@ -64,9 +65,11 @@ void PushPull::record(VkCommandBuffer cmd, const PushPullPyramid& p, std::option
     gpu::computeToComputeBarrier(cmd);
   };
   const auto steps = uint32_t(p.push.size());
-  for (uint32_t k = 0; k < steps; ++k) dispatch(push_.get(), pushLayout_.get(), p.push[k], p.levels[k + 1].desc().width);
+  for (uint32_t k = 0; k < steps; ++k)
+    dispatch(push_.get(), pushLayout_.get(), p.push[k], p.levels[k + 1].desc().width);
   for (uint32_t k = steps; k-- > 0;) {
-    const shader_abi::PushPullPush values{glm::vec4(prior.value_or(glm::vec3(0.0f)), prior && k + 1 == steps ? 1.0f : 0.0f)};
+    const shader_abi::PushPullPush values{
+        glm::vec4(prior.value_or(glm::vec3(0.0f)), prior && k + 1 == steps ? 1.0f : 0.0f)};
     vkCmdPushConstants(cmd, pullLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(values), &values);
     dispatch(pull_.get(), pullLayout_.get(), p.pull[k], p.levels[k].desc().width);
   }

@@ -1,4 +1,4 @@
-#include "export/gltf_buffer.h"
+#include "export/internal/gltf_buffer.h"
 
 #include <algorithm>
 #include <cstring>
@@ -37,7 +37,8 @@ int BufferBuilder::accessor(int view, int componentType, size_t count, int type)
 }
 
 int BufferBuilder::vec3(std::span<const glm::vec3> values, int target, bool minMax) {
-  const int a = accessor(view(std::as_bytes(values), target), TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_VEC3);
+  const int a =
+      accessor(view(std::as_bytes(values), target), TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_VEC3);
   if (minMax) {
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
     for (const glm::vec3& v : values) {
@@ -51,12 +52,13 @@ int BufferBuilder::vec3(std::span<const glm::vec3> values, int target, bool minM
 }
 
 int BufferBuilder::vec2(std::span<const glm::vec2> values) {
-  return accessor(view(std::as_bytes(values), TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(),
-                  TINYGLTF_TYPE_VEC2);
+  return accessor(view(std::as_bytes(values), TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                  values.size(), TINYGLTF_TYPE_VEC2);
 }
 
 int BufferBuilder::vec4(std::span<const glm::vec4> values, int target) {
-  return accessor(view(std::as_bytes(values), target), TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_VEC4);
+  return accessor(view(std::as_bytes(values), target), TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(),
+                  TINYGLTF_TYPE_VEC4);
 }
 
 int BufferBuilder::joints(std::span<const glm::u8vec4> values) {
@@ -65,12 +67,13 @@ int BufferBuilder::joints(std::span<const glm::u8vec4> values) {
 }
 
 int BufferBuilder::indices(std::span<const uint32_t> values) {
-  return accessor(view(std::as_bytes(values), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                  values.size(), TINYGLTF_TYPE_SCALAR);
+  return accessor(view(std::as_bytes(values), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, values.size(), TINYGLTF_TYPE_SCALAR);
 }
 
 int BufferBuilder::scalars(std::span<const float> values, bool minMax) {
-  const int a = accessor(view(std::as_bytes(values)), TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_SCALAR);
+  const int a =
+      accessor(view(std::as_bytes(values)), TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_SCALAR);
   if (minMax && !values.empty()) {
     const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
     model_.accessors[size_t(a)].minValues = {*lo};

@@ -2,8 +2,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "export/gltf_buffer.h"
-#include "export/head_morphs.h"
+#include "export/internal/gltf_buffer.h"
+#include "export/internal/head_morphs.h"
 #include "fap/high_level.h"
 #include "head/mouth.h"
 #include "image/image_io.h"

@@ -1,6 +1,6 @@
 // The talking head as glTF 2.0 (.glb, or .gltf + .bin): skin, mouth, hair and
 // eyes with normals, uvs and metallic-roughness materials, the maps embedded;
-// morph targets for the FAPs (export/head_morphs.h); a skeleton for what
+// morph targets for the FAPs (export/internal/head_morphs.h); a skeleton for what
 // turns whole (the head about 7.1, the eyes about their centres); and, from a
 // FAP stream, an animation of morph weights and joint rotations.
 //

@@ -1,4 +1,4 @@
-#include "export/head_morphs.h"
+#include "export/internal/head_morphs.h"
 
 #include "fap/fap_table.h"
 

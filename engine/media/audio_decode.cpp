@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "media/av_error.h"
-#include "media/av_handles.h"
+#include "media/internal/av_handles.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

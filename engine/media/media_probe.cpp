@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "media/av_error.h"
-#include "media/av_handles.h"
+#include "media/internal/av_handles.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

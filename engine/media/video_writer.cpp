@@ -3,7 +3,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "media/av_error.h"
-#include "media/av_handles.h"
+#include "media/internal/av_handles.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The engine's modules include only modules below them (tools/check_layers.py),
 # and the check fails where they do not: a module including one above it, a
-# cycle, window code in engine/, and a module missing from the layer list.
+# cycle, window code in engine/, a module missing from the layer list, and a
+# module's private header (engine/<module>/internal/) included from outside it.
 set -euo pipefail
 # Usage: module_layers.sh [GRAPH.dot]   (the module graph, for graphviz's dot)
 check="$(dirname "$0")/../../tools/check_layers.py"
@@ -16,7 +17,7 @@ fails() {  # a tree in $work/engine must be refused with this message
   echo "refused, as it must be: $1"
 }
 reset() {
-  rm -rf "$work/engine"; mkdir -p "$work/engine/core" "$work/engine/image" "$work/engine/gpu"
+  rm -rf "$work/engine" "$work/tests"; mkdir -p "$work/engine/core" "$work/engine/image" "$work/engine/gpu"
   printf '# lowest first\ncore  errors\nimage files\ngpu   Vulkan\n' > "$work/engine/layers.txt"
 }
 reset
@@ -27,6 +28,16 @@ fails "core including image (a cycle with image -> core)" "core/b.cpp:1: core in
 reset
 printf '// x\n#include <GLFW/glfw3.h>\n' > "$work/engine/gpu/window.cpp"
 fails "GLFW in engine/" "gpu/window.cpp:2: window-system code"
+reset
+mkdir -p "$work/engine/core/internal"
+echo '#include "core/internal/detail.h"' > "$work/engine/core/c.cpp"
+python3 "$check" --engine "$work/engine" > /dev/null || { echo "FAIL: a module's own private header was refused"; exit 1; }
+echo '#include "core/internal/detail.h"' > "$work/engine/gpu/d.cpp"
+fails "gpu including core's private header" "gpu/d.cpp:1: gpu includes a private header of core"
+reset
+mkdir -p "$work/tests"
+echo '#include "image/internal/codec.h"' > "$work/tests/t.cpp"
+fails "a test including image's private header" "tests/t.cpp:1: a private header of image"
 reset
 mkdir -p "$work/engine/telepathy"
 fails "a module with no layer" "modules not in engine/layers.txt: telepathy"

@@ -13,7 +13,7 @@
 //   rejects the layers behind (lips, ears) before they are shaded.
 #pragma once
 
-#include "bake/bake_pipelines.h"
+#include "bake/internal/bake_pipelines.h"
 #include "projection/cylinder.h"
 #include "projection/view_projection.h"
 #include "bake/view_weights.h"
