@@ -6,6 +6,8 @@
 #include "head/mouth.h"
 #include "mesh/mesh_ops.h"
 #include "project/text_reader.h"
+#include "projection/cylinder.h"
+#include "render/head_assets.h"
 
 #include <gtest/gtest.h>
 
@@ -506,4 +508,21 @@ TEST(AnimationRig, RoundedVisemesLeaveTheNoseAndUpperCheeksStill) {
     const auto lip = size_t(generic().fdpVertex[fdpIndex({8, 1})]);
     EXPECT_GT(glm::length(p[lip] - generic().skin.vertices[lip].position), 0.001f) << "the lips must move";
   }
+}
+
+// The mouth interior is built once per head: the assets make it and the rig
+// (and through it the glTF export) animates that same one.
+TEST(AnimationRig, SharesTheHeadsMouthInteriorWithItsAssets) {
+  const HeadAssets assets = headAssetsFor(generic(), CylinderProjection::fit(generic().skin));
+  ASSERT_TRUE(assets.mouthInterior);
+  ASSERT_TRUE(assets.mouth);
+  EXPECT_EQ(assets.mouth->vertices.size(), assets.mouthInterior->mesh.vertices.size());
+  const AnimationRig rig = buildAnimationRig(generic(), assets.mouthInterior);
+  EXPECT_EQ(rig.mouth.get(), assets.mouthInterior.get());
+  EXPECT_EQ(rig.mouthInfluences.size(), assets.mouth->vertices.size());
+  // Without one given, the rig builds its own, the same shape.
+  const AnimationRig own = buildAnimationRig(generic());
+  ASSERT_TRUE(own.mouth);
+  EXPECT_NE(own.mouth.get(), assets.mouthInterior.get());
+  EXPECT_EQ(own.mouth->mesh.vertices.size(), assets.mouth->vertices.size());
 }

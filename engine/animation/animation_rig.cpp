@@ -88,8 +88,10 @@ std::vector<uint32_t> rigVertexOf(const TriangleMesh& skin, const AnimationRig& 
   return source;
 }
 
-AnimationRig buildAnimationRig(const GenericHead& head) {
+AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const MouthInterior> mouthInterior) {
   AnimationRig rig;
+  rig.mouth =
+      mouthInterior ? std::move(mouthInterior) : std::make_shared<const MouthInterior>(buildMouthInterior(head));
   rig.fapu = computeFapu(head);
   const Fapu& u = rig.fapu;
   Builder b{head, std::vector<std::map<int, float>>(head.skin.vertices.size())};
@@ -242,7 +244,7 @@ AnimationRig buildAnimationRig(const GenericHead& head) {
 
   // The mouth interior: lower teeth, the cavity's floor and the tongue ride on
   // the jaw; the tongue FAPs move the tongue, the tip FAPs its front most.
-  const MouthInterior mouth = buildMouthInterior(head);
+  const MouthInterior& mouth = *rig.mouth;
   rig.mouthInfluences.resize(mouth.mesh.vertices.size());
   for (size_t v = 0; v < mouth.mesh.vertices.size(); ++v) {
     std::vector<std::pair<int, float>> list;

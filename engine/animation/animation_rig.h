@@ -10,6 +10,7 @@
 #include "head/mouth.h"
 #include "shader_abi.h"
 
+#include <memory>
 #include <vector>
 
 namespace facestyler {
@@ -18,7 +19,8 @@ struct AnimationRig {
   Fapu fapu;
   shader_abi::RigUniforms uniforms{};
   std::vector<shader_abi::VertexInfluences> influences;  // per skin vertex
-  std::vector<shader_abi::VertexInfluences> mouthInfluences;  // per vertex of buildMouthInterior(head)
+  std::shared_ptr<const MouthInterior> mouth;            // the head's, shared with its assets (render/head_assets.h)
+  std::vector<shader_abi::VertexInfluences> mouthInfluences;  // per vertex of *mouth
 
   // Influence weight of FAP `number` on skin vertex `v` (0 if none).
   float weight(size_t v, int number) const;
@@ -29,7 +31,9 @@ struct AnimationRig {
 std::vector<uint32_t> rigVertexOf(const TriangleMesh& displayedSkin, const AnimationRig& rig);
 
 // Builds the rig for a calibrated head; its neutral pose defines the FAPU.
-AnimationRig buildAnimationRig(const GenericHead& head);
+// `mouth`: the head's mouth interior, built once and shared with its assets
+// (HeadAssets::mouthInterior); null: built here.
+AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const MouthInterior> mouth = nullptr);
 
 // The CPU twin of animated.vert for the skin: vertex positions under `values`
 // (tests and tools use it to check what the GPU draws).

@@ -81,7 +81,7 @@ void rebuildHead(Session& s) {
   s.headDirty = false;
   s.head.reset();
   if (!s.calibrated || !s.rig) return;
-  HeadAssets assets = headAssetsFor(s.calibrated->head, CylinderProjection::fit(s.calibrated->head.skin));
+  HeadAssets assets = headAssetsFor(s.calibrated->head, CylinderProjection::fit(s.calibrated->head.skin), s.rig->mouth);
   assets.faceMap = s.faceMap;
   if (!s.iris.empty()) assets.eyeTexture = composeEye(assets.eyeTexture, s.iris);
   if (s.hair) {

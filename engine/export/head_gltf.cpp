@@ -310,7 +310,8 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
 
   std::vector<MorphTarget> mouthTargets;
   if (hasMouth) {
-    const MouthInterior mouth = buildMouthInterior(head);
+    if (!rig.mouth) throw Error(ErrorKind::InvalidInput, "the animation rig has no mouth interior");
+    const MouthInterior& mouth = *rig.mouth;
     if (mouth.mesh.vertices.size() != assets.mouth->vertices.size() ||
         rig.mouthInfluences.size() != mouth.mesh.vertices.size())
       throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");

@@ -17,14 +17,14 @@ namespace facestyler {
 enum class MouthPart : std::uint8_t { UpperTeeth, LowerTeeth, Cavity, Tongue };
 
 struct MouthInterior {
-  TriangleMesh mesh;              // uv = mouthTexture(); drawn two-sided
-  std::vector<MouthPart> part;    // per vertex
-  std::vector<float> jaw;         // per vertex: how much the jaw (FAP 3, 14, 15) moves it
-  std::vector<float> tongueTip;   // per vertex: 1 at the tip (6.1), 0 at the root
+  TriangleMesh mesh;             // uv = mouthTexture(); drawn two-sided
+  std::vector<MouthPart> part;   // per vertex
+  std::vector<float> jaw;        // per vertex: how much the jaw (FAP 3, 14, 15) moves it
+  std::vector<float> tongueTip;  // per vertex: 1 at the tip (6.1), 0 at the root
 };
 
-// Deterministic: the same head gives the same mesh (the rig and the assets
-// build it separately and must agree).
+// Deterministic: the same head gives the same mesh. Built once per head
+// (render/head_assets.h) and shared by the assets, the rig and the glTF export.
 MouthInterior buildMouthInterior(const GenericHead& head);
 
 // The atlas the mouth mesh is mapped to.

@@ -16,6 +16,7 @@
 #include "iris/iris.h"
 #include "lighting/light_fit.h"
 #include "pipeline/map_finish.h"
+#include "pipeline/playable_head.h"
 #include "mesh/mesh_import.h"
 #include "render/head_preview.h"
 #include "segment/person_colours.h"
@@ -399,8 +400,7 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
 
   if (options.previews) {
     report(options, "preview", 0.0);
-    AnimationRig rig = buildAnimationRig(b.head);
-    holdEyewearStill(rig, detectEyewear(b.assets.faceMap, b.assets.skin, b.head), b.assets.skin);
+    const AnimationRig rig = headRig(b);
     const float yaws[] = {0.0f, 35.0f};
     std::vector<Image8> stills = renderHeadPreviews(ctx, b.assets, rig, yaws, options.previewSize);
     b.previewFront = std::move(stills[0]);

@@ -22,7 +22,7 @@ PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem:
 }
 
 AnimationRig headRig(const HeadBuild& build) {
-  AnimationRig rig = buildAnimationRig(build.head);
+  AnimationRig rig = buildAnimationRig(build.head, build.assets.mouthInterior);
   holdEyewearStill(rig, detectEyewear(build.assets.faceMap, build.assets.skin, build.head), build.assets.skin);
   return rig;
 }

@@ -8,13 +8,15 @@
 
 namespace facestyler {
 
-HeadAssets headAssetsFor(const GenericHead& calibrated, const CylinderProjection& cylinder) {
+HeadAssets headAssetsFor(const GenericHead& calibrated, const CylinderProjection& cylinder,
+                         std::shared_ptr<const MouthInterior> mouth) {
   HeadAssets a;
   a.skin = withCylinderUvs(calibrated.skin, cylinder);
   a.leftEye = calibrated.leftEye;
   a.rightEye = calibrated.rightEye;
   a.eyeTexture = calibrated.eyeTexture;
-  a.mouth = buildMouthInterior(calibrated).mesh;  // derived from the FDPs, as the rig's
+  a.mouthInterior = mouth ? std::move(mouth) : std::make_shared<const MouthInterior>(buildMouthInterior(calibrated));
+  a.mouth = a.mouthInterior->mesh;
   a.mouthMap = mouthTexture();
   TriangleMesh bust = joinBust(calibrated.bust, calibrated.skin);
   if (!bust.vertices.empty()) a.bust = withCylinderUvs(bust, bustCylinder(bust));
