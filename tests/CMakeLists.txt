@@ -74,10 +74,8 @@ add_executable(facestyler_gpu_tests
   test_light_fit.cpp
   test_live_server.cpp
   speech_timing.cpp
-  leak_check.cpp
-  ${PROJECT_SOURCE_DIR}/tools/facestyler/bench/realism.cpp)
-target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine facestyler_editor_ui GTest::gtest_main facestyler_warnings)
-target_include_directories(facestyler_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/facestyler)
+  leak_check.cpp)
+target_link_libraries(facestyler_gpu_tests PRIVATE facestyler_engine facestyler_editor_ui facestyler_realism GTest::gtest_main facestyler_warnings)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_include_directories(facestyler_gpu_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler_gpu_tests PRIVATE ${OpenCV_LIBS})

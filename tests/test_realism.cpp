@@ -3,7 +3,7 @@
 // and shape than the generic head, a skin-like texture) is photographed under
 // each condition, reconstructed by the whole pipeline, and compared from new
 // angles. PSNR at +-30 degrees over the pixels both renders cover.
-#include "bench/realism.h"
+#include "realism.h"
 #include "gpu_test.h"
 #include "head/generic_head.h"
 

@@ -1,4 +1,14 @@
 find_package(nlohmann_json REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+
+# The realism measures (a synthetic person photographed and seen from new
+# angles; seams in CIEDE2000): bench-real's and the Realism test's, one library
+# both link, so no test compiles a tool's sources.
+add_library(facestyler_realism STATIC realism/realism.cpp)
+target_include_directories(facestyler_realism PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/realism)
+target_include_directories(facestyler_realism SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(facestyler_realism PUBLIC facestyler_engine PRIVATE ${OpenCV_LIBS} facestyler_warnings)
+
 add_executable(facestyler
   facestyler/main.cpp
   facestyler/progress.cpp
@@ -22,7 +32,6 @@ add_executable(facestyler
   facestyler/bench/bench_say.cpp
   facestyler/bench/bench_align.cpp
   facestyler/cmd_bench_real.cpp
-  facestyler/bench/realism.cpp
   facestyler/cmd_batch.cpp
   facestyler/batch/batch_jobs.cpp
   facestyler/batch/batch_hash.cpp
@@ -37,4 +46,4 @@ target_link_libraries(facestyler PRIVATE ${OpenCV_LIBS})
 find_package(OpenSSL REQUIRED)  # SHA-256 of a batch job's inputs (batch/batch_hash.cpp)
 target_link_libraries(facestyler PRIVATE OpenSSL::Crypto)
 target_compile_definitions(facestyler PRIVATE FACESTYLER_VERSION="${PROJECT_VERSION}")
-target_link_libraries(facestyler PRIVATE facestyler_engine CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)
+target_link_libraries(facestyler PRIVATE facestyler_engine facestyler_realism CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)

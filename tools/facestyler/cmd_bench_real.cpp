@@ -1,7 +1,7 @@
 // facestyler bench-real: the synthetic round trip under real conditions
 // (bench/realism.h): PSNR and SSIM of new views, leaked background texels;
 // a table on the terminal, realism.csv and realism.json, and the renders.
-#include "bench/realism.h"
+#include "realism.h"
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "gpu/context.h"

@@ -1,4 +1,4 @@
-#include "bench/realism.h"
+#include "realism.h"
 
 #include "projection/cylinder.h"
 #include "projection/cylinder_raster.h"
