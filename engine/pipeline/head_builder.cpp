@@ -245,11 +245,10 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
     textures.push_back(uploadBakePhoto(ctx, p.pixels));
     bakeViews.push_back({makeViewProjection(p.view, p.pixels.width, p.pixels.height), &textures.back(), p.masked});
   }
-  // The view that looks most directly at the face: the iris and the person's colours come from it.
-  size_t frontIndex = 0;
-  for (size_t i = 0; i < photos.size(); ++i)
-    if (glm::normalize(photos[i].view.cameraPos).z > glm::normalize(photos[frontIndex].view.cameraPos).z)
-      frontIndex = i;
+  // The front view (project/project.h): the iris and the person's colours come from it.
+  std::vector<View> views;
+  for (const BakePhoto& photo : photos) views.push_back(photo.view);
+  const size_t frontIndex = frontViewIndex(views);
   const BakePhoto* front = &photos[frontIndex];
   const PersonColours colours = samplePersonColours(front->pixels, bakeViews[frontIndex].projection, b.head);
   b.hairStyle = estimateHairStyle(front->pixels, front->masked, bakeViews[frontIndex].projection, b.head, colours.hair,

@@ -134,6 +134,13 @@ void writeFsp(const std::filesystem::path& path, const Project& project) {
   writeFileAtomically(path, formatFsp(project));
 }
 
+size_t frontViewIndex(std::span<const View> views) {
+  size_t front = 0;
+  for (size_t i = 1; i < views.size(); ++i)
+    if (glm::normalize(views[i].cameraPos).z > glm::normalize(views[front].cameraPos).z) front = i;
+  return front;
+}
+
 std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile, const std::string& path) {
   const std::filesystem::path p(path);
   return p.is_absolute() ? p : projectFile.parent_path() / p;

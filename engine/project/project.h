@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,12 @@ struct Project {
   std::vector<View> views;
   bool operator==(const Project&) const = default;
 };
+
+// The front view, as every stage means it: the one whose camera looks most
+// straight at the face (its direction nearest +z; the first of equals). `init`
+// writes it first and names it "front", but a project's names are the user's.
+// Views must not be empty.
+size_t frontViewIndex(std::span<const View> views);
 
 // Thesis Appendix C: "FaceStyler 1.0", then View "name" = { key = value ... }.
 // Throws Error(Format) naming file and line.

@@ -36,6 +36,22 @@ else
   fail "tovrmlx3d (Debian package view3dscene) is not installed"
 fi
 
+# A side photograph: the baked head rendered in profile is given as the left
+# view; init aligns it from its profile, fits the hair to its outline,
+# mirrors it for the right, and masks all three.
+fap="$(dirname "$0")/../data/shared/data/fap/xface/joy.fap"  # the shared FAP files' copy in the tests
+"$tool" play "$fap" --head "$T/out" --yaw 90 --frames 1 --width 600 --height 800 -o "$T/profile" > /dev/null \
+  || fail "play (the profile)"
+"$tool" init "$photo" --left "$T/profile/frame_00000.png" -o "$T/side/s.fsp" > "$T/side.out" 2>&1 \
+  || fail "init with a side view: $(cat "$T/side.out")"
+for v in front left right; do
+  grep -q "View \"$v\"" "$T/side/s.fsp" || fail "no $v view"
+  [ -s "$T/side/s_${v}_mask.png" ] || fail "no $v mask"
+done
+[ -s "$T/side/s_right_mirrored.png" ] || fail "the left view was not mirrored for the right"
+[ "$(grep -c 'aligned from its profile' "$T/side.out")" -eq 2 ] || fail "the side views were not aligned: $(cat "$T/side.out")"
+grep -q "hair fitted to the profile's outline" "$T/side.out" || fail "the hair was not fitted to a profile"
+
 # A failed bake (missing photograph) names the file and changes nothing.
 before=$(cd "$T/out" && ls -la --time-style=+%s | md5sum)
 sed 's/image = "[^"]*"/image = "missing_photo.jpg"/' "$T/p/demo.fsp" > "$T/p/broken.fsp"
