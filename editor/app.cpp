@@ -226,14 +226,21 @@ void EditorApp::takeBakes() {
   }
 }
 
+const char* toolName(Tool t) {
+  switch (t) {
+    case Tool::Move: return "move";
+    case Tool::Scale: return "scale";
+    case Tool::Rotate: return "rotate";
+  }
+  return "move";
+}
+
 void EditorApp::beginDrag(size_t view) {
   dragView_ = view;
   const auto centre = selectionCentre(doc_.fdp().points, selection_, cameraOf(view));
   dragPivot_ = centre.value_or(glm::vec2(0.0f));
-  doc_.beginGesture(std::string(tool_ == 0   ? "move"
-                                : tool_ == 1 ? "scale"
-                                             : "rotate") +
-                    " " + std::to_string(selection_.size()) + " point(s) in " + doc_.project().views[view].name);
+  doc_.beginGesture(std::string(toolName(tool_)) + " " + std::to_string(selection_.size()) + " point(s) in " +
+                    doc_.project().views[view].name);
 }
 
 void EditorApp::dragTo(glm::vec2 totalPixels) {
@@ -242,9 +249,11 @@ void EditorApp::dragTo(glm::vec2 totalPixels) {
   const ViewCamera cam = cameraOf(*dragView_);
   ImageTransform transform;
   transform.pivot = dragPivot_;
-  if (tool_ == 0) transform.translate = totalPixels;
-  if (tool_ == 1) transform.scale = std::exp(totalPixels.x / 200.0f);
-  if (tool_ == 2) transform.rotate = -totalPixels.x / 200.0f;
+  switch (tool_) {
+    case Tool::Move: transform.translate = totalPixels; break;
+    case Tool::Scale: transform.scale = std::exp(totalPixels.x / 200.0f); break;
+    case Tool::Rotate: transform.rotate = -totalPixels.x / 200.0f; break;
+  }
   const std::vector<FdpId> ids = selection_;
   const bool mirror = mirror_;
   doc_.updateGesture([&](DocumentState& s) { transformPoints(s.fdp.points, ids, cam, transform, mirror); });

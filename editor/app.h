@@ -42,6 +42,10 @@ inline constexpr ImGuiWindowFlags kPanelFlags =
 // ImGui's dark style's window colour (sRGB 0.06), as the linear clear value of an sRGB swapchain.
 inline constexpr float kPanelBackgroundLinear = 0.0049f;
 
+// What a drag does to the selected points.
+enum class Tool : std::uint8_t { Move, Scale, Rotate };
+const char* toolName(Tool t);  // "move", "scale", "rotate"
+
 struct AppOptions {
   uint32_t faceMapSize = kDefaultFaceMapSize, hairMapSize = kDefaultHairMapSize;  // the full bake ("Bake", outputs)
   // After each edit: a quick bake at these sizes, then the full one (not written) that refines it.
@@ -104,9 +108,9 @@ public:
   void redo();
   void save();  // errors: in the status bar and on stderr; the document stays as it was
   void saveAs(const std::filesystem::path& path);
-  void setTool(int tool) { tool_ = tool; }
+  void setTool(Tool tool) { tool_ = tool; }
   void setMirror(bool on) { mirror_ = on; }
-  void showOverlay(float alpha, int kind = 0) {
+  void showOverlay(float alpha, Look kind = Look::Textured) {
     overlayBlend_ = alpha;
     overlayKind_ = kind;
   }
@@ -182,14 +186,14 @@ private:
   std::string search_;
   int groupFilter_ = -1;  // index into pointGroups(), -1 all
   bool showFace_ = true, showHair_ = true, hideOthers_ = false, mirror_ = false, showHairMesh_ = true;
-  int tool_ = 0;  // 0 move, 1 scale, 2 rotate
+  Tool tool_ = Tool::Move;
   size_t activeView_ = 0;
   std::optional<size_t> selectTab_;
   std::optional<size_t> dragView_;
   glm::vec2 dragStartMouse_{0.0f}, dragPivot_{0.0f};
   std::optional<glm::vec2> boxStart_;
   float overlayBlend_ = 0.0f;
-  int overlayKind_ = 0;                                    // 0 textured head, 1 silhouette, 2 this view's weights
+  Look overlayKind_ = Look::Textured;  // the head over the photo: textured, silhouette, this view's weights
   std::pair<uint64_t, size_t> weightsFor_{0, size_t(-1)};  // the bake and view the weight mesh shows
   std::map<size_t, Overlay> overlays_;
   std::unique_ptr<OffscreenTarget> headTarget_;

@@ -158,7 +158,7 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
   try {
     const ViewCamera cam = cameraOf(activeView_);
     const glm::mat4 viewClip = cam.projection.depthClipFromModel(head_.center(), head_.radius() * 1.6f);
-    const Look look = overlayKind_ == 1 ? Look::Silhouette : overlayKind_ == 2 ? Look::Weights : Look::Textured;
+    const Look look = overlayKind_;
     if (look == Look::Weights && weightsFor_ != std::pair(shownBakeId_, activeView_)) {
       // The bake's views are the project's views with a photograph, in order.
       size_t bakeView = 0;

@@ -70,11 +70,11 @@ void EditorApp::pointsPanel() {
   ImGui::Begin("Points", nullptr, kPanelFlags);
 
   ImGui::TextUnformatted("Tool");
-  ImGui::RadioButton("Move (G)", &tool_, 0);
+  if (ImGui::RadioButton("Move (G)", tool_ == Tool::Move)) tool_ = Tool::Move;
   ImGui::SameLine();
-  ImGui::RadioButton("Scale (S)", &tool_, 1);
+  if (ImGui::RadioButton("Scale (S)", tool_ == Tool::Scale)) tool_ = Tool::Scale;
   ImGui::SameLine();
-  ImGui::RadioButton("Rotate (R)", &tool_, 2);
+  if (ImGui::RadioButton("Rotate (R)", tool_ == Tool::Rotate)) tool_ = Tool::Rotate;
   ImGui::Checkbox("Mirror (M)", &mirror_);
 
   const auto& groups = pointGroups();
@@ -197,9 +197,9 @@ void EditorApp::shortcuts() {
     }
     return;
   }
-  if (pressed(GLFW_KEY_G)) tool_ = 0;
-  if (pressed(GLFW_KEY_S)) tool_ = 1;
-  if (pressed(GLFW_KEY_R)) tool_ = 2;
+  if (pressed(GLFW_KEY_G)) tool_ = Tool::Move;
+  if (pressed(GLFW_KEY_S)) tool_ = Tool::Scale;
+  if (pressed(GLFW_KEY_R)) tool_ = Tool::Rotate;
   if (pressed(GLFW_KEY_M)) mirror_ = !mirror_;
   if (pressed(GLFW_KEY_ESCAPE)) selection_.clear();
 }

@@ -138,11 +138,11 @@ void EditorApp::viewAlignment(size_t i) {
   }
   ImGui::SliderFloat("head overlay", &overlayBlend_, 0.0f, 1.0f, "%.2f");
   ImGui::SameLine();
-  ImGui::RadioButton("textured", &overlayKind_, 0);
+  if (ImGui::RadioButton("textured", overlayKind_ == Look::Textured)) overlayKind_ = Look::Textured;
   ImGui::SameLine();
-  ImGui::RadioButton("silhouette", &overlayKind_, 1);
+  if (ImGui::RadioButton("silhouette", overlayKind_ == Look::Silhouette)) overlayKind_ = Look::Silhouette;
   ImGui::SameLine();
-  ImGui::RadioButton("weights", &overlayKind_, 2);
+  if (ImGui::RadioButton("weights", overlayKind_ == Look::Weights)) overlayKind_ = Look::Weights;
 }
 
 void EditorApp::viewCanvas(size_t i) {

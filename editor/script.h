@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,9 +22,39 @@ namespace facestyler::editor {
 
 class EditorApp;
 
+enum class ScriptVerb : std::uint8_t {
+  Select,
+  Drag,
+  Undo,
+  Redo,
+  Save,
+  SaveAs,
+  Bake,
+  Wait,
+  Overlay,
+  View,
+  Orbit,
+  Speak,
+  Pause,
+  Open,
+  Tool,
+  Mirror,
+  Help,
+  Screenshot,
+  Quit,
+};
+
 struct ScriptCommand {
-  std::string verb;
+  ScriptVerb verb{};
+  std::string name;  // as written (messages)
   std::vector<std::string> args;
+};
+
+// What a running command has done so far (a drag's events, a bake started, a pause's end).
+struct ScriptProgress {
+  int dragEvent = 0;
+  bool bakeStarted = false;
+  std::optional<std::chrono::steady_clock::time_point> pauseUntil;
 };
 
 // Throws Error(InvalidInput) naming the command that is not understood.
@@ -37,14 +68,14 @@ public:
   bool done() const { return next_ >= commands_.size(); }
   // Nothing to do this frame but wait (the script is over, or waits for a bake):
   // the program idles as it would for a user who is not touching it.
-  bool idle() const { return done() || commands_[next_].verb == "wait" || commands_[next_].verb == "bake"; }
+  bool idle() const {
+    return done() || commands_[next_].verb == ScriptVerb::Wait || commands_[next_].verb == ScriptVerb::Bake;
+  }
 
 private:
   std::vector<ScriptCommand> commands_;
   size_t next_ = 0;
-  int dragEvent_ = 0;  // of the running drag
-  bool bakeStarted_ = false;
-  std::optional<std::chrono::steady_clock::time_point> pauseUntil_;
+  ScriptProgress progress_;  // of the running command
 };
 
 }  // namespace facestyler::editor
