@@ -9,7 +9,7 @@ target_link_libraries(facestyler_editor_core PUBLIC facestyler_engine PRIVATE fa
 # The user interface: Dear ImGui (Debian's libimgui-dev, core and GLFW input
 # backend from its static library) drawn by our renderer (ui_renderer.cpp).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(facestyler_editor_ui STATIC ui_renderer.cpp head_view.cpp head_player.cpp bake_worker.cpp)
+add_library(facestyler_editor_ui STATIC ui_renderer.cpp head_view.cpp head_player.cpp bake_worker.cpp live_bakes.cpp)
 target_include_directories(facestyler_editor_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facestyler_editor_ui PUBLIC facestyler_editor_core facestyler_engine PkgConfig::IMGUI
   PRIVATE facestyler_warnings)

@@ -30,7 +30,9 @@ EditorApp::EditorApp(gpu::Context& ctx, gpu::Instance& instance, UiRenderer& ui,
       generic_(generic),
       doc_(std::move(doc)),
       options_(std::move(options)),
-      worker_(std::make_unique<BakeWorker>(instance, generic, options_.device)),
+      bakes_(instance, generic, options_.device,
+             {options_.faceMapSize, options_.hairMapSize, options_.quickFaceMapSize, options_.quickHairMapSize,
+              options_.quickPhotoSize, options_.fullPhotoSize}),
       head_(ctx) {
   if (options_.bakeOutput.empty())
     options_.bakeOutput = doc_.path().parent_path() / (doc_.path().stem().string() + "_head");
@@ -40,7 +42,6 @@ EditorApp::EditorApp(gpu::Context& ctx, gpu::Instance& instance, UiRenderer& ui,
 }
 
 EditorApp::~EditorApp() {
-  worker_.reset();  // joins the bake thread first
   ctx_.device().waitIdle();
   player_.reset();
 }
@@ -118,110 +119,61 @@ void EditorApp::recalibrate() {
   }
 }
 
-std::shared_ptr<const std::vector<BakePhoto>> EditorApp::bakePhotos(uint32_t maxSide) {
-  // Decoded once per set of photographs and masks; the views (their alignment) are the document's now.
-  std::string key;
-  for (const View& v : doc_.project().views) key += (v.image ? *v.image : "-") + "|" + (v.mask ? *v.mask : "-") + ";";
-  if (key != photosKey_) {
-    quickPhotos_.reset();
-    fullPhotos_.reset();
-    photosKey_ = key;
-  }
-  auto& cached = maxSide == options_.fullPhotoSize ? fullPhotos_ : quickPhotos_;
-  if (!cached) cached = std::make_shared<std::vector<BakePhoto>>(loadBakePhotos(doc_.project(), doc_.path(), maxSide));
-  bool same = true;
-  size_t i = 0;
-  for (const View& v : doc_.project().views)
-    if (v.image) same = same && i < cached->size() && (*cached)[i++].view == v;
-  if (same) return cached;
-  auto moved = std::make_shared<std::vector<BakePhoto>>(*cached);
-  i = 0;
-  for (const View& v : doc_.project().views)
-    if (v.image) (*moved)[i++].view = v;
-  cached = moved;
-  return cached;
-}
-
-// Every bake the editor asks for: the document's points and photos at `photoSize`, the maps
-// at the sizes given; `out`: written as `facestyler bake` writes (the full bake). Returns its id, 0 if none.
-uint64_t EditorApp::requestBake(uint32_t photoSize, uint32_t faceSize, uint32_t hairSize,
-                                std::optional<std::filesystem::path> out) {
+// The quick bake after each edit; its failure (an unreadable photograph) is in the status bar.
+void EditorApp::requestQuickBake() {
   try {
-    BakeJob job;
-    BakeRequest& r = job.request;
-    r.placed = doc_.fdp().points;
-    r.photos = bakePhotos(photoSize);
-    r.options.faceMapSize = faceSize;
-    r.options.hairMapSize = hairSize;
-    r.options.previews = out.has_value();  // the previews are output files
-    r.output = std::move(out);
-    job.id = nextBakeId_++;
-    const uint64_t id = job.id;
-    worker_->submit(std::move(job));
-    return id;
+    bakes_.quick(doc_);
   } catch (const Error& e) {
     report(e.what());
-    return 0;
   }
-}
-
-void EditorApp::requestQuickBake() {
-  if (const uint64_t id =
-          requestBake(options_.quickPhotoSize, std::min(options_.quickFaceMapSize, options_.faceMapSize),
-                      std::min(options_.quickHairMapSize, options_.hairMapSize), std::nullopt))
-    quickBakeId_ = id;
-}
-
-void EditorApp::requestRefineBake() {
-  if (const uint64_t id = requestBake(options_.fullPhotoSize, options_.faceMapSize, options_.hairMapSize, std::nullopt))
-    refineBakeId_ = id;
 }
 
 void EditorApp::startFullBake() {
-  if (const uint64_t id =
-          requestBake(options_.fullPhotoSize, options_.faceMapSize, options_.hairMapSize, options_.bakeOutput)) {
-    fullBakeId_ = id;
+  try {
+    bakes_.full(doc_, options_.bakeOutput);
     status_ = "baking into " + options_.bakeOutput.string();
+  } catch (const Error& e) {
+    report(e.what());
   }
 }
 
 void EditorApp::takeBakes() {
-  std::optional<BakeOutcome> done = worker_->take();
-  if (!done) return;
-  settledBakeId_ = std::max(settledBakeId_, done->id);
-  if (!done->build) {
-    lastBakeError_ = "bake: " + done->error;
+  std::optional<TakenBake> taken;
+  try {
+    taken = bakes_.take(doc_);
+  } catch (const Error& e) {  // the refining bake could not start
+    report(e.what());
+    return;
+  }
+  if (!taken) return;
+  BakeOutcome& done = taken->outcome;
+  if (!done.build) {
+    lastBakeError_ = "bake: " + done.error;
     report(lastBakeError_);
-    if (done->id == fullBakeId_) fullBakeId_ = 0;
     return;
   }
   lastBakeError_.clear();
-  if (done->id == quickBakeId_) timings_.quickBakeMs.push_back(done->seconds * 1000.0);
-  if (done->id == refineBakeId_) timings_.refineBakeMs.push_back(done->seconds * 1000.0);
-  // A bake of points older than the document's is still the best map there is; the geometry stays the live one.
-  if (done->id >= shownBakeId_) {
-    head_.setMaps(done->build->assets);
-    shownBakeId_ = done->id;
+  if (taken->quick) timings_.quickBakeMs.push_back(done.seconds * 1000.0);
+  if (taken->refine) timings_.refineBakeMs.push_back(done.seconds * 1000.0);
+  // The newest bake's maps are shown; the geometry stays the live one.
+  if (taken->newest) {
+    head_.setMaps(done.build->assets);
     if (dragEndedAt_ != Clock::time_point{}) {
-      if (done->id == quickBakeId_) timings_.dragEndToMapsMs.push_back(msSince(dragEndedAt_));
-      if (done->id == refineBakeId_) {
+      if (taken->quick) timings_.dragEndToMapsMs.push_back(msSince(dragEndedAt_));
+      if (taken->refine) {
         timings_.dragEndToFullMapsMs.push_back(msSince(dragEndedAt_));
         dragEndedAt_ = {};
       }
     }
-    lastBuild_ = std::move(done->build);
+    lastBuild_ = std::move(done.build);
     mapDirty_ = true;
     playerStale_ = true;  // a playing head speaks with the new maps from the next frame
   }
-  // The quick maps of the newest points are up: refine them at full size (unless newer points wait).
-  if (done->id == quickBakeId_ && !worker_->busy() && options_.faceMapSize > options_.quickFaceMapSize)
-    requestRefineBake();
-  if (done->id == fullBakeId_) {
+  if (taken->full) {
     ++fullBakesDone_;
-    fullBakeId_ = 0;
     char text[160];
-    std::snprintf(text, sizeof text, "baked %zu files into %s in %.1f s", done->written.size(),
-                  options_.bakeOutput.string().c_str(), done->seconds);
+    std::snprintf(text, sizeof text, "baked %zu files into %s in %.1f s", done.written.size(),
+                  options_.bakeOutput.string().c_str(), done.seconds);
     status_ = text;
   }
 }

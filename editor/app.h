@@ -4,7 +4,7 @@
 // windows show, before the frame's UI pass.
 #pragma once
 
-#include "bake_worker.h"
+#include "live_bakes.h"
 #include "document.h"
 #include "head_player.h"
 #include "head_view.h"
@@ -124,8 +124,8 @@ public:
     orbit_.yaw = glm::radians(yawDegrees);
     orbit_.pitch = glm::radians(pitchDegrees);
   }
-  bool baking() const { return worker_ ? worker_->busy() : false; }
-  bool liveMapsPending() const { return std::max(quickBakeId_, refineBakeId_) > settledBakeId_; }
+  bool baking() const { return bakes_.busy(); }
+  bool liveMapsPending() const { return bakes_.mapsPending(); }
   const LiveTimings& timings() const { return timings_; }
   const AppOptions& options() const { return options_; }
   const std::string& status() const { return status_; }
@@ -152,7 +152,10 @@ private:
   void menuBar();
   void pointsPanel();
   void viewsPanel();
+  struct CanvasSpace;  // photo pixels <-> screen (app_views.cpp)
   void viewCanvas(size_t view);
+  void canvasInput(size_t view, const CanvasSpace& space, const std::vector<FdpId>& candidates);
+  void drawCanvas(size_t view, const CanvasSpace& space, const std::vector<FdpId>& candidates);
   void viewAlignment(size_t view);
   void headPanel();
   void statusBar();
@@ -166,19 +169,15 @@ private:
   void recalibrate();
   void report(const std::string& error);  // the status bar and stderr
   void helpWindow();
-  uint64_t requestBake(uint32_t photoSize, uint32_t faceSize, uint32_t hairSize,
-                       std::optional<std::filesystem::path> out);
   void requestQuickBake();
-  void requestRefineBake();
   void takeBakes();
-  std::shared_ptr<const std::vector<BakePhoto>> bakePhotos(uint32_t maxSide);
 
   gpu::Context& ctx_;
   UiRenderer& ui_;
   const GenericHead& generic_;
   Document doc_;
   AppOptions options_;
-  std::unique_ptr<BakeWorker> worker_;
+  LiveBakes bakes_;  // its worker thread touches none of the app: joined as the app goes
   HeadView head_;
   std::vector<Photo> photos_;
   std::vector<ViewUi> viewUi_;
@@ -210,11 +209,7 @@ private:
   gpu::GpuImage mapImage_;
   ImTextureID mapTexture_ = nullptr;
   bool mapDirty_ = true, genericEyes_ = false;
-  uint64_t nextBakeId_ = 1, quickBakeId_ = 0, refineBakeId_ = 0, shownBakeId_ = 0, fullBakeId_ = 0;
-  uint64_t settledBakeId_ = 0;  // the newest bake finished, well or not
   std::chrono::steady_clock::time_point dragEndedAt_;
-  std::shared_ptr<const std::vector<BakePhoto>> quickPhotos_, fullPhotos_;
-  std::string photosKey_;
   LiveTimings timings_;
   std::string status_, lastBakeError_;
   size_t fullBakesDone_ = 0;

@@ -80,8 +80,8 @@ void EditorApp::headPanel() {
 
   ImGui::Separator();
   const bool busy = baking();
-  if (fullBakeId_ != 0) {
-    const auto [stage, fraction] = worker_->progress();
+  if (bakes_.fullRunning()) {
+    const auto [stage, fraction] = bakes_.progress();
     ImGui::ProgressBar(float(fraction), ImVec2(-1, 0), ("full bake: " + stage).c_str());
   } else if (busy) {
     ImGui::TextDisabled("re-baking the maps after the edit...");
@@ -159,12 +159,12 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
     const ViewCamera cam = cameraOf(activeView_);
     const glm::mat4 viewClip = cam.projection.depthClipFromModel(head_.center(), head_.radius() * 1.6f);
     const Look look = overlayKind_;
-    if (look == Look::Weights && weightsFor_ != std::pair(shownBakeId_, activeView_)) {
+    if (look == Look::Weights && weightsFor_ != std::pair(bakes_.shownId(), activeView_)) {
       // The bake's views are the project's views with a photograph, in order.
       size_t bakeView = 0;
       for (size_t v = 0; v < activeView_; ++v) bakeView += doc_.project().views[v].image.has_value();
       if (lastBuild_) head_.setWeights(lastBuild_->head.skin, lastBuild_->faceWeights, bakeView);
-      weightsFor_ = {shownBakeId_, activeView_};
+      weightsFor_ = {bakes_.shownId(), activeView_};
     }
     head_.render(cmd, *o.target, viewClip, glm::vec4(0.0f), true, look != Look::Weights, look,
                  glm::vec4(1.0f, 0.35f, 0.9f, 1.0f));

@@ -145,27 +145,44 @@ void EditorApp::viewAlignment(size_t i) {
   if (ImGui::RadioButton("weights", overlayKind_ == Look::Weights)) overlayKind_ = Look::Weights;
 }
 
+// The canvas's mapping between the photograph's pixels and the screen: its
+// origin and size this frame, and the view's pan and zoom (live: the input may change them).
+struct EditorApp::CanvasSpace {
+  glm::vec2 origin, avail;
+  ViewUi& ui;
+  glm::vec2 toScreen(glm::vec2 px) const { return origin + ui.pan + px * ui.zoom; }
+  glm::vec2 toPixel(glm::vec2 screen) const { return (screen - origin - ui.pan) / ui.zoom; }
+};
+
+// One view's photograph with its points: the layout, then the input, then the drawing.
 void EditorApp::viewCanvas(size_t i) {
   if (i >= photos_.size()) return;
   const Photo& photo = photos_[i];
   ViewUi& ui = viewUi_[i];
-  const glm::vec2 avail = glm::max(gl(ImGui::GetContentRegionAvail()), glm::vec2(64.0f));
-  const glm::vec2 origin = gl(ImGui::GetCursorScreenPos());
+  const CanvasSpace space{gl(ImGui::GetCursorScreenPos()),
+                          glm::max(gl(ImGui::GetContentRegionAvail()), glm::vec2(64.0f)), ui};
   if (ui.zoom <= 0.0f) {  // fit
-    ui.zoom = std::min(avail.x / photo.size.x, avail.y / photo.size.y);
-    ui.pan = (avail - photo.size * ui.zoom) * 0.5f;
+    ui.zoom = std::min(space.avail.x / photo.size.x, space.avail.y / photo.size.y);
+    ui.pan = (space.avail - photo.size * ui.zoom) * 0.5f;
   }
   ImGui::InvisibleButton(
-      "canvas", im(avail),
+      "canvas", im(space.avail),
       ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+  std::vector<FdpId> candidates;
+  for (FdpId id : allPoints())
+    if (visible(id)) candidates.push_back(id);
+  canvasInput(i, space, candidates);
+  drawCanvas(i, space, candidates);
+}
+
+// Pan and zoom; Alt: the alignment's handles; click, box and drag the points.
+void EditorApp::canvasInput(size_t i, const CanvasSpace& space, const std::vector<FdpId>& candidates) {
+  const Photo& photo = photos_[i];
+  ViewUi& ui = space.ui;
   const bool hovered = ImGui::IsItemHovered();
   ImGuiIO& io = ImGui::GetIO();
-  const auto toScreen = [&](glm::vec2 px) { return origin + ui.pan + px * ui.zoom; };
-  const auto toPixel = [&](glm::vec2 screen) { return (screen - origin - ui.pan) / ui.zoom; };
   const glm::vec2 mouse = gl(io.MousePos);
   const ViewCamera cam = cameraOf(i);
-
-  // Pan and zoom; Alt: the alignment's handles.
   if (hovered && io.MouseWheel != 0.0f) {
     if (io.KeyAlt) {
       const float f = std::pow(1.02f, -io.MouseWheel);
@@ -173,25 +190,21 @@ void EditorApp::viewCanvas(size_t i) {
                 [&](DocumentState& s) { s.project.views[i].imageScale *= f; });
       requestQuickBake();
     } else {
-      const glm::vec2 at = toPixel(mouse);
+      const glm::vec2 at = space.toPixel(mouse);
       ui.zoom = std::clamp(ui.zoom * std::pow(1.15f, io.MouseWheel), 0.02f, 64.0f);
-      ui.pan = mouse - origin - at * ui.zoom;
+      ui.pan = mouse - space.origin - at * ui.zoom;
     }
   }
   if (ImGui::IsItemActive() &&
       (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)))
     ui.pan += gl(io.MouseDelta);
 
-  const std::vector<FdpId> all = allPoints();
-  std::vector<FdpId> candidates;
-  for (FdpId id : all)
-    if (visible(id)) candidates.push_back(id);
   if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
     dragStartMouse_ = mouse;
     if (io.KeyAlt) {
       doc_.beginGesture("move photo of " + doc_.project().views[i].name);
       dragView_.reset();
-    } else if (const auto hit = pick(doc_.fdp().points, candidates, cam, toPixel(mouse), kPickRadius / ui.zoom)) {
+    } else if (const auto hit = pick(doc_.fdp().points, candidates, cam, space.toPixel(mouse), kPickRadius / ui.zoom)) {
       const bool selected = std::find(selection_.begin(), selection_.end(), *hit) != selection_.end();
       if (io.KeyShift || io.KeyCtrl) {
         if (!selected) selection_.push_back(*hit);
@@ -218,7 +231,8 @@ void EditorApp::viewCanvas(size_t i) {
   if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
     if (dragView_ == i) endDrag();
     if (boxStart_) {
-      std::vector<FdpId> boxed = pickBox(doc_.fdp().points, candidates, cam, toPixel(*boxStart_), toPixel(mouse));
+      std::vector<FdpId> boxed =
+          pickBox(doc_.fdp().points, candidates, cam, space.toPixel(*boxStart_), space.toPixel(mouse));
       if (!io.KeyShift && !io.KeyCtrl) selection_.clear();
       for (FdpId id : boxed)
         if (std::find(selection_.begin(), selection_.end(), id) == selection_.end()) selection_.push_back(id);
@@ -228,36 +242,45 @@ void EditorApp::viewCanvas(size_t i) {
       requestQuickBake();
     }
   }
+}
 
-  // Draw: the photograph, the head overlay, the hair outline, the points, the box.
+// The thesis's 180 hair triangles over the 101 hair points: one topology, whatever the points.
+const std::vector<uint32_t>& hairTriangles() {
+  static const std::vector<uint32_t> indices = buildHairMesh({}).indices;
+  return indices;
+}
+
+// The photograph, the head overlay, the hair outline, the points, the box, the tooltip.
+void EditorApp::drawCanvas(size_t i, const CanvasSpace& space, const std::vector<FdpId>& candidates) {
+  const Photo& photo = photos_[i];
+  const glm::vec2 mouse = gl(ImGui::GetIO().MousePos);
+  const ViewCamera cam = cameraOf(i);
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->PushClipRect(im(origin), im(origin + avail), true);
-  if (photo.texture) draw->AddImage(photo.texture, im(toScreen({0, 0})), im(toScreen(photo.size)));
+  draw->PushClipRect(im(space.origin), im(space.origin + space.avail), true);
+  if (photo.texture) draw->AddImage(photo.texture, im(space.toScreen({0, 0})), im(space.toScreen(photo.size)));
   else
-    draw->AddRect(im(toScreen({0, 0})), im(toScreen(photo.size)), IM_COL32(120, 120, 120, 255));
+    draw->AddRect(im(space.toScreen({0, 0})), im(space.toScreen(photo.size)), IM_COL32(120, 120, 120, 255));
   if (overlayBlend_ > 0.0f) {
     if (const auto it = overlays_.find(i); it != overlays_.end() && it->second.texture)
-      draw->AddImage(it->second.texture, im(toScreen({0, 0})), im(toScreen(photo.size)), ImVec2(0, 0), ImVec2(1, 1),
-                     IM_COL32(255, 255, 255, int(overlayBlend_ * 255.0f)));
+      draw->AddImage(it->second.texture, im(space.toScreen({0, 0})), im(space.toScreen(photo.size)), ImVec2(0, 0),
+                     ImVec2(1, 1), IM_COL32(255, 255, 255, int(overlayBlend_ * 255.0f)));
   }
   const FeaturePointSet& points = doc_.fdp().points;
   if (showHairMesh_ && showHair_ &&
       std::all_of(points.hair.begin(), points.hair.end(), [](const auto& p) { return p.has_value(); })) {
-    std::array<glm::vec3, kHairPointCount> hp{};
-    for (size_t k = 0; k < kHairPointCount; ++k) hp[k] = *points.hair[k];
-    const HairMesh mesh = buildHairMesh(hp);
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-      for (int e = 0; e < 3; ++e) {
-        const glm::vec2 a = toScreen(cam.pixelOf(hp[mesh.indices[t + size_t(e)]]));
-        const glm::vec2 b = toScreen(cam.pixelOf(hp[mesh.indices[t + size_t((e + 1) % 3)]]));
-        draw->AddLine(im(a), im(b), IM_COL32(90, 160, 255, 70));
-      }
+    std::array<glm::vec2, kHairPointCount> onScreen{};
+    for (size_t k = 0; k < kHairPointCount; ++k) onScreen[k] = space.toScreen(cam.pixelOf(*points.hair[k]));
+    const std::vector<uint32_t>& tri = hairTriangles();
+    for (size_t t = 0; t + 2 < tri.size(); t += 3)
+      for (int e = 0; e < 3; ++e)
+        draw->AddLine(im(onScreen[tri[t + size_t(e)]]), im(onScreen[tri[t + size_t((e + 1) % 3)]]),
+                      IM_COL32(90, 160, 255, 70));
   }
   const std::vector<FdpId>* group = groupFilter_ >= 0 ? &pointGroups()[size_t(groupFilter_)].points : nullptr;
   for (FdpId id : candidates) {
     const auto& p = points[id];
     if (!p) continue;
-    const glm::vec2 s = toScreen(cam.pixelOf(*p));
+    const glm::vec2 s = space.toScreen(cam.pixelOf(*p));
     const bool selected = std::find(selection_.begin(), selection_.end(), id) != selection_.end();
     const bool dim = group && std::find(group->begin(), group->end(), id) == group->end();
     const bool hair = isHairPoint(id);
@@ -273,8 +296,8 @@ void EditorApp::viewCanvas(size_t i) {
     draw->AddRectFilled(im(*boxStart_), im(mouse), IM_COL32(255, 220, 40, 30));
     draw->AddRect(im(*boxStart_), im(mouse), IM_COL32(255, 220, 40, 200));
   }
-  if (hovered) {
-    if (const auto hit = pick(points, candidates, cam, toPixel(mouse), kPickRadius / ui.zoom)) {
+  if (ImGui::IsItemHovered()) {
+    if (const auto hit = pick(points, candidates, cam, space.toPixel(mouse), kPickRadius / space.ui.zoom)) {
       ImGui::BeginTooltip();
       ImGui::Text("%s  %s", toString(*hit).c_str(), describe(*hit).c_str());
       ImGui::EndTooltip();
