@@ -163,7 +163,7 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
       // The bake's views are the project's views with a photograph, in order.
       size_t bakeView = 0;
       for (size_t v = 0; v < activeView_; ++v) bakeView += doc_.project().views[v].image.has_value();
-      if (lastBuild_) head_.setWeights(lastBuild_->head.skin, lastBuild_->faceWeights, bakeView);
+      if (lastBuild_) head_.setWeights(lastBuild_->head.skin, lastBuild_->baked.faceWeights, bakeView);
       weightsFor_ = {bakes_.shownId(), activeView_};
     }
     head_.render(cmd, *o.target, viewClip, glm::vec4(0.0f), true, look != Look::Weights, look,

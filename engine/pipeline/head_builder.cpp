@@ -381,7 +381,7 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   b.coverage = std::move(faceDone.coverage);
   b.assets.hairMap = std::move(hairFinished.albedo);
   b.shadedHairMap = std::move(hairFinished.shaded);
-  b.faceWeights = std::move(faceMap.weights);
+  b.baked.faceWeights = std::move(faceMap.weights);
   if (faceMap.gpuMs && hairMap.gpuMs) b.timings.gpuBakeDeviceMs = *faceMap.gpuMs + *hairMap.gpuMs;
   b.timings.gpuBakeMs = msSince(t);
 
@@ -402,8 +402,8 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
     const AnimationRig rig = headRig(b);
     const float yaws[] = {0.0f, 35.0f};
     std::vector<Image8> stills = renderHeadPreviews(ctx, b.assets, rig, yaws, options.previewSize);
-    b.previewFront = std::move(stills[0]);
-    b.previewThreeQuarter = std::move(stills[1]);
+    b.baked.previewFront = std::move(stills[0]);
+    b.baked.previewThreeQuarter = std::move(stills[1]);
   }
   report(options, "done", 1.0);
   b.timings.totalMs = msSince(start);
@@ -476,8 +476,8 @@ std::vector<std::filesystem::path> writeHeadBuild(const HeadBuild& b, const std:
         names.push_back("mouth.obj");
         image("mouth.png", b.assets.mouthMap);
       }
-      image("preview_front.png", b.previewFront);
-      image("preview_three_quarter.png", b.previewThreeQuarter);
+      image("preview_front.png", b.baked.previewFront);
+      image("preview_three_quarter.png", b.baked.previewThreeQuarter);
       for (auto& p : pending) p.get();  // rethrows the first failure
     } catch (...) {
       for (auto& p : pending)
@@ -515,8 +515,8 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   if (std::filesystem::exists(dir / "hair.wrl", ec)) {
     b.hairVrml = readHairVrml(dir / "hair.wrl");
     b.assets.hair = b.hairVrml.mesh;
-    b.hairMapFile = readImageFile(dir / b.hairVrml.textureUrl);
-    b.assets.hairMap = decodeImage8(b.hairMapFile, (dir / b.hairVrml.textureUrl).string());
+    b.loaded.hairMap = readImageFile(dir / b.hairVrml.textureUrl);
+    b.assets.hairMap = decodeImage8(b.loaded.hairMap, (dir / b.hairVrml.textureUrl).string());
     if (lit && std::filesystem::exists(dir / "hair_albedo.png", ec)) {
       b.shadedHairMap = std::move(b.assets.hairMap);
       b.assets.hairMap = loadImage8(dir / "hair_albedo.png");
@@ -535,10 +535,10 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
     b.assets.eyeTexture = composeEye(b.assets.eyeTexture, b.iris);
   }
   if (lit) {
-    std::tie(b.albedoMapFile, b.assets.faceMap) = face.get();
+    std::tie(b.loaded.albedoMap, b.assets.faceMap) = face.get();
     b.assets.light = b.lighting.views.front().light;
   } else {
-    std::tie(b.faceMapFile, b.assets.faceMap) = face.get();
+    std::tie(b.loaded.faceMap, b.assets.faceMap) = face.get();
     b.assets.light = ShLight::flat();
   }
   if (std::filesystem::exists(dir / "coverage.png", ec)) b.coverage = loadImage8(dir / "coverage.png");

@@ -49,6 +49,21 @@ struct BuildTimings {
   double lightFitMs = 0, completionMs = 0;  // parts of gpuBakeMs: the lighting fits, the maps' completion
 };
 
+// What only a bake makes (buildHead): each photograph's share of each skin
+// vertex (the views with an image, in project order) and the preview renders.
+struct BakeOnly {
+  VertexWeights faceWeights;
+  Image8 previewFront, previewThreeQuarter;
+};
+
+// What only loading a baked head gives (loadHeadBuild): the maps' files as
+// read, for exports that embed them as they are: the map the skin shows
+// (albedo.png of a lit head, else face.png) and the hair map's.
+struct LoadedFiles {
+  std::vector<std::byte> faceMap, albedoMap, hairMap;
+};
+
+// A head, baked or loaded: everything both give, and what only one of them does.
 struct HeadBuild {
   GenericHead head;        // calibrated
   FeaturePointSet points;  // the complete set calibrated to (derived points filled in)
@@ -60,12 +75,9 @@ struct HeadBuild {
   Image8 coverage;        // coverage.png: the bake's per-texel confidence (grey)
   Image8 shadedHairMap;   // hair.png: the hair's albedo (assets.hairMap, hair_albedo.png) shaded likewise
   LightingFile lighting;  // lighting.txt: every view's light, the front's first
-  // loadHeadBuild: the map the skin shows as read (albedo.png of a lit head,
-  // else face.png) and the hair map's, for exports that embed them as they are.
-  std::vector<std::byte> faceMapFile, albedoMapFile, hairMapFile;
-  VrmlHair hairVrml;    // the thesis's hair (hair.wrl): the 101 points' 180 triangles
-  HairMesh thesisHair;  // the same, by hair point
-  HairStyle hairStyle;  // read from the front photograph (buildHead)
+  VrmlHair hairVrml;      // the thesis's hair (hair.wrl): the 101 points' 180 triangles
+  HairMesh thesisHair;    // the same, by hair point
+  HairStyle hairStyle;    // read from the front photograph (buildHead)
   // The hair drawn and exported (assets.hair, hair_shell.wrl): a finer shell
   // where the person has hair, with per-vertex softness at its edge; none
   // (and no assets.hair) for a bald person.
@@ -74,10 +86,9 @@ struct HeadBuild {
   Image8 background;           // background.png: the front photograph with the person taken out (inpainted)
   Image8 iris;
   double irisVisible = 0.0;
-  // buildHead: each photograph's share of each skin vertex (the views with an image, in project order).
-  VertexWeights faceWeights;
-  Image8 previewFront, previewThreeQuarter;
   size_t views = 0;
+  BakeOnly baked;      // empty when loaded
+  LoadedFiles loaded;  // empty when baked
   BuildTimings timings;
 };
 

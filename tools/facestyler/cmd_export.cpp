@@ -49,15 +49,15 @@ int runExport(const ExportArgs& a) {
   HeadAssets assets = build.assets;
   std::vector<std::byte> facePng, hairPng;
   if (build.lighting.views.empty()) {
-    facePng = build.faceMapFile;
-    hairPng = build.hairMapFile;
+    facePng = build.loaded.faceMap;
+    hairPng = build.loaded.hairMap;
   } else if (light == LightMode::Flat) {
-    facePng = build.albedoMapFile;
+    facePng = build.loaded.albedoMap;
   } else if (light == LightMode::Photo) {
     const std::filesystem::path shaded = resolveOutputSet(a.head) / "face.png";
     facePng = readImageFile(shaded);
     assets.faceMap = decodeImage8(facePng, shaded.string());
-    if (!build.shadedHairMap.empty()) assets.hairMap = build.shadedHairMap, hairPng = build.hairMapFile;
+    if (!build.shadedHairMap.empty()) assets.hairMap = build.shadedHairMap, hairPng = build.loaded.hairMap;
     if (assets.bust) assets.bustMap = shadeMap(assets.bustMap, *assets.bust, assets.light);
   } else {
     const ShLight studio = studioLight();
