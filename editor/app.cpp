@@ -179,12 +179,8 @@ void EditorApp::takeBakes() {
 }
 
 const char* toolName(Tool t) {
-  switch (t) {
-    case Tool::Move: return "move";
-    case Tool::Scale: return "scale";
-    case Tool::Rotate: return "rotate";
-  }
-  return "move";
+  static constexpr const char* kNames[] = {"move", "scale", "rotate"};  // in Tool's order
+  return kNames[static_cast<size_t>(t)];
 }
 
 void EditorApp::beginDrag(size_t view) {

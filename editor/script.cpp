@@ -30,7 +30,7 @@ struct StepResult {
 };
 using Handler = StepResult (*)(ScriptProgress&, EditorApp&, const ScriptCommand&);
 
-StepResult select(ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
+void selectCommand(EditorApp& app, const ScriptCommand& c) {
   std::vector<FdpId>& sel = app.selection();
   sel.clear();
   if (c.args[0] == "group") {
@@ -47,10 +47,9 @@ StepResult select(ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
       sel.push_back(*parsed);
     }
   }
-  return {};
 }
 
-StepResult drag(ScriptProgress& p, EditorApp& app, const ScriptCommand& c) {
+StepResult dragCommand(ScriptProgress& p, EditorApp& app, const ScriptCommand& c) {
   const int events = c.args.size() > 3 ? int(number(c, 3)) : 10;
   if (p.dragEvent == 0) app.beginDrag(app.viewIndex(c.args[0]));
   ++p.dragEvent;
@@ -62,17 +61,17 @@ StepResult drag(ScriptProgress& p, EditorApp& app, const ScriptCommand& c) {
   return {};
 }
 
-StepResult tool(ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
+void toolCommand(EditorApp& app, const ScriptCommand& c) {
   const std::string& t = c.args[0];
   for (const Tool candidate : {Tool::Move, Tool::Scale, Tool::Rotate})
     if (t == toolName(candidate)) {
       app.setTool(candidate);
-      return {};
+      return;
     }
   throw Error(ErrorKind::InvalidInput, "--script: tool: '" + t + "' is not move, scale or rotate");
 }
 
-StepResult bake(ScriptProgress& p, EditorApp& app, const ScriptCommand&) {
+StepResult bakeCommand(ScriptProgress& p, EditorApp& app, const ScriptCommand&) {
   if (!p.bakeStarted) {
     app.startFullBake();
     p.bakeStarted = true;
@@ -85,19 +84,19 @@ StepResult bake(ScriptProgress& p, EditorApp& app, const ScriptCommand&) {
 }
 
 // overlay ALPHA [textured|silhouette|weights]
-StepResult overlay(ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
+void overlayCommand(EditorApp& app, const ScriptCommand& c) {
   const std::string kind = c.args.size() > 1 ? c.args[1] : "textured";
   static const std::pair<const char*, Look> kinds[] = {
       {"textured", Look::Textured}, {"silhouette", Look::Silhouette}, {"weights", Look::Weights}};
   for (const auto& [name, look] : kinds)
     if (kind == name) {
       app.showOverlay(number(c, 0), look);
-      return {};
+      return;
     }
   throw Error(ErrorKind::InvalidInput, "--script: overlay: '" + kind + "' is not textured, silhouette or weights");
 }
 
-StepResult pause(ScriptProgress& p, EditorApp&, const ScriptCommand& c) {
+StepResult pauseCommand(ScriptProgress& p, EditorApp&, const ScriptCommand& c) {
   const auto now = std::chrono::steady_clock::now();
   if (!p.pauseUntil)
     p.pauseUntil = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -107,85 +106,53 @@ StepResult pause(ScriptProgress& p, EditorApp&, const ScriptCommand& c) {
   return {};
 }
 
-StepResult open(ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
+void openCommand(EditorApp& app, const ScriptCommand& c) {
   if (app.document().dirty()) throw Error(ErrorKind::InvalidInput, "--script: open: unsaved changes (save first)");
   app.requestOpen(OpenRequest{c.args[0], {}, {}, {}});
-  return {};
 }
+
+// A command done in one step.
+using Action = void (*)(EditorApp&, const ScriptCommand&);
 
 struct VerbInfo {
   const char* name;
   ScriptVerb verb;
-  size_t arity;  // arguments at least
-  Handler run;
+  size_t arity;     // arguments at least
+  Handler run;      // a command that may take several frames, or
+  Action act = {};  // one done at once
 };
 
 const VerbInfo kVerbs[] = {
-    {"select", ScriptVerb::Select, 1, select},
-    {"drag", ScriptVerb::Drag, 3, drag},
-    {"undo", ScriptVerb::Undo, 0,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand&) {
-       app.undo();
-       return StepResult{};
-     }},
-    {"redo", ScriptVerb::Redo, 0,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand&) {
-       app.redo();
-       return StepResult{};
-     }},
-    {"save", ScriptVerb::Save, 0,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand&) {
-       app.save();  // as the menu: an error goes to the status bar and stderr
-       return StepResult{};
-     }},
-    {"saveas", ScriptVerb::SaveAs, 1,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
-       app.saveAs(c.args[0]);
-       return StepResult{};
-     }},
-    {"bake", ScriptVerb::Bake, 0, bake},
+    {"select", ScriptVerb::Select, 1, nullptr, selectCommand},
+    {"drag", ScriptVerb::Drag, 3, dragCommand},
+    {"undo", ScriptVerb::Undo, 0, nullptr, [](EditorApp& a, const ScriptCommand&) { a.undo(); }},
+    {"redo", ScriptVerb::Redo, 0, nullptr, [](EditorApp& a, const ScriptCommand&) { a.redo(); }},
+    // as the menu: an error goes to the status bar and stderr
+    {"save", ScriptVerb::Save, 0, nullptr, [](EditorApp& a, const ScriptCommand&) { a.save(); }},
+    {"saveas", ScriptVerb::SaveAs, 1, nullptr, [](EditorApp& a, const ScriptCommand& c) { a.saveAs(c.args[0]); }},
+    {"bake", ScriptVerb::Bake, 0, bakeCommand},
     {"wait", ScriptVerb::Wait, 0,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand&) {
-       return StepResult{!app.baking() && !app.liveMapsPending(), {}};
+     [](ScriptProgress&, EditorApp& a, const ScriptCommand&) {
+       return StepResult{!a.baking() && !a.liveMapsPending(), {}};
      }},
-    {"overlay", ScriptVerb::Overlay, 1, overlay},
-    {"view", ScriptVerb::View, 1,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
-       app.activate(app.viewIndex(c.args[0]));
-       return StepResult{};
-     }},
-    {"orbit", ScriptVerb::Orbit, 2,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
-       app.orbit(number(c, 0), number(c, 1));
-       return StepResult{};
-     }},
-    {"speak", ScriptVerb::Speak, 0,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
-       app.play(c.args.empty() ? std::string() : c.args[0]);
-       return StepResult{};
-     }},
-    {"pause", ScriptVerb::Pause, 1, pause},
-    {"open", ScriptVerb::Open, 1, open},
-    {"tool", ScriptVerb::Tool, 1, tool},
-    {"mirror", ScriptVerb::Mirror, 1,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand& c) {
-       app.setMirror(c.args[0] == "on");
-       return StepResult{};
-     }},
-    {"help", ScriptVerb::Help, 0,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand&) {
-       app.toggleHelp();
-       return StepResult{};
-     }},
+    {"overlay", ScriptVerb::Overlay, 1, nullptr, overlayCommand},
+    {"view", ScriptVerb::View, 1, nullptr,
+     [](EditorApp& a, const ScriptCommand& c) { a.activate(a.viewIndex(c.args[0])); }},
+    {"orbit", ScriptVerb::Orbit, 2, nullptr,
+     [](EditorApp& a, const ScriptCommand& c) { a.orbit(number(c, 0), number(c, 1)); }},
+    {"speak", ScriptVerb::Speak, 0, nullptr,
+     [](EditorApp& a, const ScriptCommand& c) { a.play(c.args.empty() ? std::string() : c.args[0]); }},
+    {"pause", ScriptVerb::Pause, 1, pauseCommand},
+    {"open", ScriptVerb::Open, 1, nullptr, openCommand},
+    {"tool", ScriptVerb::Tool, 1, nullptr, toolCommand},
+    {"mirror", ScriptVerb::Mirror, 1, nullptr,
+     [](EditorApp& a, const ScriptCommand& c) { a.setMirror(c.args[0] == "on"); }},
+    {"help", ScriptVerb::Help, 0, nullptr, [](EditorApp& a, const ScriptCommand&) { a.toggleHelp(); }},
     {"screenshot", ScriptVerb::Screenshot, 1,
      [](ScriptProgress&, EditorApp&, const ScriptCommand& c) {
        return StepResult{true, c.args[0]};
      }},
-    {"quit", ScriptVerb::Quit, 0,
-     [](ScriptProgress&, EditorApp& app, const ScriptCommand&) {
-       app.requestQuit();
-       return StepResult{};
-     }},
+    {"quit", ScriptVerb::Quit, 0, nullptr, [](EditorApp& a, const ScriptCommand&) { a.requestQuit(); }},
 };
 
 const VerbInfo& verbInfo(ScriptVerb verb) {
@@ -220,7 +187,13 @@ std::vector<ScriptCommand> parseScript(const std::string& text) {
 std::string ScriptRunner::step(EditorApp& app) {
   if (done()) return {};
   const ScriptCommand& c = commands_[next_];
-  StepResult r = verbInfo(c.verb).run(progress_, app, c);
+  const VerbInfo& verb = verbInfo(c.verb);
+  if (verb.act) {
+    verb.act(app, c);
+    ++next_;
+    return {};
+  }
+  StepResult r = verb.run(progress_, app, c);
   if (r.done) ++next_;
   return std::move(r.screenshot);
 }
