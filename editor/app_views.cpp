@@ -60,8 +60,9 @@ void EditorApp::viewsPanel() {
     }
     if (ImGui::TabItemButton("+", ImGuiTabItemFlags_Trailing)) {
       doc_.edit("add a view", [](DocumentState& s) {
-        View v = s.project.views.front();
+        View v = s.project.views[frontViewIndex(s.project.views)];
         v.name = "view " + std::to_string(s.project.views.size() + 1);
+        v.role = ViewRole::Extra;
         v.image.reset();
         v.mask.reset();
         s.project.views.push_back(v);
@@ -118,6 +119,19 @@ void EditorApp::viewAlignment(size_t i) {
   std::string name = view.name;
   if (ImGui::InputText("name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && !name.empty())
     doc_.edit("rename " + view.name, [&](DocumentState& s) { s.project.views[i].name = name; });
+  // The role (project/project.h): recorded once chosen; the front is the one the bake means.
+  const auto current = static_cast<int>(viewRole(doc_.project().views, i));
+  int role = current;
+  if (ImGui::Combo("role", &role, "front\0left\0right\0extra\0") && role != current) {
+    doc_.edit("role of " + view.name, [&](DocumentState& s) {
+      const auto chosen = static_cast<ViewRole>(role);
+      if (chosen == ViewRole::Front)  // one front: the old one becomes an extra view
+        for (size_t k = 0; k < s.project.views.size(); ++k)
+          if (k != i && viewRole(s.project.views, k) == ViewRole::Front) s.project.views[k].role = ViewRole::Extra;
+      s.project.views[i].role = chosen;
+    });
+    requestQuickBake();  // the bake's front may have changed
+  }
   std::string photo = view.image.value_or("");
   if (ImGui::InputText("photograph", &photo, ImGuiInputTextFlags_EnterReturnsTrue)) {
     doc_.edit("photograph of " + view.name, [&](DocumentState& s) {

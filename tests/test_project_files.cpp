@@ -76,7 +76,8 @@ View "top" = { cameraPos = { 0 1 0 } pan = { 0 0 0 } zoom = { 1 1 1 } fdp = "ber
 }
 
 TEST(Fsp, TruncatedFileNamesTheProblem) {
-  const std::string e = formatError([] { parseFsp("FaceStyler 1.0\nView \"front\" =\n{\ncameraPos = { 0 0 1 }\n", "t.fsp"); });
+  const std::string e =
+      formatError([] { parseFsp("FaceStyler 1.0\nView \"front\" =\n{\ncameraPos = { 0 0 1 }\n", "t.fsp"); });
   EXPECT_NE(e.find("t.fsp:"), std::string::npos) << e;
   EXPECT_NE(e.find("not closed"), std::string::npos) << e;
 }
@@ -90,9 +91,8 @@ TEST(Fsp, BadNumberNamesTheLine) {
 }
 
 TEST(Fsp, UnknownViewKeyNamesTheLine) {
-  const std::string e = formatError([] {
-    parseFsp("FaceStyler 1.0\nView \"front\" = {\n  fdp = \"a.fdp\"\n  exposure = 3\n}\n", "k.fsp");
-  });
+  const std::string e = formatError(
+      [] { parseFsp("FaceStyler 1.0\nView \"front\" = {\n  fdp = \"a.fdp\"\n  exposure = 3\n}\n", "k.fsp"); });
   EXPECT_NE(e.find("k.fsp:4:"), std::string::npos) << e;
   EXPECT_NE(e.find("exposure"), std::string::npos) << e;
 }
@@ -101,7 +101,8 @@ TEST(Fsp, RejectsWrongHeaderEmptyProjectAndDuplicates) {
   formatError([] { parseFsp("FaceStyler 2.0\n", "v.fsp"); });
   formatError([] { parseFsp("FaceStyler 1.0\n", "e.fsp"); });
   formatError([] { parseFsp("", "empty.fsp"); });
-  formatError([] { parseFsp("FaceStyler 1.0\nView \"a\" = { fdp = \"x\" }\nView \"a\" = { fdp = \"x\" }\n", "d.fsp"); });
+  formatError(
+      [] { parseFsp("FaceStyler 1.0\nView \"a\" = { fdp = \"x\" }\nView \"a\" = { fdp = \"x\" }\n", "d.fsp"); });
   formatError([] { parseFsp("FaceStyler 1.0\nView \"a\" = { fdp = \"x\" fdp = \"y\" }\n", "dk.fsp"); });
   formatError([] { parseFsp("FaceStyler 1.0\nView \"a\" = { cameraPos = { 0 0 0 } fdp = \"x\" }\n", "z.fsp"); });
   formatError([] { parseFsp("FaceStyler 1.0\nView \"a\" = { image = \"unterminated }\n", "s.fsp"); });
@@ -159,4 +160,36 @@ TEST(Fsp, MaskAndFocalLengthAreOptionalKeys) {
     EXPECT_NE(e.find("f.fsp:5:"), std::string::npos) << e;
     EXPECT_NE(e.find("focalLength must be a positive"), std::string::npos) << e;
   }
+}
+
+// A view's role: recorded in the project (init writes it), else inferred from
+// its camera; one front, which init, the bake and the editor all mean.
+TEST(Fsp, ViewRolesAreRecordedOrInferredAndThereIsOneFront) {
+  const auto view = [](const std::string& name, const std::string& camera, const std::string& role) {
+    return "View \"" + name + "\" = {\n fdp = \"a.fdp\"\n cameraPos = { " + camera + " }\n" +
+           (role.empty() ? "" : " role = \"" + role + "\"\n") + "}\n";
+  };
+  // A thesis project: no roles; the camera says which is which.
+  const Project thesis = parseFsp("FaceStyler 1.0\n" + view("a", "1 0 0", "") + view("b", "0 0.2 1", "") +
+                                      view("c", "-1 0 0.1", "") + view("d", "0 1 0", ""),
+                                  "t.fsp");
+  EXPECT_EQ(frontViewIndex(thesis.views), 1u);
+  EXPECT_EQ(viewRole(thesis.views, 0), ViewRole::Left);
+  EXPECT_EQ(viewRole(thesis.views, 1), ViewRole::Front);
+  EXPECT_EQ(viewRole(thesis.views, 2), ViewRole::Right);
+  EXPECT_EQ(viewRole(thesis.views, 3), ViewRole::Extra);
+  // A recorded front wins over the camera, and the roles survive a round trip.
+  const Project recorded =
+      parseFsp("FaceStyler 1.0\n" + view("a", "0 0 1", "extra") + view("b", "0.5 0 1", "front"), "r.fsp");
+  EXPECT_EQ(frontViewIndex(recorded.views), 1u);
+  EXPECT_EQ(viewRole(recorded.views, 0), ViewRole::Extra);
+  EXPECT_EQ(parseFsp(formatFsp(recorded), "again.fsp"), recorded);
+  // Refused, with the line: an unknown role, and a second front.
+  std::string e = formatError([&] { parseFsp("FaceStyler 1.0\n" + view("a", "0 0 1", "top"), "u.fsp"); });
+  EXPECT_NE(e.find("u.fsp:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("not one of front, left, right, extra"), std::string::npos) << e;
+  e = formatError(
+      [&] { parseFsp("FaceStyler 1.0\n" + view("a", "0 0 1", "front") + view("b", "1 0 0", "front"), "two.fsp"); });
+  EXPECT_NE(e.find("two.fsp:10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("a second front view (\"a\" is the front)"), std::string::npos) << e;
 }

@@ -40,12 +40,6 @@ ImageLimits initLimits() {
   return limits;
 }
 
-// A side view's alignment refined on the real mask is kept only as a small
-// correction of the first (a large one means the rough mask misled it).
-constexpr float kRefineShiftShare = 0.25f, kRefineShiftPixels = 4.0f;
-constexpr float kRefineScaleShare = 0.25f, kRefineScaleSlack = 0.02f;
-// A profile's outline moves the hair where it decides at least this many of the 37 directions.
-constexpr int kMinProfileHairDirections = 6;
 // dlib's 68 landmarks: the first 27 are the jaw line and the brows (the face the mask must keep).
 constexpr size_t kFaceOutlineLandmarks = 27;
 
@@ -124,6 +118,7 @@ private:
     fdpPath_ = dir_ / (project_.stem().string() + ".fdp");
     placed_.front.fdp = fdpPath_.filename().string();
     placed_.front.image = relativeTo(request_.front, dir_);
+    placed_.front.role = ViewRole::Front;
     p_.views.push_back(placed_.front);
   }
 
@@ -131,9 +126,10 @@ private:
   // on the head. One side given is mirrored for the other.
   void addSideViews() {
     const glm::vec3 center = 0.5f * (calibrated_.points.at({10, 1}) + calibrated_.points.at({10, 2}));
-    auto sideView = [&](const std::string& name, glm::vec3 cameraPos, const fs::path& image) {
+    auto sideView = [&](const std::string& name, ViewRole role, glm::vec3 cameraPos, const fs::path& image) {
       View v = placed_.front;
       v.name = name;
+      v.role = role;
       v.cameraPos = cameraPos;
       v.imageRotate = 0.0f;
       v.image = relativeTo(image, dir_);
@@ -145,8 +141,8 @@ private:
     std::optional<fs::path> left = request_.left, right = request_.right;
     if (left && !right) right = mirrored(*left, "right");
     if (right && !left) left = mirrored(*right, "left");
-    if (left) p_.views.push_back(sideView("left", {1, 0, 0}, *left));
-    if (right) p_.views.push_back(sideView("right", {-1, 0, 0}, *right));
+    if (left) p_.views.push_back(sideView("left", ViewRole::Left, {1, 0, 0}, *left));
+    if (right) p_.views.push_back(sideView("right", ViewRole::Right, {-1, 0, 0}, *right));
   }
 
   fs::path mirrored(const fs::path& source, const std::string& side) {
@@ -233,10 +229,12 @@ private:
     }
     // (the roll found on the rough mask stays)
     ProfileAlignment refined = alignProfile(v, mask, calibrated_.head, frontHairTop_, /*maxRoll=*/0.0f);
+    const InitThresholds& th = request_.thresholds;
     refined.aligned =
         refined.aligned &&
-        glm::length(refined.shiftPixels) < kRefineShiftShare * glm::length(aligned.shiftPixels) + kRefineShiftPixels &&
-        std::abs(refined.scale - 1.0f) < kRefineScaleShare * std::abs(aligned.scale - 1.0f) + kRefineScaleSlack;
+        glm::length(refined.shiftPixels) <
+            th.refineShiftShare * glm::length(aligned.shiftPixels) + th.refineShiftPixels &&
+        std::abs(refined.scale - 1.0f) < th.refineScaleShare * std::abs(aligned.scale - 1.0f) + th.refineScaleSlack;
     if (refined.aligned) v = refined.view;
     const glm::vec2 moved = aligned.shiftPixels + (refined.aligned ? refined.shiftPixels : glm::vec2(0.0f));
     const float scale = aligned.scale * (refined.aligned ? refined.scale : 1.0f);
@@ -255,7 +253,7 @@ private:
     const HairFit fit =
         fitHairToSilhouette(placedHair, calibrated_.head, makeViewProjection(v, photo.width, photo.height), mask,
                             /*scaleDepth=*/false);
-    if (fit.directions < kMinProfileHairDirections) return;
+    if (fit.directions < request_.thresholds.minProfileHairDirections) return;
     for (size_t i = 0; i < kHairPointCount; ++i) fdp_.points.hair[i] = fit.points[i];
     say("%s: hair fitted to the profile's outline in %d of 37 directions (x%.2f)", photoPath.string().c_str(),
         fit.directions, fit.meanScale);

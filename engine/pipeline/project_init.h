@@ -15,14 +15,27 @@
 
 namespace facestyler {
 
+// The thresholds init decides by, named in one place.
+struct InitThresholds {
+  // A side view's alignment refined on the real mask is kept only as a small
+  // correction of the first (a large one means the rough mask misled it):
+  // moved less than share x the first move + pixels, scaled less than share x
+  // the first scaling + slack.
+  float refineShiftShare = 0.25f, refineShiftPixels = 4.0f;
+  float refineScaleShare = 0.25f, refineScaleSlack = 0.02f;
+  // A profile's outline moves the hair where it decides at least this many of the 37 directions.
+  int minProfileHairDirections = 6;
+};
+
 struct InitRequest {
   std::filesystem::path front;
   std::optional<std::filesystem::path> left, right;
-  std::filesystem::path output;         // the project file (.fsp)
-  std::optional<int> face;              // which face of a group photo (1 = leftmost); default the largest
-  std::optional<float> focal35mm;       // the front camera's focal length, 35 mm equivalent (default: EXIF)
-  bool orthographic = false;            // ignore EXIF: orthographic views (the thesis's)
-  bool segment = true;                  // write a person mask per view
+  std::filesystem::path output;    // the project file (.fsp)
+  std::optional<int> face;         // which face of a group photo (1 = leftmost); default the largest
+  std::optional<float> focal35mm;  // the front camera's focal length, 35 mm equivalent (default: EXIF)
+  bool orthographic = false;       // ignore EXIF: orthographic views (the thesis's)
+  bool segment = true;             // write a person mask per view
+  InitThresholds thresholds;
 };
 
 struct InitReport {

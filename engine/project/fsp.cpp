@@ -76,7 +76,18 @@ Project parseFsp(std::string_view text, const std::string& fileName) {
         view.imageRotate = float(r.expectNumber());
       else if (key == "mask")
         view.mask = r.expectString();
-      else if (key == "focalLength") {
+      else if (key == "role") {
+        const std::string role = r.expectString();
+        view.role = viewRoleFromName(role);
+        if (!view.role)
+          r.failAt(keyLine,
+                   "view \"" + view.name + "\": role " + quoteInput(role) + " is not one of front, left, right, extra");
+        if (view.role == ViewRole::Front)
+          for (const View& other : project.views)
+            if (other.role == ViewRole::Front)
+              r.failAt(keyLine,
+                       "view \"" + view.name + "\": a second front view (\"" + other.name + "\" is the front)");
+      } else if (key == "focalLength") {
         const double f = r.expectNumber();
         if (!(f > 0.0) || !std::isfinite(f))
           r.failAt(keyLine, "view \"" + view.name + "\": focalLength must be a positive number of image heights");
@@ -105,6 +116,7 @@ std::string formatFsp(const Project& project) {
   std::string s = "# Face Styler project (thesis Appendix C)\nFaceStyler 1.0\n";
   for (const View& v : project.views) {
     s += "\nView \"" + v.name + "\" =\n{\n";
+    if (v.role) s += std::string("  role = \"") + toString(*v.role) + "\"\n";
     s += "  cameraPos = " + v3(v.cameraPos) + "\n";
     s += "  pan = " + v3(v.pan) + "\n";
     s += "  zoom = " + v3(v.zoom) + "\n";
@@ -134,11 +146,34 @@ void writeFsp(const std::filesystem::path& path, const Project& project) {
   writeFileAtomically(path, formatFsp(project));
 }
 
+const char* toString(ViewRole role) {
+  static constexpr const char* kNames[] = {"front", "left", "right", "extra"};  // in ViewRole's order
+  return kNames[static_cast<size_t>(role)];
+}
+
+std::optional<ViewRole> viewRoleFromName(std::string_view name) {
+  for (const ViewRole r : {ViewRole::Front, ViewRole::Left, ViewRole::Right, ViewRole::Extra})
+    if (name == toString(r)) return r;
+  return std::nullopt;
+}
+
 size_t frontViewIndex(std::span<const View> views) {
-  size_t front = 0;
-  for (size_t i = 1; i < views.size(); ++i)
-    if (glm::normalize(views[i].cameraPos).z > glm::normalize(views[front].cameraPos).z) front = i;
-  return front;
+  for (size_t i = 0; i < views.size(); ++i)
+    if (views[i].role == ViewRole::Front) return i;
+  // None recorded: of the views with no recorded role, the camera nearest +z.
+  std::optional<size_t> front;
+  for (size_t i = 0; i < views.size(); ++i)
+    if (!views[i].role && (!front || glm::normalize(views[i].cameraPos).z > glm::normalize(views[*front].cameraPos).z))
+      front = i;
+  return front.value_or(0);
+}
+
+ViewRole viewRole(std::span<const View> views, size_t i) {
+  if (views[i].role) return *views[i].role;
+  if (i == frontViewIndex(views)) return ViewRole::Front;
+  const glm::vec3 d = glm::normalize(views[i].cameraPos);
+  if (std::abs(d.x) > std::max(std::abs(d.y), std::abs(d.z))) return d.x > 0.0f ? ViewRole::Left : ViewRole::Right;
+  return ViewRole::Extra;
 }
 
 std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile, const std::string& path) {

@@ -9,14 +9,27 @@
 
 #include <filesystem>
 #include <optional>
+#include <cstdint>
 #include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
 namespace facestyler {
 
+// What a view is for. The front view is the one every stage means by "the
+// front" (the iris, the person's colours, the light the head is lit with,
+// the outline the hair and skull are fitted to); left and right are the
+// profiles the side views are aligned from; anything else is extra.
+enum class ViewRole : std::uint8_t { Front, Left, Right, Extra };
+const char* toString(ViewRole role);                         // "front", "left", "right", "extra"
+std::optional<ViewRole> viewRoleFromName(std::string_view);  // the same names
+
 struct View {
   std::string name;
+  // Recorded in the project (`role = "front"`); none in a thesis project:
+  // then viewRole() infers it from the camera.
+  std::optional<ViewRole> role;
   glm::vec3 cameraPos{0.0f, 0.0f, 1.0f};  // direction from the head towards the camera
   glm::vec3 pan{0.0f};                    // editor camera translation (kept, not used by the bake)
   glm::vec3 zoom{1.0f};                   // editor camera scale (kept, not used by the bake)
@@ -39,10 +52,13 @@ struct Project {
   bool operator==(const Project&) const = default;
 };
 
-// The front view, as every stage means it: the one whose camera looks most
-// straight at the face (its direction nearest +z; the first of equals). `init`
-// writes it first and names it "front", but a project's names are the user's.
-// Views must not be empty.
+// The role of views[i]: recorded, else inferred — unless a view is recorded as
+// the front, the front is the view with no recorded role whose camera looks
+// most straight at the face (direction nearest +z, the first of equals); a camera mostly along +x or
+// -x is the left or right; the rest are extra. One definition for `init`, the
+// bake and the editor.
+ViewRole viewRole(std::span<const View> views, size_t i);
+// The front view's index (views must not be empty).
 size_t frontViewIndex(std::span<const View> views);
 
 // Thesis Appendix C: "FaceStyler 1.0", then View "name" = { key = value ... }.

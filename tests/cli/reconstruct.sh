@@ -46,6 +46,7 @@ fap="$(dirname "$0")/../data/shared/data/fap/xface/joy.fap"  # the shared FAP fi
   || fail "init with a side view: $(cat "$T/side.out")"
 for v in front left right; do
   grep -q "View \"$v\"" "$T/side/s.fsp" || fail "no $v view"
+  grep -q "role = \"$v\"" "$T/side/s.fsp" || fail "the $v view's role is not recorded"
   [ -s "$T/side/s_${v}_mask.png" ] || fail "no $v mask"
 done
 [ -s "$T/side/s_right_mirrored.png" ] || fail "the left view was not mirrored for the right"
