@@ -3,7 +3,7 @@
 // every view's photograph with its feature points and hair, lets the user
 // select, drag, scale, rotate and mirror them, align each photo, and shows the
 // calibrated head updating live while a point moves; bakes exactly as
-// `facestyler bake`. GLFW + Vulkan (the viewer's window code), Dear ImGui
+// `facestyler bake`. GLFW + Vulkan (the window programs' shell, facestyler_window), Dear ImGui
 // (Debian's libimgui-dev: its GLFW input backend, our renderer).
 #include "app.h"
 #include "script.h"

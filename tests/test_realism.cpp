@@ -1,4 +1,4 @@
-// Reconstruction quality under real conditions (bench/realism.h): the floors
+// Reconstruction quality under real conditions (tools/realism/realism.h): the floors
 // the benchmark reports, held by a test. A synthetic person (other proportions
 // and shape than the generic head, a skin-like texture) is photographed under
 // each condition, reconstructed by the whole pipeline, and compared from new

@@ -1,6 +1,7 @@
-// The window's presentation surface, owned by the viewer: made on the
-// viewer's instance before the device is chosen (the device must present to
-// it), destroyed after the swapchain and the GPU context, before the instance.
+// The window's presentation surface, owned by the window shell (shell.h):
+// made on the shell's instance before the device is chosen (the device must
+// present to it), destroyed after the swapchain and the GPU context, before
+// the instance.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -1,5 +1,5 @@
 // facestyler bench-real: the synthetic round trip under real conditions
-// (bench/realism.h): PSNR and SSIM of new views, leaked background texels;
+// (tools/realism/realism.h): PSNR and SSIM of new views, leaked background texels;
 // a table on the terminal, realism.csv and realism.json, and the renders.
 #include "realism.h"
 #include "commands.h"
