@@ -15,7 +15,7 @@ target_link_libraries(facestyler_editor_ui PUBLIC facestyler_editor_core facesty
   PRIVATE facestyler_warnings)
 
 if(FACESTYLER_BUILD_VIEWER)
-  add_executable(facestyler-editor main.cpp app.cpp app_panels.cpp app_views.cpp app_head.cpp script.cpp)
+  add_executable(facestyler-editor main.cpp app.cpp app_panels.cpp app_views.cpp app_head.cpp script.cpp view_canvas.cpp)
   # The package builds its backends into libimgui.a; the GLFW one's header sits in backends/.
   pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
   target_include_directories(facestyler-editor PRIVATE ${IMGUI_INCLUDEDIR}/backends)

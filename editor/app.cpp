@@ -59,7 +59,7 @@ void EditorApp::syncPhotos() {
   if (photos_.size() != views.size()) {
     ctx_.device().waitIdle();
     photos_.resize(views.size());
-    viewUi_.resize(views.size());
+    canvases_.resize(views.size());
   }
   for (size_t i = 0; i < views.size(); ++i) {
     const std::string source = views[i].image ? doc_.resolve(*views[i].image).string() : std::string();

@@ -9,6 +9,7 @@
 #include "head_player.h"
 #include "head_view.h"
 #include "ui_renderer.h"
+#include "view_canvas.h"
 #include "view_edit.h"
 
 #include "pipeline/head_builder.h"
@@ -69,7 +70,7 @@ struct LiveTimings {
   std::vector<double> dragCpuMs, dragGpuMs;
 };
 
-class EditorApp {
+class EditorApp : private CanvasHost {
 public:
   EditorApp(gpu::Context& ctx, gpu::Instance& instance, UiRenderer& ui, const GenericHead& generic, Document doc,
             AppOptions options);
@@ -95,14 +96,14 @@ public:
   void requestQuit() { quit_ = true; }
 
   // What the panels do, callable from a script (tests, benches).
-  Document& document() { return doc_; }
+  Document& document() override { return doc_; }
   const Document& document() const { return doc_; }
-  std::vector<FdpId>& selection() { return selection_; }
+  std::vector<FdpId>& selection() override { return selection_; }
   size_t viewIndex(const std::string& name) const;  // throws for an unknown view
   // A drag of the selection by `pixels` in view `view`, as `steps` mouse events.
-  void beginDrag(size_t view);
-  void dragTo(glm::vec2 totalPixels);
-  void endDrag();
+  void beginDrag(size_t view) override;
+  void dragTo(glm::vec2 totalPixels) override;
+  void endDrag() override;
   void startFullBake();
   void undo();
   void redo();
@@ -139,10 +140,6 @@ private:
     glm::vec2 size{1000.0f};  // pixels; a view without a photograph: a nominal square
     std::string source;       // the path it was loaded from (reloaded when the view's image changes)
   };
-  struct ViewUi {
-    glm::vec2 pan{0.0f};
-    float zoom = 0.0f;  // 0: fit on first show
-  };
   struct Overlay {
     std::unique_ptr<OffscreenTarget> target;
     ImTextureID texture = nullptr;
@@ -152,10 +149,14 @@ private:
   void menuBar();
   void pointsPanel();
   void viewsPanel();
-  struct CanvasSpace;  // photo pixels <-> screen (app_views.cpp)
   void viewCanvas(size_t view);
-  void canvasInput(size_t view, const CanvasSpace& space, const std::vector<FdpId>& candidates);
-  void drawCanvas(size_t view, const CanvasSpace& space, const std::vector<FdpId>& candidates);
+
+  // What the canvases act on (CanvasHost).
+  ViewCamera viewCamera(size_t view) const override { return cameraOf(view); }
+  bool pointShown(FdpId id) const override { return visible(id); }
+  std::optional<size_t> draggedView() const override { return dragView_; }
+  void cancelDrag() override { dragView_.reset(); }
+  void viewsChanged() override { requestQuickBake(); }
   void viewAlignment(size_t view);
   void headPanel();
   void statusBar();
@@ -180,7 +181,7 @@ private:
   LiveBakes bakes_;  // its worker thread touches none of the app: joined as the app goes
   HeadView head_;
   std::vector<Photo> photos_;
-  std::vector<ViewUi> viewUi_;
+  std::vector<ViewCanvas> canvases_;  // one per view
   std::vector<FdpId> selection_;
   std::string search_;
   int groupFilter_ = -1;  // index into pointGroups(), -1 all
@@ -189,8 +190,7 @@ private:
   size_t activeView_ = 0;
   std::optional<size_t> selectTab_;
   std::optional<size_t> dragView_;
-  glm::vec2 dragStartMouse_{0.0f}, dragPivot_{0.0f};
-  std::optional<glm::vec2> boxStart_;
+  glm::vec2 dragPivot_{0.0f};
   float overlayBlend_ = 0.0f;
   Look overlayKind_ = Look::Textured;  // the head over the photo: textured, silhouette, this view's weights
   std::pair<uint64_t, size_t> weightsFor_{0, size_t(-1)};  // the bake and view the weight mesh shows

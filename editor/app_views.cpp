@@ -6,7 +6,6 @@
 #include "point_groups.h"
 
 #include "core/error.h"
-#include "hair/hair_mesh.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -18,27 +17,6 @@ namespace facestyler::editor {
 namespace {
 
 constexpr float kMenuHeight = 20.0f, kStatusHeight = 24.0f, kPointsWidth = 300.0f, kHeadWidth = 380.0f;
-constexpr float kPickRadius = 7.0f;  // screen pixels
-
-ImVec2 im(glm::vec2 v) { return {v.x, v.y}; }
-glm::vec2 gl(ImVec2 v) { return {v.x, v.y}; }
-
-// The change of the image translation that moves the photo's points by `pixels` (numerically: any rotation, any camera).
-glm::vec2 translateForPixels(const View& view, glm::vec2 size, glm::vec2 pixels, const glm::vec3& probe) {
-  const auto pixelAt = [&](glm::vec2 t) {
-    View v = view;
-    v.imageTranslate = t;
-    return makeViewCamera(v, int(size.x), int(size.y)).pixelOf(probe);
-  };
-  const float h = 1e-3f * std::max(view.imageScale.y, 1e-6f);
-  const glm::vec2 p0 = pixelAt(view.imageTranslate);
-  const glm::vec2 dx = (pixelAt(view.imageTranslate + glm::vec2(h, 0)) - p0) / h;
-  const glm::vec2 dy = (pixelAt(view.imageTranslate + glm::vec2(0, h)) - p0) / h;
-  const glm::mat2 j(dx, dy);
-  if (std::abs(glm::determinant(j)) < 1e-12f) return glm::vec2(0.0f);
-  return glm::inverse(j) * pixels;
-}
-
 }  // namespace
 
 void EditorApp::viewsPanel() {
@@ -159,165 +137,17 @@ void EditorApp::viewAlignment(size_t i) {
   if (ImGui::RadioButton("weights", overlayKind_ == Look::Weights)) overlayKind_ = Look::Weights;
 }
 
-// The canvas's mapping between the photograph's pixels and the screen: its
-// origin and size this frame, and the view's pan and zoom (live: the input may change them).
-struct EditorApp::CanvasSpace {
-  glm::vec2 origin, avail;
-  ViewUi& ui;
-  glm::vec2 toScreen(glm::vec2 px) const { return origin + ui.pan + px * ui.zoom; }
-  glm::vec2 toPixel(glm::vec2 screen) const { return (screen - origin - ui.pan) / ui.zoom; }
-};
-
-// One view's photograph with its points: the layout, then the input, then the drawing.
+// One view's canvas (view_canvas.h), with what it shows this frame.
 void EditorApp::viewCanvas(size_t i) {
-  if (i >= photos_.size()) return;
-  const Photo& photo = photos_[i];
-  ViewUi& ui = viewUi_[i];
-  const CanvasSpace space{gl(ImGui::GetCursorScreenPos()),
-                          glm::max(gl(ImGui::GetContentRegionAvail()), glm::vec2(64.0f)), ui};
-  if (ui.zoom <= 0.0f) {  // fit
-    ui.zoom = std::min(space.avail.x / photo.size.x, space.avail.y / photo.size.y);
-    ui.pan = (space.avail - photo.size * ui.zoom) * 0.5f;
-  }
-  ImGui::InvisibleButton(
-      "canvas", im(space.avail),
-      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
-  std::vector<FdpId> candidates;
-  for (FdpId id : allPoints())
-    if (visible(id)) candidates.push_back(id);
-  canvasInput(i, space, candidates);
-  drawCanvas(i, space, candidates);
-}
-
-// Pan and zoom; Alt: the alignment's handles; click, box and drag the points.
-void EditorApp::canvasInput(size_t i, const CanvasSpace& space, const std::vector<FdpId>& candidates) {
-  const Photo& photo = photos_[i];
-  ViewUi& ui = space.ui;
-  const bool hovered = ImGui::IsItemHovered();
-  ImGuiIO& io = ImGui::GetIO();
-  const glm::vec2 mouse = gl(io.MousePos);
-  const ViewCamera cam = cameraOf(i);
-  if (hovered && io.MouseWheel != 0.0f) {
-    if (io.KeyAlt) {
-      const float f = std::pow(1.02f, -io.MouseWheel);
-      doc_.edit("scale photo of " + doc_.project().views[i].name,
-                [&](DocumentState& s) { s.project.views[i].imageScale *= f; });
-      requestQuickBake();
-    } else {
-      const glm::vec2 at = space.toPixel(mouse);
-      ui.zoom = std::clamp(ui.zoom * std::pow(1.15f, io.MouseWheel), 0.02f, 64.0f);
-      ui.pan = mouse - space.origin - at * ui.zoom;
-    }
-  }
-  if (ImGui::IsItemActive() &&
-      (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)))
-    ui.pan += gl(io.MouseDelta);
-
-  if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
-    dragStartMouse_ = mouse;
-    if (io.KeyAlt) {
-      doc_.beginGesture("move photo of " + doc_.project().views[i].name);
-      dragView_.reset();
-    } else if (const auto hit = pick(doc_.fdp().points, candidates, cam, space.toPixel(mouse), kPickRadius / ui.zoom)) {
-      const bool selected = std::find(selection_.begin(), selection_.end(), *hit) != selection_.end();
-      if (io.KeyShift || io.KeyCtrl) {
-        if (!selected) selection_.push_back(*hit);
-      } else if (!selected) {
-        selection_ = {*hit};
-      }
-      beginDrag(i);
-    } else {
-      boxStart_ = mouse;
-    }
-  }
-  if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    const glm::vec2 total = (mouse - dragStartMouse_) / ui.zoom;
-    if (dragView_ == i) {
-      if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) dragTo(total);
-    } else if (doc_.inGesture() && !boxStart_) {
-      const glm::vec3 probe = doc_.fdp().points[FdpId{9, 3}].value_or(glm::vec3(0.0f));
-      doc_.updateGesture([&](DocumentState& s) {
-        View& v = s.project.views[i];  // the gesture's start: the total drag applies to it
-        v.imageTranslate += translateForPixels(v, photo.size, total, probe);
-      });
-    }
-  }
-  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
-    if (dragView_ == i) endDrag();
-    if (boxStart_) {
-      std::vector<FdpId> boxed =
-          pickBox(doc_.fdp().points, candidates, cam, space.toPixel(*boxStart_), space.toPixel(mouse));
-      if (!io.KeyShift && !io.KeyCtrl) selection_.clear();
-      for (FdpId id : boxed)
-        if (std::find(selection_.begin(), selection_.end(), id) == selection_.end()) selection_.push_back(id);
-      boxStart_.reset();
-    } else if (doc_.inGesture() && !dragView_) {
-      doc_.endGesture();
-      requestQuickBake();
-    }
-  }
-}
-
-// The thesis's 180 hair triangles over the 101 hair points: one topology, whatever the points.
-const std::vector<uint32_t>& hairTriangles() {
-  static const std::vector<uint32_t> indices = buildHairMesh({}).indices;
-  return indices;
-}
-
-// The photograph, the head overlay, the hair outline, the points, the box, the tooltip.
-void EditorApp::drawCanvas(size_t i, const CanvasSpace& space, const std::vector<FdpId>& candidates) {
-  const Photo& photo = photos_[i];
-  const glm::vec2 mouse = gl(ImGui::GetIO().MousePos);
-  const ViewCamera cam = cameraOf(i);
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->PushClipRect(im(space.origin), im(space.origin + space.avail), true);
-  if (photo.texture) draw->AddImage(photo.texture, im(space.toScreen({0, 0})), im(space.toScreen(photo.size)));
-  else
-    draw->AddRect(im(space.toScreen({0, 0})), im(space.toScreen(photo.size)), IM_COL32(120, 120, 120, 255));
-  if (overlayBlend_ > 0.0f) {
-    if (const auto it = overlays_.find(i); it != overlays_.end() && it->second.texture)
-      draw->AddImage(it->second.texture, im(space.toScreen({0, 0})), im(space.toScreen(photo.size)), ImVec2(0, 0),
-                     ImVec2(1, 1), IM_COL32(255, 255, 255, int(overlayBlend_ * 255.0f)));
-  }
-  const FeaturePointSet& points = doc_.fdp().points;
-  if (showHairMesh_ && showHair_ &&
-      std::all_of(points.hair.begin(), points.hair.end(), [](const auto& p) { return p.has_value(); })) {
-    std::array<glm::vec2, kHairPointCount> onScreen{};
-    for (size_t k = 0; k < kHairPointCount; ++k) onScreen[k] = space.toScreen(cam.pixelOf(*points.hair[k]));
-    const std::vector<uint32_t>& tri = hairTriangles();
-    for (size_t t = 0; t + 2 < tri.size(); t += 3)
-      for (int e = 0; e < 3; ++e)
-        draw->AddLine(im(onScreen[tri[t + size_t(e)]]), im(onScreen[tri[t + size_t((e + 1) % 3)]]),
-                      IM_COL32(90, 160, 255, 70));
-  }
-  const std::vector<FdpId>* group = groupFilter_ >= 0 ? &pointGroups()[size_t(groupFilter_)].points : nullptr;
-  for (FdpId id : candidates) {
-    const auto& p = points[id];
-    if (!p) continue;
-    const glm::vec2 s = space.toScreen(cam.pixelOf(*p));
-    const bool selected = std::find(selection_.begin(), selection_.end(), id) != selection_.end();
-    const bool dim = group && std::find(group->begin(), group->end(), id) == group->end();
-    const bool hair = isHairPoint(id);
-    const int alpha = dim ? 60 : 255;
-    const ImU32 fill = selected ? IM_COL32(255, 220, 40, 255)
-                       : hair   ? IM_COL32(80, 150, 255, alpha)
-                                : IM_COL32(60, 230, 120, alpha);
-    draw->AddCircleFilled(im(s), selected ? 4.5f : 3.0f, fill);
-    draw->AddCircle(im(s), selected ? 4.5f : 3.0f, IM_COL32(0, 0, 0, alpha / 2));
-    if (selected && selection_.size() <= 12) draw->AddText(im(s + glm::vec2(6, -6)), fill, toString(id).c_str());
-  }
-  if (boxStart_) {
-    draw->AddRectFilled(im(*boxStart_), im(mouse), IM_COL32(255, 220, 40, 30));
-    draw->AddRect(im(*boxStart_), im(mouse), IM_COL32(255, 220, 40, 200));
-  }
-  if (ImGui::IsItemHovered()) {
-    if (const auto hit = pick(points, candidates, cam, space.toPixel(mouse), kPickRadius / space.ui.zoom)) {
-      ImGui::BeginTooltip();
-      ImGui::Text("%s  %s", toString(*hit).c_str(), describe(*hit).c_str());
-      ImGui::EndTooltip();
-    }
-  }
-  draw->PopClipRect();
+  if (i >= photos_.size() || i >= canvases_.size()) return;
+  CanvasLook look;
+  look.photo = photos_[i].texture;
+  look.photoSize = photos_[i].size;
+  if (const auto it = overlays_.find(i); it != overlays_.end()) look.overlay = it->second.texture;
+  look.overlayBlend = overlayBlend_;
+  look.hairOutline = showHairMesh_ && showHair_;
+  look.group = groupFilter_ >= 0 ? &pointGroups()[size_t(groupFilter_)].points : nullptr;
+  canvases_[i].show(i, *this, look);
 }
 
 }  // namespace facestyler::editor
