@@ -193,3 +193,17 @@ TEST(Fsp, ViewRolesAreRecordedOrInferredAndThereIsOneFront) {
   EXPECT_NE(e.find("two.fsp:10:"), std::string::npos) << e;
   EXPECT_NE(e.find("a second front view (\"a\" is the front)"), std::string::npos) << e;
 }
+
+// Every view with a role and none the front (the editor can leave a project
+// so): the camera nearest +z is the front, and its role says so.
+TEST(Fsp, AProjectWithoutARecordedFrontStillHasOne) {
+  View side, face;
+  side.cameraPos = {1, 0, 0};
+  side.role = ViewRole::Left;
+  face.cameraPos = {0.1f, 0, 1};
+  face.role = ViewRole::Extra;
+  const std::vector<View> views{side, face};
+  EXPECT_EQ(frontViewIndex(views), 1u);
+  EXPECT_EQ(viewRole(views, 1), ViewRole::Front);
+  EXPECT_EQ(viewRole(views, 0), ViewRole::Left);
+}

@@ -160,17 +160,22 @@ std::optional<ViewRole> viewRoleFromName(std::string_view name) {
 size_t frontViewIndex(std::span<const View> views) {
   for (size_t i = 0; i < views.size(); ++i)
     if (views[i].role == ViewRole::Front) return i;
-  // None recorded: of the views with no recorded role, the camera nearest +z.
-  std::optional<size_t> front;
-  for (size_t i = 0; i < views.size(); ++i)
-    if (!views[i].role && (!front || glm::normalize(views[i].cameraPos).z > glm::normalize(views[*front].cameraPos).z))
-      front = i;
-  return front.value_or(0);
+  // None recorded: the camera nearest +z of the views with no recorded role
+  // (of all views when every one has a role: a project always has a front).
+  const auto nearest = [&](bool unrecordedOnly) {
+    std::optional<size_t> front;
+    for (size_t i = 0; i < views.size(); ++i)
+      if ((!unrecordedOnly || !views[i].role) &&
+          (!front || glm::normalize(views[i].cameraPos).z > glm::normalize(views[*front].cameraPos).z))
+        front = i;
+    return front;
+  };
+  return nearest(true).value_or(nearest(false).value_or(0));
 }
 
 ViewRole viewRole(std::span<const View> views, size_t i) {
+  if (i == frontViewIndex(views)) return ViewRole::Front;  // what every stage takes as the front
   if (views[i].role) return *views[i].role;
-  if (i == frontViewIndex(views)) return ViewRole::Front;
   const glm::vec3 d = glm::normalize(views[i].cameraPos);
   if (std::abs(d.x) > std::max(std::abs(d.y), std::abs(d.z))) return d.x > 0.0f ? ViewRole::Left : ViewRole::Right;
   return ViewRole::Extra;

@@ -54,7 +54,8 @@ struct Project {
 
 // The role of views[i]: recorded, else inferred — unless a view is recorded as
 // the front, the front is the view with no recorded role whose camera looks
-// most straight at the face (direction nearest +z, the first of equals); a camera mostly along +x or
+// most straight at the face (direction nearest +z, the first of equals; of
+// all views when every one has a role but none is the front); a camera mostly along +x or
 // -x is the left or right; the rest are extra. One definition for `init`, the
 // bake and the editor.
 ViewRole viewRole(std::span<const View> views, size_t i);
