@@ -223,10 +223,10 @@ facestyler_module(bake
   MODULES core gpu image mesh project projection)
 
 facestyler_module(export
-  SOURCES export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp
+  SOURCES export/avatar_shapes.cpp export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp
           export/tinygltf_impl.cpp
   MODULES animation core fap head image render
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE dlib::dlib nlohmann_json::nlohmann_json)
 target_include_directories(facestyler_export SYSTEM PUBLIC ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(facestyler_export PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)

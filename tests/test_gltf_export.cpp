@@ -6,6 +6,7 @@
 #include "animation/animation_rig.h"
 #include "projection/cylinder.h"
 #include "core/error.h"
+#include "export/avatar_shapes.h"
 #include "export/head_gltf.h"
 #include "fap/high_level.h"
 #include "hair/hair_mesh.h"
@@ -21,6 +22,7 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 
@@ -55,14 +57,34 @@ Fixture& fixture() {
   return f;
 }
 
+// An accessor's values as a reader sees them: zeros where it has no buffer
+// view, then its sparse substitutions (glTF 2.0, 3.6.2.3).
 template <typename T>
 std::vector<T> readAccessor(const tinygltf::Model& m, int index) {
   const tinygltf::Accessor& a = m.accessors[size_t(index)];
-  const tinygltf::BufferView& v = m.bufferViews[size_t(a.bufferView)];
-  const size_t stride = v.byteStride ? v.byteStride : sizeof(T);
-  std::vector<T> out(a.count);
-  for (size_t i = 0; i < a.count; ++i)
-    std::memcpy(&out[i], m.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset + i * stride, sizeof(T));
+  std::vector<T> out(a.count, T{});
+  auto bytes = [&](int view, size_t offset) {
+    const tinygltf::BufferView& v = m.bufferViews[size_t(view)];
+    return m.buffers[size_t(v.buffer)].data.data() + v.byteOffset + offset;
+  };
+  if (a.bufferView >= 0) {
+    const tinygltf::BufferView& v = m.bufferViews[size_t(a.bufferView)];
+    const size_t stride = v.byteStride ? v.byteStride : sizeof(T);
+    for (size_t i = 0; i < a.count; ++i)
+      std::memcpy(&out[i], bytes(a.bufferView, a.byteOffset + i * stride), sizeof(T));
+  }
+  if (a.sparse.isSparse) {
+    EXPECT_EQ(a.sparse.indices.componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    for (int i = 0; i < a.sparse.count; ++i) {
+      uint32_t at = 0;
+      std::memcpy(&at, bytes(a.sparse.indices.bufferView, size_t(a.sparse.indices.byteOffset) + size_t(i) * 4), 4);
+      EXPECT_LT(at, a.count);
+      if (at < a.count)
+        std::memcpy(&out[at],
+                    bytes(a.sparse.values.bufferView, size_t(a.sparse.values.byteOffset) + size_t(i) * sizeof(T)),
+                    sizeof(T));
+    }
+  }
   return out;
 }
 
@@ -93,8 +115,11 @@ struct Evaluator {
   }
   glm::mat4 local(int node) const {
     const tinygltf::Node& n = m.nodes[size_t(node)];
-    glm::vec3 t = n.translation.empty() ? glm::vec3(0) : glm::vec3(n.translation[0], n.translation[1], n.translation[2]);
-    glm::quat r = n.rotation.empty() ? glm::quat(1, 0, 0, 0) : glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2]));
+    glm::vec3 t =
+        n.translation.empty() ? glm::vec3(0) : glm::vec3(n.translation[0], n.translation[1], n.translation[2]);
+    glm::quat r = n.rotation.empty() ? glm::quat(1, 0, 0, 0)
+                                     : glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]),
+                                                 float(n.rotation[2]));
     if (auto it = translation.find(node); it != translation.end()) t = it->second;
     if (auto it = rotation.find(node); it != rotation.end()) r = it->second;
     return glm::translate(glm::mat4(1.0f), t) * glm::mat4_cast(r);
@@ -179,16 +204,18 @@ TEST(GltfExport, MatchesTheEnginesDeformationOnEveryXfaceFrameWithinHalfAMillime
       ASSERT_EQ(gltf.size(), source.size());
       for (size_t v = 0; v < gltf.size(); ++v) {
         worst = std::max(worst, double(glm::length(gltf[v] - engine[source[v]])));
-        largestMotion = std::max(largestMotion, double(glm::length(engine[source[v]] - f.head.skin.vertices[source[v]].position)));
+        largestMotion =
+            std::max(largestMotion, double(glm::length(engine[source[v]] - f.head.skin.vertices[source[v]].position)));
       }
       const std::vector<glm::vec3> engineMouth = deformMouth(mouth, f.rig, values);
       const std::vector<glm::vec3> gltfMouth = e.positions(mouthNode);
-      for (size_t v = 0; v < gltfMouth.size(); ++v) worstMouth = std::max(worstMouth, double(glm::length(gltfMouth[v] - engineMouth[v])));
+      for (size_t v = 0; v < gltfMouth.size(); ++v)
+        worstMouth = std::max(worstMouth, double(glm::length(gltfMouth[v] - engineMouth[v])));
       ++frames;
     }
   }
-  std::printf("glTF vs engine over %zu xface frames: skin max %.4f mm, mouth max %.4f mm (largest motion %.1f mm)\n", frames,
-              worst * 1000.0, worstMouth * 1000.0, largestMotion * 1000.0);
+  std::printf("glTF vs engine over %zu xface frames: skin max %.4f mm, mouth max %.4f mm (largest motion %.1f mm)\n",
+              frames, worst * 1000.0, worstMouth * 1000.0, largestMotion * 1000.0);
   EXPECT_GT(frames, 100u);
   EXPECT_GT(largestMotion, 0.005) << "the files should move the face by millimetres";
   EXPECT_LE(worst, 0.0005);
@@ -216,8 +243,9 @@ TEST(GltfExport, AssimpReadsItsMeshesTargetsAndAnimation) {
       EXPECT_GT(scene->mMeshes[i]->mNumBones, 0u) << "mesh " << scene->mMeshes[i]->mName.C_Str() << " is not skinned";
     }
     EXPECT_EQ(vertices, r.vertices) << ext;
-    EXPECT_EQ(targets, r.skinTargets + r.mouthTargets) << ext;
-    EXPECT_GE(r.skinTargets, 14u + 6u + 1u + 30u) << "visemes, expressions, blink and the low-level FAPs";
+    EXPECT_EQ(targets, r.skinTargets + r.mouthTargets + r.eyeTargets) << ext;
+    EXPECT_GE(r.skinTargets, 14u + 6u + 1u + 30u + 72u) << "visemes, expressions, blink, the low-level FAPs, ARKit's";
+    EXPECT_EQ(r.eyeTargets, 20u) << "the eyes' looks";
     ASSERT_EQ(scene->mNumAnimations, 1u) << ext;
     EXPECT_EQ(scene->mAnimations[0]->mNumChannels, unsigned(kHeadTurnSteps + 2)) << "head_1..8 and the eyes";
     EXPECT_EQ(scene->mAnimations[0]->mNumMorphMeshChannels, 2u) << "skin and mouth weights";
@@ -265,8 +293,8 @@ TEST(GltfExport, EmbedsTheBakedPngFilesAsTheyAreUnlessDownscaled) {
     tinygltf::Model m;
     tinygltf::TinyGLTF loader;
     std::string err, warn;
-    loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                             void*) { return true; },  // the bytes, not pixels
+    loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
+                             int, void*) { return true; },  // the bytes, not pixels
                           nullptr);
     EXPECT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, out.string())) << err;
     fs::remove(out);
@@ -291,4 +319,204 @@ TEST(GltfExport, EmbedsTheBakedPngFilesAsTheyAreUnlessDownscaled) {
   const Image8 shrunk = decodeImage8(images["face"], "face");
   EXPECT_EQ(shrunk.width, 48);
   EXPECT_EQ(shrunk.height, 32);
+}
+
+namespace {
+
+// Apple's 52 (ARFaceAnchor.BlendShapeLocation), the 15 Oculus visemes and the
+// extras: the names avatar tools look for, written out here as the spec.
+const std::vector<std::string> kAvatarNames = {"eyeBlinkLeft",      "eyeLookDownLeft",    "eyeLookInLeft",
+                                               "eyeLookOutLeft",    "eyeLookUpLeft",      "eyeSquintLeft",
+                                               "eyeWideLeft",       "eyeBlinkRight",      "eyeLookDownRight",
+                                               "eyeLookInRight",    "eyeLookOutRight",    "eyeLookUpRight",
+                                               "eyeSquintRight",    "eyeWideRight",       "jawForward",
+                                               "jawLeft",           "jawRight",           "jawOpen",
+                                               "mouthClose",        "mouthFunnel",        "mouthPucker",
+                                               "mouthLeft",         "mouthRight",         "mouthSmileLeft",
+                                               "mouthSmileRight",   "mouthFrownLeft",     "mouthFrownRight",
+                                               "mouthDimpleLeft",   "mouthDimpleRight",   "mouthStretchLeft",
+                                               "mouthStretchRight", "mouthRollLower",     "mouthRollUpper",
+                                               "mouthShrugLower",   "mouthShrugUpper",    "mouthPressLeft",
+                                               "mouthPressRight",   "mouthLowerDownLeft", "mouthLowerDownRight",
+                                               "mouthUpperUpLeft",  "mouthUpperUpRight",  "browDownLeft",
+                                               "browDownRight",     "browInnerUp",        "browOuterUpLeft",
+                                               "browOuterUpRight",  "cheekPuff",          "cheekSquintLeft",
+                                               "cheekSquintRight",  "noseSneerLeft",      "noseSneerRight",
+                                               "tongueOut",         "viseme_sil",         "viseme_PP",
+                                               "viseme_FF",         "viseme_TH",          "viseme_DD",
+                                               "viseme_kk",         "viseme_CH",          "viseme_SS",
+                                               "viseme_nn",         "viseme_RR",          "viseme_aa",
+                                               "viseme_E",          "viseme_I",           "viseme_O",
+                                               "viseme_U",          "mouthOpen",          "mouthSmile",
+                                               "eyesClosed",        "eyesLookUp",         "eyesLookDown"};
+
+std::vector<std::string> targetNames(const tinygltf::Model& m, int node) {
+  std::vector<std::string> names;
+  const tinygltf::Value& v = m.meshes[size_t(m.nodes[size_t(node)].mesh)].extras.Get("targetNames");
+  for (size_t i = 0; i < v.ArrayLen(); ++i) names.push_back(v.Get(int(i)).Get<std::string>());
+  return names;
+}
+
+fs::path tempGlb(const std::string& stem) {
+  return fs::temp_directory_path() / ("facestyler_" + stem + "_" + std::to_string(::getpid()) + ".glb");
+}
+
+}  // namespace
+
+TEST(GltfExport, CarriesTheArkitAndOculusShapesUnderTheirNamesOnEveryHeadMesh) {
+  Fixture& f = fixture();
+  ASSERT_EQ(avatarShapes().size(), kAvatarNames.size());
+  for (size_t i = 0; i < kAvatarNames.size(); ++i) EXPECT_EQ(avatarShapes()[i].name, kAvatarNames[i]) << i;
+  for (const MorphSet set : {MorphSet::Arkit, MorphSet::All, MorphSet::Mpeg4}) {
+    const fs::path out = tempGlb("gltf_sets");
+    GltfExportOptions options;
+    options.morphs = set;
+    exportHeadGltf(f.head, f.assets, f.rig, options, out);
+    const tinygltf::Model m = load(out);
+    fs::remove(out);
+    for (const char* mesh : {"skin", "mouth"}) {
+      const std::vector<std::string> names = targetNames(m, nodeNamed(m, mesh));
+      const size_t fapTargets = size_t(std::count_if(names.begin(), names.end(), [](const std::string& n) {
+        return n.rfind("fap", 0) == 0 || n.rfind("expression_", 0) == 0;
+      }));
+      size_t avatar = 0;
+      for (const std::string& want : kAvatarNames) avatar += std::count(names.begin(), names.end(), want);
+      EXPECT_EQ(avatar, set == MorphSet::Mpeg4 ? 0u : kAvatarNames.size()) << mesh;
+      EXPECT_EQ(fapTargets > 0, set != MorphSet::Arkit) << mesh;
+      if (set == MorphSet::Arkit)
+        EXPECT_EQ(names.size(), kAvatarNames.size()) << mesh << ": nothing but the avatar set";
+    }
+    const tinygltf::Mesh& eye = m.meshes[size_t(m.nodes[size_t(nodeNamed(m, "eye_left_ball"))].mesh)];
+    EXPECT_EQ(eye.primitives[0].targets.size(), set == MorphSet::Mpeg4 ? 0u : 10u) << "the eyes' looks";
+  }
+  EXPECT_THROW(morphSetFromName("blender"), Error);
+}
+
+// Each avatar shape is the rig's own deformation of its FAP values: what a
+// reader shows at weight 1 is where the engine puts every vertex.
+TEST(GltfExport, EachArkitShapeIsTheEnginesDeformationOfItsFaps) {
+  Fixture& f = fixture();
+  const fs::path out = tempGlb("gltf_arkit_shapes");
+  GltfExportOptions options;
+  options.morphs = MorphSet::Arkit;
+  exportHeadGltf(f.head, f.assets, f.rig, options, out);
+  const tinygltf::Model m = load(out);
+  fs::remove(out);
+  const int skin = nodeNamed(m, "skin");
+  const tinygltf::Primitive& p = m.meshes[size_t(m.nodes[size_t(skin)].mesh)].primitives[0];
+  const std::vector<glm::vec3> rest = readAccessor<glm::vec3>(m, p.attributes.at("POSITION"));
+  const std::vector<uint32_t> source = rigVertexOf(f.assets.skin, f.rig);
+  ASSERT_EQ(p.targets.size(), avatarShapes().size());
+  double worst = 0;
+  for (size_t t = 0; t < p.targets.size(); ++t) {
+    const AvatarShape& s = avatarShapes()[t];
+    const std::vector<glm::vec3> d = readAccessor<glm::vec3>(m, p.targets[t].at("POSITION"));
+    const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, s.faps);
+    double most = 0, sideways = 0, total = 0;  // the motion's largest, and its centre across the face
+    double towards = 0;                        // the largest motion along x
+    for (size_t v = 0; v < d.size(); ++v) {
+      if (std::abs(d[v].x) > std::abs(towards)) towards = d[v].x;
+      worst = std::max(worst, double(glm::length(rest[v] + d[v] - engine[source[v]])));
+      most = std::max(most, double(glm::length(d[v])));
+      sideways += double(glm::length(d[v]) * rest[v].x);
+      total += double(glm::length(d[v]));
+    }
+    const bool moves = std::any_of(s.faps.begin(), s.faps.end(), [](float x) { return x != 0; });
+    if (moves && s.name != "tongueOut") EXPECT_GT(most, 0.0005) << s.name << " moves the skin";
+    if (!moves) EXPECT_EQ(most, 0.0) << s.name << " moves nothing";
+    // A "Left" shape moves the person's left side (+x), or moves the face towards it.
+    if (s.name.ends_with("Left") && moves)
+      EXPECT_TRUE(sideways / total > 0.004 || towards > 0.0005) << s.name << ": the person's left (+x)";
+    if (s.name.ends_with("Right") && moves)
+      EXPECT_TRUE(sideways / total < -0.004 || towards < -0.0005) << s.name << ": the person's right (-x)";
+  }
+  EXPECT_LE(worst, 1e-5) << "a shape differs from the engine's deformation of its FAPs";
+}
+
+// A FAP animation exported with the ARKit shapes alone: each xface frame's
+// fitted weights, applied as a reader applies them, put the skin and the
+// mouth where the engine's own FAP deformation puts them.
+TEST(GltfExport, ArkitWeightsFollowTheEnginesDeformationOverTheXfaceFiles) {
+  Fixture& f = fixture();
+  const std::vector<uint32_t> source = rigVertexOf(f.assets.skin, f.rig);
+  const MouthInterior mouth = buildMouthInterior(f.head);
+  std::vector<double> errors;
+  double largestMotion = 0;
+  for (const auto& entry : fs::directory_iterator(kXface)) {
+    if (entry.path().extension() != ".fap") continue;
+    const FapStream stream = readFap(entry.path());
+    const fs::path out = tempGlb("gltf_arkit_anim");
+    GltfExportOptions options;
+    options.morphs = MorphSet::Arkit;
+    options.animation = &stream;
+    exportHeadGltf(f.head, f.assets, f.rig, options, out);
+    const tinygltf::Model m = load(out);
+    fs::remove(out);
+    const int skinNode = nodeNamed(m, "skin"), mouthNode = nodeNamed(m, "mouth");
+    FapValues state{};
+    for (size_t i = 0; i < stream.frames.size(); ++i) {
+      const FapValues values = expandFrame(stream.frames[i], state);
+      if (i % 6) continue;
+      const Evaluator e(m, i);
+      const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, values);
+      const std::vector<glm::vec3> gltf = e.positions(skinNode);
+      double worst = 0;
+      for (size_t v = 0; v < gltf.size(); ++v) {
+        worst = std::max(worst, double(glm::length(gltf[v] - engine[source[v]])));
+        largestMotion =
+            std::max(largestMotion, double(glm::length(engine[source[v]] - f.head.skin.vertices[source[v]].position)));
+      }
+      const std::vector<glm::vec3> engineMouth = deformMouth(mouth, f.rig, values);
+      const std::vector<glm::vec3> gltfMouth = e.positions(mouthNode);
+      for (size_t v = 0; v < gltfMouth.size(); ++v)
+        worst = std::max(worst, double(glm::length(gltfMouth[v] - engineMouth[v])));
+      errors.push_back(worst);
+    }
+  }
+  ASSERT_GT(errors.size(), 100u);
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2], p95 = errors[errors.size() * 95 / 100], most = errors.back();
+  std::printf(
+      "ARKit weights vs engine over %zu xface frames: per-frame worst vertex median %.3f mm, p95 %.3f mm, max %.3f mm "
+      "(largest motion %.1f mm)\n",
+      errors.size(), median * 1000, p95 * 1000, most * 1000, largestMotion * 1000);
+  EXPECT_GT(largestMotion, 0.005);
+  // Not the FAP targets' 0.5 mm: 52 linear shapes hold fewer motions than the
+  // low-level FAPs (three brow points a side, inner and outer lips apart) and
+  // blend the lids' and the jaw's turns along straight lines (README, "Avatar
+  // shapes"). Held near where it is, so a worse table or fit fails.
+  EXPECT_LE(median, 0.0045);
+  EXPECT_LE(p95, 0.0095);
+  EXPECT_LE(most, 0.0140);
+}
+
+// The ARKit shapes add up as the engine's FAPs do: a frame's fitted weights,
+// blended as a reader blends them, against the engine playing the FAP values
+// those weights stand for (sum of weight x the shape's FAPs). What differs is
+// the lids' and the jaw's turns, which blendshapes blend along straight lines.
+TEST(GltfExport, ArkitShapesAddUpAsTheEnginesFapsDo) {
+  Fixture& f = fixture();
+  const ArkitFit fit(f.head, f.rig);
+  std::vector<double> errors;
+  for (const char* name : {"joy.fap", "fear.fap"}) {
+    const FapStream stream = readFap(kXface / name);
+    FapValues state{};
+    for (size_t i = 0; i < stream.frames.size(); ++i) {
+      const FapValues values = expandFrame(stream.frames[i], state);
+      if (i % 4) continue;
+      const std::vector<float> w = fit.weights(values);
+      FapValues combined{};
+      for (size_t k = 0; k < kArkitShapeCount; ++k)
+        for (size_t n = 0; n < combined.size(); ++n) combined[n] += w[k] * avatarShapes()[k].faps[n];
+      const std::vector<glm::vec3> engine = fit.engine(combined), blended = fit.blend(w);
+      double worst = 0;
+      for (size_t v = 0; v < engine.size(); ++v) worst = std::max(worst, double(glm::length(engine[v] - blended[v])));
+      errors.push_back(worst);
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  std::printf("ARKit blend vs the engine's FAPs at the same weights: median %.3f mm, max %.3f mm over %zu frames\n",
+              errors[errors.size() / 2] * 1000, errors.back() * 1000, errors.size());
+  EXPECT_LE(errors[errors.size() / 2], 0.0015);
+  EXPECT_LE(errors.back(), 0.0025);
 }

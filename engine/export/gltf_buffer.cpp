@@ -51,6 +51,38 @@ int BufferBuilder::vec3(std::span<const glm::vec3> values, int target, bool minM
   return a;
 }
 
+int BufferBuilder::offsets(std::span<const glm::vec3> values) {
+  std::vector<uint32_t> moved;
+  std::vector<glm::vec3> by;
+  glm::vec3 lo(0.0f), hi(0.0f);  // the unmoved vertices' zero counts too
+  for (size_t v = 0; v < values.size(); ++v)
+    if (values[v] != glm::vec3(0.0f)) {
+      moved.push_back(uint32_t(v));
+      by.push_back(values[v]);
+      lo = glm::min(lo, values[v]);
+      hi = glm::max(hi, values[v]);
+    }
+  if (moved.size() * 2 > values.size()) return vec3(values, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  // Sparse: no buffer view of its own (all zeros) and the moved vertices'
+  // indices and offsets, as glTF 2.0 section 3.6.2.3 allows.
+  const int a = accessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_VEC3);
+  tinygltf::Accessor& acc = model_.accessors[size_t(a)];
+  acc.minValues = {lo.x, lo.y, lo.z};
+  acc.maxValues = {hi.x, hi.y, hi.z};
+  if (moved.empty()) {  // a target that moves nothing: one zero substituted (readers need a sparse part)
+    moved.push_back(0);
+    by.emplace_back(0.0f);
+  }
+  acc.sparse.isSparse = true;
+  acc.sparse.count = int(moved.size());
+  acc.sparse.indices.bufferView = view(std::as_bytes(std::span(moved)));
+  acc.sparse.indices.byteOffset = 0;
+  acc.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+  acc.sparse.values.bufferView = view(std::as_bytes(std::span(by)));
+  acc.sparse.values.byteOffset = 0;
+  return a;
+}
+
 int BufferBuilder::vec2(std::span<const glm::vec2> values) {
   return accessor(view(std::as_bytes(values), TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
                   values.size(), TINYGLTF_TYPE_VEC2);

@@ -24,6 +24,10 @@ namespace {
 
 using gltf::BufferBuilder;
 
+void appendTargets(std::vector<MorphTarget>& to, std::vector<MorphTarget> more) {
+  to.insert(to.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+}
+
 // Rz(roll) Ry(yaw) Rx(pitch), as animated.vert composes them.
 glm::quat euler(float pitch, float yaw, float roll) {
   return glm::angleAxis(roll, glm::vec3(0, 0, 1)) * glm::angleAxis(yaw, glm::vec3(0, 1, 0)) *
@@ -167,7 +171,7 @@ int addMesh(tinygltf::Model& m, BufferBuilder& buf, const MeshPart& part, int sk
   if (part.targets) {
     std::vector<tinygltf::Value> names;
     for (const MorphTarget& t : *part.targets) {
-      p.targets.push_back({{"POSITION", buf.vec3(t.offsets, TINYGLTF_TARGET_ARRAY_BUFFER, true)}});
+      p.targets.push_back({{"POSITION", buf.offsets(t.offsets)}});
       gm.weights.push_back(0.0);
       names.emplace_back(t.name);
     }
@@ -183,8 +187,23 @@ int addMesh(tinygltf::Model& m, BufferBuilder& buf, const MeshPart& part, int sk
   return node;
 }
 
-void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOptions& o, const AnimationRig& rig,
-                  const Skeleton& s, const std::vector<std::pair<int, const std::vector<MorphTarget>*>>& morphed) {
+// A frame's target weights: the FAP targets' from its values; the ARKit
+// shapes' fitted, where the head has no FAP targets (the eyes' looks stay 0:
+// the eye joints turn them).
+std::vector<float> frameWeights(const std::vector<MorphTarget>& targets, const FapValues& values,
+                                const std::vector<float>* arkit) {
+  std::vector<float> w = morphWeights(targets, values);
+  if (arkit)
+    for (size_t i = 0; i < targets.size(); ++i) {
+      const int a = targets[i].avatar;
+      if (a >= 0 && size_t(a) < arkit->size() && !avatarShapes()[size_t(a)].turnsEyes()) w[i] = (*arkit)[size_t(a)];
+    }
+  return w;
+}
+
+void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOptions& o, const GenericHead& head,
+                  const AnimationRig& rig, const Skeleton& s,
+                  const std::vector<std::pair<int, const std::vector<MorphTarget>*>>& morphed) {
   const FapStream& stream = *o.animation;
   if (stream.frames.empty()) throw Error(ErrorKind::InvalidInput, "the FAP stream has no frames to export");
   const double fps = stream.fps > 0.0 ? stream.fps : 25.0;
@@ -208,10 +227,15 @@ void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOption
     c.target_path = path;
     anim.channels.push_back(c);
   };
+  std::vector<std::vector<float>> arkit;
+  if (o.morphs == MorphSet::Arkit) {
+    const ArkitFit fit(head, rig);
+    for (const FapValues& v : frames) arkit.push_back(fit.weights(v));
+  }
   for (const auto& [node, targets] : morphed) {
     std::vector<float> weights;
-    for (const FapValues& v : frames) {
-      const std::vector<float> w = morphWeights(*targets, v);
+    for (size_t f = 0; f < frames.size(); ++f) {
+      const std::vector<float> w = frameWeights(*targets, frames[f], arkit.empty() ? nullptr : &arkit[f]);
       weights.insert(weights.end(), w.begin(), w.end());
     }
     channel(node, "weights", buf.scalars(weights));
@@ -285,14 +309,17 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
     skinInfluences.push_back(rig.influences[source[v]]);
     skinRest.push_back(assets.skin.vertices[v].position);
   }
-  const std::vector<MorphTarget> skinTargets =
-      buildMorphTargets(skinRest, skinInfluences, rig, [&](const FapValues& values) {
-        const std::vector<glm::vec3> moved = deformSkin(head, rig, values);
-        std::vector<glm::vec3> all(source.size());
-        for (size_t v = 0; v < source.size(); ++v)
-          all[v] = moved[source[v]] + (skinRest[v] - head.skin.vertices[source[v]].position);
-        return all;
-      });
+  const auto deformDisplayedSkin = [&](const FapValues& values) {
+    const std::vector<glm::vec3> moved = deformSkin(head, rig, values);
+    std::vector<glm::vec3> all(source.size());
+    for (size_t v = 0; v < source.size(); ++v)
+      all[v] = moved[source[v]] + (skinRest[v] - head.skin.vertices[source[v]].position);
+    return all;
+  };
+  const bool mpeg4 = options.morphs != MorphSet::Arkit, avatar = options.morphs != MorphSet::Mpeg4;
+  std::vector<MorphTarget> skinTargets;
+  if (mpeg4) skinTargets = buildMorphTargets(skinRest, skinInfluences, rig, deformDisplayedSkin);
+  if (avatar) appendTargets(skinTargets, avatarTargets(skinRest, deformDisplayedSkin));
   MeshPart skinPart{"skin", &assets.skin,
                     addMaterial(m, "skin", addImage(m, buf, "face", faceBytes, format), false, false, 0.6)};
   for (const auto& inf : skinInfluences) {
@@ -317,8 +344,9 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
       throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
     std::vector<glm::vec3> rest;
     for (const Vertex& v : mouth.mesh.vertices) rest.push_back(v.position);
-    mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig,
-                                     [&](const FapValues& values) { return deformMouth(mouth, rig, values); });
+    const auto deform = [&](const FapValues& values) { return deformMouth(mouth, rig, values); };
+    if (mpeg4) mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig, deform);
+    if (avatar) appendTargets(mouthTargets, avatarTargets(rest, deform));
     MeshPart part{"mouth", &*assets.mouth,
                   addMaterial(m, "mouth", addImage(m, buf, "mouth", mouthBytes, format), false, true, 0.4)};
     for (size_t v = 0; v < rest.size(); ++v) {
@@ -332,8 +360,10 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
     report.mouthTargets = mouthTargets.size();
     report.vertices += rest.size();
   }
-  auto rigid = [&](const std::string& name, const TriangleMesh& mesh, int material, int joint) {
+  auto rigid = [&](const std::string& name, const TriangleMesh& mesh, int material, int joint,
+                   const std::vector<MorphTarget>* targets = nullptr) {
     MeshPart part{name, &mesh, material};
+    part.targets = targets && !targets->empty() ? targets : nullptr;
     part.joints.assign(mesh.vertices.size(), glm::u8vec4(uint8_t(joint), 0, 0, 0));
     part.weights.assign(mesh.vertices.size(), glm::vec4(1, 0, 0, 0));
     roots.push_back(addMesh(m, buf, part, 0));
@@ -348,12 +378,18 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
           0);
   }
   const int eyeMaterial = addMaterial(m, "eye", addImage(m, buf, "eye", eyeBytes, format), false, false, 0.1);
-  rigid("eye_left_ball", assets.leftEye, eyeMaterial, s.leftEyeJoint);
-  rigid("eye_right_ball", assets.rightEye, eyeMaterial, s.rightEyeJoint);
+  std::vector<MorphTarget> leftLooks, rightLooks;
+  if (avatar) {
+    leftLooks = eyeLookTargets(assets.leftEye, glm::vec3(rig.uniforms.leftEye), true);
+    rightLooks = eyeLookTargets(assets.rightEye, glm::vec3(rig.uniforms.rightEye), false);
+  }
+  rigid("eye_left_ball", assets.leftEye, eyeMaterial, s.leftEyeJoint, &leftLooks);
+  rigid("eye_right_ball", assets.rightEye, eyeMaterial, s.rightEyeJoint, &rightLooks);
+  report.eyeTargets = leftLooks.size() + rightLooks.size();
   report.meshes = m.meshes.size();
 
   if (options.animation) {
-    addAnimation(m, buf, options, rig, s, morphed);
+    addAnimation(m, buf, options, head, rig, s, morphed);
     report.frames = options.animation->frames.size();
   }
   tinygltf::Scene scene;

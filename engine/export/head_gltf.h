@@ -1,6 +1,7 @@
 // The talking head as glTF 2.0 (.glb, or .gltf + .bin): skin, mouth, hair and
 // eyes with normals, uvs and metallic-roughness materials, the maps embedded;
-// morph targets for the FAPs (export/internal/head_morphs.h); a skeleton for what
+// morph targets for the FAPs (export/internal/head_morphs.h) and under the
+// avatar tools' names (export/avatar_shapes.h); a skeleton for what
 // turns whole (the head about 7.1, the eyes about their centres); and, from a
 // FAP stream, an animation of morph weights and joint rotations.
 //
@@ -13,6 +14,7 @@
 #pragma once
 
 #include "animation/animation_rig.h"
+#include "export/avatar_shapes.h"
 #include "fap/fap_file.h"
 #include "head/generic_head.h"
 #include "render/head_assets.h"
@@ -31,12 +33,17 @@ struct GltfExportOptions {
   // saves encoding it again.
   const std::vector<std::byte>* faceMapPng = nullptr;
   const std::vector<std::byte>* hairMapPng = nullptr;
+  // Which morph targets the head meshes carry: MPEG-4's (the FAPs, visemes,
+  // expressions), the avatar shapes (ARKit, Oculus visemes, extras), or both.
+  // An animation drives the FAP targets where they are there, else the ARKit
+  // shapes fitted to each frame (ArkitFit); the eyes turn by their joints.
+  MorphSet morphs = MorphSet::All;
   const FapStream* animation = nullptr;
   std::string animationName = "fap";
 };
 
 struct GltfExportReport {
-  size_t meshes = 0, vertices = 0, skinTargets = 0, mouthTargets = 0, joints = 0, frames = 0, bytes = 0;
+  size_t meshes = 0, vertices = 0, skinTargets = 0, mouthTargets = 0, eyeTargets = 0, joints = 0, frames = 0, bytes = 0;
 };
 
 // The number of head_k joints beyond head_0.

@@ -1,8 +1,12 @@
 #include "export/internal/head_morphs.h"
 
+#include "export/avatar_shapes.h"
 #include "fap/fap_table.h"
 
+#include <glm/gtc/quaternion.hpp>
+
 #include <cmath>
+#include <algorithm>
 #include <set>
 
 namespace facestyler {
@@ -77,9 +81,43 @@ std::vector<MorphTarget> buildMorphTargets(const std::vector<glm::vec3>& rest,
     for (size_t v = 0; v < rest.size(); ++v) t.offsets[v] = moved[v] - rest[v];
     if (movesAnything(t.offsets)) targets.push_back(std::move(t));
   };
-  for (int v = 1; v <= 14; ++v) highLevel("viseme_" + std::string(visemeName(v)), visemeFaps(v));
+  // "mpeg4_": the Oculus visemes (avatar_shapes.h) share some of these names.
+  for (int v = 1; v <= 14; ++v) highLevel("mpeg4_viseme_" + std::string(visemeName(v)), visemeFaps(v));
   for (int e = 1; e <= 6; ++e) highLevel("expression_" + std::string(expressionName(e)), expressionFaps(e));
   highLevel("blink", blinkFaps());
+  return targets;
+}
+
+std::vector<MorphTarget> avatarTargets(const std::vector<glm::vec3>& rest,
+                                       const std::function<std::vector<glm::vec3>(const FapValues&)>& deform) {
+  std::vector<MorphTarget> targets;
+  for (const AvatarShape& shape : avatarShapes()) {
+    MorphTarget t;
+    t.name = shape.name;
+    t.avatar = int(&shape - avatarShapes().data());
+    t.offsets.assign(rest.size(), glm::vec3(0.0f));
+    if (std::any_of(shape.faps.begin(), shape.faps.end(), [](float v) { return v != 0.0f; })) {
+      const std::vector<glm::vec3> moved = deform(shape.faps);
+      for (size_t v = 0; v < rest.size(); ++v) t.offsets[v] = moved[v] - rest[v];
+    }
+    targets.push_back(std::move(t));
+  }
+  return targets;
+}
+
+std::vector<MorphTarget> eyeLookTargets(const TriangleMesh& eyeball, glm::vec3 centre, bool left) {
+  std::vector<MorphTarget> targets;
+  for (const AvatarShape& shape : avatarShapes()) {
+    if (!shape.turnsEyes()) continue;
+    const float yaw = left ? shape.leftYaw : shape.rightYaw, pitch = left ? shape.leftPitch : shape.rightPitch;
+    MorphTarget t;
+    t.name = shape.name;
+    t.avatar = int(&shape - avatarShapes().data());
+    // Ry(yaw) Rx(pitch), as the eye joints turn (animated.vert's order).
+    const glm::quat r = glm::angleAxis(yaw, glm::vec3(0, 1, 0)) * glm::angleAxis(pitch, glm::vec3(1, 0, 0));
+    for (const Vertex& v : eyeball.vertices) t.offsets.push_back(r * (v.position - centre) + centre - v.position);
+    targets.push_back(std::move(t));
+  }
   return targets;
 }
 

@@ -41,6 +41,37 @@ out=$("$tool" generic-head --mesh "$T/gh.glb" --semantics "$T/gh.semantics.json"
 want=$("$tool" generic-head | grep -oE '[0-9]+ of 84 FDPs on the skin')
 grep -q "$want" <<<"$out" || fail "the exported head as a generic head: $out (the MakeHuman head: $want)"
 
+# The avatar shapes alone (ARKit, Oculus visemes, extras), animated by ARKit weights fitted to the
+# FAP stream, and the stream as ARKit weight curves (CSV and JSON).
+"$tool" export "$head" -o "$T/arkit.glb" --morphs arkit --fap "$xface/joy.fap" --arkit-curves "$T/joy.csv" > "$T/out" ||
+  fail "export --morphs arkit"
+grep -q '72 + 72 + 20 morph targets' "$T/out" || fail "the ARKit set is not 72 shapes on skin and mouth: $(cat "$T/out")"
+validate "$T/arkit.glb"
+"$tool" export "$head" -o "$T/arkit2.glb" --morphs arkit --fap "$xface/joy.fap" --arkit-curves "$T/joy.json" > /dev/null ||
+  fail "export --arkit-curves .json"
+python3 - "$T/joy.csv" "$T/joy.json" <<'PYEOF2' || fail "the ARKit curves"
+import csv, json, sys
+rows = list(csv.reader(open(sys.argv[1])))
+head, body = rows[0], rows[1:]
+assert head[:4] == ["frame", "time", "eyeBlinkLeft", "eyeLookDownLeft"] and head[-1] == "tongueOut" and len(head) == 54, head
+assert len(body) == 108, len(body)
+assert abs(float(body[25][1]) - 1.0) < 1e-3, body[25][1]  # 25 fps
+values = [[float(x) for x in r[2:]] for r in body]
+assert all(0.0 <= x <= 1.0 for r in values for x in r)
+jaw = head.index("jawOpen") - 2
+assert max(r[jaw] for r in values) > 0.2, "the jaw never opens"
+doc = json.load(open(sys.argv[2]))
+assert doc["fps"] == 25 and doc["names"] == head[2:] and len(doc["frames"]) == 108
+assert max(abs(a - b) for r, q in zip(values, doc["frames"]) for a, b in zip(r, q)) < 2e-4
+PYEOF2
+err=$("$tool" export "$head" -o "$T/x.glb" --morphs blendshapes 2>&1) && fail "an unknown morph set was accepted"
+grep -q 'unknown morph set "blendshapes" (mpeg4, arkit or all)' <<<"$err" || fail "unexpected error: $err"
+err=$("$tool" export "$head" -o "$T/x.glb" --arkit-curves "$T/c.csv" 2>&1) && fail "curves without a FAP stream"
+grep -q -- "--arkit-curves needs a FAP stream" <<<"$err" || fail "unexpected error: $err"
+err=$("$tool" export "$head" -o "$T/x.glb" --fap "$xface/joy.fap" --arkit-curves "$T/c.txt" 2>&1) && fail "curves as .txt"
+grep -q "c.txt: the curves' file must end in .csv or .json" <<<"$err" || fail "unexpected error: $err"
+[ ! -e "$T/c.csv" ] && [ ! -e "$T/c.txt" ] || fail "a refused export wrote its curves"
+
 # Bad input.
 err=$("$tool" export "$T/nohead" -o "$T/x.glb" 2>&1) && fail "a missing head was exported"
 grep -q "nohead: no baked head here" <<<"$err" || fail "unexpected error: $err"

@@ -3,6 +3,7 @@
 #include "animation/animation_rig.h"
 #include "commands.h"
 #include "core/error.h"
+#include "export/avatar_shapes.h"
 #include "export/head_gltf.h"
 #include "fap/fap_file.h"
 #include "head/generic_head.h"
@@ -29,12 +30,21 @@ struct ExportArgs {
   uint32_t textureSize = 0;
   std::string semantics;
   std::string light = "photo";
+  std::string morphs = "all";
+  std::string arkitCurves;
   bool headOnly = false;
 };
 
 int runExport(const ExportArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   requireBakedHead(a.head);
+  const MorphSet morphs = morphSetFromName(a.morphs);
+  if (!a.arkitCurves.empty()) {
+    const std::string ext = std::filesystem::path(a.arkitCurves).extension().string();
+    if (ext != ".csv" && ext != ".json")
+      throwFileError(ErrorKind::InvalidInput, a.arkitCurves, "the curves' file must end in .csv or .json");
+    if (a.fap.empty()) throw Error(ErrorKind::InvalidInput, "--arkit-curves needs a FAP stream (--fap)");
+  }
   std::optional<FapStream> stream;
   if (!a.fap.empty()) stream = readFap(a.fap);  // before any work: a bad file fails at once
   if (stream)
@@ -69,6 +79,7 @@ int runExport(const ExportArgs& a) {
   GltfExportOptions options;
   options.textureFormat = a.textureFormat;
   options.textureSize = a.textureSize;
+  options.morphs = morphs;
   options.faceMapPng = &facePng;
   if (!hairPng.empty()) options.hairMapPng = &hairPng;
   if (stream) {
@@ -76,10 +87,11 @@ int runExport(const ExportArgs& a) {
     options.animationName = std::filesystem::path(a.fap).stem().string();
   }
   const GltfExportReport r = exportHeadGltf(build.head, assets, rig, options, a.output);
+  if (!a.arkitCurves.empty()) writeArkitCurves(a.arkitCurves, *stream, ArkitFit(build.head, rig));
   if (!a.semantics.empty()) writeSemantics(a.semantics, build.head);  // the exported head, usable as a generic head
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %zu meshes, %zu vertices, %zu + %zu morph targets (skin + mouth), %zu joints", a.output.c_str(),
-              r.meshes, r.vertices, r.skinTargets, r.mouthTargets, r.joints);
+  std::printf("%s: %zu meshes, %zu vertices, %zu + %zu + %zu morph targets (skin + mouth + eyes), %zu joints",
+              a.output.c_str(), r.meshes, r.vertices, r.skinTargets, r.mouthTargets, r.eyeTargets, r.joints);
   if (r.frames) std::printf(", %zu animation frames", r.frames);
   std::printf("; %.1f MB in %.2f s\n", double(r.bytes) / 1e6, s);
   return 0;
@@ -104,6 +116,12 @@ Command addExportCommand(CLI::App& app, const GlobalOptions&) {
                   "viewers that light it)")
       ->check(checkLightName)
       ->capture_default_str();
+  sub->add_option("--morphs", a->morphs,
+                  "Morph targets: mpeg4 (FAPs, visemes, expressions), arkit (ARKit's 52, the Oculus visemes, extras) "
+                  "or all")
+      ->capture_default_str();
+  sub->add_option("--arkit-curves", a->arkitCurves,
+                  "Also write the --fap stream as ARKit weight curves, a row a frame (.csv or .json)");
   sub->add_flag("--head-only", a->headOnly, "The head alone, without the neck and shoulders");
   sub->add_option(
       "--semantics", a->semantics,

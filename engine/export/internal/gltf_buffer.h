@@ -18,6 +18,8 @@ public:
 
   int view(std::span<const std::byte> bytes, int target = 0);  // a buffer view, 4-byte aligned
   int vec3(std::span<const glm::vec3> values, int target = TINYGLTF_TARGET_ARRAY_BUFFER, bool minMax = false);
+  // A morph target's offsets: sparse where fewer than half the vertices move.
+  int offsets(std::span<const glm::vec3> values);
   int vec2(std::span<const glm::vec2> values);
   int vec4(std::span<const glm::vec4> values, int target = TINYGLTF_TARGET_ARRAY_BUFFER);
   int joints(std::span<const glm::u8vec4> values);

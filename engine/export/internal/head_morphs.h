@@ -20,6 +20,7 @@
 
 #include "animation/animation_rig.h"
 #include "fap/high_level.h"
+#include "mesh/triangle_mesh.h"
 
 #include <functional>
 #include <optional>
@@ -39,6 +40,7 @@ struct MorphTarget {
     float scale = 1.0f;
   };
   std::optional<Drive> drive;
+  int avatar = -1;  // its index in avatarShapes(), for an avatar shape
 };
 
 // The targets of a mesh deformed by `influences` (skin or mouth) from rest
@@ -48,6 +50,15 @@ std::vector<MorphTarget> buildMorphTargets(const std::vector<glm::vec3>& rest,
                                            const std::vector<shader_abi::VertexInfluences>& influences,
                                            const AnimationRig& rig,
                                            const std::function<std::vector<glm::vec3>(const FapValues&)>& deform);
+
+// The avatar shapes (export/avatar_shapes.h) as targets of a mesh deformed by
+// `deform`: every one of them, moving or not, so that each head mesh carries
+// the whole set under the same names.
+std::vector<MorphTarget> avatarTargets(const std::vector<glm::vec3>& rest,
+                                       const std::function<std::vector<glm::vec3>(const FapValues&)>& deform);
+// The shapes that turn the eyes, as targets of an eyeball turning about `centre`
+// (`left`: the person's left eye).
+std::vector<MorphTarget> eyeLookTargets(const TriangleMesh& eyeball, glm::vec3 centre, bool left);
 
 // The weights of `targets` for one frame's values.
 std::vector<float> morphWeights(const std::vector<MorphTarget>& targets, const FapValues& values);
