@@ -223,9 +223,9 @@ facestyler_module(bake
   MODULES core gpu image mesh project projection)
 
 facestyler_module(export
-  SOURCES export/avatar_shapes.cpp export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp
+  SOURCES export/avatar_body.cpp export/avatar_shapes.cpp export/gltf_buffer.cpp export/head_morphs.cpp export/head_gltf.cpp
           export/tinygltf_impl.cpp
-  MODULES animation core fap head image render
+  MODULES animation core fap head image mesh render
   PRIVATE dlib::dlib nlohmann_json::nlohmann_json)
 target_include_directories(facestyler_export SYSTEM PUBLIC ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(facestyler_export PUBLIC

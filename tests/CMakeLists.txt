@@ -184,6 +184,13 @@ add_test(NAME cli_export_gltf_validated
           ${FACESTYLER_SHARED_DIR}/data/fap/xface ${CMAKE_BINARY_DIR}/gltf-validator)
 set_tests_properties(cli_export_gltf_validated PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
 
+# Blender imports the full-body avatar and the ARKit head: shape keys, bones,
+# the action's length, jawOpen deforming the skin.
+add_test(NAME blender_imports_the_avatar
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/blender_import.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head
+          ${FACESTYLER_SHARED_DIR}/data/fap/xface)
+set_tests_properties(blender_imports_the_avatar PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+
 # facestyler batch here and on a one-node Slurm cluster started by the test:
 # bad files refused whole, resume, a killed run and a cancelled array task
 # resumed to byte-identical outputs.

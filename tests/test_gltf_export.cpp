@@ -10,6 +10,7 @@
 #include "export/head_gltf.h"
 #include "fap/high_level.h"
 #include "hair/hair_mesh.h"
+#include "head/bust.h"
 #include "head/mouth.h"
 #include "image/image_io.h"
 #include "image/png_codec.h"
@@ -24,6 +25,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <map>
 
 using namespace facestyler;
@@ -323,32 +326,13 @@ TEST(GltfExport, EmbedsTheBakedPngFilesAsTheyAreUnlessDownscaled) {
 
 namespace {
 
-// Apple's 52 (ARFaceAnchor.BlendShapeLocation), the 15 Oculus visemes and the
-// extras: the names avatar tools look for, written out here as the spec.
-const std::vector<std::string> kAvatarNames = {"eyeBlinkLeft",      "eyeLookDownLeft",    "eyeLookInLeft",
-                                               "eyeLookOutLeft",    "eyeLookUpLeft",      "eyeSquintLeft",
-                                               "eyeWideLeft",       "eyeBlinkRight",      "eyeLookDownRight",
-                                               "eyeLookInRight",    "eyeLookOutRight",    "eyeLookUpRight",
-                                               "eyeSquintRight",    "eyeWideRight",       "jawForward",
-                                               "jawLeft",           "jawRight",           "jawOpen",
-                                               "mouthClose",        "mouthFunnel",        "mouthPucker",
-                                               "mouthLeft",         "mouthRight",         "mouthSmileLeft",
-                                               "mouthSmileRight",   "mouthFrownLeft",     "mouthFrownRight",
-                                               "mouthDimpleLeft",   "mouthDimpleRight",   "mouthStretchLeft",
-                                               "mouthStretchRight", "mouthRollLower",     "mouthRollUpper",
-                                               "mouthShrugLower",   "mouthShrugUpper",    "mouthPressLeft",
-                                               "mouthPressRight",   "mouthLowerDownLeft", "mouthLowerDownRight",
-                                               "mouthUpperUpLeft",  "mouthUpperUpRight",  "browDownLeft",
-                                               "browDownRight",     "browInnerUp",        "browOuterUpLeft",
-                                               "browOuterUpRight",  "cheekPuff",          "cheekSquintLeft",
-                                               "cheekSquintRight",  "noseSneerLeft",      "noseSneerRight",
-                                               "tongueOut",         "viseme_sil",         "viseme_PP",
-                                               "viseme_FF",         "viseme_TH",          "viseme_DD",
-                                               "viseme_kk",         "viseme_CH",          "viseme_SS",
-                                               "viseme_nn",         "viseme_RR",          "viseme_aa",
-                                               "viseme_E",          "viseme_I",           "viseme_O",
-                                               "viseme_U",          "mouthOpen",          "mouthSmile",
-                                               "eyesClosed",        "eyesLookUp",         "eyesLookDown"};
+// The names avatar tools look for (Apple's 52, the 15 Oculus visemes, the
+// extras): tests/data/avatar_names.json, the spec.
+std::vector<std::string> avatarNames() {
+  std::ifstream in(fs::path(FACESTYLER_TEST_DATA_DIR) / "avatar_names.json");
+  return nlohmann::json::parse(in).at("shapes").get<std::vector<std::string>>();
+}
+const std::vector<std::string> kAvatarNames = avatarNames();
 
 std::vector<std::string> targetNames(const tinygltf::Model& m, int node) {
   std::vector<std::string> names;
@@ -519,4 +503,186 @@ TEST(GltfExport, ArkitShapesAddUpAsTheEnginesFapsDo) {
               errors[errors.size() / 2] * 1000, errors.back() * 1000, errors.size());
   EXPECT_LE(errors[errors.size() / 2], 0.0015);
   EXPECT_LE(errors.back(), 0.0025);
+}
+
+namespace {
+
+// Mixamo's (and Ready Player Me's) bones and their parents, as the spec.
+std::vector<std::pair<std::string, std::string>> mixamoBones() {
+  std::vector<std::pair<std::string, std::string>> b = {
+      {"Hips", ""},     {"Spine", "Hips"},       {"Spine1", "Spine"}, {"Spine2", "Spine1"}, {"Neck", "Spine2"},
+      {"Head", "Neck"}, {"HeadTop_End", "Head"}, {"LeftEye", "Head"}, {"RightEye", "Head"}};
+  for (const std::string s : {"Left", "Right"}) {
+    b.push_back({s + "Shoulder", "Spine2"});
+    b.push_back({s + "Arm", s + "Shoulder"});
+    b.push_back({s + "ForeArm", s + "Arm"});
+    b.push_back({s + "Hand", s + "ForeArm"});
+    for (const std::string f : {"Thumb", "Index", "Middle", "Ring", "Pinky"})
+      for (int k = 1; k <= 4; ++k)
+        b.push_back({s + "Hand" + f + std::to_string(k), k == 1 ? s + "Hand" : s + "Hand" + f + std::to_string(k - 1)});
+    b.push_back({s + "UpLeg", "Hips"});
+    b.push_back({s + "Leg", s + "UpLeg"});
+    b.push_back({s + "Foot", s + "Leg"});
+    b.push_back({s + "ToeBase", s + "Foot"});
+    b.push_back({s + "Toe_End", s + "ToeBase"});
+  }
+  return b;
+}
+
+struct BodyFixture {
+  GenericBody generic = loadMakeHumanBody();
+  TriangleMesh bust;
+  Image8 bustMap{16, 16, 0};
+  AvatarBody body;
+  BodyFixture() {
+    Fixture& f = fixture();
+    bust = joinBust(f.head.bust, f.head.skin);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) {
+        std::uint8_t* p = bustMap.at(x, y);
+        p[0] = 40, p[1] = 60, p[2] = 160, p[3] = 255;  // a blue shirt
+      }
+    body = buildAvatarBody(generic, bust, bustMap, f.rig);
+  }
+};
+
+BodyFixture& bodyFixture() {
+  static BodyFixture b;
+  return b;
+}
+
+}  // namespace
+
+TEST(AvatarBody, HasMixamosSkeletonStandingInATPose) {
+  const AvatarBody& b = bodyFixture().body;
+  const auto bones = mixamoBones();
+  ASSERT_EQ(b.joints.size(), bones.size());
+  for (const auto& [name, parent] : bones) {
+    const int j = b.joint(name);
+    ASSERT_GE(j, 0) << name;
+    EXPECT_EQ(parent.empty() ? -1 : b.joint(parent), b.joints[size_t(j)].parent) << name << "'s parent";
+  }
+  auto at = [&](const std::string& n) { return b.joints[size_t(b.joint(n))].position; };
+  const AnimationRig& rig = fixture().rig;
+  EXPECT_LT(glm::length(at("Head") - glm::vec3(rig.uniforms.headPivot)), 1e-5f);
+  EXPECT_LT(glm::length(at("LeftEye") - glm::vec3(rig.uniforms.leftEye)), 1e-5f);
+  for (const float side : {1.0f, -1.0f}) {
+    const std::string s = side > 0 ? "Left" : "Right";
+    // The arm straight out sideways, level with the shoulder.
+    const glm::vec3 arm = at(s + "Arm"), fore = at(s + "ForeArm"), hand = at(s + "Hand");
+    EXPECT_GT(side * (fore.x - arm.x), 0.2f) << s;
+    EXPECT_GT(side * (hand.x - fore.x), 0.15f) << s;
+    EXPECT_LT(std::abs(hand.y - arm.y), 0.01f) << s << ": the hand level with the shoulder";
+    EXPECT_LT(std::abs(hand.z - arm.z), 0.01f) << s;
+    // Five fingers apart, each running out from the hand.
+    for (const std::string f : {"Thumb", "Index", "Middle", "Ring", "Pinky"}) {
+      EXPECT_GT(glm::length(at(s + "Hand" + f + "4") - at(s + "Hand" + f + "1")), 0.03f) << s << f;
+      for (const std::string g : {"Thumb", "Index", "Middle", "Ring", "Pinky"})
+        if (f < g) EXPECT_GT(glm::length(at(s + "Hand" + f + "4") - at(s + "Hand" + g + "4")), 0.01f) << s << f << g;
+    }
+    // Legs down to the feet, toes forward.
+    EXPECT_GT(at(s + "UpLeg").y, at(s + "Leg").y + 0.3f);
+    EXPECT_GT(at(s + "Leg").y, at(s + "Foot").y + 0.3f);
+    EXPECT_GT(at(s + "ToeBase").z, at(s + "Foot").z + 0.05f);
+    EXPECT_GT(side * at(s + "UpLeg").x, 0.03f);
+  }
+  EXPECT_GT(at("Neck").y, at("Spine2").y);
+  EXPECT_GT(at("Spine2").y, at("Spine1").y);
+  EXPECT_GT(at("Spine1").y, at("Spine").y);
+  EXPECT_GT(at("Spine").y, at("Hips").y);
+}
+
+TEST(AvatarBody, IsSkinnedWithoutCracksAndColouredFromThePhoto) {
+  BodyFixture& f = bodyFixture();
+  const AvatarBody& b = f.body;
+  for (const SkinnedMesh* m : {&b.body, &b.bust}) {
+    ASSERT_EQ(m->joints.size(), m->mesh.vertices.size());
+    for (size_t v = 0; v < m->weights.size(); ++v) {
+      const glm::vec4 w = m->weights[v];
+      ASSERT_NEAR(w.x + w.y + w.z + w.w, 1.0f, 1e-4f) << v;
+      for (int k = 0; k < 4; ++k) ASSERT_LT(m->joints[v][k], b.joints.size());
+    }
+  }
+  // The T-pose moved the arms (the span), and the bust and the body still
+  // meet: their vertices coincident at rest are coincident stood.
+  float span = 0;
+  for (const Vertex& v : b.body.mesh.vertices) span = std::max(span, std::abs(v.position.x));
+  EXPECT_GT(span, 0.7f) << "the hands out at the sides";
+  std::map<std::tuple<int, int, int>, size_t> rest;
+  auto key = [](glm::vec3 p) {
+    return std::tuple<int, int, int>(int(std::lround(p.x * 1e5)), int(std::lround(p.y * 1e5)),
+                                     int(std::lround(p.z * 1e5)));
+  };
+  for (size_t v = 0; v < f.generic.body.vertices.size(); ++v) rest[key(f.generic.body.vertices[v].position)] = v;
+  size_t shared = 0;
+  double gap = 0;
+  for (size_t v = 0; v < f.bust.vertices.size(); ++v)
+    if (auto it = rest.find(key(f.bust.vertices[v].position)); it != rest.end()) {
+      ++shared;
+      gap = std::max(gap,
+                     double(glm::length(b.bust.mesh.vertices[v].position - b.body.mesh.vertices[it->second].position)));
+    }
+  EXPECT_GT(shared, 50u) << "the bust and the body share their cut";
+  EXPECT_LT(gap, 1e-5) << "a crack between the bust and the body";
+  // The neck's end of the bust stays where the head's skin meets it.
+  const float cut = f.generic.cutY;
+  for (size_t v = 0; v < f.bust.vertices.size(); ++v)
+    if (f.bust.vertices[v].position.y > cut - 0.01f)
+      ASSERT_LT(glm::length(b.bust.mesh.vertices[v].position - f.bust.vertices[v].position), 1e-5f);
+  // Clothes from the bust map (blue), hands the neck's skin (the same map here: blue too), shoes dark.
+  ASSERT_EQ(b.body.colours.size(), b.body.mesh.vertices.size());
+  size_t blue = 0, dark = 0;
+  for (const glm::vec3& c : b.body.colours) {
+    blue += c.b > 2.0f * c.r && c.b > 0.2f;
+    dark += c.r < 0.03f && c.g < 0.03f && c.b < 0.03f;
+  }
+  EXPECT_GT(blue, b.body.colours.size() / 4) << "the shirt's colour on the arms and the body";
+  EXPECT_GT(dark, 100u) << "shoes";
+}
+
+// The body's GLB: the head's meshes with it, one skin over Mixamo's joints,
+// the head turned by its Head joint; at rest every head vertex is where the
+// head-only export puts it.
+TEST(AvatarBody, ExportsWithTheHeadOnItsJoints) {
+  Fixture& f = fixture();
+  BodyFixture& bf = bodyFixture();
+  HeadAssets assets = f.assets;
+  assets.bust = bf.bust;
+  assets.bustMap = bf.bustMap;
+  const FapStream stream = readFap(kXface / "joy.fap");
+  const fs::path out = tempGlb("gltf_body");
+  GltfExportOptions options;
+  options.body = &bf.body;
+  options.animation = &stream;
+  const GltfExportReport r = exportHeadGltf(f.head, assets, f.rig, options, out);
+  const tinygltf::Model m = load(out);
+  fs::remove(out);
+  EXPECT_EQ(r.joints, mixamoBones().size());
+  ASSERT_EQ(m.skins.size(), 1u);
+  EXPECT_EQ(m.nodes[size_t(m.skins[0].skeleton)].name, "Hips");
+  for (const char* mesh : {"skin", "mouth", "hair", "bust", "body", "eye_left_ball", "eye_right_ball"})
+    EXPECT_GE(nodeNamed(m, mesh), 0) << mesh;
+  // Frame 0 of joy is all but neutral; the head's rotation channel is on Head.
+  bool headTurns = false;
+  for (const auto& c : m.animations.at(0).channels)
+    headTurns = headTurns || (m.nodes[size_t(c.target_node)].name == "Head" && c.target_path == "rotation");
+  EXPECT_TRUE(headTurns);
+  // A frame the head turns in: vertices on the head's top turn as the engine turns them.
+  FapValues state{};
+  size_t turned = 0;
+  for (size_t i = 0; i < stream.frames.size(); ++i) {
+    const FapValues values = expandFrame(stream.frames[i], state);
+    if (std::abs(values[48]) < 2000.0f) continue;  // head yaw, AU
+    const Evaluator e(m, i);
+    const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, values);
+    const std::vector<glm::vec3> gltf = e.positions(nodeNamed(m, "skin"));
+    const std::vector<uint32_t> source = rigVertexOf(f.assets.skin, f.rig);
+    double worst = 0;
+    for (size_t v = 0; v < gltf.size(); ++v)
+      if (f.rig.influences[source[v]].extra.x >= 1.0f)
+        worst = std::max(worst, double(glm::length(gltf[v] - engine[source[v]]))), ++turned;
+    EXPECT_LT(worst, 0.0005) << "frame " << i;
+    break;
+  }
+  EXPECT_GT(turned, 100u) << "no frame of joy turns the head";
 }

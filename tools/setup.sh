@@ -27,6 +27,7 @@ PACKAGES=(
   xvfb xauth view3dscene
   clang libclang-rt-14-dev  # libFuzzer and the sanitizer runtimes for tools/fuzz.sh
   clang-format clang-tidy   # tools/check_format.sh and tools/tidy.sh
+  blender chromium          # test oracles: Blender imports the avatar; headless Chromium plays its web page
 )
 
 # npm drives the glTF validator the tests run; a Node.js that bundles its own npm needs no package.

@@ -35,11 +35,15 @@ glm::quat euler(float pitch, float yaw, float roll) {
 }
 
 struct Skeleton {
-  int neck = -1;
-  std::vector<int> head;  // head_0 ... head_N: node indices
+  int neck = -1;          // the root node: "neck", or the body's "Hips"
+  std::vector<int> head;  // head_0 ... head_N: node indices; the body's: its Head node alone
   int leftEye = -1, rightEye = -1;
   std::vector<int> joints;  // the skin's joint list (node indices); head_k is joint k
   int leftEyeJoint = 0, rightEyeJoint = 0;
+  int neckJoint = -1, headJoint = -1;  // the body's (its head meshes blend the two)
+
+  // Joints and weights of a vertex turning with the head by `w` (0..1).
+  void turnWeights(float w, glm::u8vec4& j, glm::vec4& wt) const;
 };
 
 std::vector<double> d3(glm::vec3 v) { return {v.x, v.y, v.z}; }
@@ -83,15 +87,50 @@ Skeleton buildSkeleton(tinygltf::Model& m, BufferBuilder& buf, const AnimationRi
   return s;
 }
 
-// Joints and weights of a vertex turning with the head by `w` (0..1).
-void headTurnWeights(float w, glm::u8vec4& j, glm::vec4& wt) {
-  const float s = std::clamp(w, 0.0f, 1.0f) * float(kHeadTurnSteps);
-  const int k0 = std::min(int(std::floor(s)), kHeadTurnSteps - 1);
-  const float t = s - float(k0);
+// The body's skeleton (export/avatar_body.h): its joints as nodes under
+// Mixamo's names, each a translation from its parent.
+Skeleton buildBodySkeleton(tinygltf::Model& m, BufferBuilder& buf, const AvatarBody& body) {
+  Skeleton s;
+  std::vector<glm::mat4> inverseBind;
+  for (size_t j = 0; j < body.joints.size(); ++j) {
+    const BodyJoint& joint = body.joints[j];
+    const int node = addNode(m, joint.name);
+    const glm::vec3 from = joint.parent >= 0 ? body.joints[size_t(joint.parent)].position : glm::vec3(0.0f);
+    m.nodes[size_t(node)].translation = d3(joint.position - from);
+    if (joint.parent >= 0) m.nodes[size_t(s.joints[size_t(joint.parent)])].children.push_back(node);
+    s.joints.push_back(node);
+    inverseBind.push_back(glm::translate(glm::mat4(1.0f), -joint.position));
+  }
+  s.neck = s.joints[size_t(body.hips)];
+  s.head = {s.joints[size_t(body.head)]};
+  s.leftEye = s.joints[size_t(body.leftEye)], s.rightEye = s.joints[size_t(body.rightEye)];
+  s.leftEyeJoint = body.leftEye, s.rightEyeJoint = body.rightEye;
+  s.neckJoint = body.neck, s.headJoint = body.head;
+  tinygltf::Skin skin;
+  skin.name = "body";
+  skin.joints = s.joints;
+  skin.skeleton = s.neck;
+  skin.inverseBindMatrices = buf.mat4(inverseBind);
+  m.skins.push_back(skin);
+  return s;
+}
+
+void Skeleton::turnWeights(float w, glm::u8vec4& j, glm::vec4& wt) const {
+  const float t = std::clamp(w, 0.0f, 1.0f);
+  if (headJoint >= 0) {  // the body: Head and Neck blended (linear blend skinning)
+    j = glm::u8vec4(uint8_t(headJoint), uint8_t(neckJoint), 0, 0);
+    wt = glm::vec4(t, 1.0f - t, 0, 0);
+    if (t <= 0.0f) j = glm::u8vec4(uint8_t(neckJoint), 0, 0, 0), wt = glm::vec4(1, 0, 0, 0);
+    if (t >= 1.0f) j = glm::u8vec4(uint8_t(headJoint), 0, 0, 0), wt = glm::vec4(1, 0, 0, 0);
+    return;
+  }
+  const float steps = t * float(kHeadTurnSteps);
+  const int k0 = std::min(int(std::floor(steps)), kHeadTurnSteps - 1);
+  const float f = steps - float(k0);
   j = glm::u8vec4(k0, k0 + 1, 0, 0);
-  wt = glm::vec4(1.0f - t, t, 0, 0);
-  if (t <= 0.0f) wt = glm::vec4(1, 0, 0, 0), j = glm::u8vec4(k0, 0, 0, 0);
-  if (t >= 1.0f) wt = glm::vec4(1, 0, 0, 0), j = glm::u8vec4(k0 + 1, 0, 0, 0);
+  wt = glm::vec4(1.0f - f, f, 0, 0);
+  if (f <= 0.0f) wt = glm::vec4(1, 0, 0, 0), j = glm::u8vec4(k0, 0, 0, 0);
+  if (f >= 1.0f) wt = glm::vec4(1, 0, 0, 0), j = glm::u8vec4(k0 + 1, 0, 0, 0);
 }
 
 // A map encoded (downscaled first, if asked) on its own thread; or, when it
@@ -129,7 +168,7 @@ int addMaterial(tinygltf::Model& m, const std::string& name, int texture, bool b
                 double roughness) {
   tinygltf::Material mat;
   mat.name = name;
-  mat.pbrMetallicRoughness.baseColorTexture.index = texture;
+  mat.pbrMetallicRoughness.baseColorTexture.index = texture;  // -1: none (vertex colours)
   mat.pbrMetallicRoughness.metallicFactor = 0.0;
   mat.pbrMetallicRoughness.roughnessFactor = roughness;
   mat.alphaMode = blend ? "BLEND" : "OPAQUE";
@@ -145,6 +184,7 @@ struct MeshPart {
   std::vector<glm::u8vec4> joints;
   std::vector<glm::vec4> weights;
   const std::vector<MorphTarget>* targets = nullptr;
+  const std::vector<glm::vec3>* colours = nullptr;  // COLOR_0, for a mesh without a map
 };
 
 int addMesh(tinygltf::Model& m, BufferBuilder& buf, const MeshPart& part, int skin) {
@@ -161,7 +201,8 @@ int addMesh(tinygltf::Model& m, BufferBuilder& buf, const MeshPart& part, int sk
   p.mode = TINYGLTF_MODE_TRIANGLES;
   p.attributes["POSITION"] = buf.vec3(pos, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   p.attributes["NORMAL"] = buf.vec3(nrm);
-  p.attributes["TEXCOORD_0"] = buf.vec2(uv);
+  if (!part.colours) p.attributes["TEXCOORD_0"] = buf.vec2(uv);
+  if (part.colours) p.attributes["COLOR_0"] = buf.vec3(*part.colours);
   p.attributes["JOINTS_0"] = buf.joints(part.joints);
   p.attributes["WEIGHTS_0"] = buf.vec4(part.weights);
   p.indices = buf.indices(mesh.indices);
@@ -241,14 +282,15 @@ void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOption
     channel(node, "weights", buf.scalars(weights));
   }
   const float au = Fapu::AU;
-  for (int k = 1; k <= kHeadTurnSteps; ++k) {
+  const int turning = s.headJoint >= 0 ? 1 : kHeadTurnSteps;  // the body's Head turns whole
+  for (int k = 1; k <= turning; ++k) {
     std::vector<glm::vec4> q;
-    const float f = float(k) / float(kHeadTurnSteps);
+    const float f = float(k) / float(turning);
     for (const FapValues& v : frames) {
       const glm::quat r = euler(v[47] * au * f, v[48] * au * f, v[49] * au * f);
       q.emplace_back(r.x, r.y, r.z, r.w);
     }
-    channel(s.head[size_t(k)], "rotation", buf.vec4(q, 0));
+    channel(s.head[size_t(s.headJoint >= 0 ? 0 : k)], "rotation", buf.vec4(q, 0));
   }
   const glm::vec3 pivot(rig.uniforms.headPivot);
   auto eye = [&](int node, bool left) {
@@ -297,7 +339,7 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   sampler.wrapS = TINYGLTF_TEXTURE_WRAP_REPEAT;  // the skin's uvs pass 1 across the seam
   sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
   m.samplers.push_back(sampler);
-  const Skeleton s = buildSkeleton(m, buf, rig);
+  const Skeleton s = options.body ? buildBodySkeleton(m, buf, *options.body) : buildSkeleton(m, buf, rig);
   GltfExportReport report;
   report.joints = s.joints.size();
 
@@ -325,7 +367,7 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   for (const auto& inf : skinInfluences) {
     skinPart.joints.emplace_back();
     skinPart.weights.emplace_back();
-    headTurnWeights(inf.extra.x, skinPart.joints.back(), skinPart.weights.back());
+    s.turnWeights(inf.extra.x, skinPart.joints.back(), skinPart.weights.back());
   }
   skinPart.targets = &skinTargets;
   std::vector<std::pair<int, const std::vector<MorphTarget>*>> morphed;
@@ -352,7 +394,7 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
     for (size_t v = 0; v < rest.size(); ++v) {
       part.joints.emplace_back();
       part.weights.emplace_back();
-      headTurnWeights(rig.mouthInfluences[v].extra.x, part.joints.back(), part.weights.back());
+      s.turnWeights(rig.mouthInfluences[v].extra.x, part.joints.back(), part.weights.back());
     }
     part.targets = &mouthTargets;
     roots.push_back(addMesh(m, buf, part, 0));
@@ -371,8 +413,19 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   };
   if (hasHair)
     rigid("hair", *assets.hair, addMaterial(m, "hair", addImage(m, buf, "hair", hairBytes, "png"), true, true, 0.8),
-          kHeadTurnSteps);
-  if (assets.bust && !assets.bustMap.empty()) {  // still: on the first joint, which head rotation does not turn
+          s.headJoint >= 0 ? s.headJoint : kHeadTurnSteps);
+  if (options.body) {  // the bust and the body, skinned to the body's joints and stood in its T-pose
+    const AvatarBody& body = *options.body;
+    const auto bustBytes = encodeLater(assets.bustMap, format, options.textureSize);
+    MeshPart bust{"bust", &body.bust.mesh,
+                  addMaterial(m, "bust", addImage(m, buf, "bust", bustBytes, format), false, false, 0.8)};
+    bust.joints = body.bust.joints, bust.weights = body.bust.weights;
+    roots.push_back(addMesh(m, buf, bust, 0));
+    MeshPart rest{"body", &body.body.mesh, addMaterial(m, "body", -1, false, false, 0.8)};
+    rest.joints = body.body.joints, rest.weights = body.body.weights, rest.colours = &body.body.colours;
+    roots.push_back(addMesh(m, buf, rest, 0));
+    report.vertices += body.bust.mesh.vertices.size() + body.body.mesh.vertices.size();
+  } else if (assets.bust && !assets.bustMap.empty()) {  // still: on the first joint, which head rotation does not turn
     const auto bustBytes = encodeLater(assets.bustMap, format, options.textureSize);
     rigid("bust", *assets.bust, addMaterial(m, "bust", addImage(m, buf, "bust", bustBytes, format), false, false, 0.8),
           0);

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "animation/animation_rig.h"
+#include "export/avatar_body.h"
 #include "export/avatar_shapes.h"
 #include "fap/fap_file.h"
 #include "head/generic_head.h"
@@ -39,6 +40,10 @@ struct GltfExportOptions {
   // shapes fitted to each frame (ArkitFit); the eyes turn by their joints.
   MorphSet morphs = MorphSet::All;
   const FapStream* animation = nullptr;
+  // A full-body avatar (export/avatar_body.h): its skeleton replaces the head's
+  // (the head turns as its Head joint, the neck blended to Neck), its bust and
+  // body go with the head.
+  const AvatarBody* body = nullptr;
   std::string animationName = "fap";
 };
 

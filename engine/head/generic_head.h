@@ -62,6 +62,21 @@ inline constexpr std::string_view kMakeHumanPath = "/usr/share/assimp/models/Col
 // its geometry (deterministic: the same file gives the same head).
 GenericHead loadMakeHumanHead(const std::filesystem::path& path = kMakeHumanPath);
 
+// Where the MakeHuman body is cut: the head above `eye height - this`
+// within kHeadCutHalfWidth of the midline; the bust below it (head/bust.h).
+inline constexpr float kNeckCutBelowEyes = 0.13f, kHeadCutHalfWidth = 0.2f;
+inline constexpr float kBustDepth = 0.26f, kBustHalfWidth = 0.19f;
+
+// The rest of the generic body, for a full-body avatar: what neither the head
+// nor the bust holds (arms, hands, hips, legs, feet), meeting the bust's cut
+// on its vertices; metres, y up, facing +z, standing on y = 0.
+struct GenericBody {
+  TriangleMesh body;
+  float cutY = 0.0f;    // the head's cut (the bust spans cutY - kBustDepth .. cutY)
+  float height = 0.0f;  // the whole body's, head included
+};
+GenericBody loadMakeHumanBody(const std::filesystem::path& path = kMakeHumanPath);
+
 // Any other head: a mesh file assimp reads plus a semantic JSON file
 // (see README, "Generic heads"). Eyes come from meshes named *eye*, if any.
 GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::filesystem::path& semanticsPath);

@@ -142,8 +142,8 @@ void buildEyes(Derivation& d, const ImportedMesh& eyes) {
 // wound outwards.
 void cutHeadAndNeck(Derivation& d, const ImportedMesh& body) {
   GenericHead& head = d.head;
-  const float cutY = d.eyeY - 0.13f;
-  auto inHead = [&](const Vertex& v) { return v.position.y > cutY && std::abs(v.position.x) < 0.2f; };
+  const float cutY = d.eyeY - kNeckCutBelowEyes;
+  auto inHead = [&](const Vertex& v) { return v.position.y > cutY && std::abs(v.position.x) < kHeadCutHalfWidth; };
   d.seams = seamLoops(extractTriangles(body.mesh, inHead));
   // The lip line: a seam loop across the mouth, thin in height (the base
   // mesh's mouth is a slit whose two sides coincide). Its two sides are kept
@@ -158,7 +158,7 @@ void cutHeadAndNeck(Derivation& d, const ImportedMesh& body) {
   if (!d.mouth) throwFileError(ErrorKind::Format, d.path.string(), "no lip-line seam found");
   TriangleMesh welded = weldVertices(body.mesh, 1e-5f, nullptr, d.mouth->points);
   head.skin = extractTriangles(welded, inHead);
-  head.bust = cutBust(welded, cutY);
+  head.bust = cutBust(welded, cutY, kBustDepth, kBustHalfWidth);
   // The inside of the mouth (a closed bag behind the lips, now apart from
   // them) goes: the mouth interior (mouth.h) takes its place.
   keepLargestComponent(head.skin);
@@ -447,6 +447,39 @@ void FdpRules::inside() {
 }
 
 }  // namespace
+
+GenericBody loadMakeHumanBody(const std::filesystem::path& path) {
+  const std::vector<ImportedMesh> meshes = importMeshes(path);
+  const auto [body, eyes] = bodyAndEyes(meshes, path);
+  const Bounds eyeBounds = boundsOf(eyes->mesh);
+  const float cutY = eyeBounds.center().y - kNeckCutBelowEyes;
+  GenericBody out;
+  out.cutY = cutY;
+  const TriangleMesh welded = weldVertices(body->mesh, 1e-5f);
+  auto inHead = [&](const glm::vec3& p) { return p.y > cutY && std::abs(p.x) < kHeadCutHalfWidth; };
+  auto inBust = [&](const glm::vec3& p) {
+    return p.y < cutY && p.y > cutY - kBustDepth && std::abs(p.x) < kBustHalfWidth;
+  };
+  // The triangles of neither the head nor the bust: those with no vertex in
+  // the head and one at least outside the bust, so they meet the bust's cut.
+  TriangleMesh rest;
+  rest.vertices = welded.vertices;
+  for (size_t t = 0; t + 2 < welded.indices.size(); t += 3) {
+    bool head = false, bust = true;
+    for (size_t k = 0; k < 3; ++k) {
+      const glm::vec3& p = welded.vertices[welded.indices[t + k]].position;
+      head = head || inHead(p);
+      bust = bust && inBust(p);
+    }
+    if (!head && !bust)
+      rest.indices.insert(rest.indices.end(), welded.indices.begin() + long(t), welded.indices.begin() + long(t + 3));
+  }
+  out.body = extractTriangles(rest, [](const Vertex&) { return true; });  // compact
+  computeNormals(out.body);
+  out.height = boundsOf(welded).max.y;
+  if (out.body.vertices.empty()) throwFileError(ErrorKind::Format, path.string(), "no body below the bust");
+  return out;
+}
 
 GenericHead loadMakeHumanHead(const std::filesystem::path& path) {
   const std::vector<ImportedMesh> meshes = importMeshes(path);

@@ -72,6 +72,15 @@ err=$("$tool" export "$head" -o "$T/x.glb" --fap "$xface/joy.fap" --arkit-curves
 grep -q "c.txt: the curves' file must end in .csv or .json" <<<"$err" || fail "unexpected error: $err"
 [ ! -e "$T/c.csv" ] && [ ! -e "$T/c.txt" ] || fail "a refused export wrote its curves"
 
+# The full-body avatar: valid, and within the size the avatar tools take.
+"$tool" export "$head" -o "$T/body.glb" --body --fap "$xface/joy.fap" > "$T/out" || fail "export --body"
+cat "$T/out"
+grep -q ', 67 joints' "$T/out" || fail "the body's skeleton is not Mixamo's 67 joints: $(cat "$T/out")"
+validate "$T/body.glb"
+[ "$(stat -c %s "$T/body.glb")" -le 15000000 ] || fail "the body's GLB is over 15 MB"
+err=$("$tool" export "$head" -o "$T/x.glb" --body --head-only 2>&1) && fail "--body with --head-only was accepted"
+grep -q -- "--body and --head-only exclude each other" <<<"$err" || fail "unexpected error: $err"
+
 # Bad input.
 err=$("$tool" export "$T/nohead" -o "$T/x.glb" 2>&1) && fail "a missing head was exported"
 grep -q "nohead: no baked head here" <<<"$err" || fail "unexpected error: $err"

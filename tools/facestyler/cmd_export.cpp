@@ -33,12 +33,14 @@ struct ExportArgs {
   std::string morphs = "all";
   std::string arkitCurves;
   bool headOnly = false;
+  bool body = false;
 };
 
 int runExport(const ExportArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   requireBakedHead(a.head);
   const MorphSet morphs = morphSetFromName(a.morphs);
+  if (a.body && a.headOnly) throw Error(ErrorKind::InvalidInput, "--body and --head-only exclude each other");
   if (!a.arkitCurves.empty()) {
     const std::string ext = std::filesystem::path(a.arkitCurves).extension().string();
     if (ext != ".csv" && ext != ".json")
@@ -76,10 +78,17 @@ int runExport(const ExportArgs& a) {
     if (assets.bust) assets.bustMap = shadeMap(assets.bustMap, *assets.bust, studio);
   }
   if (a.headOnly) assets.bust.reset();
+  std::optional<AvatarBody> body;
+  if (a.body) {
+    if (!assets.bust || assets.bustMap.empty())
+      throw Error(ErrorKind::InvalidInput, a.head + ": this head has no bust to stand a body under (bake it again)");
+    body = buildAvatarBody(loadMakeHumanBody(), *assets.bust, assets.bustMap, rig);
+  }
   GltfExportOptions options;
   options.textureFormat = a.textureFormat;
   options.textureSize = a.textureSize;
   options.morphs = morphs;
+  if (body) options.body = &*body;
   options.faceMapPng = &facePng;
   if (!hairPng.empty()) options.hairMapPng = &hairPng;
   if (stream) {
@@ -122,6 +131,9 @@ Command addExportCommand(CLI::App& app, const GlobalOptions&) {
       ->capture_default_str();
   sub->add_option("--arkit-curves", a->arkitCurves,
                   "Also write the --fap stream as ARKit weight curves, a row a frame (.csv or .json)");
+  sub->add_flag("--body", a->body,
+                "A full-body avatar: the generic body under Mixamo / Ready Player Me bone names, skinned, in a "
+                "T-pose, coloured from the photo");
   sub->add_flag("--head-only", a->headOnly, "The head alone, without the neck and shoulders");
   sub->add_option(
       "--semantics", a->semantics,
