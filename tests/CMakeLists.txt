@@ -155,11 +155,11 @@ endif()
 add_test(NAME serve_control_channel
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_control.py $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
 set_tests_properties(serve_control_channel PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)
+target_link_libraries(facestyler_golden_check PRIVATE facestyler_engine GTest::gtest facestyler_warnings)
+target_compile_definitions(facestyler_golden_check PRIVATE FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  FACESTYLER_ARTIFACT_DIR="${FACESTYLER_TEST_ARTIFACTS}")
 if(TARGET facestyler-editor)
-  add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)
-  target_link_libraries(facestyler_golden_check PRIVATE facestyler_engine GTest::gtest facestyler_warnings)
-  target_compile_definitions(facestyler_golden_check PRIVATE FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-    FACESTYLER_ARTIFACT_DIR="${FACESTYLER_TEST_ARTIFACTS}")
   add_test(NAME editor_session_drag_save_bake
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/editor.sh $<TARGET_FILE:facestyler-editor> $<TARGET_FILE:facestyler>
             $<TARGET_FILE:facestyler_golden_check>)
@@ -183,6 +183,14 @@ add_test(NAME cli_export_gltf_validated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head
           ${FACESTYLER_SHARED_DIR}/data/fap/xface ${CMAKE_BINARY_DIR}/gltf-validator)
 set_tests_properties(cli_export_gltf_validated PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+
+# facestyler web's page in headless Chromium (puppeteer-core): no console
+# error, the avatar on screen (golden), the mouth moving with the line and
+# still in its pauses, the weights on our track, no WebGL handled.
+add_test(NAME web_page_in_chromium
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/web_page.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head
+          ${CMAKE_BINARY_DIR}/web-vendor $<TARGET_FILE:facestyler_golden_check>)
+set_tests_properties(web_page_in_chromium PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 400)
 
 # Blender imports the full-body avatar and the ARKit head: shape keys, bones,
 # the action's length, jawOpen deforming the skin.

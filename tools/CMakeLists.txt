@@ -22,6 +22,7 @@ add_executable(facestyler
   facestyler/cmd_serve.cpp
   facestyler/scene_args.cpp
   facestyler/cmd_export.cpp
+  facestyler/cmd_web.cpp
   facestyler/cmd_bench.cpp
   facestyler/cmd_generic_head.cpp
   facestyler/bench/bench_frames.cpp
@@ -40,6 +41,33 @@ add_executable(facestyler
   facestyler/batch/batch_slurm.cpp
   facestyler/batch/process.cpp)
 target_include_directories(facestyler PRIVATE facestyler)
+
+# facestyler web's page: our player and the JavaScript it imports, embedded.
+# three.js and TalkingHead's lip sync come from npm into the build folder
+# (tools/setup.sh, pinned); without them the command says so.
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake)
+set(FACESTYLER_WEB_VENDOR ${CMAKE_BINARY_DIR}/web-vendor/node_modules)
+set(web_files index.html=${CMAKE_CURRENT_SOURCE_DIR}/facestyler/web/index.html
+              player.js=${CMAKE_CURRENT_SOURCE_DIR}/facestyler/web/player.js)
+set(three ${FACESTYLER_WEB_VENDOR}/three)
+set(talkinghead ${FACESTYLER_WEB_VENDOR}/@met4citizen/talkinghead)
+if(EXISTS ${three}/build/three.module.js AND EXISTS ${talkinghead}/modules/lipsync-en.mjs)
+  list(APPEND web_files
+    vendor/three/three.module.js=${three}/build/three.module.js
+    vendor/three/three.core.js=${three}/build/three.core.js
+    vendor/three/addons/loaders/GLTFLoader.js=${three}/examples/jsm/loaders/GLTFLoader.js
+    vendor/three/addons/utils/BufferGeometryUtils.js=${three}/examples/jsm/utils/BufferGeometryUtils.js
+    vendor/three/addons/utils/SkeletonUtils.js=${three}/examples/jsm/utils/SkeletonUtils.js
+    vendor/three/addons/controls/OrbitControls.js=${three}/examples/jsm/controls/OrbitControls.js
+    vendor/three/LICENSE=${three}/LICENSE
+    vendor/talkinghead/lipsync-en.mjs=${talkinghead}/modules/lipsync-en.mjs
+    vendor/talkinghead/LICENSE=${talkinghead}/LICENSE)
+else()
+  message(WARNING "three.js and TalkingHead are not in ${FACESTYLER_WEB_VENDOR} (tools/setup.sh installs them): "
+                  "facestyler web will refuse to write a page")
+endif()
+facestyler_embed_files(TARGET facestyler_web_assets NAMESPACE facestyler::web FILES ${web_files})
+target_link_libraries(facestyler PRIVATE facestyler_web_assets)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_include_directories(facestyler SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler PRIVATE ${OpenCV_LIBS})

@@ -56,6 +56,18 @@ if [ "$(cat "$BUILD_DIR/gltf-validator/version" 2>/dev/null)" != "$VALIDATOR_VER
   echo "$VALIDATOR_VERSION" > "$BUILD_DIR/gltf-validator/version"
 fi
 
+# The web page's JavaScript (facestyler web embeds it; pinned) and the browser
+# driver its test uses, from npm into the build folder: nothing is fetched when
+# a page is written or viewed.
+WEB_PACKAGES="three@0.187.0 @met4citizen/talkinghead@1.7.0 puppeteer-core@24.43.1"
+if [ "$(cat "$BUILD_DIR/web-vendor/version" 2>/dev/null)" != "$WEB_PACKAGES" ]; then
+  echo "setup: installing $WEB_PACKAGES from npm"
+  mkdir -p "$BUILD_DIR/web-vendor"
+  # shellcheck disable=SC2086
+  npm install --no-audit --no-fund --silent --prefix "$BUILD_DIR/web-vendor" $WEB_PACKAGES
+  echo "$WEB_PACKAGES" > "$BUILD_DIR/web-vendor/version"
+fi
+
 WERROR=OFF
 [ "${CI:-}" = "true" ] && WERROR=ON
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFACESTYLER_WERROR="$WERROR"

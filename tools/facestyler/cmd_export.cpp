@@ -2,6 +2,7 @@
 // targets, head and eye joints; with --fap an animation). No GPU needed.
 #include "animation/animation_rig.h"
 #include "commands.h"
+#include "export_head.h"
 #include "core/error.h"
 #include "export/avatar_shapes.h"
 #include "export/head_gltf.h"
@@ -22,24 +23,27 @@
 namespace facestyler::cli {
 namespace {
 
-struct ExportArgs {
-  std::string head = "facestyler-demo/head";
-  std::string output;
-  std::string fap;
-  std::string textureFormat = "png";
-  uint32_t textureSize = 0;
-  std::string semantics;
-  std::string light = "photo";
+struct ExportArgs : HeadExport {
   std::string morphs = "all";
-  std::string arkitCurves;
-  bool headOnly = false;
-  bool body = false;
 };
 
-int runExport(const ExportArgs& a) {
+int runExport(ExportArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  a.morphSet = morphSetFromName(a.morphs);
+  const GltfExportReport r = exportBakedHead(a);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: %zu meshes, %zu vertices, %zu + %zu + %zu morph targets (skin + mouth + eyes), %zu joints",
+              a.output.c_str(), r.meshes, r.vertices, r.skinTargets, r.mouthTargets, r.eyeTargets, r.joints);
+  if (r.frames) std::printf(", %zu animation frames", r.frames);
+  std::printf("; %.1f MB in %.2f s\n", double(r.bytes) / 1e6, s);
+  return 0;
+}
+
+}  // namespace
+
+GltfExportReport exportBakedHead(const HeadExport& a) {
   requireBakedHead(a.head);
-  const MorphSet morphs = morphSetFromName(a.morphs);
+  const MorphSet morphs = a.morphSet;
   if (a.body && a.headOnly) throw Error(ErrorKind::InvalidInput, "--body and --head-only exclude each other");
   if (!a.arkitCurves.empty()) {
     const std::string ext = std::filesystem::path(a.arkitCurves).extension().string();
@@ -98,15 +102,8 @@ int runExport(const ExportArgs& a) {
   const GltfExportReport r = exportHeadGltf(build.head, assets, rig, options, a.output);
   if (!a.arkitCurves.empty()) writeArkitCurves(a.arkitCurves, *stream, ArkitFit(build.head, rig));
   if (!a.semantics.empty()) writeSemantics(a.semantics, build.head);  // the exported head, usable as a generic head
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %zu meshes, %zu vertices, %zu + %zu + %zu morph targets (skin + mouth + eyes), %zu joints",
-              a.output.c_str(), r.meshes, r.vertices, r.skinTargets, r.mouthTargets, r.eyeTargets, r.joints);
-  if (r.frames) std::printf(", %zu animation frames", r.frames);
-  std::printf("; %.1f MB in %.2f s\n", double(r.bytes) / 1e6, s);
-  return 0;
+  return r;
 }
-
-}  // namespace
 
 Command addExportCommand(CLI::App& app, const GlobalOptions&) {
   auto a = std::make_shared<ExportArgs>();

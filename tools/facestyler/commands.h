@@ -60,6 +60,7 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global);
 Command addGenericHeadCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global);
 Command addExportCommand(CLI::App& app, const GlobalOptions& global);
+Command addWebCommand(CLI::App& app, const GlobalOptions& global);
 Command addSayCommand(CLI::App& app, const GlobalOptions& global);
 Command addServeCommand(CLI::App& app, const GlobalOptions& global);
 Command addBatchCommand(CLI::App& app, const GlobalOptions& global);

@@ -21,8 +21,8 @@ int runMain(int argc, char** argv) {
       cli::addBenchBakeCommand(app, global), cli::addPlayCommand(app, global),
       cli::addBenchCommand(app, global),     cli::addGenericHeadCommand(app, global),
       cli::addBenchRealCommand(app, global), cli::addExportCommand(app, global),
-      cli::addSayCommand(app, global),       cli::addServeCommand(app, global),
-      cli::addBatchCommand(app, global),
+      cli::addWebCommand(app, global),       cli::addSayCommand(app, global),
+      cli::addServeCommand(app, global),     cli::addBatchCommand(app, global),
   };
 
   try {
