@@ -7,32 +7,17 @@
 // break the page; without WebGL the page says so.
 // usage: node page_test.js VENDOR_NODE_MODULES PAGE_DIR OUT_DIR
 'use strict';
-const http = require('http');
 const fs = require('fs');
 const path = require('path');
 const puppeteer = require(path.resolve(process.argv[2], 'puppeteer-core'));
 const pageDir = process.argv[3], outDir = process.argv[4];
+const { serve, chromiumArgs } = require(path.join(__dirname, '..', '..', 'tools', 'web', 'static_server.js'));
 const track = JSON.parse(fs.readFileSync(path.join(pageDir, 'line.json'), 'utf8'));
 
 function fail(message) {
   console.log('FAIL: ' + message);
   process.exit(1);
 }
-
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.json': 'application/json',
-                '.glb': 'model/gltf-binary', '.wav': 'audio/wav' };
-const server = http.createServer((req, res) => {
-  const file = path.join(pageDir, decodeURIComponent(new URL(req.url, 'http://x').pathname));
-  if (!file.startsWith(path.resolve(pageDir))) { res.writeHead(403); res.end(); return; }
-  fs.readFile(file.endsWith('/') ? file + 'index.html' : file, (err, data) => {
-    if (err) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
-    res.end(data);
-  });
-});
-
-const chromiumArgs = ['--no-sandbox', '--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-                      '--autoplay-policy=no-user-gesture-required', '--mute-audio', '--window-size=1280,720'];
 
 async function open(browser, url, errors) {
   const page = await browser.newPage();
@@ -66,8 +51,7 @@ function difference(a, b) {
 }
 
 (async () => {
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  const url = `http://127.0.0.1:${server.address().port}/index.html`;
+  const { server, url } = await serve(pageDir);
   const browser = await puppeteer.launch({ executablePath: '/usr/bin/chromium', args: chromiumArgs, headless: true });
   try {
     const errors = [];

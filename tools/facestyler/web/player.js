@@ -59,9 +59,8 @@ async function main() {
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0x202226);
-  // The maps carry the photograph's own shading: an even light shows them as they are.
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x606060, 2.2));
-  const key = new THREE.DirectionalLight(0xffffff, 0.6);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x404040, 2.0));
+  const key = new THREE.DirectionalLight(0xffffff, 1.2);
   key.position.set(0.5, 1.5, 2.0);
   scene.add(key);
   const camera = new THREE.PerspectiveCamera(24, 1, 0.05, 50);
@@ -77,7 +76,17 @@ async function main() {
   const morphs = [];
   gltf.scene.traverse((o) => {
     if (o.isMesh && o.morphTargetDictionary) morphs.push(o);
-    if (o.isMesh) o.frustumCulled = false;
+    if (!o.isMesh) return;
+    o.frustumCulled = false;
+    // The maps carry the photograph's own light: shown unlit, as baked (and
+    // cheaper to draw than a PBR material in software WebGL); the body's plain
+    // colours under a soft light, which gives them their shape.
+    const m = o.material;
+    const Material = m.map ? THREE.MeshBasicMaterial : THREE.MeshLambertMaterial;
+    o.material = new Material({ map: m.map, color: m.color, vertexColors: m.vertexColors,
+                                               transparent: m.transparent, alphaTest: m.alphaTest, side: m.side,
+                                               depthWrite: m.depthWrite, name: m.name });
+    m.dispose();
   });
   // The head turns as its Head joint (the body) or as head_1..8, each a share of the turn (the head alone).
   const headJoints = [];
