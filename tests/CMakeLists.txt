@@ -88,9 +88,11 @@ gtest_discover_tests(facestyler_gpu_tests
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 # The whole GPU suite again on one rasterizer thread, and with synchronization validation.
 add_test(NAME gpu_suite_lp_threads_1 COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
-set_tests_properties(gpu_suite_lp_threads_1 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1")
+set_tests_properties(gpu_suite_lp_threads_1 PROPERTIES ENVIRONMENT
+  "LP_NUM_THREADS=1;FACESTYLER_TEST_ARTIFACT_DIR=${FACESTYLER_TEST_ARTIFACTS}/suite_lp_threads_1")
 add_test(NAME gpu_suite_sync_validation COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
-set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=2")
+set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT
+  "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=2;FACESTYLER_TEST_ARTIFACT_DIR=${FACESTYLER_TEST_ARTIFACTS}/suite_sync_validation")
 
 # The engine's modules include only modules below them (and no window code);
 # the module graph is left in the build folder (graphviz: dot -Tsvg).

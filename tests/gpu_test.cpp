@@ -3,6 +3,7 @@
 #include "golden.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 namespace facestyler::test {
@@ -55,7 +56,12 @@ void GpuTest::TearDown() {
   ctx().validationLog().clear();
 }
 
-std::filesystem::path artifactDir() { return FACESTYLER_ARTIFACT_DIR; }
+// FACESTYLER_TEST_ARTIFACT_DIR: a folder of its own for a whole-suite run,
+// which ctest may run beside the single tests (they write the same files).
+std::filesystem::path artifactDir() {
+  const char* own = std::getenv("FACESTYLER_TEST_ARTIFACT_DIR");
+  return own && *own ? std::filesystem::path(own) : std::filesystem::path(FACESTYLER_ARTIFACT_DIR);
+}
 std::filesystem::path goldenDir() { return FACESTYLER_GOLDEN_DIR; }
 
 }  // namespace facestyler::test

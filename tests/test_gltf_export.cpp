@@ -507,6 +507,12 @@ TEST(GltfExport, ArkitShapesAddUpAsTheEnginesFapsDo) {
 
 namespace {
 
+std::string joined(std::initializer_list<std::string_view> parts) {
+  std::string out;
+  for (std::string_view p : parts) out += p;
+  return out;
+}
+
 // Mixamo's (and Ready Player Me's) bones and their parents, as the spec.
 std::vector<std::pair<std::string, std::string>> mixamoBones() {
   std::vector<std::pair<std::string, std::string>> b = {
@@ -519,7 +525,8 @@ std::vector<std::pair<std::string, std::string>> mixamoBones() {
     b.push_back({s + "Hand", s + "ForeArm"});
     for (const std::string f : {"Thumb", "Index", "Middle", "Ring", "Pinky"})
       for (int k = 1; k <= 4; ++k)
-        b.push_back({s + "Hand" + f + std::to_string(k), k == 1 ? s + "Hand" : s + "Hand" + f + std::to_string(k - 1)});
+        b.push_back({joined({s, "Hand", f, std::to_string(k)}),
+                     k == 1 ? s + "Hand" : joined({s, "Hand", f, std::to_string(k - 1)})});
     b.push_back({s + "UpLeg", "Hips"});
     b.push_back({s + "Leg", s + "UpLeg"});
     b.push_back({s + "Foot", s + "Leg"});
@@ -576,9 +583,12 @@ TEST(AvatarBody, HasMixamosSkeletonStandingInATPose) {
     EXPECT_LT(std::abs(hand.z - arm.z), 0.01f) << s;
     // Five fingers apart, each running out from the hand.
     for (const std::string f : {"Thumb", "Index", "Middle", "Ring", "Pinky"}) {
-      EXPECT_GT(glm::length(at(s + "Hand" + f + "4") - at(s + "Hand" + f + "1")), 0.03f) << s << f;
-      for (const std::string g : {"Thumb", "Index", "Middle", "Ring", "Pinky"})
-        if (f < g) EXPECT_GT(glm::length(at(s + "Hand" + f + "4") - at(s + "Hand" + g + "4")), 0.01f) << s << f << g;
+      const std::string finger = joined({s, "Hand", f});
+      EXPECT_GT(glm::length(at(finger + "4") - at(finger + "1")), 0.03f) << finger;
+      for (const std::string g : {"Thumb", "Index", "Middle", "Ring", "Pinky"}) {
+        const std::string other = joined({s, "Hand", g});
+        if (f < g) EXPECT_GT(glm::length(at(finger + "4") - at(other + "4")), 0.01f) << finger << " " << other;
+      }
     }
     // Legs down to the feet, toes forward.
     EXPECT_GT(at(s + "UpLeg").y, at(s + "Leg").y + 0.3f);

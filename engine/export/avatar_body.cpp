@@ -220,8 +220,8 @@ glm::vec3 medianColour(const TriangleMesh& m, const Image8& map, Keep keep, glm:
   if (map.empty()) return fallback;
   for (const Vertex& v : m.vertices) {
     if (!keep(v.position)) continue;
-    const int x = std::clamp(int(v.uv.x * float(map.width - 1) + 0.5f), 0, map.width - 1);
-    const int y = std::clamp(int(v.uv.y * float(map.height - 1) + 0.5f), 0, map.height - 1);
+    const int x = std::clamp(int(std::lround(v.uv.x * float(map.width - 1))), 0, map.width - 1);
+    const int y = std::clamp(int(std::lround(v.uv.y * float(map.height - 1))), 0, map.height - 1);
     const glm::vec3 l = srgbToLinear(map.at(x, y));
     for (int k = 0; k < 3; ++k) c[size_t(k)].push_back(l[k]);
   }

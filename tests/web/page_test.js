@@ -11,7 +11,7 @@ const fs = require('fs');
 const path = require('path');
 const puppeteer = require(path.resolve(process.argv[2], 'puppeteer-core'));
 const pageDir = process.argv[3], outDir = process.argv[4];
-const { serve, chromiumArgs } = require(path.join(__dirname, '..', '..', 'tools', 'web', 'static_server.js'));
+const { serve, chromiumArgs } = require(path.join(__dirname, '..', '..', 'tools', 'bench', 'web_static_server.js'));
 const track = JSON.parse(fs.readFileSync(path.join(pageDir, 'line.json'), 'utf8'));
 
 function fail(message) {

@@ -6,8 +6,6 @@
 #include "bench/bench_say.h"
 #include "bench/window_run.h"
 #include "commands.h"
-#include "core/atomic_file.h"
-#include "export_head.h"
 #include "core/error.h"
 #include "core/extent_list.h"
 #include "fap/synthetic_stream.h"
@@ -15,13 +13,10 @@
 #include "head/generic_head.h"
 #include "reconstruct.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace facestyler::cli {
@@ -41,7 +36,6 @@ struct BenchArgs {
   bool window = false;
   bool say = false;
   bool align = false;
-  bool avatar = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -51,60 +45,6 @@ std::vector<std::string> split(const std::string& s) {
   while (std::getline(ss, item, ','))
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-// `--avatar`: `facestyler export` as a user runs it (the head loaded, the
-// maps encoded, the GLB written), the head with each morph set and the
-// full-body avatar, median of 5 runs; avatar.csv / avatar.json.
-void runAvatarBench(const std::filesystem::path& head, const std::string& output) {
-  struct Case {
-    const char* name;
-    MorphSet set;
-    bool body;
-  };
-  const Case cases[] = {{"head, mpeg4", MorphSet::Mpeg4, false},
-                        {"head, arkit", MorphSet::Arkit, false},
-                        {"head, all", MorphSet::All, false},
-                        {"body, all", MorphSet::All, true}};
-  std::filesystem::create_directories(output);
-  const std::filesystem::path glb = std::filesystem::path(output) / "avatar-bench.glb";
-  nlohmann::json doc = nlohmann::json::array();
-  std::string csv = "case,median_s,bytes,meshes,vertices,targets,joints\n";
-  std::printf("\nexport (median of 5 runs, the head's maps as baked):\n");
-  for (const Case& c : cases) {
-    HeadExport request;
-    request.head = head.string();
-    request.output = glb.string();
-    request.morphSet = c.set;
-    request.body = c.body;
-    std::vector<double> seconds;
-    GltfExportReport r;
-    for (int run = 0; run < 5; ++run) {
-      const auto t0 = std::chrono::steady_clock::now();
-      r = exportBakedHead(request);
-      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    std::sort(seconds.begin(), seconds.end());
-    const double median = seconds[2];
-    const size_t targets = r.skinTargets + r.mouthTargets + r.eyeTargets;
-    std::printf("  %-12s %6.2f s  %5.1f MB  %zu meshes, %zu vertices, %zu targets, %zu joints\n", c.name, median,
-                double(r.bytes) / 1e6, r.meshes, r.vertices, targets, r.joints);
-    std::fflush(stdout);
-    doc.push_back({{"case", c.name},
-                   {"median_s", median},
-                   {"bytes", r.bytes},
-                   {"meshes", r.meshes},
-                   {"vertices", r.vertices},
-                   {"targets", targets},
-                   {"joints", r.joints}});
-    csv += std::string(c.name) + "," + std::to_string(median) + "," + std::to_string(r.bytes) + "," +
-           std::to_string(r.meshes) + "," + std::to_string(r.vertices) + "," + std::to_string(targets) + "," +
-           std::to_string(r.joints) + "\n";
-  }
-  std::filesystem::remove(glb);
-  writeFileAtomically(std::filesystem::path(output) / "avatar.json", doc.dump(1) + "\n");
-  writeFileAtomically(std::filesystem::path(output) / "avatar.csv", csv);
-  std::printf("wrote %s/avatar.csv, avatar.json\n", output.c_str());
 }
 
 void runAlignment(const BenchArgs& a) {
@@ -153,7 +93,6 @@ int runBench(const GlobalOptions& global, const BenchArgs& a) {
   }
   s.bakeProjectFdp = s.head / "face.fdp";
 
-  if (a.avatar) runAvatarBench(s.head, a.output);
   std::vector<bench::FrameCell> frames;
   std::vector<bench::BakeCell> bakes;
   if (!a.noFrames) {
@@ -220,8 +159,6 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--align", a->align,
                 "Measure only the forced alignment of recordings to transcripts (onset errors, viseme match, drift, "
                 "speed); no GPU");
-  sub->add_flag("--avatar", a->avatar,
-                "Also measure `export`: the head with each morph set and the full-body avatar (time, size)");
   return {sub, [&global, a] { return runBench(global, *a); }};
 }
 

@@ -190,7 +190,7 @@ Command addWebCommand(CLI::App& app, const GlobalOptions&) {
   sub->add_option("--texture-size", a->textureSize, "The maps' largest side in the page's GLB (0 = as baked)")
       ->check(CLI::Range(0u, 16384u))
       ->capture_default_str();
-  sub->add_flag("--head-only", a->headOnly, "The head alone, not the full-body avatar");
+  sub->add_flag("--head-only", a->headOnly, "The head and its bust, not the full-body avatar");
   return {sub, [a] { return runWeb(*a); }};
 }
 

@@ -1,10 +1,10 @@
 // The frame rate of a `facestyler web` page in headless Chromium at 1280x720
 // (software WebGL: SwiftShader) while the avatar says its line: frames drawn
-// over the line, three runs, median. usage: node page_fps.js NODE_MODULES PAGE_DIR
+// over the line, three runs, median. usage: node web_page_fps.js NODE_MODULES PAGE_DIR (tools/bench/web_page.sh runs it)
 'use strict';
 const path = require('path');
 const puppeteer = require(path.resolve(process.argv[2], 'puppeteer-core'));
-const { serve, chromiumArgs } = require('./static_server.js');
+const { serve, chromiumArgs } = require('./web_static_server.js');
 
 (async () => {
   const { server, url } = await serve(process.argv[3]);
