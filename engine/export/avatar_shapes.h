@@ -54,7 +54,9 @@ inline constexpr float kArkitEyeLook = 0.4363323f;  // 25 degrees
 class ArkitFit {
 public:
   ArkitFit(const GenericHead& head, const AnimationRig& rig);
-  std::vector<float> weights(const FapValues& values) const;
+  // `from`: a start for the solver (the previous frame's weights: a stream's
+  // frames are alike, so it converges in fewer steps); the answer is the same.
+  std::vector<float> weights(const FapValues& values, const std::vector<float>* from = nullptr) const;
 
   // The shapes' motion at `weights` added up, as a glTF reader applies
   // morph targets (the skin's vertices, then the mouth's).

@@ -271,7 +271,7 @@ void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOption
   std::vector<std::vector<float>> arkit;
   if (o.morphs == MorphSet::Arkit) {
     const ArkitFit fit(head, rig);
-    for (const FapValues& v : frames) arkit.push_back(fit.weights(v));
+    for (const FapValues& v : frames) arkit.push_back(fit.weights(v, arkit.empty() ? nullptr : &arkit.back()));
   }
   for (const auto& [node, targets] : morphed) {
     std::vector<float> weights;

@@ -78,6 +78,8 @@ cat "$T/out"
 grep -q ', 67 joints' "$T/out" || fail "the body's skeleton is not Mixamo's 67 joints: $(cat "$T/out")"
 validate "$T/body.glb"
 [ "$(stat -c %s "$T/body.glb")" -le 15000000 ] || fail "the body's GLB is over 15 MB"
+err=$("$tool" export "$T/nohead" -o "$T/x.glb" --body 2>&1) && fail "--body on a head that was never baked"
+grep -q "nohead: no baked head here" <<<"$err" || fail "unexpected error: $err"
 err=$("$tool" export "$head" -o "$T/x.glb" --body --head-only 2>&1) && fail "--body with --head-only was accepted"
 grep -q -- "--body and --head-only exclude each other" <<<"$err" || fail "unexpected error: $err"
 
