@@ -465,13 +465,13 @@ TEST(GltfExport, ArkitWeightsFollowTheEnginesDeformationOverTheXfaceFiles) {
       "(largest motion %.1f mm)\n",
       errors.size(), median * 1000, p95 * 1000, most * 1000, largestMotion * 1000);
   EXPECT_GT(largestMotion, 0.005);
-  // Not the FAP targets' 0.5 mm: 52 linear shapes hold fewer motions than the
-  // low-level FAPs (three brow points a side, inner and outer lips apart) and
-  // blend the lids' and the jaw's turns along straight lines (README, "Avatar
-  // shapes"). Held near where it is, so a worse table or fit fails.
-  EXPECT_LE(median, 0.0045);
-  EXPECT_LE(p95, 0.0095);
-  EXPECT_LE(most, 0.0140);
+  // Not the FAP targets' 0.5 mm: blendshapes move the lids and the jaw along
+  // straight lines where the rig turns them, and 52 shapes hold fewer brow
+  // motions than the FAPs (README, "Avatar shapes"). Held near where it is, so
+  // a worse table or fit fails.
+  EXPECT_LE(median, 0.0009);
+  EXPECT_LE(p95, 0.0021);
+  EXPECT_LE(most, 0.0032);
 }
 
 // The ARKit shapes add up as the engine's FAPs do: a frame's fitted weights,
@@ -501,8 +501,8 @@ TEST(GltfExport, ArkitShapesAddUpAsTheEnginesFapsDo) {
   std::sort(errors.begin(), errors.end());
   std::printf("ARKit blend vs the engine's FAPs at the same weights: median %.3f mm, max %.3f mm over %zu frames\n",
               errors[errors.size() / 2] * 1000, errors.back() * 1000, errors.size());
-  EXPECT_LE(errors[errors.size() / 2], 0.0015);
-  EXPECT_LE(errors.back(), 0.0025);
+  EXPECT_LE(errors[errors.size() / 2], 0.0012);
+  EXPECT_LE(errors.back(), 0.0015);
 }
 
 namespace {

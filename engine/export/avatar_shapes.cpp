@@ -129,7 +129,7 @@ std::vector<AvatarShape> buildShapes() {
   pair("browOuterUp", {{35, 300}, {33, 150}});
   s.push_back(shape("cheekPuff", {{39, 300}, {40, 300}}));
   pair("cheekSquint", {{41, 300}});
-  pair("noseSneer", {{61, 150}, {63, 75}});
+  pair("noseSneer", {{61, 150}});
   s.push_back(shape("tongueOut", {{45, 400}}));
   // Apple's order between the pairs: the table above keeps it (mouthSmileLeft,
   // mouthSmileRight, mouthFrownLeft, ...).
@@ -186,9 +186,13 @@ ArkitFit::ArkitFit(const GenericHead& head, const AnimationRig& rig) : head_(hea
 }
 
 std::vector<glm::vec3> ArkitFit::engine(const FapValues& values) const {
-  std::vector<glm::vec3> out = deformSkin(head_, rig_, values);
+  // The face's own motion: the head's turn (FAPs 48-50) is the joints' (in a
+  // glTF reader, Head or head_1..8), not a shape's.
+  FapValues face = values;
+  face[47] = face[48] = face[49] = 0.0f;
+  std::vector<glm::vec3> out = deformSkin(head_, rig_, face);
   if (rig_.mouth) {
-    const std::vector<glm::vec3> mouth = deformMouth(*rig_.mouth, rig_, values);
+    const std::vector<glm::vec3> mouth = deformMouth(*rig_.mouth, rig_, face);
     out.insert(out.end(), mouth.begin(), mouth.end());
   }
   for (size_t v = 0; v < out.size(); ++v) out[v] -= rest_[v];

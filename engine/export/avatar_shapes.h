@@ -61,7 +61,8 @@ public:
   // The shapes' motion at `weights` added up, as a glTF reader applies
   // morph targets (the skin's vertices, then the mouth's).
   std::vector<glm::vec3> blend(const std::vector<float>& weights) const;
-  // The engine's motion for `values` at the same vertices.
+  // The engine's motion for `values` at the same vertices, the head's turn
+  // (FAPs 48-50) left out: a reader turns the head by its joints.
   std::vector<glm::vec3> engine(const FapValues& values) const;
 
 private:
