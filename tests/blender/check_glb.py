@@ -90,5 +90,37 @@ if downward < 0.005:
     fail("jawOpen moves the chin %.2f mm down (under 5 mm)" % (downward * 1000))
 if still_on_top > 1e-4:
     fail("jawOpen moves the top of the head")
+# The body: LeftArm turned 65 degrees down moves the left hand down and leaves
+# the chest and the right arm where they were (Blender's Z up: glTF's Y).
+if expect.get("body"):
+    from mathutils import Matrix
+    import math
+    body = next((o for o in bpy.data.objects if o.type == "MESH" and o.data.name == "body"), None)
+    if body is None:
+        fail("no mesh named body")
+
+    def body_positions():
+        deps = bpy.context.evaluated_depsgraph_get()
+        mesh = body.evaluated_get(deps).to_mesh()
+        out = [body.matrix_world @ v.co for v in mesh.vertices]
+        body.evaluated_get(deps).to_mesh_clear()
+        return out
+
+    before = body_positions()
+    arm = armatures[0]
+    pb = arm.pose.bones["LeftArm"]
+    head = pb.head.copy()
+    pb.matrix = Matrix.Translation(head) @ Matrix.Rotation(math.radians(65), 4, "Y") @ Matrix.Translation(-head) @ pb.matrix
+    bpy.context.view_layer.update()
+    after = body_positions()
+    hand = max((a.z - b.z) for a, b in zip(before, after) if a.x > 0.6)
+    still = max(((a - b).length for a, b in zip(before, after) if a.x < -0.1 or (abs(a.x) < 0.08 and a.z < 1.2)), default=0)
+    print("LeftArm down 65 degrees: the left hand %.0f mm lower; the right arm, the legs and the belly move %.3f mm" %
+          (hand * 1000, still * 1000))
+    if hand < 0.3:
+        fail("posing LeftArm moves the hand only %.0f mm" % (hand * 1000))
+    if still > 1e-4:
+        fail("posing LeftArm moves the rest of the body")
+
 print("blender: %s: %d shape keys, %d bones, %.2f s of animation: all checks passed" %
       (glb, len(names) - 1, len(bones), length))

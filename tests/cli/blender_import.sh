@@ -20,11 +20,12 @@ import json, sys
 names = json.load(open(sys.argv[1]))
 # the head alone: its root "neck" is the armature itself, its joints the bones
 bones = names["bones"] if sys.argv[3] == "body" else ["head_%d" % k for k in range(9)] + ["eye_left", "eye_right"]
-json.dump({"skin_targets": int(sys.argv[2]), "shape_keys": names["shapes"], "bones": bones, "frames": 108, "fps": 25}, sys.stdout)
+json.dump({"skin_targets": int(sys.argv[2]), "shape_keys": names["shapes"], "bones": bones, "frames": 108, "fps": 25,
+           "body": sys.argv[3] == "body"}, sys.stdout)
 PYEOF
   blender -b --factory-startup --python-exit-code 1 --python "$here/../blender/check_glb.py" -- "$1" "$T/expect.json" > "$T/blender.log" 2>&1 ||
     fail "blender on $(basename "$1"): $(grep -E 'FAIL|Error|Traceback' "$T/blender.log" | head -5)"
-  grep -E '^(jawOpen|blender):' "$T/blender.log"
+  grep -E '^(jawOpen|LeftArm|blender)' "$T/blender.log"
 }
 
 out=$("$tool" export "$head" -o "$T/body.glb" --body --fap "$xface/joy.fap") || fail "export --body"
