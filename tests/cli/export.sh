@@ -71,6 +71,9 @@ grep -q -- "--arkit-curves needs a FAP stream" <<<"$err" || fail "unexpected err
 err=$("$tool" export "$head" -o "$T/x.glb" --fap "$xface/joy.fap" --arkit-curves "$T/c.txt" 2>&1) && fail "curves as .txt"
 grep -q "c.txt: the curves' file must end in .csv or .json" <<<"$err" || fail "unexpected error: $err"
 [ ! -e "$T/c.csv" ] && [ ! -e "$T/c.txt" ] || fail "a refused export wrote its curves"
+"$tool" export "$head" -o "$T/missing/x.glb" --fap "$xface/joy.fap" --arkit-curves "$T/c.csv" > /dev/null 2>&1 &&
+  fail "an export into a missing folder succeeded"
+[ ! -e "$T/c.csv" ] || fail "a failed glTF left its curves behind"
 
 # The full-body avatar: valid, and within the size the avatar tools take.
 "$tool" export "$head" -o "$T/body.glb" --body --fap "$xface/joy.fap" > "$T/out" || fail "export --body"

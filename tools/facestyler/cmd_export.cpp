@@ -3,6 +3,7 @@
 #include "animation/animation_rig.h"
 #include "commands.h"
 #include "export_head.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "export/avatar_shapes.h"
 #include "export/head_gltf.h"
@@ -99,8 +100,14 @@ GltfExportReport exportBakedHead(const HeadExport& a) {
     options.animation = &*stream;
     options.animationName = std::filesystem::path(a.fap).stem().string();
   }
+  // The curves complete in a temporary first, renamed into place once the
+  // glTF is written: a failure of either leaves neither.
+  FileBatch curves;
+  if (!a.arkitCurves.empty())
+    curves.write(a.arkitCurves,
+                 [&](const std::filesystem::path& tmp) { writeArkitCurves(tmp, *stream, ArkitFit(build.head, rig)); });
   const GltfExportReport r = exportHeadGltf(build.head, assets, rig, options, a.output);
-  if (!a.arkitCurves.empty()) writeArkitCurves(a.arkitCurves, *stream, ArkitFit(build.head, rig));
+  curves.commit();
   if (!a.semantics.empty()) writeSemantics(a.semantics, build.head);  // the exported head, usable as a generic head
   return r;
 }
