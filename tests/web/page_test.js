@@ -94,7 +94,17 @@ function difference(a, b) {
     const idx = (name) => track.names.indexOf(name);
     const sil = track.frames.map((w) => w[idx('viseme_sil')]);
     await page.evaluate(() => window.avatar.seek(0, { head: false, line: false }));
+    // The golden holds the 3D view alone: the page's text (fonts differ between
+    // machines) is hidden for it, and checked as text instead.
+    const shown = await page.evaluate(() => ({ line: document.getElementById('line').textContent,
+                                               play: document.getElementById('play').textContent }));
+    if (shown.line !== track.text || shown.play !== 'Play') fail('the page shows ' + JSON.stringify(shown));
+    await page.evaluate(() => {
+      for (const id of ['line', 'bar']) document.getElementById(id).style.visibility = 'hidden';
+      window.avatar.seek(0, { head: false, line: false });
+    });
     fs.writeFileSync(path.join(outDir, 'page.png'), await page.screenshot({ type: 'png' }));
+    await page.evaluate(() => { for (const id of ['line', 'bar']) document.getElementById(id).style.visibility = ''; });
 
     // Phonemes differ, pauses are still, in the mouth's region.
     const rect = await page.evaluate(() => window.avatar.mouthRect());
