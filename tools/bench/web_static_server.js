@@ -27,6 +27,7 @@ async function serve(dir) {
 // Headless Chromium as the tests run it: SwiftShader's WebGL 2, audio allowed
 // without a gesture (and muted), 1280x720.
 const chromiumArgs = ['--no-sandbox', '--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-                      '--autoplay-policy=no-user-gesture-required', '--mute-audio', '--window-size=1280,720'];
+                      '--autoplay-policy=no-user-gesture-required', '--mute-audio', '--window-size=1280,720',
+                      '--disable-dev-shm-usage'];  // containers' /dev/shm is small
 
 module.exports = { serve, chromiumArgs };
