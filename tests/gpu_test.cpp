@@ -60,7 +60,9 @@ void GpuTest::TearDown() {
 // which ctest may run beside the single tests (they write the same files).
 std::filesystem::path artifactDir() {
   const char* own = std::getenv("FACESTYLER_TEST_ARTIFACT_DIR");
-  return own && *own ? std::filesystem::path(own) : std::filesystem::path(FACESTYLER_ARTIFACT_DIR);
+  if (!own || !*own) return FACESTYLER_ARTIFACT_DIR;
+  std::filesystem::create_directories(own);
+  return own;
 }
 std::filesystem::path goldenDir() { return FACESTYLER_GOLDEN_DIR; }
 
