@@ -147,7 +147,9 @@ function difference(a, b) {
     console.log('page: typed text: ' + await page.evaluate(() => document.getElementById('line').textContent));
     if (errors.length) fail('console errors:\n' + errors.join('\n'));
     console.log(`page: ${checked} weights of ${played.length} frames matched the track within one frame`);
-    console.log(`page: ${fps.toFixed(1)} fps at 1280x720 while speaking (headless Chromium, SwiftShader WebGL 2)`);
+    const renderer = await page.evaluate(() => window.avatar.renderer);
+    if (!/SwiftShader/.test(renderer)) fail('not the software WebGL the test expects: ' + renderer);
+    console.log(`page: ${fps.toFixed(1)} fps at 1280x720 while speaking (headless Chromium, ${renderer})`);
     await page.close();
   } finally {
     await browser.close();

@@ -20,11 +20,18 @@ function fail(message) {
   $('message').textContent = message;
 }
 
-function hasWebGL2() {
+// The WebGL 2 renderer's name ('' without WebGL 2): software ones (SwiftShader,
+// llvmpipe) draw without multisampling, which costs them 40% of the frame rate.
+function webgl2Renderer() {
   try {
-    return !!document.createElement('canvas').getContext('webgl2');
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return '';
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return String(name || 'WebGL 2');
   } catch (e) {
-    return false;
+    return '';
   }
 }
 
@@ -48,13 +55,16 @@ function trackHead(track, t) {
 }
 
 async function main() {
-  if (!hasWebGL2()) {
+  const rendererName = webgl2Renderer();
+  avatar.renderer = rendererName;
+  if (!rendererName) {
     fail('This browser cannot show the avatar: it has no WebGL 2. Try a current Chrome, Firefox or Safari, ' +
          'with hardware acceleration on.');
     return;
   }
   const canvas = $('view');
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  const software = /SwiftShader|llvmpipe|softpipe|Software/i.test(rendererName);
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   const scene = new THREE.Scene();
