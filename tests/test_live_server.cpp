@@ -17,7 +17,10 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <string>
 #include <thread>
+
+#include <unistd.h>
 
 using namespace facestyler;
 namespace fs = std::filesystem;
@@ -102,7 +105,7 @@ std::vector<test::Interval> closedRuns(const std::vector<float>& mouth, double f
 }  // namespace
 
 TEST_F(LiveServerTest, StreamsFragmentedMp4WithTheMouthOnTheSound) {
-  const fs::path dir = fs::temp_directory_path() / "facestyler_live_server";
+  const fs::path dir = fs::temp_directory_path() / ("facestyler_live_server_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const Served s = serve("fmp4", dir / "live.mp4");
   const ProbedMedia& m = s.media;
@@ -149,7 +152,7 @@ TEST_F(LiveServerTest, StreamsFragmentedMp4WithTheMouthOnTheSound) {
 }
 
 TEST_F(LiveServerTest, StreamsRawFramesAndPcmInNut) {
-  const fs::path dir = fs::temp_directory_path() / "facestyler_live_server_nut";
+  const fs::path dir = fs::temp_directory_path() / ("facestyler_live_server_nut_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const Served s = serve("nut", dir / "live.nut");
   EXPECT_EQ(s.media.videoCodec, "rawvideo");
