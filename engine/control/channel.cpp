@@ -346,6 +346,9 @@ Channel::Channel(ChannelOptions options) : state_(std::make_unique<State>()) {
       ::close(s.listener);
       refuse(spec, std::string("cannot listen there: ") + std::strerror(errno));
     }
+    // Listening at once: the path appears at bind(2), and a client that sees it
+    // must not be refused (it was, now and then, while the mode was set first).
+    ::listen(s.listener, 16);
     ::chmod(s.unixPath.c_str(), 0600);
     s.address = spec;
   } else if (spec.rfind("tcp:", 0) == 0) {

@@ -95,10 +95,18 @@ proc = start(["--control", "unix:" + sock_path])
 wait_for(sock_path)
 if stat.S_IMODE(os.stat(sock_path).st_mode) != 0o600:
     fail(f"the socket's mode is {oct(os.stat(sock_path).st_mode)}")
-a = Client(socket.socket(socket.AF_UNIX))
-a.sock.connect(sock_path)
-b = Client(socket.socket(socket.AF_UNIX))
-b.sock.connect(sock_path)
+def connect(path):
+    try:
+        c = Client(socket.socket(socket.AF_UNIX))
+        c.sock.connect(path)
+        return c
+    except OSError as e:
+        proc.kill()  # never leave the viewer holding the test's pipes
+        fail(f"cannot connect to {path}: {e}")
+
+
+a = connect(sock_path)
+b = connect(sock_path)
 
 a.send({"id": 1, "op": "say", "text": "Hello there, the head speaks when it is asked to."})
 b.send({"id": 1, "op": "emotion", "name": "joy", "intensity": 0.5})
