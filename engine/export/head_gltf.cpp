@@ -55,6 +55,17 @@ int addNode(tinygltf::Model& m, const std::string& name) {
   return int(m.nodes.size() - 1);
 }
 
+// The model's one skin: the skeleton's joints, rooted at its first node.
+void addSkin(tinygltf::Model& m, BufferBuilder& buf, const std::string& name, const Skeleton& s,
+             const std::vector<glm::mat4>& inverseBind) {
+  tinygltf::Skin skin;
+  skin.name = name;
+  skin.joints = s.joints;
+  skin.skeleton = s.neck;
+  skin.inverseBindMatrices = buf.mat4(inverseBind);
+  m.skins.push_back(skin);
+}
+
 Skeleton buildSkeleton(tinygltf::Model& m, BufferBuilder& buf, const AnimationRig& rig) {
   Skeleton s;
   const glm::vec3 pivot(rig.uniforms.headPivot), le(rig.uniforms.leftEye), re(rig.uniforms.rightEye);
@@ -78,12 +89,7 @@ Skeleton buildSkeleton(tinygltf::Model& m, BufferBuilder& buf, const AnimationRi
   };
   eye("eye_left", le, s.leftEye, s.leftEyeJoint);
   eye("eye_right", re, s.rightEye, s.rightEyeJoint);
-  tinygltf::Skin skin;
-  skin.name = "head";
-  skin.joints = s.joints;
-  skin.skeleton = s.neck;
-  skin.inverseBindMatrices = buf.mat4(inverseBind);
-  m.skins.push_back(skin);
+  addSkin(m, buf, "head", s, inverseBind);
   return s;
 }
 
@@ -106,12 +112,7 @@ Skeleton buildBodySkeleton(tinygltf::Model& m, BufferBuilder& buf, const AvatarB
   s.leftEye = s.joints[size_t(body.leftEye)], s.rightEye = s.joints[size_t(body.rightEye)];
   s.leftEyeJoint = body.leftEye, s.rightEyeJoint = body.rightEye;
   s.neckJoint = body.neck, s.headJoint = body.head;
-  tinygltf::Skin skin;
-  skin.name = "body";
-  skin.joints = s.joints;
-  skin.skeleton = s.neck;
-  skin.inverseBindMatrices = buf.mat4(inverseBind);
-  m.skins.push_back(skin);
+  addSkin(m, buf, "body", s, inverseBind);
   return s;
 }
 

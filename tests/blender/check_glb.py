@@ -67,18 +67,19 @@ for k in keys:
     k.value = 0.0
 
 
-def positions():
+def positions(obj):
+    """A mesh object's vertices as Blender shows them (shape keys and armature applied), in world space."""
     deps = bpy.context.evaluated_depsgraph_get()
-    mesh = skin.evaluated_get(deps).to_mesh()
-    out = [skin.matrix_world @ v.co for v in mesh.vertices]
-    skin.evaluated_get(deps).to_mesh_clear()
+    mesh = obj.evaluated_get(deps).to_mesh()
+    out = [obj.matrix_world @ v.co for v in mesh.vertices]
+    obj.evaluated_get(deps).to_mesh_clear()
     return out
 
 
-rest = positions()
+rest = positions(skin)
 keys["jawOpen"].value = 1.0
 bpy.context.view_layer.update()
-moved = positions()
+moved = positions(skin)
 motion = [(b - a).length for a, b in zip(rest, moved)]
 top = max(p.z for p in rest)
 largest = max(motion)
@@ -99,20 +100,13 @@ if expect.get("body"):
     if body is None:
         fail("no mesh named body")
 
-    def body_positions():
-        deps = bpy.context.evaluated_depsgraph_get()
-        mesh = body.evaluated_get(deps).to_mesh()
-        out = [body.matrix_world @ v.co for v in mesh.vertices]
-        body.evaluated_get(deps).to_mesh_clear()
-        return out
-
-    before = body_positions()
+    before = positions(body)
     arm = armatures[0]
     pb = arm.pose.bones["LeftArm"]
     head = pb.head.copy()
     pb.matrix = Matrix.Translation(head) @ Matrix.Rotation(math.radians(65), 4, "Y") @ Matrix.Translation(-head) @ pb.matrix
     bpy.context.view_layer.update()
-    after = body_positions()
+    after = positions(body)
     hand = max((a.z - b.z) for a, b in zip(before, after) if a.x > 0.6)
     still = max(((a - b).length for a, b in zip(before, after) if a.x < -0.1 or (abs(a.x) < 0.08 and a.z < 1.2)), default=0)
     print("LeftArm down 65 degrees: the left hand %.0f mm lower; the right arm, the legs and the belly move %.3f mm" %
