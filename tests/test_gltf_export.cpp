@@ -177,6 +177,30 @@ tinygltf::Model load(const fs::path& file) {
   return m;
 }
 
+// One keyframe of an exported animation as a reader shows it, against the
+// engine's deformation of that frame's FAP values: the worst skin and mouth
+// vertex, and the skin's largest motion.
+struct FrameError {
+  double skin = 0, mouth = 0, motion = 0;
+};
+FrameError frameError(const Fixture& f, const tinygltf::Model& m, size_t frame, const FapValues& values,
+                      const std::vector<uint32_t>& source, const MouthInterior& mouth) {
+  const Evaluator e(m, frame);
+  FrameError d;
+  const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, values);
+  const std::vector<glm::vec3> gltf = e.positions(nodeNamed(m, "skin"));
+  EXPECT_EQ(gltf.size(), source.size());
+  for (size_t v = 0; v < gltf.size() && v < source.size(); ++v) {
+    d.skin = std::max(d.skin, double(glm::length(gltf[v] - engine[source[v]])));
+    d.motion = std::max(d.motion, double(glm::length(engine[source[v]] - f.head.skin.vertices[source[v]].position)));
+  }
+  const std::vector<glm::vec3> engineMouth = deformMouth(mouth, f.rig, values);
+  const std::vector<glm::vec3> gltfMouth = e.positions(nodeNamed(m, "mouth"));
+  for (size_t v = 0; v < gltfMouth.size(); ++v)
+    d.mouth = std::max(d.mouth, double(glm::length(gltfMouth[v] - engineMouth[v])));
+  return d;
+}
+
 }  // namespace
 
 TEST(GltfExport, MatchesTheEnginesDeformationOnEveryXfaceFrameWithinHalfAMillimetre) {
@@ -194,26 +218,16 @@ TEST(GltfExport, MatchesTheEnginesDeformationOnEveryXfaceFrameWithinHalfAMillime
     exportHeadGltf(f.head, f.assets, f.rig, options, out);
     const tinygltf::Model m = load(out);
     fs::remove(out);
-    const int skinNode = nodeNamed(m, "skin"), mouthNode = nodeNamed(m, "mouth");
-    ASSERT_GE(skinNode, 0);
-    ASSERT_GE(mouthNode, 0);
+    ASSERT_GE(nodeNamed(m, "skin"), 0);
+    ASSERT_GE(nodeNamed(m, "mouth"), 0);
     FapValues state{};
     for (size_t i = 0; i < stream.frames.size(); ++i) {
       const FapValues values = expandFrame(stream.frames[i], state);
       if (i % 3) continue;  // every third frame: the files' whole range, in a test's time
-      const Evaluator e(m, i);
-      const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, values);
-      const std::vector<glm::vec3> gltf = e.positions(skinNode);
-      ASSERT_EQ(gltf.size(), source.size());
-      for (size_t v = 0; v < gltf.size(); ++v) {
-        worst = std::max(worst, double(glm::length(gltf[v] - engine[source[v]])));
-        largestMotion =
-            std::max(largestMotion, double(glm::length(engine[source[v]] - f.head.skin.vertices[source[v]].position)));
-      }
-      const std::vector<glm::vec3> engineMouth = deformMouth(mouth, f.rig, values);
-      const std::vector<glm::vec3> gltfMouth = e.positions(mouthNode);
-      for (size_t v = 0; v < gltfMouth.size(); ++v)
-        worstMouth = std::max(worstMouth, double(glm::length(gltfMouth[v] - engineMouth[v])));
+      const FrameError d = frameError(f, m, i, values, source, mouth);
+      worst = std::max(worst, d.skin);
+      worstMouth = std::max(worstMouth, d.mouth);
+      largestMotion = std::max(largestMotion, d.motion);
       ++frames;
     }
   }
@@ -436,25 +450,15 @@ TEST(GltfExport, ArkitWeightsFollowTheEnginesDeformationOverTheXfaceFiles) {
     exportHeadGltf(f.head, f.assets, f.rig, options, out);
     const tinygltf::Model m = load(out);
     fs::remove(out);
-    const int skinNode = nodeNamed(m, "skin"), mouthNode = nodeNamed(m, "mouth");
+    ASSERT_GE(nodeNamed(m, "skin"), 0);
+    ASSERT_GE(nodeNamed(m, "mouth"), 0);
     FapValues state{};
     for (size_t i = 0; i < stream.frames.size(); ++i) {
       const FapValues values = expandFrame(stream.frames[i], state);
       if (i % 6) continue;
-      const Evaluator e(m, i);
-      const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, values);
-      const std::vector<glm::vec3> gltf = e.positions(skinNode);
-      double worst = 0;
-      for (size_t v = 0; v < gltf.size(); ++v) {
-        worst = std::max(worst, double(glm::length(gltf[v] - engine[source[v]])));
-        largestMotion =
-            std::max(largestMotion, double(glm::length(engine[source[v]] - f.head.skin.vertices[source[v]].position)));
-      }
-      const std::vector<glm::vec3> engineMouth = deformMouth(mouth, f.rig, values);
-      const std::vector<glm::vec3> gltfMouth = e.positions(mouthNode);
-      for (size_t v = 0; v < gltfMouth.size(); ++v)
-        worst = std::max(worst, double(glm::length(gltfMouth[v] - engineMouth[v])));
-      errors.push_back(worst);
+      const FrameError d = frameError(f, m, i, values, source, mouth);
+      largestMotion = std::max(largestMotion, d.motion);
+      errors.push_back(std::max(d.skin, d.mouth));
     }
   }
   ASSERT_GT(errors.size(), 100u);

@@ -313,8 +313,6 @@ AvatarBody buildAvatarBody(const GenericBody& generic, const TriangleMesh& bust,
 
   // --- Weights: nearest bone segments among the vertex's part's bones.
   std::vector<int> childOf(s.joints.size(), -1);  // the segment's far end
-  for (size_t j = s.joints.size(); j-- > 0;)
-    if (s.joints[j].parent >= 0) childOf[size_t(s.joints[j].parent)] = int(j);
   // A joint's segment runs to its first child (for the trunk's joints: up the spine).
   for (size_t j = 0; j < s.joints.size(); ++j)
     for (size_t c = 0; c < s.joints.size(); ++c)
