@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "export/avatar_shapes.h"
 #include "export/head_gltf.h"
+#include "fap/fap_table.h"
 #include "fap/high_level.h"
 #include "hair/hair_mesh.h"
 #include "head/bust.h"
@@ -381,13 +382,51 @@ TEST(GltfExport, CarriesTheArkitAndOculusShapesUnderTheirNamesOnEveryHeadMesh) {
       for (const std::string& want : kAvatarNames) avatar += std::count(names.begin(), names.end(), want);
       EXPECT_EQ(avatar, set == MorphSet::Mpeg4 ? 0u : kAvatarNames.size()) << mesh;
       EXPECT_EQ(fapTargets > 0, set != MorphSet::Arkit) << mesh;
+      // The arcs' correctives: the jaw's and the four lids' power-series terms 2-5.
+      std::vector<std::string> arcs;
+      for (const char* fap : {"fap3_open_jaw", "fap19_close_t_l_eyelid", "fap20_close_t_r_eyelid",
+                              "fap21_close_b_l_eyelid", "fap22_close_b_r_eyelid"})
+        for (int n = 2; n <= 5; ++n) arcs.push_back("arkit_arc_" + std::string(fap) + "^" + std::to_string(n));
+      size_t arc = 0;
+      for (const std::string& want : arcs) arc += std::count(names.begin(), names.end(), want);
+      EXPECT_EQ(arc, set == MorphSet::Mpeg4 ? 0u : arcs.size()) << mesh;
       if (set == MorphSet::Arkit)
-        EXPECT_EQ(names.size(), kAvatarNames.size()) << mesh << ": nothing but the avatar set";
+        EXPECT_EQ(names.size(), kAvatarNames.size() + arcs.size()) << mesh << ": nothing but the avatar set";
     }
     const tinygltf::Mesh& eye = m.meshes[size_t(m.nodes[size_t(nodeNamed(m, "eye_left_ball"))].mesh)];
     EXPECT_EQ(eye.primitives[0].targets.size(), set == MorphSet::Mpeg4 ? 0u : 10u) << "the eyes' looks";
   }
   EXPECT_THROW(morphSetFromName("blender"), Error);
+}
+
+// The README's table of the avatar shapes (README, "Avatar shapes") is the
+// code's: every shape made of FAP values has its row, with those values.
+TEST(GltfExport, TheReadmesShapeTableIsTheCodes) {
+  std::ifstream in(fs::path(FACESTYLER_TEST_DATA_DIR) / ".." / ".." / "README.md");
+  ASSERT_TRUE(in) << "README.md";
+  std::map<std::string, std::string> rows;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("| `", 0) == 0) {
+      const size_t end = line.find("` | ");
+      if (end != std::string::npos) rows[line.substr(3, end - 3)] = line.substr(end + 4);
+    }
+  size_t checked = 0;
+  for (const AvatarShape& s : avatarShapes()) {
+    if (s.name.rfind("viseme_", 0) == 0 || s.turnsEyes()) continue;
+    std::string want;
+    for (int f = 1; f <= int(kFapCount); ++f) {
+      const float v = s.faps[size_t(f - 1)];
+      if (v == 0.0f) continue;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s%d %s %+d", want.empty() ? "" : ", ", f, std::string(fap(f).name).c_str(),
+                    int(v));
+      want += buf;
+    }
+    ASSERT_TRUE(rows.count(s.name)) << s.name << " has no row in the README";
+    EXPECT_EQ(rows[s.name], want + " |") << s.name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 40u);
 }
 
 // Each avatar shape is the rig's own deformation of its FAP values: what a
@@ -404,9 +443,9 @@ TEST(GltfExport, EachArkitShapeIsTheEnginesDeformationOfItsFaps) {
   const tinygltf::Primitive& p = m.meshes[size_t(m.nodes[size_t(skin)].mesh)].primitives[0];
   const std::vector<glm::vec3> rest = readAccessor<glm::vec3>(m, p.attributes.at("POSITION"));
   const std::vector<uint32_t> source = rigVertexOf(f.assets.skin, f.rig);
-  ASSERT_EQ(p.targets.size(), avatarShapes().size());
+  ASSERT_EQ(p.targets.size(), avatarShapes().size() + 20) << "the shapes, then their arcs' correctives";
   double worst = 0;
-  for (size_t t = 0; t < p.targets.size(); ++t) {
+  for (size_t t = 0; t < avatarShapes().size(); ++t) {
     const AvatarShape& s = avatarShapes()[t];
     const std::vector<glm::vec3> d = readAccessor<glm::vec3>(m, p.targets[t].at("POSITION"));
     const std::vector<glm::vec3> engine = deformSkin(f.head, f.rig, s.faps);
@@ -432,8 +471,9 @@ TEST(GltfExport, EachArkitShapeIsTheEnginesDeformationOfItsFaps) {
 }
 
 // A FAP animation exported with the ARKit shapes alone: each xface frame's
-// fitted weights, applied as a reader applies them, put the skin and the
-// mouth where the engine's own FAP deformation puts them.
+// fitted weights and their arcs' correctives, applied as a reader applies
+// them, put the skin and the mouth where the engine's own FAP deformation
+// puts them.
 TEST(GltfExport, ArkitWeightsFollowTheEnginesDeformationOverTheXfaceFiles) {
   Fixture& f = fixture();
   const std::vector<uint32_t> source = rigVertexOf(f.assets.skin, f.rig);
@@ -455,7 +495,6 @@ TEST(GltfExport, ArkitWeightsFollowTheEnginesDeformationOverTheXfaceFiles) {
     FapValues state{};
     for (size_t i = 0; i < stream.frames.size(); ++i) {
       const FapValues values = expandFrame(stream.frames[i], state);
-      if (i % 6) continue;
       const FrameError d = frameError(f, m, i, values, source, mouth);
       largestMotion = std::max(largestMotion, d.motion);
       errors.push_back(std::max(d.skin, d.mouth));
@@ -469,20 +508,15 @@ TEST(GltfExport, ArkitWeightsFollowTheEnginesDeformationOverTheXfaceFiles) {
       "(largest motion %.1f mm)\n",
       errors.size(), median * 1000, p95 * 1000, most * 1000, largestMotion * 1000);
   EXPECT_GT(largestMotion, 0.005);
-  // Not the FAP targets' 0.5 mm: blendshapes move the lids and the jaw along
-  // straight lines where the rig turns them, and 52 shapes hold fewer brow
-  // motions than the FAPs (README, "Avatar shapes"). Held near where it is, so
-  // a worse table or fit fails.
-  EXPECT_LE(median, 0.0009);
-  EXPECT_LE(p95, 0.0021);
-  EXPECT_LE(most, 0.0032);
+  // The figure, the FAP targets' check: every frame's worst vertex.
+  EXPECT_LE(most, 0.0005);
+  EXPECT_LE(p95, 0.0004);
 }
 
-// The ARKit shapes add up as the engine's FAPs do: a frame's fitted weights,
-// blended as a reader blends them, against the engine playing the FAP values
-// those weights stand for (sum of weight x the shape's FAPs). What differs is
-// the lids' and the jaw's turns, which blendshapes blend along straight lines.
-TEST(GltfExport, ArkitShapesAddUpAsTheEnginesFapsDo) {
+// A reader that drives the 52 weights alone (a live face tracker's stream)
+// blends the jaw and the lids along straight lines: the arcs' correctives are
+// what bring the xface frames within 0.5 mm. Without them the chords show.
+TEST(GltfExport, ArkitShapesWithoutTheirArcsAreChords) {
   Fixture& f = fixture();
   const ArkitFit fit(f.head, f.rig);
   std::vector<double> errors;
@@ -493,20 +527,17 @@ TEST(GltfExport, ArkitShapesAddUpAsTheEnginesFapsDo) {
       const FapValues values = expandFrame(stream.frames[i], state);
       if (i % 4) continue;
       const std::vector<float> w = fit.weights(values);
-      FapValues combined{};
-      for (size_t k = 0; k < kArkitShapeCount; ++k)
-        for (size_t n = 0; n < combined.size(); ++n) combined[n] += w[k] * avatarShapes()[k].faps[n];
-      const std::vector<glm::vec3> engine = fit.engine(combined), blended = fit.blend(w);
+      const std::vector<glm::vec3> engine = fit.engine(values), blended = fit.blend(w);
       double worst = 0;
       for (size_t v = 0; v < engine.size(); ++v) worst = std::max(worst, double(glm::length(engine[v] - blended[v])));
       errors.push_back(worst);
     }
   }
   std::sort(errors.begin(), errors.end());
-  std::printf("ARKit blend vs the engine's FAPs at the same weights: median %.3f mm, max %.3f mm over %zu frames\n",
+  std::printf("the 52 ARKit shapes alone (no arcs) vs the engine: median %.3f mm, max %.3f mm over %zu frames\n",
               errors[errors.size() / 2] * 1000, errors.back() * 1000, errors.size());
-  EXPECT_LE(errors[errors.size() / 2], 0.0012);
-  EXPECT_LE(errors.back(), 0.0015);
+  EXPECT_GT(errors.back(), 0.001) << "the jaw's chord at fear's open mouth";
+  EXPECT_LE(errors.back(), 0.004);
 }
 
 namespace {

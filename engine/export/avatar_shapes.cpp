@@ -116,17 +116,17 @@ std::vector<AvatarShape> buildShapes() {
   pair("mouthStretch", {{6, 120}, {53, 120}, {12, -150}, {59, -150}, {10, -150}, {57, -150}});
   s.push_back(shape("mouthRollLower", {{16, -150}, {52, 150}, {57, 150}, {58, 150}}));
   s.push_back(shape("mouthRollUpper", {{17, -150}, {51, 150}, {55, 150}, {56, 150}}));
-  s.push_back(shape("mouthShrugLower",
-                    {{5, 200}, {10, 200}, {11, 200}, {52, 250}, {57, 250}, {58, 250}, {16, 100}, {18, 200}}));
+  s.push_back(
+      shape("mouthShrugLower", {{5, 200}, {10, 200}, {11, 200}, {52, 200}, {57, 200}, {58, 200}, {16, 50}, {18, 400}}));
   s.push_back(
       shape("mouthShrugUpper", {{4, -100}, {8, -100}, {9, -100}, {51, -150}, {55, -150}, {56, -150}, {17, 100}}));
   pair("mouthPress", {{8, 150}, {55, 150}, {10, 150}, {57, 150}, {4, 75}, {51, 75}, {5, 75}, {52, 75}});
   pair("mouthLowerDown", {{10, -900}, {57, -900}, {5, -450}, {52, -450}});
   pair("mouthUpperUp", {{8, -300}, {55, -300}, {4, -150}, {51, -150}});
   // Brows, cheeks, nose, tongue.
-  pair("browDown", {{31, -150}, {33, -150}, {35, -150}, {37, 100}});
-  s.push_back(shape("browInnerUp", {{31, 300}, {32, 300}, {33, 150}, {34, 150}}));
-  pair("browOuterUp", {{35, 300}, {33, 150}});
+  pair("browDown", {{31, -300}, {33, -200}, {35, -100}, {37, 300}});
+  s.push_back(shape("browInnerUp", {{31, 400}, {32, 400}, {33, 200}, {34, 200}}));
+  pair("browOuterUp", {{35, 400}, {33, 400}});
   s.push_back(shape("cheekPuff", {{39, 300}, {40, 300}}));
   pair("cheekSquint", {{41, 300}});
   pair("noseSneer", {{61, 150}});
@@ -175,13 +175,45 @@ ArkitFit::ArkitFit(const GenericHead& head, const AnimationRig& rig) : head_(hea
   const std::vector<AvatarShape>& shapes = avatarShapes();
   offsets_.resize(kArkitShapeCount);
   for (size_t i = 0; i < kArkitShapeCount; ++i) offsets_[i] = engine(shapes[i].faps);
+  // Each FAP's first-order motion a unit (a central difference: exact for the
+  // translating FAPs, the tangent of the turning ones), and their Gram matrix.
+  std::vector<std::vector<glm::vec3>> unit(kFapCount);
+  for (size_t f = 0; f < kFapCount; ++f) {
+    if (f >= 47 && f <= 49) continue;  // the head's turn: the joints'
+    FapValues plus{}, minus{};
+    plus[f] = kDifferenceStep, minus[f] = -kDifferenceStep;
+    const std::vector<glm::vec3> a = engine(plus), b = engine(minus);
+    bool moves = false;
+    unit[f].resize(a.size());
+    for (size_t v = 0; v < a.size(); ++v) {
+      unit[f][v] = (a[v] - b[v]) / (2.0f * kDifferenceStep);
+      moves = moves || unit[f][v] != glm::vec3(0.0f);
+    }
+    if (!moves) unit[f].clear();
+  }
+  gram_.assign(kFapCount * kFapCount, 0.0);
+  for (size_t f = 0; f < kFapCount; ++f)
+    for (size_t g = f; g < kFapCount && !unit[f].empty(); ++g) {
+      if (unit[g].empty()) continue;
+      double d = 0.0;
+      for (size_t v = 0; v < rest_.size(); ++v) d += double(glm::dot(unit[f][v], unit[g][v]));
+      gram_[f * kFapCount + g] = gram_[g * kFapCount + f] = d;
+    }
+  // The shapes' first-order motions' Gram matrix: S G S' (S: the shapes' FAPs).
   const size_t n = kArkitShapeCount;
+  shapeGram_.assign(n * kFapCount, 0.0);  // S G, row-major
+  for (size_t i = 0; i < n; ++i)
+    for (size_t g = 0; g < kFapCount; ++g) {
+      double d = 0.0;
+      for (size_t f = 0; f < kFapCount; ++f) d += double(shapes[i].faps[f]) * gram_[f * kFapCount + g];
+      shapeGram_[i * kFapCount + g] = d;
+    }
   normal_.assign(n * n, 0.0);
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = i; j < n; ++j) {
+    for (size_t j = 0; j < n; ++j) {
       double d = 0.0;
-      for (size_t v = 0; v < rest_.size(); ++v) d += double(glm::dot(offsets_[i][v], offsets_[j][v]));
-      normal_[i * n + j] = normal_[j * n + i] = d;
+      for (size_t g = 0; g < kFapCount; ++g) d += shapeGram_[i * kFapCount + g] * double(shapes[j].faps[g]);
+      normal_[i * n + j] = d;
     }
 }
 
@@ -210,8 +242,12 @@ std::vector<glm::vec3> ArkitFit::blend(const std::vector<float>& weights) const 
 std::vector<float> ArkitFit::weights(const FapValues& values, const std::vector<float>* from) const {
   const size_t n = kArkitShapeCount;
   const std::vector<AvatarShape>& shapes = avatarShapes();
-  const std::vector<glm::vec3> d = engine(values);
-  // min |T w - d|^2 over 0 <= w <= 1: 0.5 w'Qw + b'w with Q = T'T, b = -T'd,
+  // The fit is made in the FAPs' first-order motions U (a vertex's motion a
+  // unit of each FAP): min |U (S'w - x)|^2 over 0 <= w <= 1, S the shapes'
+  // FAPs, x the frame's. The arcs' correctives (export/internal/head_morphs.h)
+  // make the 52 at w move as the engine moves S'w, so a frame is matched where
+  // its FAPs are, the jaw's and the lids' turns included, and the residual is
+  // what the 52 cannot span. 0.5 w'Qw + b'w with Q = S G S', b = -S G x, G = U'U,
   // a small ridge keeping Q positive definite (the eyes' shapes move no skin).
   const long size = long(n);
   dlib::matrix<double> q(size, size);
@@ -221,7 +257,8 @@ std::vector<float> ArkitFit::weights(const FapValues& values, const std::vector<
   const double ridge = 1e-9 * trace / double(n) + 1e-18;
   for (size_t i = 0; i < n; ++i) {
     double bi = 0.0;
-    for (size_t v = 0; v < d.size(); ++v) bi -= double(glm::dot(offsets_[i][v], d[v]));
+    for (size_t f = 0; f < kFapCount; ++f)
+      if (f < 47 || f > 49) bi -= shapeGram_[i * kFapCount + f] * double(values[f]);
     b(long(i)) = bi;
     for (size_t j = 0; j < n; ++j) q(long(i), long(j)) = normal_[i * n + j] + (i == j ? ridge : 0.0);
     lower(long(i)) = 0.0;

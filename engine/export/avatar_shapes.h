@@ -50,7 +50,9 @@ inline constexpr size_t kArkitShapeCount = 52;
 inline constexpr float kArkitEyeLook = 0.4363323f;  // 25 degrees
 
 // A frame's ARKit weights (52, in avatarShapes() order, each 0..1) from its
-// FAP values: the skin's and the mouth's motion fitted by the ARKit shapes.
+// FAP values: the skin's and the mouth's motion fitted by the ARKit shapes
+// with their arcs' correctives (the jaw's and the lids' turns), in the FAPs'
+// first-order motions.
 class ArkitFit {
 public:
   ArkitFit(const GenericHead& head, const AnimationRig& rig);
@@ -58,8 +60,9 @@ public:
   // frames are alike, so it converges in fewer steps); the answer is the same.
   std::vector<float> weights(const FapValues& values, const std::vector<float>* from = nullptr) const;
 
-  // The shapes' motion at `weights` added up, as a glTF reader applies
-  // morph targets (the skin's vertices, then the mouth's).
+  // The 52 shapes' motion at `weights` added up, as a glTF reader applies
+  // morph targets, without the arcs' correctives (the skin's vertices, then
+  // the mouth's): what a reader that drives the 52 alone shows.
   std::vector<glm::vec3> blend(const std::vector<float>& weights) const;
   // The engine's motion for `values` at the same vertices, the head's turn
   // (FAPs 48-50) left out: a reader turns the head by its joints.
@@ -70,7 +73,10 @@ private:
   const AnimationRig& rig_;
   std::vector<glm::vec3> rest_;                  // skin, then mouth
   std::vector<std::vector<glm::vec3>> offsets_;  // per ARKit shape
-  std::vector<double> normal_;                   // offsets' Gram matrix, row-major
+  std::vector<double> gram_;                     // the FAPs' first-order motions' Gram matrix (68 x 68)
+  std::vector<double> shapeGram_;                // the shapes' FAPs times gram_ (52 x 68)
+  std::vector<double> normal_;                   // the shapes' first-order motions' Gram matrix (52 x 52)
+  static constexpr float kDifferenceStep = 1.0f;
 };
 
 // A FAP stream's ARKit weights, a row a frame, written atomically: .csv

@@ -239,6 +239,7 @@ std::vector<float> frameWeights(const std::vector<MorphTarget>& targets, const F
     for (size_t i = 0; i < targets.size(); ++i) {
       const int a = targets[i].avatar;
       if (a >= 0 && size_t(a) < arkit->size() && !avatarShapes()[size_t(a)].turnsEyes()) w[i] = (*arkit)[size_t(a)];
+      if (targets[i].arkitArc) w[i] = arkitArcWeight(*targets[i].drive, *arkit);
     }
   return w;
 }
@@ -362,7 +363,10 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   const bool mpeg4 = options.morphs != MorphSet::Arkit, avatar = options.morphs != MorphSet::Mpeg4;
   std::vector<MorphTarget> skinTargets;
   if (mpeg4) skinTargets = buildMorphTargets(skinRest, skinInfluences, rig, deformDisplayedSkin);
-  if (avatar) appendTargets(skinTargets, avatarTargets(skinRest, deformDisplayedSkin));
+  if (avatar) {
+    appendTargets(skinTargets, avatarTargets(skinRest, deformDisplayedSkin));
+    appendTargets(skinTargets, arkitArcTargets(skinRest, skinInfluences, rig));
+  }
   MeshPart skinPart{"skin", &assets.skin,
                     addMaterial(m, "skin", addImage(m, buf, "face", faceBytes, format), false, false, 0.6)};
   for (const auto& inf : skinInfluences) {
@@ -389,7 +393,10 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
     for (const Vertex& v : mouth.mesh.vertices) rest.push_back(v.position);
     const auto deform = [&](const FapValues& values) { return deformMouth(mouth, rig, values); };
     if (mpeg4) mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig, deform);
-    if (avatar) appendTargets(mouthTargets, avatarTargets(rest, deform));
+    if (avatar) {
+      appendTargets(mouthTargets, avatarTargets(rest, deform));
+      appendTargets(mouthTargets, arkitArcTargets(rest, rig.mouthInfluences, rig));
+    }
     MeshPart part{"mouth", &*assets.mouth,
                   addMaterial(m, "mouth", addImage(m, buf, "mouth", mouthBytes, format), false, true, 0.4)};
     for (size_t v = 0; v < rest.size(); ++v) {

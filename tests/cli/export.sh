@@ -45,7 +45,7 @@ grep -q "$want" <<<"$out" || fail "the exported head as a generic head: $out (th
 # FAP stream, and the stream as ARKit weight curves (CSV and JSON).
 "$tool" export "$head" -o "$T/arkit.glb" --morphs arkit --fap "$xface/joy.fap" --arkit-curves "$T/joy.csv" > "$T/out" ||
   fail "export --morphs arkit"
-grep -q '72 + 72 + 20 morph targets' "$T/out" || fail "the ARKit set is not 72 shapes on skin and mouth: $(cat "$T/out")"
+grep -q '92 + 92 + 20 morph targets' "$T/out" || fail "the ARKit set is not 72 shapes and 20 arc correctives on skin and mouth: $(cat "$T/out")"
 validate "$T/arkit.glb"
 "$tool" export "$head" -o "$T/arkit2.glb" --morphs arkit --fap "$xface/joy.fap" --arkit-curves "$T/joy.json" > /dev/null ||
   fail "export --arkit-curves .json"

@@ -41,6 +41,9 @@ struct MorphTarget {
   };
   std::optional<Drive> drive;
   int avatar = -1;  // its index in avatarShapes(), for an avatar shape
+  // An ARKit arc corrective (arkitArcTargets): the drive's term, weighted by
+  // arkitArcWeight from the ARKit weights, not from the FAP values.
+  bool arkitArc = false;
 };
 
 // The targets of a mesh deformed by `influences` (skin or mouth) from rest
@@ -56,6 +59,19 @@ std::vector<MorphTarget> buildMorphTargets(const std::vector<glm::vec3>& rest,
 // the whole set under the same names.
 std::vector<MorphTarget> avatarTargets(const std::vector<glm::vec3>& rest,
                                        const std::function<std::vector<glm::vec3>(const FapValues&)>& deform);
+// The ARKit shapes move the jaw and the lids along straight lines where the
+// rig turns them (FAPs 3 and 19-22). Their arcs are put back by correctives:
+// for each turning FAP f of the 52 shapes and n = 2..5, a target holding the
+// n-th term of f's power series (as the MPEG-4 targets), named
+// "arkit_arc_fap<f>_<name>^n", with weight A^n - sum_k w_k a_k^n: a_k is shape
+// k's angle for f, A = sum_k w_k a_k the frame's. Blended with the 52 at
+// weights w, they give the engine's deformation of the shapes' FAPs summed.
+std::vector<int> arkitArcFaps(const AnimationRig& rig);
+std::vector<MorphTarget> arkitArcTargets(const std::vector<glm::vec3>& rest,
+                                         const std::vector<shader_abi::VertexInfluences>& influences,
+                                         const AnimationRig& rig);
+float arkitArcWeight(const MorphTarget::Drive& d, const std::vector<float>& arkit);
+
 // The shapes that turn the eyes, as targets of an eyeball turning about `centre`
 // (`left`: the person's left eye).
 std::vector<MorphTarget> eyeLookTargets(const TriangleMesh& eyeball, glm::vec3 centre, bool left);
