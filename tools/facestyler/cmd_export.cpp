@@ -130,8 +130,8 @@ Command addExportCommand(CLI::App& app, const GlobalOptions&) {
       ->check(checkLightName)
       ->capture_default_str();
   sub->add_option("--morphs", a->morphs,
-                  "Morph targets: mpeg4 (FAPs, visemes, expressions), arkit (ARKit's 52, the Oculus visemes, extras) "
-                  "or all")
+                  "Morph targets: mpeg4 (FAPs, visemes, expressions), arkit (ARKit's 52, the Oculus visemes, extras, "
+                  "the jaw's and the lids' arc correctives) or all")
       ->capture_default_str();
   sub->add_option("--arkit-curves", a->arkitCurves,
                   "Also write the --fap stream as ARKit weight curves, a row a frame (.csv or .json)");
