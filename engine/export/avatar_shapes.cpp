@@ -124,9 +124,9 @@ std::vector<AvatarShape> buildShapes() {
   pair("mouthLowerDown", {{10, -900}, {57, -900}, {5, -450}, {52, -450}});
   pair("mouthUpperUp", {{8, -300}, {55, -300}, {4, -150}, {51, -150}});
   // Brows, cheeks, nose, tongue.
-  pair("browDown", {{31, -300}, {33, -200}, {35, -100}, {37, 300}});
-  s.push_back(shape("browInnerUp", {{31, 400}, {32, 400}, {33, 200}, {34, 200}}));
-  pair("browOuterUp", {{35, 400}, {33, 400}});
+  pair("browDown", {{31, -150}, {33, -100}, {35, -50}, {37, 150}});
+  s.push_back(shape("browInnerUp", {{31, 300}, {32, 300}, {33, 150}, {34, 150}}));
+  pair("browOuterUp", {{35, 300}, {33, 300}});
   s.push_back(shape("cheekPuff", {{39, 300}, {40, 300}}));
   pair("cheekSquint", {{41, 300}});
   pair("noseSneer", {{61, 150}});
