@@ -202,6 +202,19 @@ FrameError frameError(const Fixture& f, const tinygltf::Model& m, size_t frame, 
   return d;
 }
 
+// The head exported with `stream` as its animation and the `morphs` set,
+// read back as a reader reads it.
+tinygltf::Model exportedAnimation(const Fixture& f, const FapStream& stream, MorphSet morphs) {
+  const fs::path out = fs::temp_directory_path() / ("facestyler_gltf_anim_" + std::to_string(::getpid()) + ".glb");
+  GltfExportOptions options;
+  options.morphs = morphs;
+  options.animation = &stream;
+  exportHeadGltf(f.head, f.assets, f.rig, options, out);
+  tinygltf::Model m = load(out);
+  fs::remove(out);
+  return m;
+}
+
 }  // namespace
 
 TEST(GltfExport, MatchesTheEnginesDeformationOnEveryXfaceFrameWithinHalfAMillimetre) {
@@ -213,12 +226,7 @@ TEST(GltfExport, MatchesTheEnginesDeformationOnEveryXfaceFrameWithinHalfAMillime
   for (const auto& entry : fs::directory_iterator(kXface)) {
     if (entry.path().extension() != ".fap") continue;
     const FapStream stream = readFap(entry.path());
-    const fs::path out = fs::temp_directory_path() / ("facestyler_gltf_" + std::to_string(::getpid()) + ".glb");
-    GltfExportOptions options;
-    options.animation = &stream;
-    exportHeadGltf(f.head, f.assets, f.rig, options, out);
-    const tinygltf::Model m = load(out);
-    fs::remove(out);
+    const tinygltf::Model m = exportedAnimation(f, stream, MorphSet::All);
     ASSERT_GE(nodeNamed(m, "skin"), 0);
     ASSERT_GE(nodeNamed(m, "mouth"), 0);
     FapValues state{};
@@ -483,13 +491,7 @@ TEST(GltfExport, ArkitWeightsFollowTheEnginesDeformationOverTheXfaceFiles) {
   for (const auto& entry : fs::directory_iterator(kXface)) {
     if (entry.path().extension() != ".fap") continue;
     const FapStream stream = readFap(entry.path());
-    const fs::path out = tempGlb("gltf_arkit_anim");
-    GltfExportOptions options;
-    options.morphs = MorphSet::Arkit;
-    options.animation = &stream;
-    exportHeadGltf(f.head, f.assets, f.rig, options, out);
-    const tinygltf::Model m = load(out);
-    fs::remove(out);
+    const tinygltf::Model m = exportedAnimation(f, stream, MorphSet::Arkit);
     ASSERT_GE(nodeNamed(m, "skin"), 0);
     ASSERT_GE(nodeNamed(m, "mouth"), 0);
     FapValues state{};
