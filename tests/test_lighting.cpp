@@ -207,14 +207,50 @@ TEST(MapCompletion, RunsOverSmallIslandsOfSeenTexels) {
   o.detail = 0.0f;
   o.mirror = false;
   o.prior = glm::vec3(0.3f, 0.2f, 0.15f);
+  // A collar's patch below the jaw: 1/300 of the map, still an island.
+  for (int y = 440; y < 470; ++y)
+    for (int x = 40; x < 70; ++x) {
+      uint8_t* p = map.at(x, y);
+      p[0] = 240, p[1] = 240, p[2] = 240, p[3] = 255;
+    }
   const Image8 done = completeMap(map, {}, o);
   EXPECT_EQ(done.at(62, 255)[3], 128);
+  EXPECT_EQ(done.at(55, 455)[3], 128);
   const int g = done.at(62, 255)[1];
   EXPECT_GT(g, 30 + 20) << "the island kept whole";
   // Four texels beside it: within a few levels of the fill further away.
   EXPECT_NEAR(int(done.at(56, 255)[1]), int(done.at(40, 255)[1]), 6);
   for (int y = size / 4; y < 3 * size / 4; y += 9)
     for (int x = size / 2 - 20; x < size / 2 + 20; ++x) ASSERT_EQ(done.at(x, y)[3], map.at(x, y)[3]);
+}
+
+TEST(MapCompletion, UnderACoverTheFillTakesTheCoversColour) {
+  // The hair over the scalp: its colour under the shell (the top of the map),
+  // the skin's prior elsewhere; the face stays as it was seen.
+  const int size = 256;
+  const Image8 map = syntheticMap(size, 0.35f, 0.65f, 5);
+  CompletionOptions o;
+  o.detail = 0.0f;
+  o.mirror = false;
+  o.prior = glm::vec3(0.45f, 0.25f, 0.18f);
+  const Image8 bare = completeMap(map, {}, o);
+  o.cover.size = 64;
+  o.cover.colour = glm::vec3(0.02f, 0.015f, 0.01f);
+  o.cover.weight.assign(64 * 64, 0.0f);
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < 64; ++x) o.cover.weight[size_t(y) * 64 + size_t(x)] = 1.0f;
+  const Image8 done = completeMap(map, {}, o);
+  const int hairG = encodeMapValue(0.015f), skinG = encodeMapValue(0.25f);
+  EXPECT_NEAR(int(done.at(20, 10)[1]), hairG, 6) << "under the cover";
+  EXPECT_NEAR(int(bare.at(20, 10)[1]), skinG, 12) << "no cover: the prior";
+  EXPECT_NEAR(int(done.at(20, 150)[1]), int(bare.at(20, 150)[1]), 3) << "beside the cover";
+  for (int y = size / 4; y < 3 * size / 4; y += 9)
+    for (int x = size / 2 - 10; x < size / 2 + 10; ++x)
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(done.at(x, y)[c], map.at(x, y)[c]);
+  // A cover of another size than its weights: none.
+  o.cover.size = 63;
+  const Image8 ignored = completeMap(map, {}, o);
+  EXPECT_EQ(ignored.pixels, bare.pixels);
 }
 
 TEST(MapCompletion, RefusesAMaskOfAnotherSize) {

@@ -16,6 +16,7 @@ namespace facestyler {
 namespace {
 
 constexpr float kSure = 254.5f / 255.0f;  // alpha 255 in the 8-bit map
+constexpr float kMirrorMidline = 0.01f;   // the mirror fades in from this far (of the width) from the midline
 
 float smoothstep(float a, float b, float x) {
   const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
@@ -307,6 +308,28 @@ cv::Mat mirrorWeights(const Work& in, int ps) {
   return full;
 }
 
+// The cover's weight at each texel of a w x h work (empty: no cover).
+std::vector<float> coverAt(const CompletionCover& cover, int w, int h) {
+  const int s = cover.size;
+  if (s <= 0 || cover.weight.size() != size_t(s) * size_t(s)) return {};
+  std::vector<float> out(size_t(w) * size_t(h));
+  for (int y = 0; y < h; ++y) {
+    const float fy = std::clamp((float(y) + 0.5f) * float(s) / float(h) - 0.5f, 0.0f, float(s - 1));
+    const int y0 = int(fy), y1 = std::min(y0 + 1, s - 1);
+    const float ty = fy - float(y0);
+    for (int x = 0; x < w; ++x) {
+      float fx = (float(x) + 0.5f) * float(s) / float(w) - 0.5f;
+      if (fx < 0.0f) fx += float(s);
+      const int x0 = int(fx) % s, x1 = (x0 + 1) % s;
+      const float tx = fx - std::floor(fx);
+      auto at = [&](int xx, int yy) { return cover.weight[size_t(yy) * size_t(s) + size_t(xx)]; };
+      out[size_t(y) * size_t(w) + size_t(x)] =
+          (at(x0, y0) * (1 - tx) + at(x1, y0) * tx) * (1 - ty) + (at(x0, y1) * (1 - tx) + at(x1, y1) * tx) * ty;
+    }
+  }
+  return out;
+}
+
 // The encoding's inverse, tabulated.
 const std::array<float, 256>& decodeTable() {
   static const std::array<float, 256> table = [] {
@@ -383,6 +406,12 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
   }
   const float detailScale = options.detail * float(std::sqrt(0.5));
   const cv::Mat mirror = options.mirror ? mirrorWeights(in, ps) : cv::Mat();
+  const std::vector<float> cover = coverAt(options.cover, w, h);
+  // Within a few hundredths of the width of the midline a texel's mirror lies
+  // beside it: it brings nothing the membrane does not, only its own edges
+  // (the chin's contour) reflected, so the mirror fades out there.
+  const float mid = 0.5f * float(w - 1), fadeFrom = kMirrorMidline * float(w);
+  auto midlineFade = [&](int x) { return smoothstep(fadeFrom, 2.5f * fadeFrom, std::abs(float(x) - mid)); };
   Level membrane;  // the membrane of (seen - guide)
   membrane.w = w;
   membrane.h = h;
@@ -398,15 +427,16 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
     const uint8_t* isSeen = seen.ptr<uint8_t>(y);
     for (int x = 0, xa = 0, xb = 0; x < w; ++x) {
       const size_t i = row + size_t(x);
-      glm::vec3 g = prior;
+      const float cw = cover.empty() ? 0.0f : cover[i];
+      glm::vec3 g = glm::mix(prior, options.cover.colour, cw);
       if (a) {
-        const cv::Vec3f d = (a[xa] + b[xb]) * detailScale;
+        const cv::Vec3f d = (a[xa] + b[xb]) * (detailScale * (1.0f - cw));
         g += glm::vec3(d[0], d[1], d[2]);
         detailed += !isSeen[x];
         if (++xa == tileA.cols) xa = 0;
         if (++xb == tileB.cols) xb = 0;
       }
-      const float mw = m ? m[x] : 0.0f;
+      const float mw = m ? m[x] * midlineFade(x) : 0.0f;
       if (mw > 0.001f) g = glm::mix(g, in.colour[row + size_t(w - 1 - x)], mw);
       mirrored += !isSeen[x] && mw > 0.5f;
       fill[i] = g;
@@ -432,7 +462,7 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
   return fill;
 }
 
-// Islands: sure texels in patches under a 500th of the map (what a grazing
+// Islands: sure texels in patches under a 200th of the map (what a grazing
 // view sees of an ear's rim or of hair beside it, a collar below the jaw).
 // Their colours may be right, but they are no boundary for the fill to keep
 // to: the fill runs over them and they keep half their weight.
@@ -446,7 +476,7 @@ Image8 withoutIslands(const Image8& map) {
   for (size_t i = 0; i < n; ++i) {
     if (!sure.data[i]) continue;
     const int l = labels.at<int>(int(i / size_t(w)), int(i % size_t(w)));
-    if (l > 0 && l < count && double(stats.at<int>(l, cv::CC_STAT_AREA)) * 500.0 >= double(n)) continue;
+    if (l > 0 && l < count && double(stats.at<int>(l, cv::CC_STAT_AREA)) * 200.0 >= double(n)) continue;
     out.pixels[4 * i + 3] = 128;
   }
   return out;

@@ -5,10 +5,16 @@
 // the back of the head), and carries texture rather than one flat colour.
 //
 // 1. The guide: where a texel's mirror image (u -> 1 - u: the head is nearly
-//    symmetric) was seen well, the mirror's colour; elsewhere the prior
+//    symmetric) was seen well, the mirror's colour (fading out within a
+//    hundredth or two of the width of the midline, where the mirror is beside
+//    the texel and brings only its edges); elsewhere the prior
 //    colour plus detail synthesized from the seen texels `detailSource`
 //    marks (skin, hair): their high frequencies, copied in windowed patches
 //    into two periodic tiles of unrelated sizes (variance kept), summed.
+//    Where `cover` says another surface lies over the map (the hair over the
+//    scalp), the guide turns to that surface's colour instead, so the fill
+//    continues the edges the photograph shows there (a hairline, a cap's rim)
+//    rather than blurring them into the skin.
 // 2. The membrane: the difference between the seen texels and the guide,
 //    spread over the gaps by a screened Laplace solve (periodic across the
 //    wrap-around; multigrid from coarse to fine), so guide + difference meets
@@ -17,7 +23,7 @@
 //    the fill.
 // The fill is worked out at up to `workingSide` texels a side and
 // interpolated; the seen texels stay as they are at full size, except islands
-// of them under a 500th of the map (an ear's rim seen at a grazing angle),
+// of them under a 200th of the map (an ear's rim seen at a grazing angle),
 // which the fill runs over, keeping half their weight.
 #pragma once
 
@@ -28,8 +34,17 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 namespace facestyler {
+
+// A weight per texel of a square lattice over the map (bilinear, wrapping in
+// x): how much of another colour the guide takes there.
+struct CompletionCover {
+  int size = 0;               // texels a side; 0: none
+  std::vector<float> weight;  // size x size, in [0, 1]
+  glm::vec3 colour{0.0f};     // linear
+};
 
 struct CompletionOptions {
   // What the fill fades to far from everything seen (linear light); none:
@@ -42,6 +57,7 @@ struct CompletionOptions {
   int workingSide = 1024;    // the fill's resolution at most
   float detailScale = 0.0f;  // the detail's coarsest scale (blur sigma, working texels); 0: width / 512
   uint32_t seed = 1;
+  CompletionCover cover;  // none by default
 };
 
 struct CompletionStats {

@@ -351,6 +351,11 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
   const auto completionStart = Clock::now();
   FinishOptions faceFinish;
   faceFinish.regions = &b.head.region;
+  if (b.assets.hair && hairSettings.fillColour) {
+    faceFinish.cover = &*b.assets.hair;
+    faceFinish.coverEdge = &b.hairEdge;
+    faceFinish.coverColour = *hairSettings.fillColour * *hairSettings.fillColour;
+  }
   FinishOptions hairFinish;
   hairFinish.vertical = true;
   hairFinish.detail = 1.2f;

@@ -15,6 +15,29 @@ bool lendsDetail(Region r) {
 
 // The rasterized surface's resolution: normals and regions vary slowly.
 constexpr int kRasterSide = 1024;
+// The cover's (the hair's reach over the scalp).
+constexpr int kCoverSide = 512;
+
+// How much of each texel of the surface's cylinder map `cover` lies over:
+// its `edge` (0 on its rim, 1 a band inside), eased.
+CompletionCover coverOf(const TriangleMesh& cover, const std::vector<float>& edge, const CylinderProjection& cylinder,
+                        glm::vec3 colour) {
+  CompletionCover out;
+  if (edge.size() != cover.vertices.size()) return out;
+  const CylinderRaster raster = rasterizeOnCylinder(cover, cylinder, kCoverSide);
+  out.size = kCoverSide;
+  out.colour = colour;
+  out.weight.assign(size_t(kCoverSide) * size_t(kCoverSide), 0.0f);
+  for (size_t i = 0; i < out.weight.size(); ++i) {
+    const int32_t t = raster.triangle[i];
+    if (t < 0) continue;
+    float e = 0.0f;
+    for (int k = 0; k < 3; ++k) e += raster.bary[i][k] * edge[cover.indices[3 * size_t(t) + size_t(k)]];
+    const float x = std::clamp(e, 0.0f, 1.0f);
+    out.weight[i] = x * x * (3.0f - 2.0f * x);
+  }
+  return out;
+}
 
 // Value noise in [0, 1] on a lattice `fu` x `fv` cells over the unit square, periodic in u.
 float valueNoise(float u, float v, int fu, int fv, uint32_t seed) {
@@ -117,6 +140,8 @@ FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, cons
   completion.detail = options.detail;
   completion.detailScale = options.detailScale;
   completion.seed = options.seed;
+  if (options.cover && options.coverEdge && options.coverColour)
+    completion.cover = coverOf(*options.cover, *options.coverEdge, cylinder, *options.coverColour);
   FinishedMap out;
   out.albedo = completeMap(map, source, completion, &out.stats);
 

@@ -40,6 +40,14 @@ struct FinishOptions {
   // surface: 0 on the hairline) the hair thins out in strands.
   const std::vector<float>* edge = nullptr;
   std::optional<glm::vec3> transparentNear;
+  // Face: the hair shell over the scalp (its `edge` as above) and the hair's
+  // colour (linear). Under the shell the fill turns to the hair's colour, so a
+  // hairline or a cap's rim the photograph shows is continued around the head
+  // (CompletionOptions::cover), and the skin shows no bald crown where the
+  // shell thins out.
+  const TriangleMesh* cover = nullptr;
+  const std::vector<float>* coverEdge = nullptr;
+  std::optional<glm::vec3> coverColour;
 };
 
 // `albedo` shaded by `light` at each texel's normal, the texels found through

@@ -461,17 +461,25 @@ PortraitResult evaluatePortrait(gpu::Context& ctx, const GenericHead& generic, c
   const auto t0 = std::chrono::steady_clock::now();
   const HeadBuild build = buildHead(ctx, generic, init.output, options);
   r.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  saveImage(workDir / "face_map.png", build.assets.faceMap);  // the albedo, alpha 255 where seen
   r.seams =
       measureSeams(build.assets.faceMap, surfaceMask(build.head.skin, build.cylinder, build.assets.faceMap.width));
   r.hairStyle = build.hairStyle.hair ? std::string(toString(build.hairStyle.length)) : "none (bald)";
   r.hairEvidence = build.hairStyle.evidence;
   // From behind: the head's silhouette, and where the hair covers it (the
-  // pixels that change when the hair is drawn).
+  // pixels that change when the hair is drawn), with the skin in one flat
+  // colour no hair has (the face map under the hair is the hair's colour).
   AnimationRig rig = headRig(build);
   HeadAssets whole = build.assets, bare = build.assets;
   whole.bust.reset();
   bare.bust.reset();
   bare.hair.reset();
+  for (HeadAssets* a : {&whole, &bare})
+    for (size_t i = 0; i < a->faceMap.pixels.size(); i += 4) {
+      a->faceMap.pixels[i] = 0;
+      a->faceMap.pixels[i + 1] = 255;
+      a->faceMap.pixels[i + 2] = 0;
+    }
   const Image8 withHair = renderHeadPreview(ctx, whole, rig, 180.0f, 384);
   const Image8 without = renderHeadPreview(ctx, bare, rig, 180.0f, 384);
   saveImage(workDir / "back_with_hair.png", withHair);
