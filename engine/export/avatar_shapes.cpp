@@ -173,8 +173,6 @@ ArkitFit::ArkitFit(const GenericHead& head, const AnimationRig& rig) : head_(hea
   if (rig.mouth)
     for (const Vertex& v : rig.mouth->mesh.vertices) rest_.push_back(v.position);
   const std::vector<AvatarShape>& shapes = avatarShapes();
-  offsets_.resize(kArkitShapeCount);
-  for (size_t i = 0; i < kArkitShapeCount; ++i) offsets_[i] = engine(shapes[i].faps);
   // Each FAP's first-order motion a unit (a central difference: exact for the
   // translating FAPs, the tangent of the turning ones), and their Gram matrix.
   std::vector<std::vector<glm::vec3>> unit(kFapCount);
@@ -232,6 +230,11 @@ std::vector<glm::vec3> ArkitFit::engine(const FapValues& values) const {
 }
 
 std::vector<glm::vec3> ArkitFit::blend(const std::vector<float>& weights) const {
+  // The shapes' offsets (52 deformations) only when asked for: the export needs none.
+  std::call_once(offsetsOnce_, [&] {
+    offsets_.resize(kArkitShapeCount);
+    for (size_t i = 0; i < kArkitShapeCount; ++i) offsets_[i] = engine(avatarShapes()[i].faps);
+  });
   std::vector<glm::vec3> out(rest_.size(), glm::vec3(0.0f));
   for (size_t i = 0; i < kArkitShapeCount && i < weights.size(); ++i)
     if (weights[i] != 0.0f)

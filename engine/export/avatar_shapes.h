@@ -21,6 +21,7 @@
 #include "head/generic_head.h"
 
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -71,11 +72,12 @@ public:
 private:
   const GenericHead& head_;
   const AnimationRig& rig_;
-  std::vector<glm::vec3> rest_;                  // skin, then mouth
-  std::vector<std::vector<glm::vec3>> offsets_;  // per ARKit shape
-  std::vector<double> gram_;                     // the FAPs' first-order motions' Gram matrix (68 x 68)
-  std::vector<double> shapeGram_;                // the shapes' FAPs times gram_ (52 x 68)
-  std::vector<double> normal_;                   // the shapes' first-order motions' Gram matrix (52 x 52)
+  std::vector<glm::vec3> rest_;  // skin, then mouth
+  mutable std::once_flag offsetsOnce_;
+  mutable std::vector<std::vector<glm::vec3>> offsets_;  // per ARKit shape, made by the first blend()
+  std::vector<double> gram_;                             // the FAPs' first-order motions' Gram matrix (68 x 68)
+  std::vector<double> shapeGram_;                        // the shapes' FAPs times gram_ (52 x 68)
+  std::vector<double> normal_;                           // the shapes' first-order motions' Gram matrix (52 x 52)
   static constexpr float kDifferenceStep = 1.0f;
 };
 
