@@ -323,8 +323,9 @@ std::vector<float> coverAt(const CompletionCover& cover, int w, int h) {
       const int x0 = int(fx) % s, x1 = (x0 + 1) % s;
       const float tx = fx - std::floor(fx);
       auto at = [&](int xx, int yy) { return cover.weight[size_t(yy) * size_t(s) + size_t(xx)]; };
-      out[size_t(y) * size_t(w) + size_t(x)] =
+      const float v =
           (at(x0, y0) * (1 - tx) + at(x1, y0) * tx) * (1 - ty) + (at(x0, y1) * (1 - tx) + at(x1, y1) * tx) * ty;
+      out[size_t(y) * size_t(w) + size_t(x)] = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
     }
   }
   return out;
