@@ -191,6 +191,47 @@ TEST(MapCompletion, TakesTheMirrorWhereOnlyTheOtherSideWasSeen) {
   EXPECT_LT(int(plain.at(size - 1 - 95, 128)[1]), int(plain.at(size - 1 - 95, 128)[0]));
 }
 
+TEST(MapCompletion, ReflectsTheSeenSideAcrossTheBoundaryOfALargeGap) {
+  // Seen on the left (to u = 0.4, sure up to the edge), ending in a dark rim
+  // 3 texels wide (a jaw's shadow line, a hairline); a small hole in the seen
+  // part (a nostril); nothing seen on the right.
+  const int size = 512, edge = int(0.4f * float(size));
+  Image8 map(size, size);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      uint8_t* p = map.at(x, y);
+      const bool rim = x >= edge - 3;
+      const bool hole = std::abs(x - 100) < 6 && std::abs(y - 256) < 6;
+      const bool seen = x < edge && !hole;
+      p[0] = seen ? uint8_t(rim ? 90 : 210) : 0;
+      p[1] = seen ? uint8_t(rim ? 60 : 160) : 0;
+      p[2] = seen ? uint8_t(rim ? 45 : 130) : 0;
+      p[3] = seen ? 255 : 0;
+    }
+  CompletionOptions o;
+  o.detail = 0.0f;
+  o.mirror = false;
+  o.prior = glm::vec3(0.5f, 0.3f, 0.22f);
+  const Image8 reflected = completeMap(map, {}, o);
+  o.reflect = 0.0f;
+  const Image8 plain = completeMap(map, {}, o);
+  for (int y = 64; y < size - 64; y += 16) {
+    // Mirrored about the boundary: the rim's three texels, then the face's colour.
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(int(reflected.at(edge + d, y)[0]), 90, 3) << y << " " << d;
+    EXPECT_NEAR(int(reflected.at(edge + 3, y)[0]), 210, 3) << y;
+    // Bands of 4 texels either side of the boundary agree; without the
+    // reflection the fill carries the rim's dark out from the boundary.
+    const glm::vec3 seen = bandMeanLab(reflected, edge - 4, edge, y, y + 16);
+    EXPECT_LT(deltaE2000(seen, bandMeanLab(reflected, edge, edge + 4, y, y + 16)), 1.0f) << y;
+    EXPECT_GT(deltaE2000(seen, bandMeanLab(plain, edge, edge + 4, y, y + 16)), 4.0f) << y;
+  }
+  // Beyond its reach (a 48th of the width) the fill is the plain fill, and a small hole takes none of it.
+  const int far = edge + size / 48 + 2;
+  for (int y = 64; y < size - 64; y += 16)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(int(reflected.at(far, y)[c]), int(plain.at(far, y)[c]), 1) << y;
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(reflected.at(100, 256)[c], plain.at(100, 256)[c]);
+}
+
 TEST(MapCompletion, RunsOverSmallIslandsOfSeenTexels) {
   // A dark island of sure texels (an ear's rim seen at a grazing angle) far
   // out in the fill: no boundary the fill keeps to. It keeps half its weight

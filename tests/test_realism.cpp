@@ -7,6 +7,7 @@
 #include "gpu_test.h"
 #include "head/generic_head.h"
 
+#include <cmath>
 #include <map>
 
 using namespace facestyler;
@@ -39,7 +40,7 @@ TEST_F(Realism, NewViewsMeetTheFloorsUnderRealConditions) {
   EXPECT_GE(r["f_world_light_one_view"].psnrAt30, 27.0);
   // A turned head: one photograph from 25 degrees, new views at +-45.
   EXPECT_GE(r["g_turned_25_one_view"].psnrAt45, 26.0);
-  // One front view at +-60: the issue asks 30 dB; 27.6 is reached (held at 26.5).
+  // One front view at +-60: the issue asks 30 dB; 27.4 is reached (held at 26.5).
   EXPECT_GE(r["b_one_front_view"].psnrAt60, 26.5);
   // No seam where the photographs meet the fill, nor across the wrap-around.
   for (const auto& [name, result] : r) {
@@ -55,11 +56,41 @@ TEST_F(Realism, NewViewsMeetTheFloorsUnderRealConditions) {
   // every new angle, under every masked condition.
   for (const auto& [name, result] : r)
     if (result.condition.masks) EXPECT_LE(result.darkMax, 0.001) << name;
-  // The rim measure sees rims: unmasked, the background's darker squares reach
-  // the silhouettes' texels (a few pixels of one new view). (The leak measure's
-  // check that an unmasked bake takes the background into its fill is gone:
-  // the fill is now the membrane of the sure texels, which the background's
-  // grazing texels do not reach, so unmasked and masked leak alike, ~0.1%.)
-  EXPECT_GT(r["c_background_unmasked"].darkMax, 0.00002);
+  // (The leak measure's check that an unmasked bake takes the background into
+  // its fill is gone: the fill is now the membrane of the sure texels, which
+  // the background's grazing texels do not reach, so unmasked and masked leak
+  // alike, ~0.1%. Nor does the background's darker squares reach the
+  // silhouettes any more, now that the fill by the boundary mirrors the seen
+  // side: DarkRimsAreSeen below shows the rim measure sees rims.)
+  EXPECT_LE(r["c_background_unmasked"].darkMax, 0.001);
   EXPECT_LE(r["c_background_unmasked"].leakedAnywhere, 0.005);
+}
+
+// The dark-rim measure: a rim 2 pixels wide, a few pixels inside a disc's
+// edge and at a third of its brightness, is seen; the same disc without it
+// is not; PSNR and overlap come out as they should.
+TEST(RealismMeasure, DarkRimsAreSeen) {
+  const int size = 128;
+  auto disc = [&](bool rim) {
+    Image8 img(size, size);
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        uint8_t* p = img.at(x, y);
+        const float r = std::hypot(float(x) - 64.0f, float(y) - 64.0f);
+        const bool in = r < 50.0f, dark = rim && r >= 45.0f && r < 47.0f;
+        p[0] = in ? uint8_t(dark ? 60 : 180) : 255;
+        p[1] = in ? uint8_t(dark ? 50 : 150) : 0;
+        p[2] = in ? uint8_t(dark ? 40 : 120) : 255;
+        p[3] = 255;
+      }
+    return img;
+  };
+  const Image8 clean = disc(false), rimmed = disc(true);
+  const bench::NovelView same = bench::compareViews(clean, clean), rims = bench::compareViews(clean, rimmed);
+  EXPECT_EQ(same.dark, 0.0);
+  EXPECT_EQ(same.psnr, 99.0);
+  EXPECT_NEAR(same.overlap, 1.0, 1e-9);
+  EXPECT_GT(rims.dark, 0.03);  // the ring is ~600 of the disc's ~7500 pixels
+  EXPECT_LT(rims.dark, 0.12);
+  EXPECT_LT(rims.psnr, 25.0);
 }

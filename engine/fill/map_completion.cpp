@@ -308,6 +308,64 @@ cv::Mat mirrorWeights(const Work& in, int ps) {
   return full;
 }
 
+// Near the boundary of a large gap: each unseen texel p within `reach` of a
+// seen one, the seen colour at its mirror image across the boundary (about
+// the edge beyond p's nearest seen texel q: the texel next to p takes q, the
+// one after it q's inner neighbour, and so on), and the weight the fill takes
+// it at (1 out to a third of `reach`, easing to 0 at `reach`; 0 where the
+// image is not seen). A seen side that darkens or lightens up to the boundary
+// (a jaw's shadow line, a hairline, a cap's rim) then goes on as its own
+// mirror image for a few texels before the fill proper: the colours either
+// side of the boundary agree over a band, not only at the last texel, and
+// the filled side carries the photograph's own texture there.
+struct Reflection {
+  std::vector<glm::vec3> colour;
+  std::vector<float> weight;  // empty: none
+};
+
+Reflection reflectionAcross(const Work& in, const cv::Mat& seen, float reach) {
+  const int w = in.width, h = in.height;
+  Reflection out;
+  if (reach < 1.0f || cv::countNonZero(seen) == 0) return out;
+  cv::Mat unseen = seen == 0, dist, labels;
+  cv::distanceTransform(unseen, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  // Each seen texel's label is its own: the table from label to texel.
+  double maxLabel = 0.0;
+  cv::minMaxLoc(labels, nullptr, &maxLabel);
+  std::vector<cv::Point> where(size_t(maxLabel) + 1, cv::Point(-1, -1));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (seen.at<uint8_t>(y, x)) where[size_t(labels.at<int>(y, x))] = {x, y};
+  const size_t n = size_t(w) * size_t(h);
+  // Only the large gaps (a 200th of the map or more: the sides, the back, under
+  // the chin): a small one (a nostril, the mouth's slit, behind an eyeball)
+  // would take its rim reflected from all round, a ragged ring.
+  cv::Mat gaps, gapStats, centroids;
+  const int gapCount = cv::connectedComponentsWithStats(unseen, gaps, gapStats, centroids, 4, CV_32S);
+  out.colour.assign(n, glm::vec3(0.0f));
+  out.weight.assign(n, 0.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float d = dist.at<float>(y, x);
+      if (seen.at<uint8_t>(y, x) || d >= reach) continue;
+      const int gap = gaps.at<int>(y, x);
+      if (gap <= 0 || gap >= gapCount || double(gapStats.at<int>(gap, cv::CC_STAT_AREA)) * 200.0 < double(n)) continue;
+      const int l = labels.at<int>(y, x);
+      if (l < 0 || size_t(l) >= where.size() || where[size_t(l)].x < 0) continue;
+      const cv::Point q = where[size_t(l)];
+      // Mirrored about the boundary, half a texel beyond q (q's image is q).
+      const int dx = x - q.x, dy = y - q.y;
+      const float len = std::sqrt(float(dx * dx + dy * dy));
+      const int rx = q.x - dx + int(std::lround(float(dx) / len)), ry = q.y - dy + int(std::lround(float(dy) / len));
+      const bool inside = rx >= 0 && ry >= 0 && rx < w && ry < h && seen.at<uint8_t>(ry, rx);
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      if (!inside) continue;
+      out.colour[i] = in.colour[size_t(ry) * size_t(w) + size_t(rx)];
+      out.weight[i] = 1.0f - smoothstep(reach / 3.0f, reach, d);
+    }
+  return out;
+}
+
 // The cover's weight at each texel of a w x h work (empty: no cover).
 std::vector<float> coverAt(const CompletionCover& cover, int w, int h) {
   const int s = cover.size;
@@ -408,6 +466,7 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
   const float detailScale = options.detail * float(std::sqrt(0.5));
   const cv::Mat mirror = options.mirror ? mirrorWeights(in, ps) : cv::Mat();
   const std::vector<float> cover = coverAt(options.cover, w, h);
+  const Reflection reflection = reflectionAcross(in, seen, options.reflect * float(w));
   // Within a few hundredths of the width of the midline a texel's mirror lies
   // beside it: it brings nothing the membrane does not, only its own edges
   // (the chin's contour) reflected, so the mirror fades out there.
@@ -457,9 +516,11 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
   const float reachTexels = std::max(1.0f, options.reach * float(w));
   const float lambda = options.prior ? 1.0f / (reachTexels * reachTexels) : 0.0f;
   if (seenCount > 0) solveMembrane(membrane, lambda, std::max(8, w / 128));
-  for (size_t i = 0; i < n; ++i)
-    fill[i] =
-        glm::max(fill[i] + glm::vec3(membrane.v[3 * i], membrane.v[3 * i + 1], membrane.v[3 * i + 2]), glm::vec3(0.0f));
+  for (size_t i = 0; i < n; ++i) {
+    glm::vec3 f = fill[i] + glm::vec3(membrane.v[3 * i], membrane.v[3 * i + 1], membrane.v[3 * i + 2]);
+    if (!reflection.weight.empty()) f = glm::mix(f, reflection.colour[i], reflection.weight[i]);  // 3.
+    fill[i] = glm::max(f, glm::vec3(0.0f));
+  }
   return fill;
 }
 
@@ -525,7 +586,7 @@ Image8 completeMap(const Image8& input, std::span<const uint8_t> detailSource, c
     for (size_t i = 0; i < n; ++i)
       if (sure.data[i] && !opened.data[i]) out.pixels[4 * i + 3] = 128;
   }
-  // 3. At full size: confidence x the photographs + (1 - confidence) x the fill (bilinear, wrapping in x).
+  // 4. At full size: confidence x the photographs + (1 - confidence) x the fill (bilinear, wrapping in x).
   const auto& decode = decodeTable();
   const int ww = work.width, wh = work.height;
   for (int y = 0; y < map.height; ++y) {

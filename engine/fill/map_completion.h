@@ -19,7 +19,12 @@
 //    spread over the gaps by a screened Laplace solve (periodic across the
 //    wrap-around; multigrid from coarse to fine), so guide + difference meets
 //    every seen texel at the boundary and fades to the guide far from it.
-// 3. Each texel: confidence x its photographs' colour + (1 - confidence) x
+// 3. The reflection: within a 48th of the width of a large gap's boundary
+//    (a 200th of the map or more: the sides, the back, under the chin), the
+//    fill turns into the seen side's mirror image across the boundary, so a
+//    shadow line or a hairline the photograph ends on is mirrored rather
+//    than cut off, and the colours a few texels either side agree.
+// 4. Each texel: confidence x its photographs' colour + (1 - confidence) x
 //    the fill.
 // The fill is worked out at up to `workingSide` texels a side and
 // interpolated; the seen texels stay as they are at full size, except islands
@@ -50,12 +55,13 @@ struct CompletionOptions {
   // What the fill fades to far from everything seen (linear light); none:
   // the mean of what was seen.
   std::optional<glm::vec3> prior;
-  bool mirror = true;        // the map is left-right symmetric about its middle
-  float detail = 1.0f;       // strength of the synthesized detail (0: none)
-  float reach = 1.0f / 6;    // how far (of the width) the seen colours carry into the prior
-  bool vertical = false;     // detail patches keep their orientation (strands): no flips
-  int workingSide = 1024;    // the fill's resolution at most
-  float detailScale = 0.0f;  // the detail's coarsest scale (blur sigma, working texels); 0: width / 512
+  bool mirror = true;         // the map is left-right symmetric about its middle
+  float detail = 1.0f;        // strength of the synthesized detail (0: none)
+  float reach = 1.0f / 6;     // how far (of the width) the seen colours carry into the prior
+  float reflect = 1.0f / 48;  // how far (of the width) the seen side is mirrored across a large gap's boundary (0: not)
+  bool vertical = false;      // detail patches keep their orientation (strands): no flips
+  int workingSide = 1024;     // the fill's resolution at most
+  float detailScale = 0.0f;   // the detail's coarsest scale (blur sigma, working texels); 0: width / 512
   uint32_t seed = 1;
   CompletionCover cover;  // none by default
 };

@@ -150,10 +150,29 @@ private:
 
 bool isBackground(const uint8_t* p) { return p[0] == 255 && p[1] == 0 && p[2] == 255; }
 
+Image8 sideBySide(const Image8& a, const Image8& b) {
+  Image8 out(a.width + b.width, a.height);
+  for (int y = 0; y < a.height; ++y) {
+    std::copy_n(a.at(0, y), size_t(a.width) * 4, out.at(0, y));
+    std::copy_n(b.at(0, y), size_t(b.width) * 4, out.at(a.width, y));
+  }
+  return out;
+}
+
+// Where the skin covers the map (its texels of a surface, not the eye openings').
+std::vector<uint8_t> surfaceMask(const TriangleMesh& skin, const CylinderProjection& cylinder, int size) {
+  const CylinderRaster raster = rasterizeOnCylinder(skin, cylinder, size);
+  std::vector<uint8_t> m(raster.triangle.size());
+  for (size_t i = 0; i < m.size(); ++i) m[i] = raster.triangle[i] >= 0 ? 1 : 0;
+  return m;
+}
+
+}  // namespace
+
 // PSNR and SSIM (luminance, Gaussian 11x11 window, sigma 1.5) over the
 // pixels both images cover, the silhouettes' intersection over union, and the
 // dark-rim share (`b` far darker than `a`, a pixel in from the silhouettes).
-NovelView compare(const Image8& a, const Image8& b) {
+NovelView compareViews(const Image8& a, const Image8& b) {
   NovelView out;
   size_t both = 0, either = 0;
   double se = 0.0;
@@ -207,25 +226,6 @@ NovelView compare(const Image8& a, const Image8& b) {
   out.dark = counted ? double(dark) / double(counted) : 0.0;
   return out;
 }
-
-Image8 sideBySide(const Image8& a, const Image8& b) {
-  Image8 out(a.width + b.width, a.height);
-  for (int y = 0; y < a.height; ++y) {
-    std::copy_n(a.at(0, y), size_t(a.width) * 4, out.at(0, y));
-    std::copy_n(b.at(0, y), size_t(b.width) * 4, out.at(a.width, y));
-  }
-  return out;
-}
-
-// Where the skin covers the map (its texels of a surface, not the eye openings').
-std::vector<uint8_t> surfaceMask(const TriangleMesh& skin, const CylinderProjection& cylinder, int size) {
-  const CylinderRaster raster = rasterizeOnCylinder(skin, cylinder, size);
-  std::vector<uint8_t> m(raster.triangle.size());
-  for (size_t i = 0; i < m.size(); ++i) m[i] = raster.triangle[i] >= 0 ? 1 : 0;
-  return m;
-}
-
-}  // namespace
 
 std::vector<RealismCondition> standardConditions() {
   std::vector<RealismCondition> c(7);
@@ -356,7 +356,7 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
     const ViewProjection vp = makeViewProjection(v, kViewSize, kViewSize);
     const Image8 want = renderer.render(person.textured, person.texture, vp, centre, radius, kViewSize, magenta, light);
     const Image8 got = renderer.render(build.assets.skin, build.shadedFaceMap, vp, centre, radius, kViewSize, magenta);
-    NovelView nv = compare(want, got);
+    NovelView nv = compareViews(want, got);
     nv.yaw = yaw;
     nv.pitch = pitch;
     result.views.push_back(nv);

@@ -57,6 +57,11 @@ struct NovelView {
   double dark = 0.0;
 };
 
+// A new view compared: `reference` (the person rendered) against `result`
+// (the reconstruction), both over the key colour (255, 0, 255) where nothing
+// is drawn. `yaw` and `pitch` are left for the caller.
+NovelView compareViews(const Image8& reference, const Image8& result);
+
 // The colour difference (CIEDE2000) across the boundary between what the
 // photographs saw and what was filled, in a face map: in windows along the
 // boundary, the mean colour of the seen texels within a few texels of it
