@@ -232,6 +232,48 @@ TEST(MapCompletion, ReflectsTheSeenSideAcrossTheBoundaryOfALargeGap) {
   for (int c = 0; c < 3; ++c) EXPECT_EQ(reflected.at(100, 256)[c], plain.at(100, 256)[c]);
 }
 
+TEST(MapCompletion, AGrazingBandThatStraysFromTheSeenSideKeepsLessOfItsPhotograph) {
+  // Seen on the left to u = 0.4; then a grazing band 16 texels wide (alpha
+  // from 230 down), nothing beyond. In the top half the band holds the skin
+  // with its grain (what a grazing view of the cheek shows); in the bottom
+  // half it is dark (the photograph's own edge: a shadow line, the background).
+  const int size = 512, edge = int(0.4f * float(size));
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> grain(-10, 10);
+  Image8 map(size, size);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      uint8_t* p = map.at(x, y);
+      const int into = x - edge;  // texels into the band
+      const bool band = into >= 0 && into < 16, dark = band && y >= size / 2;
+      const int g = grain(rng);
+      p[0] = x < edge || band ? uint8_t((dark ? 70 : 200) + g) : 0;
+      p[1] = x < edge || band ? uint8_t((dark ? 45 : 150) + g) : 0;
+      p[2] = x < edge || band ? uint8_t((dark ? 35 : 120) + g) : 0;
+      p[3] = x < edge ? 255 : band ? uint8_t(230 - 14 * into) : 0;
+    }
+  CompletionOptions o;
+  o.detail = 0.0f;
+  o.mirror = false;
+  o.prior = glm::vec3(0.5f, 0.3f, 0.22f);
+  const Image8 done = completeMap(map, {}, o);
+  o.reflect = 0.0f;  // no reflection: the band keeps its photograph at its alpha
+  const Image8 plain = completeMap(map, {}, o);
+  auto meanRed = [&](const Image8& m, int y0, int y1) {
+    double sum = 0.0;
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = edge; x < edge + 4; ++x) sum += m.at(x, y)[0], ++n;
+    return sum / n;
+  };
+  // The skin band is the photograph's, grain and all.
+  EXPECT_NEAR(meanRed(done, 64, 192), meanRed(plain, 64, 192), 3.0);
+  EXPECT_NEAR(meanRed(done, 64, 192), 200.0, 6.0);
+  // The dark band gives way to the seen side's mirror image, which it did not without the reflection.
+  EXPECT_LT(meanRed(plain, 320, 448), 120.0);
+  EXPECT_GT(meanRed(done, 320, 448), 180.0);
+}
+
 TEST(MapCompletion, RunsOverSmallIslandsOfSeenTexels) {
   // A dark island of sure texels (an ear's rim seen at a grazing angle) far
   // out in the fill: no boundary the fill keeps to. It keeps half its weight

@@ -66,6 +66,27 @@ TEST_F(Realism, NewViewsMeetTheFloorsUnderRealConditions) {
   EXPECT_LE(r["c_background_unmasked"].leakedAnywhere, 0.005);
 }
 
+// The seam floors on the two Debian portraits, through init and bake
+// at the bench's 1024 map (as `bench-real` reports them): across the boundary
+// between what the photograph saw and the fill, median <= 2.5 and p95 <= 6;
+// across the wrap-around, p95 <= 2.
+TEST_F(Realism, PortraitsMeetTheSeamFloors) {
+  const GenericHead generic = loadMakeHumanHead();
+  const std::pair<const char*, const char*> portraits[] = {
+      {"grace_hopper", "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg"},
+      {"astronaut", "/usr/lib/python3/dist-packages/skimage/data/astronaut.png"}};
+  for (const auto& [name, path] : portraits) {
+    const bench::PortraitResult r = bench::evaluatePortrait(
+        ctx(), generic, name, path, test::artifactDir() / "realism" / (std::string("portrait_") + name), 1024);
+    std::printf("%-14s seam dE %.2f / p95 %.2f over %zu windows, wrap p95 %.2f\n", name, r.seams.median, r.seams.p95,
+                r.seams.windows, r.seams.wrapP95);
+    EXPECT_GT(r.seams.windows, 50u) << name << ": the seam measure must see the face's boundary";
+    EXPECT_LE(r.seams.median, 2.5) << name;
+    EXPECT_LE(r.seams.p95, 6.0) << name;
+    EXPECT_LE(r.seams.wrapP95, 2.0) << name;
+  }
+}
+
 // The dark-rim measure: a rim 2 pixels wide, a few pixels inside a disc's
 // edge and at a third of its brightness, is seen; the same disc without it
 // is not; PSNR and overlap come out as they should.

@@ -17,10 +17,30 @@ namespace {
 
 constexpr float kSure = 254.5f / 255.0f;  // alpha 255 in the 8-bit map
 constexpr float kMirrorMidline = 0.01f;   // the mirror fades in from this far (of the width) from the midline
+// A grazing texel by a large gap's boundary strays from the fill's mirror
+// image when their local means differ by this share of the fill's level
+// (linear light): from the first it keeps less of its photographs, from the
+// second none.
+constexpr float kStrayFrom = 0.12f, kStrayTo = 0.3f;
 
 float smoothstep(float a, float b, float x) {
   const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
   return t * t * (3.0f - 2.0f * t);
+}
+
+// `v` (w x h, row-major) at (fx, fy) in its texels (centres at whole
+// numbers), bilinear, wrapping in x (the map's left and right edges meet) and
+// clamping in y.
+template <typename T>
+T bilinearWrapped(const std::vector<T>& v, int w, int h, float fx, float fy) {
+  fy = std::clamp(fy, 0.0f, float(h - 1));
+  const int y0 = int(fy), y1 = std::min(y0 + 1, h - 1);
+  const float ty = fy - float(y0);
+  if (fx < 0.0f) fx += float(w);
+  const int x0 = int(fx) % w, x1 = (x0 + 1) % w;
+  const float tx = fx - std::floor(fx);
+  auto at = [&](int xx, int yy) { return v[size_t(yy) * size_t(w) + size_t(xx)]; };
+  return (at(x0, y0) * (1 - tx) + at(x1, y0) * tx) * (1 - ty) + (at(x0, y1) * (1 - tx) + at(x1, y1) * tx) * ty;
 }
 
 // A Gaussian blur that wraps around in x (the map's left and right edges meet) and clamps in y.
@@ -327,15 +347,9 @@ Reflection reflectionAcross(const Work& in, const cv::Mat& seen, float reach) {
   const int w = in.width, h = in.height;
   Reflection out;
   if (reach < 1.0f || cv::countNonZero(seen) == 0) return out;
-  cv::Mat unseen = seen == 0, dist, labels;
-  cv::distanceTransform(unseen, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
-  // Each seen texel's label is its own: the table from label to texel.
-  double maxLabel = 0.0;
-  cv::minMaxLoc(labels, nullptr, &maxLabel);
-  std::vector<cv::Point> where(size_t(maxLabel) + 1, cv::Point(-1, -1));
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (seen.at<uint8_t>(y, x)) where[size_t(labels.at<int>(y, x))] = {x, y};
+  const cv::Mat unseen = seen == 0;
+  cv::Mat dist;
+  cv::distanceTransform(unseen, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const size_t n = size_t(w) * size_t(h);
   // Only the large gaps (a 200th of the map or more: the sides, the back, under
   // the chin): a small one (a nostril, the mouth's slit, behind an eyeball)
@@ -344,25 +358,31 @@ Reflection reflectionAcross(const Work& in, const cv::Mat& seen, float reach) {
   const int gapCount = cv::connectedComponentsWithStats(unseen, gaps, gapStats, centroids, 4, CV_32S);
   out.colour.assign(n, glm::vec3(0.0f));
   out.weight.assign(n, 0.0f);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const float d = dist.at<float>(y, x);
-      if (seen.at<uint8_t>(y, x) || d >= reach) continue;
-      const int gap = gaps.at<int>(y, x);
-      if (gap <= 0 || gap >= gapCount || double(gapStats.at<int>(gap, cv::CC_STAT_AREA)) * 200.0 < double(n)) continue;
-      const int l = labels.at<int>(y, x);
-      if (l < 0 || size_t(l) >= where.size() || where[size_t(l)].x < 0) continue;
-      const cv::Point q = where[size_t(l)];
-      // Mirrored about the boundary, half a texel beyond q (q's image is q).
-      const int dx = x - q.x, dy = y - q.y;
-      const float len = std::sqrt(float(dx * dx + dy * dy));
-      const int rx = q.x - dx + int(std::lround(float(dx) / len)), ry = q.y - dy + int(std::lround(float(dy) / len));
-      const bool inside = rx >= 0 && ry >= 0 && rx < w && ry < h && seen.at<uint8_t>(ry, rx);
+  bool any = false;
+  for (int y = 1; y + 1 < h; ++y) {
+    const float *row = dist.ptr<float>(y), *up = dist.ptr<float>(y - 1), *down = dist.ptr<float>(y + 1);
+    const int* gap = gaps.ptr<int>(y);
+    for (int x = 1; x + 1 < w; ++x) {
+      const float d = row[x];
+      if (d <= 0.0f || d >= reach) continue;
+      if (gap[x] <= 0 || gap[x] >= gapCount || double(gapStats.at<int>(gap[x], cv::CC_STAT_AREA)) * 200.0 < double(n))
+        continue;
+      // The distance grows away from the nearest seen texel q, so its gradient
+      // points from q to here; q = p - d g.
+      glm::vec2 g(row[x + 1] - row[x - 1], down[x] - up[x]);
+      const float len = glm::length(g);
+      if (len < 1e-3f) continue;  // on a ridge between two boundaries: no one image
+      g /= len;
+      const glm::vec2 image = glm::vec2(float(x), float(y)) - (2.0f * d - 1.0f) * g;
+      const int rx = int(std::lround(image.x)), ry = int(std::lround(image.y));
+      if (rx < 0 || ry < 0 || rx >= w || ry >= h || !seen.at<uint8_t>(ry, rx)) continue;
       const size_t i = size_t(y) * size_t(w) + size_t(x);
-      if (!inside) continue;
       out.colour[i] = in.colour[size_t(ry) * size_t(w) + size_t(rx)];
       out.weight[i] = 1.0f - smoothstep(reach / 3.0f, reach, d);
+      any = true;
     }
+  }
+  if (!any) return {};
   return out;
 }
 
@@ -371,21 +391,12 @@ std::vector<float> coverAt(const CompletionCover& cover, int w, int h) {
   const int s = cover.size;
   if (s <= 0 || cover.weight.size() != size_t(s) * size_t(s)) return {};
   std::vector<float> out(size_t(w) * size_t(h));
-  for (int y = 0; y < h; ++y) {
-    const float fy = std::clamp((float(y) + 0.5f) * float(s) / float(h) - 0.5f, 0.0f, float(s - 1));
-    const int y0 = int(fy), y1 = std::min(y0 + 1, s - 1);
-    const float ty = fy - float(y0);
+  for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      float fx = (float(x) + 0.5f) * float(s) / float(w) - 0.5f;
-      if (fx < 0.0f) fx += float(s);
-      const int x0 = int(fx) % s, x1 = (x0 + 1) % s;
-      const float tx = fx - std::floor(fx);
-      auto at = [&](int xx, int yy) { return cover.weight[size_t(yy) * size_t(s) + size_t(xx)]; };
-      const float v =
-          (at(x0, y0) * (1 - tx) + at(x1, y0) * tx) * (1 - ty) + (at(x0, y1) * (1 - tx) + at(x1, y1) * tx) * ty;
+      const float v = bilinearWrapped(cover.weight, s, s, (float(x) + 0.5f) * float(s) / float(w) - 0.5f,
+                                      (float(y) + 0.5f) * float(s) / float(h) - 0.5f);
       out[size_t(y) * size_t(w) + size_t(x)] = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
     }
-  }
   return out;
 }
 
@@ -430,8 +441,62 @@ Work downsample(const Image8& map, std::span<const uint8_t> source, int factor) 
   return wk;
 }
 
-// The fill at the work's resolution: guide + membrane, every texel.
-std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, CompletionStats& stats) {
+// Fill::distrust, from the fill and its reflection: the local means worked
+// out at a quarter of the size (they are smooth) and interpolated.
+std::vector<float> distrustOf(const Work& in, const std::vector<glm::vec3>& fill, const Reflection& reflection) {
+  const int w = in.width, h = in.height;
+  if (reflection.weight.empty()) return {};
+  const int qw = std::max(1, (w + 3) / 4), qh = std::max(1, (h + 3) / 4);
+  cv::Mat diff(qh, qw, CV_32FC3, cv::Scalar::all(0)), weight(qh, qw, CV_32F, cv::Scalar(0)),
+      level(qh, qw, CV_32F, cv::Scalar(0));
+  std::vector<uint32_t> grazing;  // texels that take a distrust
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      if (!(reflection.weight[i] > 0.0f && in.confidence[i] > 0.0f && in.confidence[i] < kSure)) continue;
+      grazing.push_back(uint32_t(i));
+      const glm::vec3 d = in.colour[i] - fill[i];
+      diff.at<cv::Vec3f>(y / 4, x / 4) += cv::Vec3f(d.r, d.g, d.b);
+      weight.at<float>(y / 4, x / 4) += 1.0f;
+      level.at<float>(y / 4, x / 4) += glm::length(fill[i]);
+    }
+  if (grazing.empty()) return {};
+  const double sigma = std::max(0.25, double(w) / 512.0);  // about 8 texels of a 1024 map, in quarter texels
+  const cv::Mat mean = blurWrapped(diff, sigma), norm = blurWrapped(weight, sigma),
+                meanLevel = blurWrapped(level, sigma);
+  std::vector<float> out(size_t(w) * size_t(h), 0.0f);
+  for (const uint32_t i : grazing) {
+    const int x = int(i % uint32_t(w)), y = int(i / uint32_t(w));
+    // Bilinear at the texel's place in the quarter-size lattice.
+    const float fx = std::clamp((float(x) + 0.5f) / 4.0f - 0.5f, 0.0f, float(qw - 1));
+    const float fy = std::clamp((float(y) + 0.5f) / 4.0f - 0.5f, 0.0f, float(qh - 1));
+    const int x0 = int(fx), y0 = int(fy), x1 = std::min(x0 + 1, qw - 1), y1 = std::min(y0 + 1, qh - 1);
+    const float tx = fx - float(x0), ty = fy - float(y0);
+    auto lerp2 = [&]<typename T>(const cv::Mat& m, T) {
+      return (m.at<T>(y0, x0) * (1 - tx) + m.at<T>(y0, x1) * tx) * (1 - ty) +
+             (m.at<T>(y1, x0) * (1 - tx) + m.at<T>(y1, x1) * tx) * ty;
+    };
+    const float k = lerp2(norm, float{});
+    if (k <= 1e-6f) continue;
+    const cv::Vec3f d = lerp2(mean, cv::Vec3f{}) / k;
+    const float stray = float(cv::norm(d)) / std::max(lerp2(meanLevel, float{}) / k, 0.05f);
+    out[i] = reflection.weight[i] * smoothstep(kStrayFrom, kStrayTo, stray);
+  }
+  return out;
+}
+
+// The fill at the work's resolution: guide + membrane + reflection, every
+// texel; and how far its grazing texels' photographs are to be trusted.
+struct Fill {
+  std::vector<glm::vec3> colour;
+  // By a large gap's boundary, how much less of its photographs a grazing
+  // texel keeps (0-1; empty: none): its photographs' colours, averaged over
+  // a few texels (the skin's grain averages out, a shadow line or the
+  // background beyond the face does not), against the fill's mirror image.
+  std::vector<float> distrust;
+};
+
+Fill fillOf(const Work& in, const CompletionOptions& options, CompletionStats& stats) {
   const int w = in.width, h = in.height;
   const size_t n = size_t(w) * size_t(h);
   // Seen: sure texels, less specks of one or two (a stray texel is no boundary to trust).
@@ -521,7 +586,8 @@ std::vector<glm::vec3> fillOf(const Work& in, const CompletionOptions& options, 
     if (!reflection.weight.empty()) f = glm::mix(f, reflection.colour[i], reflection.weight[i]);  // 3.
     fill[i] = glm::max(f, glm::vec3(0.0f));
   }
-  return fill;
+  std::vector<float> distrust = distrustOf(in, fill, reflection);
+  return {std::move(fill), std::move(distrust)};
 }
 
 // Islands: sure texels in patches under a 200th of the map (what a grazing
@@ -575,7 +641,7 @@ Image8 completeMap(const Image8& input, std::span<const uint8_t> detailSource, c
   Work work = downsample(map, detailSource, factor);
   work.detail = options.detail;
   work.detailScale = options.detailScale;
-  const std::vector<glm::vec3> fill = fillOf(work, options, st);
+  const Fill fill = fillOf(work, options, st);
   // Specks: sure texels in runs of one or two (a grazing view's stray
   // texels, an ear's fold) are no boundary the fill keeps to: they are
   // filled like the rest, at half their confidence.
@@ -586,29 +652,27 @@ Image8 completeMap(const Image8& input, std::span<const uint8_t> detailSource, c
     for (size_t i = 0; i < n; ++i)
       if (sure.data[i] && !opened.data[i]) out.pixels[4 * i + 3] = 128;
   }
-  // 4. At full size: confidence x the photographs + (1 - confidence) x the fill (bilinear, wrapping in x).
+  // 4. At full size: confidence x the photographs + (1 - confidence) x the
+  // fill (bilinear, wrapping in x). By a large gap's boundary, where the fill
+  // is the seen side's mirror image, a grazing texel whose photographs
+  // stray from it (over a few texels: the photograph's own edge, a shadow
+  // line or the background beyond the face, not the skin's grain) keeps less
+  // of them.
   const auto& decode = decodeTable();
   const int ww = work.width, wh = work.height;
-  for (int y = 0; y < map.height; ++y) {
-    const float fy = std::clamp((float(y) + 0.5f) / float(factor) - 0.5f, 0.0f, float(wh - 1));
-    const int y0 = int(fy), y1 = std::min(y0 + 1, wh - 1);
-    const float ty = fy - float(y0);
+  auto workAt = [&](int x, int y) {
+    return glm::vec2((float(x) + 0.5f) / float(factor) - 0.5f, (float(y) + 0.5f) / float(factor) - 0.5f);
+  };
+  for (int y = 0; y < map.height; ++y)
     for (int x = 0; x < map.width; ++x) {
       uint8_t* p = out.at(x, y);
       if (p[3] == 255) continue;
-      float fx = (float(x) + 0.5f) / float(factor) - 0.5f;
-      if (fx < 0.0f) fx += float(ww);
-      const int x0 = int(fx) % ww, x1 = (x0 + 1) % ww;
-      const float tx = fx - std::floor(fx);
-      const glm::vec3 f =
-          (fill[size_t(y0) * size_t(ww) + size_t(x0)] * (1 - tx) + fill[size_t(y0) * size_t(ww) + size_t(x1)] * tx) *
-              (1 - ty) +
-          (fill[size_t(y1) * size_t(ww) + size_t(x0)] * (1 - tx) + fill[size_t(y1) * size_t(ww) + size_t(x1)] * tx) *
-              ty;
-      const float c = float(p[3]) / 255.0f;
+      const glm::vec2 at = workAt(x, y);
+      const glm::vec3 f = bilinearWrapped(fill.colour, ww, wh, at.x, at.y);
+      float c = float(p[3]) / 255.0f;
+      if (c > 0.0f && !fill.distrust.empty()) c *= 1.0f - bilinearWrapped(fill.distrust, ww, wh, at.x, at.y);
       for (int k = 0; k < 3; ++k) p[k] = encodeMapValue(c * decode[p[k]] + (1.0f - c) * f[k]);
     }
-  }
   return out;
 }
 

@@ -25,7 +25,12 @@
 //    shadow line or a hairline the photograph ends on is mirrored rather
 //    than cut off, and the colours a few texels either side agree.
 // 4. Each texel: confidence x its photographs' colour + (1 - confidence) x
-//    the fill.
+//    the fill. By a large gap's boundary a grazing texel (seen, but not
+//    well) whose photographs stray from the mirror image (their colours
+//    averaged over about 8 texels of a 1024 map, so the skin's grain does
+//    not count: from 12% of its level on, wholly from 30%) keeps less of
+//    them: that is the photograph's own edge there (the shadow under a jaw,
+//    the background beside a cheek, a highlight on the crown), not skin.
 // The fill is worked out at up to `workingSide` texels a side and
 // interpolated; the seen texels stay as they are at full size, except islands
 // of them under a 200th of the map (an ear's rim seen at a grazing angle),

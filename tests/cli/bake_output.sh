@@ -13,7 +13,9 @@ names="face.fdp face.png face.ppm hair.png hair.ppm hair.wrl iris.png iris.ppm e
        mouth.obj mouth.png preview_front.png preview_three_quarter.png"
 
 # What a reader sees through the head's stable names: one line per file that opens.
-seen() { (cd "$1" && for f in $names; do [ -f "$f" ] && echo "$f $(md5sum < "$f" | cut -c1-32)"; done); }
+# (A file that goes between the test and the read, its set removed by a later
+# bake, is one that did not open.)
+seen() { (cd "$1" && for f in $names; do h=$(md5sum < "$f" 2> /dev/null) && echo "$f ${h:0:32}"; done); }
 small() { "$tool" bake "$T/p/g.fsp" --size 128 --hair-size 64 --no-preview "$@"; }  # the "old" head
 large() { "$tool" bake "$T/p/g.fsp" --size 256 --hair-size 128 "$@"; }             # the "new" head
 leftovers() { ls -a "$1" | grep -E '\.incomplete$|\.link-|\.tmp-|^\.staging-'; }
