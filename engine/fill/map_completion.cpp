@@ -339,8 +339,8 @@ cv::Mat mirrorWeights(const Work& in, int ps) {
 // side of the boundary agree over a band, not only at the last texel, and
 // the filled side carries the photograph's own texture there.
 struct Reflection {
-  std::vector<glm::vec3> colour;
-  std::vector<float> weight;  // empty: none
+  std::vector<uint32_t> image;  // the seen texel each takes (valid where weight > 0)
+  std::vector<float> weight;    // empty: none
 };
 
 Reflection reflectionAcross(const Work& in, const cv::Mat& seen, float reach) {
@@ -356,7 +356,7 @@ Reflection reflectionAcross(const Work& in, const cv::Mat& seen, float reach) {
   // would take its rim reflected from all round, a ragged ring.
   cv::Mat gaps, gapStats, centroids;
   const int gapCount = cv::connectedComponentsWithStats(unseen, gaps, gapStats, centroids, 4, CV_32S);
-  out.colour.assign(n, glm::vec3(0.0f));
+  out.image.resize(n);
   out.weight.assign(n, 0.0f);
   bool any = false;
   for (int y = 1; y + 1 < h; ++y) {
@@ -377,7 +377,7 @@ Reflection reflectionAcross(const Work& in, const cv::Mat& seen, float reach) {
       const int rx = int(std::lround(image.x)), ry = int(std::lround(image.y));
       if (rx < 0 || ry < 0 || rx >= w || ry >= h || !seen.at<uint8_t>(ry, rx)) continue;
       const size_t i = size_t(y) * size_t(w) + size_t(x);
-      out.colour[i] = in.colour[size_t(ry) * size_t(w) + size_t(rx)];
+      out.image[i] = uint32_t(ry) * uint32_t(w) + uint32_t(rx);
       out.weight[i] = 1.0f - smoothstep(reach / 3.0f, reach, d);
       any = true;
     }
@@ -583,7 +583,8 @@ Fill fillOf(const Work& in, const CompletionOptions& options, CompletionStats& s
   if (seenCount > 0) solveMembrane(membrane, lambda, std::max(8, w / 128));
   for (size_t i = 0; i < n; ++i) {
     glm::vec3 f = fill[i] + glm::vec3(membrane.v[3 * i], membrane.v[3 * i + 1], membrane.v[3 * i + 2]);
-    if (!reflection.weight.empty()) f = glm::mix(f, reflection.colour[i], reflection.weight[i]);  // 3.
+    if (!reflection.weight.empty() && reflection.weight[i] > 0.0f)  // 3.
+      f = glm::mix(f, in.colour[reflection.image[i]], reflection.weight[i]);
     fill[i] = glm::max(f, glm::vec3(0.0f));
   }
   std::vector<float> distrust = distrustOf(in, fill, reflection);
