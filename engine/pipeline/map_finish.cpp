@@ -29,11 +29,8 @@ CompletionCover coverOf(const TriangleMesh& cover, const std::vector<float>& edg
   out.colour = colour;
   out.weight.assign(size_t(kCoverSide) * size_t(kCoverSide), 0.0f);
   for (size_t i = 0; i < out.weight.size(); ++i) {
-    const int32_t t = raster.triangle[i];
-    if (t < 0) continue;
-    float e = 0.0f;
-    for (int k = 0; k < 3; ++k) e += raster.bary[i][k] * edge[cover.indices[3 * size_t(t) + size_t(k)]];
-    const float x = std::clamp(e, 0.0f, 1.0f);
+    if (raster.triangle[i] < 0) continue;
+    const float x = std::clamp(raster.interpolate(cover, edge, i), 0.0f, 1.0f);
     out.weight[i] = x * x * (3.0f - 2.0f * x);
   }
   return out;
@@ -185,9 +182,7 @@ FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, cons
         const size_t r = rasterTexel(x, y);
         float alpha = 0.0f;
         if (raster.triangle[r] >= 0) {
-          float e = 0.0f;
-          for (int k = 0; k < 3; ++k)
-            e += raster.bary[r][k] * (*options.edge)[surface.indices[3 * size_t(raster.triangle[r]) + size_t(k)]];
+          const float e = raster.interpolate(surface, *options.edge, r);
           const float c = float(map.at(x, y)[3]) / 255.0f;
           float hairness = 1.0f;
           // (Only near the hairline, where a fringe or a parting meets the skin:

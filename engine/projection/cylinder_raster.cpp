@@ -16,6 +16,14 @@ glm::vec3 CylinderRaster::normal(const TriangleMesh& mesh, size_t texel) const {
   return l > 1e-8f ? n / l : glm::vec3(0.0f);
 }
 
+float CylinderRaster::interpolate(const TriangleMesh& mesh, const std::vector<float>& values, size_t texel) const {
+  const int32_t t = triangle[texel];
+  if (t < 0) return 0.0f;
+  float v = 0.0f;
+  for (int k = 0; k < 3; ++k) v += bary[texel][k] * values[mesh.indices[3 * size_t(t) + size_t(k)]];
+  return v;
+}
+
 int64_t CylinderRaster::nearestVertex(const TriangleMesh& mesh, size_t texel) const {
   const int32_t t = triangle[texel];
   if (t < 0) return -1;

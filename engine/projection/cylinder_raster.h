@@ -19,6 +19,8 @@ struct CylinderRaster {
 
   // The texel's interpolated unit normal (or (0, 0, 0) where no surface).
   glm::vec3 normal(const TriangleMesh& mesh, size_t texel) const;
+  // A per-vertex value (one a vertex of `mesh`) interpolated at the texel (0 where no surface).
+  float interpolate(const TriangleMesh& mesh, const std::vector<float>& values, size_t texel) const;
   // The corner of the texel's triangle with the largest weight (or -1).
   int64_t nearestVertex(const TriangleMesh& mesh, size_t texel) const;
 };
