@@ -78,7 +78,7 @@ add_library(facestyler_pocketsphinx INTERFACE)
 target_include_directories(facestyler_pocketsphinx SYSTEM INTERFACE ${POCKETSPHINX_INCLUDE_DIR} ${SPHINXBASE_INCLUDE_DIR}
                            ${SPHINXBASE_INCLUDE_DIR}/sphinxbase)
 target_link_libraries(facestyler_pocketsphinx INTERFACE ${POCKETSPHINX_LIBRARY} ${SPHINXBASE_LIBRARY})
-pkg_check_modules(FFmpeg REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
+pkg_check_modules(FFmpeg REQUIRED IMPORTED_TARGET libavformat libavcodec libavdevice libswscale libswresample libavutil)
 pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)
 # glTF 2.0 export (Debian's libtinygltf-dev: its header, implementation compiled in tinygltf_impl.cpp).
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
@@ -117,7 +117,7 @@ facestyler_module(fill
   PRIVATE facestyler_opencv Threads::Threads)
 
 facestyler_module(media
-  SOURCES media/av_error.cpp media/video_writer.cpp media/media_probe.cpp media/audio_decode.cpp media/base64.cpp
+  SOURCES media/av_error.cpp media/video_writer.cpp media/video_reader.cpp media/media_probe.cpp media/audio_decode.cpp media/base64.cpp
   MODULES core image
   PRIVATE PkgConfig::FFmpeg Threads::Threads)
 
@@ -210,6 +210,11 @@ facestyler_module(animation
   SOURCES animation/fapu.cpp animation/animation_rig.cpp animation/eyewear.cpp
   MODULES core fap head image mesh
   PUBLIC facestyler_shaders)
+
+facestyler_module(track
+  SOURCES track/fap_fit.cpp track/face_tracker.cpp track/one_euro.cpp track/pupil.cpp track/video_track.cpp
+  MODULES animation core fap head landmarks media
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 facestyler_module(render
   SOURCES render/offscreen_target.cpp render/mesh_pipeline.cpp render/head_preview.cpp

@@ -36,6 +36,7 @@ add_executable(facestyler_unit_tests
   test_recognition.cpp
   test_editor_document.cpp
   test_lighting.cpp
+  test_track.cpp
   speech_timing.cpp
   leak_check.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine facestyler_editor_core GTest::gtest_main facestyler_warnings)
@@ -51,7 +52,10 @@ endif()
 message(STATUS "xface FAP files: ${FACESTYLER_SHARED_DIR}/data/fap/xface")
 target_compile_definitions(facestyler_unit_tests PRIVATE FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}"
   FACESTYLER_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
-  FACESTYLER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  FACESTYLER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FACESTYLER_VIDEO_DIR="${PROJECT_SOURCE_DIR}/../shared/data/video")
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(facestyler_unit_tests PRIVATE Eigen3::Eigen)
 gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
 
 # GPU tests: lavapipe (or any device) with VK_LAYER_KHRONOS_validation on;
@@ -127,6 +131,20 @@ add_test(NAME cli_play_writes_frames
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/play.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head
           ${FACESTYLER_SHARED_DIR}/data/fap/xface)
 set_tests_properties(cli_play_writes_frames PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+
+# facestyler track: a real recording to FAPs on the command line, and bad input.
+add_test(NAME cli_track_video_to_faps
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/track.sh $<TARGET_FILE:facestyler>
+          ${PROJECT_SOURCE_DIR}/../shared/data/video/talk_b.mp4 ${FACESTYLER_TEST_DEMO}/head)
+set_tests_properties(cli_track_video_to_faps PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+# The round trip with ground truth: our head (from the astronaut's portrait)
+# driven by known FAPs into a video, tracked back, compared (jaw, lips, brows,
+# head rotation, blinks).
+add_test(NAME track_round_trip_with_ground_truth
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/track_roundtrip.py $<TARGET_FILE:facestyler>
+          ${FACESTYLER_TEST_ARTIFACTS}/track_round_trip --photo /usr/lib/python3/dist-packages/skimage/data/astronaut.png
+          --report ${FACESTYLER_TEST_ARTIFACTS}/track_round_trip/report.json)
+set_tests_properties(track_round_trip_with_ground_truth PROPERTIES TIMEOUT 400)
 
 add_test(NAME cli_say_writes_video_stream_and_sound
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/say.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)

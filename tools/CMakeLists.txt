@@ -20,6 +20,7 @@ add_executable(facestyler
   facestyler/cmd_play.cpp
   facestyler/cmd_say.cpp
   facestyler/cmd_serve.cpp
+  facestyler/cmd_track.cpp
   facestyler/scene_args.cpp
   facestyler/cmd_export.cpp
   facestyler/cmd_web.cpp

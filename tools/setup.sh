@@ -17,7 +17,7 @@ PACKAGES=(
   libespeak-ng-dev espeak-ng-data                        # text to speech (facestyler say, viewer --say)
   flite1-dev                                             # the second speech engine: CMU Flite's voices (say --voice flite:slt)
   libpocketsphinx-dev pocketsphinx-en-us                 # phoneme recognition: lip sync to a recording without its transcript
-  libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev  # MP4: H.264 + AAC
+  libavformat-dev libavcodec-dev libavdevice-dev libswscale-dev libswresample-dev libavutil-dev  # MP4: H.264 + AAC; video and webcams in (track)
   libsdl2-dev                                            # the viewer's sound
   libimgui-dev                                           # the editor's panels (Dear ImGui)
   sox                                                    # a test oracle for the WAV files

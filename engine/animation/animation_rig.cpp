@@ -261,10 +261,8 @@ AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const Mo
   return rig;
 }
 
-namespace {
-
-glm::vec3 deformVertex(glm::vec3 p, const shader_abi::VertexInfluences& inf, const AnimationRig& rig,
-                       const FapValues& values) {
+glm::vec3 deformPoint(glm::vec3 p, const shader_abi::VertexInfluences& inf, const AnimationRig& rig,
+                      const FapValues& values) {
   auto rotateAbout = [](glm::vec3 v, glm::vec3 axis, float a) {
     return v * std::cos(a) + glm::cross(axis, v) * std::sin(a) + axis * glm::dot(axis, v) * (1.0f - std::cos(a));
   };
@@ -292,12 +290,10 @@ glm::vec3 deformVertex(glm::vec3 p, const shader_abi::VertexInfluences& inf, con
   return pivot + d;
 }
 
-}  // namespace
-
 std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const FapValues& values) {
   std::vector<glm::vec3> out(head.skin.vertices.size());
   for (size_t v = 0; v < out.size(); ++v)
-    out[v] = deformVertex(head.skin.vertices[v].position, rig.influences[v], rig, values);
+    out[v] = deformPoint(head.skin.vertices[v].position, rig.influences[v], rig, values);
   return out;
 }
 
@@ -306,7 +302,7 @@ std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRi
     throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
   std::vector<glm::vec3> out(mouth.mesh.vertices.size());
   for (size_t v = 0; v < out.size(); ++v)
-    out[v] = deformVertex(mouth.mesh.vertices[v].position, rig.mouthInfluences[v], rig, values);
+    out[v] = deformPoint(mouth.mesh.vertices[v].position, rig.mouthInfluences[v], rig, values);
   return out;
 }
 

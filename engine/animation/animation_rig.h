@@ -38,6 +38,10 @@ AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const Mo
 // The CPU twin of animated.vert for the skin: vertex positions under `values`
 // (tests and tools use it to check what the GPU draws).
 std::vector<glm::vec3> deformSkin(const GenericHead& head, const AnimationRig& rig, const FapValues& values);
+// One point at rest `p` moved by `influences` (a skin vertex's, or a tracker's
+// model point given a vertex's influences): what deformSkin does per vertex.
+glm::vec3 deformPoint(glm::vec3 p, const shader_abi::VertexInfluences& influences, const AnimationRig& rig,
+                      const FapValues& values);
 // The same for the mouth interior (teeth, cavity, tongue).
 std::vector<glm::vec3> deformMouth(const MouthInterior& mouth, const AnimationRig& rig, const FapValues& values);
 

@@ -34,18 +34,21 @@ dlib::array2d<unsigned char> greyOf(const Image8& photo, int step) {
 using Model = std::shared_ptr<const dlib::shape_predictor>;
 
 std::shared_future<Model> startLoading(const std::filesystem::path& predictorPath) {
-  return std::async(std::launch::async, [predictorPath] {
-           std::error_code ec;
-           if (!std::filesystem::is_regular_file(predictorPath, ec))
-             throwFileError(ErrorKind::Io, predictorPath.string(), "landmark model not found (Debian package libdlib-data)");
-           auto predictor = std::make_shared<dlib::shape_predictor>();
-           try {
-             dlib::deserialize(predictorPath.string()) >> *predictor;
-           } catch (const std::exception& e) {
-             throwFileError(ErrorKind::Format, predictorPath.string(), std::string("cannot read landmark model: ") + e.what());
-           }
-           return Model(std::move(predictor));
-         })
+  return std::async(std::launch::async,
+                    [predictorPath] {
+                      std::error_code ec;
+                      if (!std::filesystem::is_regular_file(predictorPath, ec))
+                        throwFileError(ErrorKind::Io, predictorPath.string(),
+                                       "landmark model not found (Debian package libdlib-data)");
+                      auto predictor = std::make_shared<dlib::shape_predictor>();
+                      try {
+                        dlib::deserialize(predictorPath.string()) >> *predictor;
+                      } catch (const std::exception& e) {
+                        throwFileError(ErrorKind::Format, predictorPath.string(),
+                                       std::string("cannot read landmark model: ") + e.what());
+                      }
+                      return Model(std::move(predictor));
+                    })
       .share();
 }
 
@@ -91,7 +94,8 @@ FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoN
     dlib::array2d<unsigned char> doubled;
     dlib::pyramid_up(gray, doubled, dlib::pyramid_down<2>());  // small faces: try once at twice the size
     detector(doubled, found);
-    for (auto& f : found) f.rect = dlib::rectangle(f.rect.left() / 2, f.rect.top() / 2, f.rect.right() / 2, f.rect.bottom() / 2);
+    for (auto& f : found)
+      f.rect = dlib::rectangle(f.rect.left() / 2, f.rect.top() / 2, f.rect.right() / 2, f.rect.bottom() / 2);
   }
   const Model model = loading.get();
   const dlib::shape_predictor& predictor = *model;
@@ -115,7 +119,8 @@ FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoN
     // found too, but with far less confidence than a real face).
     chosen = faces.size();
     for (size_t i = 0; i < faces.size(); ++i)
-      if (found[i].detection_confidence >= 0.5 * best && (chosen == faces.size() || faces[i].area() > faces[chosen].area()))
+      if (found[i].detection_confidence >= 0.5 * best &&
+          (chosen == faces.size() || faces[i].area() > faces[chosen].area()))
         chosen = i;
   }
   const dlib::full_object_detection shape = predictor(gray, faces[chosen]);
@@ -127,6 +132,88 @@ FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoN
   out.box = {float(f.left()), float(f.top()), float(f.right()), float(f.bottom())};
   out.face = int(chosen) + 1;
   out.faces = int(faces.size());
+  return out;
+}
+
+GreyImage greyImage(const Image8& image) {
+  GreyImage g;
+  g.width = image.width;
+  g.height = image.height;
+  g.pixels.resize(size_t(image.width) * size_t(image.height));
+  const uint8_t* p = image.pixels.data();
+  for (size_t i = 0; i < g.pixels.size(); ++i, p += 4)
+    g.pixels[i] = uint8_t((299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000);
+  return g;
+}
+
+struct LandmarkModel::State {
+  Model model;
+  dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
+  std::filesystem::path path;
+  dlib::array2d<unsigned char> scratch;
+};
+
+namespace {
+
+// The image (or the clamped region of it) as dlib's grey image.
+glm::ivec4 copyRegion(const GreyImage& image, std::optional<glm::vec4> region, dlib::array2d<unsigned char>& out) {
+  glm::ivec4 r(0, 0, image.width, image.height);
+  if (region) {
+    r = glm::ivec4(std::clamp(int(std::floor((*region)[0])), 0, image.width),
+                   std::clamp(int(std::floor((*region)[1])), 0, image.height),
+                   std::clamp(int(std::ceil((*region)[2])), 0, image.width),
+                   std::clamp(int(std::ceil((*region)[3])), 0, image.height));
+  }
+  const int w = std::max(0, r[2] - r[0]), h = std::max(0, r[3] - r[1]);
+  out.set_size(h, w);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(image.pixels.data() + size_t(r[1] + y) * size_t(image.width) + size_t(r[0]), w, &out[y][0]);
+  return r;
+}
+
+}  // namespace
+
+LandmarkModel::LandmarkModel(const std::filesystem::path& predictor) : state_(std::make_unique<State>()) {
+  state_->path = predictor;
+  state_->model = modelFor(predictor).get();
+}
+
+LandmarkModel::~LandmarkModel() = default;
+
+std::vector<DetectedFace> LandmarkModel::detect(const GreyImage& image, std::optional<glm::vec4> region,
+                                                bool upsample) {
+  const glm::ivec4 r = copyRegion(image, region, state_->scratch);
+  std::vector<DetectedFace> out;
+  if (state_->scratch.nr() < 40 || state_->scratch.nc() < 40) return out;
+  std::vector<dlib::rect_detection> found;
+  float scale = 1.0f;
+  if (upsample) {
+    dlib::array2d<unsigned char> doubled;
+    dlib::pyramid_up(state_->scratch, doubled, dlib::pyramid_down<2>());
+    state_->detector(doubled, found);
+    scale = 0.5f;
+  } else {
+    state_->detector(state_->scratch, found);
+  }
+  for (const auto& f : found)
+    out.push_back({glm::vec4(float(f.rect.left()) * scale + float(r[0]), float(f.rect.top()) * scale + float(r[1]),
+                             float(f.rect.right()) * scale + float(r[0]), float(f.rect.bottom()) * scale + float(r[1])),
+                   f.detection_confidence});
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.box.x < b.box.x; });
+  return out;
+}
+
+std::array<glm::vec2, 68> LandmarkModel::landmarks(const GreyImage& image, const glm::vec4& box) const {
+  dlib::array2d<unsigned char> gray;
+  // dlib's predictor reads pixels round the box only; a whole-image view costs one copy.
+  const dlib::rectangle rect(long(std::lround(box.x)), long(std::lround(box.y)), long(std::lround(box.z)),
+                             long(std::lround(box.w)));
+  copyRegion(image, std::nullopt, gray);
+  const dlib::full_object_detection shape = (*state_->model)(gray, rect);
+  if (shape.num_parts() != 68)
+    throwFileError(ErrorKind::Format, state_->path.string(), "landmark model does not give 68 points");
+  std::array<glm::vec2, 68> out{};
+  for (unsigned i = 0; i < 68; ++i) out[i] = {float(shape.part(i).x()) + 0.5f, float(shape.part(i).y()) + 0.5f};
   return out;
 }
 

@@ -8,9 +8,12 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace facestyler {
 
@@ -32,5 +35,37 @@ void preloadLandmarkModel(const std::filesystem::path& predictor = kDlibPredicto
 // is out of range, Error(Io) when the predictor file is missing.
 FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoName, std::optional<int> face = {},
                                   const std::filesystem::path& predictor = kDlibPredictorPath);
+
+// Per-frame use (video tracking): the detector and the landmark model held
+// once, on 8-bit grey images. Not to be shared between threads.
+struct GreyImage {
+  int width = 0, height = 0;
+  std::vector<uint8_t> pixels;  // row-major, top row first
+};
+GreyImage greyImage(const Image8& image);  // luma (Rec. 601 weights)
+
+struct DetectedFace {
+  glm::vec4 box{0.0f};  // left, top, right, bottom, pixels
+  double confidence = 0.0;
+};
+
+class LandmarkModel {
+public:
+  // Loads the model (or takes the preloaded one). Throws as detectFaceLandmarks does.
+  explicit LandmarkModel(const std::filesystem::path& predictor = kDlibPredictorPath);
+  ~LandmarkModel();
+  LandmarkModel(const LandmarkModel&) = delete;
+  LandmarkModel& operator=(const LandmarkModel&) = delete;
+
+  // Faces in `image` (or in `region` of it: left, top, right, bottom), left to
+  // right; `upsample` doubles the image first for small faces.
+  std::vector<DetectedFace> detect(const GreyImage& image, std::optional<glm::vec4> region = {}, bool upsample = false);
+  // The 68 landmarks of the face in `box`.
+  std::array<glm::vec2, 68> landmarks(const GreyImage& image, const glm::vec4& box) const;
+
+private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace facestyler

@@ -11,8 +11,11 @@
 #include "core/statistics.h"
 #include "pipeline/headless_player.h"
 #include "render/talking_head.h"
+#include "core/atomic_file.h"
+#include "media/video_writer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -24,6 +27,7 @@ struct PlayArgs {
   std::string head = "facestyler-demo/head";
   std::string fap;
   std::string output;
+  std::string video;
   size_t frames = 0;
   size_t every = 1;
   uint32_t width = 1280, height = 720;
@@ -59,7 +63,33 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
       ++written;
     };
   }
-  const PlayStats stats = playHeadless(ctx, scene, stream, options);
+  if (!a.video.empty()) checkVideoName(a.video);
+  PlayStats stats;
+  auto play = [&](VideoWriter* writer) {
+    if (writer) {
+      options.readBack = true;
+      auto pngs = options.onFrame;
+      options.onFrame = [&, pngs](size_t f, const Image8& image) {
+        if (pngs) pngs(f, image);
+        writer->addFrame(image);
+      };
+    }
+    stats = playHeadless(ctx, scene, stream, options);
+    if (writer) writer->finish();
+  };
+  if (a.video.empty()) {
+    play(nullptr);
+  } else {
+    if (a.width % 2 || a.height % 2) throw Error(ErrorKind::InvalidInput, "--video needs an even --width and --height");
+    VideoSettings vs;
+    vs.width = int(a.width);
+    vs.height = int(a.height);
+    vs.fps = std::max(1, int(std::lround(stream.fps)));
+    writeAtomically(a.video, [&](const std::filesystem::path& tmp) {
+      VideoWriter writer(tmp, vs, {});
+      play(&writer);
+    });
+  }
   // Submit-to-submit intervals show the rate once frames overlap in flight; a
   // handful of frames is timed whole (the first ones only record and submit).
   const double frameMs = stats.frameMs.size() >= 10
@@ -81,6 +111,7 @@ Command addPlayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("fap", a->fap, "MPEG-4 FAP file")->required();
   sub->add_option("--head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();
   sub->add_option("-o,--output", a->output, "Write PNG frames into this directory");
+  sub->add_option("--video", a->video, "Write the frames as a video (.mp4, .mkv, .mov; H.264 at the stream's rate)");
   sub->add_option("--every", a->every, "Write every Nth frame")->check(CLI::Range(size_t(1), size_t(100000)));
   sub->add_option("--frames", a->frames, "Frames to play (0 = the stream once; more loops it)");
   sub->add_option("--width", a->width, "Width")->check(CLI::Range(16, 8192));

@@ -64,5 +64,6 @@ Command addWebCommand(CLI::App& app, const GlobalOptions& global);
 Command addSayCommand(CLI::App& app, const GlobalOptions& global);
 Command addServeCommand(CLI::App& app, const GlobalOptions& global);
 Command addBatchCommand(CLI::App& app, const GlobalOptions& global);
+Command addTrackCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

@@ -23,6 +23,7 @@ int runMain(int argc, char** argv) {
       cli::addBenchRealCommand(app, global), cli::addExportCommand(app, global),
       cli::addWebCommand(app, global),       cli::addSayCommand(app, global),
       cli::addServeCommand(app, global),     cli::addBatchCommand(app, global),
+      cli::addTrackCommand(app, global),
   };
 
   try {

@@ -1,0 +1,193 @@
+#include "media/video_reader.h"
+
+#include "core/error.h"
+#include "media/av_error.h"
+#include "media/internal/av_handles.h"
+
+extern "C" {
+#include <libavdevice/avdevice.h>
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+namespace facestyler {
+
+namespace {
+
+struct InputDeleter {
+  void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
+};
+struct ScaleDeleter {
+  void operator()(SwsContext* s) const { sws_freeContext(s); }
+};
+
+const AVInputFormat* deviceFormat(const std::string& device, const std::string& source) {
+  static std::once_flag registered;
+  std::call_once(registered, [] { avdevice_register_all(); });
+  const AVInputFormat* format = av_find_input_format(device.c_str());
+  if (!format)
+    throwFileError(ErrorKind::MissingFeature, source,
+                   "FFmpeg has no input device \"" + device + "\" (v4l2 for a webcam, lavfi for a generated source)");
+  return format;
+}
+
+}  // namespace
+
+VideoSourceName parseVideoSource(const std::string& source) {
+  for (const char* device : {"v4l2", "lavfi", "video4linux2"}) {
+    const std::string prefix = std::string(device) + ":";
+    if (source.rfind(prefix, 0) == 0) return {device, source.substr(prefix.size())};
+  }
+  return {"", source};
+}
+
+struct VideoReader::State {
+  std::string source;
+  VideoReadOptions options;
+  VideoSourceInfo info;
+  std::unique_ptr<AVFormatContext, InputDeleter> format;
+  media::CodecPtr decoder;
+  std::unique_ptr<SwsContext, ScaleDeleter> scale;
+  media::PacketPtr packet{av_packet_alloc()};
+  media::FramePtr frame{av_frame_alloc()};
+  int stream = -1;
+  long long delivered = 0, skipped = 0;
+  int skippedInARow = 0;
+  int64_t startPts = AV_NOPTS_VALUE;
+  bool flushed = false, ended = false;
+
+  [[noreturn]] void fail(std::string_view what, int code) const {
+    media::throwAvError(source, std::string(what) + " (frame " + std::to_string(delivered) + ")", code);
+  }
+  void skip(int code) {
+    ++skipped;
+    if (++skippedInARow > options.maxSkippedInARow) fail("the video stream is corrupt", code);
+  }
+  bool receive(VideoFrame& out);
+};
+
+VideoReader::VideoReader(const std::string& source, const VideoReadOptions& options)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.source = source;
+  s.options = options;
+  av_log_set_level(AV_LOG_QUIET);  // every failure is reported as an Error naming the source
+  const VideoSourceName name = parseVideoSource(source);
+  const AVInputFormat* inputFormat = name.device.empty() ? nullptr : deviceFormat(name.device, source);
+  if (name.device.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(name.url, ec) && name.url.find('%') == std::string::npos)
+      throwFileError(ErrorKind::Io, source, "no such file");
+  }
+  AVFormatContext* raw = nullptr;
+  media::checkAv(avformat_open_input(&raw, name.url.c_str(), inputFormat, nullptr), source, "cannot open");
+  s.format.reset(raw);
+  media::checkAv(avformat_find_stream_info(raw, nullptr), source, "cannot read the streams");
+  s.stream = av_find_best_stream(raw, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (s.stream < 0) throwFileError(ErrorKind::InvalidInput, source, "holds no video stream");
+  s.info.hasAudio = av_find_best_stream(raw, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0) >= 0;
+  s.info.live = inputFormat && (inputFormat->flags & AVFMT_NOFILE) && name.device != "lavfi";
+  const AVStream* st = raw->streams[s.stream];
+  const AVCodecParameters* p = st->codecpar;
+  s.info.codec = avcodec_get_name(p->codec_id);
+  s.info.width = p->width;
+  s.info.height = p->height;
+  if (p->width <= 0 || p->height <= 0 || p->width > 16384 || p->height > 16384)
+    throwFileError(ErrorKind::InvalidInput, source,
+                   "its video is " + std::to_string(p->width) + "x" + std::to_string(p->height) +
+                       " (1 to 16384 pixels a side are read)");
+  AVRational rate = st->avg_frame_rate.num > 0 && st->avg_frame_rate.den > 0 ? st->avg_frame_rate : st->r_frame_rate;
+  s.info.fps = rate.num > 0 && rate.den > 0 ? av_q2d(rate) : 25.0;
+  if (!(s.info.fps > 0.5 && s.info.fps < 1000.0)) s.info.fps = 25.0;
+  if (raw->duration > 0) s.info.durationSeconds = double(raw->duration) / AV_TIME_BASE;
+  if (st->nb_frames > 0) s.info.frameCountEstimate = st->nb_frames;
+  else if (s.info.durationSeconds > 0)
+    s.info.frameCountEstimate = std::llround(s.info.durationSeconds * s.info.fps);
+
+  const AVCodec* codec = avcodec_find_decoder(p->codec_id);
+  if (!codec) throwFileError(ErrorKind::MissingFeature, source, "no decoder for its " + s.info.codec + " video");
+  s.decoder.reset(avcodec_alloc_context3(codec));
+  media::checkAv(avcodec_parameters_to_context(s.decoder.get(), p), source, "video parameters");
+  s.decoder->pkt_timebase = st->time_base;
+  media::checkAv(avcodec_open2(s.decoder.get(), codec, nullptr), source, "cannot open the video decoder");
+
+  const double shrink =
+      options.maxSide > 0 ? std::min(1.0, double(options.maxSide) / double(std::max(p->width, p->height))) : 1.0;
+  s.info.workWidth = std::max(2, int(std::lround(p->width * shrink)));
+  s.info.workHeight = std::max(2, int(std::lround(p->height * shrink)));
+}
+
+VideoReader::~VideoReader() = default;
+
+const VideoSourceInfo& VideoReader::info() const { return state_->info; }
+long long VideoReader::skippedPackets() const { return state_->skipped; }
+
+bool VideoReader::State::receive(VideoFrame& out) {
+  const int r = avcodec_receive_frame(decoder.get(), frame.get());
+  if (r == AVERROR(EAGAIN)) return false;
+  if (r == AVERROR_EOF) {
+    ended = true;
+    return false;
+  }
+  if (r == AVERROR_INVALIDDATA) {
+    skip(r);
+    return false;
+  }
+  if (r < 0) fail("cannot decode the video", r);
+  skippedInARow = 0;
+  AVFrame* f = frame.get();
+  if (f->width <= 0 || f->height <= 0) {
+    av_frame_unref(f);
+    return false;
+  }
+  // A stream may change size midway: the scaler follows, the output keeps the work size.
+  scale.reset(sws_getCachedContext(scale.release(), f->width, f->height, AVPixelFormat(f->format), info.workWidth,
+                                   info.workHeight, AV_PIX_FMT_RGBA, SWS_AREA, nullptr, nullptr, nullptr));
+  if (!scale) throwFileError(ErrorKind::Format, source, "cannot convert its pixel format");
+  out.image = Image8(info.workWidth, info.workHeight);
+  uint8_t* dst[4] = {out.image.pixels.data(), nullptr, nullptr, nullptr};
+  const int dstStride[4] = {info.workWidth * 4, 0, 0, 0};
+  sws_scale(scale.get(), f->data, f->linesize, 0, f->height, dst, dstStride);
+  const int64_t pts = f->best_effort_timestamp;
+  const AVStream* st = format->streams[stream];
+  if (pts != AV_NOPTS_VALUE && startPts == AV_NOPTS_VALUE) startPts = pts;
+  out.seconds = pts != AV_NOPTS_VALUE ? double(pts - startPts) * av_q2d(st->time_base) : double(delivered) / info.fps;
+  out.index = delivered++;
+  av_frame_unref(f);
+  return true;
+}
+
+bool VideoReader::next(VideoFrame& out) {
+  State& s = *state_;
+  if (s.options.maxFrames > 0 && s.delivered >= s.options.maxFrames) return false;
+  for (;;) {
+    if (s.ended) return false;
+    if (s.receive(out)) return true;
+    if (s.ended) return false;
+    if (s.flushed) continue;  // draining: receive until EOF
+    const int r = av_read_frame(s.format.get(), s.packet.get());
+    if (r == AVERROR_EOF) {
+      s.flushed = true;
+      avcodec_send_packet(s.decoder.get(), nullptr);
+      continue;
+    }
+    if (r == AVERROR_INVALIDDATA) {
+      s.skip(r);
+      continue;
+    }
+    if (r < 0) s.fail(s.info.live ? "the device stopped delivering frames" : "cannot read", r);
+    if (s.packet->stream_index == s.stream) {
+      const int sent = avcodec_send_packet(s.decoder.get(), s.packet.get());
+      if (sent == AVERROR_INVALIDDATA) s.skip(sent);
+      else if (sent < 0 && sent != AVERROR(EAGAIN))
+        s.fail("cannot decode the video", sent);
+    }
+    av_packet_unref(s.packet.get());
+  }
+}
+
+}  // namespace facestyler
