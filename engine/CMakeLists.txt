@@ -238,9 +238,9 @@ target_compile_definitions(facestyler_export PUBLIC
 
 facestyler_module(pipeline
   SOURCES pipeline/head_builder.cpp pipeline/map_finish.cpp pipeline/project_init.cpp pipeline/playable_head.cpp
-          pipeline/fap_clock.cpp pipeline/headless_player.cpp pipeline/speech_video.cpp
+          pipeline/fap_clock.cpp pipeline/headless_player.cpp pipeline/speech_video.cpp pipeline/reenact.cpp
   MODULES animation bake calibration core fap fill gpu hair head image iris landmarks lighting media
-          mesh project projection render segment)
+          mesh project projection render segment track)
 
 facestyler_module(serve
   SOURCES serve/control_session.cpp serve/live_server.cpp

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 namespace fs = std::filesystem;
 using namespace facestyler;
@@ -266,4 +267,87 @@ TEST(Track, AVideoWithNoFaceIsAnErrorAfterABoundedSearch) {
   EXPECT_EQ(errorKindOf([&] { trackVideo(path.string(), head(), rig(), o); }, &message), ErrorKind::InvalidInput);
   EXPECT_NE(message.find("noface.mp4"), std::string::npos) << message;
   EXPECT_NE(message.find("no face in the first 1 s"), std::string::npos) << message;
+}
+
+namespace {
+
+// The first `frames` frames of a real recording, each made by `compose` into
+// a new frame of its own size, written as a video.
+void composeVideo(const fs::path& out, int frames, int w, int h,
+                  const std::function<void(const Image8&, Image8&)>& compose) {
+  VideoReader reader(video("talk_b.mp4").string());
+  VideoSettings s;
+  s.width = w;
+  s.height = h;
+  s.fps = 25;
+  VideoWriter writer(out, s, {});
+  VideoFrame f;
+  for (int i = 0; i < frames && reader.next(f); ++i) {
+    Image8 frame(w, h, 200);
+    compose(f.image, frame);
+    writer.addFrame(std::move(frame));
+  }
+  writer.finish();
+}
+
+}  // namespace
+
+// A hand raised to the chin and mouth (talk_a.mp4, near its end) holds the
+// jaw where it is: it does not throw it open.
+TEST(Track, AHandOverTheChinDoesNotThrowTheJawOpen) {
+  TrackOptions o;
+  o.start = 49.6;
+  o.seconds = 3.0;
+  const TrackResult r = trackVideo(video("talk_a.mp4").string(), head(), rig(), o);
+  EXPECT_GE(r.summary.tracked, 70);
+  float jaw = 0.0f;
+  for (const FapValues& v : r.values) jaw = std::max(jaw, v[2]);
+  EXPECT_LT(jaw, 150.0f) << "the jaw opened under the hand";
+}
+
+// Two people in view: the one asked for on the first frame is followed,
+// never renumbered; and a 4K video is tracked at a working size.
+TEST(Track, TheChosenFaceStaysTheSamePersonAndLargeVideoIsTrackedSmaller) {
+  const fs::path two = scratch("two.mp4");
+  composeVideo(two, 40, 800, 300, [](const Image8& in, Image8& out) {
+    for (int y = 0; y < in.height; ++y) {
+      std::copy_n(in.at(0, y), size_t(in.width) * 4, out.at(0, y));
+      for (int x = 0; x < in.width; ++x) std::copy_n(in.at(in.width - 1 - x, y), 4, out.at(400 + x, y));  // mirrored
+    }
+  });
+  for (int face : {1, 2}) {
+    TrackOptions o;
+    o.face = face;
+    const TrackResult r = trackVideo(two.string(), head(), rig(), o);
+    ASSERT_EQ(r.frames.size(), 40u);
+    for (const TrackedFrame& f : r.frames) {
+      ASSERT_TRUE(f.found);
+      const float x = f.landmarks[30].x;  // the nose tip
+      EXPECT_TRUE(face == 1 ? x < 400.0f : x > 400.0f) << "face " << face << " moved to x " << x;
+    }
+  }
+  const fs::path big = scratch("big.mp4");
+  composeVideo(big, 8, 3840, 2160, [](const Image8& in, Image8& out) {
+    for (int y = 0; y < 2160; ++y)
+      for (int x = 0; x < 2880; ++x)
+        std::copy_n(in.at(x * in.width / 2880, y * in.height / 2160), 4, out.at(480 + x, y));
+  });
+  const TrackResult r = trackVideo(big.string(), head(), rig());
+  EXPECT_EQ(r.source.width, 3840);
+  EXPECT_EQ(r.source.workWidth, 640);
+  EXPECT_EQ(r.summary.tracked, 8);
+}
+
+TEST(Track, AVideoWithoutFramesIsAnError) {
+  const fs::path empty = scratch("empty.mkv");
+  {
+    VideoSettings s;
+    s.width = 64;
+    s.height = 48;
+    VideoWriter w(empty, s, {});
+    w.finish();
+  }
+  std::string message;
+  EXPECT_NE(errorKindOf([&] { trackVideo(empty.string(), head(), rig()); }, &message), ErrorKind::Vulkan);
+  EXPECT_NE(message.find("empty.mkv"), std::string::npos) << message;
 }

@@ -1,10 +1,10 @@
 find_package(nlohmann_json REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 
 # The realism measures (a synthetic person photographed and seen from new
 # angles; seams in CIEDE2000): bench-real's and the Realism test's, one library
 # both link, so no test compiles a tool's sources.
-add_library(facestyler_realism STATIC realism/realism.cpp)
+add_library(facestyler_realism STATIC realism/realism.cpp realism/reenact_measure.cpp)
 target_include_directories(facestyler_realism PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/realism)
 target_include_directories(facestyler_realism SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler_realism PUBLIC facestyler_engine PRIVATE ${OpenCV_LIBS} facestyler_warnings)
@@ -21,6 +21,8 @@ add_executable(facestyler
   facestyler/cmd_say.cpp
   facestyler/cmd_serve.cpp
   facestyler/cmd_track.cpp
+  facestyler/cmd_reenact.cpp
+  facestyler/cmd_bench_reenact.cpp
   facestyler/scene_args.cpp
   facestyler/cmd_export.cpp
   facestyler/cmd_web.cpp

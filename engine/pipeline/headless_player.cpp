@@ -69,7 +69,7 @@ PlayStats playHeadless(gpu::Context& ctx, TalkingHead& scene, const std::functio
     stats.cpuMs.push_back(ms(cpuStart, Clock::now()));
     timers[slot].reset(cmd);
     timers[slot].write(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-    scene.begin(cmd, target.extent(), target.colorAttachment(), target.depthAttachment(), kSceneBackground);
+    scene.begin(cmd, target.extent(), target.colorAttachment(), target.depthAttachment(), options.background);
     scene.draw(cmd, slot, target.extent());
     target.end(cmd);
     if (options.readBack) {

@@ -22,6 +22,7 @@ struct PlayOptions {
   size_t frames = 0;      // 0 = the whole stream once; more loops it
   bool readBack = false;  // hand every frame's image to `onFrame`, in order, while the next renders
   std::function<void(size_t frame, const Image8& image)> onFrame;
+  glm::vec4 background = kSceneBackground;  // where neither the head nor an environment is drawn
 };
 
 struct PlayStats {

@@ -41,9 +41,19 @@ void TalkingHead::begin(VkCommandBuffer cmd, VkExtent2D extent, const gpu::Attac
 
 void TalkingHead::draw(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) const {
   const float aspect = float(extent.width) / float(std::max(extent.height, 1u));
-  head_.draw(cmd, slot, camera_.viewProj(aspect, head_.center(), head_.radius()), options_.textured,
+  head_.draw(cmd, slot, viewProj_ ? *viewProj_ : camera_.viewProj(aspect, head_.center(), head_.radius()),
+             options_.textured,
              options_.hair ? AnimatedHead::Head | (options_.bust ? AnimatedHead::Bust : 0u)
                            : AnimatedHead::Skin | AnimatedHead::Eyes);
+}
+
+glm::mat4 pinholeViewProj(float focalPx, uint32_t width, uint32_t height, const glm::vec3& translation) {
+  // The tracker's camera space is x right, y down, z ahead; glm's is y up, z
+  // behind: the head at `translation` there is at (x, -y, -z) here.
+  const float fovy = 2.0f * std::atan(0.5f * float(height) / std::max(focalPx, 1e-3f));
+  const float depth = std::max(translation.z, 0.05f);
+  const glm::mat4 proj = glm::perspective(fovy, float(width) / float(std::max(height, 1u)), 0.2f * depth, 4.0f * depth);
+  return proj * glm::translate(glm::mat4(1.0f), glm::vec3(translation.x, -translation.y, -translation.z));
 }
 
 }  // namespace facestyler

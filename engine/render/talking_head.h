@@ -7,6 +7,7 @@
 #include "gpu/render_pass.h"
 
 #include <memory>
+#include <optional>
 
 namespace facestyler {
 
@@ -38,6 +39,9 @@ public:
   AnimatedHead& head() { return head_; }
   OrbitCamera& camera() { return camera_; }
   SceneOptions& options() { return options_; }
+  // A camera of the caller's instead of the orbit (a video's, to re-perform
+  // it); empty: the orbit again.
+  void setViewProj(std::optional<glm::mat4> viewProj) { viewProj_ = viewProj; }
 
   // Starts the frame's rendering pass over `color` + `depth`: the environment
   // (blurred once, then copied each frame; the colour image needs TRANSFER_DST
@@ -52,6 +56,13 @@ private:
   AnimatedHead head_;
   OrbitCamera camera_;
   SceneOptions options_;
+  std::optional<glm::mat4> viewProj_;
 };
+
+// A pinhole camera (focal length and size in pixels, the principal point in
+// the middle) looking down its z axis at a head placed at `translation` in
+// its space (x right, y down, z ahead, metres: a track's sidecar), the head
+// turned by its own FAPs (48-50).
+glm::mat4 pinholeViewProj(float focalPx, uint32_t width, uint32_t height, const glm::vec3& translation);
 
 }  // namespace facestyler

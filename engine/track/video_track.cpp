@@ -61,6 +61,8 @@ void readFrames(const std::string& source, const FapFitter& fitter, const TrackO
       o.seconds > 0 ? std::llround(o.seconds * out.source.fps) : (out.source.live ? 0 : out.source.frameCountEstimate);
   bool anyFace = false;
   while (!(o.stop && o.stop->load()) && reader.next(frame)) {
+    if (frame.seconds + 0.5 / out.source.fps < o.start) continue;  // decoded, not tracked
+    frame.seconds -= o.start;
     if (o.seconds > 0 && frame.seconds >= o.seconds) break;
     const GreyImage grey = greyImage(frame.image);
     TrackedFrame t;
@@ -98,7 +100,7 @@ void readFrames(const std::string& source, const FapFitter& fitter, const TrackO
       throwFileError(ErrorKind::InvalidInput, source,
                      "no face in the first " + std::to_string(int(o.noFaceSeconds)) + " s of the video");
     out.frames.push_back(t);
-    if (o.progress) o.progress(frame.index + 1, total);
+    if (o.progress) o.progress(static_cast<long long>(out.frames.size()), total);
   }
   out.summary.detections = tracker.detections();
   out.summary.skippedPackets = reader.skippedPackets();
@@ -109,7 +111,8 @@ void readFrames(const std::string& source, const FapFitter& fitter, const TrackO
 
 // The person's resting face: the median, over frames with the mouth shut and
 // the eyes open near the median pose, of what the rig's neutral misses by.
-std::vector<glm::vec3> learnNeutral(FapFitter& fitter, TrackResult& r) {
+std::vector<glm::vec3> learnNeutral(FapFitter& fitter, TrackResult& r, std::optional<long long> restFrame,
+                                    std::vector<size_t>& restFrames) {
   std::vector<size_t> found;
   std::vector<float> gaps, openings;
   for (size_t i = 0; i < r.frames.size(); ++i)
@@ -128,6 +131,13 @@ std::vector<glm::vec3> learnNeutral(FapFitter& fitter, TrackResult& r) {
   for (size_t k = 0; k < found.size(); ++k)
     if (gaps[k] <= gapLimit && openings[k] >= openLimit) rest.push_back(found[k]);
   if (rest.size() < 5) rest = found;
+  if (restFrame) {  // the given frame and its neighbours, where a face was found
+    rest.clear();
+    for (long long i = *restFrame - 2; i <= *restFrame + 2; ++i)
+      if (i >= 0 && size_t(i) < r.frames.size() && r.frames[size_t(i)].found) rest.push_back(size_t(i));
+    if (rest.empty())
+      throw Error(ErrorKind::InvalidInput, "no face in frame " + std::to_string(*restFrame) + ", the neutral one");
+  }
   // At most 200 frames, evenly spread.
   if (rest.size() > 200) {
     std::vector<size_t> spread;
@@ -162,7 +172,26 @@ std::vector<glm::vec3> learnNeutral(FapFitter& fitter, TrackResult& r) {
       for (int c = 0; c < 3; ++c) offsets[p][c] += float(median(comp[p * 3 + size_t(c)]));
     fitter.setNeutralOffsets(offsets);
   }
+  restFrames = rest;
   return offsets;
+}
+
+// The resting face plays as neutral: what the fit still gives the resting
+// frames (a shape the rig's FAPs can mimic) is taken off every frame.
+void zeroAtRest(TrackResult& r, const std::vector<size_t>& rest) {
+  for (int n : fittedExpressionFaps()) {
+    if (n >= 19 && n <= 22) continue;  // the lids are measured against the open eye already
+    std::vector<double> v;
+    for (size_t i : rest)
+      if (r.frames[i].found) v.push_back(r.frames[i].face.faps[size_t(n - 1)]);
+    if (v.empty()) continue;
+    const float m = float(median(v));
+    for (TrackedFrame& f : r.frames)
+      if (f.found) {
+        float& x = f.face.faps[size_t(n - 1)];
+        x = n == 3 ? std::max(0.0f, x - m) : x - m;  // the jaw does not close past shut
+      }
+  }
 }
 
 // Pass 2: pose and expression per frame; mouth points a hand covers held.
@@ -339,8 +368,10 @@ TrackResult trackVideo(const std::string& source, const GenericHead& head, const
   FapFitter fitter(head, rig);
   TrackResult r;
   readFrames(source, fitter, options, r);
-  r.neutralOffsets = learnNeutral(fitter, r);
+  std::vector<size_t> rest;
+  r.neutralOffsets = learnNeutral(fitter, r, options.restFrame, rest);
   fitFrames(fitter, r);
+  zeroAtRest(r, rest);
   addBlinks(r);
   if (options.gaze) addGaze(r);
   buildStream(r);

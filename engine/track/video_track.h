@@ -25,9 +25,13 @@ struct TrackOptions {
   std::optional<float>
       focal;             // the camera's focal length in image heights (default 1.2: a webcam's ~60 degrees across)
   int workSide = 640;    // frames are tracked at this longer side at most (4K is scaled down)
+  double start = 0.0;    // begin this far into the source (seconds; the stream's frame 0 is there)
   double seconds = 0.0;  // stop after this much of the source (0: all of it)
   double noFaceSeconds = 10.0;  // no face by then is an error
   bool gaze = true;
+  // The frame whose face is the neutral one (a head built from that frame:
+  // bench-reenact); default: the video's resting frames (mouth shut, eyes open).
+  std::optional<long long> restFrame;
   const std::atomic<bool>* stop = nullptr;  // set: the track ends at the next frame (a webcam's end)
   // Frames read so far, and the source's length in frames when known (0 if not).
   std::function<void(long long frames, long long total)> progress;

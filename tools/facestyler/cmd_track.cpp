@@ -28,6 +28,7 @@ struct TrackArgs {
   std::string head;
   std::optional<int> face;
   std::optional<float> focal;
+  double start = 0.0;
   double seconds = 0.0;
   int maxSide = 640;
   bool noGaze = false;
@@ -68,6 +69,7 @@ int runTrack(const TrackArgs& a) {
   TrackOptions options;
   options.face = a.face;
   options.focal = a.focal;
+  options.start = a.start;
   options.seconds = a.seconds;
   options.workSide = a.maxSide;
   options.gaze = !a.noGaze;
@@ -135,6 +137,7 @@ Command addTrackCommand(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::Range(1, 1000));
   sub->add_option("--focal", a->focal, "The camera's focal length in image heights (default 1.2, a webcam's)")
       ->check(CLI::Range(0.1f, 100.0f));
+  sub->add_option("--start", a->start, "Begin this many seconds into the source")->check(CLI::Range(0.0, 1e6));
   sub->add_option("--seconds", a->seconds, "Track this much of the source (a webcam: until then, or SIGINT)")
       ->check(CLI::Range(0.0, 1e6));
   sub->add_option("--max-side", a->maxSide, "Track at most this many pixels on the frame's longer side")

@@ -65,5 +65,7 @@ Command addSayCommand(CLI::App& app, const GlobalOptions& global);
 Command addServeCommand(CLI::App& app, const GlobalOptions& global);
 Command addBatchCommand(CLI::App& app, const GlobalOptions& global);
 Command addTrackCommand(CLI::App& app, const GlobalOptions& global);
+Command addReenactCommand(CLI::App& app, const GlobalOptions& global);
+Command addBenchReenactCommand(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace facestyler::cli

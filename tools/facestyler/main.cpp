@@ -16,14 +16,15 @@ int runMain(int argc, char** argv) {
   app.add_flag("--validate", global.validation, "Enable VK_LAYER_KHRONOS_validation and report its messages");
 
   const std::vector<cli::Command> commands{
-      cli::addInfoCommand(app, global),      cli::addInitCommand(app, global),
-      cli::addBakeCommand(app, global),      cli::addDemoCommand(app, global),
-      cli::addBenchBakeCommand(app, global), cli::addPlayCommand(app, global),
-      cli::addBenchCommand(app, global),     cli::addGenericHeadCommand(app, global),
-      cli::addBenchRealCommand(app, global), cli::addExportCommand(app, global),
-      cli::addWebCommand(app, global),       cli::addSayCommand(app, global),
-      cli::addServeCommand(app, global),     cli::addBatchCommand(app, global),
-      cli::addTrackCommand(app, global),
+      cli::addInfoCommand(app, global),         cli::addInitCommand(app, global),
+      cli::addBakeCommand(app, global),         cli::addDemoCommand(app, global),
+      cli::addBenchBakeCommand(app, global),    cli::addPlayCommand(app, global),
+      cli::addBenchCommand(app, global),        cli::addGenericHeadCommand(app, global),
+      cli::addBenchRealCommand(app, global),    cli::addExportCommand(app, global),
+      cli::addWebCommand(app, global),          cli::addSayCommand(app, global),
+      cli::addServeCommand(app, global),        cli::addBatchCommand(app, global),
+      cli::addTrackCommand(app, global),        cli::addReenactCommand(app, global),
+      cli::addBenchReenactCommand(app, global),
   };
 
   try {
