@@ -137,6 +137,13 @@ add_test(NAME cli_track_video_to_faps
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/track.sh $<TARGET_FILE:facestyler>
           ${PROJECT_SOURCE_DIR}/../shared/data/video/talk_b.mp4 ${FACESTYLER_TEST_DEMO}/head)
 set_tests_properties(cli_track_video_to_faps PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+# --track: a live face puppeteers the head (serve, and the viewer under Xvfb).
+if(TARGET facestyler-viewer)
+  add_test(NAME track_live_in_serve_and_the_viewer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/track_live.sh $<TARGET_FILE:facestyler> $<TARGET_FILE:facestyler-viewer>
+            ${PROJECT_SOURCE_DIR}/../shared/data/video/talk_b.mp4 ${FACESTYLER_TEST_DEMO}/head)
+  set_tests_properties(track_live_in_serve_and_the_viewer PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+endif()
 # The round trip with ground truth: our head (from the astronaut's portrait)
 # driven by known FAPs into a video, tracked back, compared (jaw, lips, brows,
 # head rotation, blinks).

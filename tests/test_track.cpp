@@ -28,10 +28,19 @@ using namespace facestyler;
 
 namespace {
 
+// A folder of this process's own, removed when it exits.
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("facestyler_track_test_" + std::to_string(::getpid()));
+  Scratch() { fs::create_directories(dir); }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("facestyler_track_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+  static const Scratch s;
+  return s.dir / name;
 }
 
 fs::path video(const std::string& name) { return fs::path(FACESTYLER_VIDEO_DIR) / name; }

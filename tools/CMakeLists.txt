@@ -22,6 +22,7 @@ add_executable(facestyler
   facestyler/cmd_serve.cpp
   facestyler/cmd_track.cpp
   facestyler/cmd_reenact.cpp
+  facestyler/track_live.cpp
   facestyler/cmd_bench_reenact.cpp
   facestyler/scene_args.cpp
   facestyler/cmd_export.cpp

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 RUNS="${1:-20000}"
 shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fap fsp fdp vrml semantics lighting image audio control)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fap fsp fdp vrml semantics lighting image audio video control)
 BUILD_DIR="${FUZZ_BUILD_DIR:-build-fuzz}"
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -gline-tables-only"
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then

@@ -17,6 +17,8 @@
 #include "lighting/sh.h"
 #include "pipeline/playable_head.h"
 #include "render/talking_head.h"
+#include "core/statistics.h"
+#include "track/live_tracker.h"
 #include "audio_output.h"
 #include "controls.h"
 #include "fps_overlay.h"
@@ -62,8 +64,11 @@ struct Options {
   SpeechOptions voice;
   std::string emotion;
   bool quitAfterSpeech = false;
-  std::string control;       // --control: stdin | unix:PATH | tcp:127.0.0.1:PORT
-  std::string controlToken;  // --control-token: TCP's token file
+  std::string track,
+      trackOut;  // --track SOURCE (a webcam, a generated source, a file at its own rate), --track-out F.fap
+  std::optional<float> focal;  // --focal: the tracked camera's, in image heights
+  std::string control;         // --control: stdin | unix:PATH | tcp:127.0.0.1:PORT
+  std::string controlToken;    // --control-token: TCP's token file
   bool allowRemote = false;
   std::string reportJson;  // --report-json: the run's timings (benches)
 };
@@ -191,7 +196,7 @@ void report(const Options& options, gpu::Context& ctx, TalkingHead& scene, const
 // The frame loop: input, the playback's clock, the control channel, one frame
 // drawn and presented, until the window closes or the run's end.
 RunTimes runFrames(const Options& options, WindowShell& shell, TalkingHead& scene, FpsOverlay& overlay,
-                   Playback& playback, serve::ControlSession* controlSession) {
+                   Playback& playback, serve::ControlSession* controlSession, LiveTracker* tracker) {
   Window& window = shell.window();
   Presenter& presenter = shell.presenter();
   Controls controls(window);
@@ -219,7 +224,9 @@ RunTimes runFrames(const Options& options, WindowShell& shell, TalkingHead& scen
       // The control channel last of all before the frame is drawn: a stop is on this frame, not the next.
       quitting = controlSession && !controlSession->poll(playback.live(), scene,
                                                          std::chrono::duration<double>(Clock::now() - start).count());
-      scene.head().update(f.slot, playback.values(std::chrono::duration<double>(now - start).count(), scene.camera()));
+      FapValues values = playback.values(std::chrono::duration<double>(now - start).count(), scene.camera());
+      if (tracker) tracker->applyTo(values);  // a live face puppeteers the head
+      scene.head().update(f.slot, values);
       recordFrame(f, presenter, scene, overlay, true);
       if (actions.screenshot || frame == options.screenshotFrame)
         f.screenshot = "facestyler_screenshot_" + std::to_string(frame) + ".png";
@@ -288,8 +295,28 @@ int run(const Options& options) {
   FpsOverlay overlay(ctx, colorFormat, Presenter::kDepthFormat);
   if (!options.bench.empty()) return runBench(options, shell, scene, overlay, playback.stream());
 
-  const RunTimes times =
-      runFrames(options, shell, scene, overlay, playback, controlSession ? &*controlSession : nullptr);
+  std::optional<LiveTracker> tracker;
+  if (!options.track.empty()) {
+    TrackOptions to;
+    to.focal = options.focal;
+    tracker.emplace(options.track, loaded.build.head, loaded.rig, to);
+    if (options.fap.empty()) playback.listen();  // the idle head under the tracked face
+  }
+  const RunTimes times = runFrames(options, shell, scene, overlay, playback,
+                                   controlSession ? &*controlSession : nullptr, tracker ? &*tracker : nullptr);
+  if (tracker) {
+    // A source that went away was noted; the viewer stayed up. The stream is written whole.
+    tracker->stop();
+    if (const std::string e = tracker->error(); !e.empty()) note("the track stopped: " + e);
+    const std::vector<double> d = tracker->delaysMs();
+    std::fprintf(stderr, "track of %s: %lld frames; delay from arrival to the head drawn p50 %.1f ms, p95 %.1f ms\n",
+                 options.track.c_str(), tracker->framesTracked(), percentile(d, 0.5), percentile(d, 0.95));
+    if (!options.trackOut.empty()) {
+      if (tracker->framesTracked() > 0) writeFap(options.trackOut, tracker->stream());
+      else
+        note(options.trackOut + ": no frame was tracked before the viewer closed: nothing written");
+    }
+  }
   report(options, ctx, scene, playback, times, controlSession ? &*controlSession : nullptr);
   return ctx.validationLog().exitCode();  // (each message was echoed as it came)
 }
@@ -346,6 +373,13 @@ int runMain(int argc, char** argv) {
   app.add_option("--report-json", options.reportJson,
                  "Write the run's frame count and start-up timings here (benches)");
   app.add_flag("--quit-after-speech", options.quitAfterSpeech, "Quit once the --say line has been spoken (testing)");
+  app.add_option("--track", options.track,
+                 "Puppeteer the head from a face: a webcam (v4l2:/dev/video0), a generated source (lavfi:...) or a "
+                 "video file played at its own rate");
+  app.add_option("--track-out", options.trackOut,
+                 "With --track: write the tracked FAP stream here when the viewer closes");
+  app.add_option("--focal", options.focal, "With --track: the camera's focal length in image heights (default 1.2)")
+      ->check(CLI::Range(0.1f, 100.0f));
   app.add_option("--control", options.control,
                  "Let other programs drive the head: JSON lines on stdin, unix:PATH (a socket, mode 0600) or "
                  "tcp:127.0.0.1:PORT (a token first); see docs/control.md");

@@ -84,7 +84,12 @@ VideoReader::VideoReader(const std::string& source, const VideoReadOptions& opti
       throwFileError(ErrorKind::Io, source, "no such file");
   }
   AVFormatContext* raw = nullptr;
-  media::checkAv(avformat_open_input(&raw, name.url.c_str(), inputFormat, nullptr), source, "cannot open");
+  // A file may only read files (a playlist inside one reaches no network).
+  AVDictionary* open = nullptr;
+  if (name.device.empty()) av_dict_set(&open, "protocol_whitelist", "file,pipe", 0);
+  const int opened = avformat_open_input(&raw, name.url.c_str(), inputFormat, &open);
+  av_dict_free(&open);
+  media::checkAv(opened, source, "cannot open");
   s.format.reset(raw);
   media::checkAv(avformat_find_stream_info(raw, nullptr), source, "cannot read the streams");
   s.stream = av_find_best_stream(raw, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);

@@ -64,6 +64,7 @@ LiveServerStats serveLive(gpu::Context& ctx, TalkingHead& scene, live::LiveHead&
     }
     const OrbitCamera& camera = scene.camera();
     values = head.values(seconds, camera.yaw * kDegrees, camera.pitch * kDegrees);  // the sound at `seconds`
+    if (options.overlay) options.overlay(f, values);
     if (options.shown) options.shown(f, values);
     // The sound heard during this frame.
     auto* sink = dynamic_cast<live::ManualSink*>(head.speech().sink());

@@ -41,6 +41,8 @@ struct LiveServerOptions {
   // Tests: before each frame (false ends the stream), and what it showed.
   std::function<bool(size_t frame, live::LiveHead& head)> script;
   std::function<void(size_t frame, const FapValues& values)> shown;
+  // Over the head's own values each frame (a live track's FAPs), before they are shown.
+  std::function<void(size_t frame, FapValues& values)> overlay;
 };
 
 struct LiveServerStats {

@@ -4,7 +4,7 @@
 #include "core/error.h"
 #include "core/statistics.h"
 #include "track/face_tracker.h"
-#include "track/one_euro.h"
+#include "track/internal/stream_shaper.h"
 
 #include <nlohmann/json.hpp>
 
@@ -18,19 +18,14 @@ namespace facestyler {
 namespace {
 
 constexpr float kDefaultFocalHeights = 1.2f;
-constexpr float kLostFitError = 0.2f;  // a rigid fit off by a fifth of the eyes' distance explains nothing
-constexpr double kHoldSeconds = 0.2, kRelaxSeconds = 0.5;  // a lost face: held, then back to neutral
-constexpr float kEyeballRadiusInEyeWidths = 0.42f;         // ~12.5 mm against a ~30 mm opening
-const OneEuroSettings kFilter{1.5, 0.02, 1.0};
-constexpr double kLidCutoff = 5.0;  // Hz: 32 ms of delay
+constexpr float kLostFitError = 0.2f;               // a rigid fit off by a fifth of the eyes' distance explains nothing
+constexpr float kEyeballRadiusInEyeWidths = 0.42f;  // ~12.5 mm against a ~30 mm opening
 
 float innerLipGap(const Landmarks68& lm) {
   const float iod = glm::length(0.5f * (lm[42] + lm[45]) - 0.5f * (lm[36] + lm[39]));
   return (glm::length(lm[62] - lm[66]) + glm::length(lm[61] - lm[67]) + glm::length(lm[63] - lm[65])) /
          (3.0f * std::max(iod, 1.0f));
 }
-
-bool isMouthFap(int n) { return n == 3 || (n >= 4 && n <= 13) || (n >= 51 && n <= 60); }
 
 void drawMarks(Image8& image, const std::vector<glm::vec2>& points, glm::ivec3 colour) {
   for (const glm::vec2& p : points)
@@ -289,62 +284,19 @@ void buildStream(TrackResult& r) {
   const double fps = r.source.fps;
   const double end = r.frames.back().seconds;
   const size_t count = size_t(std::floor(end * fps + 1e-6)) + 1;
-  const std::vector<int>& channels = trackedFaps();
-  std::vector<OneEuroFilter> filters(kFapCount, OneEuroFilter(kFilter));
-  for (int n : channels) {
-    const double scale = n >= 48 && n <= 50 ? 10000.0 : (n >= 23 && n <= 26 ? 10000.0 : 300.0);
-    // Blinks last a fifth of a second: the lids' filter lets them through.
-    const double cutoff = n >= 19 && n <= 22 ? kLidCutoff : kFilter.minCutoff;
-    filters[size_t(n - 1)] = OneEuroFilter({cutoff, kFilter.beta / scale * 100.0, kFilter.derivativeCutoff});
-  }
-  std::array<OneEuroFilter, 3> moveFilters{OneEuroFilter(kFilter), OneEuroFilter(kFilter), OneEuroFilter(kFilter)};
-  r.filterDelaySeconds = OneEuroFilter(kFilter).restDelay();
-  FapValues held{}, mouthHeld{};
-  glm::vec3 heldMove(0.0f);
-  double lostSince = -1.0;
-  size_t src = 0;
-  bool wasFound = false;
+  track_internal::StreamShaper shaper;
+  r.filterDelaySeconds = track_internal::StreamShaper::restDelay();
   r.stream.fps = fps;
   r.stream.name = "facestyler-track";
+  size_t src = 0;
   for (size_t k = 0; k < count; ++k) {
     const double t = double(k) / fps;
     while (src + 1 < r.frames.size() && std::abs(r.frames[src + 1].seconds - t) <= std::abs(r.frames[src].seconds - t))
       ++src;
-    const TrackedFrame& f = r.frames[src];
-    FapValues v{};
-    glm::vec3 move = heldMove;
-    if (f.found) {
-      v = f.face.faps;
-      if (f.mouthHidden)
-        for (int n : channels)
-          if (isMouthFap(n)) v[size_t(n - 1)] = mouthHeld[size_t(n - 1)];
-      move = f.face.translation;
-      lostSince = -1.0;
-      if (!f.eyes[0] && !f.eyes[1] && wasFound)  // eyes shut or unseen: the gaze held
-        for (int n : {23, 24, 25, 26}) v[size_t(n - 1)] = held[size_t(n - 1)];
-    } else {
-      if (lostSince < 0.0) lostSince = t;
-      const double since = t - lostSince;
-      const float keep = float(std::clamp(1.0 - (since - kHoldSeconds) / kRelaxSeconds, 0.0, 1.0));
-      for (int n : channels) v[size_t(n - 1)] = held[size_t(n - 1)] * keep;
-    }
-    const double dt = 1.0 / fps;
     FapValues out{};
-    for (int n : channels) out[size_t(n - 1)] = float(filters[size_t(n - 1)](double(v[size_t(n - 1)]), dt));
-    for (int c = 0; c < 3; ++c) move[c] = float(moveFilters[size_t(c)](double(move[c]), dt));
-    if (f.found) {
-      held = v;
-      heldMove = move;
-      if (!f.mouthHidden) mouthHeld = v;
-      wasFound = true;
-    }
-    FapFrame frame;
-    frame.number = static_cast<long long>(k);
-    for (int n : channels) {
-      frame.mask[size_t(n - 1)] = true;
-      frame.value[size_t(n - 1)] = int32_t(std::lround(out[size_t(n - 1)]));
-    }
-    r.stream.frames.push_back(frame);
+    glm::vec3 move(0.0f);
+    shaper.step(r.frames[src], t, 1.0 / fps, out, move);
+    r.stream.frames.push_back(track_internal::StreamShaper::frameOf(static_cast<long long>(k), out));
     r.values.push_back(out);
     r.translations.push_back(move);
   }
@@ -419,7 +371,11 @@ void writeTrackSidecar(const std::filesystem::path& path, const TrackResult& r, 
       {"source_width", r.source.width},
       {"source_height", r.source.height},
       {"camera", {{"focal_px", r.camera.focalPx}, {"centre", {r.camera.centre.x, r.camera.centre.y}}}},
-      {"filter", {{"kind", "one-euro"}, {"min_cutoff_hz", kFilter.minCutoff}, {"delay_s", r.filterDelaySeconds}}},
+      {"filter",
+       {{"kind", "one-euro"},
+        {"min_cutoff_hz", track_internal::kFilter.minCutoff},
+        {"lids_cutoff_hz", track_internal::kLidCutoff},
+        {"delay_s", r.filterDelaySeconds}}},
       {"summary",
        {{"frames", s.frames},
         {"tracked", s.tracked},

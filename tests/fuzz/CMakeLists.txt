@@ -7,7 +7,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(facestyler_fuzz_properties STATIC properties.cpp)
 target_link_libraries(facestyler_fuzz_properties PUBLIC facestyler_fap facestyler_project facestyler_image facestyler_media facestyler_control
   PRIVATE nlohmann_json::nlohmann_json facestyler_warnings)
-foreach(target fap fsp fdp vrml semantics lighting image audio control)
+foreach(target fap fsp fdp vrml semantics lighting image audio video control)
   add_executable(fuzz_${target} fuzz_main.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE FACESTYLER_FUZZ_PROPERTY="${target}")
   target_link_libraries(fuzz_${target} PRIVATE facestyler_fuzz_properties facestyler_warnings)

@@ -10,6 +10,7 @@
 #include "image/orientation.h"
 #include "image/png_codec.h"
 #include "media/audio_decode.h"
+#include "media/video_reader.h"
 #include "project/project.h"
 
 #include <unistd.h>
@@ -164,6 +165,40 @@ void audio(std::span<const std::uint8_t> input) {
   });
 }
 
+// The video reader (FFmpeg's demuxers and decoders behind it, the tracker's
+// way in) on a file of these bytes: it hands out at most 40 frames, each of
+// the working size it announced, or throws an Error naming the file.
+void video(std::span<const std::uint8_t> input) {
+  static const std::filesystem::path dir = [] {
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("facestyler_fuzz_video_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  const std::filesystem::path file = dir / kFileName;
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(input.data()), std::streamsize(input.size()));
+  }
+  readsOrNamesTheFile([&] {
+    VideoReadOptions o;
+    o.maxSide = 64;
+    o.maxFrames = 40;
+    VideoReader reader(file.string(), o);
+    const VideoSourceInfo& info = reader.info();
+    if (info.workWidth < 2 || info.workHeight < 2 || std::max(info.workWidth, info.workHeight) > 64)
+      broken("a working size outside what was asked",
+             std::to_string(info.workWidth) + "x" + std::to_string(info.workHeight));
+    VideoFrame f;
+    long long n = 0;
+    while (reader.next(f)) {
+      if (f.image.width != info.workWidth || f.image.height != info.workHeight)
+        broken("a frame of another size than announced", std::to_string(f.image.width));
+      if (++n > o.maxFrames) broken("more frames than the limit", std::to_string(n));
+    }
+  });
+}
+
 // The control channel's parser on any line: a message or a reason, never an
 // exception; the event that answers it is one line of JSON that reads back
 // with the same id; a message's id is JSON.
@@ -196,6 +231,7 @@ constexpr std::array kProperties{
     Property{"lighting", lighting},
     Property{"image", image},
     Property{"audio", audio},
+    Property{"video", video},
     Property{"control", control},
 };
 

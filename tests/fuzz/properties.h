@@ -29,7 +29,7 @@ struct Property {
   void (*check)(std::span<const std::uint8_t> input);
 };
 
-// fap, fsp, fdp, vrml, semantics, lighting, image, audio, control.
+// fap, fsp, fdp, vrml, semantics, lighting, image, audio, video, control.
 std::span<const Property> properties();
 const Property& property(std::string_view name);  // throws std::invalid_argument for an unknown name
 

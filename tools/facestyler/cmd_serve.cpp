@@ -14,6 +14,7 @@
 #include "serve/control_session.h"
 #include "serve/live_server.h"
 #include "speech/speech_animation.h"
+#include "track_live.h"
 
 #include <atomic>
 #include <csignal>
@@ -35,6 +36,8 @@ struct ServeArgs {
   int rate = 175;
   std::string emotion;
   double seconds = 0.0;
+  std::string track, trackOut;
+  std::optional<float> focal;
   SceneArgs scene;
 };
 
@@ -49,6 +52,8 @@ int runServe(const GlobalOptions& global, const ServeArgs& a) {
   if (format.empty()) format = std::filesystem::path(a.output).extension() == ".nut" ? "nut" : "fmp4";
   if (format != "fmp4" && format != "nut")
     throw Error(ErrorKind::InvalidInput, "--format " + format + ": give fmp4 or nut");
+  if (a.control.empty() && a.track.empty())
+    throw Error(ErrorKind::InvalidInput, "serve needs --control (or --track) to drive the head");
   requireBakedHead(a.head);
   const bool toStdout = a.output == "-";
   if (toStdout && a.control == "stdin")
@@ -79,9 +84,18 @@ int runServe(const GlobalOptions& global, const ServeArgs& a) {
   const PlayableHead loaded = loading.get();
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);
   applySceneArgs(scene, a.scene, a.head);
+  // A live track puppeteers the head: its newest pose over the head's own values each frame.
+  std::optional<LiveTracker> tracker;
+  if (!a.track.empty()) {
+    TrackOptions to;
+    to.focal = a.focal;
+    tracker.emplace(a.track, loaded.build.head, loaded.rig, to);
+    options.overlay = [&](size_t, FapValues& values) { tracker->applyTo(values); };
+  }
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
   const serve::LiveServerStats stats = serveLive(ctx, scene, head, control ? &*control : nullptr, options);
+  if (tracker) finishTrack(*tracker, a.track, a.trackOut);
   std::fprintf(stderr,
                "facestyler serve: %zu frames %dx%d at %d fps (%s) in %.2f s on %s; %zu line(s) said; %zu frame(s) "
                "late, the latest by %.3f s\n",
@@ -100,8 +114,7 @@ Command addServeCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();
   sub->add_option("--control", a->control,
                   "Control channel (docs/control.md): stdin, unix:PATH (mode 0600) or tcp:127.0.0.1:PORT (a token "
-                  "first)")
-      ->required();
+                  "first); required unless --track drives the head");
   sub->add_option("--control-token", a->controlToken,
                   "TCP: the token's file (read if it exists, else made, mode 0600); default "
                   "$XDG_RUNTIME_DIR/facestyler-control-PORT.token");
@@ -119,6 +132,7 @@ Command addServeCommand(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::Range(80, 450))
       ->capture_default_str();
   sub->add_option("--emotion", a->emotion, "The head's expression: joy|sadness|anger|fear|disgust|surprise[:0..1]");
+  addTrackOptions(sub, a->track, a->trackOut, a->focal);
   sub->add_option("--seconds", a->seconds, "Stop after this long (default: until a client quits)")
       ->check(CLI::Range(0.0, 1e6));
   addSceneOptions(sub, a->scene);
