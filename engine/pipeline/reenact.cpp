@@ -126,7 +126,13 @@ ReenactTimes writeReenactment(gpu::Context& ctx, TalkingHead& scene, const Track
   times.width = options.layout == ReenactLayout::SideBySide ? 2 * w : w;
   times.height = h;
   MonoAudio audio;
-  if (track.source.hasAudio && !track.source.live) audio = decodeAudioFile(source, 22050);
+  if (track.source.hasAudio && !track.source.live) {
+    audio = decodeAudioFile(source, 22050);
+    // As long as the frames re-performed (a track of part of the video).
+    const auto samples = size_t(std::llround(double(track.values.size()) / track.source.fps * audio.sampleRate));
+    if (audio.samples.size() > samples) audio.samples.resize(samples);
+    times.soundSeconds = double(audio.samples.size()) / audio.sampleRate;
+  }
   VideoSettings settings;
   settings.width = times.width;
   settings.height = times.height;

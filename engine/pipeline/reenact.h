@@ -33,6 +33,7 @@ struct ReenactOptions {
 struct ReenactTimes {
   size_t frames = 0;
   int width = 0, height = 0;  // the output's
+  double soundSeconds = 0.0;  // of the source's sound, written with it
   double totalSeconds = 0.0;
 };
 

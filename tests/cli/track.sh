@@ -21,6 +21,18 @@ assert d["filter"]["delay_s"] > 0
 PY
 [ "$(wc -l < "$T/a.csv")" -eq 76 ] || fail "ARKit curves: $(wc -l < "$T/a.csv") lines for 75 frames"
 "$tool" --validate play "$T/a.fap" --head "$head" --width 160 --height 120 > /dev/null || fail "the track does not play"
+# reenact: the demo head re-performs the recording, side by side; a video with
+# sound (say's) is re-performed with its sound.
+out=$("$tool" --validate reenact "$video" --head "$head" -o "$T/re.mp4" --side-by-side --seconds 2 \
+      --frames "$T/re" --every 25) || fail "reenact: $out"
+grep -q "50 frames at 800x300" <<<"$out" || fail "reenact side by side: $out"
+[ "$(ls "$T/re" | wc -l)" -eq 2 ] || fail "reenact --frames: $(ls "$T/re")"
+"$tool" say "Hello there, this is a test of the sound." --head "$head" -o "$T/hello.mp4" --width 320 --height 240 > /dev/null ||
+  fail "say"
+out=$("$tool" reenact "$T/hello.mp4" --head "$head" -o "$T/hello_re.mp4") || fail "reenact with sound: $out"
+grep -q "with its sound ([1-9]" <<<"$out" || fail "reenact lost the sound: $out"
+err=$("$tool" reenact "$video" --head "$head" -o "$T/re.txt" 2>&1) && fail "reenact to .txt accepted"
+grep -q "re.txt" <<<"$err" || fail "unexpected: $err"
 # Bad input.
 expect() {  # expect PATTERN ARGS...: fails with PATTERN on stderr and writes no FAP file
   local pattern="$1"; shift

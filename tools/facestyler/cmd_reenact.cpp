@@ -27,6 +27,7 @@ struct ReenactArgs {
   std::optional<int> face;
   std::optional<float> focal;
   int maxSide = 640;
+  double seconds = 0.0;
   std::string frames;
   size_t every = 25;
   SceneArgs scene;
@@ -41,6 +42,7 @@ int runReenact(const GlobalOptions& global, const ReenactArgs& a) {
   options.face = a.face;
   options.focal = a.focal;
   options.workSide = a.maxSide;
+  options.seconds = a.seconds;
   ProgressBar bar;
   options.progress = [&](long long frames, long long total) {
     if (total > 0) bar.update("tracking", double(frames) / double(total));
@@ -65,12 +67,14 @@ int runReenact(const GlobalOptions& global, const ReenactArgs& a) {
   const ReenactTimes t = writeReenactment(ctx, scene, track, a.video, a.output, ro);
   bar.finish();
   const double length = double(t.frames) / track.source.fps;
+  char sound[64] = "";
+  if (t.soundSeconds > 0) std::snprintf(sound, sizeof sound, ", with its sound (%.1f s)", t.soundSeconds);
   std::printf(
       "%s: %zu frames at %dx%d, %.1f s of %s re-performed by %s; tracked in %.2f s, all in %.2f s (%.1fx "
       "realtime)%s\n",
       a.output.c_str(), t.frames, t.width, t.height, length, a.video.c_str(), a.head.c_str(), track.summary.wallSeconds,
       track.summary.wallSeconds + t.totalSeconds, length / std::max(track.summary.wallSeconds + t.totalSeconds, 1e-6),
-      track.source.hasAudio ? ", with its sound" : "");
+      sound);
   return validationExit(ctx);
 }
 
@@ -90,6 +94,8 @@ Command addReenactCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--max-side", a->maxSide, "Track and render at most this many pixels on the frame's longer side")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
+  sub->add_option("--seconds", a->seconds, "Re-perform this much of the video (default: all)")
+      ->check(CLI::Range(0.0, 1e6));
   sub->add_option("--frames", a->frames, "Also write every Nth frame (--every) as PNG into this folder");
   sub->add_option("--every", a->every, "With --frames: every Nth frame")->check(CLI::Range(size_t(1), size_t(100000)));
   addSceneOptions(sub, a->scene);

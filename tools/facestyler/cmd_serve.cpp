@@ -53,7 +53,7 @@ int runServe(const GlobalOptions& global, const ServeArgs& a) {
   if (format != "fmp4" && format != "nut")
     throw Error(ErrorKind::InvalidInput, "--format " + format + ": give fmp4 or nut");
   if (a.control.empty() && a.track.empty())
-    throw Error(ErrorKind::InvalidInput, "serve needs --control (or --track) to drive the head");
+    throw Error(ErrorKind::InvalidInput, "--control is required unless --track drives the head");
   requireBakedHead(a.head);
   const bool toStdout = a.output == "-";
   if (toStdout && a.control == "stdin")
