@@ -156,7 +156,7 @@ TEST(VideoReader, BadInputNamesTheFile) {
 TEST(FapFit, AnEyesOpeningIsItsLidsGapOverItsWidthFacingTheCamera) {
   Landmarks68 lm{};
   const glm::vec2 eye[6] = {{0, 0}, {3, -2}, {7, -2}, {10, 0}, {7, 2}, {3, 2}};
-  for (int k = 0; k < 6; ++k) lm[size_t(36 + k)] = eye[k] + glm::vec2(100, 100);
+  for (int k = 0; k < 6; ++k) lm[36 + size_t(k)] = eye[k] + glm::vec2(100, 100);
   EXPECT_NEAR(eyeOpening(lm, 36), 0.4f, 1e-5f);
   FittedFace turned;
   turned.faps[48] = 0.5f / Fapu::AU;  // a turn narrows the eye: its opening facing the camera is less

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs Face Styler's Debian 12 packages (when missing) and builds it into build/.
 # Usage: bash tools/setup.sh            (as root, or with sudo available)
+#        bash tools/setup.sh --bench    also the benchmarks' own oracles (face-api for tools/bench/track.sh)
 # Environment: BUILD_DIR (default build), CI=true turns warnings into errors.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -66,6 +67,20 @@ if [ "$(cat "$BUILD_DIR/web-vendor/version" 2>/dev/null)" != "$WEB_PACKAGES" ]; 
   # shellcheck disable=SC2086
   npm install --no-audit --no-fund --silent --prefix "$BUILD_DIR/web-vendor" $WEB_PACKAGES
   echo "$WEB_PACKAGES" > "$BUILD_DIR/web-vendor/version"
+fi
+
+# The likeness and landmark scorer of the self-reenactment benchmark (tools/bench/track.sh):
+# @vladmandic/face-api with its bundled models on tfjs's wasm backend, pinned; only with --bench
+# (330 MB the tests do not need).
+if [ "${1:-}" = "--bench" ]; then
+  FACEAPI_PACKAGES="@vladmandic/face-api@1.7.15 @tensorflow/tfjs@4.22.0 @tensorflow/tfjs-backend-wasm@4.22.0 pngjs@7.0.0"
+  if [ "$(cat "$BUILD_DIR/faceapi/version" 2>/dev/null)" != "$FACEAPI_PACKAGES" ]; then
+    echo "setup: installing $FACEAPI_PACKAGES from npm"
+    mkdir -p "$BUILD_DIR/faceapi"
+    # shellcheck disable=SC2086
+    npm install --no-audit --no-fund --silent --prefix "$BUILD_DIR/faceapi" $FACEAPI_PACKAGES
+    echo "$FACEAPI_PACKAGES" > "$BUILD_DIR/faceapi/version"
+  fi
 fi
 
 WERROR=OFF

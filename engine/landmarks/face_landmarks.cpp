@@ -97,7 +97,7 @@ FaceLandmarks detectFaceLandmarks(const Image8& photo, const std::string& photoN
     for (auto& f : found)
       f.rect = dlib::rectangle(f.rect.left() / 2, f.rect.top() / 2, f.rect.right() / 2, f.rect.bottom() / 2);
   }
-  const Model model = loading.get();
+  const Model& model = loading.get();
   const dlib::shape_predictor& predictor = *model;
   if (found.empty()) throwFileError(ErrorKind::InvalidInput, photoName, "no face found in the photograph");
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.rect.left() < b.rect.left(); });

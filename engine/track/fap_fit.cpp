@@ -70,7 +70,7 @@ glm::vec3 toCamera(const glm::vec3& model, const glm::vec3& t) {
 }  // namespace
 
 float eyeOpening(const Landmarks68& lm, int first) {
-  const auto p = [&](int k) { return lm[size_t(first + k)]; };
+  const auto p = [&](int k) { return lm[size_t(first) + size_t(k)]; };
   const float width = std::max(glm::length(p(3) - p(0)), 1.0f);
   return 0.5f * (glm::length(p(1) - p(5)) + glm::length(p(2) - p(4))) / width;
 }
@@ -203,7 +203,7 @@ double FapFitter::solve(const std::vector<glm::vec2>& target, float iod, const T
   for (size_t i = 0; i < nPoints; ++i) weight[i] = stage == Stage::Rigid ? points_[i].rigidWeight : points_[i].weight;
 
   auto get = [&](int param) -> double {
-    if (param < 3) return face.faps[size_t(47 + param)] / kRotationStep;
+    if (param < 3) return face.faps[47 + size_t(param)] / kRotationStep;
     if (param < 6) return face.translation[param - 3] / kTranslationStep;
     const FapBound& b = bounds[size_t(param - 6)];
     return face.faps[size_t(b.number - 1)] / b.scale;
@@ -218,7 +218,7 @@ double FapFitter::solve(const std::vector<glm::vec2>& target, float iod, const T
   auto apply = [&](const Eigen::VectorXd& th, FittedFace& f) {
     for (int k = 0; k < n; ++k) {
       const int param = params[size_t(k)];
-      if (param < 3) f.faps[size_t(47 + param)] = float(th[k]) * kRotationStep;
+      if (param < 3) f.faps[47 + size_t(param)] = float(th[k]) * kRotationStep;
       else if (param < 6)
         f.translation[param - 3] = float(th[k]) * kTranslationStep;
       else {

@@ -21,7 +21,7 @@ bool inside(const std::array<glm::vec2, 6>& poly, glm::vec2 p) {
 
 std::optional<EyeLook> findPupil(const GreyImage& frame, const Landmarks68& lm, int first) {
   std::array<glm::vec2, 6> poly{};
-  for (int k = 0; k < 6; ++k) poly[size_t(k)] = lm[size_t(first + k)];
+  for (int k = 0; k < 6; ++k) poly[size_t(k)] = lm[size_t(first) + size_t(k)];
   const glm::vec2 a = poly[0], b = poly[3];
   const float width = glm::length(b - a);
   const float gap = 0.5f * (glm::length(poly[1] - poly[5]) + glm::length(poly[2] - poly[4]));
@@ -47,6 +47,7 @@ std::optional<EyeLook> findPupil(const GreyImage& frame, const Landmarks68& lm, 
   if (samples.size() < 12) return std::nullopt;
   // The darkest quarter of the opening, weighted by how far below its edge.
   std::vector<uint8_t> values;
+  values.reserve(samples.size());
   for (const Sample& s : samples) values.push_back(s.v);
   std::nth_element(values.begin(), values.begin() + long(values.size() / 4), values.end());
   const float threshold = float(values[values.size() / 4]) + 1.0f;

@@ -244,7 +244,7 @@ void addBlinks(TrackResult& r) {
     const double shut = dips.size() >= 3 ? std::clamp(median(dips), 0.2, 0.75) : 0.5;
     for (size_t i = 0; i < r.frames.size(); ++i)
       if (ratio[i] >= 0.0)
-        r.frames[i].face.faps[size_t(18 + eye)] =
+        r.frames[i].face.faps[18 + size_t(eye)] =
             float(std::clamp((1.0 - ratio[i]) / (1.0 - shut) * 1024.0, -300.0, 1100.0));
   }
 }

@@ -8,6 +8,8 @@
 #     (serve --track on a 640x480 file at its own rate), p50 and p95;
 #   - self-reenactment (bench-reenact) on both webcam recordings and on a
 #     video of our synthetic person (the round trip's astronaut head).
+# Each bench-reenact's pairs are scored by face-api (tools/bench/faceapi_score.mjs:
+# landmark NME and identity distance; install it with tools/setup.sh --bench).
 # JSON in OUT (default track_bench.json here); bench-reenact's folders in
 # OUT's folder (reenact_talk_a/, reenact_talk_b/, reenact_synthetic/).
 # Usage: tools/bench/track.sh [OUT]
@@ -18,6 +20,8 @@ outdir="$(cd "$(dirname "$out")" && pwd)"
 py=/usr/bin/python3
 videos="$here/../shared/data/video"
 astronaut=$($py -c 'import os, skimage; print(os.path.join(os.path.dirname(skimage.__file__), "data", "astronaut.png"))')
+faceapi="$here/build/faceapi"
+[ -f "$faceapi/version" ] || { echo "track.sh: face-api is not installed: run bash tools/setup.sh --bench" >&2; exit 1; }
 "$tool" demo -o "$T/demo" > /dev/null
 # A 640x480 video: the demo head driven by the round trip's streams (turns, talking, blinks).
 $py "$here/tests/cli/track_roundtrip.py" "$tool" "$T/rt" --head "$T/demo/head" > "$T/rt_demo.json" 2>&1 || true
@@ -37,6 +41,7 @@ for v in talk_a talk_b; do
   "$tool" bench-reenact "$videos/$v.mp4" -o "$outdir/reenact_$v" > "$T/$v.txt" 2>&1
 done
 "$tool" bench-reenact "$T/rta/truth.mp4" -o "$outdir/reenact_synthetic" --focal 1.866 > "$T/synthetic.txt" 2>&1
+for v in talk_a talk_b synthetic; do node "$here/tools/bench/faceapi_score.mjs" "$faceapi" "$outdir/reenact_$v" > /dev/null; done
 $py - "$out" "$track640" "$reenact640" "$trackA" "$p50" "$p95" "$outdir" "$T/rt_demo.json" << 'PY'
 import json, sys
 out, t640, r640, ta, p50, p95, d, rt = sys.argv[1:9]
@@ -46,6 +51,8 @@ report = {"track_640x480_x_realtime": float(t640), "reenact_640x480_x_realtime":
 for v in ("talk_a", "talk_b", "synthetic"):
     r = json.load(open(f"{d}/reenact_{v}/reenact.json"))
     report["reenact"][v] = {k: r[k] for k in ("frame_k", "compared_frames", "psnr", "ssim", "baseline_psnr", "baseline_ssim")}
+    f = json.load(open(f"{d}/reenact_{v}/faceapi.json"))
+    report["reenact"][v].update({"nme": f["nme"], "identity": f["identity"], "no_face_ours": f["no_face_ours"]})
 try:
     text = open(rt).read()
     report["round_trip_demo_head"] = json.loads(text[text.index("{"):text.rindex("}") + 1])

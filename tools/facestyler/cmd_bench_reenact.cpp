@@ -199,6 +199,7 @@ int runBenchReenact(const GlobalOptions& global, const BenchReenactArgs& a) {
                       {"baseline", c.baselineWarped ? "warped" : "as is"}});
   }
   std::vector<const Compared*> worst;
+  worst.reserve(compared.size());
   for (const Compared& c : compared) worst.push_back(&c);
   std::sort(worst.begin(), worst.end(),
             [](const Compared* x, const Compared* y) { return x->ours.psnr < y->ours.psnr; });

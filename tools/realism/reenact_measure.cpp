@@ -25,6 +25,7 @@ std::vector<uint8_t> faceRegion(int width, int height, const Landmarks68& lm, co
   std::vector<cv::Point2f> hull;
   cv::convexHull(points, hull);
   std::vector<cv::Point> polygon;
+  polygon.reserve(hull.size());
   for (const cv::Point2f& p : hull) polygon.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
   cv::Mat mask = cv::Mat::zeros(height, width, CV_8U);
   cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
