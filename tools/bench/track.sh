@@ -7,7 +7,8 @@
 #   - the live delay from a frame's arrival to the head drawn with it
 #     (serve --track on a 640x480 file at its own rate), p50 and p95;
 #   - self-reenactment (bench-reenact) on both webcam recordings and on a
-#     video of our synthetic person (the round trip's astronaut head).
+#     video of our synthetic person (the round trip's astronaut head), each
+#     figure plotted over time (reenact_plot.py: figures.png).
 # Each bench-reenact's pairs are scored by face-api (tools/bench/faceapi_score.mjs:
 # landmark NME and identity distance; install it with tools/setup.sh --bench).
 # JSON in OUT (default track_bench.json here); bench-reenact's folders in
@@ -41,7 +42,10 @@ for v in talk_a talk_b; do
   "$tool" bench-reenact "$videos/$v.mp4" -o "$outdir/reenact_$v" > "$T/$v.txt" 2>&1
 done
 "$tool" bench-reenact "$T/rta/truth.mp4" -o "$outdir/reenact_synthetic" --focal 1.866 > "$T/synthetic.txt" 2>&1
-for v in talk_a talk_b synthetic; do node "$here/tools/bench/faceapi_score.mjs" "$faceapi" "$outdir/reenact_$v" > /dev/null; done
+for v in talk_a talk_b synthetic; do
+  node "$here/tools/bench/faceapi_score.mjs" "$faceapi" "$outdir/reenact_$v" > /dev/null
+  $py "$here/tools/bench/reenact_plot.py" "$outdir/reenact_$v"  # figures.png: each figure over time
+done
 $py - "$out" "$track640" "$reenact640" "$trackA" "$p50" "$p95" "$outdir" "$T/rt_demo.json" << 'PY'
 import json, sys
 out, t640, r640, ta, p50, p95, d, rt = sys.argv[1:9]
