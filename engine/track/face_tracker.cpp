@@ -60,6 +60,7 @@ std::optional<DetectedFace> FaceTracker::acquire(const GreyImage& frame, const s
   faces = int(found.size());
   if (found.empty()) return std::nullopt;
   if (!everFound_) {
+    firstFaces_ = int(found.size());
     size_t chosen = 0;
     if (options_.face) {
       if (*options_.face < 1 || size_t(*options_.face) > found.size())
@@ -95,7 +96,9 @@ std::optional<DetectedFace> FaceTracker::acquire(const GreyImage& frame, const s
       best = f;
     }
   }
-  if (!best && found.size() == 1) best = found.front();  // one face in view: the person moved
+  // One face in view where one was at the start: the person moved (with others about, a lone
+  // face far from where the followed one was may be another person's).
+  if (!best && found.size() == 1 && firstFaces_ == 1) best = found.front();
   return best;
 }
 

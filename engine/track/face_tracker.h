@@ -49,6 +49,7 @@ private:
                               1.0f};  // detector box vs the landmarks' extent: offset x, y; scale w, h
   Landmarks68 last_{};
   int sinceCheck_ = 0, failedChecks_ = 0, detections_ = 0;
+  int firstFaces_ = 0;  // faces on the first frame with any
 
   glm::vec4 boxOf(const Landmarks68& points) const;
   void learnBox(const glm::vec4& detectorBox, const Landmarks68& points);
