@@ -212,7 +212,7 @@ facestyler_module(animation
   PUBLIC facestyler_shaders)
 
 facestyler_module(track
-  SOURCES track/fap_fit.cpp track/face_tracker.cpp track/one_euro.cpp track/pupil.cpp track/stream_shaper.cpp
+  SOURCES track/fap_fit.cpp track/face_tracker.cpp track/one_euro.cpp track/pupil.cpp track/stream_shaper.cpp track/frame_fit.cpp
           track/video_track.cpp track/live_tracker.cpp
   MODULES animation core fap head landmarks media
   PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)

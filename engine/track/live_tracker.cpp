@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/statistics.h"
 #include "track/face_tracker.h"
+#include "track/internal/frame_fit.h"
 #include "track/internal/stream_shaper.h"
 
 #include <algorithm>
@@ -41,8 +42,7 @@ void LiveTracker::State::run() {
   try {
     const VideoSourceInfo& info = reader->info();
     FapFitter fitter(head, rig);
-    const TrackCamera camera{options.focal.value_or(1.2f) * float(info.workHeight),
-                             glm::vec2(0.5f * float(info.workWidth), 0.5f * float(info.workHeight))};
+    const TrackCamera camera = track_internal::cameraFor(info, options.focal);
     LandmarkModel model;
     FaceTracker tracker(model, {options.face, 6});
     track_internal::StreamShaper shaper;
@@ -62,47 +62,24 @@ void LiveTracker::State::run() {
       const auto arrived = std::chrono::steady_clock::now();
       if (options.seconds > 0 && frame.seconds >= options.seconds) break;
       const GreyImage grey = greyImage(frame.image);
-      TrackedFrame t;
+      TrackedFrame t = track_internal::fitFrame(tracker, fitter, grey, camera, last, !calibrated, options.gaze, source);
       t.seconds = frame.seconds;
-      const TrackedFace face = tracker.next(grey, source);
-      if (face.found) {
-        FittedFace fit = fitter.fit(face.points, camera, last ? &*last : nullptr, !calibrated);
-        if (fit.rmsError > 0.2f) {
-          tracker.markLost();
-        } else {
-          t.found = true;
-          t.landmarks = face.points;
-          t.face = fit;
-          last = fit;
-          if (options.gaze) {
-            t.eyes[0] = findPupil(grey, face.points, 36);
-            t.eyes[1] = findPupil(grey, face.points, 42);
+      if (t.found && !calibrated) {
+        calibration.emplace_back(t.landmarks, t.face);
+        if (calibration.size() >= kCalibrationFrames) {
+          // The resting face: the median of what the rig misses by, as offline.
+          std::vector<std::pair<const Landmarks68*, const FittedFace*>> frames;
+          std::vector<double> left, right;
+          for (const auto& [lm, f] : calibration) {
+            frames.emplace_back(&lm, &f);
+            left.push_back(facingOpening(eyeOpening(lm, 42), f));
+            right.push_back(facingOpening(eyeOpening(lm, 36), f));
           }
-          if (!calibrated) {
-            calibration.emplace_back(face.points, fit);
-            if (calibration.size() >= kCalibrationFrames) {
-              // The resting face: the median of what the rig misses by, as offline.
-              std::vector<std::vector<double>> comp(fitter.pointCount() * 3);
-              std::vector<double> left, right;
-              for (const auto& [lm, f] : calibration) {
-                const std::vector<glm::vec3> miss = fitter.modelResiduals(lm, camera, f);
-                for (size_t p = 0; p < miss.size(); ++p)
-                  for (int c = 0; c < 3; ++c) comp[p * 3 + size_t(c)].push_back(miss[p][c]);
-                left.push_back(facingOpening(eyeOpening(lm, 42), f));
-                right.push_back(facingOpening(eyeOpening(lm, 36), f));
-              }
-              std::vector<glm::vec3> offsets(fitter.pointCount());
-              for (size_t p = 0; p < offsets.size(); ++p)
-                for (int c = 0; c < 3; ++c) offsets[p][c] = float(median(comp[p * 3 + size_t(c)]));
-              fitter.setNeutralOffsets(offsets);
-              const float l = float(percentile(left, 0.75)), r = float(percentile(right, 0.75));
-              fitter.setNeutralEyeOpening(l, r, 0.5f * l, 0.5f * r);
-              calibrated = true;
-            }
-          }
+          fitter.setNeutralOffsets(track_internal::medianResiduals(fitter, camera, frames));
+          const float l = float(percentile(left, 0.75)), r = float(percentile(right, 0.75));
+          fitter.setNeutralEyeOpening(l, r, 0.5f * l, 0.5f * r);
+          calibrated = true;
         }
-      } else {
-        last.reset();
       }
       // Gaze against the pupils' recent medians.
       if (t.found && options.gaze) {
@@ -123,9 +100,8 @@ void LiveTracker::State::run() {
         if (n && across.size() >= 10) {
           const float a0 = float(median({across.begin(), across.end()})),
                       d0 = float(median({down.begin(), down.end()}));
-          auto angle = [](float offset) { return std::asin(std::clamp(offset / 0.42f, -0.7f, 0.7f)) / Fapu::AU; };
-          t.face.faps[22] = t.face.faps[23] = angle(a / float(n) - a0);
-          t.face.faps[24] = t.face.faps[25] = angle(d / float(n) - d0);
+          t.face.faps[22] = t.face.faps[23] = track_internal::gazeAngle(a / float(n) - a0);
+          t.face.faps[24] = t.face.faps[25] = track_internal::gazeAngle(d / float(n) - d0);
         }
       }
       LivePose pose;

@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "core/statistics.h"
 #include "track/face_tracker.h"
+#include "track/internal/frame_fit.h"
 #include "track/internal/stream_shaper.h"
 
 #include <nlohmann/json.hpp>
@@ -16,10 +17,6 @@
 namespace facestyler {
 
 namespace {
-
-constexpr float kDefaultFocalHeights = 1.2f;
-constexpr float kLostFitError = 0.2f;               // a rigid fit off by a fifth of the eyes' distance explains nothing
-constexpr float kEyeballRadiusInEyeWidths = 0.42f;  // ~12.5 mm against a ~30 mm opening
 
 float innerLipGap(const Landmarks68& lm) {
   const float iod = glm::length(0.5f * (lm[42] + lm[45]) - 0.5f * (lm[36] + lm[39]));
@@ -46,8 +43,7 @@ void readFrames(const std::string& source, const FapFitter& fitter, const TrackO
   ro.maxSide = o.workSide;
   VideoReader reader(source, ro);
   out.source = reader.info();
-  const float focal = o.focal.value_or(kDefaultFocalHeights) * float(out.source.workHeight);
-  out.camera = {focal, glm::vec2(0.5f * float(out.source.workWidth), 0.5f * float(out.source.workHeight))};
+  out.camera = track_internal::cameraFor(out.source, o.focal);
   LandmarkModel model;
   FaceTracker tracker(model, {o.face, 6});
   std::optional<FittedFace> last;
@@ -60,33 +56,13 @@ void readFrames(const std::string& source, const FapFitter& fitter, const TrackO
     frame.seconds -= o.start;
     if (o.seconds > 0 && frame.seconds >= o.seconds) break;
     const GreyImage grey = greyImage(frame.image);
-    TrackedFrame t;
+    TrackedFrame t = track_internal::fitFrame(tracker, fitter, grey, out.camera, last, true, o.gaze, source);
     t.seconds = frame.seconds;
-    const TrackedFace face = tracker.next(grey, source);
-    t.detected = face.detected;
-    t.foundAgain = face.foundAgain;
-    if (face.found) {
-      FittedFace rigid = fitter.fit(face.points, out.camera, last ? &*last : nullptr, true);
-      if (last && rigid.rmsError > kLostFitError) rigid = fitter.fit(face.points, out.camera, nullptr, true);
-      if (rigid.rmsError > kLostFitError) {
-        tracker.markLost();
-      } else {
-        t.found = true;
-        t.landmarks = face.points;
-        t.face = rigid;
-        last = rigid;
-        if (o.gaze) {
-          t.eyes[0] = findPupil(grey, face.points, 36);
-          t.eyes[1] = findPupil(grey, face.points, 42);
-        }
-      }
-    }
-    if (!t.found) last.reset();
     if (o.overlay && frame.index % std::max(1, o.overlayEvery) == 0) {
       Image8 image = frame.image;
-      if (face.found) {
-        drawMarks(image, std::vector<glm::vec2>(face.points.begin(), face.points.end()), {255, 40, 40});
-        drawMarks(image, fitter.project(t.found ? t.face : FittedFace{}, out.camera), {40, 255, 40});
+      if (t.found) {
+        drawMarks(image, std::vector<glm::vec2>(t.landmarks.begin(), t.landmarks.end()), {255, 40, 40});
+        drawMarks(image, fitter.project(t.face, out.camera), {40, 255, 40});
       }
       o.overlay(frame.index, image);
     }
@@ -155,16 +131,14 @@ std::vector<glm::vec3> learnNeutral(FapFitter& fitter, TrackResult& r, std::opti
                               float(shut(right)));
   std::vector<glm::vec3> offsets(fitter.pointCount(), glm::vec3(0.0f));
   for (int round = 0; round < 2; ++round) {
-    std::vector<std::vector<double>> comp(fitter.pointCount() * 3);
+    std::vector<std::pair<const Landmarks68*, const FittedFace*>> frames;
     for (size_t i : rest) {
       TrackedFrame& f = r.frames[i];
       f.face = fitter.fit(f.landmarks, r.camera, &f.face, true);
-      const std::vector<glm::vec3> miss = fitter.modelResiduals(f.landmarks, r.camera, f.face);
-      for (size_t p = 0; p < miss.size(); ++p)
-        for (int c = 0; c < 3; ++c) comp[p * 3 + size_t(c)].push_back(miss[p][c]);
+      frames.emplace_back(&f.landmarks, &f.face);
     }
-    for (size_t p = 0; p < offsets.size(); ++p)
-      for (int c = 0; c < 3; ++c) offsets[p][c] += float(median(comp[p * 3 + size_t(c)]));
+    const std::vector<glm::vec3> miss = track_internal::medianResiduals(fitter, r.camera, frames);
+    for (size_t p = 0; p < offsets.size(); ++p) offsets[p] += miss[p];
     fitter.setNeutralOffsets(offsets);
   }
   restFrames = rest;
@@ -270,10 +244,7 @@ void addGaze(TrackResult& r) {
         ++n;
       }
     if (!n) continue;
-    auto angle = [](float offset) {
-      return std::asin(std::clamp(offset / kEyeballRadiusInEyeWidths, -0.7f, 0.7f)) / Fapu::AU;
-    };
-    const float yaw = angle(a / float(n)), pitch = angle(d / float(n));
+    const float yaw = track_internal::gazeAngle(a / float(n)), pitch = track_internal::gazeAngle(d / float(n));
     f.face.faps[22] = f.face.faps[23] = yaw;
     f.face.faps[24] = f.face.faps[25] = pitch;
   }
