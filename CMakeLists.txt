@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The engine's libraries also make the C API's shared library (libfacestyler.so).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
@@ -53,3 +55,4 @@ endif()
 if(FACESTYLER_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+include(cmake/Install.cmake)  # cmake --install, man pages, bash completion, the .deb

@@ -20,6 +20,6 @@ if(FACESTYLER_BUILD_VIEWER)
   pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)
   target_include_directories(facestyler-editor PRIVATE ${IMGUI_INCLUDEDIR}/backends)
   find_package(nlohmann_json REQUIRED)
-  target_link_libraries(facestyler-editor PRIVATE facestyler_editor_ui facestyler_window CLI11::CLI11
+  target_link_libraries(facestyler-editor PRIVATE facestyler_editor_ui facestyler_window facestyler_cli_help CLI11::CLI11
     nlohmann_json::nlohmann_json facestyler_warnings)
 endif()

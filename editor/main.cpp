@@ -5,6 +5,7 @@
 // calibrated head updating live while a point moves; bakes exactly as
 // `facestyler bake`. GLFW + Vulkan (the window programs' shell, facestyler_window), Dear ImGui
 // (Debian's libimgui-dev: its GLFW input backend, our renderer).
+#include "cli_help.h"
 #include "app.h"
 #include "script.h"
 #include "core/statistics.h"
@@ -275,7 +276,12 @@ int runMain(int argc, char** argv) {
   app.add_option("--bench-json", o.benchJson, "Write the live head's timings here");
   app.add_option("--device", o.app.device, "Vulkan device: index or part of its name");
   app.add_flag("--validate", o.validation, "Enable the Vulkan validation layer");
-  CLI11_PARSE(app, argc, argv);
+  facestyler::cli::addVersionFlag(app, "facestyler-editor");
+  app.footer(
+      "Examples:\n"
+      "  facestyler-editor --front me.jpg -o me/me.fsp\n"
+      "  facestyler-editor me/me.fsp --bake-output me/head");
+  if (const auto exit = facestyler::cli::parseOrExit(app, argc, argv)) return *exit;
   if (o.project.empty() == o.front.empty())
     throw facestyler::Error(facestyler::ErrorKind::InvalidInput,
                             "give a project to open, or --front PHOTO -o NEW.fsp to start one");

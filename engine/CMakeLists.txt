@@ -90,7 +90,8 @@ facestyler_module(core
   SOURCES core/error.cpp core/atomic_file.cpp core/durable_file.cpp core/fault_injection.cpp
           core/file_lock.cpp core/output_set.cpp core/cache_dir.cpp core/input_file.cpp core/extent_list.cpp
           core/quote.cpp core/program.cpp)
-target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_compile_definitions(facestyler_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+  FACESTYLER_VERSION="${PROJECT_VERSION}")  # core/version.h
 
 facestyler_module(image
   SOURCES image/image_io.cpp image/png_codec.cpp image/jpeg_codec.cpp image/orientation.cpp
@@ -116,10 +117,12 @@ facestyler_module(fill
   PUBLIC glm::glm
   PRIVATE facestyler_opencv Threads::Threads)
 
+pkg_check_modules(WebPMux REQUIRED IMPORTED_TARGET libwebpmux)  # animated WebP (media/animated_webp.h)
 facestyler_module(media
   SOURCES media/av_error.cpp media/video_writer.cpp media/video_reader.cpp media/media_probe.cpp media/audio_decode.cpp media/base64.cpp
+          media/animated_webp.cpp
   MODULES core image
-  PRIVATE PkgConfig::FFmpeg Threads::Threads)
+  PRIVATE PkgConfig::FFmpeg PkgConfig::WebPMux Threads::Threads)
 
 facestyler_module(fdp
   SOURCES fdp/feature_points.cpp fdp/feature_point_set.cpp
@@ -250,6 +253,18 @@ facestyler_module(serve
 facestyler_module(embed
   SOURCES embed/fae_api.cpp
   MODULES animation calibration core gpu head image lighting project projection render)
+
+# The C API as a shared library, for other programs to build against (installed:
+# lib/libfacestyler.so, include/facestyler/fae_api.h, facestyler.pc, FaceStylerConfig.cmake).
+add_library(facestyler_c SHARED embed/fae_library.cpp)
+target_link_libraries(facestyler_c PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,facestyler_embed>" facestyler_warnings
+  PUBLIC Vulkan::Vulkan)
+target_link_options(facestyler_c PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/embed/fae_exports.map"
+  "LINKER:--no-undefined")
+set_target_properties(facestyler_c PROPERTIES OUTPUT_NAME facestyler EXPORT_NAME facestyler VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR} LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed/fae_exports.map
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+target_include_directories(facestyler_c INTERFACE $<INSTALL_INTERFACE:include>)
 
 # Every module left out of the code above would be a folder nothing builds.
 get_property(built GLOBAL PROPERTY FACESTYLER_MODULES)

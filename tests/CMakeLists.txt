@@ -112,6 +112,9 @@ add_test(NAME engine_module_targets
 # The engine knows no command line: no engine string names a CLI flag.
 add_test(NAME engine_messages_name_no_cli_flag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/engine_messages.py)
 
+# The README and docs/ hold together: links, anchors and docs/ paths resolve, the README is short.
+add_test(NAME docs_links_resolve COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_links.py ${PROJECT_SOURCE_DIR})
+
 # Every C++ file changed since the formatting baseline is as clang-format writes it.
 add_test(NAME format_of_changed_files COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
 
@@ -198,6 +201,11 @@ foreach(t facestyler_unit_tests facestyler_gpu_tests)
   target_compile_options(${t} PRIVATE -Wno-dangling-else)
 endforeach()
 
+# First contact: --version, examples in every help, the nearest name, make, the version in the outputs.
+add_test(NAME cli_first_contact_make_help_version
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/first_contact.sh $<TARGET_FILE:facestyler> ${PROJECT_VERSION})
+set_tests_properties(cli_first_contact_make_help_version PROPERTIES TIMEOUT 300)
+
 add_test(NAME cli_init_bake_outputs_and_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct.sh $<TARGET_FILE:facestyler>)
 set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES TIMEOUT 300)
@@ -232,6 +240,14 @@ set_tests_properties(blender_imports_the_avatar PROPERTIES FIXTURES_REQUIRED dem
 add_test(NAME cli_batch_local_and_slurm
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.sh $<TARGET_FILE:facestyler>)
 set_tests_properties(cli_batch_local_and_slurm PROPERTIES TIMEOUT 600)
+
+# Installed like a Debian tool: the prefix moved, the demo run with the trees
+# hidden, a C host built with pkg-config and find_package, the .deb and its dependencies.
+if(TARGET facestyler-viewer)
+  add_test(NAME install_relocated_demo_c_host_and_deb
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+  set_tests_properties(install_relocated_demo_c_host_and_deb PROPERTIES TIMEOUT 600)
+endif()
 
 add_test(NAME cli_bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)

@@ -106,7 +106,7 @@ TEST(FapFile, AcceptsWhatIsUnambiguous) {
   EXPECT_EQ(s.frames[1].value[2], 55);
 }
 
-// FAP files from other systems (README, "FAP files"): each rule read the one
+// FAP files from other systems (docs/formats.md, "FAP files"): each rule read the one
 // way it can be, and what two readings fit refused with the file and line.
 namespace {
 // A 69-flag mask line: the 68 standard flags, then the extra flag.

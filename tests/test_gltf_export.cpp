@@ -407,11 +407,12 @@ TEST(GltfExport, CarriesTheArkitAndOculusShapesUnderTheirNamesOnEveryHeadMesh) {
   EXPECT_THROW(morphSetFromName("blender"), Error);
 }
 
-// The README's table of the avatar shapes (README, "Avatar shapes") is the
-// code's: every shape made of FAP values has its row, with those values.
-TEST(GltfExport, TheReadmesShapeTableIsTheCodes) {
-  std::ifstream in(fs::path(FACESTYLER_TEST_DATA_DIR) / ".." / ".." / "README.md");
-  ASSERT_TRUE(in) << "README.md";
+// The export guide's table of the avatar shapes (docs/guide/export.md, "Avatar
+// shapes") is the code's: every shape made of FAP values has its row, with those values.
+TEST(GltfExport, TheExportGuidesShapeTableIsTheCodes) {
+  const fs::path guide = fs::path(FACESTYLER_TEST_DATA_DIR) / ".." / ".." / "docs" / "guide" / "export.md";
+  std::ifstream in(guide);
+  ASSERT_TRUE(in) << guide;
   std::map<std::string, std::string> rows;
   for (std::string line; std::getline(in, line);)
     if (line.rfind("| `", 0) == 0) {
@@ -430,7 +431,7 @@ TEST(GltfExport, TheReadmesShapeTableIsTheCodes) {
                     int(v));
       want += buf;
     }
-    ASSERT_TRUE(rows.count(s.name)) << s.name << " has no row in the README";
+    ASSERT_TRUE(rows.count(s.name)) << s.name << " has no row in " << guide;
     EXPECT_EQ(rows[s.name], want + " |") << s.name;
     ++checked;
   }

@@ -35,7 +35,7 @@ const Portrait kPortraits[] = {
 
 }  // namespace
 
-// One row of the README's figure: the photograph and the person its mask
+// One row of the reconstruction guide's figure: the photograph and the person its mask
 // keeps (on dark grey), each 256 pixels tall, then the renders.
 Image8 figureRow(const Image8& photo, const Image8& mask, const std::vector<const Image8*>& renders) {
   const int h = 256, w = std::max(1, photo.width * h / photo.height);
@@ -147,7 +147,7 @@ TEST_F(RealPhotos, PortraitsBecomeHeadsThatLookRightFromEveryAngle) {
     EXPECT_GT(seen, map.pixels.size() / 4 / 10);
     EXPECT_LT(double(blue) / double(seen), 0.005) << "sky or flag blue in the face map";
   }
-  // The README's figure (docs/real_photos.png): the rows one above the other.
+  // The reconstruction guide's figure (docs/real_photos.png): the rows one above the other.
   int width = 0, height = 0;
   for (const Image8& r : rows) width = std::max(width, r.width), height += r.height;
   Image8 figure(width, height, 0);

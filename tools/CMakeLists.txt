@@ -9,6 +9,11 @@ target_include_directories(facestyler_realism PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_include_directories(facestyler_realism SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler_realism PUBLIC facestyler_engine PRIVATE ${OpenCV_LIBS} facestyler_warnings)
 
+# --version and the nearest-name suggestion, for the three programs' command lines.
+add_library(facestyler_cli_help STATIC cli_help/cli_help.cpp)
+target_include_directories(facestyler_cli_help PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli_help)
+target_link_libraries(facestyler_cli_help PUBLIC facestyler_core CLI11::CLI11 PRIVATE facestyler_warnings)
+
 add_executable(facestyler
   facestyler/main.cpp
   facestyler/progress.cpp
@@ -77,5 +82,4 @@ target_include_directories(facestyler SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(facestyler PRIVATE ${OpenCV_LIBS})
 find_package(OpenSSL REQUIRED)  # SHA-256 of a batch job's inputs (batch/batch_hash.cpp)
 target_link_libraries(facestyler PRIVATE OpenSSL::Crypto)
-target_compile_definitions(facestyler PRIVATE FACESTYLER_VERSION="${PROJECT_VERSION}")
-target_link_libraries(facestyler PRIVATE facestyler_engine facestyler_realism CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)
+target_link_libraries(facestyler PRIVATE facestyler_engine facestyler_realism facestyler_cli_help CLI11::CLI11 nlohmann_json::nlohmann_json facestyler_warnings)

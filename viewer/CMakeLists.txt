@@ -13,4 +13,4 @@ add_executable(facestyler-viewer
   playback.cpp)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(facestyler-viewer PRIVATE facestyler_engine facestyler_window CLI11::CLI11 PkgConfig::SDL2 nlohmann_json::nlohmann_json facestyler_warnings)
+target_link_libraries(facestyler-viewer PRIVATE facestyler_engine facestyler_window facestyler_cli_help CLI11::CLI11 PkgConfig::SDL2 nlohmann_json::nlohmann_json facestyler_warnings)

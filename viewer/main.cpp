@@ -6,6 +6,7 @@
 // E environment, B / shift-B blur, I light (photo, studio, flat), S screenshot, R reset camera, Enter type a
 // line for the head to say (Enter speaks it, Esc cancels), Esc quit.
 // Mouse: drag to orbit, wheel to zoom.
+#include "cli_help.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/program.h"
@@ -388,7 +389,12 @@ int runMain(int argc, char** argv) {
                  "$XDG_RUNTIME_DIR/facestyler-control-PORT.token");
   app.add_flag("--allow-remote", options.allowRemote,
                "TCP: listen on an address other than loopback (the token is still required)");
-  CLI11_PARSE(app, argc, argv);
+  facestyler::cli::addVersionFlag(app, "facestyler-viewer");
+  app.footer(
+      "Examples:\n"
+      "  facestyler-viewer --head facestyler-demo/head --environment photo\n"
+      "  facestyler-viewer --head me/head --fap talk.fap --speed 0.5");
+  if (const auto exit = facestyler::cli::parseOrExit(app, argc, argv)) return *exit;
   try {
     for (const facestyler::TextExtent& e : facestyler::parseExtentList(bench))
       options.bench.push_back({e.width, e.height});

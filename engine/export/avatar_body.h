@@ -2,7 +2,7 @@
 // (MakeHuman's, head/generic_head.h) with a skeleton under Mixamo / Ready
 // Player Me bone names, skinned, stood in a T-pose, coloured from the photo.
 //
-// Skeleton (README, "The avatar's body"): Hips > Spine > Spine1 > Spine2 >
+// Skeleton (docs/guide/export.md, "The avatar's body"): Hips > Spine > Spine1 > Spine2 >
 // Neck > Head > HeadTop_End, LeftEye, RightEye; Spine2 > LeftShoulder >
 // LeftArm > LeftForeArm > LeftHand > LeftHand{Thumb,Index,Middle,Ring,Pinky}1..4;
 // Hips > LeftUpLeg > LeftLeg > LeftFoot > LeftToeBase > LeftToe_End; the same

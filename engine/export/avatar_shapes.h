@@ -1,5 +1,5 @@
 // The head's shapes under the names today's avatar tools use, each a
-// documented combination of the head's own FAPs (README, "Avatar shapes"):
+// documented combination of the head's own FAPs (docs/guide/export.md, "Avatar shapes"):
 //
 //  - Apple's 52 ARKit blendshapes (eyeBlinkLeft ... tongueOut). "Left" is the
 //    person's left, as in MPEG-4's "l" FAPs and in ARKit's face anchor.

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/version.h"
 #include "export/internal/gltf_buffer.h"
 #include "export/internal/head_morphs.h"
 #include "fap/high_level.h"
@@ -333,7 +334,7 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
 
   tinygltf::Model m;
   m.asset.version = "2.0";
-  m.asset.generator = "Face Styler";
+  m.asset.generator = std::string(kProgramName) + " " + std::string(kVersion);
   BufferBuilder buf(m);
   tinygltf::Sampler sampler;
   sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;

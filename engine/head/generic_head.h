@@ -78,7 +78,7 @@ struct GenericBody {
 GenericBody loadMakeHumanBody(const std::filesystem::path& path = kMakeHumanPath);
 
 // Any other head: a mesh file assimp reads plus a semantic JSON file
-// (see README, "Generic heads"). Eyes come from meshes named *eye*, if any.
+// (see docs/guide/reconstruct.md, "Generic heads"). Eyes come from meshes named *eye*, if any.
 GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::filesystem::path& semanticsPath);
 // Writes the semantics of `head` as that JSON (for inspection or editing).
 void writeSemantics(const std::filesystem::path& path, const GenericHead& head);

@@ -6,22 +6,34 @@
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
+#include <string_view>
 
 namespace facestyler::oiio {
 namespace {
 
+// Where the module is looked for: beside this code first (the program's
+// ../lib/facestyler/ once installed, ../lib/ in the build tree; the folder of
+// libfacestyler.so when a host loaded the C API), the build tree's path last.
 std::vector<std::string> candidates() {
   std::vector<std::string> paths;
   if (const char* env = std::getenv("FACESTYLER_IMAGE_MODULE"); env && *env) return {env};  // only there
-#ifdef FACESTYLER_IMAGE_MODULE_PATH
-  paths.emplace_back(FACESTYLER_IMAGE_MODULE_PATH);
-#endif
+  const auto besides = [&](const std::filesystem::path& dir) {
+    paths.push_back((dir / "facestyler" / "libfacestyler_oiio.so").string());
+    paths.push_back((dir / "libfacestyler_oiio.so").string());
+  };
+  Dl_info self{};
+  if (::dladdr(reinterpret_cast<void*>(&candidates), &self) != 0 && self.dli_fname &&
+      std::string_view(self.dli_fname).find(".so") != std::string_view::npos)
+    besides(std::filesystem::path(self.dli_fname).parent_path());
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
+    besides(exe.parent_path().parent_path() / "lib");
     paths.push_back((exe.parent_path() / "libfacestyler_oiio.so").string());
-    paths.push_back((exe.parent_path().parent_path() / "lib" / "libfacestyler_oiio.so").string());
   }
+#ifdef FACESTYLER_IMAGE_MODULE_PATH
+  paths.emplace_back(FACESTYLER_IMAGE_MODULE_PATH);
+#endif
   return paths;
 }
 

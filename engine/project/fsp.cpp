@@ -1,6 +1,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/quote.h"
+#include "core/version.h"
 #include "project/project.h"
 #include "project/text_reader.h"
 
@@ -113,7 +114,8 @@ Project readFsp(const std::filesystem::path& path) { return parseFsp(readTextFil
 std::string formatFsp(const Project& project) {
   auto v3 = [](const glm::vec3& v) { return "{ " + num(v.x) + " " + num(v.y) + " " + num(v.z) + " }"; };
   auto v2 = [](const glm::vec2& v) { return "{ " + num(v.x) + " " + num(v.y) + " }"; };
-  std::string s = "# Face Styler project (thesis Appendix C)\nFaceStyler 1.0\n";
+  std::string s = "# Face Styler project (thesis Appendix C), written by Face Styler " + std::string(kVersion) +
+                  "\nFaceStyler 1.0\n";
   for (const View& v : project.views) {
     s += "\nView \"" + v.name + "\" =\n{\n";
     if (v.role) s += std::string("  role = \"") + toString(*v.role) + "\"\n";

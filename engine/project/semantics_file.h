@@ -1,4 +1,4 @@
-// The semantic JSON file of a generic head (README, "Generic heads"): where
+// The semantic JSON file of a generic head (docs/guide/reconstruct.md, "Generic heads"): where
 // each of the 84 FDPs lies on the mesh, and optionally the eyeball centres.
 //
 // {

@@ -125,7 +125,7 @@ TrackedFace FaceTracker::next(const GreyImage& frame, const std::string& source)
       }
     }
     // One pass: a second from the first pass's own box changes no figure of
-    // the round trip (README, "Tracking").
+    // the round trip (docs/guide/track.md).
     out.points = model_.landmarks(frame, box);
     out.box = boxOf(out.points);
     out.found = true;

@@ -125,7 +125,7 @@ FapFitter::FapFitter(const GenericHead& head, const AnimationRig& rig) : rig_(ri
   }
   // dlib's landmarks move with a turn as points on a face about three
   // quarters as deep as the head's own feature points would (measured on
-  // renders of our heads at known turns: README, "Tracking"), so the model
+  // renders of our heads at known turns: docs/guide/track.md), so the model
   // the pose is fitted with is that much shallower about the face's middle.
   {
     float c = 0.0f;

@@ -3,7 +3,7 @@
 // itself, every frame's pose and expression fitted in the rig's FAP space
 // (track/fap_fit.h), gaze from the pupils, and the whole filtered over time.
 // The head's position and scale per frame, which FAP streams cannot carry,
-// go to a sidecar (writeTrackSidecar; README: "Tracking").
+// go to a sidecar (writeTrackSidecar; docs/guide/track.md).
 #pragma once
 
 #include "fap/fap_file.h"

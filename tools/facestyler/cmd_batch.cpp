@@ -84,6 +84,9 @@ Command addBatchCommand(CLI::App& app, const GlobalOptions& global) {
   sub->get_option("--array-max")->needs(sub->get_option("--slurm"));
   sub->get_option("--wait")->needs(sub->get_option("--slurm"));
   sub->get_option("--slurm")->excludes(sub->get_option("--summary"));
+  sub->footer(
+      "Examples:\n  facestyler batch jobs.jsonl -o heads/ --jobs 2\n  facestyler batch jobs.jsonl -o heads/ --slurm "
+      "--wait");
   return {sub, [&global, a] { return runBatch(global, *a); }};
 }
 

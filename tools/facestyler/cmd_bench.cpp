@@ -159,6 +159,7 @@ Command addBenchCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--align", a->align,
                 "Measure only the forced alignment of recordings to transcripts (onset errors, viseme match, drift, "
                 "speed); no GPU");
+  sub->footer("Examples:\n  facestyler bench\n  facestyler bench --no-frames --bake-sizes 1024,2048 -o bench/");
   return {sub, [&global, a] { return runBench(global, *a); }};
 }
 

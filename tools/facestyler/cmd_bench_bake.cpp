@@ -76,6 +76,7 @@ Command addBenchBakeCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--photo-width", a->width, "Photo width")->check(CLI::Range(16, 16384));
   sub->add_option("--photo-height", a->height, "Photo height")->check(CLI::Range(16, 16384));
   sub->add_option("--repeats", a->repeats, "Timed runs")->check(CLI::Range(1, 1000));
+  sub->footer("Examples:\n  facestyler bench-bake\n  facestyler bench-bake --size 4096 --views 3 --repeats 10");
   return {sub, [&global, a] { return runBakeBench(global, *a); }};
 }
 

@@ -109,6 +109,7 @@ Command addBenchRealCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("-o,--output", a->output, "Output directory");
   sub->add_option("--size", a->size, "Face map size")->check(CLI::Range(256, 4096));
   sub->add_flag("--portraits-only", a->portraitsOnly, "Only the Debian portraits (seams, hair from behind)");
+  sub->footer("Examples:\n  facestyler bench-real -o bench/real\n  facestyler bench-real --portraits-only --size 1024");
   return {sub, [&global, a] { return runRealBench(global, *a); }};
 }
 

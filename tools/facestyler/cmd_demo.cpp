@@ -28,6 +28,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* sub = app.add_subcommand("demo", "Build the demo head from the Grace Hopper portrait");
   sub->add_option("-o,--output", a->dir, "Directory for the demo project and head")->capture_default_str();
   sub->add_option("--photo", a->photo, "Front photograph to use instead")->capture_default_str();
+  sub->footer("Examples:\n  facestyler demo\n  facestyler demo -o my-demo --photo me.jpg");
   return {
       sub, [&global, a] {
         const std::filesystem::path root(a->dir);
@@ -59,7 +60,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
         playHeadless(ctx, scene, talk, play);
         std::printf("look at %s/preview_front.png, preview_three_quarter.png and %s/talking_*.png\n",
                     headDir.string().c_str(), stills.string().c_str());
-        std::printf("watch it: build/viewer/facestyler-viewer --head %s --environment photo\n",
+        std::printf("watch it: %s --head %s --environment photo\n", viewerCommand().c_str(),
                     headDir.string().c_str());
         return validationExit(ctx);
       }};

@@ -142,6 +142,9 @@ Command addExportCommand(CLI::App& app, const GlobalOptions&) {
   sub->add_option(
       "--semantics", a->semantics,
       "Also write the head's semantic JSON: with it the .glb loads as a generic head (generic-head --mesh)");
+  sub->footer(
+      "Examples:\n  facestyler export me/head -o me.glb\n  facestyler export me/head -o me.glb --body --morphs all "
+      "--fap talk.fap");
   return {sub, [a] { return runExport(*a); }};
 }
 

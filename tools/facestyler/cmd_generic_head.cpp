@@ -20,6 +20,9 @@ Command addGenericHeadCommand(CLI::App& app, const GlobalOptions&) {
   sub->add_option("--export", a->exportDir, "Write head.obj (skin, eyes) and head.semantics.json into this directory");
   sub->add_option("--mesh", a->mesh, "Check this head mesh (with --semantics)");
   sub->add_option("--semantics", a->semantics, "Its semantic JSON file");
+  sub->footer(
+      "Examples:\n  facestyler generic-head --export generic/\n  facestyler generic-head --mesh other.obj --semantics "
+      "other.semantics.json");
   return {
       sub, [a] {
         const GenericHead head = a->mesh.empty() ? makeHumanHead() : loadGenericHead(a->mesh, a->semantics);

@@ -67,6 +67,7 @@ Command addInfoCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* sub = app.add_subcommand("info", "Print the selected Vulkan device, driver and limits");
   auto a = std::make_shared<InfoArgs>();
   sub->add_flag("--all", a->all, "Also list every Vulkan device and why it would be refused");
+  sub->footer("Examples:\n  facestyler info\n  facestyler info --all");
   return {sub, [&global, a] { return runInfo(global, a->all); }};
 }
 

@@ -12,12 +12,15 @@
 #include "pipeline/headless_player.h"
 #include "render/talking_head.h"
 #include "core/atomic_file.h"
+#include "media/animated_webp.h"
 #include "media/video_writer.h"
+#include "fap/fap_sequencer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 
 namespace facestyler::cli {
 
@@ -32,6 +35,7 @@ struct PlayArgs {
   size_t every = 1;
   uint32_t width = 1280, height = 720;
   bool smooth = false;
+  float turn = 0.0f;
   SceneArgs scene;
 };
 
@@ -63,22 +67,42 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
       ++written;
     };
   }
-  if (!a.video.empty()) checkVideoName(a.video);
+  const bool webp = !a.video.empty() && isAnimatedWebpName(a.video);
+  if (!a.video.empty() && !webp) checkVideoName(a.video);
+  // --turn: the camera swings from one side to the other and back over the frames played.
+  const size_t played = a.frames ? a.frames : stream.frames.size();
+  const float baseYaw = scene.camera().yaw;
+  FapSequencer sequencer(stream);
+  const auto next = [&](size_t f, FapValues& values) {
+    if (f >= played) return false;
+    values = sequencer.values(f);
+    if (a.turn != 0.0f)
+      scene.camera().yaw =
+          baseYaw + glm::radians(a.turn) * float(std::sin(2.0 * std::numbers::pi * double(f) / double(played)));
+    return true;
+  };
   PlayStats stats;
-  auto play = [&](VideoWriter* writer) {
-    if (writer) {
+  auto play = [&](const std::function<void(const Image8&)>& sink) {
+    if (sink) {
       options.readBack = true;
       auto pngs = options.onFrame;
       options.onFrame = [&, pngs](size_t f, const Image8& image) {
         if (pngs) pngs(f, image);
-        writer->addFrame(image);
+        sink(image);
       };
     }
-    stats = playHeadless(ctx, scene, stream, options);
-    if (writer) writer->finish();
+    stats = playHeadless(ctx, scene, next, options);
   };
   if (a.video.empty()) {
     play(nullptr);
+  } else if (webp) {
+    AnimatedWebpSettings ws;
+    ws.width = int(a.width);
+    ws.height = int(a.height);
+    ws.fps = stream.fps > 0 ? stream.fps : 25.0;
+    AnimatedWebpWriter writer(a.video, ws);  // written atomically by finish()
+    play([&](const Image8& image) { writer.addFrame(image); });
+    writer.finish();
   } else {
     if (a.width % 2 || a.height % 2) throw Error(ErrorKind::InvalidInput, "--video needs an even --width and --height");
     VideoSettings vs;
@@ -87,7 +111,8 @@ int runPlay(const GlobalOptions& global, const PlayArgs& a) {
     vs.fps = std::max(1, int(std::lround(stream.fps)));
     writeAtomically(a.video, [&](const std::filesystem::path& tmp) {
       VideoWriter writer(tmp, vs, {});
-      play(&writer);
+      play([&](const Image8& image) { writer.addFrame(image); });
+      writer.finish();
     });
   }
   // Submit-to-submit intervals show the rate once frames overlap in flight; a
@@ -111,13 +136,21 @@ Command addPlayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("fap", a->fap, "MPEG-4 FAP file")->required();
   sub->add_option("--head", a->head, "Baked head directory (facestyler bake)")->capture_default_str();
   sub->add_option("-o,--output", a->output, "Write PNG frames into this directory");
-  sub->add_option("--video", a->video, "Write the frames as a video (.mp4, .mkv, .mov; H.264 at the stream's rate)");
+  sub->add_option(
+      "--video", a->video,
+      "Write the frames as a video (.mp4, .mkv, .mov; H.264 at the stream's rate) or an animated WebP (.webp)");
+  sub->add_option("--turn", a->turn, "Swing the camera this many degrees to each side and back over the frames")
+      ->check(CLI::Range(-90.0f, 90.0f));
   sub->add_option("--every", a->every, "Write every Nth frame")->check(CLI::Range(size_t(1), size_t(100000)));
   sub->add_option("--frames", a->frames, "Frames to play (0 = the stream once; more loops it)");
   sub->add_option("--width", a->width, "Width")->check(CLI::Range(16, 8192));
   sub->add_option("--height", a->height, "Height")->check(CLI::Range(16, 8192));
   sub->add_flag("--smooth", a->smooth, "Untextured, smooth-shaded head");
   addSceneOptions(sub, a->scene);
+  sub->footer(
+      "Examples:\n"
+      "  facestyler play talk.fap --head me/head -o frames/ --every 5\n"
+      "  facestyler play talk.fap --head me/head --video talk.webp --width 320 --height 320 --turn 30");
   return {sub, [&global, a] { return runPlay(global, *a); }};
 }
 

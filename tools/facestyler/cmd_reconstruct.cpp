@@ -21,13 +21,15 @@ void printInitReport(const InitReport& report) {
   for (const std::string& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
-nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRequest request) {
-  ProgressBar bar;
+nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRequest request, ProgressBar* shared,
+                           double from) {
+  ProgressBar own;
+  ProgressBar& bar = shared ? *shared : own;
   request.options.note = [&](const std::string& note) {
     bar.finish();  // the note on a line of its own; the bar is drawn again below it
     printNote(note);
   };
-  request.options.progress = [&](const std::string& stage, double f) {
+  request.options.progress = [&bar, from](const std::string& stage, double f) {
     static const std::map<std::string, std::pair<double, double>> span = {{"load", {0.0, 0.15}},
                                                                           {"calibrate", {0.15, 0.25}},
                                                                           {"bake", {0.25, 0.85}},
@@ -35,7 +37,7 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRe
                                                                           {"done", {1.0, 1.0}}};
     const auto it = span.find(stage);
     const auto [a, z] = it == span.end() ? std::pair{0.0, 1.0} : it->second;
-    bar.update(stage, a + (z - a) * f);
+    bar.update(stage, from + (1.0 - from) * (a + (z - a) * f));
   };
   const BakedHead baked = bakeHead(ctx, generic, request);
   const HeadBuild& build = baked.build;
@@ -70,17 +72,25 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRe
   return j;
 }
 
+nlohmann::json makeHead(gpu::Context& ctx, const GenericHead& generic, const fs::path& root, InitRequest init,
+                        BakeRequest bake, bool report) {
+  if (init.output.empty()) init.output = root / "project" / (init.front.stem().string() + ".fsp");
+  ProgressBar bar;
+  bar.update("find the face", 0.0);
+  const InitReport found = initProject(generic, init);
+  bar.finish();
+  if (report) printInitReport(found);
+  bake.project = init.output;
+  bake.output = root / "head";
+  return bakeProject(ctx, generic, bake, &bar, 0.2);
+}
+
 nlohmann::json buildDemoHead(gpu::Context& ctx, const GenericHead& generic, const fs::path& root, const fs::path& photo,
                              bool report) {
   InitRequest init;
   init.front = photo;
   init.output = root / "project" / "demo.fsp";
-  const InitReport found = initProject(generic, init);
-  if (report) printInitReport(found);
-  BakeRequest bake;
-  bake.project = init.output;
-  bake.output = root / "head";
-  return bakeProject(ctx, generic, bake);
+  return makeHead(ctx, generic, root, init, BakeRequest{}, report);
 }
 
 }  // namespace facestyler::cli

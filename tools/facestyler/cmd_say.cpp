@@ -192,6 +192,9 @@ Command addSayCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--width", a->width, "Video width (even)")->check(CLI::Range(16, 4096))->capture_default_str();
   sub->add_option("--height", a->height, "Video height (even)")->check(CLI::Range(16, 4096))->capture_default_str();
   addSceneOptions(sub, a->scene);
+  sub->footer(
+      "Examples:\n  facestyler say \"Hello there.\" --head me/head -o hello.mp4\n  facestyler say --text-file talk.txt "
+      "--audio talk.wav --head me/head -o talk.mp4 --fap talk.fap");
   return {sub, [&global, a] { return runSay(global, *a); }};
 }
 

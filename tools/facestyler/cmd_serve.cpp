@@ -136,6 +136,9 @@ Command addServeCommand(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--seconds", a->seconds, "Stop after this long (default: until a client quits)")
       ->check(CLI::Range(0.0, 1e6));
   addSceneOptions(sub, a->scene);
+  sub->footer(
+      "Examples:\n  facestyler serve --head me/head --control unix:/tmp/head.sock --video-out live.mp4\n  facestyler "
+      "serve --head me/head --track v4l2:/dev/video0 --video-out live.mp4");
   return {sub, [&global, a] { return runServe(global, *a); }};
 }
 

@@ -191,6 +191,9 @@ Command addWebCommand(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::Range(0u, 16384u))
       ->capture_default_str();
   sub->add_flag("--head-only", a->headOnly, "The head and its bust, not the full-body avatar");
+  sub->footer(
+      "Examples:\n  facestyler web me/head -o page/ --say \"Hello, I am a talking head.\"\n  python3 -m http.server -d "
+      "page");
   return {sub, [a] { return runWeb(*a); }};
 }
 

@@ -37,6 +37,9 @@ gpu::ContextOptions contextOptions(const GlobalOptions& g);
 
 // The program: its notes, its cache's notes and the guard round main (core/program.h).
 Program& program();
+// How to start the viewer from here: its path beside this program (installed) or in the
+// build tree, else its bare name.
+std::string viewerCommand();
 // "facestyler: note: ..." on stderr.
 void printNote(const std::string& note);
 // A cache that could not be kept or read (never needed: the work is done
@@ -53,6 +56,7 @@ int validationExit(gpu::Context& ctx);
 Command addInfoCommand(CLI::App& app, const GlobalOptions& global);
 Command addInitCommand(CLI::App& app, const GlobalOptions& global);
 Command addBakeCommand(CLI::App& app, const GlobalOptions& global);
+Command addMakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addDemoCommand(CLI::App& app, const GlobalOptions& global);
 Command addBenchBakeCommand(CLI::App& app, const GlobalOptions& global);
 Command addPlayCommand(CLI::App& app, const GlobalOptions& global);

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/output_set.h"
+#include "core/version.h"
 
 #include <openssl/evp.h>
 
@@ -60,7 +61,7 @@ std::string jobHash(const BatchFile& file, size_t index, const std::string& salt
   const Job& job = file.jobs[index];
   Sha256 h;
   h.add("facestyler batch job 1");
-  h.add(FACESTYLER_VERSION);
+  h.add(std::string(kVersion));
   h.add(salt);
   nlohmann::json spec = job.spec;
   spec.erase("name");  // where it goes, not what it is

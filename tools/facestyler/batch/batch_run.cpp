@@ -4,6 +4,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_lock.h"
+#include "core/version.h"
 
 #include <unistd.h>
 
@@ -172,6 +173,7 @@ int writeSummary(const BatchFile& file, const fs::path& out, const std::vector<j
     cpuSeconds += r.value("seconds", 0.0);
     peakRss = std::max(peakRss, r.value("max_rss_kb", 0L));
   }
+  run["generator"] = std::string(kProgramName) + " " + std::string(kVersion);
   run["jobs_file"] = file.path.string();
   run["output"] = fs::absolute(out).string();
   run["counts"] = counts;
