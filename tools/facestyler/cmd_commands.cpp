@@ -178,26 +178,25 @@ Command addMakeCommand(CLI::App& app, const GlobalOptions& global) {
       "Examples:\n"
       "  facestyler make me.jpg -o me\n"
       "  facestyler make front.jpg --left left.jpg --right right.jpg -o me --size 1024");
-  return {sub, [&global, a] {
-            checkMakeOutput(a->bake.output);
-            a->bake.request.options.previews = !a->bake.noPreview;
-            preloadLandmarkModel();  // while the generic head loads
-            const GenericHead generic = makeHumanHead();
-            gpu::Context ctx(contextOptions(global));
-            const nlohmann::json summary =
-                makeHead(ctx, generic, a->bake.output, initRequest(a->init), a->bake.request, !a->bake.json);
-            printBakeSummary(a->bake, summary, ctx);
-            if (!a->bake.json) {
-              const std::filesystem::path head = a->bake.output / "head";
-              std::printf("look at %s/preview_front.png and %s/preview_three_quarter.png\n", head.string().c_str(),
-                          head.string().c_str());
-              std::printf("make it speak: facestyler say \"Hello there\" --head %s -o hello.mp4\n",
-                          head.string().c_str());
-              std::printf("watch it: %s --head %s --environment photo\n", viewerCommand().c_str(),
-                          head.string().c_str());
-            }
-            return validationExit(ctx);
-          }};
+  return {
+      sub, [&global, a] {
+        checkMakeOutput(a->bake.output);
+        a->bake.request.options.previews = !a->bake.noPreview;
+        preloadLandmarkModel();  // while the generic head loads
+        const GenericHead generic = makeHumanHead();
+        gpu::Context ctx(contextOptions(global));
+        const nlohmann::json summary =
+            makeHead(ctx, generic, a->bake.output, initRequest(a->init), a->bake.request, !a->bake.json);
+        printBakeSummary(a->bake, summary, ctx);
+        if (!a->bake.json) {
+          const std::filesystem::path head = a->bake.output / "head";
+          std::printf("look at %s/preview_front.png and %s/preview_three_quarter.png\n", head.string().c_str(),
+                      head.string().c_str());
+          std::printf("make it speak: facestyler say \"Hello there\" --head %s -o hello.mp4\n", head.string().c_str());
+          std::printf("watch it: %s --head %s --environment photo\n", viewerCommand().c_str(), head.string().c_str());
+        }
+        return validationExit(ctx);
+      }};
 }
 
 }  // namespace facestyler::cli

@@ -60,8 +60,7 @@ Command addDemoCommand(CLI::App& app, const GlobalOptions& global) {
         playHeadless(ctx, scene, talk, play);
         std::printf("look at %s/preview_front.png, preview_three_quarter.png and %s/talking_*.png\n",
                     headDir.string().c_str(), stills.string().c_str());
-        std::printf("watch it: %s --head %s --environment photo\n", viewerCommand().c_str(),
-                    headDir.string().c_str());
+        std::printf("watch it: %s --head %s --environment photo\n", viewerCommand().c_str(), headDir.string().c_str());
         return validationExit(ctx);
       }};
 }
