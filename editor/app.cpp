@@ -105,7 +105,13 @@ bool EditorApp::visible(FdpId id) const {
 void EditorApp::recalibrate() {
   const auto t = Clock::now();
   try {
-    const HeadBuild calibrated = calibrateHead(generic_, doc_.fdp().points);
+    const HeadBuild calibrated = [&] {
+      try {
+        return calibrateHead(generic_, doc_.fdp().points);
+      } catch (const FeaturePointError& e) {  // the document's FDP file and the point's line
+        throw featurePointErrorIn(e, doc_.fdp(), doc_.fdpPath().string());
+      }
+    }();
     timings_.calibrateMs.push_back(msSince(t));
     head_.setGeometry(calibrated.assets);
     if (!lastBuild_ && !genericEyes_) {  // the generic eye texture until a bake brings the iris

@@ -51,7 +51,8 @@ Document Document::open(const std::filesystem::path& fsp) {
   DocumentState state;
   state.project = readFsp(fsp);
   if (state.project.views.empty()) throw Error(ErrorKind::Format, fsp.string() + ": the project has no view");
-  state.fdp = readFdpFile(resolveProjectPath(fsp, state.project.views.front().fdp));
+  state.fdp = readFdpFile(
+      requireProjectFile(fsp, state.project.views.front().fdp, "fdp", state.project.views.front().lines.fdp));
   Document d(fsp, std::move(state));
   return d;
 }

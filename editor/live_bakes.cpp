@@ -39,6 +39,7 @@ uint64_t LiveBakes::submit(const Document& doc, uint32_t photoSize, uint32_t fac
   BakeJob job;
   BakeRequest& r = job.request;
   r.placed = doc.fdp().points;
+  r.placedFrom = PlacedFrom{doc.fdp(), doc.fdpPath().string()};
   r.photos = photos(doc, photoSize);
   r.options.faceMapSize = faceSize;
   r.options.hairMapSize = hairSize;

@@ -206,6 +206,16 @@ add_test(NAME cli_first_contact_make_help_version
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/first_contact.sh $<TARGET_FILE:facestyler> ${PROJECT_VERSION})
 set_tests_properties(cli_first_contact_make_help_version PROPERTIES TIMEOUT 300)
 
+# A campaign of malformed inputs (points through a project, projects, photos, masks, FAP files, a
+# head's files, recordings, batch files, the editor): each one message, first, naming its file.
+set(campaign_editor "")
+if(TARGET facestyler-editor)
+  set(campaign_editor $<TARGET_FILE:facestyler-editor>)
+endif()
+add_test(NAME cli_error_campaign_names_every_file
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/error_campaign.py $<TARGET_FILE:facestyler> ${campaign_editor})
+set_tests_properties(cli_error_campaign_names_every_file PROPERTIES TIMEOUT 400)
+
 add_test(NAME cli_init_bake_outputs_and_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct.sh $<TARGET_FILE:facestyler>)
 set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES TIMEOUT 300)

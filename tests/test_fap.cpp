@@ -106,6 +106,19 @@ TEST(FapFile, AcceptsWhatIsUnambiguous) {
   EXPECT_EQ(s.frames[1].value[2], 55);
 }
 
+// A header whose name is a long sentence (1000 fields) reads, the name whole;
+// past 4096 fields the line is refused, saying so.
+TEST(FapFile, AHeaderWithALongNameReads) {
+  std::string name;
+  for (int i = 0; i < 997; ++i) name += (i ? " " : "") + std::string("word") + std::to_string(i);
+  const FapStream s = parseFap("2.1 " + name + " 25 1\n" + mask({3}) + "0 100\n", "long.fap");
+  EXPECT_EQ(s.name, name);
+  ASSERT_EQ(s.frames.size(), 1u);
+  std::string huge = "2.1";
+  for (int i = 0; i < 5000; ++i) huge += " w";
+  EXPECT_NE(formatError(huge + " 25 1\n").find("more than 4096 fields"), std::string::npos);
+}
+
 // FAP files from other systems (docs/formats.md, "FAP files"): each rule read the one
 // way it can be, and what two readings fit refused with the file and line.
 namespace {

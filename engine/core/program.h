@@ -1,6 +1,8 @@
 // A program's voice and the guard round its main, shared by the command line,
-// the viewer and the editor: notes as "NAME: note: ..." on stderr, the cache's
-// notes said once after a run that succeeded (core/cache_dir.h), and every
+// the viewer and the editor: notes as "NAME: note: ..." on stderr (a command
+// line's said after the run succeeds, so a run that fails says its error
+// alone), the cache's notes said once after a run that succeeded
+// (core/cache_dir.h), and every
 // error that reaches the top as one line "NAME: message" with exit code 1 —
 // a facestyler::Error as it is, a filesystem error classified and naming its
 // path (core/filesystem_error.h), anything else as "unexpected error".
@@ -9,7 +11,9 @@
 #include "core/cache_dir.h"
 
 #include <functional>
+#include <mutex>
 #include <string>
+#include <vector>
 
 namespace facestyler {
 
@@ -18,7 +22,13 @@ public:
   explicit Program(std::string name);
 
   const std::string& name() const { return name_; }
+  // Said now, or with deferNotes after the run succeeds (any thread).
   void note(const std::string& text) const;
+  // Said now, even with deferNotes: what the user waits on, or an event of a live session.
+  void noteNow(const std::string& text) const;
+  // A command line's notes wait for the run's outcome: said after it succeeds,
+  // dropped when it fails (the error is what matters then).
+  void deferNotes(bool defer) { defer_ = defer; }
   // Collects a cache's note for the summary said after success.
   const CacheNote& cacheNote() const { return cacheNote_; }
 
@@ -28,6 +38,9 @@ public:
 
 private:
   std::string name_;
+  bool defer_ = false;
+  mutable std::mutex mutex_;
+  mutable std::vector<std::string> pending_;
   CacheNotes cacheNotes_;
   CacheNote cacheNote_;
 };

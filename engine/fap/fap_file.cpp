@@ -70,7 +70,10 @@ private:
   bool done_ = false;
 };
 
-constexpr size_t kMaxHeaderFields = 64;
+// The header is 'version name fps frames', its name any number of words: a long
+// name (a sentence, a file path with spaces) reads; past 4096 fields the line
+// is refused as no header, so memory stays bounded by the line.
+constexpr size_t kMaxHeaderFields = 4096;
 constexpr size_t kMaxFrameFields = 80;  // a value line: frame number + 4 + 6 + 66 = 77
 
 bool toNumber(std::string_view t, double& out) {

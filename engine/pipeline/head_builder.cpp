@@ -138,7 +138,7 @@ Project readBakeProject(const std::filesystem::path& projectFile, FdpFile& place
     if (v.fdp != fdpName)
       throwFileError(ErrorKind::Format, projectFile.string(),
                      "all views must share one FDP file (view \"" + v.name + "\")");
-  placed = readFdpFile(resolveProjectPath(projectFile, fdpName));
+  placed = readFdpFile(requireProjectFile(projectFile, fdpName, "fdp", project.views.front().lines.fdp));
   return project;
 }
 
@@ -149,7 +149,7 @@ std::vector<BakePhoto> loadBakePhotos(const Project& project, const std::filesys
   for (const View& v : project.views) {
     ++done;
     if (!v.image) continue;
-    const std::filesystem::path photoPath = resolveProjectPath(projectFile, *v.image);
+    const std::filesystem::path photoPath = requireProjectFile(projectFile, *v.image, "image", v.lines.image);
     ImageLimits enough;
     enough.enoughSide = int(maxSide);  // a huge JPEG decodes at a fraction of its size
     Image8 img = loadImage8(photoPath, enough);
@@ -158,7 +158,8 @@ std::vector<BakePhoto> loadBakePhotos(const Project& project, const std::filesys
       // The mask has the photograph's shape (init writes a huge one's at the
       // size it read); it follows a photograph decoded smaller.
       const ImageInfo stored = probeImage(photoPath, enough);
-      Image8 mask = loadPersonMask(resolveProjectPath(projectFile, *v.mask), stored.width, stored.height);
+      Image8 mask =
+          loadPersonMask(requireProjectFile(projectFile, *v.mask, "mask", v.lines.mask), stored.width, stored.height);
       if (mask.width != img.width || mask.height != img.height) mask = boxResize(mask, img.width, img.height);
       applyPersonMask(img, mask);
       masked = true;
@@ -215,9 +216,15 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const std::fi
 }
 
 BakedHead bakeHead(gpu::Context& ctx, const GenericHead& generic, const BakeRequest& request) {
-  BakedHead r{request.photos ? buildHead(ctx, generic, request.placed, *request.photos, request.options)
-                             : buildHead(ctx, generic, request.project, request.options),
-              {}};
+  const auto inMemory = [&] {
+    try {
+      return buildHead(ctx, generic, request.placed, *request.photos, request.options);
+    } catch (const FeaturePointError& e) {  // the points' file named, where they came from one
+      if (request.placedFrom) throw featurePointErrorIn(e, request.placedFrom->file, request.placedFrom->name);
+      throw;
+    }
+  };
+  BakedHead r{request.photos ? inMemory() : buildHead(ctx, generic, request.project, request.options), {}};
   if (request.output) {
     const auto start = Clock::now();
     r.written = writeHeadBuild(r.build, *request.output, request.options.note);
@@ -511,7 +518,13 @@ HeadBuild loadHeadBuild(const GenericHead& generic, const std::filesystem::path&
   };
   // (face.png, the shaded map, is not needed to play a lit head: read by who wants it.)
   std::future<std::pair<std::vector<std::byte>, Image8>> face = decode(lit ? "albedo.png" : "face.png");
-  CalibratedHead calibrated = calibrate(generic, b.fdp.points);
+  CalibratedHead calibrated = [&] {
+    try {
+      return calibrate(generic, b.fdp.points);
+    } catch (const FeaturePointError& e) {  // the head's FDP file named, and the line of the point at fault
+      throw featurePointErrorIn(e, b.fdp, (headDir / "face.fdp").string());
+    }
+  }();
   b.head = std::move(calibrated.head);
   b.points = calibrated.points;
   b.cylinder = CylinderProjection::fit(b.head.skin);

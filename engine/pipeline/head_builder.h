@@ -123,9 +123,17 @@ HeadBuild buildHead(gpu::Context& ctx, const GenericHead& generic, const Feature
 // One bake, as every program asks for it: the head's sources (a project file,
 // or feature points and photographs already in memory, as the editor keeps
 // them), the options, and where the head goes (nowhere: kept in memory).
+// The FDP file points in memory came from (an editor's document): its name and lines
+// are what a feature-point error names.
+struct PlacedFrom {
+  FdpFile file;
+  std::string name;
+};
+
 struct BakeRequest {
   std::filesystem::path project;                         // read, unless `photos` is given
   FeaturePointSet placed;                                // with `photos`
+  std::optional<PlacedFrom> placedFrom;                  // with `placed`, where it came from
   std::shared_ptr<const std::vector<BakePhoto>> photos;  // in memory: `project` unused
   BuildOptions options;                                  // its `note` hears the writing's notes too
   std::optional<std::filesystem::path> output;           // written there as one output set

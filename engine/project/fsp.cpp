@@ -65,19 +65,22 @@ Project parseFsp(std::string_view text, const std::string& fileName) {
         view.pan = readVec3(r);
       else if (key == "zoom")
         view.zoom = readVec3(r);
-      else if (key == "fdp")
+      else if (key == "fdp") {
         view.fdp = r.expectString();
-      else if (key == "image")
+        view.lines.fdp = keyLine;
+      } else if (key == "image") {
         view.image = r.expectString();
-      else if (key == "imageTranslate")
+        view.lines.image = keyLine;
+      } else if (key == "imageTranslate")
         view.imageTranslate = readVec2(r);
       else if (key == "imageScale")
         view.imageScale = readVec2(r);
       else if (key == "imageRotate")
         view.imageRotate = float(r.expectNumber());
-      else if (key == "mask")
+      else if (key == "mask") {
         view.mask = r.expectString();
-      else if (key == "role") {
+        view.lines.mask = keyLine;
+      } else if (key == "role") {
         const std::string role = r.expectString();
         view.role = viewRoleFromName(role);
         if (!view.role)
@@ -186,6 +189,17 @@ ViewRole viewRole(std::span<const View> views, size_t i) {
 std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile, const std::string& path) {
   const std::filesystem::path p(path);
   return p.is_absolute() ? p : projectFile.parent_path() / p;
+}
+
+std::filesystem::path requireProjectFile(const std::filesystem::path& projectFile, const std::string& path,
+                                         std::string_view key, int line) {
+  std::filesystem::path resolved = resolveProjectPath(projectFile, path);
+  std::error_code ec;
+  if (!std::filesystem::exists(resolved, ec))
+    throw Error(ErrorKind::Io, projectFile.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                                   std::string(key) + " " + quoteInput(path, '"') + " names no file (" +
+                                   resolved.string() + ")");
+  return resolved;
 }
 
 }  // namespace facestyler

@@ -44,6 +44,13 @@ struct View {
   // Perspective camera: focal length in image heights (focal length in pixels /
   // image height); none = orthographic (the thesis's projection).
   std::optional<float> focalLength;
+  // The project lines that named fdp, image and mask (0: not read from a file),
+  // for errors about those files. Where a view was read, not what it is: never
+  // part of a comparison.
+  struct Lines {
+    int fdp = 0, image = 0, mask = 0;
+    bool operator==(const Lines&) const { return true; }
+  } lines;
   bool operator==(const View&) const = default;
 };
 
@@ -71,6 +78,11 @@ void writeFsp(const std::filesystem::path& path, const Project& project);
 
 // Resolves a path written in a project relative to the project file.
 std::filesystem::path resolveProjectPath(const std::filesystem::path& projectFile, const std::string& path);
+// The same, for a file the project must name that exists: when it does not,
+// Error(Io) "PROJECT:LINE: KEY "PATH" names no file (RESOLVED)", so the
+// message leads to the line to correct (`line` 0: the project without a line).
+std::filesystem::path requireProjectFile(const std::filesystem::path& projectFile, const std::string& path,
+                                         std::string_view key, int line);
 
 // FDP file: "FDP 1.0", then one line per point: id x y z [u v].
 struct FdpFile {

@@ -1,6 +1,7 @@
 // facestyler init | bake | demo: photographs -> project -> baked head (the
 // commands' side: progress, printing, the JSON summary).
 #include "commands.h"
+#include "core/program.h"
 #include "gpu/context.h"
 #include "pipeline/head_builder.h"
 #include "progress.h"
@@ -27,7 +28,10 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRe
   ProgressBar& bar = shared ? *shared : own;
   request.options.note = [&](const std::string& note) {
     bar.finish();  // the note on a line of its own; the bar is drawn again below it
-    printNote(note);
+    // Waiting on another bake is said while it waits; the rest after the bake succeeds.
+    if (note.starts_with("waiting for another writer")) program().noteNow(note);
+    else
+      printNote(note);
   };
   request.options.progress = [&bar, from](const std::string& stage, double f) {
     static const std::map<std::string, std::pair<double, double>> span = {{"load", {0.0, 0.15}},

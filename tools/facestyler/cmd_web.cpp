@@ -116,9 +116,10 @@ int runWeb(const WebArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   requireBakedHead(a.head);
   if (web::embeddedFiles().size() < 3)
-    throw Error(ErrorKind::InvalidInput,
-                "this build has no web page's JavaScript (three.js, TalkingHead): run tools/setup.sh, which installs "
-                "them from npm, and build again");
+    throw Error(
+        ErrorKind::InvalidInput,
+        "this build has no web page's JavaScript (three.js, TalkingHead): run tools/setup.sh --web, which installs "
+        "them from npm, and build again");
   const std::string text = lineText(a);
   {
     const std::filesystem::path out(a.output);

@@ -44,5 +44,6 @@ int runMain(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  facestyler::cli::program().deferNotes(true);  // said after the command succeeds; a failure says its error alone
   return facestyler::cli::program().run([&] { return runMain(argc, argv); });
 }

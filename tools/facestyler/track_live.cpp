@@ -1,6 +1,7 @@
 #include "track_live.h"
 
 #include "commands.h"
+#include "core/program.h"
 #include "core/error.h"
 #include "core/statistics.h"
 #include "fap/fap_file.h"
@@ -26,7 +27,7 @@ void addTrackOptions(CLI::App* sub, std::string& track, std::string& trackOut, s
 void finishTrack(LiveTracker& tracker, const std::string& source, const std::string& out) {
   tracker.stop();
   const std::string error = tracker.error();
-  if (!error.empty()) printNote("the track stopped: " + error);
+  if (!error.empty()) program().noteNow("the track stopped: " + error);  // an event of the live session
   const FapStream stream = tracker.stream();
   const std::vector<double> d = tracker.delaysMs();
   std::fprintf(
