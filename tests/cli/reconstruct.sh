@@ -58,7 +58,7 @@ before=$(cd "$T/out" && ls -la --time-style=+%s | md5sum)
 sed 's/image = "[^"]*"/image = "missing_photo.jpg"/' "$T/p/demo.fsp" > "$T/p/broken.fsp"
 err=$("$tool" bake "$T/p/broken.fsp" -o "$T/out" 2>&1 >/dev/null); rc=$?
 [ $rc -eq 1 ] || fail "broken bake should exit 1, got $rc"
-grep -q 'missing_photo.jpg: no such file' <<<"$err" || fail "unexpected error: $err"
+grep -q 'broken.fsp:[0-9]*: image "missing_photo.jpg" names no file' <<<"$err" || fail "unexpected error: $err"
 after=$(cd "$T/out" && ls -la --time-style=+%s | md5sum)
 [ "$before" = "$after" ] || fail "the failed bake changed the previous output"
 
