@@ -36,19 +36,31 @@ def save(fig, out, name):
 
 
 def device_line(j):
-    return f"{j.get('device', '?')}, {j.get('cpu_count', '?')} CPUs"
+    e = j.get("environment", j)
+    return f"{e.get('device', '?')}, {e.get('driver', '')}, {e.get('cpu_count', '?')} CPUs"
+
+
+def threads_of(j):
+    return str(j.get("environment", j).get("lp_num_threads", "default"))
+
+
+SHOWN = ("textured/cached/full", "textured/standard/full", "textured/cached/face", "smooth/full")
 
 
 def frame_rate(benches, out):
     fig, ax = plt.subplots(figsize=(7, 4.2))
+    colours = {m: f"C{i}" for i, m in enumerate(SHOWN)}
     for j in benches:
-        threads = j.get("lp_num_threads", "default")
+        threads = threads_of(j)
         modes = {}
         for c in j.get("frames", []):
             modes.setdefault(c["mode"], []).append((c["width"] * c["height"] / 1e6, c["fps"], f"{c['width']}x{c['height']}"))
         for mode, cells in sorted(modes.items()):
+            # Every mode at the default threads; the full scene alone at the others (a readable chart).
+            if mode not in SHOWN or (threads not in ("default", "2") and mode != "textured/cached/full"):
+                continue
             cells.sort()
-            ax.plot([c[0] for c in cells], [c[1] for c in cells], marker="o",
+            ax.plot([c[0] for c in cells], [c[1] for c in cells], marker="o", color=colours[mode],
                     linestyle="-" if threads in ("default", "2") else "--",
                     label=f"{mode}, LP_NUM_THREADS={threads}")
     if not ax.lines:
@@ -67,15 +79,15 @@ def frame_rate(benches, out):
 
 def bake_time(benches, out):
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    for j in benches[:1]:
+    for j in [b for b in benches if b.get("bake")][:1]:
         views = {}
         for c in j.get("bake", []):
             views.setdefault(c["views"], []).append((c["map_size"], c["gpu_bake_ms"], c["total_ms"]))
         for v, cells in sorted(views.items()):
             cells.sort()
-            ax.plot([c[0] for c in cells], [c[1] for c in cells], marker="o", label=f"GPU bake, {v} view(s)")
+            ax.plot([c[0] for c in cells], [c[1] for c in cells], marker="o", label=f"gpu_bake stage (with the fill on the CPU), {v} view(s)")
             ax.plot([c[0] for c in cells], [c[2] for c in cells], marker="s", linestyle="--", alpha=0.6,
-                    label=f"whole bake, {v} view(s)")
+                    label=f"the whole bake, {v} view(s)")
     if not ax.lines:
         return False
     ax.set_xscale("log", base=2)
@@ -96,11 +108,14 @@ def alignment(j, out):
     names = [v["voice"] for v in voices]
     xs = range(len(names))
     ax.bar([x - 0.2 for x in xs], [1000 * v["word_median_s"] for v in voices], width=0.4, label="word onsets")
-    ax.bar([x + 0.2 for x in xs], [1000 * v["phoneme_median_s"] for v in voices], width=0.4, label="phoneme onsets")
+    phonemes = [1000 * v["phoneme_median_s"] if v.get("phonemes") else float("nan") for v in voices]
+    ax.bar([x + 0.2 for x in xs], phonemes, width=0.4, label="phoneme onsets")
+    for x, p in zip(xs, phonemes):
+        if p != p:  # a voice whose synthesizer gives no phoneme times to measure against
+            ax.text(x + 0.2, 0.5, "n/a", ha="center", fontsize=7)
     ax.set_xticks(list(xs))
     ax.set_xticklabels(names, rotation=30, ha="right", fontsize=7)
     ax.set_ylabel("median timing error (ms)")
-    ax.axhline(40, color="grey", linewidth=0.8, linestyle=":")
     ax.set_title("Lip sync to a recording: forced alignment's error against the synthesizer's own timing", fontsize=9)
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3, axis="y")
