@@ -87,6 +87,7 @@ import json, os, sys
 s = json.load(open(sys.argv[1]))
 assert s["counts"] == {"done": 10, "skipped": 0, "failed": 0}, s["counts"]
 assert s["workers"] == 2
+assert s["generator"].startswith("Face Styler ") and s["generator"][12:][:1].isdigit(), s["generator"]
 for j in s["jobs"]:
     assert j["state"] == "done", j
     assert j["max_rss_kb"] > 10000, j
