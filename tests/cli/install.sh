@@ -29,7 +29,9 @@ for p in facestyler facestyler-viewer facestyler-editor; do
   v=$("$P/bin/$p" --version)
   [ "$v" = "$p $version" ] || fail "$p --version printed '$v', not '$p $version'"
 done
-man -l "$P/share/man/man1/facestyler.1" 2>/dev/null | col -b > "$tmp/man.txt"
+# (the roff source itself, its dashes unescaped: man-db need not be installed)
+sed 's/\\-/-/g' "$P/share/man/man1/facestyler.1" > "$tmp/man.txt"
+grep -q '^\.TH FACESTYLER "1"' "$tmp/man.txt" || fail "facestyler.1 is not a man page: $(head -3 "$tmp/man.txt")"
 for w in SUBCOMMANDS make bake say track --version; do
   grep -q -- "$w" "$tmp/man.txt" || fail "facestyler.1 does not mention $w"
 done
