@@ -109,7 +109,8 @@ set_target_properties(facestyler_oiio PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 add_dependencies(facestyler_image facestyler_oiio)
-target_compile_definitions(facestyler_image PRIVATE FACESTYLER_IMAGE_MODULE_PATH="$<TARGET_FILE:facestyler_oiio>")
+target_compile_definitions(facestyler_image PRIVATE FACESTYLER_IMAGE_MODULE_PATH="$<TARGET_FILE:facestyler_oiio>"
+  FACESTYLER_BUILD_TREE="${PROJECT_BINARY_DIR}")
 
 facestyler_module(fill
   SOURCES fill/map_completion.cpp

@@ -28,6 +28,7 @@ PACKAGES=(
   libssl-dev                                             # SHA-256 of a batch job's inputs (facestyler batch)
   python-matplotlib-data                                 # the demo's photograph (Grace Hopper)
   help2man                                               # the man pages
+  file                                                   # CPack's dpkg-shlibdeps step (the .deb)
 )
 # What the tests add (--tests: the README's test command).
 TEST_PACKAGES=(

@@ -13,7 +13,8 @@ namespace {
 
 // Where the module is looked for: beside this code first (the program's
 // ../lib/facestyler/ once installed, ../lib/ in the build tree; the folder of
-// libfacestyler.so when a host loaded the C API), the build tree's path last.
+// libfacestyler.so when a host loaded the C API), the build tree's path last (for
+// programs in the build tree).
 std::vector<std::string> candidates() {
   std::vector<std::string> paths;
   if (const char* env = std::getenv("FACESTYLER_IMAGE_MODULE"); env && *env) return {env};  // only there
@@ -31,8 +32,11 @@ std::vector<std::string> candidates() {
     besides(exe.parent_path().parent_path() / "lib");
     paths.push_back((exe.parent_path() / "libfacestyler_oiio.so").string());
   }
-#ifdef FACESTYLER_IMAGE_MODULE_PATH
-  paths.emplace_back(FACESTYLER_IMAGE_MODULE_PATH);
+#if defined(FACESTYLER_IMAGE_MODULE_PATH) && defined(FACESTYLER_BUILD_TREE)
+  // The build tree's module, only for a program run from that tree: an installed
+  // program never reaches back to where it was built.
+  if (!ec && exe.string().starts_with(std::string(FACESTYLER_BUILD_TREE) + "/"))
+    paths.emplace_back(FACESTYLER_IMAGE_MODULE_PATH);
 #endif
   return paths;
 }
