@@ -235,6 +235,7 @@ for what, argv, must in cases:
         short.append(f"{what}: {problem}: {r.stderr.strip()[:400]}")
 
 # The editor: a project whose points are bad says so naming its FDP file (in its status line).
+editor_cases = 0
 if editor and shutil.which("xvfb-run"):
     for name, must in (("miss", "miss.fdp"), ("coin", "coin.fdp")):
         r = subprocess.run(["xvfb-run", "-a", editor, f"{T}/p/{name}.fsp", "--frames", "3"], capture_output=True,
@@ -244,10 +245,10 @@ if editor and shutil.which("xvfb-run"):
         print(("ok   " if ok else "FAIL ") + f"editor on {name}.fsp: " + (status[0] if status else "(no status)"))
         if not ok:
             short.append(f"editor on {name}.fsp: the feature-point message does not name {must}: {status}")
-        cases.append(None)
+        editor_cases += 1
 
 shutil.rmtree(T, ignore_errors=True)
-print(f"{len(cases)} malformed inputs, {len(short)} messages fall short")
+print(f"{len(cases) + editor_cases} malformed inputs, {len(short)} messages fall short")
 for s in short:
     print("  " + s)
 sys.exit(1 if short else 0)
