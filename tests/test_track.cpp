@@ -124,6 +124,12 @@ TEST(VideoReader, BadInputNamesTheFile) {
   writeWav(wav, MonoAudio{std::vector<int16_t>(22050, 100), 22050});
   EXPECT_EQ(errorKindOf([&] { VideoReader r(wav.string()); }, &message), ErrorKind::InvalidInput);
   EXPECT_NE(message.find("no video stream"), std::string::npos) << message;
+  // A format FFmpeg reads that is no video container: refused before its demuxer runs.
+  const fs::path subtitles = scratch("lines.srt");
+  std::ofstream(subtitles) << "1\n00:00:01,000 --> 00:00:02,000\nHello\n\n2\n00:00:03,000 --> 00:00:04,000\nThere\n";
+  EXPECT_EQ(errorKindOf([&] { VideoReader r(subtitles.string()); }, &message), ErrorKind::InvalidInput);
+  EXPECT_NE(message.find("lines.srt: holds no video stream it reads: it is a SubRip"), std::string::npos) << message;
+  EXPECT_NE(message.find("Matroska/WebM"), std::string::npos) << message;
   // Not a video at all.
   const fs::path junk = scratch("junk.mp4");
   std::ofstream(junk) << std::string(5000, 'x');

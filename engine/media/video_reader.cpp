@@ -7,12 +7,16 @@
 extern "C" {
 #include <libavdevice/avdevice.h>
 #include <libavformat/avformat.h>
+#include <libavutil/avstring.h>
 #include <libswscale/swscale.h>
 }
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <mutex>
+#include <vector>
 
 namespace facestyler {
 
@@ -35,6 +39,35 @@ const AVInputFormat* deviceFormat(const std::string& device, const std::string& 
   return format;
 }
 
+// What a file may be: the containers and codecs cameras, phones and editors
+// write. FFmpeg reads hundreds more (subtitle scripts, game formats, old
+// codecs); each is parser code a crafted file could reach, so they stay shut.
+constexpr const char* kContainers =
+    "mov,matroska,avi,flv,mpegts,mpeg,ogg,asf,nut,yuv4mpegpipe,ivf,h264,hevc,m4v,mjpeg,image2,png_pipe,jpeg_pipe,gif";
+constexpr const char* kContainersSaid =
+    "MP4/MOV, Matroska/WebM, AVI, FLV, MPEG-TS/PS, Ogg, ASF/WMV, NUT, Y4M, IVF, "
+    "raw H.264/HEVC/MPEG-4/MJPEG, GIF, PNG and JPEG images";
+constexpr const char* kDecoders =
+    "h264,hevc,vp8,vp9,libvpx,libvpx-vp9,av1,libdav1d,libaom-av1,mpeg4,msmpeg4v1,msmpeg4v2,msmpeg4,mpeg1video,"
+    "mpeg2video,mpegvideo,h263,flv,mjpeg,png,apng,gif,rawvideo,theora,ffv1,prores,dnxhd,wmv1,wmv2,wmv3,vc1,huffyuv,"
+    "ffvhuff,utvideo,qtrle,webp";
+
+// Names the format of a file that opens with no allowed container, from
+// FFmpeg's probe of its first bytes (a probe parses no more than a header);
+// empty when nothing recognises it.
+std::string probedFormat(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> head(std::size_t(1) << 16, 0);
+  in.read(reinterpret_cast<char*>(head.data()), std::streamsize(head.size() - AVPROBE_PADDING_SIZE));
+  AVProbeData probe{};
+  probe.filename = path.c_str();
+  probe.buf = head.data();
+  probe.buf_size = int(in.gcount());
+  const AVInputFormat* format = av_probe_input_format(&probe, 1);
+  if (!format) return {};
+  return format->long_name ? format->long_name : format->name;
+}
+
 }  // namespace
 
 VideoSourceName parseVideoSource(const std::string& source) {
@@ -54,6 +87,7 @@ struct VideoReader::State {
   std::unique_ptr<SwsContext, ScaleDeleter> scale;
   media::PacketPtr packet{av_packet_alloc()};
   media::FramePtr frame{av_frame_alloc()};
+  media::FramePtr converted;  // the work size, RGBA, padded rows
   int stream = -1;
   long long delivered = 0, skipped = 0;
   int skippedInARow = 0;
@@ -86,9 +120,20 @@ VideoReader::VideoReader(const std::string& source, const VideoReadOptions& opti
   AVFormatContext* raw = nullptr;
   // A file may only read files (a playlist inside one reaches no network).
   AVDictionary* open = nullptr;
-  if (name.device.empty()) av_dict_set(&open, "protocol_whitelist", "file,pipe", 0);
+  if (name.device.empty()) {
+    av_dict_set(&open, "protocol_whitelist", "file,pipe", 0);
+    av_dict_set(&open, "format_whitelist", kContainers, 0);
+  }
+  av_dict_set(&open, "codec_whitelist", kDecoders, 0);  // the decoders the stream probe may open
   const int opened = avformat_open_input(&raw, name.url.c_str(), inputFormat, &open);
   av_dict_free(&open);
+  if (opened == AVERROR(EINVAL) && name.device.empty() && name.url.find('%') == std::string::npos) {
+    const std::string probed = probedFormat(name.url);
+    const std::string reads = std::string(" (Face Styler reads ") + kContainersSaid + ")";
+    if (probed.empty()) throwFileError(ErrorKind::Format, source, "is not a video" + reads);
+    throwFileError(ErrorKind::InvalidInput, source,
+                   "holds no video stream it reads: it is a " + probed + " file" + reads);
+  }
   media::checkAv(opened, source, "cannot open");
   s.format.reset(raw);
   media::checkAv(avformat_find_stream_info(raw, nullptr), source, "cannot read the streams");
@@ -115,6 +160,11 @@ VideoReader::VideoReader(const std::string& source, const VideoReadOptions& opti
 
   const AVCodec* codec = avcodec_find_decoder(p->codec_id);
   if (!codec) throwFileError(ErrorKind::MissingFeature, source, "no decoder for its " + s.info.codec + " video");
+  if (av_match_list(codec->name, kDecoders, ',') <= 0)
+    throwFileError(ErrorKind::MissingFeature, source,
+                   "its " + s.info.codec +
+                       " video is not a codec Face Styler decodes (it decodes H.264, HEVC, VP8, "
+                       "VP9, AV1, MPEG-1/2/4, H.263, MJPEG, Theora, WMV, FFV1, ProRes, DNxHD and still images)");
   s.decoder.reset(avcodec_alloc_context3(codec));
   media::checkAv(avcodec_parameters_to_context(s.decoder.get(), p), source, "video parameters");
   s.decoder->pkt_timebase = st->time_base;
@@ -153,10 +203,21 @@ bool VideoReader::State::receive(VideoFrame& out) {
   scale.reset(sws_getCachedContext(scale.release(), f->width, f->height, AVPixelFormat(f->format), info.workWidth,
                                    info.workHeight, AV_PIX_FMT_RGBA, SWS_AREA, nullptr, nullptr, nullptr));
   if (!scale) throwFileError(ErrorKind::Format, source, "cannot convert its pixel format");
+  // swscale's vector paths may write a few pixels past a row's end: it
+  // converts into FFmpeg's own padded, aligned image, then rows are copied.
+  if (!converted) {
+    converted.reset(av_frame_alloc());
+    converted->format = AV_PIX_FMT_RGBA;
+    converted->width = info.workWidth;
+    converted->height = info.workHeight;
+    if (av_frame_get_buffer(converted.get(), 64) < 0) fail("out of memory for a frame", AVERROR(ENOMEM));
+  }
+  sws_scale(scale.get(), f->data, f->linesize, 0, f->height, converted->data, converted->linesize);
   out.image = Image8(info.workWidth, info.workHeight);
-  uint8_t* dst[4] = {out.image.pixels.data(), nullptr, nullptr, nullptr};
-  const int dstStride[4] = {info.workWidth * 4, 0, 0, 0};
-  sws_scale(scale.get(), f->data, f->linesize, 0, f->height, dst, dstStride);
+  const std::size_t row = std::size_t(info.workWidth) * 4;
+  for (int y = 0; y < info.workHeight; ++y)
+    std::memcpy(out.image.pixels.data() + std::size_t(y) * row,
+                converted->data[0] + std::ptrdiff_t(y) * converted->linesize[0], row);
   const int64_t pts = f->best_effort_timestamp;
   const AVStream* st = format->streams[stream];
   if (pts != AV_NOPTS_VALUE && startPts == AV_NOPTS_VALUE) startPts = pts;
