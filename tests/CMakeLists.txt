@@ -90,13 +90,12 @@ target_compile_definitions(facestyler_gpu_tests PRIVATE
 gtest_discover_tests(facestyler_gpu_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
-# The whole GPU suite again on one rasterizer thread, and with synchronization validation.
-add_test(NAME gpu_suite_lp_threads_1 COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
-set_tests_properties(gpu_suite_lp_threads_1 PROPERTIES ENVIRONMENT
-  "LP_NUM_THREADS=1;FACESTYLER_TEST_ARTIFACT_DIR=${FACESTYLER_TEST_ARTIFACTS}/suite_lp_threads_1")
-add_test(NAME gpu_suite_sync_validation COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
-set_tests_properties(gpu_suite_sync_validation PROPERTIES ENVIRONMENT
-  "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=2;FACESTYLER_TEST_ARTIFACT_DIR=${FACESTYLER_TEST_ARTIFACTS}/suite_sync_validation")
+# The whole GPU suite again in one process, on one rasterizer thread and with
+# synchronization validation (one run for both: each changes what the other
+# checks nothing of).
+add_test(NAME gpu_suite_one_thread_sync_validation COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
+set_tests_properties(gpu_suite_one_thread_sync_validation PROPERTIES COST 30 ENVIRONMENT
+  "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=1;FACESTYLER_TEST_ARTIFACT_DIR=${FACESTYLER_TEST_ARTIFACTS}/suite_one_thread_sync")
 
 # The engine's modules include only modules below them (and no window code);
 # the module graph is left in the build folder (graphviz: dot -Tsvg).
@@ -145,7 +144,7 @@ if(TARGET facestyler-viewer)
   add_test(NAME track_live_in_serve_and_the_viewer
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/track_live.sh $<TARGET_FILE:facestyler> $<TARGET_FILE:facestyler-viewer>
             ${PROJECT_SOURCE_DIR}/../shared/data/video/talk_b.mp4 ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(track_live_in_serve_and_the_viewer PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(track_live_in_serve_and_the_viewer PROPERTIES PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 # The round trip with ground truth: our head (from the astronaut's portrait)
 # driven by known FAPs into a video, tracked back, compared (jaw, lips, brows,
@@ -154,7 +153,7 @@ add_test(NAME track_round_trip_with_ground_truth
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/track_roundtrip.py $<TARGET_FILE:facestyler>
           ${FACESTYLER_TEST_ARTIFACTS}/track_round_trip --photo /usr/lib/python3/dist-packages/skimage/data/astronaut.png
           --report ${FACESTYLER_TEST_ARTIFACTS}/track_round_trip/report.json)
-set_tests_properties(track_round_trip_with_ground_truth PROPERTIES TIMEOUT 400)
+set_tests_properties(track_round_trip_with_ground_truth PROPERTIES COST 15 TIMEOUT 400)
 
 add_test(NAME cli_say_writes_video_stream_and_sound
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/say.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
@@ -168,23 +167,23 @@ if(TARGET facestyler-viewer)
   add_test(NAME viewer_xvfb_300_frames_with_resizes
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_screenshot.py $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head ${FACESTYLER_SHARED_DIR}/data/fap/xface)
-  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_window_bench_smoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/window_bench.sh ${XVFB_RUN} $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_window_bench_smoke PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_window_bench_smoke PROPERTIES RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_says_a_line_on_the_audio_clock
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_say.sh $<TARGET_FILE:facestyler-viewer> $<TARGET_FILE:facestyler>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_control_channel
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_control.py $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_control_channel PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_control_channel PROPERTIES PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 add_test(NAME serve_control_channel
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_control.py $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
-set_tests_properties(serve_control_channel PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
+set_tests_properties(serve_control_channel PROPERTIES PROCESSORS 2 FIXTURES_REQUIRED demo_head TIMEOUT 300)
 add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)
 target_link_libraries(facestyler_golden_check PRIVATE facestyler_engine GTest::gtest facestyler_warnings)
 target_compile_definitions(facestyler_golden_check PRIVATE FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -193,7 +192,7 @@ if(TARGET facestyler-editor)
   add_test(NAME editor_session_drag_save_bake
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/editor.sh $<TARGET_FILE:facestyler-editor> $<TARGET_FILE:facestyler>
             $<TARGET_FILE:facestyler_golden_check>)
-  set_tests_properties(editor_session_drag_save_bake PROPERTIES TIMEOUT 400)
+  set_tests_properties(editor_session_drag_save_bake PROPERTIES COST 30 RESOURCE_LOCK x_display TIMEOUT 400)
 endif()
 
 # gtest's EXPECT_* inside an unbraced if trips -Wdangling-else.
@@ -204,7 +203,7 @@ endforeach()
 # First contact: --version, examples in every help, the nearest name, make, the version in the outputs.
 add_test(NAME cli_first_contact_make_help_version
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/first_contact.sh $<TARGET_FILE:facestyler> ${PROJECT_VERSION})
-set_tests_properties(cli_first_contact_make_help_version PROPERTIES TIMEOUT 300)
+set_tests_properties(cli_first_contact_make_help_version PROPERTIES COST 10 TIMEOUT 300)
 
 # A campaign of malformed inputs (points through a project, projects, photos, masks, FAP files, a
 # head's files, recordings, batch files, the editor): each one message, first, naming its file.
@@ -214,15 +213,15 @@ if(TARGET facestyler-editor)
 endif()
 add_test(NAME cli_error_campaign_names_every_file
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/error_campaign.py $<TARGET_FILE:facestyler> ${campaign_editor})
-set_tests_properties(cli_error_campaign_names_every_file PROPERTIES TIMEOUT 400)
+set_tests_properties(cli_error_campaign_names_every_file PROPERTIES COST 20 RESOURCE_LOCK x_display TIMEOUT 400)
 
 add_test(NAME cli_init_bake_outputs_and_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct.sh $<TARGET_FILE:facestyler>)
-set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES TIMEOUT 300)
+set_tests_properties(cli_init_bake_outputs_and_errors PROPERTIES COST 15 TIMEOUT 300)
 
 add_test(NAME cli_bake_output_switch_kill_concurrent_full_disk
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_output.sh $<TARGET_FILE:facestyler>)
-set_tests_properties(cli_bake_output_switch_kill_concurrent_full_disk PROPERTIES TIMEOUT 300)
+set_tests_properties(cli_bake_output_switch_kill_concurrent_full_disk PROPERTIES COST 40 TIMEOUT 300)
 
 add_test(NAME cli_export_gltf_validated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export.sh $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head
@@ -249,14 +248,14 @@ set_tests_properties(blender_imports_the_avatar PROPERTIES FIXTURES_REQUIRED dem
 # resumed to byte-identical outputs.
 add_test(NAME cli_batch_local_and_slurm
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.sh $<TARGET_FILE:facestyler>)
-set_tests_properties(cli_batch_local_and_slurm PROPERTIES TIMEOUT 600)
+set_tests_properties(cli_batch_local_and_slurm PROPERTIES COST 60 TIMEOUT 600)
 
 # Installed like a Debian tool: the prefix moved, the demo run with the trees
 # hidden, a C host built with pkg-config and find_package, the .deb and its dependencies.
 if(TARGET facestyler-viewer)
   add_test(NAME install_relocated_demo_c_host_and_deb
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
-  set_tests_properties(install_relocated_demo_c_host_and_deb PROPERTIES TIMEOUT 600)
+  set_tests_properties(install_relocated_demo_c_host_and_deb PROPERTIES COST 20 TIMEOUT 600)
 endif()
 
 add_test(NAME cli_bench_smoke

@@ -17,13 +17,32 @@ else
   echo "check_format: the baseline $base is not in this clone's history; checking every file"
   mapfile -t files < <(git ls-files -- '*.cpp' '*.h' '*.hpp')
 fi
-bad=()
+checked=()
 for f in "${files[@]}"; do
   [ -f "$f" ] || continue
   case "$f" in tests/fuzz/corpus/* | tests/fuzz/regressions/*) continue ;; esac
-  if [ "${1:-}" = --fix ]; then clang-format -i "$f"; continue; fi
-  clang-format --dry-run -Werror "$f" > /dev/null 2>&1 || bad+=("$f")
+  checked+=("$f")
 done
+bad=()
+if [ ${#checked[@]} -gt 0 ]; then
+  if [ "${1:-}" = --fix ]; then
+    printf '%s\0' "${checked[@]}" | xargs -0 -P "$(nproc)" -n 16 clang-format -i
+  else
+    # Sixteen files a call, one call a core; a file that differs is named in
+    # clang-format's own "FILE:LINE:COL: error:" lines.
+    log=$(mktemp)
+    trap 'rm -f "$log"' EXIT
+    status=0
+    printf '%s\0' "${checked[@]}" | xargs -0 -P "$(nproc)" -n 16 clang-format --dry-run -Werror > /dev/null 2> "$log" ||
+      status=$?
+    mapfile -t bad < <(sed -n 's/^\(.*\):[0-9]*:[0-9]*: error:.*/\1/p' "$log" | sort -u)
+    if [ "$status" -ne 0 ] && [ ${#bad[@]} -eq 0 ]; then
+      cat "$log"
+      echo "check_format: clang-format failed (exit $status) without naming a file"
+      exit 1
+    fi
+  fi
+fi
 if [ ${#bad[@]} -gt 0 ]; then
   printf 'check_format: not as clang-format writes it: %s\n' "${bad[@]}"
   echo "check_format: fix with tools/check_format.sh --fix (or clang-format -i FILE)"

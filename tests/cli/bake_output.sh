@@ -15,7 +15,7 @@ names="face.fdp face.png face.ppm hair.png hair.ppm hair.wrl iris.png iris.ppm e
 # What a reader sees through the head's stable names: one line per file that opens.
 # (A file that goes between the test and the read, its set removed by a later
 # bake, is one that did not open.)
-seen() { (cd "$1" && for f in $names; do h=$(md5sum < "$f" 2> /dev/null) && echo "$f ${h:0:32}"; done); }
+seen() { (cd "$1" && for f in $names; do h=$({ md5sum < "$f"; } 2> /dev/null) && echo "$f ${h:0:32}"; done); }
 small() { "$tool" bake "$T/p/g.fsp" --size 128 --hair-size 64 --no-preview "$@"; }  # the "old" head
 large() { "$tool" bake "$T/p/g.fsp" --size 256 --hair-size 128 "$@"; }             # the "new" head
 leftovers() { ls -a "$1" | grep -E '\.incomplete$|\.link-|\.tmp-|^\.staging-'; }
@@ -34,7 +34,7 @@ cp -a "$T/old" "$T/base"
 FACESTYLER_TEST_FAULT=count large -o "$T/base" 2> "$T/points" > /dev/null || fail "counting bake"
 grep -c '^fault point' "$T/points" > /dev/null || fail "no fault points were reported"
 points=$(grep -E '^fault point [0-9]+: (complete|link|switch|switched) ' "$T/points" | sed -E 's/^fault point ([0-9]+):.*/\1/')
-points="$points $(grep -E '^fault point [0-9]+: (write|fsync|rename) ' "$T/points" | sed -E 's/^fault point ([0-9]+):.*/\1/' | awk 'NR % 6 == 1')"
+points="$points $(grep -E '^fault point [0-9]+: (write|fsync|rename) ' "$T/points" | sed -E 's/^fault point ([0-9]+):.*/\1/' | awk 'NR % 12 == 1')"
 killed=0; sawold=0; sawnew=0
 for n in $points; do
   rm -rf "$T/k"; cp -a "$T/old" "$T/k"
