@@ -144,7 +144,7 @@ if(TARGET facestyler-viewer)
   add_test(NAME track_live_in_serve_and_the_viewer
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/track_live.sh $<TARGET_FILE:facestyler> $<TARGET_FILE:facestyler-viewer>
             ${PROJECT_SOURCE_DIR}/../shared/data/video/talk_b.mp4 ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(track_live_in_serve_and_the_viewer PROPERTIES PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(track_live_in_serve_and_the_viewer PROPERTIES COST 20 PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 # The round trip with ground truth: our head (from the astronaut's portrait)
 # driven by known FAPs into a video, tracked back, compared (jaw, lips, brows,
@@ -167,7 +167,7 @@ if(TARGET facestyler-viewer)
   add_test(NAME viewer_xvfb_300_frames_with_resizes
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_screenshot.py $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head ${FACESTYLER_SHARED_DIR}/data/fap/xface)
-  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES COST 8 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_window_bench_smoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/window_bench.sh ${XVFB_RUN} $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head)
@@ -175,15 +175,15 @@ if(TARGET facestyler-viewer)
   add_test(NAME viewer_says_a_line_on_the_audio_clock
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_say.sh $<TARGET_FILE:facestyler-viewer> $<TARGET_FILE:facestyler>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES COST 25 PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_control_channel
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_control.py $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_control_channel PROPERTIES PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_control_channel PROPERTIES COST 25 PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 add_test(NAME serve_control_channel
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_control.py $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
-set_tests_properties(serve_control_channel PROPERTIES PROCESSORS 2 FIXTURES_REQUIRED demo_head TIMEOUT 300)
+set_tests_properties(serve_control_channel PROPERTIES COST 12 PROCESSORS 2 FIXTURES_REQUIRED demo_head TIMEOUT 300)
 add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)
 target_link_libraries(facestyler_golden_check PRIVATE facestyler_engine GTest::gtest facestyler_warnings)
 target_compile_definitions(facestyler_golden_check PRIVATE FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -28,7 +28,7 @@ def read(p):
 PY
 run() { timeout 240 xvfb-run -a -s "-screen 0 1400x860x24" "$editor" --validate --width 1400 --height 860 "$@" 2>&1; }
 
-out=$(run --front "$photo" -o "$T/p.fsp" --frames 2000 --size 512 --hair-size 256 --bake-output "$T/edited" \
+out=$(run --front "$photo" -o "$T/p.fsp" --frames 2000 --size 256 --hair-size 128 --bake-output "$T/edited" \
   --bench-json "$T/live.json" \
   --script "wait; select 9.3,3.5; drag front 12 -5 10; wait; undo; redo; save; bake; screenshot $T/shot.png; quit") ||
   fail "editor session: $out"
@@ -51,7 +51,7 @@ for k in moved:
     assert 0.004 < dx < 0.015 and 0.001 < dy < 0.007, f"{k} moved by {dx:.4f} {dy:.4f}"
 PY
 
-"$tool" bake "$T/p.fsp" -o "$T/cli" --size 512 --hair-size 256 > /dev/null || fail "facestyler bake"
+"$tool" bake "$T/p.fsp" -o "$T/cli" --size 256 --hair-size 128 > /dev/null || fail "facestyler bake"
 n=0
 for f in "$T/cli/current/"*; do
   name=$(basename "$f")
