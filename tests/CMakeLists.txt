@@ -1,5 +1,20 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
+
+# One ctest per GoogleTest suite (tests/cmake/gtest_suites.cmake), listed after
+# the binary links; a failing suite's output names its failing cases.
+function(facestyler_gtest_suites target)
+  cmake_parse_arguments(ARG "" "ENVIRONMENT" "" ${ARGN})
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/${target}_suites.cmake")
+  add_custom_command(TARGET ${target} POST_BUILD BYPRODUCTS "${out}"
+    COMMAND ${CMAKE_COMMAND} -D "EXE=$<TARGET_FILE:${target}>" -D "OUT=${out}" "-DENV=${ARG_ENVIRONMENT}"
+            -D TIMEOUT=600 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/gtest_suites.cmake
+    VERBATIM)
+  # Before the binary is built there is no list: ctest then says so as a failing test.
+  set(include "${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake")
+  file(WRITE "${include}" "if(EXISTS [==[${out}]==])\n  include([==[${out}]==])\nelse()\n"
+       "  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include}")
+endfunction()
 
 set(FACESTYLER_TEST_ARTIFACTS ${CMAKE_BINARY_DIR}/test_artifacts)
 file(MAKE_DIRECTORY ${FACESTYLER_TEST_ARTIFACTS})
@@ -56,7 +71,7 @@ target_compile_definitions(facestyler_unit_tests PRIVATE FACESTYLER_SHARED_DIR="
   FACESTYLER_VIDEO_DIR="${PROJECT_SOURCE_DIR}/../shared/data/video")
 find_package(Eigen3 REQUIRED NO_MODULE)
 target_link_libraries(facestyler_unit_tests PRIVATE Eigen3::Eigen)
-gtest_discover_tests(facestyler_unit_tests DISCOVERY_TIMEOUT 60)
+facestyler_gtest_suites(facestyler_unit_tests)
 
 # GPU tests: lavapipe (or any device) with VK_LAYER_KHRONOS_validation on;
 # any validation message fails the test (see gpu_test.h).
@@ -87,13 +102,12 @@ target_compile_definitions(facestyler_gpu_tests PRIVATE
   FACESTYLER_SHARED_DIR="${FACESTYLER_SHARED_DIR}"
   FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FACESTYLER_ARTIFACT_DIR="${FACESTYLER_TEST_ARTIFACTS}")
-gtest_discover_tests(facestyler_gpu_tests
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
-# The whole GPU suite again in one process, on one rasterizer thread and with
-# synchronization validation (one run for both: each changes what the other
-# checks nothing of).
-add_test(NAME gpu_suite_one_thread_sync_validation COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*)
+facestyler_gtest_suites(facestyler_gpu_tests ENVIRONMENT "LP_NUM_THREADS=2")
+# The GPU suite again in one process, on one rasterizer thread and with
+# synchronization validation (one run for both). Every shader and pass is in
+# it; left out are Soak (its length), Realism and RealPhotos (three quarters of
+# the time: the same bake and render passes on more photographs, already run above).
+add_test(NAME gpu_suite_one_thread_sync_validation COMMAND facestyler_gpu_tests --gtest_filter=-Soak.*:Realism.*:RealPhotos.*)
 set_tests_properties(gpu_suite_one_thread_sync_validation PROPERTIES COST 30 ENVIRONMENT
   "FACESTYLER_SYNC_VALIDATION=1;LP_NUM_THREADS=1;FACESTYLER_TEST_ARTIFACT_DIR=${FACESTYLER_TEST_ARTIFACTS}/suite_one_thread_sync")
 
@@ -144,7 +158,7 @@ if(TARGET facestyler-viewer)
   add_test(NAME track_live_in_serve_and_the_viewer
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/track_live.sh $<TARGET_FILE:facestyler> $<TARGET_FILE:facestyler-viewer>
             ${PROJECT_SOURCE_DIR}/../shared/data/video/talk_b.mp4 ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(track_live_in_serve_and_the_viewer PROPERTIES COST 20 PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(track_live_in_serve_and_the_viewer PROPERTIES RUN_SERIAL TRUE FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 # The round trip with ground truth: our head (from the astronaut's portrait)
 # driven by known FAPs into a video, tracked back, compared (jaw, lips, brows,
@@ -163,27 +177,27 @@ set_tests_properties(cli_say_writes_video_stream_and_sound PROPERTIES FIXTURES_R
 # head with its environment, resize events, validation on (any validation
 # message makes it exit non-zero), and its screenshot checked.
 if(TARGET facestyler-viewer)
-  find_program(XVFB_RUN xvfb-run REQUIRED)
+  find_program(XVFB Xvfb REQUIRED)  # window tests run on displays of their own: tests/cli/xvfb_run.sh
   add_test(NAME viewer_xvfb_300_frames_with_resizes
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_screenshot.py $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head ${FACESTYLER_SHARED_DIR}/data/fap/xface)
-  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES COST 8 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_xvfb_300_frames_with_resizes PROPERTIES COST 8 FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_window_bench_smoke
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/window_bench.sh ${XVFB_RUN} $<TARGET_FILE:facestyler-viewer>
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/window_bench.sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/xvfb_run.sh $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_window_bench_smoke PROPERTIES RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_window_bench_smoke PROPERTIES FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_says_a_line_on_the_audio_clock
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_say.sh $<TARGET_FILE:facestyler-viewer> $<TARGET_FILE:facestyler>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES COST 25 PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_says_a_line_on_the_audio_clock PROPERTIES COST 25 FIXTURES_REQUIRED demo_head TIMEOUT 300)
   add_test(NAME viewer_control_channel
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_control.py $<TARGET_FILE:facestyler-viewer>
             ${FACESTYLER_TEST_DEMO}/head)
-  set_tests_properties(viewer_control_channel PROPERTIES COST 25 PROCESSORS 2 RESOURCE_LOCK x_display FIXTURES_REQUIRED demo_head TIMEOUT 300)
+  set_tests_properties(viewer_control_channel PROPERTIES COST 25 FIXTURES_REQUIRED demo_head TIMEOUT 300)
 endif()
 add_test(NAME serve_control_channel
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_control.py $<TARGET_FILE:facestyler> ${FACESTYLER_TEST_DEMO}/head)
-set_tests_properties(serve_control_channel PROPERTIES COST 12 PROCESSORS 2 FIXTURES_REQUIRED demo_head TIMEOUT 300)
+set_tests_properties(serve_control_channel PROPERTIES COST 12 FIXTURES_REQUIRED demo_head TIMEOUT 300)
 add_executable(facestyler_golden_check golden_check_main.cpp golden.cpp)
 target_link_libraries(facestyler_golden_check PRIVATE facestyler_engine GTest::gtest facestyler_warnings)
 target_compile_definitions(facestyler_golden_check PRIVATE FACESTYLER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -192,7 +206,7 @@ if(TARGET facestyler-editor)
   add_test(NAME editor_session_drag_save_bake
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/editor.sh $<TARGET_FILE:facestyler-editor> $<TARGET_FILE:facestyler>
             $<TARGET_FILE:facestyler_golden_check>)
-  set_tests_properties(editor_session_drag_save_bake PROPERTIES COST 30 RESOURCE_LOCK x_display TIMEOUT 400)
+  set_tests_properties(editor_session_drag_save_bake PROPERTIES COST 30 TIMEOUT 400)
 endif()
 
 # gtest's EXPECT_* inside an unbraced if trips -Wdangling-else.
@@ -213,7 +227,7 @@ if(TARGET facestyler-editor)
 endif()
 add_test(NAME cli_error_campaign_names_every_file
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/error_campaign.py $<TARGET_FILE:facestyler> ${campaign_editor})
-set_tests_properties(cli_error_campaign_names_every_file PROPERTIES COST 20 RESOURCE_LOCK x_display TIMEOUT 400)
+set_tests_properties(cli_error_campaign_names_every_file PROPERTIES COST 20 TIMEOUT 400)
 
 add_test(NAME cli_init_bake_outputs_and_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct.sh $<TARGET_FILE:facestyler>)

@@ -26,7 +26,8 @@ def read(p):
         if len(f) >= 4 and f[0][0].isdigit(): pts[f[0]] = tuple(map(float, f[1:4]))
     return pts
 PY
-run() { timeout 240 xvfb-run -a -s "-screen 0 1400x860x24" "$editor" --validate --width 1400 --height 860 "$@" 2>&1; }
+xvfb="$(dirname "$0")/xvfb_run.sh"  # a display of its own (tests may run at once)
+run() { timeout 240 "$xvfb" -s "-screen 0 1400x860x24" "$editor" --validate --width 1400 --height 860 "$@" 2>&1; }
 
 out=$(run --front "$photo" -o "$T/p.fsp" --frames 2000 --size 256 --hair-size 128 --bake-output "$T/edited" \
   --bench-json "$T/live.json" \

@@ -16,6 +16,9 @@ import sys
 import tempfile
 import zlib
 
+# A virtual X display of its own (Xvfb picks a free number; tests may run at once).
+XVFB_RUN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "xvfb_run.sh")
+
 tool = sys.argv[1]
 editor = sys.argv[2] if len(sys.argv) > 2 else None
 PHOTO = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg"
@@ -236,9 +239,9 @@ for what, argv, must in cases:
 
 # The editor: a project whose points are bad says so naming its FDP file (in its status line).
 editor_cases = 0
-if editor and shutil.which("xvfb-run"):
+if editor and shutil.which("Xvfb"):
     for name, must in (("miss", "miss.fdp"), ("coin", "coin.fdp")):
-        r = subprocess.run(["xvfb-run", "-a", editor, f"{T}/p/{name}.fsp", "--frames", "3"], capture_output=True,
+        r = subprocess.run([XVFB_RUN, editor, f"{T}/p/{name}.fsp", "--frames", "3"], capture_output=True,
                            text=True, timeout=180, env=env)
         status = [l for l in (r.stdout + r.stderr).split("\n") if "feature points" in l]
         ok = bool(status) and all(must in l for l in status)

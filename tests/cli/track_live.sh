@@ -33,7 +33,7 @@ err=$("$tool" serve --head "$head" --video-out "$T/x.mp4" --seconds 1 --track "$
   fail "a missing source accepted"
 grep -q "nothing.mp4: no such file" <<<"$err" || fail "unexpected: $err"
 # The viewer, in a real (virtual) window.
-err=$(xvfb-run -a "$viewer" --validate --head "$head" --track "$video" --track-out "$T/viewer.fap" --frames 300 \
+err=$("$(dirname "$0")/xvfb_run.sh" "$viewer" --validate --head "$head" --track "$video" --track-out "$T/viewer.fap" --frames 300 \
       --width 320 --height 240 2>&1 >/dev/null) || fail "viewer --track: $err"
 grep -q "delay from arrival to the head drawn" <<<"$err" || fail "viewer: no delay reported: $err"
 [ "$(frames_of "$T/viewer.fap")" -gt 0 ] || fail "viewer: no frame tracked"

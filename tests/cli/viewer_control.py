@@ -25,6 +25,9 @@ import tempfile
 import time
 import wave
 
+# A virtual X display of its own (Xvfb picks a free number; tests may run at once).
+XVFB_RUN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "xvfb_run.sh")
+
 viewer, head = sys.argv[1], sys.argv[2]
 tmp = tempfile.mkdtemp(prefix="facestyler_control_")
 env = dict(os.environ, SDL_AUDIODRIVER="dummy", XDG_RUNTIME_DIR=tmp)
@@ -63,7 +66,7 @@ class Client:
 
 
 def start(args, **kw):
-    return subprocess.Popen(["xvfb-run", "-a", viewer, "--validate", "--head", head, "--width", "320", "--height",
+    return subprocess.Popen([XVFB_RUN, viewer, "--validate", "--head", head, "--width", "320", "--height",
                              "240"] + args, env=env, stderr=subprocess.PIPE, text=True, **kw)
 
 

@@ -17,10 +17,13 @@ import tempfile
 
 from PIL import Image, ImageStat
 
+# A virtual X display of its own (Xvfb picks a free number; tests may run at once).
+XVFB_RUN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "xvfb_run.sh")
+
 viewer, head, xface = sys.argv[1:4]
 photo = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg"
 work = tempfile.mkdtemp(prefix="facestyler_viewer_shot_")
-r = subprocess.run(["xvfb-run", "-a", viewer, "--validate", "--frames", "300", "--resize-every", "40",
+r = subprocess.run([XVFB_RUN, viewer, "--validate", "--frames", "300", "--resize-every", "40",
                     "--screenshot-frame", "250", "--width", "640", "--height", "480", "--head", head,
                     "--fap", os.path.join(xface, "joy.fap"), "--environment", photo],
                    cwd=work, capture_output=True, text=True, timeout=240)
