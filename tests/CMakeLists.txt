@@ -26,6 +26,7 @@ add_executable(facestyler_unit_tests
   test_jpeg_codec.cpp
   test_head_cache.cpp
   test_input_memory.cpp
+  test_lips_at_rest.cpp
   test_parse_messages.cpp
   test_fuzz_regressions.cpp
   fuzz/properties.cpp

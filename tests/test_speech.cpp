@@ -219,11 +219,24 @@ TEST(LipSync, VisemeOnsetsFollowThePhonemeEvents) {
   ASSERT_GT(speech.seconds(), 29.0);
   ASSERT_LT(speech.seconds(), 40.0);
   const FapStream stream = speechFapStream(visemeTrack(speech), speech.seconds(), {});
+  // The mouth comes to rest where the sound falls silent, which may be before
+  // the synthesiser's pause event: those rests are the pauses' test's (below).
+  const std::vector<SoundPause> pauses = soundPauses(speech);
+  const auto restsInAPause = [&](int v, double t) {
+    return v == 0 && std::any_of(pauses.begin(), pauses.end(), [&](const SoundPause& p) {
+             return t >= p.start - 0.5 / stream.fps - 1e-9 && t <= p.end;
+           });
+  };
   std::vector<double> times, errors;
+  int rests = 0;
   for (size_t n = 1; n < stream.frames.size(); ++n) {
     const int v = dominantViseme(stream.frames[n]);
     if (v == dominantViseme(stream.frames[n - 1])) continue;
     const double t = double(n) / stream.fps;
+    if (restsInAPause(v, t)) {
+      ++rests;
+      continue;
+    }
     // The latest phoneme of this shape (glottals take the next one's) starting by
     // half a frame after t (a frame shows the shape whose onset is nearest).
     double best = -1.0;
@@ -246,8 +259,8 @@ TEST(LipSync, VisemeOnsetsFollowThePhonemeEvents) {
   }
   const double drift = std::abs(slope(times, errors)) * speech.seconds();
   EXPECT_LE(drift, 0.040);
-  std::printf("%zu viseme onsets over %.1f s: worst %.1f ms from its phoneme, drift %.1f ms\n", errors.size(),
-              speech.seconds(), worst * 1000.0, drift * 1000.0);
+  std::printf("%zu viseme onsets over %.1f s: worst %.1f ms from its phoneme, drift %.1f ms; %d rests at pauses\n",
+              errors.size(), speech.seconds(), worst * 1000.0, drift * 1000.0, rests);
 }
 
 // Independently of the events: the pauses in the sound (its energy envelope)

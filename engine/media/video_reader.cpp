@@ -52,6 +52,10 @@ constexpr const char* kDecoders =
     "mpeg2video,mpegvideo,h263,flv,mjpeg,png,apng,gif,rawvideo,theora,ffv1,prores,dnxhd,wmv1,wmv2,wmv3,vc1,huffyuv,"
     "ffvhuff,utvideo,qtrle,webp";
 
+// The largest frame read: 8K UHD's pixels (a frame's decoding and scaling
+// grow with them; a crafted header may claim any size).
+constexpr int64_t kMaxPixels = int64_t(7680) * 4320;
+
 // Names the format of a file that opens with no allowed container, from
 // FFmpeg's probe of its first bytes (a probe parses no more than a header);
 // empty when nothing recognises it.
@@ -136,7 +140,12 @@ VideoReader::VideoReader(const std::string& source, const VideoReadOptions& opti
   }
   media::checkAv(opened, source, "cannot open");
   s.format.reset(raw);
-  media::checkAv(avformat_find_stream_info(raw, nullptr), source, "cannot read the streams");
+  // The stream probe decodes a frame of each stream: no larger than what is read.
+  std::vector<AVDictionary*> probeOptions(raw->nb_streams, nullptr);
+  for (AVDictionary*& d : probeOptions) av_dict_set_int(&d, "max_pixels", kMaxPixels, 0);
+  const int probed = avformat_find_stream_info(raw, probeOptions.data());
+  for (AVDictionary*& d : probeOptions) av_dict_free(&d);
+  media::checkAv(probed, source, "cannot read the streams");
   s.stream = av_find_best_stream(raw, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
   if (s.stream < 0) throwFileError(ErrorKind::InvalidInput, source, "holds no video stream");
   s.info.hasAudio = av_find_best_stream(raw, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0) >= 0;
@@ -146,10 +155,12 @@ VideoReader::VideoReader(const std::string& source, const VideoReadOptions& opti
   s.info.codec = avcodec_get_name(p->codec_id);
   s.info.width = p->width;
   s.info.height = p->height;
-  if (p->width <= 0 || p->height <= 0 || p->width > 16384 || p->height > 16384)
+  if (p->width <= 0 || p->height <= 0 || p->width > 16384 || p->height > 16384 ||
+      int64_t(p->width) * p->height > kMaxPixels)
     throwFileError(ErrorKind::InvalidInput, source,
                    "its video is " + std::to_string(p->width) + "x" + std::to_string(p->height) +
-                       " (1 to 16384 pixels a side are read)");
+                       " (1 to 16384 pixels a side and 8K UHD's 7680x4320 pixels in all are read; a frame too "
+                       "large to decode shows as 0x0)");
   AVRational rate = st->avg_frame_rate.num > 0 && st->avg_frame_rate.den > 0 ? st->avg_frame_rate : st->r_frame_rate;
   s.info.fps = rate.num > 0 && rate.den > 0 ? av_q2d(rate) : 25.0;
   if (!(s.info.fps > 0.5 && s.info.fps < 1000.0)) s.info.fps = 25.0;
@@ -168,7 +179,11 @@ VideoReader::VideoReader(const std::string& source, const VideoReadOptions& opti
   s.decoder.reset(avcodec_alloc_context3(codec));
   media::checkAv(avcodec_parameters_to_context(s.decoder.get(), p), source, "video parameters");
   s.decoder->pkt_timebase = st->time_base;
-  media::checkAv(avcodec_open2(s.decoder.get(), codec, nullptr), source, "cannot open the video decoder");
+  AVDictionary* decoderOptions = nullptr;
+  av_dict_set_int(&decoderOptions, "max_pixels", kMaxPixels, 0);  // a stream may grow midway
+  const int decoderOpened = avcodec_open2(s.decoder.get(), codec, &decoderOptions);
+  av_dict_free(&decoderOptions);
+  media::checkAv(decoderOpened, source, "cannot open the video decoder");
 
   const double shrink =
       options.maxSide > 0 ? std::min(1.0, double(options.maxSide) / double(std::max(p->width, p->height))) : 1.0;

@@ -22,6 +22,72 @@ int visemeAt(const std::vector<VisemeKey>& track, double seconds) {
   return viseme;
 }
 
+std::vector<SoundPause> soundPauses(const Speech& speech) {
+  const int rate = speech.sampleRate > 0 ? speech.sampleRate : 22050;
+  const size_t window = size_t(std::max(1, rate / 100));  // 10 ms
+  const std::vector<int16_t>& x = speech.samples;
+  std::vector<double> rms;
+  for (size_t at = 0; at + window <= x.size(); at += window) {
+    double sum = 0.0;
+    for (size_t i = at; i < at + window; ++i) sum += double(x[i]) * double(x[i]);
+    rms.push_back(std::sqrt(sum / double(window)));
+  }
+  if (rms.size() < 2) return {};
+  std::vector<double> sorted = rms;
+  const auto p95 = sorted.begin() + std::ptrdiff_t(0.95 * double(sorted.size() - 1));
+  std::nth_element(sorted.begin(), p95, sorted.end());
+  const double threshold = kPauseLevel * *p95;
+  if (!(threshold > 0.0)) return {};  // a silent recording: nothing to tell pauses from
+  const double step = double(window) / rate;
+  std::vector<SoundPause> out;
+  for (size_t i = 0; i < rms.size();) {
+    if (rms[i] >= threshold) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < rms.size() && rms[j] < threshold) ++j;
+    SoundPause pause{double(i) * step, j == rms.size() ? speech.seconds() : double(j) * step, i == 0, j == rms.size()};
+    if (pause.leading && pause.trailing) return {};  // no sound at all
+    if (pause.leading || pause.trailing || pause.end - pause.start >= kShortestPause) out.push_back(pause);
+    i = j;
+  }
+  return out;
+}
+
+namespace {
+
+// The mouth at rest through each pause of the sound: from where the sound
+// stops (not holding its last shape) to just before it comes back, where the
+// shape the sound resumes with starts (if the phonemes put it inside the
+// pause, as a match that held a word's first phoneme through the silence
+// does). Shorter gaps between words keep their co-articulation.
+void restThroughPauses(std::vector<VisemeKey>& keys, const std::vector<SoundPause>& pauses) {
+  for (const SoundPause& pause : pauses) {
+    const double from = pause.leading ? 0.0 : pause.start;
+    const double to = pause.trailing ? std::numeric_limits<double>::infinity() : pause.end - kOnsetLead;
+    if (!(to > from)) continue;
+    std::vector<VisemeKey> out;
+    int resume = 0;
+    for (const VisemeKey& k : keys) {
+      if (k.seconds < from) out.push_back(k);
+      else if (k.seconds < to)
+        resume = k.viseme;  // the last shape placed inside the pause
+    }
+    out.push_back({from, 0});
+    if (resume != 0) out.push_back({to, resume});
+    for (const VisemeKey& k : keys)
+      if (k.seconds >= to) out.push_back(k);
+    keys.clear();
+    for (const VisemeKey& k : out) {  // one key per change; none for the rest the face starts in
+      if (keys.empty() ? k.viseme == 0 : keys.back().viseme == k.viseme) continue;
+      keys.push_back(k);
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<VisemeKey> visemeTrack(const Speech& speech) {
   const double rate = speech.sampleRate > 0 ? double(speech.sampleRate) : 22050.0;
   std::vector<VisemeKey> keys;
@@ -40,6 +106,7 @@ std::vector<VisemeKey> visemeTrack(const Speech& speech) {
     keys.push_back({t, v});
   }
   if (!keys.empty() && keys.back().viseme != 0) keys.push_back({std::max(keys.back().seconds, speech.seconds()), 0});
+  restThroughPauses(keys, soundPauses(speech));
   return keys;
 }
 

@@ -19,8 +19,28 @@ struct VisemeKey {
   int viseme = 0;  // 0..14
 };
 
+// The sound's silences: runs of 10 ms windows whose RMS stays under 5% of the
+// windows' 95th percentile: before the first sound and after the last (any
+// length), and pauses of 150 ms or more between. None in a sound that is all
+// silence or has no samples.
+struct SoundPause {
+  double start = 0.0, end = 0.0;  // seconds
+  bool leading = false, trailing = false;
+};
+inline constexpr double kPauseLevel = 0.05;
+inline constexpr double kShortestPause = 0.150;
+std::vector<SoundPause> soundPauses(const Speech& speech);
+
+// A shape that ends a pause has its key this far before the sound returns:
+// its blend (speechFapStream: 40 ms either side, taken half a frame early)
+// starts about 80 ms before the sound at 25 fps, never more than 120.
+inline constexpr double kOnsetLead = 0.020;
+
 // The speech's visemes in time: one key per change of mouth shape; glottal
-// phonemes take the next phoneme's shape; the last key is silence.
+// phonemes take the next phoneme's shape; the last key is silence. Through
+// the sound's pauses (soundPauses) the mouth rests, whatever the phonemes
+// say: a recording's phonemes come from matching it with a synthesis, which
+// may hold a word's first or last shape through a silence.
 std::vector<VisemeKey> visemeTrack(const Speech& speech);
 
 // The viseme in force at `seconds` on a track: the last key at or before it (0 before the first).
