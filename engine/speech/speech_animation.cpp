@@ -47,9 +47,19 @@ std::vector<SoundPause> soundPauses(const Speech& speech) {
     }
     size_t j = i;
     while (j < rms.size() && rms[j] < threshold) ++j;
-    SoundPause pause{double(i) * step, j == rms.size() ? speech.seconds() : double(j) * step, i == 0, j == rms.size()};
-    if (pause.leading && pause.trailing) return {};  // no sound at all
-    if (pause.leading || pause.trailing || pause.end - pause.start >= kShortestPause) out.push_back(pause);
+    const bool leading = i == 0, trailing = j == rms.size();
+    if (leading && trailing) return {};  // no sound at all
+    if (leading || trailing || double(j - i) * step >= kShortestPause) {
+      // Its edges where the sound is really gone (a fifth of the level): a
+      // quiet consonant at either end (an f, a th) is sound the lips make.
+      const double quiet = threshold * kQuietLevel / kPauseLevel;
+      size_t a = i, b = j;
+      while (a < b && rms[a] >= quiet) ++a;
+      while (b > a && rms[b - 1] >= quiet) --b;
+      if (a == b) a = i, b = j;  // never that quiet (a noisy room): the run as it is
+      out.push_back(
+          {leading ? 0.0 : double(a) * step, trailing ? speech.seconds() : double(b) * step, leading, trailing});
+    }
     i = j;
   }
   return out;
@@ -59,25 +69,31 @@ namespace {
 
 // The mouth at rest through each pause of the sound: from where the sound
 // stops (not holding its last shape) to just before it comes back, where the
-// shape the sound resumes with starts (if the phonemes put it inside the
+// shape the sound resumes with starts (if the phonemes put it early in the
 // pause, as a match that held a word's first phoneme through the silence
-// does). Shorter gaps between words keep their co-articulation.
+// does; a key within kAnticipation of the return is that sound's own and
+// stays). Shorter gaps between words keep their co-articulation.
 void restThroughPauses(std::vector<VisemeKey>& keys, const std::vector<SoundPause>& pauses) {
   for (const SoundPause& pause : pauses) {
     const double from = pause.leading ? 0.0 : pause.start;
     const double to = pause.trailing ? std::numeric_limits<double>::infinity() : pause.end - kOnsetLead;
     if (!(to > from)) continue;
+    // Keys this close to the sound's return are its own onsets: they stay.
+    const double kept = pause.trailing ? to : std::max(from, pause.end - kAnticipation);
     std::vector<VisemeKey> out;
     int resume = 0;
+    bool onsetInPause = false;
     for (const VisemeKey& k : keys) {
       if (k.seconds < from) out.push_back(k);
-      else if (k.seconds < to)
-        resume = k.viseme;  // the last shape placed inside the pause
+      else if (k.seconds < kept)
+        resume = k.viseme;  // the last shape placed early in the pause
+      else if (k.seconds <= to)
+        onsetInPause = true;
     }
     out.push_back({from, 0});
-    if (resume != 0) out.push_back({to, resume});
+    if (resume != 0 && !onsetInPause) out.push_back({to, resume});
     for (const VisemeKey& k : keys)
-      if (k.seconds >= to) out.push_back(k);
+      if (k.seconds >= kept) out.push_back(k);
     keys.clear();
     for (const VisemeKey& k : out) {  // one key per change; none for the rest the face starts in
       if (keys.empty() ? k.viseme == 0 : keys.back().viseme == k.viseme) continue;

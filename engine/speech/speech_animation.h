@@ -21,20 +21,25 @@ struct VisemeKey {
 
 // The sound's silences: runs of 10 ms windows whose RMS stays under 5% of the
 // windows' 95th percentile: before the first sound and after the last (any
-// length), and pauses of 150 ms or more between. None in a sound that is all
-// silence or has no samples.
+// length), and pauses of 150 ms or more between, each from where the sound
+// falls under 1% to where it rises over it again (the run itself where it
+// never does). None in a sound that is all silence or has no samples.
 struct SoundPause {
   double start = 0.0, end = 0.0;  // seconds
   bool leading = false, trailing = false;
 };
 inline constexpr double kPauseLevel = 0.05;
 inline constexpr double kShortestPause = 0.150;
+inline constexpr double kQuietLevel = 0.01;  // a pause's edges: where the sound falls under 1%
 std::vector<SoundPause> soundPauses(const Speech& speech);
 
 // A shape that ends a pause has its key this far before the sound returns:
 // its blend (speechFapStream: 40 ms either side, taken half a frame early)
 // starts about 80 ms before the sound at 25 fps, never more than 120.
 inline constexpr double kOnsetLead = 0.020;
+// A key within this of the sound's return is that sound's own onset and
+// stays (its blend then starts at most ~120 ms before the sound at 25 fps).
+inline constexpr double kAnticipation = 0.060;
 
 // The speech's visemes in time: one key per change of mouth shape; glottal
 // phonemes take the next phoneme's shape; the last key is silence. Through
