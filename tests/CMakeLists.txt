@@ -26,7 +26,6 @@ add_executable(facestyler_unit_tests
   test_jpeg_codec.cpp
   test_head_cache.cpp
   test_input_memory.cpp
-  test_lips_at_rest.cpp
   test_parse_messages.cpp
   test_fuzz_regressions.cpp
   fuzz/properties.cpp
@@ -53,6 +52,10 @@ add_executable(facestyler_unit_tests
   test_editor_document.cpp
   test_lighting.cpp
   test_track.cpp
+  # Last among the cases: in one process (tools/sanitize.sh), the cases run in
+  # this order, and espeak-ng's one instance keeps something of another voice
+  # (en+m3) into the next synthesis (a word more in Synthesis' sentence).
+  test_lips_at_rest.cpp
   speech_timing.cpp
   leak_check.cpp)
 target_link_libraries(facestyler_unit_tests PRIVATE facestyler_engine facestyler_editor_core GTest::gtest_main facestyler_warnings)
