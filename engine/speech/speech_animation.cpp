@@ -36,7 +36,7 @@ std::vector<SoundPause> soundPauses(const Speech& speech) {
   std::vector<double> sorted = rms;
   const auto p95 = sorted.begin() + std::ptrdiff_t(0.95 * double(sorted.size() - 1));
   std::nth_element(sorted.begin(), p95, sorted.end());
-  const double threshold = kPauseLevel * *p95;
+  const double threshold = kPauseLevel * *p95, quiet = kQuietLevel * *p95;
   if (!(threshold > 0.0)) return {};  // a silent recording: nothing to tell pauses from
   const double step = double(window) / rate;
   std::vector<SoundPause> out;
@@ -50,9 +50,8 @@ std::vector<SoundPause> soundPauses(const Speech& speech) {
     const bool leading = i == 0, trailing = j == rms.size();
     if (leading && trailing) return {};  // no sound at all
     if (leading || trailing || double(j - i) * step >= kShortestPause) {
-      // Its edges where the sound is really gone (a fifth of the level): a
-      // quiet consonant at either end (an f, a th) is sound the lips make.
-      const double quiet = threshold * kQuietLevel / kPauseLevel;
+      // Its edges where the sound is really gone (kQuietLevel): a quiet
+      // consonant at either end (an f, a th) is sound the lips make.
       size_t a = i, b = j;
       while (a < b && rms[a] >= quiet) ++a;
       while (b > a && rms[b - 1] >= quiet) --b;
