@@ -153,7 +153,7 @@ void EditorApp::takeBakes() {
   }
   if (!taken) return;
   BakeOutcome& done = taken->outcome;
-  if (!done.build) {
+  if (!done.baked) {
     lastBakeError_ = "bake: " + done.error;
     report(lastBakeError_);
     return;
@@ -163,7 +163,7 @@ void EditorApp::takeBakes() {
   if (taken->refine) timings_.refineBakeMs.push_back(done.seconds * 1000.0);
   // The newest bake's maps are shown; the geometry stays the live one.
   if (taken->newest) {
-    head_.setMaps(done.build->assets);
+    head_.setMaps(done.baked->build.assets);
     if (dragEndedAt_ != Clock::time_point{}) {
       if (taken->quick) timings_.dragEndToMapsMs.push_back(msSince(dragEndedAt_));
       if (taken->refine) {
@@ -171,14 +171,14 @@ void EditorApp::takeBakes() {
         dragEndedAt_ = {};
       }
     }
-    lastBuild_ = std::move(done.build);
+    lastBuild_ = std::move(done.baked);
     mapDirty_ = true;
     playerStale_ = true;  // a playing head speaks with the new maps from the next frame
   }
   if (taken->full) {
     ++fullBakesDone_;
     char text[160];
-    std::snprintf(text, sizeof text, "baked %zu files into %s in %.1f s", done.written.size(),
+    std::snprintf(text, sizeof text, "baked %zu files into %s in %.1f s", done.baked->written.size(),
                   options_.bakeOutput.string().c_str(), done.seconds);
     status_ = text;
   }

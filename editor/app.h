@@ -205,7 +205,7 @@ private:
   std::string fapPath_;
   std::unique_ptr<HeadPlayer> player_;
   std::chrono::steady_clock::time_point lastPlayed_;
-  std::optional<HeadBuild> lastBuild_;
+  std::optional<BakedHead> lastBuild_;
   gpu::GpuImage mapImage_;
   ImTextureID mapTexture_ = nullptr;
   bool mapDirty_ = true, genericEyes_ = false;

@@ -93,7 +93,7 @@ void EditorApp::headPanel() {
   if (lastBuild_ && ImGui::CollapsingHeader("Face map")) {
     if (ImGui::Checkbox("show the texels no view saw", &showUnseen_)) mapDirty_ = true;
     if (mapDirty_ || !mapImage_) {
-      const Image8 shown = mapPreview(lastBuild_->assets.faceMap, showUnseen_);
+      const Image8 shown = mapPreview(lastBuild_->build.assets.faceMap, showUnseen_);
       if (!mapImage_) {
         mapImage_ = gpu::uploadTexture(ctx_, shown);
         mapTexture_ = ui_.addTexture(mapImage_.view());
@@ -126,7 +126,7 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
     try {
       FapStream stream = fapPath_.empty() ? syntheticTalkStream() : readFap(fapPath_);
       for (const std::string& n : stream.notes) std::fprintf(stderr, "facestyler-editor: note: %s\n", n.c_str());
-      player_ = std::make_unique<HeadPlayer>(ctx_, *lastBuild_, std::move(stream), 2);
+      player_ = std::make_unique<HeadPlayer>(ctx_, lastBuild_->build, std::move(stream), 2);
       lastPlayed_ = std::chrono::steady_clock::now();
     } catch (const Error& e) {
       report(e.what());
@@ -163,7 +163,7 @@ void EditorApp::recordOffscreen(VkCommandBuffer cmd, uint32_t slot) {
       // The bake's views are the project's views with a photograph, in order.
       size_t bakeView = 0;
       for (size_t v = 0; v < activeView_; ++v) bakeView += doc_.project().views[v].image.has_value();
-      if (lastBuild_) head_.setWeights(lastBuild_->head.skin, lastBuild_->baked.faceWeights, bakeView);
+      if (lastBuild_) head_.setWeights(lastBuild_->build.shape.head.skin, lastBuild_->faceWeights, bakeView);
       weightsFor_ = {bakes_.shownId(), activeView_};
     }
     head_.render(cmd, *o.target, viewClip, glm::vec4(0.0f), true, look != Look::Weights, look,

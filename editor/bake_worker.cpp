@@ -70,9 +70,7 @@ void BakeWorker::run() {
         stage_ = stage;
         fraction_ = f;
       };
-      BakedHead baked = bakeHead(*ctx, generic_, job.request);
-      outcome.written = std::move(baked.written);
-      outcome.build = std::move(baked.build);
+      outcome.baked = bakeHead(*ctx, generic_, job.request);
     } catch (const std::exception& e) {
       outcome.error = e.what();
     }

@@ -32,10 +32,9 @@ struct BakeJob {
 
 struct BakeOutcome {
   uint64_t id = 0;
-  std::optional<HeadBuild> build;  // or, on failure:
+  std::optional<BakedHead> baked;  // or, on failure:
   std::string error;
   double seconds = 0;
-  std::vector<std::filesystem::path> written;
 };
 
 class BakeWorker {

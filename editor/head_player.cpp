@@ -6,7 +6,7 @@ namespace facestyler::editor {
 
 HeadPlayer::HeadPlayer(gpu::Context& ctx, const HeadBuild& build, FapStream stream, uint32_t framesInFlight)
     : stream_(std::move(stream)), sequencer_(stream_), clock_(stream_.fps, stream_.frames.size()) {
-  const AnimationRig rig = buildAnimationRig(build.head, build.assets.mouthInterior);
+  const AnimationRig rig = buildAnimationRig(build.shape.head, build.assets.mouthInterior);
   scene_ = std::make_unique<TalkingHead>(ctx, build.assets, rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT,
                                          framesInFlight);
   scene_->options().environment = false;

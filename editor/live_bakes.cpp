@@ -74,7 +74,7 @@ std::optional<TakenBake> LiveBakes::take(const Document& doc) {
   t.refine = id == refineId_;
   t.full = id == fullId_;
   if (t.full) fullId_ = 0;
-  if (done->build) {
+  if (done->baked) {
     // A bake of points older than the document's is still the best map there is.
     t.newest = id >= shownId_;
     if (t.newest) shownId_ = id;

@@ -242,7 +242,7 @@ target_compile_definitions(facestyler_export PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 
 facestyler_module(pipeline
-  SOURCES pipeline/head_builder.cpp pipeline/map_finish.cpp pipeline/project_init.cpp pipeline/playable_head.cpp
+  SOURCES pipeline/head_builder.cpp pipeline/head_stages.cpp pipeline/map_finish.cpp pipeline/project_init.cpp pipeline/playable_head.cpp
           pipeline/fap_clock.cpp pipeline/headless_player.cpp pipeline/speech_video.cpp pipeline/reenact.cpp
   MODULES animation bake calibration core fap fill gpu hair head image iris landmarks lighting media
           mesh project projection render segment track)

@@ -36,6 +36,7 @@ add_executable(facestyler_unit_tests
   test_gltf_export.cpp
   test_feature_points.cpp
   test_generic_head.cpp
+  test_cylinder_seam.cpp
   test_calibration.cpp
   test_project_files.cpp
   test_hair.cpp
@@ -85,6 +86,7 @@ add_executable(facestyler_gpu_tests
   golden.cpp
   test_golden.cpp
   test_bake.cpp
+  test_head_stages.cpp
   test_weights.cpp
   test_preview_golden.cpp
   test_talking_head.cpp

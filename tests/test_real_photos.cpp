@@ -79,7 +79,7 @@ TEST_F(RealPhotos, PortraitsBecomeHeadsThatLookRightFromEveryAngle) {
     options.faceMapSize = 1024;
     options.hairMapSize = 512;
     options.previews = false;
-    const HeadBuild build = buildHead(ctx(), generic, init.output, options);
+    const HeadBuild build = bakeHead(ctx(), generic, {.project = init.output, .options = options}).build;
     const AnimationRig rig = headRig(build);
     FapValues open{};
     open[2] = 1000;  // open_jaw
@@ -104,26 +104,26 @@ TEST_F(RealPhotos, PortraitsBecomeHeadsThatLookRightFromEveryAngle) {
                  &mouth = images["open_mouth"];
     // The head from every side: hair over the back (the cap and white hair,
     // or hair to below the ears), shoulders under it.
-    EXPECT_TRUE(build.hairStyle.hair) << build.hairStyle.evidence;
+    EXPECT_TRUE(build.shape.hairStyle.hair) << build.shape.hairStyle.evidence;
     EXPECT_TRUE(build.assets.bust.has_value());
-    EXPECT_FALSE(build.background.empty());
+    EXPECT_FALSE(build.maps.background.empty());
     if (std::string(portrait.name) == "astronaut") {
-      EXPECT_NE(build.hairStyle.length, HairLength::Short) << build.hairStyle.evidence;
-      EXPECT_TRUE(build.hairStyle.overEars) << build.hairStyle.evidence;
+      EXPECT_NE(build.shape.hairStyle.length, HairLength::Short) << build.shape.hairStyle.evidence;
+      EXPECT_TRUE(build.shape.hairStyle.overEars) << build.shape.hairStyle.evidence;
     }
     // Glasses: Grace Hopper's frames are found and the blink leaves them where they are.
-    const Eyewear eyewear = detectEyewear(build.assets.faceMap, build.assets.skin, build.head);
+    const Eyewear eyewear = detectEyewear(build.assets.faceMap, build.assets.skin, build.shape.head);
     EXPECT_EQ(eyewear.found(), std::string(portrait.name) == "grace_hopper");
     if (eyewear.found()) {
-      const AnimationRig plain = buildAnimationRig(build.head);
+      const AnimationRig plain = buildAnimationRig(build.shape.head);
       FapValues blink{};
       for (int f : {19, 20, 21, 22}) blink[size_t(f - 1)] = 1024;
-      const std::vector<glm::vec3> loose = deformSkin(build.head, plain, blink),
-                                   held = deformSkin(build.head, rig, blink);
+      const std::vector<glm::vec3> loose = deformSkin(build.shape.head, plain, blink),
+                                   held = deformSkin(build.shape.head, rig, blink);
       size_t still = 0;
       for (size_t v = 0; v < held.size(); ++v) {
-        const float before = glm::length(loose[v] - build.head.skin.vertices[v].position);
-        const float now = glm::length(held[v] - build.head.skin.vertices[v].position);
+        const float before = glm::length(loose[v] - build.shape.head.skin.vertices[v].position);
+        const float now = glm::length(held[v] - build.shape.head.skin.vertices[v].position);
         EXPECT_LE(now, before + 1e-6f);
         if (before > 0.0005f && now < 1e-6f) ++still;  // moved by the blink before, held now
       }

@@ -7,7 +7,8 @@ the graph has no cycle and every new feature has one place to plug in. Also:
 engine/ has no window-system code (GLFW, a swapchain, a surface), and viewer/,
 tools/ and tests/ include the engine only through its module paths; and a
 module's private headers (engine/<module>/internal/) are included by that
-module alone, never by another module or a program or test.
+module and the tests alone, never by another module or a program (the tests
+check a module's parts one by one, so a part need not be public for them).
 
   tools/check_layers.py              check; print each offending include
   tools/check_layers.py --dot F      also write the module graph (graphviz) to F
@@ -31,7 +32,7 @@ def read_layers(engine):
 WINDOW_CODE = re.compile(r'#include\s*[<"](GLFW/|vulkan/vulkan_(xlib|xcb|wayland|win32))|vkCreate\w*SurfaceKHR|VkSwapchainKHR')
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/[^"]+"')
 INTERNAL = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/internal/[^"]+"')
-PROGRAMS = ("viewer", "editor", "tools", "tests")  # beside engine/: they see only public headers
+PROGRAMS = ("viewer", "editor", "tools")  # beside engine/: they see only public headers (tests/ sees all)
 
 
 def sources(folder):

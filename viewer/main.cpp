@@ -300,7 +300,7 @@ int run(const Options& options) {
   if (!options.track.empty()) {
     TrackOptions to;
     to.focal = options.focal;
-    tracker.emplace(options.track, loaded.build.head, loaded.rig, to);
+    tracker.emplace(options.track, loaded.build.shape.head, loaded.rig, to);
     if (options.fap.empty()) playback.listen();  // the idle head under the tracked face
   }
   const RunTimes times = runFrames(options, shell, scene, overlay, playback,

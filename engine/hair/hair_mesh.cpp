@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 
 namespace facestyler {
@@ -105,7 +104,8 @@ HairMesh buildHairMesh(const std::array<glm::vec3, kHairPointCount>& points) {
   c /= float(points.size());
   for (size_t t = 0; t + 2 < hair.indices.size(); t += 3) {
     const glm::vec3 &a = points[hair.indices[t]], &b = points[hair.indices[t + 1]], &d = points[hair.indices[t + 2]];
-    if (glm::dot(glm::cross(b - a, d - a), (a + b + d) / 3.0f - c) < 0.0f) std::swap(hair.indices[t + 1], hair.indices[t + 2]);
+    if (glm::dot(glm::cross(b - a, d - a), (a + b + d) / 3.0f - c) < 0.0f)
+      std::swap(hair.indices[t + 1], hair.indices[t + 2]);
   }
   return hair;
 }
@@ -130,37 +130,7 @@ TriangleMesh hairRenderMesh(const HairMesh& hair, const CylinderProjection& cyli
   for (const glm::vec3& p : hair.points) mesh.vertices.push_back({p, glm::vec3(0.0f), cylinder.uv(p)});
   mesh.indices = hair.indices;
   computeNormals(mesh);
-  const uint32_t pole = uint32_t(*hairPointIndex({26, 1}));
-  std::map<uint32_t, uint32_t> shifted;
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    uint32_t* tri = &mesh.indices[t];
-    // The pole gets one copy per triangle, its u between the other two.
-    for (int k = 0; k < 3; ++k)
-      if (tri[k] == pole) {
-        Vertex copy = mesh.vertices[pole];
-        float ua = mesh.vertices[tri[(k + 1) % 3]].uv.x, ub = mesh.vertices[tri[(k + 2) % 3]].uv.x;
-        if (std::abs(ua - ub) > 0.5f) (ua < ub ? ua : ub) += 1.0f;
-        copy.uv.x = 0.5f * (ua + ub);
-        tri[k] = uint32_t(mesh.vertices.size());
-        mesh.vertices.push_back(copy);
-      }
-    float lo = 2.0f, hi = -1.0f;
-    for (int k = 0; k < 3; ++k) {
-      lo = std::min(lo, mesh.vertices[tri[k]].uv.x);
-      hi = std::max(hi, mesh.vertices[tri[k]].uv.x);
-    }
-    if (hi - lo <= 0.5f) continue;
-    for (int k = 0; k < 3; ++k) {
-      if (mesh.vertices[tri[k]].uv.x >= 0.5f) continue;
-      auto [it, inserted] = shifted.try_emplace(tri[k], uint32_t(mesh.vertices.size()));
-      if (inserted) {
-        Vertex copy = mesh.vertices[tri[k]];
-        copy.uv.x += 1.0f;
-        mesh.vertices.push_back(copy);
-      }
-      tri[k] = it->second;
-    }
-  }
+  splitAtSeam(mesh, uint32_t(*hairPointIndex({26, 1})));  // the crown: where every u meets
   return mesh;
 }
 

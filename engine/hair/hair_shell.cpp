@@ -189,39 +189,7 @@ void mapHairShell(HairShell& shell, const CylinderProjection& cylinder) {
   TriangleMesh& m = shell.mesh;
   for (Vertex& v : m.vertices) v.uv = cylinder.uv(v.position);
   const auto pole = uint32_t(m.vertices.size() - 1);  // the crown, last (buildHairShell)
-  std::vector<uint32_t> shifted(m.vertices.size(), UINT32_MAX);
-  auto copyOf = [&](uint32_t v) {
-    m.vertices.push_back(m.vertices[v]);
-    shell.edge.push_back(shell.edge[v]);
-    return uint32_t(m.vertices.size() - 1);
-  };
-  for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    uint32_t* tri = &m.indices[t];
-    for (int k = 0; k < 3; ++k)
-      if (tri[k] == pole) {  // the crown: one copy a triangle, its u between the other two
-        const uint32_t copy = copyOf(pole);
-        float ua = m.vertices[tri[(k + 1) % 3]].uv.x, ub = m.vertices[tri[(k + 2) % 3]].uv.x;
-        if (std::abs(ua - ub) > 0.5f) (ua < ub ? ua : ub) += 1.0f;
-        m.vertices[copy].uv.x = 0.5f * (ua + ub);
-        tri[k] = copy;
-      }
-    float lo = 2.0f, hi = -1.0f;
-    for (int k = 0; k < 3; ++k) {
-      lo = std::min(lo, m.vertices[tri[k]].uv.x);
-      hi = std::max(hi, m.vertices[tri[k]].uv.x);
-    }
-    if (hi - lo <= 0.5f) continue;
-    for (int k = 0; k < 3; ++k) {
-      if (m.vertices[tri[k]].uv.x >= 0.5f) continue;
-      if (tri[k] >= shifted.size()) continue;  // a crown copy, already placed
-      if (shifted[tri[k]] == UINT32_MAX) {
-        const uint32_t copy = copyOf(tri[k]);
-        m.vertices[copy].uv.x += 1.0f;
-        shifted[tri[k]] = copy;
-      }
-      tri[k] = shifted[tri[k]];
-    }
-  }
+  splitAtSeam(m, pole, [&](uint32_t source) { shell.edge.push_back(shell.edge[source]); });
 }
 
 }  // namespace facestyler

@@ -36,9 +36,7 @@ GenericHead loadGenericHead(const std::filesystem::path& meshPath, const std::fi
     std::string lower = m.name;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     if (lower.find("eye") != std::string::npos) {
-      const auto base = uint32_t(eyes.vertices.size());
-      eyes.vertices.insert(eyes.vertices.end(), m.mesh.vertices.begin(), m.mesh.vertices.end());
-      for (uint32_t i : m.mesh.indices) eyes.indices.push_back(base + i);
+      appendMesh(eyes, m.mesh);
       if (m.diffuseTexture && head.eyeTexture.empty()) head.eyeTexture = *m.diffuseTexture;
     } else if (!skin || m.mesh.vertices.size() > skin->mesh.vertices.size()) {
       skin = &m;

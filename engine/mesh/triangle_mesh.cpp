@@ -4,6 +4,13 @@
 
 namespace facestyler {
 
+void appendMesh(TriangleMesh& mesh, const TriangleMesh& more) {
+  const auto base = uint32_t(mesh.vertices.size());
+  mesh.vertices.insert(mesh.vertices.end(), more.vertices.begin(), more.vertices.end());
+  mesh.indices.reserve(mesh.indices.size() + more.indices.size());
+  for (const uint32_t i : more.indices) mesh.indices.push_back(base + i);
+}
+
 void computeNormals(TriangleMesh& mesh) {
   for (Vertex& v : mesh.vertices) v.normal = glm::vec3(0.0f);
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {

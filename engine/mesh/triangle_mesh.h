@@ -23,6 +23,10 @@ struct TriangleMesh {
   size_t triangleCount() const { return indices.size() / 3; }
 };
 
+// `more` added to `mesh`: its vertices after the mesh's, its triangles
+// indexing them (one mesh of both, as the bake's occluders are).
+void appendMesh(TriangleMesh& mesh, const TriangleMesh& more);
+
 // Area-weighted vertex normals from the triangles.
 void computeNormals(TriangleMesh& mesh);
 

@@ -16,14 +16,15 @@ void requireBakedHead(const std::filesystem::path& headDir) {
 }
 
 PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem::path& headDir) {
-  PlayableHead p{loadHeadBuild(generic, headDir), {}};
+  LoadedHead loaded = loadHeadBuild(generic, headDir);
+  PlayableHead p{std::move(loaded.build), {}, std::move(loaded.files)};
   p.rig = headRig(p.build);
   return p;
 }
 
 AnimationRig headRig(const HeadBuild& build) {
-  AnimationRig rig = buildAnimationRig(build.head, build.assets.mouthInterior);
-  holdEyewearStill(rig, detectEyewear(build.assets.faceMap, build.assets.skin, build.head), build.assets.skin);
+  AnimationRig rig = buildAnimationRig(build.shape.head, build.assets.mouthInterior);
+  holdEyewearStill(rig, detectEyewear(build.assets.faceMap, build.assets.skin, build.shape.head), build.assets.skin);
   return rig;
 }
 

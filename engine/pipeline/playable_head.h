@@ -16,6 +16,7 @@ namespace facestyler {
 struct PlayableHead {
   HeadBuild build;
   AnimationRig rig;
+  LoadedFiles files;  // the maps' files as read (exports embed them as they are)
 };
 
 PlayableHead loadPlayableHead(const GenericHead& generic, const std::filesystem::path& headDir);

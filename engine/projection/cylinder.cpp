@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cmath>
-#include <map>
 #include <numbers>
 
 namespace facestyler {
@@ -30,34 +29,59 @@ CylinderProjection CylinderProjection::fit(const TriangleMesh& mesh, float margi
   return c;
 }
 
+bool crossesSeam(float u0, float u1, float u2) { return std::max({u0, u1, u2}) - std::min({u0, u1, u2}) > 0.5f; }
+
+void splitAtSeam(TriangleMesh& mesh, std::optional<uint32_t> pole, const std::function<void(uint32_t)>& copied) {
+  const auto original = uint32_t(mesh.vertices.size());
+  std::vector<uint32_t> shifted(original, UINT32_MAX);  // a vertex -> its copy at u + 1
+  auto copyOf = [&](uint32_t v) {
+    mesh.vertices.push_back(mesh.vertices[v]);
+    if (copied) copied(v);
+    return uint32_t(mesh.vertices.size() - 1);
+  };
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    uint32_t* tri = &mesh.indices[t];
+    if (pole)
+      for (int k = 0; k < 3; ++k)
+        if (tri[k] == *pole) {
+          const uint32_t copy = copyOf(*pole);
+          float ua = mesh.vertices[tri[(k + 1) % 3]].uv.x, ub = mesh.vertices[tri[(k + 2) % 3]].uv.x;
+          if (std::abs(ua - ub) > 0.5f) (ua < ub ? ua : ub) += 1.0f;
+          mesh.vertices[copy].uv.x = 0.5f * (ua + ub);
+          tri[k] = copy;
+        }
+    if (!crossesSeam(mesh.vertices[tri[0]].uv.x, mesh.vertices[tri[1]].uv.x, mesh.vertices[tri[2]].uv.x)) continue;
+    for (int k = 0; k < 3; ++k) {
+      // A pole's copy lies between its neighbours, past the seam already.
+      if (tri[k] >= original || mesh.vertices[tri[k]].uv.x >= 0.5f) continue;
+      if (shifted[tri[k]] == UINT32_MAX) {
+        const uint32_t copy = copyOf(tri[k]);
+        mesh.vertices[copy].uv.x += 1.0f;
+        shifted[tri[k]] = copy;
+      }
+      tri[k] = shifted[tri[k]];
+    }
+  }
+}
+
 std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const CylinderProjection& cylinder,
                                                std::vector<uint32_t>* sources) {
   std::vector<CylinderVertex> out;
   out.reserve(mesh.indices.size() + 64);
   if (sources) sources->clear();
-  auto emit = [&](const std::array<CylinderVertex, 3>& tri, size_t t) {
-    out.insert(out.end(), tri.begin(), tri.end());
-    if (sources)
-      for (int k = 0; k < 3; ++k) sources->push_back(mesh.indices[t + size_t(k)]);
-  };
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     std::array<CylinderVertex, 3> tri;
-    float lo = 2.0f, hi = -1.0f;
     for (int k = 0; k < 3; ++k) {
       const Vertex& v = mesh.vertices[mesh.indices[t + size_t(k)]];
       tri[size_t(k)] = {v.position, v.normal, cylinder.project(v.position)};
-      lo = std::min(lo, tri[size_t(k)].cylinder.x);
-      hi = std::max(hi, tri[size_t(k)].cylinder.x);
     }
-    if (hi - lo <= 0.5f) {
-      emit(tri, t);
-      continue;
-    }
-    for (CylinderVertex& v : tri)
-      if (v.cylinder.x < 0.5f) v.cylinder.x += 1.0f;
-    emit(tri, t);
-    for (CylinderVertex& v : tri) v.cylinder.x -= 1.0f;
-    emit(tri, t);
+    drawAcrossSeam(
+        tri, [](CylinderVertex& v) -> float& { return v.cylinder.x; },
+        [&](const std::array<CylinderVertex, 3>& whole) {
+          out.insert(out.end(), whole.begin(), whole.end());
+          if (sources)
+            for (int k = 0; k < 3; ++k) sources->push_back(mesh.indices[t + size_t(k)]);
+        });
   }
   return out;
 }
@@ -65,27 +89,7 @@ std::vector<CylinderVertex> unrollOntoCylinder(const TriangleMesh& mesh, const C
 TriangleMesh withCylinderUvs(const TriangleMesh& mesh, const CylinderProjection& cylinder) {
   TriangleMesh out = mesh;
   for (Vertex& v : out.vertices) v.uv = cylinder.uv(v.position);
-  std::map<uint32_t, uint32_t> shifted;  // original vertex -> its copy with u + 1
-  for (size_t t = 0; t + 2 < out.indices.size(); t += 3) {
-    float lo = 2.0f, hi = -1.0f;
-    for (int k = 0; k < 3; ++k) {
-      const float u = out.vertices[out.indices[t + size_t(k)]].uv.x;
-      lo = std::min(lo, u);
-      hi = std::max(hi, u);
-    }
-    if (hi - lo <= 0.5f) continue;
-    for (int k = 0; k < 3; ++k) {
-      uint32_t& index = out.indices[t + size_t(k)];
-      if (out.vertices[index].uv.x >= 0.5f) continue;
-      auto [it, inserted] = shifted.try_emplace(index, uint32_t(out.vertices.size()));
-      if (inserted) {
-        Vertex copy = out.vertices[index];
-        copy.uv.x += 1.0f;
-        out.vertices.push_back(copy);
-      }
-      index = it->second;
-    }
-  }
+  splitAtSeam(out);
   return out;
 }
 

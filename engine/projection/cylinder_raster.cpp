@@ -65,23 +65,11 @@ CylinderRaster rasterizeOnCylinder(const TriangleMesh& mesh, const CylinderProje
   };
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     std::array<glm::vec3, 3> q;
-    float lo = 2.0f, hi = -1.0f;
-    for (int k = 0; k < 3; ++k) {
-      q[size_t(k)] = cylinder.project(mesh.vertices[mesh.indices[t + size_t(k)]].position);
-      lo = std::min(lo, q[size_t(k)].x);
-      hi = std::max(hi, q[size_t(k)].x);
-    }
+    for (int k = 0; k < 3; ++k) q[size_t(k)] = cylinder.project(mesh.vertices[mesh.indices[t + size_t(k)]].position);
     const auto index = int32_t(t / 3);
-    if (hi - lo <= 0.5f) {
-      draw(q, index);
-      continue;
-    }
-    // Across the seam: whole on each side once, shifted by +-1 in u.
-    for (glm::vec3& v : q)
-      if (v.x < 0.5f) v.x += 1.0f;
-    draw(q, index);
-    for (glm::vec3& v : q) v.x -= 1.0f;
-    draw(q, index);
+    drawAcrossSeam(
+        q, [](glm::vec3& v) -> float& { return v.x; },
+        [&](const std::array<glm::vec3, 3>& whole) { draw(whole, index); });
   }
   return r;
 }

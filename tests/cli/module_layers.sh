@@ -2,7 +2,8 @@
 # The engine's modules include only modules below them (tools/check_layers.py),
 # and the check fails where they do not: a module including one above it, a
 # cycle, window code in engine/, a module missing from the layer list, and a
-# module's private header (engine/<module>/internal/) included from outside it.
+# module's private header (engine/<module>/internal/) included from outside it
+# (by another module or a program; the tests may).
 set -euo pipefail
 # Usage: module_layers.sh [GRAPH.dot]   (the module graph, for graphviz's dot)
 check="$(dirname "$0")/../../tools/check_layers.py"
@@ -17,7 +18,7 @@ fails() {  # a tree in $work/engine must be refused with this message
   echo "refused, as it must be: $1"
 }
 reset() {
-  rm -rf "$work/engine" "$work/tests"; mkdir -p "$work/engine/core" "$work/engine/image" "$work/engine/gpu"
+  rm -rf "$work/engine" "$work/tests" "$work/tools"; mkdir -p "$work/engine/core" "$work/engine/image" "$work/engine/gpu"
   printf '# lowest first\ncore  errors\nimage files\ngpu   Vulkan\n' > "$work/engine/layers.txt"
 }
 reset
@@ -35,9 +36,11 @@ python3 "$check" --engine "$work/engine" > /dev/null || { echo "FAIL: a module's
 echo '#include "core/internal/detail.h"' > "$work/engine/gpu/d.cpp"
 fails "gpu including core's private header" "gpu/d.cpp:1: gpu includes a private header of core"
 reset
-mkdir -p "$work/tests"
+mkdir -p "$work/tests" "$work/tools"
 echo '#include "image/internal/codec.h"' > "$work/tests/t.cpp"
-fails "a test including image's private header" "tests/t.cpp:1: a private header of image"
+python3 "$check" --engine "$work/engine" > /dev/null || { echo "FAIL: a test including a private header was refused"; exit 1; }
+echo '#include "image/internal/codec.h"' > "$work/tools/t.cpp"
+fails "a tool including image's private header" "tools/t.cpp:1: a private header of image"
 reset
 mkdir -p "$work/engine/telepathy"
 fails "a module with no layer" "modules not in engine/layers.txt: telepathy"

@@ -134,7 +134,7 @@ int runBenchReenact(const GlobalOptions& global, const BenchReenactArgs& a) {
 
   // 2. The whole video tracked in that head's rig, frame K's face its neutral.
   to.restFrame = k;
-  const TrackResult track = trackVideo(a.video, head.build.head, head.rig, to);
+  const TrackResult track = trackVideo(a.video, head.build.shape.head, head.rig, to);
   bar.finish();
   const Landmarks68& kLandmarks = track.frames.at(size_t(k)).landmarks;
   VideoReadOptions ro;

@@ -65,16 +65,16 @@ GltfExportReport exportBakedHead(const HeadExport& a) {
   // albedo under the studio's light. An older bake has its shading in its maps.
   HeadAssets assets = build.assets;
   std::vector<std::byte> facePng, hairPng;
-  if (build.lighting.views.empty()) {
-    facePng = build.loaded.faceMap;
-    hairPng = build.loaded.hairMap;
+  if (build.maps.lighting.views.empty()) {
+    facePng = loaded.files.faceMap;
+    hairPng = loaded.files.hairMap;
   } else if (light == LightMode::Flat) {
-    facePng = build.loaded.albedoMap;
+    facePng = loaded.files.albedoMap;
   } else if (light == LightMode::Photo) {
     const std::filesystem::path shaded = resolveOutputSet(a.head) / "face.png";
     facePng = readImageFile(shaded);
     assets.faceMap = decodeImage8(facePng, shaded.string());
-    if (!build.shadedHairMap.empty()) assets.hairMap = build.shadedHairMap, hairPng = build.loaded.hairMap;
+    if (!build.maps.shadedHairMap.empty()) assets.hairMap = build.maps.shadedHairMap, hairPng = loaded.files.hairMap;
     if (assets.bust) assets.bustMap = shadeMap(assets.bustMap, *assets.bust, assets.light);
   } else {
     const ShLight studio = studioLight();
@@ -104,11 +104,13 @@ GltfExportReport exportBakedHead(const HeadExport& a) {
   // glTF is written: a failure of either leaves neither.
   FileBatch curves;
   if (!a.arkitCurves.empty())
-    curves.write(a.arkitCurves,
-                 [&](const std::filesystem::path& tmp) { writeArkitCurves(tmp, *stream, ArkitFit(build.head, rig)); });
-  const GltfExportReport r = exportHeadGltf(build.head, assets, rig, options, a.output);
+    curves.write(a.arkitCurves, [&](const std::filesystem::path& tmp) {
+      writeArkitCurves(tmp, *stream, ArkitFit(build.shape.head, rig));
+    });
+  const GltfExportReport r = exportHeadGltf(build.shape.head, assets, rig, options, a.output);
   curves.commit();
-  if (!a.semantics.empty()) writeSemantics(a.semantics, build.head);  // the exported head, usable as a generic head
+  if (!a.semantics.empty())
+    writeSemantics(a.semantics, build.shape.head);  // the exported head, usable as a generic head
   return r;
 }
 

@@ -52,25 +52,26 @@ nlohmann::json bakeProject(gpu::Context& ctx, const GenericHead& generic, BakeRe
   j["project"] = request.project.string();
   j["output"] = request.output.value_or(fs::path()).string();
   j["device"] = ctx.device().info().properties.deviceName;
-  j["views"] = build.views;
+  j["views"] = baked.views;
   j["face_map"] = {{"size", request.options.faceMapSize}};
   size_t seen = 0;
   for (size_t i = 3; i < build.assets.faceMap.pixels.size(); i += 4) seen += build.assets.faceMap.pixels[i] == 255;
   j["face_map"]["seen_fraction"] = double(seen) / (double(build.assets.faceMap.pixels.size()) / 4.0);
-  j["hair"] = {{"points", kHairPointCount},
-               {"triangles", build.hairVrml.mesh.triangleCount()},
-               {"shell_triangles", build.assets.hair ? build.assets.hair->triangleCount() : 0},
-               {"style", build.hairStyle.hair ? std::string(toString(build.hairStyle.length)) : "none (bald)"},
-               {"evidence", build.hairStyle.evidence}};
+  j["hair"] = {
+      {"points", kHairPointCount},
+      {"triangles", build.shape.hairVrml.mesh.triangleCount()},
+      {"shell_triangles", build.assets.hair ? build.assets.hair->triangleCount() : 0},
+      {"style", build.shape.hairStyle.hair ? std::string(toString(build.shape.hairStyle.length)) : "none (bald)"},
+      {"evidence", build.shape.hairStyle.evidence}};
   j["lighting"] = nlohmann::json::array();
-  for (const ViewLighting& v : build.lighting.views)
+  for (const ViewLighting& v : build.maps.lighting.views)
     j["lighting"].push_back({{"view", v.view}, {"delit", v.delit}, {"samples", v.samples}, {"residual", v.residual}});
-  j["iris_visible_fraction"] = build.irisVisible;
-  j["triangles"] = build.head.skin.triangleCount();
-  j["timings_ms"] = {{"load", build.timings.loadMs},          {"calibrate", build.timings.calibrateMs},
-                     {"gpu_bake", build.timings.gpuBakeMs},   {"gpu_bake_device", build.timings.gpuBakeDeviceMs},
-                     {"light_fit", build.timings.lightFitMs}, {"completion", build.timings.completionMs},
-                     {"write", build.timings.writeMs},        {"total", build.timings.totalMs}};
+  j["iris_visible_fraction"] = build.maps.irisVisible;
+  j["triangles"] = build.shape.head.skin.triangleCount();
+  j["timings_ms"] = {{"load", baked.timings.loadMs},          {"calibrate", baked.timings.calibrateMs},
+                     {"gpu_bake", baked.timings.gpuBakeMs},   {"gpu_bake_device", baked.timings.gpuBakeDeviceMs},
+                     {"light_fit", baked.timings.lightFitMs}, {"completion", baked.timings.completionMs},
+                     {"write", baked.timings.writeMs},        {"total", baked.timings.totalMs}};
   j["files"] = nlohmann::json::array();
   for (const fs::path& f : files) j["files"].push_back(f.filename().string());
   return j;

@@ -47,7 +47,7 @@ int runReenact(const GlobalOptions& global, const ReenactArgs& a) {
   options.progress = [&](long long frames, long long total) {
     if (total > 0) bar.update("tracking", double(frames) / double(total));
   };
-  const TrackResult track = trackVideo(a.video, loaded.build.head, loaded.rig, options);
+  const TrackResult track = trackVideo(a.video, loaded.build.shape.head, loaded.rig, options);
   for (const std::string& n : track.notes) printNote(n);
   gpu::Context ctx(contextOptions(global));
   TalkingHead scene(ctx, loaded.build.assets, loaded.rig, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT, 2);

@@ -89,7 +89,7 @@ int runServe(const GlobalOptions& global, const ServeArgs& a) {
   if (!a.track.empty()) {
     TrackOptions to;
     to.focal = a.focal;
-    tracker.emplace(a.track, loaded.build.head, loaded.rig, to);
+    tracker.emplace(a.track, loaded.build.shape.head, loaded.rig, to);
     options.overlay = [&](size_t, FapValues& values) { tracker->applyTo(values); };
   }
   std::signal(SIGINT, onStopSignal);

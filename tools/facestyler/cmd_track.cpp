@@ -63,7 +63,7 @@ int runTrack(const TrackArgs& a) {
   } else {
     generic = makeHumanHead();
   }
-  const GenericHead& head = baked ? baked->build.head : generic;
+  const GenericHead& head = baked ? baked->build.shape.head : generic;
   const AnimationRig rig = baked ? baked->rig : buildAnimationRig(generic);
 
   TrackOptions options;

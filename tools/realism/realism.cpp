@@ -328,7 +328,7 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
   options.hairMapSize = 512;
   options.previews = false;
   const auto t0 = std::chrono::steady_clock::now();
-  const HeadBuild build = buildHead(ctx, generic, workDir / "person.fsp", options);
+  const HeadBuild build = bakeHead(ctx, generic, {.project = workDir / "person.fsp", .options = options}).build;
   result.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   size_t seen = 0, leaked = 0, anywhere = 0;
   const Image8& map = build.assets.faceMap;
@@ -343,8 +343,8 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
   result.leakedFraction = seen ? double(leaked) / double(seen) : 0.0;
   result.leakedAnywhere = double(anywhere) / (double(map.pixels.size()) / 4.0);
 
-  result.seams =
-      measureSeams(build.assets.faceMap, surfaceMask(build.head.skin, build.cylinder, build.assets.faceMap.width));
+  result.seams = measureSeams(build.assets.faceMap,
+                              surfaceMask(build.shape.head.skin, build.shape.cylinder, build.assets.faceMap.width));
   // New angles, skin only: the person under the photographs' light (attached
   // to the world), the reconstruction as the player shows it (its albedo under
   // the front photograph's fitted light: the shaded map, for a head at rest).
@@ -355,7 +355,8 @@ RealismResult evaluateRealism(gpu::Context& ctx, const GenericHead& generic, con
     const View v = viewCenteredOn(centre, {std::sin(y) * std::cos(p), std::sin(p), std::cos(y) * std::cos(p)}, height);
     const ViewProjection vp = makeViewProjection(v, kViewSize, kViewSize);
     const Image8 want = renderer.render(person.textured, person.texture, vp, centre, radius, kViewSize, magenta, light);
-    const Image8 got = renderer.render(build.assets.skin, build.shadedFaceMap, vp, centre, radius, kViewSize, magenta);
+    const Image8 got =
+        renderer.render(build.assets.skin, build.maps.shadedFaceMap, vp, centre, radius, kViewSize, magenta);
     NovelView nv = compareViews(want, got);
     nv.yaw = yaw;
     nv.pitch = pitch;
@@ -459,13 +460,13 @@ PortraitResult evaluatePortrait(gpu::Context& ctx, const GenericHead& generic, c
   options.hairMapSize = mapSize / 2;
   options.previews = false;
   const auto t0 = std::chrono::steady_clock::now();
-  const HeadBuild build = buildHead(ctx, generic, init.output, options);
+  const HeadBuild build = bakeHead(ctx, generic, {.project = init.output, .options = options}).build;
   r.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   saveImage(workDir / "face_map.png", build.assets.faceMap);  // the albedo, alpha 255 where seen
-  r.seams =
-      measureSeams(build.assets.faceMap, surfaceMask(build.head.skin, build.cylinder, build.assets.faceMap.width));
-  r.hairStyle = build.hairStyle.hair ? std::string(toString(build.hairStyle.length)) : "none (bald)";
-  r.hairEvidence = build.hairStyle.evidence;
+  r.seams = measureSeams(build.assets.faceMap,
+                         surfaceMask(build.shape.head.skin, build.shape.cylinder, build.assets.faceMap.width));
+  r.hairStyle = build.shape.hairStyle.hair ? std::string(toString(build.shape.hairStyle.length)) : "none (bald)";
+  r.hairEvidence = build.shape.hairStyle.evidence;
   // From behind: the head's silhouette, and where the hair covers it (the
   // pixels that change when the hair is drawn), with the skin in one flat
   // colour no hair has (the face map under the hair is the hair's colour).

@@ -63,7 +63,7 @@ std::vector<BakeCell> runBakeBench(gpu::Context& ctx, const Settings& s,
       request.options.hairMapSize = std::max(256u, size / 2);
       request.options.previews = false;
       request.output = dir / "out";
-      const HeadBuild build = bakeHead(ctx, generic, request).build;
+      const BakedHead build = bakeHead(ctx, generic, request);
       BakeCell c;
       c.size = size;
       c.views = views;
