@@ -100,7 +100,7 @@ facestyler_module(image
   MODULES core
   PUBLIC glm::glm
   PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LibExif ${CMAKE_DL_LIBS})
-# OpenImageIO, in a module the engine opens on first use (image/oiio_module.h):
+# OpenImageIO, in a module the engine opens on first use (image/internal/oiio_module.h):
 # linked into every program, its ~260 libraries cost each start ~0.45 s.
 add_library(facestyler_oiio MODULE image/oiio_plugin.cpp image/image_limits.cpp core/error.cpp core/quote.cpp)
 target_include_directories(facestyler_oiio PRIVATE ${FACESTYLER_MODULE_INCLUDE_ROOT}/image)
@@ -197,9 +197,9 @@ facestyler_module(iris
 
 facestyler_module(segment
   SOURCES segment/person_mask.cpp segment/person_colours.cpp segment/profile_align.cpp
-          segment/head_raster.cpp segment/colour_model.cpp segment/body_mask.cpp
+          segment/head_raster.cpp segment/body_mask.cpp
   MODULES core head image mesh project projection
-  PUBLIC facestyler_opencv)  # head_raster.h hands out cv::Mat
+  PUBLIC facestyler_opencv)  # internal/head_raster.h hands out cv::Mat (the tests read it)
 
 facestyler_module(landmarks
   SOURCES landmarks/face_landmarks.cpp landmarks/auto_place.cpp

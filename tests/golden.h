@@ -12,7 +12,7 @@
 // compared and the test says why (never against lavapipe's pixels).
 #pragma once
 
-#include "image/compare.h"
+#include "image/internal/compare.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include "gpu/upload.h"
 #include "gpu_test.h"
 #include "head/generic_head.h"
-#include "image/compare.h"
+#include "image/internal/compare.h"
 #include "image/image_io.h"
 #include "mesh/mesh_ops.h"
 

@@ -1,5 +1,5 @@
 #include "core/error.h"
-#include "core/filesystem_error.h"
+#include "core/internal/filesystem_error.h"
 #include "expect_error.h"
 #include "image/image_io.h"
 

@@ -7,7 +7,7 @@
 #include "live/audio_sink.h"
 #include "live/fap_feed.h"
 #include "live/gaze.h"
-#include "live/phrases.h"
+#include "live/internal/phrases.h"
 #include "live/speech_session.h"
 
 #include <gtest/gtest.h>

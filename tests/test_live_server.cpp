@@ -6,7 +6,7 @@
 #include "live/audio_sink.h"
 #include "speech/speech_animation.h"
 #include "live/live_head.h"
-#include "media/media_probe.h"
+#include "media/internal/media_probe.h"
 #include "serve/live_server.h"
 #include "speech_timing.h"
 #include "talking_head_fixture.h"

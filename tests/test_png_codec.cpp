@@ -4,7 +4,7 @@
 #include "core/error.h"
 #include "expect_error.h"
 #include "image/image_io.h"
-#include "image/oiio_module.h"
+#include "image/internal/oiio_module.h"
 #include "image/png_codec.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +45,8 @@ bool writeRows(png_structp png, png_infop info, const Variant& v, int w, int h, 
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, f);
   png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), v.depth, v.colour,
-               v.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               v.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_color palette[16];
   png_byte alphas[16];
   if (v.colour == PNG_COLOR_TYPE_PALETTE) {
@@ -71,11 +72,11 @@ bool writeRows(png_structp png, png_infop info, const Variant& v, int w, int h, 
 }
 
 void writeVariant(const fs::path& path, const Variant& v, int w, int h) {
-  const int channels = v.colour == PNG_COLOR_TYPE_GRAY ? 1
+  const int channels = v.colour == PNG_COLOR_TYPE_GRAY         ? 1
                        : v.colour == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
-                       : v.colour == PNG_COLOR_TYPE_RGB ? 3
-                       : v.colour == PNG_COLOR_TYPE_RGB_ALPHA ? 4
-                                                              : 1;
+                       : v.colour == PNG_COLOR_TYPE_RGB        ? 3
+                       : v.colour == PNG_COLOR_TYPE_RGB_ALPHA  ? 4
+                                                               : 1;
   const size_t rowBits = size_t(w) * size_t(channels) * size_t(v.depth);
   std::vector<std::vector<png_byte>> data(size_t(h), std::vector<png_byte>((rowBits + 7) / 8, 0));
   for (int y = 0; y < h; ++y)
@@ -112,8 +113,7 @@ Image<T> oracle(const fs::path& path) {
   const oiio::Api& api = oiio::api(path.string());
   bool ok = false;
   ImageInfo info;
-  if constexpr (std::is_same_v<T, float>)
-    ok = api.loadF({path.string(), {}}, ImageLimits{}, image, info, failure);
+  if constexpr (std::is_same_v<T, float>) ok = api.loadF({path.string(), {}}, ImageLimits{}, image, info, failure);
   else
     ok = api.load8({path.string(), {}}, ImageLimits{}, image, info, failure);
   EXPECT_TRUE(ok) << failure.message;
@@ -124,7 +124,6 @@ std::string readAll(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
-
 
 }  // namespace
 
@@ -144,14 +143,16 @@ TEST_P(PngVariant, DecodesAsOpenImageIoDoes) {
   ASSERT_EQ(theirs8.width, 23);
   ASSERT_EQ(theirs8.pixels.size(), mine8.pixels.size());
   int worst8 = 0;
-  for (size_t i = 0; i < mine8.pixels.size(); ++i) worst8 = std::max(worst8, std::abs(int(mine8.pixels[i]) - int(theirs8.pixels[i])));
+  for (size_t i = 0; i < mine8.pixels.size(); ++i)
+    worst8 = std::max(worst8, std::abs(int(mine8.pixels[i]) - int(theirs8.pixels[i])));
   EXPECT_LE(worst8, v.depth == 16 ? 1 : 0) << v.name;
 
   const ImageF mineF = loadImageF(p);
   const ImageF theirsF = oracle<float>(p);
   ASSERT_EQ(theirsF.pixels.size(), mineF.pixels.size());
   float worstF = 0;
-  for (size_t i = 0; i < mineF.pixels.size(); ++i) worstF = std::max(worstF, std::abs(mineF.pixels[i] - theirsF.pixels[i]));
+  for (size_t i = 0; i < mineF.pixels.size(); ++i)
+    worstF = std::max(worstF, std::abs(mineF.pixels[i] - theirsF.pixels[i]));
   EXPECT_LE(worstF, 1e-6f) << v.name;
 
   // The pixels are not all alike (the comparison could fail).
@@ -183,7 +184,8 @@ TEST(PngCodec, EncodedFilesReadBackExactlyThroughBothReaders) {
     const std::vector<std::byte> bytes = encodePng(img, alpha, 3);
     ASSERT_TRUE(hasPngSignature(bytes));
     const fs::path p = tempDir() / (alpha ? "enc_rgba.png" : "enc_rgb.png");
-    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     const Image8 theirs = oracle<std::uint8_t>(p);
     const Image8 mine = decodeImage8(bytes, p.string());
     ASSERT_EQ(theirs.pixels.size(), img.pixels.size());

@@ -4,7 +4,7 @@
 #include "core/error.h"
 #include "expect_error.h"
 #include "fap/high_level.h"
-#include "media/media_probe.h"
+#include "media/internal/media_probe.h"
 #include "media/video_writer.h"
 #include "speech/phoneme_visemes.h"
 #include "speech/speech_animation.h"

@@ -11,7 +11,7 @@
 #include "media/video_reader.h"
 #include "media/video_writer.h"
 #include "track/fap_fit.h"
-#include "track/one_euro.h"
+#include "track/internal/one_euro.h"
 #include "track/video_track.h"
 
 #include <gtest/gtest.h>

@@ -8,7 +8,10 @@ engine/ has no window-system code (GLFW, a swapchain, a surface), and viewer/,
 tools/ and tests/ include the engine only through its module paths; and a
 module's private headers (engine/<module>/internal/) are included by that
 module and the tests alone, never by another module or a program (the tests
-check a module's parts one by one, so a part need not be public for them).
+check a module's parts one by one, so a part need not be public for them);
+and private is the default: a public header (engine/<module>/X.h) that no
+other module or program needs, directly or through another public header of
+its module, belongs in internal/ (PUBLIC_ALONE: the few kept, with why).
 
   tools/check_layers.py              check; print each offending include
   tools/check_layers.py --dot F      also write the module graph (graphviz) to F
@@ -31,8 +34,43 @@ def read_layers(engine):
 
 WINDOW_CODE = re.compile(r'#include\s*[<"](GLFW/|vulkan/vulkan_(xlib|xcb|wayland|win32))|vkCreate\w*SurfaceKHR|VkSwapchainKHR')
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/[^"]+"')
+HEADER = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/([a-z_0-9]+\.h)"')
 INTERNAL = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/internal/[^"]+"')
 PROGRAMS = ("viewer", "editor", "tools")  # beside engine/: they see only public headers (tests/ sees all)
+# Public headers nothing else in the tree includes, and why they stay public.
+PUBLIC_ALONE = {
+    "embed/fae_api.h": "the C API: installed as include/facestyler/fae_api.h, for host programs",
+}
+
+
+def unneeded_public_headers(engine, root, modules):
+    """Public headers no other module or program needs, directly or through
+    another public header of their module: each belongs in internal/."""
+    public = {}
+    for m in modules:
+        folder = os.path.join(engine, m)
+        for f in sorted(os.listdir(folder)):
+            if f.endswith(".h") and os.path.isfile(os.path.join(folder, f)):
+                public[f"{m}/{f}"] = m
+
+    def includes(path):
+        with open(path, errors="replace") as f:
+            return [f"{hit.group(1)}/{hit.group(2)}" for hit in map(HEADER.match, f) if hit]
+
+    needed = set()
+    users = [(m, p) for m in modules for p in sources(os.path.join(engine, m))]
+    users += [(folder, p) for folder in PROGRAMS for p in sources(os.path.join(root, folder))]
+    for owner, path in users:
+        needed.update(h for h in includes(path) if public.get(h, owner) != owner)
+    grown = True
+    while grown:  # what a needed header includes of its own module is needed too
+        grown = False
+        for h in list(needed):
+            for i in includes(os.path.join(engine, h)):
+                if public.get(i) == public[h] and i not in needed:
+                    needed.add(i)
+                    grown = True
+    return sorted(h for h in public if h not in needed and h not in PUBLIC_ALONE)
 
 
 def sources(folder):
@@ -84,6 +122,9 @@ def main():
                     hit = INTERNAL.match(line)
                     if hit and hit.group(1) in modules:
                         problems.append(f"{rel}:{n}: a private header of {hit.group(1)}: {line.strip()}")
+    for h in unneeded_public_headers(engine, root, modules):
+        problems.append(f"engine/{h}: public, but no other module or program includes it: "
+                        f"move it to {h.split('/')[0]}/internal/")
     for p in problems:
         print(p)
     if dot:

@@ -242,6 +242,127 @@ struct Channel::State {
     note("control: client " + std::to_string(id) + " connected");
   }
 
+  // Standard input and output: the one client, from the start.
+  void openStdin() {
+    kind = Kind::Stdin;
+    Client c;
+    c.in = 0;
+    c.out = 1;
+    c.socket = false;
+    c.tokens = 2.0 * options.messagesPerSecond;
+    clients.emplace(nextClient++, std::move(c));
+    address = "stdin";
+  }
+
+  // A Unix socket at `path`, made 0600; a stale one is replaced, a live one refused.
+  void listenUnix(const std::string& path) {
+    const std::string& spec = options.spec;
+    kind = Kind::Unix;
+    unixPath = path;
+    sockaddr_un a{};
+    if (unixPath.empty() || unixPath.size() >= sizeof a.sun_path)
+      refuse(spec, "a socket path of 1 to " + std::to_string(sizeof a.sun_path - 1) + " bytes");
+    a.sun_family = AF_UNIX;
+    std::memcpy(a.sun_path, unixPath.c_str(), unixPath.size() + 1);
+    std::error_code ec;
+    if (std::filesystem::is_socket(unixPath, ec)) {  // a stale one is replaced; a live one is in use
+      const int probe = ::socket(AF_UNIX, SOCK_STREAM, 0);
+      const bool live = ::connect(probe, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
+      ::close(probe);
+      if (live) refuse(spec, "another program listens there");
+      std::filesystem::remove(unixPath, ec);
+    } else if (std::filesystem::exists(unixPath, ec)) {
+      refuse(spec, "a file that is not a socket is there");
+    }
+    listener = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    const mode_t old = ::umask(0177);  // the socket is made 0600
+    const int bound = ::bind(listener, reinterpret_cast<const sockaddr*>(&a), sizeof a);
+    ::umask(old);
+    if (bound != 0) {
+      ::close(listener);
+      refuse(spec, std::string("cannot listen there: ") + std::strerror(errno));
+    }
+    // Listening at once: the path appears at bind(2), and a client that sees it
+    // must not be refused (it was, now and then, while the mode was set first).
+    ::listen(listener, 16);
+    ::chmod(unixPath.c_str(), 0600);
+    address = spec;
+  }
+
+  // A TCP socket at `hostPort` (HOST:PORT, loopback unless remote clients are
+  // allowed); returns the port it got (0 asks for any).
+  int listenTcp(const std::string& hostPort) {
+    const std::string& spec = options.spec;
+    kind = Kind::Tcp;
+    const size_t colon = hostPort.rfind(':');
+    if (colon == std::string::npos) refuse(spec, "give tcp:HOST:PORT, for example tcp:127.0.0.1:7070");
+    std::string host = hostPort.substr(0, colon);
+    const std::string port = hostPort.substr(colon + 1);
+    if (!host.empty() && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+    char* end = nullptr;
+    const long p = std::strtol(port.c_str(), &end, 10);
+    if (port.empty() || *end || p < 0 || p > 65535) refuse(spec, "the port must be 0..65535");
+    addrinfo hints{};
+    hints.ai_socktype = SOCK_STREAM;
+    hints.ai_flags = AI_NUMERICSERV;
+    addrinfo* found = nullptr;
+    if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found)
+      refuse(spec, "unknown host '" + host + "'");
+    std::unique_ptr<addrinfo, decltype(&::freeaddrinfo)> list(found, ::freeaddrinfo);
+    const addrinfo* ai = found;
+    const bool loopback = (ai->ai_family == AF_INET &&
+                           (ntohl(reinterpret_cast<const sockaddr_in*>(ai->ai_addr)->sin_addr.s_addr) >> 24) == 127) ||
+                          (ai->ai_family == AF_INET6 &&
+                           IN6_IS_ADDR_LOOPBACK(&reinterpret_cast<const sockaddr_in6*>(ai->ai_addr)->sin6_addr));
+    if (!loopback && !options.allowRemote)
+      refuse(spec, "listens only on a loopback address (127.0.0.1, ::1) unless remote clients are allowed");
+    listener = ::socket(ai->ai_family, SOCK_STREAM, 0);
+    const int yes = 1;
+    ::setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    if (::bind(listener, ai->ai_addr, ai->ai_addrlen) != 0) {
+      const int e = errno;
+      ::close(listener);
+      refuse(spec, std::string("cannot listen there: ") + std::strerror(e));
+    }
+    sockaddr_storage bound{};
+    socklen_t length = sizeof bound;
+    ::getsockname(listener, reinterpret_cast<sockaddr*>(&bound), &length);
+    const int actual = ntohs(bound.ss_family == AF_INET ? reinterpret_cast<sockaddr_in*>(&bound)->sin_port
+                                                        : reinterpret_cast<sockaddr_in6*>(&bound)->sin6_port);
+    address = "tcp:" + (ai->ai_family == AF_INET6 ? "[" + host + "]" : host) + ":" + std::to_string(actual);
+    return actual;
+  }
+
+  // The TCP clients' token: the given file's, or a new one written there
+  // (0600; by default in $XDG_RUNTIME_DIR, named by the port).
+  void loadToken(int port) {
+    const std::string& spec = options.spec;
+    tokenPath = options.tokenFile;
+    if (tokenPath.empty()) {
+      const char* runtime = std::getenv("XDG_RUNTIME_DIR");
+      tokenPath = std::string(runtime && *runtime ? runtime : "/tmp") + "/facestyler-control-" + std::to_string(port) +
+                  ".token";
+    }
+    std::error_code ec;
+    if (!options.tokenFile.empty() && std::filesystem::is_regular_file(tokenPath, ec)) {
+      std::ifstream in(tokenPath);
+      std::getline(in, token);
+      while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) token.pop_back();
+      if (token.size() < 16) refuse(spec, tokenPath + ": a token of at least 16 characters");
+      return;
+    }
+    token = makeToken();
+    const std::string tmp = tokenPath + ".tmp-" + std::to_string(::getpid());
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+    const std::string text = token + "\n";
+    if (fd < 0 || ::write(fd, text.data(), text.size()) != ssize_t(text.size()) || ::close(fd) != 0 ||
+        ::rename(tmp.c_str(), tokenPath.c_str()) != 0) {
+      ::unlink(tmp.c_str());
+      ::close(listener);
+      refuse(spec, tokenPath + ": cannot write the token");
+    }
+  }
+
   void loop() {
     sigset_t pipe;
     sigemptyset(&pipe);
@@ -312,109 +433,11 @@ Channel::Channel(ChannelOptions options) : state_(std::make_unique<State>()) {
   setNonBlocking(s.wake[0]);
   setNonBlocking(s.wake[1]);
   if (spec == "stdin") {
-    s.kind = State::Kind::Stdin;
-    Client c;
-    c.in = 0;
-    c.out = 1;
-    c.socket = false;
-    c.tokens = 2.0 * s.options.messagesPerSecond;
-    s.clients.emplace(s.nextClient++, std::move(c));
-    s.address = "stdin";
+    s.openStdin();
   } else if (spec.rfind("unix:", 0) == 0) {
-    s.kind = State::Kind::Unix;
-    s.unixPath = spec.substr(5);
-    sockaddr_un a{};
-    if (s.unixPath.empty() || s.unixPath.size() >= sizeof a.sun_path)
-      refuse(spec, "a socket path of 1 to " + std::to_string(sizeof a.sun_path - 1) + " bytes");
-    a.sun_family = AF_UNIX;
-    std::memcpy(a.sun_path, s.unixPath.c_str(), s.unixPath.size() + 1);
-    std::error_code ec;
-    if (std::filesystem::is_socket(s.unixPath, ec)) {  // a stale one is replaced; a live one is in use
-      const int probe = ::socket(AF_UNIX, SOCK_STREAM, 0);
-      const bool live = ::connect(probe, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
-      ::close(probe);
-      if (live) refuse(spec, "another program listens there");
-      std::filesystem::remove(s.unixPath, ec);
-    } else if (std::filesystem::exists(s.unixPath, ec)) {
-      refuse(spec, "a file that is not a socket is there");
-    }
-    s.listener = ::socket(AF_UNIX, SOCK_STREAM, 0);
-    const mode_t old = ::umask(0177);  // the socket is made 0600
-    const int bound = ::bind(s.listener, reinterpret_cast<const sockaddr*>(&a), sizeof a);
-    ::umask(old);
-    if (bound != 0) {
-      ::close(s.listener);
-      refuse(spec, std::string("cannot listen there: ") + std::strerror(errno));
-    }
-    // Listening at once: the path appears at bind(2), and a client that sees it
-    // must not be refused (it was, now and then, while the mode was set first).
-    ::listen(s.listener, 16);
-    ::chmod(s.unixPath.c_str(), 0600);
-    s.address = spec;
+    s.listenUnix(spec.substr(5));
   } else if (spec.rfind("tcp:", 0) == 0) {
-    s.kind = State::Kind::Tcp;
-    const std::string rest = spec.substr(4);
-    const size_t colon = rest.rfind(':');
-    if (colon == std::string::npos) refuse(spec, "give tcp:HOST:PORT, for example tcp:127.0.0.1:7070");
-    std::string host = rest.substr(0, colon);
-    const std::string port = rest.substr(colon + 1);
-    if (!host.empty() && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
-    char* end = nullptr;
-    const long p = std::strtol(port.c_str(), &end, 10);
-    if (port.empty() || *end || p < 0 || p > 65535) refuse(spec, "the port must be 0..65535");
-    addrinfo hints{};
-    hints.ai_socktype = SOCK_STREAM;
-    hints.ai_flags = AI_NUMERICSERV;
-    addrinfo* found = nullptr;
-    if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found)
-      refuse(spec, "unknown host '" + host + "'");
-    std::unique_ptr<addrinfo, decltype(&::freeaddrinfo)> list(found, ::freeaddrinfo);
-    const addrinfo* ai = found;
-    const bool loopback = (ai->ai_family == AF_INET &&
-                           (ntohl(reinterpret_cast<const sockaddr_in*>(ai->ai_addr)->sin_addr.s_addr) >> 24) == 127) ||
-                          (ai->ai_family == AF_INET6 &&
-                           IN6_IS_ADDR_LOOPBACK(&reinterpret_cast<const sockaddr_in6*>(ai->ai_addr)->sin6_addr));
-    if (!loopback && !s.options.allowRemote)
-      refuse(spec, "listens only on a loopback address (127.0.0.1, ::1) unless remote clients are allowed");
-    s.listener = ::socket(ai->ai_family, SOCK_STREAM, 0);
-    const int yes = 1;
-    ::setsockopt(s.listener, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-    if (::bind(s.listener, ai->ai_addr, ai->ai_addrlen) != 0) {
-      const int e = errno;
-      ::close(s.listener);
-      refuse(spec, std::string("cannot listen there: ") + std::strerror(e));
-    }
-    sockaddr_storage bound{};
-    socklen_t length = sizeof bound;
-    ::getsockname(s.listener, reinterpret_cast<sockaddr*>(&bound), &length);
-    const int actual = ntohs(bound.ss_family == AF_INET ? reinterpret_cast<sockaddr_in*>(&bound)->sin_port
-                                                        : reinterpret_cast<sockaddr_in6*>(&bound)->sin6_port);
-    s.address = "tcp:" + (ai->ai_family == AF_INET6 ? "[" + host + "]" : host) + ":" + std::to_string(actual);
-    // The token: the given file's, or a new one written there (0600).
-    s.tokenPath = s.options.tokenFile;
-    if (s.tokenPath.empty()) {
-      const char* runtime = std::getenv("XDG_RUNTIME_DIR");
-      s.tokenPath = std::string(runtime && *runtime ? runtime : "/tmp") + "/facestyler-control-" +
-                    std::to_string(actual) + ".token";
-    }
-    std::error_code ec;
-    if (!s.options.tokenFile.empty() && std::filesystem::is_regular_file(s.tokenPath, ec)) {
-      std::ifstream in(s.tokenPath);
-      std::getline(in, s.token);
-      while (!s.token.empty() && std::isspace(static_cast<unsigned char>(s.token.back()))) s.token.pop_back();
-      if (s.token.size() < 16) refuse(spec, s.tokenPath + ": a token of at least 16 characters");
-    } else {
-      s.token = makeToken();
-      const std::string tmp = s.tokenPath + ".tmp-" + std::to_string(::getpid());
-      const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-      const std::string text = s.token + "\n";
-      if (fd < 0 || ::write(fd, text.data(), text.size()) != ssize_t(text.size()) || ::close(fd) != 0 ||
-          ::rename(tmp.c_str(), s.tokenPath.c_str()) != 0) {
-        ::unlink(tmp.c_str());
-        ::close(s.listener);
-        refuse(spec, s.tokenPath + ": cannot write the token");
-      }
-    }
+    s.loadToken(s.listenTcp(spec.substr(4)));
   } else {
     refuse(spec, "give stdin, unix:PATH or tcp:127.0.0.1:PORT");
   }

@@ -1,8 +1,8 @@
 #include "core/atomic_file.h"
 
-#include "core/durable_file.h"
+#include "core/internal/durable_file.h"
 #include "core/error.h"
-#include "core/fault_injection.h"
+#include "core/internal/fault_injection.h"
 
 #include <atomic>
 #include <system_error>
@@ -32,9 +32,8 @@ void viaTemporary(const std::filesystem::path& destination, Write&& write) {
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& destination) {
   static std::atomic<unsigned> counter{0};
-  std::filesystem::path name = "." + destination.stem().string() + ".tmp-" +
-                               std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-                               destination.extension().string();
+  std::filesystem::path name = "." + destination.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                               std::to_string(counter++) + destination.extension().string();
   return destination.parent_path() / name;
 }
 
@@ -47,7 +46,8 @@ void writeAtomically(const std::filesystem::path& destination,
 }
 
 void writeBytesAtomically(const std::filesystem::path& destination, std::span<const std::byte> bytes) {
-  viaTemporary(destination, [&](const std::filesystem::path& tmp) { writeBytesDurably(tmp, bytes, destination.string()); });
+  viaTemporary(destination,
+               [&](const std::filesystem::path& tmp) { writeBytesDurably(tmp, bytes, destination.string()); });
 }
 
 void writeFileAtomically(const std::filesystem::path& destination, std::string_view contents) {

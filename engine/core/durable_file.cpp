@@ -1,7 +1,7 @@
-#include "core/durable_file.h"
+#include "core/internal/durable_file.h"
 
 #include "core/error.h"
-#include "core/fault_injection.h"
+#include "core/internal/fault_injection.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -37,14 +37,17 @@ private:
 
 }  // namespace
 
-void writeBytesDurably(const std::filesystem::path& path, std::span<const std::byte> bytes, std::string_view shownName) {
+void writeBytesDurably(const std::filesystem::path& path, std::span<const std::byte> bytes,
+                       std::string_view shownName) {
   Fd fd(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
   if (fd.get() < 0) throwFileError(ErrorKind::Io, shownName, "cannot open for writing: " + reason());
   auto writeAll = [&](std::span<const std::byte> part) {
     while (!part.empty()) {
       const ssize_t n = ::write(fd.get(), part.data(), std::min<size_t>(part.size(), size_t(1) << 20));
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throwFileError(ErrorKind::Io, shownName, "cannot write: " + (n < 0 ? reason() : std::string("nothing written")));
+      if (n <= 0)
+        throwFileError(ErrorKind::Io, shownName,
+                       "cannot write: " + (n < 0 ? reason() : std::string("nothing written")));
       part = part.subspan(size_t(n));
     }
   };

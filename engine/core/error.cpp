@@ -1,6 +1,6 @@
 #include "core/error.h"
 #include "core/quote.h"
-#include "core/filesystem_error.h"
+#include "core/internal/filesystem_error.h"
 
 namespace facestyler {
 

@@ -1,4 +1,4 @@
-#include "core/fault_injection.h"
+#include "core/internal/fault_injection.h"
 
 #include "core/error.h"
 
@@ -51,7 +51,8 @@ void faultPoint(std::string_view what, std::string_view file, FaultMode mode) {
   if (const pid_t self = ::getpid(); counter.exchange(self) != self) reached = 0;
   const long n = ++reached;
   if (plan.mode == FaultPlan::Mode::Count) {
-    std::fprintf(stderr, "fault point %ld: %.*s %.*s\n", n, int(what.size()), what.data(), int(file.size()), file.data());
+    std::fprintf(stderr, "fault point %ld: %.*s %.*s\n", n, int(what.size()), what.data(), int(file.size()),
+                 file.data());
     return;
   }
   if (n != plan.at) return;

@@ -1,8 +1,8 @@
 #include "core/output_set.h"
 
-#include "core/durable_file.h"
+#include "core/internal/durable_file.h"
 #include "core/error.h"
-#include "core/fault_injection.h"
+#include "core/internal/fault_injection.h"
 #include "core/file_lock.h"
 
 #include <algorithm>
@@ -181,7 +181,8 @@ std::vector<fs::path> publishOutputSet(const fs::path& outDir, const OutputSetOp
     for (const fs::path& l : newLinks) fs::remove(l, ec);
     try {
       if (oldPrevious) replaceSymlink(outDir / kPrevious, *oldPrevious);
-      else fs::remove(outDir / kPrevious, ec);
+      else
+        fs::remove(outDir / kPrevious, ec);
     } catch (const Error&) {
     }
     throw;
@@ -207,7 +208,9 @@ fs::path resolveOutputSet(const fs::path& dir) {
   if (!isSymlink(dir / kCurrent)) return dir;
   std::error_code ec;
   fs::path resolved = fs::canonical(dir / kCurrent, ec);
-  if (ec) throwFileError(ErrorKind::Io, (dir / kCurrent).string(), "cannot follow the link to the current files: " + ec.message());
+  if (ec)
+    throwFileError(ErrorKind::Io, (dir / kCurrent).string(),
+                   "cannot follow the link to the current files: " + ec.message());
   return resolved;
 }
 

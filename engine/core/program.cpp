@@ -1,7 +1,7 @@
 #include "core/program.h"
 
 #include "core/error.h"
-#include "core/filesystem_error.h"
+#include "core/internal/filesystem_error.h"
 
 #include <cstdio>
 #include <exception>

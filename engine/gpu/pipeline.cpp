@@ -1,7 +1,7 @@
 #include "gpu/pipeline.h"
 
 #include "gpu/check.h"
-#include "gpu/shader_module.h"
+#include "gpu/internal/shader_module.h"
 
 #include <array>
 
@@ -72,8 +72,8 @@ Pipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& des
   std::vector<VkPipelineColorBlendAttachmentState> attachments(desc.colorFormats.size());
   for (auto& a : attachments) {
     a = {};
-    a.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                       VK_COLOR_COMPONENT_A_BIT;
+    a.colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     if (desc.blend != Blend::None) {
       a.blendEnable = VK_TRUE;
       a.colorBlendOp = a.alphaBlendOp = VK_BLEND_OP_ADD;

@@ -1,4 +1,4 @@
-#include "gpu/shader_module.h"
+#include "gpu/internal/shader_module.h"
 
 #include "core/error.h"
 #include "gpu/check.h"

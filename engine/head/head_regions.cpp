@@ -1,4 +1,4 @@
-#include "head/head_regions.h"
+#include "head/internal/head_regions.h"
 
 #include <cmath>
 #include <functional>
@@ -8,10 +8,23 @@
 namespace facestyler {
 
 std::string_view toString(Region r) {
-  static constexpr std::string_view names[] = {
-      "skull",       "forehead",     "left_eyebrow", "right_eyebrow", "left_upper_eyelid", "left_lower_eyelid",
-      "right_upper_eyelid", "right_lower_eyelid", "nose", "left_cheek", "right_cheek", "upper_lip",
-      "lower_lip",   "jaw",          "left_ear",     "right_ear",     "neck"};
+  static constexpr std::string_view names[] = {"skull",
+                                               "forehead",
+                                               "left_eyebrow",
+                                               "right_eyebrow",
+                                               "left_upper_eyelid",
+                                               "left_lower_eyelid",
+                                               "right_upper_eyelid",
+                                               "right_lower_eyelid",
+                                               "nose",
+                                               "left_cheek",
+                                               "right_cheek",
+                                               "upper_lip",
+                                               "lower_lip",
+                                               "jaw",
+                                               "left_ear",
+                                               "right_ear",
+                                               "neck"};
   return size_t(r) < kRegionCount ? names[size_t(r)] : "unknown";
 }
 
@@ -83,14 +96,14 @@ std::vector<Region> labelRegions(const GenericHead& head) {
 
     if (ax > earInnerX && p.y < P(10, 1).y + 0.004f && p.y > P(10, 5).y - 0.004f && p.z < eyeZ - 0.05f) {
       region[i] = lr(Region::LeftEar, Region::RightEar);
-    } else if (std::abs(p.x - eyeCx) < eyeHalf && front &&
-               p.y >= (left ? P(3, 1) : P(3, 2)).y - 0.001f && p.y < (left ? P(3, 13) : P(3, 14)).y + 0.003f) {
+    } else if (std::abs(p.x - eyeCx) < eyeHalf && front && p.y >= (left ? P(3, 1) : P(3, 2)).y - 0.001f &&
+               p.y < (left ? P(3, 13) : P(3, 14)).y + 0.003f) {
       region[i] = lr(Region::LeftUpperEyelid, Region::RightUpperEyelid);
-    } else if (std::abs(p.x - eyeCx) < eyeHalf && front &&
-               p.y <= (left ? P(3, 3) : P(3, 4)).y + 0.001f && p.y > (left ? P(3, 9) : P(3, 10)).y - 0.003f) {
+    } else if (std::abs(p.x - eyeCx) < eyeHalf && front && p.y <= (left ? P(3, 3) : P(3, 4)).y + 0.001f &&
+               p.y > (left ? P(3, 9) : P(3, 10)).y - 0.003f) {
       region[i] = lr(Region::LeftLowerEyelid, Region::RightLowerEyelid);
-    } else if (front && std::abs(p.y - (left ? P(4, 3) : P(4, 4)).y) < 0.009f &&
-               ax > std::abs(P(4, 1).x) - 0.006f && ax < std::abs(P(4, 5).x) + 0.006f) {
+    } else if (front && std::abs(p.y - (left ? P(4, 3) : P(4, 4)).y) < 0.009f && ax > std::abs(P(4, 1).x) - 0.006f &&
+               ax < std::abs(P(4, 5).x) + 0.006f) {
       region[i] = lr(Region::LeftEyebrow, Region::RightEyebrow);
     } else if (ax < std::abs(P(9, 1).x) + 0.004f && p.y > P(9, 15).y - 0.001f && p.y < P(9, 7).y &&
                p.z > P(9, 15).z - 0.012f) {

@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "head/eye_texture.h"
 #include "head/generic_head.h"
-#include "head/head_regions.h"
+#include "head/internal/head_regions.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_ops.h"
 #include "project/semantics_file.h"

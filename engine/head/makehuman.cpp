@@ -7,7 +7,7 @@
 #include "head/eye_texture.h"
 #include "head/bust.h"
 #include "head/eyelid_contour.h"
-#include "head/head_regions.h"
+#include "head/internal/head_regions.h"
 #include "mesh/mesh_import.h"
 #include "mesh/mesh_ops.h"
 

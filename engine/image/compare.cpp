@@ -1,4 +1,4 @@
-#include "image/compare.h"
+#include "image/internal/compare.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,9 +3,9 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/input_file.h"
-#include "image/oiio_module.h"
-#include "image/jpeg_codec.h"
-#include "image/orientation.h"
+#include "image/internal/oiio_module.h"
+#include "image/internal/jpeg_codec.h"
+#include "image/internal/orientation.h"
 #include "image/png_codec.h"
 
 #include <algorithm>
@@ -86,7 +86,8 @@ Image8 load8(const std::string& name, std::span<const std::byte> bytes, Codec co
   if (codec == Codec::Png) return decodePng8(name, bytes, limits);
   if (codec == Codec::Jpeg) {
     JpegHeader h;
-    if (auto image = decodeJpeg8IfDecodable(name, bytes, limits, h)) return applyOrientation(std::move(*image), h.info.orientation);
+    if (auto image = decodeJpeg8IfDecodable(name, bytes, limits, h))
+      return applyOrientation(std::move(*image), h.info.orientation);
   }
   Image8 image;
   ImageInfo info;
@@ -148,7 +149,8 @@ std::vector<std::byte> readImageFile(const std::filesystem::path& path, std::uin
     throwFileError(ErrorKind::Limit, path.string(), "file is larger than " + std::to_string(maxBytes >> 20) + " MiB");
   std::vector<std::byte> bytes(size);
   std::ifstream in(path, std::ios::binary);
-  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)) || in.gcount() != std::streamsize(size))
+  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)) ||
+      in.gcount() != std::streamsize(size))
     throwFileError(ErrorKind::Io, path.string(), "cannot read the whole file");
   return bytes;
 }
@@ -178,7 +180,8 @@ void saveImage(const std::filesystem::path& path, const ImageF& image) {
 }
 
 std::vector<std::byte> encodeImage(const Image8& image, std::string_view format) {
-  if (format != "png" && format != "jpeg") throw Error(ErrorKind::InvalidInput, "cannot encode images as " + std::string(format));
+  if (format != "png" && format != "jpeg")
+    throw Error(ErrorKind::InvalidInput, "cannot encode images as " + std::string(format));
   if (image.empty()) throw Error(ErrorKind::InvalidInput, "refusing to encode an empty image");
   if (format == "png") return encodePng(image, true, kExportPngLevel);
   std::vector<std::byte> bytes;

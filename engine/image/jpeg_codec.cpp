@@ -1,4 +1,4 @@
-#include "image/jpeg_codec.h"
+#include "image/internal/jpeg_codec.h"
 
 #include "core/error.h"
 
@@ -73,7 +73,8 @@ bool decodeRows(jpeg_decompress_struct& c, ErrorManager& e, unsigned char* to, s
 void readExif(jpeg_decompress_struct& c, ImageInfo& info) {
   for (jpeg_saved_marker_ptr m = c.marker_list; m; m = m->next) {
     if (m->marker != JPEG_APP0 + 1 || m->data_length < 6 || std::memcmp(m->data, "Exif\0\0", 6) != 0) continue;
-    std::unique_ptr<ExifData, void (*)(ExifData*)> exif(exif_data_new_from_data(m->data, m->data_length), exif_data_unref);
+    std::unique_ptr<ExifData, void (*)(ExifData*)> exif(exif_data_new_from_data(m->data, m->data_length),
+                                                        exif_data_unref);
     if (!exif) return;
     const ExifByteOrder order = exif_data_get_byte_order(exif.get());
     if (ExifEntry* o = exif_content_get_entry(exif->ifd[EXIF_IFD_0], EXIF_TAG_ORIENTATION);
@@ -90,7 +91,7 @@ void readExif(jpeg_decompress_struct& c, ImageInfo& info) {
 
 // One read of one JPEG: owns libjpeg's state and the file.
 class Reader {
- public:
+public:
   Reader(const std::string& name, std::span<const std::byte> bytes) : name_(name) {
     c_.err = jpeg_std_error(&e_.pub);
     e_.pub.error_exit = onError;
@@ -109,19 +110,22 @@ class Reader {
   Reader& operator=(const Reader&) = delete;
 
   JpegHeader header(const ImageLimits& limits) {
-    if (!readHeader(c_, e_)) throwFileError(ErrorKind::Format, name_, std::string("cannot read JPEG header: ") + e_.message);
+    if (!readHeader(c_, e_))
+      throwFileError(ErrorKind::Format, name_, std::string("cannot read JPEG header: ") + e_.message);
     JpegHeader h;
     h.info.width = int(c_.image_width);
     h.info.height = int(c_.image_height);
     h.info.channels = c_.num_components;
     h.info.decodedBytes = std::uint64_t(c_.image_width) * c_.image_height * std::uint64_t(c_.num_components);
-    h.decodable = c_.jpeg_color_space == JCS_GRAYSCALE || c_.jpeg_color_space == JCS_YCbCr || c_.jpeg_color_space == JCS_RGB;
+    h.decodable =
+        c_.jpeg_color_space == JCS_GRAYSCALE || c_.jpeg_color_space == JCS_YCbCr || c_.jpeg_color_space == JCS_RGB;
     readExif(c_, h.info);
     // The budget holds for what is decoded: at 1/2 .. 1/8 when that is enough.
     const unsigned d = denominator(limits.enoughSide);
     const std::uint64_t w = (c_.image_width + d - 1) / d, ht = (c_.image_height + d - 1) / d;
     if (c_.image_width > unsigned(limits.maxSide) || c_.image_height > unsigned(limits.maxSide))
-      checkImageLimits(name_, c_.image_width, c_.image_height, h.info.decodedBytes, limits);  // names the sides as stored
+      checkImageLimits(name_, c_.image_width, c_.image_height, h.info.decodedBytes,
+                       limits);  // names the sides as stored
     checkImageLimits(name_, w, ht, w * ht * std::uint64_t(c_.num_components), limits);
     return h;
   }
@@ -136,7 +140,8 @@ class Reader {
 
   Image8 pixels(int enoughSide) {
     const unsigned denominator = this->denominator(enoughSide);
-    if (!outputSize(c_, e_, denominator)) throwFileError(ErrorKind::Format, name_, std::string("cannot decode pixels: ") + e_.message);
+    if (!outputSize(c_, e_, denominator))
+      throwFileError(ErrorKind::Format, name_, std::string("cannot decode pixels: ") + e_.message);
     Image8 image(int(c_.output_width), int(c_.output_height));
     if (!decodeRows(c_, e_, image.pixels.data(), size_t(image.width) * 4))
       throwFileError(ErrorKind::Format, name_, std::string("cannot decode pixels: ") + e_.message);
@@ -144,7 +149,7 @@ class Reader {
     return image;
   }
 
- private:
+private:
   std::string name_;
   std::unique_ptr<std::FILE, FileCloser> file_;
   ErrorManager e_;

@@ -1,4 +1,4 @@
-#include "image/oiio_module.h"
+#include "image/internal/oiio_module.h"
 
 #include <dlfcn.h>
 #include <unistd.h>

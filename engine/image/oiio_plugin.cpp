@@ -2,7 +2,7 @@
 // behind the table of image/oiio_module.h. Built with hidden visibility; only
 // facestyler_oiio_api is exported. Errors come back as oiio::Failure, never as
 // exceptions across the module's edge.
-#include "image/oiio_module.h"
+#include "image/internal/oiio_module.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -128,13 +128,15 @@ void encodeThrough(OIIO::ImageOutput& out, const std::string& name, const std::s
   const size_t rowBytes = size_t(pixels.width) * size_t(nc) * texel;
   std::vector<std::byte> packed(count * size_t(nc) * texel + std::max<size_t>(4096, 2 * rowBytes));
   const auto* src = static_cast<const std::byte*>(pixels.data);
-  for (size_t i = 0; i < count; ++i) std::memcpy(packed.data() + i * size_t(nc) * texel, src + i * 4 * texel, size_t(nc) * texel);
+  for (size_t i = 0; i < count; ++i)
+    std::memcpy(packed.data() + i * size_t(nc) * texel, src + i * 4 * texel, size_t(nc) * texel);
   OIIO::ImageSpec spec(pixels.width, pixels.height, nc, type);
   spec.attribute("png:compressionLevel", settings.pngCompression);
   spec.attribute("CompressionQuality", settings.jpegQuality);
   spec.attribute("tiff:write_exif", 0);  // OIIO 2.4 with libtiff 4.5 fails on an empty Exif block
   if (!out.open(target, spec)) throwFileError(ErrorKind::Io, name, "cannot open for writing: " + out.geterror());
-  if (!out.write_image(type, packed.data())) throwFileError(ErrorKind::Io, name, "cannot write pixels: " + out.geterror());
+  if (!out.write_image(type, packed.data()))
+    throwFileError(ErrorKind::Io, name, "cannot write pixels: " + out.geterror());
   if (!out.close() || out.has_error()) throwFileError(ErrorKind::Io, name, "cannot finish writing: " + out.geterror());
 }
 
@@ -163,8 +165,8 @@ bool encodesToMemory(const std::string& name) {
   return format == "png" || format == "pnm" || format == "jpeg" || format == "bmp";
 }
 
-bool encode(const std::string& name, const Pixels& pixels, const EncodeSettings& settings, std::vector<std::byte>& bytes,
-            Failure& failure) {
+bool encode(const std::string& name, const Pixels& pixels, const EncodeSettings& settings,
+            std::vector<std::byte>& bytes, Failure& failure) {
   return guarded(failure, [&] {
     std::vector<unsigned char> encoded;
     OIIO::Filesystem::IOVecOutput proxy(encoded);

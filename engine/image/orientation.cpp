@@ -1,4 +1,4 @@
-#include "image/orientation.h"
+#include "image/internal/orientation.h"
 
 #include <algorithm>
 #include <cstring>
@@ -17,12 +17,27 @@ Image<T> orient(Image<T> in, int o) {
       int sx = x, sy = y;
       switch (o) {
         case 2: sx = w - 1 - x; break;
-        case 3: sx = w - 1 - x; sy = h - 1 - y; break;
+        case 3:
+          sx = w - 1 - x;
+          sy = h - 1 - y;
+          break;
         case 4: sy = h - 1 - y; break;
-        case 5: sx = y; sy = x; break;
-        case 6: sx = y; sy = h - 1 - x; break;
-        case 7: sx = w - 1 - y; sy = h - 1 - x; break;
-        case 8: sx = w - 1 - y; sy = x; break;
+        case 5:
+          sx = y;
+          sy = x;
+          break;
+        case 6:
+          sx = y;
+          sy = h - 1 - x;
+          break;
+        case 7:
+          sx = w - 1 - y;
+          sy = h - 1 - x;
+          break;
+        case 8:
+          sx = w - 1 - y;
+          sy = x;
+          break;
         default: break;
       }
       std::memcpy(out.at(x, y), in.at(sx, sy), sizeof(T) * 4);

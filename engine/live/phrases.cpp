@@ -1,4 +1,4 @@
-#include "phrases.h"
+#include "live/internal/phrases.h"
 
 #include <string_view>
 

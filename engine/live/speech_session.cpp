@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "fap/fap_sequencer.h"
-#include "live/phrases.h"
+#include "live/internal/phrases.h"
 #include "media/audio_decode.h"
 #include "speech/recorded_speech.h"
 

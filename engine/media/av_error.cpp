@@ -1,4 +1,4 @@
-#include "media/av_error.h"
+#include "media/internal/av_error.h"
 
 #include "core/error.h"
 

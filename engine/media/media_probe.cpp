@@ -1,7 +1,7 @@
-#include "media/media_probe.h"
+#include "media/internal/media_probe.h"
 
 #include "core/error.h"
-#include "media/av_error.h"
+#include "media/internal/av_error.h"
 #include "media/internal/av_handles.h"
 
 extern "C" {

@@ -1,7 +1,7 @@
 #include "media/video_reader.h"
 
 #include "core/error.h"
-#include "media/av_error.h"
+#include "media/internal/av_error.h"
 #include "media/internal/av_handles.h"
 
 extern "C" {

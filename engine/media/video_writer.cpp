@@ -2,7 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "media/av_error.h"
+#include "media/internal/av_error.h"
 #include "media/internal/av_handles.h"
 
 extern "C" {

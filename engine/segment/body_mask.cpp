@@ -1,6 +1,6 @@
 #include "segment/body_mask.h"
 
-#include "segment/head_raster.h"
+#include "segment/internal/head_raster.h"
 
 #include <opencv2/imgproc.hpp>
 

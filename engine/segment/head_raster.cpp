@@ -1,4 +1,4 @@
-#include "segment/head_raster.h"
+#include "segment/internal/head_raster.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -12,7 +12,8 @@ cv::Mat rasterizeMesh(const TriangleMesh& mesh, const ViewProjection& view, glm:
   std::vector<cv::Point> tri(3);
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     for (size_t c = 0; c < 3; ++c) {
-      const glm::vec2 p = (view.textureCoordinate(mesh.vertices[mesh.indices[t + c]].position) * photoSize - origin) * scale;
+      const glm::vec2 p =
+          (view.textureCoordinate(mesh.vertices[mesh.indices[t + c]].position) * photoSize - origin) * scale;
       tri[c] = cv::Point(int(std::lround(p.x)), int(std::lround(p.y)));
     }
     cv::fillConvexPoly(mask, tri, cv::Scalar(255));

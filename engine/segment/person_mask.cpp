@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "image/image_io.h"
-#include "segment/head_raster.h"
+#include "segment/internal/head_raster.h"
 
 #include <opencv2/imgproc.hpp>
 

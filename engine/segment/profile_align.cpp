@@ -1,7 +1,7 @@
 #include "segment/profile_align.h"
 
 #include "projection/view_projection.h"
-#include "segment/head_raster.h"
+#include "segment/internal/head_raster.h"
 #include "segment/person_mask.h"
 
 #include <opencv2/imgproc.hpp>

@@ -1,4 +1,4 @@
-#include "speech/flite_synthesis.h"
+#include "speech/internal/flite_synthesis.h"
 
 #include "core/error.h"
 

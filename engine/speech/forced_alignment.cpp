@@ -1,7 +1,7 @@
 #include "speech/forced_alignment.h"
 
 #include "core/error.h"
-#include "speech/speech_features.h"
+#include "speech/internal/speech_features.h"
 
 #include <algorithm>
 #include <cmath>

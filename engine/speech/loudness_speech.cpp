@@ -1,4 +1,4 @@
-#include "speech/loudness_speech.h"
+#include "speech/internal/loudness_speech.h"
 
 #include "core/error.h"
 

@@ -1,8 +1,8 @@
 #include "speech/recorded_speech.h"
 
 #include "media/audio_decode.h"
-#include "speech/loudness_speech.h"
-#include "speech/word_recognition.h"
+#include "speech/internal/loudness_speech.h"
+#include "speech/internal/word_recognition.h"
 
 #include <cmath>
 #include <cstdio>

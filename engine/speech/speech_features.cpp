@@ -1,4 +1,4 @@
-#include "speech/speech_features.h"
+#include "speech/internal/speech_features.h"
 
 #include "core/error.h"
 

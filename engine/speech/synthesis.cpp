@@ -1,7 +1,7 @@
 #include "speech/synthesis.h"
 
 #include "core/error.h"
-#include "speech/flite_synthesis.h"
+#include "speech/internal/flite_synthesis.h"
 
 #include <espeak-ng/speak_lib.h>
 

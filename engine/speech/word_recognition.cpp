@@ -1,4 +1,4 @@
-#include "speech/word_recognition.h"
+#include "speech/internal/word_recognition.h"
 
 #include "core/error.h"
 

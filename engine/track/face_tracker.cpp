@@ -1,4 +1,4 @@
-#include "track/face_tracker.h"
+#include "track/internal/face_tracker.h"
 
 #include "core/error.h"
 

@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "core/statistics.h"
-#include "track/face_tracker.h"
+#include "track/internal/face_tracker.h"
 #include "track/internal/frame_fit.h"
 #include "track/internal/stream_shaper.h"
 

@@ -1,4 +1,4 @@
-#include "track/one_euro.h"
+#include "track/internal/one_euro.h"
 
 #include <cmath>
 #include <numbers>

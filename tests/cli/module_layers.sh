@@ -3,7 +3,8 @@
 # and the check fails where they do not: a module including one above it, a
 # cycle, window code in engine/, a module missing from the layer list, and a
 # module's private header (engine/<module>/internal/) included from outside it
-# (by another module or a program; the tests may).
+# (by another module or a program; the tests may), and a public header that
+# nothing outside its module needs.
 set -euo pipefail
 # Usage: module_layers.sh [GRAPH.dot]   (the module graph, for graphviz's dot)
 check="$(dirname "$0")/../../tools/check_layers.py"
@@ -23,7 +24,13 @@ reset() {
 }
 reset
 echo '#include "core/error.h"' > "$work/engine/image/a.h"
+echo '#include "image/a.h"' > "$work/engine/gpu/g.cpp"
 python3 "$check" --engine "$work/engine" > /dev/null || { echo "FAIL: a well-layered tree was refused"; exit 1; }
+rm "$work/engine/gpu/g.cpp"
+fails "a public header nothing else includes" "image/a.h: public, but no other module or program includes it"
+mkdir -p "$work/tools"
+echo '#include "image/a.h"' > "$work/tools/main.cpp"
+python3 "$check" --engine "$work/engine" > /dev/null || { echo "FAIL: a header a program includes was refused"; exit 1; }
 echo '#include "image/image.h"' > "$work/engine/core/b.cpp"
 fails "core including image (a cycle with image -> core)" "core/b.cpp:1: core includes image, a module above it"
 reset

@@ -4,7 +4,7 @@
 // angle from a pupil's offset.
 #pragma once
 
-#include "track/face_tracker.h"
+#include "track/internal/face_tracker.h"
 #include "track/video_track.h"
 
 #include <optional>

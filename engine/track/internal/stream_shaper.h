@@ -5,7 +5,7 @@
 #pragma once
 
 #include "fap/fap_file.h"
-#include "track/one_euro.h"
+#include "track/internal/one_euro.h"
 #include "track/video_track.h"
 
 #include <array>

@@ -10,5 +10,4 @@ namespace facestyler {
 
 std::vector<Region> labelRegions(const GenericHead& head);
 
-
 }  // namespace facestyler
