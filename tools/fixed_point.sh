@@ -12,7 +12,7 @@ astro=/usr/lib/python3/dist-packages/skimage/data/astronaut.png
 "$tool" bake "$O/g/g.fsp" -o "$O/g_out" >/dev/null
 "$tool" init "$astro" -o "$O/a/a.fsp" >/dev/null
 "$tool" bake "$O/a/a.fsp" -o "$O/a_out" --size 1024 >/dev/null
-fap="$(dirname "$0")/../tests/data/shared/data/fap/xface/joy.fap"
+fap="$(cd "$(dirname "$0")/.." && pwd)/tests/data/shared/data/fap/xface/joy.fap"
 "$tool" play "$fap" --head "$O/g_out" --yaw 90 --frames 1 --width 600 --height 800 -o "$O/profile" >/dev/null
 "$tool" init "$grace" --left "$O/profile/frame_00000.png" -o "$O/s/s.fsp" >/dev/null 2>&1
 "$tool" bake "$O/s/s.fsp" -o "$O/s_out" --size 1024 >/dev/null
@@ -20,3 +20,8 @@ for d in g_out a_out s_out; do (cd "$O/$d" && find -L . -maxdepth 1 -type f -nam
 "$tool" init "$grace" --no-mask -o "$O/n/n.fsp" >/dev/null
 "$tool" bake "$O/n/n.fsp" -o "$O/n_out" --size 512 --hair-size 256 >/dev/null
 (cd "$O/n_out" && find -L . -maxdepth 1 -type f -name "*.*" ! -name ".lock" | sort | xargs md5sum | sed "s|  ./|  n_out/|") >> "$O/hashes.txt"
+# The head animated (the rig's influences): frames of a FAP file, and the glTF
+# with its FAP and ARKit morph targets.
+"$tool" play "$fap" --head "$O/g_out" --frames 40 --width 160 --height 200 -o "$O/joy" >/dev/null
+"$tool" export "$O/g_out" -o "$O/head.glb" >/dev/null
+(cd "$O" && md5sum joy/frame_000[0-3]9.png head.glb) >> "$O/hashes.txt"

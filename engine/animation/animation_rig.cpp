@@ -88,18 +88,12 @@ std::vector<uint32_t> rigVertexOf(const TriangleMesh& skin, const AnimationRig& 
   return source;
 }
 
-AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const MouthInterior> mouthInterior) {
-  AnimationRig rig;
-  rig.mouth =
-      mouthInterior ? std::move(mouthInterior) : std::make_shared<const MouthInterior>(buildMouthInterior(head));
-  rig.fapu = computeFapu(head);
-  const Fapu& u = rig.fapu;
-  Builder b{head, std::vector<std::map<int, float>>(head.skin.vertices.size())};
-  auto P = [&](int g, int i) { return b.P(g, i); };
-  const float mw0 = u.MW * 1024.0f, es0 = u.ES * 1024.0f;
-  const float mouthY = 0.5f * (P(2, 2).y + P(2, 3).y);
+namespace {
 
-  // --- Rules: how each FAP moves what it moves.
+// How each FAP moves what it moves (the shader's rules).
+void setRules(AnimationRig& rig, const GenericHead& head) {
+  const Fapu& u = rig.fapu;
+  auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
   for (const FapInfo& f : faps()) {
     shader_abi::FapRule& r = rig.uniforms.rules[size_t(f.number - 1)];
     if (f.motion == FapMotion::Translate) {
@@ -131,8 +125,12 @@ AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const Mo
   rig.uniforms.headPivot = glm::vec4(P(7, 1), 0.0f);
   rig.uniforms.leftEye = glm::vec4(head.leftEyeCenter, u.ES);
   rig.uniforms.rightEye = glm::vec4(head.rightEyeCenter, u.ES);
+}
 
-  // --- Influences.
+// The lips', brows', cheeks' and nose's FAPs: radial influences around their
+// feature points, inside their regions, confined and normalised.
+void radialInfluences(Builder& b, float mw0, float es0) {
+  auto P = [&](int g, int i) { return b.P(g, i); };
   using R = Region;
   const std::initializer_list<R> upper = {R::UpperLip, R::LeftCheek, R::RightCheek, R::Nose};
   const std::initializer_list<R> lower = {R::LowerLip, R::Jaw};
@@ -178,7 +176,14 @@ AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const Mo
   b.radial(62, 0.25f * es0, {R::Nose, R::RightCheek});
   b.radial(63, 0.3f * es0, {R::Nose});
   b.radial(64, 0.3f * es0, {R::Nose});
+}
 
+// The jaw, the eyelids and the ears: each vertex's weight by its region and place.
+void jawLidAndEarInfluences(Builder& b, float mw0) {
+  using R = Region;
+  const GenericHead& head = b.head;
+  auto P = [&](int g, int i) { return b.P(g, i); };
+  const float mouthY = 0.5f * (P(2, 2).y + P(2, 3).y);
   for (size_t v = 0; v < b.raw.size(); ++v) {
     const glm::vec3& p = b.pos(v);
     const Region r = b.region(v);
@@ -221,7 +226,12 @@ AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const Mo
       b.set(68, v, 1.0f);
     }
   }
+}
 
+// Each skin vertex's eight heaviest influences, and how much the head's turn moves it.
+void packSkin(AnimationRig& rig, const Builder& b) {
+  const GenericHead& head = b.head;
+  auto P = [&](int g, int i) { return b.P(g, i); };
   // Head rotation: the head whole, the neck less towards its cut.
   float neckBottom = 1e30f;
   for (const Vertex& v : head.skin.vertices) neckBottom = std::min(neckBottom, v.position.y);
@@ -241,7 +251,10 @@ AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const Mo
     const float t = std::clamp((y - neckBottom) / std::max(headY - neckBottom, 1e-4f), 0.0f, 1.0f);
     rig.influences[v] = packInfluences(list, t * t * (3.0f - 2.0f * t));
   }
+}
 
+// The mouth interior's influences.
+void packMouth(AnimationRig& rig) {
   // The mouth interior: lower teeth, the cavity's floor and the tongue ride on
   // the jaw; the tongue FAPs move the tongue, the tip FAPs its front most.
   const MouthInterior& mouth = *rig.mouth;
@@ -258,6 +271,22 @@ AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const Mo
     }
     rig.mouthInfluences[v] = packInfluences(list, 1.0f);  // the mouth turns with the head
   }
+}
+
+}  // namespace
+
+AnimationRig buildAnimationRig(const GenericHead& head, std::shared_ptr<const MouthInterior> mouthInterior) {
+  AnimationRig rig;
+  rig.mouth =
+      mouthInterior ? std::move(mouthInterior) : std::make_shared<const MouthInterior>(buildMouthInterior(head));
+  rig.fapu = computeFapu(head);
+  setRules(rig, head);
+  Builder b{head, std::vector<std::map<int, float>>(head.skin.vertices.size())};
+  const float mw0 = rig.fapu.MW * 1024.0f, es0 = rig.fapu.ES * 1024.0f;
+  radialInfluences(b, mw0, es0);
+  jawLidAndEarInfluences(b, mw0);
+  packSkin(rig, b);
+  packMouth(rig);
   return rig;
 }
 

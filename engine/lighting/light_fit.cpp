@@ -94,146 +94,154 @@ LightFit notDelit(LightFit fit, const std::string& why) {
   return fit;
 }
 
-}  // namespace
+glm::vec3 irradianceAt(const ShLight& l, const Sample& s) {
+  return {irradianceOf(l, s, 0), irradianceOf(l, s, 1), irradianceOf(l, s, 2)};
+}
 
-LightFit fitViewLight(const GenericHead& head, const ViewProjection& view, const Image8& photo,
-                      std::span<const float> visibility, const LightFitOptions& options) {
-  LightFit fit;
-  fit.shadingFloor = options.shadingFloor;
-  const std::vector<Sample> samples = skinSamples(head, view, photo, visibility);
-  fit.lighting.samples = samples.size();
-  if (samples.size() < options.minSamples)
-    return notDelit(fit, std::to_string(samples.size()) + " skin samples the lighting fit can use (fewer than " +
-                             std::to_string(options.minSamples) + ": the face is masked out, hidden or too small)");
-
-  // Iteratively reweighted least squares, the three channels with one set of
-  // robust weights (from the luminance residual).
-  std::vector<float> robust(samples.size(), 1.0f);
+// The light being fitted: its coefficients and each sample's robust weight and
+// luminance residual.
+struct RobustFit {
   ShLight light;
-  std::vector<float> residual(samples.size(), 0.0f);
-  // `extra`: samples with weights of their own (the unseen directions' below).
-  auto solve = [&](const std::vector<Sample>& extra) {
-    Eigen::Matrix<double, 9, 9> m = Eigen::Matrix<double, 9, 9>::Zero();
-    Eigen::Matrix<double, 9, 3> rhs = Eigen::Matrix<double, 9, 3>::Zero();
-    auto add = [&](const Sample& sample, double w) {
-      if (w <= 0.0) return;
-      const Eigen::Map<const Eigen::Matrix<float, 9, 1>> a(sample.basis.data());
-      const Eigen::Matrix<double, 9, 1> ad = a.cast<double>();
-      m.noalias() += w * ad * ad.transpose();
-      for (int ch = 0; ch < 3; ++ch) rhs.col(ch) += w * double(sample.colour[ch]) * ad;
-    };
-    for (size_t s = 0; s < samples.size(); ++s) add(samples[s], double(samples[s].weight) * double(robust[s]));
-    for (const Sample& e : extra) add(e, double(e.weight));
-    // A mild ridge on the directional bands: one view sees half the sphere.
-    const double scale = m.trace() / 9.0;
-    for (int k = 1; k < 9; ++k) m(k, k) += scale * (k < 4 ? 1e-3 : 5e-3);
-    // Drawn towards the prior's directional terms, at this photograph's level.
-    if (options.prior && light.c[0].x > 0.0f) {
-      for (int k = 1; k < 9; ++k) {
-        const double w = scale * double(options.priorWeight);
-        m(k, k) += w;
-        for (int ch = 0; ch < 3; ++ch) {
-          const double gain = double(light.c[0][ch]) / std::max(1e-6, double(options.prior->c[0][ch]));
-          rhs(k, ch) += w * gain * double(options.prior->c[size_t(k)][ch]);
-        }
+  std::vector<float> robust, residual;
+  double weightOf(const std::vector<Sample>& samples, size_t s) const {
+    return double(samples[s].weight) * double(robust[s]);
+  }
+};
+
+// One weighted least-squares solve of the nine coefficients a channel, the
+// samples at their robust weights and `extra` at weights of their own; false
+// when the system is degenerate or the light not finite.
+bool solveLight(const std::vector<Sample>& samples, const std::vector<Sample>& extra, const LightFitOptions& options,
+                RobustFit& f) {
+  Eigen::Matrix<double, 9, 9> m = Eigen::Matrix<double, 9, 9>::Zero();
+  Eigen::Matrix<double, 9, 3> rhs = Eigen::Matrix<double, 9, 3>::Zero();
+  auto add = [&](const Sample& sample, double w) {
+    if (w <= 0.0) return;
+    const Eigen::Map<const Eigen::Matrix<float, 9, 1>> a(sample.basis.data());
+    const Eigen::Matrix<double, 9, 1> ad = a.cast<double>();
+    m.noalias() += w * ad * ad.transpose();
+    for (int ch = 0; ch < 3; ++ch) rhs.col(ch) += w * double(sample.colour[ch]) * ad;
+  };
+  for (size_t s = 0; s < samples.size(); ++s) add(samples[s], f.weightOf(samples, s));
+  for (const Sample& e : extra) add(e, double(e.weight));
+  // A mild ridge on the directional bands: one view sees half the sphere.
+  const double scale = m.trace() / 9.0;
+  for (int k = 1; k < 9; ++k) m(k, k) += scale * (k < 4 ? 1e-3 : 5e-3);
+  // Drawn towards the prior's directional terms, at this photograph's level.
+  if (options.prior && f.light.c[0].x > 0.0f) {
+    for (int k = 1; k < 9; ++k) {
+      const double w = scale * double(options.priorWeight);
+      m(k, k) += w;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double gain = double(f.light.c[0][ch]) / std::max(1e-6, double(options.prior->c[0][ch]));
+        rhs(k, ch) += w * gain * double(options.prior->c[size_t(k)][ch]);
       }
     }
-    const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> solver(m);
-    if (solver.info() != Eigen::Success || !(scale > 0.0)) return false;
-    const Eigen::Matrix<double, 9, 3> c = solver.solve(rhs);
-    for (size_t k = 0; k < 9; ++k)
-      light.c[k] = glm::vec3(float(c(int(k), 0)), float(c(int(k), 1)), float(c(int(k), 2)));
-    return light.finite();
-  };
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> solver(m);
+  if (solver.info() != Eigen::Success || !(scale > 0.0)) return false;
+  const Eigen::Matrix<double, 9, 3> c = solver.solve(rhs);
+  for (size_t k = 0; k < 9; ++k)
+    f.light.c[k] = glm::vec3(float(c(int(k), 0)), float(c(int(k), 1)), float(c(int(k), 2)));
+  return f.light.finite();
+}
+
+// Iteratively reweighted least squares, the three channels with one set of
+// robust weights (from the luminance residual).
+bool fitRobustly(const std::vector<Sample>& samples, const LightFitOptions& options, RobustFit& f) {
+  f.robust.assign(samples.size(), 1.0f);
+  f.residual.assign(samples.size(), 0.0f);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    if (!solve({})) return notDelit(fit, "the lighting fit is degenerate");
+    if (!solveLight(samples, {}, options, f)) return false;
     std::vector<float> magnitudes;
     magnitudes.reserve(samples.size());
     for (size_t s = 0; s < samples.size(); ++s) {
-      const glm::vec3 e(irradianceOf(light, samples[s], 0), irradianceOf(light, samples[s], 1),
-                        irradianceOf(light, samples[s], 2));
-      residual[s] = luminance(samples[s].colour) - luminance(e);
-      magnitudes.push_back(std::abs(residual[s]));
+      f.residual[s] = luminance(samples[s].colour) - luminance(irradianceAt(f.light, samples[s]));
+      magnitudes.push_back(std::abs(f.residual[s]));
     }
     const float sigma = std::max(1.4826f * median(magnitudes), 1e-4f);
     for (size_t s = 0; s < samples.size(); ++s) {
       // Darker than the fit (frames, brows, beard, shadows the SH cannot hold):
       // Tukey at 4.685 sigma; brighter (highlights, sheen): at 2.5 sigma.
-      const float u = residual[s] / ((residual[s] > 0.0f ? 2.5f : 4.685f) * sigma);
-      robust[s] = std::abs(u) < 1.0f ? (1.0f - u * u) * (1.0f - u * u) : 0.0f;
+      const float u = f.residual[s] / ((f.residual[s] > 0.0f ? 2.5f : 4.685f) * sigma);
+      f.robust[s] = std::abs(u) < 1.0f ? (1.0f - u * u) * (1.0f - u * u) : 0.0f;
     }
   }
-  // What the photograph cannot show: the directions facing away from its
-  // camera take the light of the silhouette's direction nearest them, so the
-  // light runs on round the back of the head as at its sides instead of
-  // wherever the fit's far side happens to go (one fit again, with them at a
-  // sixth of the weight).
-  {
-    double total = 0.0;
-    for (size_t s = 0; s < samples.size(); ++s) total += double(samples[s].weight) * double(robust[s]);
-    const glm::vec3 forward = glm::normalize(view.forward);
-    std::vector<Sample> unseen;
-    constexpr int kDirections = 256;
-    for (int i = 0; i < kDirections; ++i) {
-      const float z = 1.0f - 2.0f * (float(i) + 0.5f) / float(kDirections);
-      const float r = std::sqrt(std::max(0.0f, 1.0f - z * z)), phi = 2.399963f * float(i);
-      const glm::vec3 d(r * std::cos(phi), z, r * std::sin(phi));
-      const float facing = glm::dot(d, forward);
-      if (facing > 0.1f) continue;
-      const glm::vec3 side = d - facing * forward;
-      if (glm::length(side) < 0.2f) continue;
-      const glm::vec3 rim = glm::normalize(side);
-      Sample target{};
-      for (int k = 0; k < 9; ++k) target.basis[size_t(k)] = shader_abi::shBasis(k, rim);
-      const glm::vec3 at(irradianceOf(light, target, 0), irradianceOf(light, target, 1),
-                         irradianceOf(light, target, 2));
-      Sample v{};
-      for (int k = 0; k < 9; ++k) v.basis[size_t(k)] = shader_abi::shBasis(k, d);
-      v.colour = glm::max(at, glm::vec3(0.0f));
-      unseen.push_back(v);
-    }
-    for (Sample& v : unseen) v.weight = float(total / 6.0 / double(std::max<size_t>(1, unseen.size())));
-    if (!solve(unseen)) return notDelit(fit, "the lighting fit is degenerate");
-  }
+  return true;
+}
 
-  // Evidence: how much of the skin's variation (luminance, robust weights) the
-  // light explains beyond one flat level. A light that explains little is the
-  // skin's own shading read as light (an evenly lit or unlit photograph): its
-  // directional terms shrink towards flat, gone below a tenth explained.
-  {
-    double sw = 0.0, mean = 0.0;
-    for (size_t s = 0; s < samples.size(); ++s) {
-      const double w = double(samples[s].weight) * double(robust[s]);
-      sw += w;
-      mean += w * double(luminance(samples[s].colour));
-    }
-    if (sw > 0.0) {
-      mean /= sw;
-      double flat = 0.0, fitted = 0.0;
-      for (size_t s = 0; s < samples.size(); ++s) {
-        const double w = double(samples[s].weight) * double(robust[s]);
-        const double y = double(luminance(samples[s].colour));
-        const glm::vec3 e(irradianceOf(light, samples[s], 0), irradianceOf(light, samples[s], 1),
-                          irradianceOf(light, samples[s], 2));
-        flat += w * (y - mean) * (y - mean);
-        fitted += w * (y - double(luminance(e))) * (y - double(luminance(e)));
-      }
-      fit.explained = flat > 0.0 ? float(std::max(0.0, 1.0 - fitted / flat)) : 0.0f;
-      const float keep = std::clamp((fit.explained - 0.1f) / 0.2f, 0.0f, 1.0f);
-      for (size_t k = 1; k < 9; ++k) light.c[k] *= keep;
-    }
+// What the photograph cannot show: the directions facing away from its
+// camera take the light of the silhouette's direction nearest them, so the
+// light runs on round the back of the head as at its sides instead of
+// wherever the fit's far side happens to go (one fit again, with them at a
+// sixth of the weight).
+bool continueRoundTheBack(const std::vector<Sample>& samples, const ViewProjection& view,
+                          const LightFitOptions& options, RobustFit& f) {
+  double total = 0.0;
+  for (size_t s = 0; s < samples.size(); ++s) total += f.weightOf(samples, s);
+  const glm::vec3 forward = glm::normalize(view.forward);
+  std::vector<Sample> unseen;
+  constexpr int kDirections = 256;
+  for (int i = 0; i < kDirections; ++i) {
+    const float z = 1.0f - 2.0f * (float(i) + 0.5f) / float(kDirections);
+    const float r = std::sqrt(std::max(0.0f, 1.0f - z * z)), phi = 2.399963f * float(i);
+    const glm::vec3 d(r * std::cos(phi), z, r * std::sin(phi));
+    const float facing = glm::dot(d, forward);
+    if (facing > 0.1f) continue;
+    const glm::vec3 side = d - facing * forward;
+    if (glm::length(side) < 0.2f) continue;
+    const glm::vec3 rim = glm::normalize(side);
+    Sample target{};
+    for (int k = 0; k < 9; ++k) target.basis[size_t(k)] = shader_abi::shBasis(k, rim);
+    const glm::vec3 at = irradianceAt(f.light, target);
+    Sample v{};
+    for (int k = 0; k < 9; ++k) v.basis[size_t(k)] = shader_abi::shBasis(k, d);
+    v.colour = glm::max(at, glm::vec3(0.0f));
+    unseen.push_back(v);
   }
+  for (Sample& v : unseen) v.weight = float(total / 6.0 / double(std::max<size_t>(1, unseen.size())));
+  return solveLight(samples, unseen, options, f);
+}
 
-  // Scaled so E averages 1 over the skin kept; refused if it is not positive there.
+// Evidence: how much of the skin's variation (luminance, robust weights) the
+// light explains beyond one flat level. A light that explains little is the
+// skin's own shading read as light (an evenly lit or unlit photograph): its
+// directional terms shrink towards flat, gone below a tenth explained.
+// Returns the share explained.
+float shrinkWhatIsNotExplained(const std::vector<Sample>& samples, RobustFit& f) {
+  double sw = 0.0, mean = 0.0;
+  for (size_t s = 0; s < samples.size(); ++s) {
+    const double w = f.weightOf(samples, s);
+    sw += w;
+    mean += w * double(luminance(samples[s].colour));
+  }
+  if (!(sw > 0.0)) return 0.0f;
+  mean /= sw;
+  double flat = 0.0, fitted = 0.0;
+  for (size_t s = 0; s < samples.size(); ++s) {
+    const double w = f.weightOf(samples, s);
+    const double y = double(luminance(samples[s].colour));
+    const glm::vec3 e = irradianceAt(f.light, samples[s]);
+    flat += w * (y - mean) * (y - mean);
+    fitted += w * (y - double(luminance(e))) * (y - double(luminance(e)));
+  }
+  const float explained = flat > 0.0 ? float(std::max(0.0, 1.0 - fitted / flat)) : 0.0f;
+  const float keep = std::clamp((explained - 0.1f) / 0.2f, 0.0f, 1.0f);
+  for (size_t k = 1; k < 9; ++k) f.light.c[k] *= keep;
+  return explained;
+}
+
+// The light scaled so E averages 1 over the skin kept, refused if it is not
+// positive there; then its residual and the albedo's cap.
+LightFit normalised(const std::vector<Sample>& samples, const LightFitOptions& options, RobustFit& f, LightFit fit) {
   double sumW = 0.0;
   glm::dvec3 meanE(0.0), meanI(0.0);
   size_t kept = 0, dark = 0;
   for (size_t s = 0; s < samples.size(); ++s) {
-    const double w = double(samples[s].weight) * double(robust[s]);
+    const double w = f.weightOf(samples, s);
     if (w <= 0.0) continue;
     ++kept;
-    const glm::vec3 e(irradianceOf(light, samples[s], 0), irradianceOf(light, samples[s], 1),
-                      irradianceOf(light, samples[s], 2));
+    const glm::vec3 e = irradianceAt(f.light, samples[s]);
     meanE += w * glm::dvec3(e);
     meanI += w * glm::dvec3(samples[s].colour);
     sumW += w;
@@ -245,19 +253,19 @@ LightFit fitViewLight(const GenericHead& head, const ViewProjection& view, const
   meanI /= sumW;
   if (!(meanE.x > 1e-5 && meanE.y > 1e-5 && meanE.z > 1e-5) || double(dark) > 0.05 * double(kept))
     return notDelit(fit, "the lighting fit is not positive over the skin");
-  for (glm::vec3& c : light.c) c /= glm::vec3(meanE);
-  fit.lighting.light = light;
+  for (glm::vec3& c : f.light.c) c /= glm::vec3(meanE);
+  fit.lighting.light = f.light;
   fit.lighting.delit = true;
   fit.lighting.samples = kept;
   double se = 0.0;
   std::array<std::vector<float>, 3> albedo;
   for (size_t s = 0; s < samples.size(); ++s) {
-    if (robust[s] <= 0.0f || samples[s].weight <= 0.0f) continue;
-    se += double(samples[s].weight) * double(robust[s]) * double(residual[s]) * double(residual[s]);
-    if (robust[s] < 0.5f) continue;
+    if (f.robust[s] <= 0.0f || samples[s].weight <= 0.0f) continue;
+    se += f.weightOf(samples, s) * double(f.residual[s]) * double(f.residual[s]);
+    if (f.robust[s] < 0.5f) continue;
     for (int ch = 0; ch < 3; ++ch)
       albedo[size_t(ch)].push_back(samples[s].colour[ch] /
-                                   std::max(irradianceOf(light, samples[s], ch), options.shadingFloor));
+                                   std::max(irradianceOf(f.light, samples[s], ch), options.shadingFloor));
   }
   const double meanLevel = std::max(double(luminance(glm::vec3(meanI))), 1e-6);
   fit.lighting.residual = float(std::sqrt(se / sumW) / meanLevel);
@@ -265,6 +273,24 @@ LightFit fitViewLight(const GenericHead& head, const ViewProjection& view, const
     fit.albedoCap[ch] =
         albedo[size_t(ch)].empty() ? 1.0f : std::clamp(1.3f * quantile(albedo[size_t(ch)], 0.95f), 0.05f, 1.0f);
   return fit;
+}
+
+}  // namespace
+
+LightFit fitViewLight(const GenericHead& head, const ViewProjection& view, const Image8& photo,
+                      std::span<const float> visibility, const LightFitOptions& options) {
+  LightFit fit;
+  fit.shadingFloor = options.shadingFloor;
+  const std::vector<Sample> samples = skinSamples(head, view, photo, visibility);
+  fit.lighting.samples = samples.size();
+  if (samples.size() < options.minSamples)
+    return notDelit(fit, std::to_string(samples.size()) + " skin samples the lighting fit can use (fewer than " +
+                             std::to_string(options.minSamples) + ": the face is masked out, hidden or too small)");
+  RobustFit f;
+  if (!fitRobustly(samples, options, f) || !continueRoundTheBack(samples, view, options, f))
+    return notDelit(fit, "the lighting fit is degenerate");
+  fit.explained = shrinkWhatIsNotExplained(samples, f);
+  return normalised(samples, options, f, fit);
 }
 
 glm::vec3 matchLightLevel(const GenericHead& head, LitPhoto& photo, const LitPhoto& reference) {
