@@ -24,4 +24,5 @@ for d in g_out a_out s_out; do (cd "$O/$d" && find -L . -maxdepth 1 -type f -nam
 # with its FAP and ARKit morph targets.
 "$tool" play "$fap" --head "$O/g_out" --frames 40 --width 160 --height 200 -o "$O/joy" >/dev/null
 "$tool" export "$O/g_out" -o "$O/head.glb" >/dev/null
-(cd "$O" && md5sum joy/frame_000[0-3]9.png head.glb) >> "$O/hashes.txt"
+"$tool" export "$O/g_out" -o "$O/body.gltf" --body --morphs mpeg4 --fap "$fap" >/dev/null
+(cd "$O" && md5sum joy/frame_000[0-3]9.png head.glb body.gltf body.bin) >> "$O/hashes.txt"

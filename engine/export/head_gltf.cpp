@@ -313,6 +313,145 @@ void addAnimation(tinygltf::Model& m, BufferBuilder& buf, const GltfExportOption
   m.animations.push_back(anim);
 }
 
+// The glTF being assembled: the model, its buffer, the skeleton, the scene's
+// root nodes, the morphed meshes (for the animation) and the report.
+struct Assembly {
+  tinygltf::Model m;
+  BufferBuilder buf{m};
+  Skeleton s;
+  std::vector<int> roots;
+  std::vector<std::pair<int, const std::vector<MorphTarget>*>> morphed;
+  GltfExportReport report;
+  const std::string& format;
+  uint32_t textureSize;
+  // A mesh part added as one node under the scene.
+  void add(const MeshPart& part) { roots.push_back(addMesh(m, buf, part, 0)); }
+  // A mesh moved whole by one joint (its targets, if any).
+  void rigid(const std::string& name, const TriangleMesh& mesh, int material, int joint,
+             const std::vector<MorphTarget>* targets = nullptr) {
+    MeshPart part{name, &mesh, material};
+    part.targets = targets && !targets->empty() ? targets : nullptr;
+    part.joints.assign(mesh.vertices.size(), glm::u8vec4(uint8_t(joint), 0, 0, 0));
+    part.weights.assign(mesh.vertices.size(), glm::vec4(1, 0, 0, 0));
+    add(part);
+    report.vertices += mesh.vertices.size();
+  }
+  int textured(const std::string& name, const Image8& map, bool blend, bool doubleSided, double roughness) {
+    return addMaterial(m, name, addImage(m, buf, name, encodeLater(map, format, textureSize), format), blend,
+                       doubleSided, roughness);
+  }
+};
+
+// The skin: its targets from the rig (seam duplicates move as the vertex they copy).
+void addSkin(Assembly& a, const GenericHead& head, const HeadAssets& assets, const AnimationRig& rig,
+             const GltfExportOptions& options, const std::shared_future<std::vector<std::byte>>& faceBytes,
+             std::vector<MorphTarget>& skinTargets) {
+  const std::vector<uint32_t> source = rigVertexOf(assets.skin, rig);
+  std::vector<shader_abi::VertexInfluences> skinInfluences;
+  std::vector<glm::vec3> skinRest;
+  for (size_t v = 0; v < assets.skin.vertices.size(); ++v) {
+    skinInfluences.push_back(rig.influences[source[v]]);
+    skinRest.push_back(assets.skin.vertices[v].position);
+  }
+  const auto deformDisplayedSkin = [&](const FapValues& values) {
+    const std::vector<glm::vec3> moved = deformSkin(head, rig, values);
+    std::vector<glm::vec3> all(source.size());
+    for (size_t v = 0; v < source.size(); ++v)
+      all[v] = moved[source[v]] + (skinRest[v] - head.skin.vertices[source[v]].position);
+    return all;
+  };
+  if (options.morphs != MorphSet::Arkit)
+    skinTargets = buildMorphTargets(skinRest, skinInfluences, rig, deformDisplayedSkin);
+  if (options.morphs != MorphSet::Mpeg4) {
+    appendTargets(skinTargets, avatarTargets(skinRest, deformDisplayedSkin));
+    appendTargets(skinTargets, arkitArcTargets(skinRest, skinInfluences, rig));
+  }
+  MeshPart skinPart{"skin", &assets.skin,
+                    addMaterial(a.m, "skin", addImage(a.m, a.buf, "face", faceBytes, a.format), false, false, 0.6)};
+  for (const auto& inf : skinInfluences) {
+    skinPart.joints.emplace_back();
+    skinPart.weights.emplace_back();
+    a.s.turnWeights(inf.extra.x, skinPart.joints.back(), skinPart.weights.back());
+  }
+  skinPart.targets = &skinTargets;
+  a.add(skinPart);
+  a.morphed.push_back({a.roots.back(), &skinTargets});
+  a.report.skinTargets = skinTargets.size();
+  a.report.vertices += assets.skin.vertices.size();
+}
+
+// The mouth interior: teeth, cavity and tongue, with the rig's targets.
+void addMouth(Assembly& a, const HeadAssets& assets, const AnimationRig& rig, const GltfExportOptions& options,
+              const std::shared_future<std::vector<std::byte>>& mouthBytes, std::vector<MorphTarget>& mouthTargets) {
+  if (!rig.mouth) throw Error(ErrorKind::InvalidInput, "the animation rig has no mouth interior");
+  const MouthInterior& mouth = *rig.mouth;
+  if (mouth.mesh.vertices.size() != assets.mouth->vertices.size() ||
+      rig.mouthInfluences.size() != mouth.mesh.vertices.size())
+    throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
+  std::vector<glm::vec3> rest;
+  for (const Vertex& v : mouth.mesh.vertices) rest.push_back(v.position);
+  const auto deform = [&](const FapValues& values) { return deformMouth(mouth, rig, values); };
+  if (options.morphs != MorphSet::Arkit) mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig, deform);
+  if (options.morphs != MorphSet::Mpeg4) {
+    appendTargets(mouthTargets, avatarTargets(rest, deform));
+    appendTargets(mouthTargets, arkitArcTargets(rest, rig.mouthInfluences, rig));
+  }
+  MeshPart part{"mouth", &*assets.mouth,
+                addMaterial(a.m, "mouth", addImage(a.m, a.buf, "mouth", mouthBytes, a.format), false, true, 0.4)};
+  for (size_t v = 0; v < rest.size(); ++v) {
+    part.joints.emplace_back();
+    part.weights.emplace_back();
+    a.s.turnWeights(rig.mouthInfluences[v].extra.x, part.joints.back(), part.weights.back());
+  }
+  part.targets = &mouthTargets;
+  a.add(part);
+  a.morphed.push_back({a.roots.back(), &mouthTargets});
+  a.report.mouthTargets = mouthTargets.size();
+  a.report.vertices += rest.size();
+}
+
+// The bust: with a body, skinned to the body's joints with the body stood in
+// its T-pose; without, still on the first joint, which head rotation does not turn.
+void addBust(Assembly& a, const HeadAssets& assets, const GltfExportOptions& options) {
+  if (options.body) {
+    const AvatarBody& body = *options.body;
+    MeshPart bust{"bust", &body.bust.mesh, a.textured("bust", assets.bustMap, false, false, 0.8)};
+    bust.joints = body.bust.joints, bust.weights = body.bust.weights;
+    a.add(bust);
+    MeshPart rest{"body", &body.body.mesh, addMaterial(a.m, "body", -1, false, false, 0.8)};
+    rest.joints = body.body.joints, rest.weights = body.body.weights, rest.colours = &body.body.colours;
+    a.add(rest);
+    a.report.vertices += body.bust.mesh.vertices.size() + body.body.mesh.vertices.size();
+  } else if (assets.bust && !assets.bustMap.empty()) {
+    a.rigid("bust", *assets.bust, a.textured("bust", assets.bustMap, false, false, 0.8), 0);
+  }
+}
+
+// GLB in one file; .gltf with its buffer in NAME.bin beside it. Returns the bytes written.
+size_t serialise(tinygltf::Model& m, const std::filesystem::path& out) {
+  const bool binary = out.extension() == ".glb";
+  const std::filesystem::path bin = std::filesystem::path(out).replace_extension(".bin");
+  std::vector<unsigned char> binData;
+  if (!binary) binData = std::move(m.buffers[0].data), m.buffers[0].data.clear();
+  tinygltf::TinyGLTF writer;
+  std::ostringstream stream;
+  if (!writer.WriteGltfSceneToStream(&m, stream, false, binary))
+    throwFileError(ErrorKind::Io, out.string(), "the glTF writer failed");
+  if (binary) {
+    writeFileAtomically(out, stream.str());
+    return stream.str().size();
+  }
+  nlohmann::json doc = nlohmann::json::parse(stream.str());
+  doc["buffers"][0] = {{"byteLength", binData.size()}, {"uri", bin.filename().string()}};
+  const std::string text = doc.dump(1);
+  FileBatch batch;  // the .bin first, the .gltf that names it last
+  batch.write(bin,
+              [&](const std::filesystem::path& tmp) { writeBytesAtomically(tmp, std::as_bytes(std::span(binData))); });
+  batch.write(out, [&](const std::filesystem::path& tmp) { writeFileAtomically(tmp, text); });
+  batch.commit();
+  return text.size() + binData.size();
+}
+
 }  // namespace
 
 GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& assets, const AnimationRig& rig,
@@ -332,158 +471,48 @@ GltfExportReport exportHeadGltf(const GenericHead& head, const HeadAssets& asset
   if (hasMouth) mouthBytes = encodeLater(assets.mouthMap, format, options.textureSize);
   if (hasHair) hairBytes = encodeLater(assets.hairMap, "png", options.textureSize, options.hairMapPng);
 
-  tinygltf::Model m;
-  m.asset.version = "2.0";
-  m.asset.generator = std::string(kProgramName) + " " + std::string(kVersion);
-  BufferBuilder buf(m);
+  Assembly a{.format = format, .textureSize = options.textureSize};
+  a.m.asset.version = "2.0";
+  a.m.asset.generator = std::string(kProgramName) + " " + std::string(kVersion);
   tinygltf::Sampler sampler;
   sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
   sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
   sampler.wrapS = TINYGLTF_TEXTURE_WRAP_REPEAT;  // the skin's uvs pass 1 across the seam
   sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
-  m.samplers.push_back(sampler);
-  const Skeleton s = options.body ? buildBodySkeleton(m, buf, *options.body) : buildSkeleton(m, buf, rig);
-  GltfExportReport report;
-  report.joints = s.joints.size();
+  a.m.samplers.push_back(sampler);
+  a.s = options.body ? buildBodySkeleton(a.m, a.buf, *options.body) : buildSkeleton(a.m, a.buf, rig);
+  a.report.joints = a.s.joints.size();
+  a.roots = {a.s.neck};
 
-  // The skin: its targets from the rig (seam duplicates move as the vertex they copy).
-  const std::vector<uint32_t> source = rigVertexOf(assets.skin, rig);
-  std::vector<shader_abi::VertexInfluences> skinInfluences;
-  std::vector<glm::vec3> skinRest;
-  for (size_t v = 0; v < assets.skin.vertices.size(); ++v) {
-    skinInfluences.push_back(rig.influences[source[v]]);
-    skinRest.push_back(assets.skin.vertices[v].position);
-  }
-  const auto deformDisplayedSkin = [&](const FapValues& values) {
-    const std::vector<glm::vec3> moved = deformSkin(head, rig, values);
-    std::vector<glm::vec3> all(source.size());
-    for (size_t v = 0; v < source.size(); ++v)
-      all[v] = moved[source[v]] + (skinRest[v] - head.skin.vertices[source[v]].position);
-    return all;
-  };
-  const bool mpeg4 = options.morphs != MorphSet::Arkit, avatar = options.morphs != MorphSet::Mpeg4;
-  std::vector<MorphTarget> skinTargets;
-  if (mpeg4) skinTargets = buildMorphTargets(skinRest, skinInfluences, rig, deformDisplayedSkin);
-  if (avatar) {
-    appendTargets(skinTargets, avatarTargets(skinRest, deformDisplayedSkin));
-    appendTargets(skinTargets, arkitArcTargets(skinRest, skinInfluences, rig));
-  }
-  MeshPart skinPart{"skin", &assets.skin,
-                    addMaterial(m, "skin", addImage(m, buf, "face", faceBytes, format), false, false, 0.6)};
-  for (const auto& inf : skinInfluences) {
-    skinPart.joints.emplace_back();
-    skinPart.weights.emplace_back();
-    s.turnWeights(inf.extra.x, skinPart.joints.back(), skinPart.weights.back());
-  }
-  skinPart.targets = &skinTargets;
-  std::vector<std::pair<int, const std::vector<MorphTarget>*>> morphed;
-  std::vector<int> roots = {s.neck};
-  roots.push_back(addMesh(m, buf, skinPart, 0));
-  morphed.push_back({roots.back(), &skinTargets});
-  report.skinTargets = skinTargets.size();
-  report.vertices += assets.skin.vertices.size();
-
-  std::vector<MorphTarget> mouthTargets;
-  if (hasMouth) {
-    if (!rig.mouth) throw Error(ErrorKind::InvalidInput, "the animation rig has no mouth interior");
-    const MouthInterior& mouth = *rig.mouth;
-    if (mouth.mesh.vertices.size() != assets.mouth->vertices.size() ||
-        rig.mouthInfluences.size() != mouth.mesh.vertices.size())
-      throw Error(ErrorKind::InvalidInput, "the mouth does not match the animation rig");
-    std::vector<glm::vec3> rest;
-    for (const Vertex& v : mouth.mesh.vertices) rest.push_back(v.position);
-    const auto deform = [&](const FapValues& values) { return deformMouth(mouth, rig, values); };
-    if (mpeg4) mouthTargets = buildMorphTargets(rest, rig.mouthInfluences, rig, deform);
-    if (avatar) {
-      appendTargets(mouthTargets, avatarTargets(rest, deform));
-      appendTargets(mouthTargets, arkitArcTargets(rest, rig.mouthInfluences, rig));
-    }
-    MeshPart part{"mouth", &*assets.mouth,
-                  addMaterial(m, "mouth", addImage(m, buf, "mouth", mouthBytes, format), false, true, 0.4)};
-    for (size_t v = 0; v < rest.size(); ++v) {
-      part.joints.emplace_back();
-      part.weights.emplace_back();
-      s.turnWeights(rig.mouthInfluences[v].extra.x, part.joints.back(), part.weights.back());
-    }
-    part.targets = &mouthTargets;
-    roots.push_back(addMesh(m, buf, part, 0));
-    morphed.push_back({roots.back(), &mouthTargets});
-    report.mouthTargets = mouthTargets.size();
-    report.vertices += rest.size();
-  }
-  auto rigid = [&](const std::string& name, const TriangleMesh& mesh, int material, int joint,
-                   const std::vector<MorphTarget>* targets = nullptr) {
-    MeshPart part{name, &mesh, material};
-    part.targets = targets && !targets->empty() ? targets : nullptr;
-    part.joints.assign(mesh.vertices.size(), glm::u8vec4(uint8_t(joint), 0, 0, 0));
-    part.weights.assign(mesh.vertices.size(), glm::vec4(1, 0, 0, 0));
-    roots.push_back(addMesh(m, buf, part, 0));
-    report.vertices += mesh.vertices.size();
-  };
+  std::vector<MorphTarget> skinTargets, mouthTargets, leftLooks, rightLooks;
+  addSkin(a, head, assets, rig, options, faceBytes, skinTargets);
+  if (hasMouth) addMouth(a, assets, rig, options, mouthBytes, mouthTargets);
   if (hasHair)
-    rigid("hair", *assets.hair, addMaterial(m, "hair", addImage(m, buf, "hair", hairBytes, "png"), true, true, 0.8),
-          s.headJoint >= 0 ? s.headJoint : kHeadTurnSteps);
-  if (options.body) {  // the bust and the body, skinned to the body's joints and stood in its T-pose
-    const AvatarBody& body = *options.body;
-    const auto bustBytes = encodeLater(assets.bustMap, format, options.textureSize);
-    MeshPart bust{"bust", &body.bust.mesh,
-                  addMaterial(m, "bust", addImage(m, buf, "bust", bustBytes, format), false, false, 0.8)};
-    bust.joints = body.bust.joints, bust.weights = body.bust.weights;
-    roots.push_back(addMesh(m, buf, bust, 0));
-    MeshPart rest{"body", &body.body.mesh, addMaterial(m, "body", -1, false, false, 0.8)};
-    rest.joints = body.body.joints, rest.weights = body.body.weights, rest.colours = &body.body.colours;
-    roots.push_back(addMesh(m, buf, rest, 0));
-    report.vertices += body.bust.mesh.vertices.size() + body.body.mesh.vertices.size();
-  } else if (assets.bust && !assets.bustMap.empty()) {  // still: on the first joint, which head rotation does not turn
-    const auto bustBytes = encodeLater(assets.bustMap, format, options.textureSize);
-    rigid("bust", *assets.bust, addMaterial(m, "bust", addImage(m, buf, "bust", bustBytes, format), false, false, 0.8),
-          0);
-  }
-  const int eyeMaterial = addMaterial(m, "eye", addImage(m, buf, "eye", eyeBytes, format), false, false, 0.1);
-  std::vector<MorphTarget> leftLooks, rightLooks;
-  if (avatar) {
+    a.rigid("hair", *assets.hair,
+            addMaterial(a.m, "hair", addImage(a.m, a.buf, "hair", hairBytes, "png"), true, true, 0.8),
+            a.s.headJoint >= 0 ? a.s.headJoint : kHeadTurnSteps);
+  addBust(a, assets, options);
+  const int eyeMaterial = addMaterial(a.m, "eye", addImage(a.m, a.buf, "eye", eyeBytes, format), false, false, 0.1);
+  if (options.morphs != MorphSet::Mpeg4) {
     leftLooks = eyeLookTargets(assets.leftEye, glm::vec3(rig.uniforms.leftEye), true);
     rightLooks = eyeLookTargets(assets.rightEye, glm::vec3(rig.uniforms.rightEye), false);
   }
-  rigid("eye_left_ball", assets.leftEye, eyeMaterial, s.leftEyeJoint, &leftLooks);
-  rigid("eye_right_ball", assets.rightEye, eyeMaterial, s.rightEyeJoint, &rightLooks);
-  report.eyeTargets = leftLooks.size() + rightLooks.size();
-  report.meshes = m.meshes.size();
+  a.rigid("eye_left_ball", assets.leftEye, eyeMaterial, a.s.leftEyeJoint, &leftLooks);
+  a.rigid("eye_right_ball", assets.rightEye, eyeMaterial, a.s.rightEyeJoint, &rightLooks);
+  a.report.eyeTargets = leftLooks.size() + rightLooks.size();
+  a.report.meshes = a.m.meshes.size();
 
   if (options.animation) {
-    addAnimation(m, buf, options, head, rig, s, morphed);
-    report.frames = options.animation->frames.size();
+    addAnimation(a.m, a.buf, options, head, rig, a.s, a.morphed);
+    a.report.frames = options.animation->frames.size();
   }
   tinygltf::Scene scene;
   scene.name = "Face Styler head";
-  scene.nodes = roots;
-  m.scenes.push_back(scene);
-  m.defaultScene = 0;
-
-  // Serialise: GLB in one file; .gltf with its buffer in NAME.bin beside it.
-  const bool binary = ext == ".glb";
-  const std::filesystem::path bin = std::filesystem::path(out).replace_extension(".bin");
-  std::vector<unsigned char> binData;
-  if (!binary) binData = std::move(m.buffers[0].data), m.buffers[0].data.clear();
-  tinygltf::TinyGLTF writer;
-  std::ostringstream stream;
-  if (!writer.WriteGltfSceneToStream(&m, stream, false, binary))
-    throwFileError(ErrorKind::Io, out.string(), "the glTF writer failed");
-  if (binary) {
-    writeFileAtomically(out, stream.str());
-    report.bytes = stream.str().size();
-    return report;
-  }
-  nlohmann::json doc = nlohmann::json::parse(stream.str());
-  doc["buffers"][0] = {{"byteLength", binData.size()}, {"uri", bin.filename().string()}};
-  const std::string text = doc.dump(1);
-  FileBatch batch;  // the .bin first, the .gltf that names it last
-  batch.write(bin,
-              [&](const std::filesystem::path& tmp) { writeBytesAtomically(tmp, std::as_bytes(std::span(binData))); });
-  batch.write(out, [&](const std::filesystem::path& tmp) { writeFileAtomically(tmp, text); });
-  batch.commit();
-  report.bytes = text.size() + binData.size();
-  return report;
+  scene.nodes = a.roots;
+  a.m.scenes.push_back(scene);
+  a.m.defaultScene = 0;
+  a.report.bytes = serialise(a.m, out);
+  return a.report;
 }
 
 }  // namespace facestyler
