@@ -243,89 +243,148 @@ int AvatarBody::joint(const std::string& name) const {
   return -1;
 }
 
-AvatarBody buildAvatarBody(const GenericBody& generic, const TriangleMesh& bust, const Image8& bustMap,
-                           const AnimationRig& rig) {
-  if (generic.body.vertices.empty()) throw Error(ErrorKind::InvalidInput, "the generic body is empty");
-  if (bust.vertices.empty()) throw Error(ErrorKind::InvalidInput, "the head has no bust to stand a body under");
+namespace {
+
+using Graph = std::vector<std::vector<uint32_t>>;
+
+// The skeleton in the generic body's own pose: its joints by name and part,
+// and each joint's segment (to its first child; the trunk's up the spine).
+struct BodySkeleton {
+  Skeleton s;
+  int hips = -1, spine = -1, spine2 = -1, neck = -1, head = -1, leftEye = -1, rightEye = -1;
+  std::map<std::string, int> armRoot;  // "Left"/"Right": the upper arm
+  float hipY = 0.0f;
+  glm::vec3 neckAt{0.0f};
+  std::vector<int> childOf;  // a joint's segment's far end
+  float crotchY() const { return hipY - 0.08f; }
+};
+
+glm::vec3 trunkAt(const TriangleMesh& body, float y) {
+  const glm::vec3 c = centroid(
+      body, [&](glm::vec3 p) { return std::abs(p.y - y) < 0.01f && std::abs(p.x) < 0.15f; }, glm::vec3(0, y, 0));
+  return glm::vec3(0.0f, y, c.z);
+}
+
+// One side's arm: shoulder, upper arm, forearm, hand and five fingers of four joints.
+void addArm(BodySkeleton& k, const TriangleMesh& body, const Graph& adj, float side) {
+  static constexpr const char* kFingers[] = {"Thumb", "Index", "Middle", "Ring", "Pinky"};
+  Skeleton& s = k.s;
+  const std::string S = side > 0 ? "Left" : "Right";
+  const Part P = side > 0 ? Part::LeftArm : Part::RightArm;
+  const Arm arm = findArm(body, adj, side);
+  const int shoulder =
+      s.add(S + "Shoulder", k.spine2, glm::vec3(side * 0.03f, arm.shoulder.y + 0.03f, arm.shoulder.z), Part::Trunk);
+  const int upper = s.add(S + "Arm", shoulder, arm.shoulder, P);
+  const int fore = s.add(S + "ForeArm", upper, arm.elbow, P);
+  const int hand = s.add(S + "Hand", fore, arm.wrist, P);
+  for (size_t f = 0; f < 5; ++f) {
+    int parent = hand;
+    for (size_t j = 0; j < 4; ++j)
+      parent = s.add(S + "Hand" + kFingers[f] + std::to_string(j + 1), parent, arm.fingers[f][j], P);
+  }
+  k.armRoot[S] = upper;
+}
+
+// One side's leg: hip, knee, ankle, the ball of the foot and the toes' end.
+void addLeg(BodySkeleton& k, const GenericBody& generic, float side) {
   const TriangleMesh& body = generic.body;
   const float H = generic.height;
-  const auto adj = adjacency(body);
-
-  // --- Joints, in the generic body's own pose.
-  Skeleton s;
-  auto trunkAt = [&](float y) {
-    const glm::vec3 c = centroid(
-        body, [&](glm::vec3 p) { return std::abs(p.y - y) < 0.01f && std::abs(p.x) < 0.15f; }, glm::vec3(0, y, 0));
-    return glm::vec3(0.0f, y, c.z);
+  Skeleton& s = k.s;
+  const std::string S = side > 0 ? "Left" : "Right";
+  const Part L = side > 0 ? Part::LeftLeg : Part::RightLeg;
+  auto legAt = [&](float y) {
+    return centroid(
+        body, [&](glm::vec3 p) { return std::abs(p.y - y) < 0.01f && side * p.x > 0.02f && side * p.x < 0.3f; },
+        glm::vec3(side * 0.09f, y, 0));
   };
-  const float hipY = kHipJoint * H + 0.02f, neckY = generic.cutY - 0.04f;
-  const int hips = s.add("Hips", -1, trunkAt(hipY), Part::Trunk);
-  const int spine = s.add("Spine", hips, trunkAt(hipY + 0.10f * (neckY - hipY) / 0.5f), Part::Trunk);
-  const int spine1 = s.add("Spine1", spine, trunkAt(hipY + 0.21f * (neckY - hipY) / 0.5f), Part::Trunk);
-  const int spine2 = s.add("Spine2", spine1, trunkAt(hipY + 0.34f * (neckY - hipY) / 0.5f), Part::Trunk);
-  const glm::vec3 neckAt(0.0f, neckY, glm::vec3(rig.uniforms.headPivot).z - 0.01f);
-  const int neck = s.add("Neck", spine2, neckAt, Part::Trunk);
-  const glm::vec3 pivot(rig.uniforms.headPivot);
-  const int head = s.add("Head", neck, pivot, Part::Trunk);
-  s.add("HeadTop_End", head, pivot + glm::vec3(0, 0.18f, 0), Part::Trunk);
-  const int leftEye = s.add("LeftEye", head, glm::vec3(rig.uniforms.leftEye), Part::Trunk);
-  const int rightEye = s.add("RightEye", head, glm::vec3(rig.uniforms.rightEye), Part::Trunk);
-  static constexpr const char* kFingers[] = {"Thumb", "Index", "Middle", "Ring", "Pinky"};
-  std::map<std::string, int> armRoot;
-  for (const float side : {1.0f, -1.0f}) {
-    const std::string S = side > 0 ? "Left" : "Right";
-    const Part P = side > 0 ? Part::LeftArm : Part::RightArm;
-    const Arm arm = findArm(body, adj, side);
-    const int shoulder =
-        s.add(S + "Shoulder", spine2, glm::vec3(side * 0.03f, arm.shoulder.y + 0.03f, arm.shoulder.z), Part::Trunk);
-    const int upper = s.add(S + "Arm", shoulder, arm.shoulder, P);
-    const int fore = s.add(S + "ForeArm", upper, arm.elbow, P);
-    const int hand = s.add(S + "Hand", fore, arm.wrist, P);
-    for (size_t f = 0; f < 5; ++f) {
-      int parent = hand;
-      for (size_t k = 0; k < 4; ++k)
-        parent = s.add(S + "Hand" + kFingers[f] + std::to_string(k + 1), parent, arm.fingers[f][k], P);
-    }
-    armRoot[S] = upper;
-    const Part L = side > 0 ? Part::LeftLeg : Part::RightLeg;
-    auto legAt = [&](float y) {
-      return centroid(
-          body, [&](glm::vec3 p) { return std::abs(p.y - y) < 0.01f && side * p.x > 0.02f && side * p.x < 0.3f; },
-          glm::vec3(side * 0.09f, y, 0));
-    };
-    const glm::vec3 hipJoint(side * 0.09f, hipY - 0.03f, trunkAt(hipY - 0.03f).z);
-    const int up = s.add(S + "UpLeg", hips, hipJoint, L);
-    const int knee = s.add(S + "Leg", up, legAt(kKnee * H), L);
-    const glm::vec3 ankle = legAt(kAnkle * H + 0.03f);
-    const int foot = s.add(S + "Foot", knee, ankle, L);
-    float front = ankle.z;
-    for (const Vertex& v : body.vertices)
-      if (side * v.position.x > 0.02f && v.position.y < 0.05f) front = std::max(front, v.position.z);
-    const glm::vec3 ball = centroid(
-        body,
-        [&](glm::vec3 p) {
-          return side * p.x > 0.02f && p.y < 0.06f && std::abs(p.z - (ankle.z + 0.7f * (front - ankle.z))) < 0.01f;
-        },
-        ankle + glm::vec3(0, -0.05f, 0.1f));
-    const int toe = s.add(S + "ToeBase", foot, ball, L);
-    s.add(S + "Toe_End", toe, glm::vec3(ball.x, ball.y, front), L);
-  }
+  const glm::vec3 hipJoint(side * 0.09f, k.hipY - 0.03f, trunkAt(body, k.hipY - 0.03f).z);
+  const int up = s.add(S + "UpLeg", k.hips, hipJoint, L);
+  const int knee = s.add(S + "Leg", up, legAt(kKnee * H), L);
+  const glm::vec3 ankle = legAt(kAnkle * H + 0.03f);
+  const int foot = s.add(S + "Foot", knee, ankle, L);
+  float front = ankle.z;
+  for (const Vertex& v : body.vertices)
+    if (side * v.position.x > 0.02f && v.position.y < 0.05f) front = std::max(front, v.position.z);
+  const glm::vec3 ball = centroid(
+      body,
+      [&](glm::vec3 p) {
+        return side * p.x > 0.02f && p.y < 0.06f && std::abs(p.z - (ankle.z + 0.7f * (front - ankle.z))) < 0.01f;
+      },
+      ankle + glm::vec3(0, -0.05f, 0.1f));
+  const int toe = s.add(S + "ToeBase", foot, ball, L);
+  s.add(S + "Toe_End", toe, glm::vec3(ball.x, ball.y, front), L);
+}
 
-  // --- Weights: nearest bone segments among the vertex's part's bones.
-  std::vector<int> childOf(s.joints.size(), -1);  // the segment's far end
-  // A joint's segment runs to its first child (for the trunk's joints: up the spine).
+BodySkeleton placeJoints(const GenericBody& generic, const Graph& adj, const AnimationRig& rig) {
+  const TriangleMesh& body = generic.body;
+  BodySkeleton k;
+  Skeleton& s = k.s;
+  k.hipY = kHipJoint * generic.height + 0.02f;
+  const float hipY = k.hipY, neckY = generic.cutY - 0.04f;
+  k.hips = s.add("Hips", -1, trunkAt(body, hipY), Part::Trunk);
+  k.spine = s.add("Spine", k.hips, trunkAt(body, hipY + 0.10f * (neckY - hipY) / 0.5f), Part::Trunk);
+  const int spine1 = s.add("Spine1", k.spine, trunkAt(body, hipY + 0.21f * (neckY - hipY) / 0.5f), Part::Trunk);
+  k.spine2 = s.add("Spine2", spine1, trunkAt(body, hipY + 0.34f * (neckY - hipY) / 0.5f), Part::Trunk);
+  k.neckAt = glm::vec3(0.0f, neckY, glm::vec3(rig.uniforms.headPivot).z - 0.01f);
+  k.neck = s.add("Neck", k.spine2, k.neckAt, Part::Trunk);
+  const glm::vec3 pivot(rig.uniforms.headPivot);
+  k.head = s.add("Head", k.neck, pivot, Part::Trunk);
+  s.add("HeadTop_End", k.head, pivot + glm::vec3(0, 0.18f, 0), Part::Trunk);
+  k.leftEye = s.add("LeftEye", k.head, glm::vec3(rig.uniforms.leftEye), Part::Trunk);
+  k.rightEye = s.add("RightEye", k.head, glm::vec3(rig.uniforms.rightEye), Part::Trunk);
+  for (const float side : {1.0f, -1.0f}) {
+    addArm(k, body, adj, side);
+    addLeg(k, generic, side);
+  }
+  k.childOf.assign(s.joints.size(), -1);
   for (size_t j = 0; j < s.joints.size(); ++j)
     for (size_t c = 0; c < s.joints.size(); ++c)
       if (s.joints[c].parent == int(j)) {
-        childOf[j] = int(c);
+        k.childOf[j] = int(c);
         break;
       }
-  childOf[size_t(spine2)] = neck;
-  childOf[size_t(hips)] = spine;
+  k.childOf[size_t(k.spine2)] = k.neck;
+  k.childOf[size_t(k.hips)] = k.spine;
+  return k;
+}
+
+// Both meshes as one graph: the body, then the bust, coincident positions
+// joined; `coincident` receives the pairs (bust vertex, body vertex).
+Graph joinedGraph(const TriangleMesh& body, const Graph& adj, const TriangleMesh& bust,
+                  std::vector<std::pair<uint32_t, uint32_t>>& coincident) {
+  const size_t nb = body.vertices.size(), n = nb + bust.vertices.size();
+  auto position = [&](size_t v) { return v < nb ? body.vertices[v].position : bust.vertices[v - nb].position; };
+  Graph graph = adj;
+  graph.resize(n);
+  const auto bustAdj = adjacency(bust);
+  for (size_t v = 0; v < bustAdj.size(); ++v)
+    for (uint32_t w : bustAdj[v]) graph[nb + v].push_back(uint32_t(nb + w));
+  std::unordered_map<uint64_t, uint32_t> at;
+  auto key = [](glm::vec3 p) {
+    const auto q = glm::i64vec3(glm::round(p * 1e5f));
+    return uint64_t(q.x * 73856093) ^ uint64_t(q.y * 19349663) ^ uint64_t(q.z * 83492791);
+  };
+  for (size_t v = 0; v < nb; ++v) at.emplace(key(position(v)), uint32_t(v));
+  for (size_t v = nb; v < n; ++v)
+    if (auto it = at.find(key(position(v)));
+        it != at.end() && glm::length(position(it->second) - position(v)) < 1e-4f) {
+      graph[v].push_back(it->second);
+      graph[it->second].push_back(uint32_t(v));
+      coincident.push_back({uint32_t(v), it->second});
+    }
+  return graph;
+}
+
+// Weights: nearest bone segments among the vertex's part's bones, smoothed
+// over the joined graph; a vertex a row, a joint a column (the body's
+// vertices, then the bust's).
+std::vector<std::vector<float>> skinWeights(const GenericBody& generic, const Graph& adj, const TriangleMesh& bust,
+                                            const BodySkeleton& k) {
+  const TriangleMesh& body = generic.body;
+  const Skeleton& s = k.s;
   std::vector<bool> weighted(s.joints.size(), false);
   for (size_t j = 0; j < s.joints.size(); ++j)
-    weighted[j] = childOf[j] >= 0 && int(j) != head && s.joints[j].name.find("Eye") == std::string::npos;
-  const float crotchY = hipY - 0.08f;
+    weighted[j] = k.childOf[j] >= 0 && int(j) != k.head && s.joints[j].name.find("Eye") == std::string::npos;
   auto allowed = [&](Part vertexPart, size_t j) {
     if (!weighted[j]) return false;
     if (s.part[j] == vertexPart) return true;
@@ -336,44 +395,25 @@ AvatarBody buildAvatarBody(const GenericBody& generic, const TriangleMesh& bust,
     if (vertexPart == Part::RightArm) return n == "RightShoulder" || n == "Spine2";
     return n == "Hips";
   };
-  // Both meshes as one graph: the body, then the bust, coincident positions joined.
   const size_t nb = body.vertices.size(), n = nb + bust.vertices.size();
   auto position = [&](size_t v) { return v < nb ? body.vertices[v].position : bust.vertices[v - nb].position; };
-  std::vector<std::vector<uint32_t>> graph = adj;
-  graph.resize(n);
-  std::vector<std::pair<uint32_t, uint32_t>> coincident;  // (bust vertex, body vertex)
-  {
-    const auto bustAdj = adjacency(bust);
-    for (size_t v = 0; v < bustAdj.size(); ++v)
-      for (uint32_t w : bustAdj[v]) graph[nb + v].push_back(uint32_t(nb + w));
-    std::unordered_map<uint64_t, uint32_t> at;
-    auto key = [](glm::vec3 p) {
-      const auto q = glm::i64vec3(glm::round(p * 1e5f));
-      return uint64_t(q.x * 73856093) ^ uint64_t(q.y * 19349663) ^ uint64_t(q.z * 83492791);
-    };
-    for (size_t v = 0; v < nb; ++v) at.emplace(key(position(v)), uint32_t(v));
-    for (size_t v = nb; v < n; ++v)
-      if (auto it = at.find(key(position(v)));
-          it != at.end() && glm::length(position(it->second) - position(v)) < 1e-4f) {
-        graph[v].push_back(it->second);
-        graph[it->second].push_back(uint32_t(v));
-        coincident.push_back({uint32_t(v), it->second});
-      }
-  }
+  std::vector<std::pair<uint32_t, uint32_t>> coincident;
+  const Graph graph = joinedGraph(body, adj, bust, coincident);
   const size_t J = s.joints.size();
   std::vector<std::vector<float>> w(n, std::vector<float>(J, 0.0f));
   for (size_t v = 0; v < n; ++v) {
     const glm::vec3 p = position(v);
     // The neck's end of the bust, where the head's skin meets it, is the Neck's alone.
     if (v >= nb && p.y > generic.cutY - 0.015f) {
-      w[v][size_t(neck)] = 1.0f;
+      w[v][size_t(k.neck)] = 1.0f;
       continue;
     }
-    const Part part = partOf(p, crotchY);
+    const Part part = partOf(p, k.crotchY());
     float total = 0.0f;
     for (size_t j = 0; j < J; ++j) {
       if (!allowed(part, j)) continue;
-      const float d = std::max(segmentDistance(p, s.joints[j].position, s.joints[size_t(childOf[j])].position), 0.005f);
+      const float d =
+          std::max(segmentDistance(p, s.joints[j].position, s.joints[size_t(k.childOf[j])].position), 0.005f);
       w[v][j] = 1.0f / (d * d * d * d);
       total += w[v][j];
     }
@@ -392,99 +432,126 @@ AvatarBody buildAvatarBody(const GenericBody& generic, const TriangleMesh& bust,
     w = std::move(next);
   }
   for (const auto& [bustVertex, bodyVertex] : coincident) w[bustVertex] = w[bodyVertex];  // one seam, no crack
-  auto topFour = [&](size_t v, glm::u8vec4& joints, glm::vec4& weights) {
-    std::vector<size_t> order(J);
-    std::iota(order.begin(), order.end(), 0);
-    std::partial_sort(order.begin(), order.begin() + 4, order.end(),
-                      [&](size_t a, size_t b) { return w[v][a] > w[v][b]; });
-    float sum = 0.0f;
-    for (int k = 0; k < 4; ++k) sum += w[v][order[size_t(k)]];
-    for (int k = 0; k < 4; ++k) {
-      joints[k] = uint8_t(order[size_t(k)]);
-      weights[k] = w[v][order[size_t(k)]] / std::max(sum, 1e-30f);
-      if (weights[k] < 1e-4f) joints[k] = 0, weights[k] = 0.0f;
-    }
-    weights /= std::max(weights.x + weights.y + weights.z + weights.w, 1e-30f);
-  };
+  return w;
+}
 
-  // --- The T-pose: each arm's upper arm, forearm and hand turned straight out.
+// A vertex's four heaviest joints, their weights summing to 1.
+void topFour(const std::vector<float>& w, glm::u8vec4& joints, glm::vec4& weights) {
+  std::vector<size_t> order(w.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::partial_sort(order.begin(), order.begin() + 4, order.end(), [&](size_t a, size_t b) { return w[a] > w[b]; });
+  float sum = 0.0f;
+  for (int k = 0; k < 4; ++k) sum += w[order[size_t(k)]];
+  for (int k = 0; k < 4; ++k) {
+    joints[k] = uint8_t(order[size_t(k)]);
+    weights[k] = w[order[size_t(k)]] / std::max(sum, 1e-30f);
+    if (weights[k] < 1e-4f) joints[k] = 0, weights[k] = 0.0f;
+  }
+  weights /= std::max(weights.x + weights.y + weights.z + weights.w, 1e-30f);
+}
+
+// The T-pose: each arm's upper arm, forearm and hand turned straight out;
+// every joint's world transform from the generic pose.
+std::vector<glm::mat4> tPose(const BodySkeleton& k) {
+  const Skeleton& s = k.s;
+  const size_t J = s.joints.size();
   std::vector<glm::quat> local(J, glm::quat(1, 0, 0, 0));
   auto joint = [&](const std::string& name) {
     for (size_t j = 0; j < J; ++j)
       if (s.joints[j].name == name) return int(j);
     throw Error(ErrorKind::InvalidInput, "the avatar's skeleton has no " + name);
   };
-  {
-    for (const char* S : {"Left", "Right"}) {
-      const float side = std::string(S) == "Left" ? 1.0f : -1.0f;
-      const int upper = armRoot[S];
-      const int fore = childOf[size_t(upper)], hand = childOf[size_t(fore)];
-      // Each segment's far end: the elbow, the wrist, the middle finger's root.
-      const std::pair<int, int> chain[] = {{upper, fore}, {fore, hand}, {hand, joint(std::string(S) + "HandMiddle1")}};
-      for (const auto& [j, end] : chain) {
-        const std::vector<glm::mat4> world = worldPose(s, local);
-        const glm::vec3 from(world[size_t(j)] * glm::vec4(s.joints[size_t(j)].position, 1.0f));
-        const glm::vec3 to(world[size_t(j)] * glm::vec4(s.joints[size_t(end)].position, 1.0f));
-        const glm::quat turn(glm::normalize(to - from), glm::vec3(side, 0.0f, 0.0f));  // from one to the other
-        // The turn in the joint's own frame: its parents' pose is a rotation too.
-        const glm::quat parent = glm::quat_cast(glm::mat3(world[size_t(j)]));
-        local[size_t(j)] = glm::inverse(parent) * turn * parent * local[size_t(j)];
-      }
+  for (const char* S : {"Left", "Right"}) {
+    const float side = std::string(S) == "Left" ? 1.0f : -1.0f;
+    const int upper = k.armRoot.at(S);
+    const int fore = k.childOf[size_t(upper)], hand = k.childOf[size_t(fore)];
+    // Each segment's far end: the elbow, the wrist, the middle finger's root.
+    const std::pair<int, int> chain[] = {{upper, fore}, {fore, hand}, {hand, joint(std::string(S) + "HandMiddle1")}};
+    for (const auto& [j, end] : chain) {
+      const std::vector<glm::mat4> world = worldPose(s, local);
+      const glm::vec3 from(world[size_t(j)] * glm::vec4(s.joints[size_t(j)].position, 1.0f));
+      const glm::vec3 to(world[size_t(j)] * glm::vec4(s.joints[size_t(end)].position, 1.0f));
+      const glm::quat turn(glm::normalize(to - from), glm::vec3(side, 0.0f, 0.0f));  // from one to the other
+      // The turn in the joint's own frame: its parents' pose is a rotation too.
+      const glm::quat parent = glm::quat_cast(glm::mat3(world[size_t(j)]));
+      local[size_t(j)] = glm::inverse(parent) * turn * parent * local[size_t(j)];
     }
   }
-  const std::vector<glm::mat4> pose = worldPose(s, local);
-  AvatarBody out;
-  auto stand = [&](const TriangleMesh& mesh, size_t first, SkinnedMesh& to) {
-    to.mesh = mesh;
-    to.joints.resize(mesh.vertices.size());
-    to.weights.resize(mesh.vertices.size());
-    for (size_t v = 0; v < mesh.vertices.size(); ++v) {
-      topFour(first + v, to.joints[v], to.weights[v]);
-      glm::mat4 m(0.0f);
-      for (int k = 0; k < 4; ++k) m += to.weights[v][k] * pose[to.joints[v][k]];
-      Vertex& x = to.mesh.vertices[v];
-      x.position = glm::vec3(m * glm::vec4(x.position, 1.0f));
-      const glm::vec3 nrm = glm::mat3(m) * x.normal;
-      x.normal = glm::length(nrm) > 1e-8f ? glm::normalize(nrm) : x.normal;
-    }
-  };
-  stand(body, 0, out.body);
-  stand(bust, nb, out.bust);
-  for (size_t j = 0; j < J; ++j) {
-    BodyJoint posed = s.joints[j];
-    posed.position = glm::vec3(pose[j] * glm::vec4(posed.position, 1.0f));
-    out.joints.push_back(posed);
-  }
-  out.hips = hips, out.neck = neck, out.head = head, out.leftEye = leftEye, out.rightEye = rightEye;
+  return worldPose(s, local);
+}
 
-  // --- Colours: clothes from the chest's band of the bust map, hands the neck's skin.
+// `mesh` skinned (its weights from row `first` on) and stood in `pose`.
+void stand(const TriangleMesh& mesh, const std::vector<std::vector<float>>& w, size_t first,
+           const std::vector<glm::mat4>& pose, SkinnedMesh& to) {
+  to.mesh = mesh;
+  to.joints.resize(mesh.vertices.size());
+  to.weights.resize(mesh.vertices.size());
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+    topFour(w[first + v], to.joints[v], to.weights[v]);
+    glm::mat4 m(0.0f);
+    for (int k = 0; k < 4; ++k) m += to.weights[v][k] * pose[to.joints[v][k]];
+    Vertex& x = to.mesh.vertices[v];
+    x.position = glm::vec3(m * glm::vec4(x.position, 1.0f));
+    const glm::vec3 nrm = glm::mat3(m) * x.normal;
+    x.normal = glm::length(nrm) > 1e-8f ? glm::normalize(nrm) : x.normal;
+  }
+}
+
+// Colours: clothes from the chest's band of the bust map, hands the neck's
+// skin, dark trousers and shoes (a colour a body vertex, as in the generic pose).
+std::vector<glm::vec3> bodyColours(const GenericBody& generic, const TriangleMesh& bust, const Image8& bustMap,
+                                   const BodySkeleton& k) {
+  const TriangleMesh& body = generic.body;
+  const Skeleton& s = k.s;
   float bustBottom = 1e30f;
   for (const Vertex& v : bust.vertices) bustBottom = std::min(bustBottom, v.position.y);
   const glm::vec3 clothes = medianColour(
       bust, bustMap, [&](glm::vec3 p) { return p.y < bustBottom + 0.05f && p.z > 0.0f; },
       glm::vec3(0.18f, 0.2f, 0.25f));
   const glm::vec3 skin = medianColour(
-      bust, bustMap, [&](glm::vec3 p) { return p.y > generic.cutY - 0.05f && p.z > neckAt.z; },
+      bust, bustMap, [&](glm::vec3 p) { return p.y > generic.cutY - 0.05f && p.z > k.neckAt.z; },
       glm::vec3(0.6f, 0.42f, 0.33f));
   const glm::vec3 trousers(0.05f, 0.055f, 0.07f), shoes(0.02f, 0.02f, 0.02f);
-  for (size_t v = 0; v < nb; ++v) {
+  std::vector<glm::vec3> colours;
+  for (size_t v = 0; v < body.vertices.size(); ++v) {
     const glm::vec3 p = body.vertices[v].position;
-    const Part part = partOf(p, crotchY);
+    const Part part = partOf(p, k.crotchY());
     glm::vec3 c = clothes;
     if (part == Part::LeftArm || part == Part::RightArm) {
-      const glm::vec3 wrist =
-          s.joints[size_t(childOf[size_t(childOf[size_t(armRoot[part == Part::LeftArm ? "Left" : "Right"])])])]
-              .position;
-      const glm::vec3 elbow =
-          s.joints[size_t(childOf[size_t(armRoot[part == Part::LeftArm ? "Left" : "Right"])])].position;
+      const int upper = k.armRoot.at(part == Part::LeftArm ? "Left" : "Right");
+      const glm::vec3 elbow = s.joints[size_t(k.childOf[size_t(upper)])].position;
+      const glm::vec3 wrist = s.joints[size_t(k.childOf[size_t(k.childOf[size_t(upper)])])].position;
       c = glm::dot(p - wrist, glm::normalize(wrist - elbow)) > -0.01f ? skin : clothes;
     } else if (p.y < 0.09f) {
       c = shoes;
-    } else if (p.y < hipY + 0.06f) {
+    } else if (p.y < k.hipY + 0.06f) {
       c = trousers;
     }
-    out.body.colours.push_back(c);
+    colours.push_back(c);
   }
+  return colours;
+}
+
+}  // namespace
+
+AvatarBody buildAvatarBody(const GenericBody& generic, const TriangleMesh& bust, const Image8& bustMap,
+                           const AnimationRig& rig) {
+  if (generic.body.vertices.empty()) throw Error(ErrorKind::InvalidInput, "the generic body is empty");
+  if (bust.vertices.empty()) throw Error(ErrorKind::InvalidInput, "the head has no bust to stand a body under");
+  const Graph adj = adjacency(generic.body);
+  const BodySkeleton k = placeJoints(generic, adj, rig);
+  const std::vector<std::vector<float>> w = skinWeights(generic, adj, bust, k);
+  const std::vector<glm::mat4> pose = tPose(k);
+  AvatarBody out;
+  stand(generic.body, w, 0, pose, out.body);
+  stand(bust, w, generic.body.vertices.size(), pose, out.bust);
+  for (size_t j = 0; j < k.s.joints.size(); ++j) {
+    BodyJoint posed = k.s.joints[j];
+    posed.position = glm::vec3(pose[j] * glm::vec4(posed.position, 1.0f));
+    out.joints.push_back(posed);
+  }
+  out.hips = k.hips, out.neck = k.neck, out.head = k.head, out.leftEye = k.leftEye, out.rightEye = k.rightEye;
+  out.body.colours = bodyColours(generic, bust, bustMap, k);
   return out;
 }
 
