@@ -91,17 +91,23 @@ Image8 shadeMap(const Image8& albedo, const TriangleMesh& mesh, const ShLight& l
   return out;
 }
 
-FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, const CylinderProjection& cylinder,
-                      const ShLight& light, const FinishOptions& options) {
-  const Image8& map = baked.map;
-  const int w = map.width, h = map.height;
-  const int rs = std::min(kRasterSide, std::max(w, h));
-  const CylinderRaster raster = rasterizeOnCylinder(surface, cylinder, rs);
-  auto rasterTexel = [&](int x, int y) {
+namespace {
+
+// The map's texels on the surface's raster (at most kRasterSide a side).
+struct MapRaster {
+  CylinderRaster raster;
+  int rs = 0, w = 0, h = 0;
+  size_t texel(int x, int y) const {
     return size_t(std::min(rs - 1, y * rs / h)) * size_t(rs) + size_t(std::min(rs - 1, x * rs / w));
-  };
-  // Which seen texels lend their detail, and the prior: their median.
-  std::vector<uint8_t> source(size_t(w) * size_t(h), 0);
+  }
+};
+
+// Which seen texels lend their detail (1 in the mask), and the median of a
+// sample of them (linear), the fill's prior where none is given.
+std::optional<glm::vec3> detailSources(const Image8& map, const TriangleMesh& surface, const MapRaster& r,
+                                       const FinishOptions& options, std::vector<uint8_t>& source) {
+  const int w = map.width, h = map.height;
+  source.assign(size_t(w) * size_t(h), 0);
   std::vector<float> channel[3];
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -113,7 +119,7 @@ FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, cons
         lends = glm::length(lin - *options.prior) < 0.8f * glm::length(lin - *options.transparentNear);
       }
       if (options.regions) {
-        const int64_t v = raster.nearestVertex(surface, rasterTexel(x, y));
+        const int64_t v = r.raster.nearestVertex(surface, r.texel(x, y));
         lends = v >= 0 && size_t(v) < options.regions->size() && lendsDetail((*options.regions)[size_t(v)]);
       }
       if (!lends) continue;
@@ -121,31 +127,25 @@ FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, cons
       if ((x + y) % 7 == 0)  // a sample is enough for the median
         for (int c = 0; c < 3; ++c) channel[c].push_back(decodeMapValue(p[c]));
     }
-  CompletionOptions completion;
-  completion.prior = options.prior;
-  if (!completion.prior && !channel[0].empty()) {
-    glm::vec3 median;
-    for (int c = 0; c < 3; ++c) {
-      std::nth_element(channel[c].begin(), channel[c].begin() + std::ptrdiff_t(channel[c].size() / 2),
-                       channel[c].end());
-      median[c] = channel[c][channel[c].size() / 2];
-    }
-    completion.prior = median;
+  if (options.prior) return options.prior;
+  if (channel[0].empty()) return std::nullopt;
+  glm::vec3 median;
+  for (int c = 0; c < 3; ++c) {
+    std::nth_element(channel[c].begin(), channel[c].begin() + std::ptrdiff_t(channel[c].size() / 2), channel[c].end());
+    median[c] = channel[c][channel[c].size() / 2];
   }
-  completion.vertical = options.vertical;
-  completion.mirror = options.mirror;
-  completion.detail = options.detail;
-  completion.detailScale = options.detailScale;
-  completion.seed = options.seed;
-  if (options.cover && options.coverEdge && options.coverColour)
-    completion.cover = coverOf(*options.cover, *options.coverEdge, cylinder, *options.coverColour);
-  FinishedMap out;
-  out.albedo = completeMap(map, source, completion, &out.stats);
+  return median;
+}
 
-  // The light at each raster texel's normal (1 where no surface), interpolated at full size.
+// The completed albedo shaded by the light at each raster texel's normal (1
+// where no surface), interpolated at full size; the bake's confidence as grey;
+// alpha 255 where seen well, else 0.
+void shadeAndCover(FinishedMap& out, const Image8& map, const TriangleMesh& surface, const MapRaster& r,
+                   const ShLight& light) {
+  const int w = map.width, h = map.height, rs = r.rs;
   std::vector<glm::vec3> irradiance(size_t(rs) * size_t(rs), glm::vec3(1.0f));
   for (size_t i = 0; i < irradiance.size(); ++i) {
-    const glm::vec3 n = raster.normal(surface, i);
+    const glm::vec3 n = r.raster.normal(surface, i);
     if (glm::length(n) > 0.0f) irradiance[i] = glm::max(shIrradiance(light, n), glm::vec3(0.0f));
   }
   out.shaded = Image8(w, h);
@@ -172,36 +172,64 @@ FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, cons
       a[3] = s[3] = a[3] == 255 ? 255 : 0;  // alpha: seen (specks not), as the thesis's maps
     }
   }
-  if (options.edge && options.edge->size() == surface.vertices.size()) {
-    // Hair: alpha = opacity. Seen texels by how much nearer the hair's colour
-    // than the skin's they are; unseen ones whole; thinning out in strands
-    // (noise fine across, long along the hair) towards the shell's edge.
-    const glm::vec3 hairColour = completion.prior.value_or(glm::vec3(0.1f));
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const size_t r = rasterTexel(x, y);
-        float alpha = 0.0f;
-        if (raster.triangle[r] >= 0) {
-          const float e = raster.interpolate(surface, *options.edge, r);
-          const float c = float(map.at(x, y)[3]) / 255.0f;
-          float hairness = 1.0f;
-          // (Only near the hairline, where a fringe or a parting meets the skin:
-          // over the crown a colour like the skin's is still hair, seen edge-on.)
-          if (options.transparentNear && c > 0.0f && e < 1.0f) {
-            const uint8_t* a = out.albedo.at(x, y);
-            const glm::vec3 lin(decodeMapValue(a[0]), decodeMapValue(a[1]), decodeMapValue(a[2]));
-            const float toHair = glm::length(lin - hairColour), toSkin = glm::length(lin - *options.transparentNear);
-            const float share = toSkin / std::max(toSkin + toHair, 1e-6f);
-            hairness = 1.0f - (1.0f - std::clamp((share - 0.3f) / 0.25f, 0.0f, 1.0f)) * (1.0f - e);
-          }
-          const float u = (float(x) + 0.5f) / float(w), v = (float(y) + 0.5f) / float(h);
-          const float strands = 0.65f * valueNoise(u, v, 240, 5, 11u) + 0.35f * valueNoise(u, v, 600, 12, 23u);
-          const float thin = std::clamp((e - 0.75f * strands) / 0.25f, 0.0f, 1.0f);
-          alpha = (c * hairness + (1.0f - c)) * thin;
+}
+
+// Hair: alpha = opacity. Seen texels by how much nearer the hair's colour
+// than the skin's they are; unseen ones whole; thinning out in strands
+// (noise fine across, long along the hair) towards the shell's edge.
+void hairOpacity(FinishedMap& out, const Image8& map, const TriangleMesh& surface, const MapRaster& r,
+                 const FinishOptions& options, const glm::vec3& hairColour) {
+  const int w = map.width, h = map.height;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t t = r.texel(x, y);
+      float alpha = 0.0f;
+      if (r.raster.triangle[t] >= 0) {
+        const float e = r.raster.interpolate(surface, *options.edge, t);
+        const float c = float(map.at(x, y)[3]) / 255.0f;
+        float hairness = 1.0f;
+        // (Only near the hairline, where a fringe or a parting meets the skin:
+        // over the crown a colour like the skin's is still hair, seen edge-on.)
+        if (options.transparentNear && c > 0.0f && e < 1.0f) {
+          const uint8_t* a = out.albedo.at(x, y);
+          const glm::vec3 lin(decodeMapValue(a[0]), decodeMapValue(a[1]), decodeMapValue(a[2]));
+          const float toHair = glm::length(lin - hairColour), toSkin = glm::length(lin - *options.transparentNear);
+          const float share = toSkin / std::max(toSkin + toHair, 1e-6f);
+          hairness = 1.0f - (1.0f - std::clamp((share - 0.3f) / 0.25f, 0.0f, 1.0f)) * (1.0f - e);
         }
-        out.albedo.at(x, y)[3] = out.shaded.at(x, y)[3] = uint8_t(std::lround(alpha * 255.0f));
+        const float u = (float(x) + 0.5f) / float(w), v = (float(y) + 0.5f) / float(h);
+        const float strands = 0.65f * valueNoise(u, v, 240, 5, 11u) + 0.35f * valueNoise(u, v, 600, 12, 23u);
+        const float thin = std::clamp((e - 0.75f * strands) / 0.25f, 0.0f, 1.0f);
+        alpha = (c * hairness + (1.0f - c)) * thin;
       }
-  }
+      out.albedo.at(x, y)[3] = out.shaded.at(x, y)[3] = uint8_t(std::lround(alpha * 255.0f));
+    }
+}
+
+}  // namespace
+
+FinishedMap finishMap(const BakeResult& baked, const TriangleMesh& surface, const CylinderProjection& cylinder,
+                      const ShLight& light, const FinishOptions& options) {
+  const Image8& map = baked.map;
+  MapRaster r;
+  r.w = map.width, r.h = map.height;
+  r.rs = std::min(kRasterSide, std::max(r.w, r.h));
+  r.raster = rasterizeOnCylinder(surface, cylinder, r.rs);
+  std::vector<uint8_t> source;
+  CompletionOptions completion;
+  completion.prior = detailSources(map, surface, r, options, source);
+  completion.vertical = options.vertical;
+  completion.mirror = options.mirror;
+  completion.detail = options.detail;
+  completion.detailScale = options.detailScale;
+  completion.seed = options.seed;
+  if (options.cover && options.coverEdge && options.coverColour)
+    completion.cover = coverOf(*options.cover, *options.coverEdge, cylinder, *options.coverColour);
+  FinishedMap out;
+  out.albedo = completeMap(map, source, completion, &out.stats);
+  shadeAndCover(out, map, surface, r, light);
+  if (options.edge && options.edge->size() == surface.vertices.size())
+    hairOpacity(out, map, surface, r, options, completion.prior.value_or(glm::vec3(0.1f)));
   return out;
 }
 
