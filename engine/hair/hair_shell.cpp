@@ -64,13 +64,16 @@ float periodic(const std::vector<std::pair<float, float>>& knots, float theta) {
   return knots.front().second;
 }
 
-}  // namespace
-
-HairShell buildHairShell(const GenericHead& head, const HairMesh& thesis, const HairStyle& style) {
+glm::vec3 skullCentre(const GenericHead& head) {
   auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
-  const glm::vec3 centre(0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y),
-                         0.5f * (P(11, 1).z + P(11, 6).z));
-  // The hairline as latitude over longitude: the forehead's border in front,
+  return {0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y), 0.5f * (P(11, 1).z + P(11, 6).z)};
+}
+
+// The hairline as latitude over longitude, (theta, phi) knots sorted by theta.
+std::vector<std::pair<float, float>> hairline(const GenericHead& head, const glm::vec3& centre,
+                                              const HairStyle& style) {
+  auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
+  // The forehead's border in front,
   // the temples, above (or, for longer hair, beside) the ears, then down to
   // the nape or lower behind them.
   auto knot = [&](const glm::vec3& p) {
@@ -104,11 +107,27 @@ HairShell buildHairShell(const GenericHead& head, const HairMesh& thesis, const 
   };
   std::sort(line.begin(), line.end());
 
+  return line;
+}
+
+// The shell's grid: each vertex's direction from the centre, its radius and
+// the skin's below it, and its edge (0 on the hairline).
+struct ShellGrid {
+  std::vector<glm::vec3> dirs;
+  std::vector<float> radius, skin, edge;
+};
+
+ShellGrid shellGrid(const GenericHead& head, const HairMesh& thesis, const glm::vec3& centre,
+                    const std::vector<std::pair<float, float>>& line, float volume) {
+  ShellGrid g;
+  std::vector<glm::vec3>& dirs = g.dirs;
+  std::vector<float>&radius = g.radius, &skin = g.skin, &edge = g.edge;
   // Radius per grid vertex: on the thesis mesh where it covers the direction,
   // else off the skin; thicker for longer hair, thin at the hairline.
-  const float volume = style.length == HairLength::Short ? 0.006f : style.length == HairLength::Jaw ? 0.009f : 0.012f;
-  std::vector<glm::vec3> dirs(size_t(kColumns) * kRows);
-  std::vector<float> radius(dirs.size()), skin(dirs.size()), edge(dirs.size());
+  dirs.resize(size_t(kColumns) * kRows);
+  radius.resize(dirs.size());
+  skin.resize(dirs.size());
+  edge.resize(dirs.size());
   for (int c = 0; c < kColumns; ++c) {
     const float theta = 2.0f * kPi * float(c) / float(kColumns);
     const float phi0 = periodic(line, theta), phi1 = 0.5f * kPi - 0.06f;
@@ -139,7 +158,14 @@ HairShell buildHairShell(const GenericHead& head, const HairMesh& thesis, const 
       }
     radius.swap(next);
   }
+  return g;
+}
 
+// The grid and a pole at the crown as a mesh, oriented outwards.
+HairShell shellMesh(const GenericHead& head, const HairMesh& thesis, const glm::vec3& centre, const ShellGrid& g,
+                    float volume) {
+  const std::vector<glm::vec3>& dirs = g.dirs;
+  const std::vector<float>&radius = g.radius, &edge = g.edge;
   HairShell shell;
   TriangleMesh& m = shell.mesh;
   for (size_t i = 0; i < dirs.size(); ++i) {
@@ -168,6 +194,15 @@ HairShell buildHairShell(const GenericHead& head, const HairMesh& thesis, const 
   }
   computeNormals(m);
   return shell;
+}
+
+}  // namespace
+
+HairShell buildHairShell(const GenericHead& head, const HairMesh& thesis, const HairStyle& style) {
+  const glm::vec3 centre = skullCentre(head);
+  const float volume = style.length == HairLength::Short ? 0.006f : style.length == HairLength::Jaw ? 0.009f : 0.012f;
+  const ShellGrid grid = shellGrid(head, thesis, centre, hairline(head, centre, style), volume);
+  return shellMesh(head, thesis, centre, grid, volume);
 }
 
 CylinderProjection shellCylinder(const HairShell& shell, const CylinderProjection& headCylinder) {
