@@ -16,8 +16,9 @@ fap="$(cd "$(dirname "$0")/.." && pwd)/tests/data/shared/data/fap/xface/joy.fap"
 "$tool" play "$fap" --head "$O/g_out" --yaw 90 --frames 1 --width 600 --height 800 -o "$O/profile" >/dev/null
 "$tool" init "$grace" --left "$O/profile/frame_00000.png" -o "$O/s/s.fsp" >/dev/null 2>&1
 "$tool" bake "$O/s/s.fsp" -o "$O/s_out" --size 1024 >/dev/null
-for d in g_out a_out s_out; do (cd "$O/$d" && find -L . -maxdepth 1 -type f -name "*.*" ! -name ".lock" | sort | xargs md5sum | sed "s|  ./|  $d/|"); done > "$O/hashes.txt"
+for d in g a s g_out a_out s_out; do (cd "$O/$d" && find -L . -maxdepth 1 -type f -name "*.*" ! -name ".lock" | sort | xargs md5sum | sed "s|  ./|  $d/|"); done > "$O/hashes.txt"
 "$tool" init "$grace" --no-mask -o "$O/n/n.fsp" >/dev/null
+(cd "$O/n" && md5sum n.fsp n.fdp) >> "$O/hashes.txt"
 "$tool" bake "$O/n/n.fsp" -o "$O/n_out" --size 512 --hair-size 256 >/dev/null
 (cd "$O/n_out" && find -L . -maxdepth 1 -type f -name "*.*" ! -name ".lock" | sort | xargs md5sum | sed "s|  ./|  n_out/|") >> "$O/hashes.txt"
 # The head animated (the rig's influences): frames of a FAP file, and the glTF
