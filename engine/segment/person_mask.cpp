@@ -18,14 +18,20 @@ cv::Mat wrap(const Image8& img) {
   return cv::Mat(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.pixels.data()));
 }
 
-}  // namespace
+cv::Mat disc(int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); }
 
-Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const std::string& photoName) {
-  if (photo.empty() || !seeds.head) throw Error(ErrorKind::InvalidInput, "segmentation: no photograph or head");
-  // The head's outline at full size tells where to look: GrabCut runs on the
-  // region around it only, at a working size of about 300 pixels a side (its
-  // colour models need no more; a megapixel photograph takes a fraction of a
-  // second), and the silhouette is scaled back up.
+// Where GrabCut looks: the head's outline at full size tells where, and the
+// region around it is worked on at a size of about 300 pixels a side (its
+// colour models need no more; a megapixel photograph takes a fraction of a
+// second).
+struct WorkRegion {
+  cv::Rect roi;         // in the photograph
+  float margin = 0.0f;  // the hair margin, pixels of the photograph
+  float scale = 1.0f;   // working size / the region's
+  int sw = 0, sh = 0;   // the working size
+};
+
+WorkRegion workRegion(const Image8& photo, const SegmentationSeeds& seeds, const std::string& photoName) {
   const float coarse = std::min(1.0f, 1024.0f / float(std::max(photo.width, photo.height)));
   const glm::vec2 photoSize(float(photo.width), float(photo.height));
   const cv::Mat outline =
@@ -36,28 +42,31 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
     throwFileError(ErrorKind::InvalidInput, photoName, "the head does not project into the photograph");
   const cv::Rect headBox = cv::boundingRect(outline);
   const float headHeight = float(headBox.height) / coarse;  // pixels of the photograph
-  const float margin = seeds.hairMargin * headHeight;
+  WorkRegion w;
+  w.margin = seeds.hairMargin * headHeight;
   // Region of interest: the head and its hair margin, twice over, clipped to the photograph.
-  const int x0 = std::max(0, int(float(headBox.x) / coarse - 2.0f * margin));
-  const int y0 = std::max(0, int(float(headBox.y) / coarse - 2.0f * margin));
-  const int x1 = std::min(photo.width, int(float(headBox.x + headBox.width) / coarse + 2.0f * margin));
-  const int y1 = std::min(photo.height, int(float(headBox.y + headBox.height) / coarse + 0.5f * margin));
-  const cv::Rect roi(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0));
-  const float scale = std::min(1.0f, (seeds.quick ? 200.0f : 300.0f) / float(std::max(roi.width, roi.height)));
-  const int sw = std::max(8, int(std::lround(float(roi.width) * scale)));
-  const int sh = std::max(8, int(std::lround(float(roi.height) * scale)));
-  cv::Mat small, bgr;
-  cv::resize(wrap(photo)(roi), small, cv::Size(sw, sh), 0, 0, cv::INTER_AREA);
-  cv::cvtColor(small, bgr, cv::COLOR_RGBA2BGR);
+  const int x0 = std::max(0, int(float(headBox.x) / coarse - 2.0f * w.margin));
+  const int y0 = std::max(0, int(float(headBox.y) / coarse - 2.0f * w.margin));
+  const int x1 = std::min(photo.width, int(float(headBox.x + headBox.width) / coarse + 2.0f * w.margin));
+  const int y1 = std::min(photo.height, int(float(headBox.y + headBox.height) / coarse + 0.5f * w.margin));
+  w.roi = cv::Rect(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0));
+  w.scale = std::min(1.0f, (seeds.quick ? 200.0f : 300.0f) / float(std::max(w.roi.width, w.roi.height)));
+  w.sw = std::max(8, int(std::lround(float(w.roi.width) * w.scale)));
+  w.sh = std::max(8, int(std::lround(float(w.roi.height) * w.scale)));
+  return w;
+}
 
-  // Seeds at the working size: the projected head, in the region.
+// GrabCut's seeds at the working size, from the projected head: `core`
+// receives what is surely the person.
+cv::Mat seedMask(const Image8& photo, const SegmentationSeeds& seeds, const WorkRegion& w, cv::Mat& core) {
+  const int sw = w.sw, sh = w.sh;
+  const cv::Rect& roi = w.roi;
+  const glm::vec2 photoSize(float(photo.width), float(photo.height));
   const cv::Mat head =
       rasterizeMesh(*seeds.head, seeds.view, photoSize, cv::Size(sw, sh), glm::vec2(float(roi.x), float(roi.y)),
                     glm::vec2(float(sw) / float(roi.width), float(sh) / float(roi.height)));
   const cv::Rect box = cv::boundingRect(head);
-  const int m = std::max(2, int(std::lround(margin * scale)));
-  auto disc = [](int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); };
-
+  const int m = std::max(2, int(std::lround(w.margin * w.scale)));
   cv::Mat mask(sh, sw, CV_8U, cv::Scalar(cv::GC_BGD));
   // Probably the person: the head and, above the ears' bottom, a hair margin
   // around it; below, a narrow margin (neck, collar).
@@ -74,13 +83,13 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   mask.setTo(cv::GC_PR_BGD, band);
   mask.setTo(cv::GC_PR_FGD, probable);
   // Surely the person: the head well inside its outline, and the inner face.
-  cv::Mat core;
   cv::erode(head, core, disc(std::max(1, m / 3)));
   mask.setTo(cv::GC_FGD, core);
   if (seeds.face.size() >= 3) {
     std::vector<cv::Point> poly;
     for (const glm::vec2& p : seeds.face)
-      poly.emplace_back(int(std::lround((p.x - float(roi.x)) * scale)), int(std::lround((p.y - float(roi.y)) * scale)));
+      poly.emplace_back(int(std::lround((p.x - float(roi.x)) * w.scale)),
+                        int(std::lround((p.y - float(roi.y)) * w.scale)));
     std::vector<cv::Point> hull;
     cv::convexHull(poly, hull);
     cv::fillConvexPoly(mask, hull, cv::Scalar(cv::GC_FGD));
@@ -93,22 +102,19 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   if (roi.x > 0) edge(cv::Rect(0, 0, border, sh)).setTo(255);
   if (roi.x + roi.width < photo.width) edge(cv::Rect(sw - border, 0, border, sh)).setTo(255);
   mask.setTo(cv::GC_BGD, edge & (core == 0));
+  return mask;
+}
 
-  cv::Mat bgModel, fgModel;
-  try {
-    cv::grabCut(bgr, mask, cv::Rect(), bgModel, fgModel, seeds.quick ? 1 : 3, cv::GC_INIT_WITH_MASK);
-  } catch (const cv::Exception& e) {
-    throwFileError(ErrorKind::InvalidInput, photoName, std::string("segmentation failed: ") + e.what());
-  }
+// GrabCut's person: the part connected to the head, small gaps and holes closed.
+cv::Mat keepPerson(const cv::Mat& mask, const cv::Mat& core) {
   cv::Mat person = (mask == cv::GC_FGD) | (mask == cv::GC_PR_FGD);
-  // Keep the part connected to the head; close small gaps and holes.
   cv::morphologyEx(person, person, cv::MORPH_CLOSE, disc(2));
   cv::Mat labels;
   const int n = cv::connectedComponents(person, labels, 8, CV_32S);
   if (n > 2) {
     std::vector<int> overlap(size_t(n), 0);
-    for (int y = 0; y < sh; ++y)
-      for (int x = 0; x < sw; ++x)
+    for (int y = 0; y < person.rows; ++y)
+      for (int x = 0; x < person.cols; ++x)
         if (core.at<uchar>(y, x)) ++overlap[size_t(labels.at<int>(y, x))];
     overlap[0] = -1;
     const int keep = int(std::max_element(overlap.begin(), overlap.end()) - overlap.begin());
@@ -119,7 +125,28 @@ Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const 
   cv::findContours(person.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   person.setTo(0);
   cv::drawContours(person, contours, -1, cv::Scalar(255), cv::FILLED);
+  return person;
+}
 
+}  // namespace
+
+Image8 segmentPerson(const Image8& photo, const SegmentationSeeds& seeds, const std::string& photoName) {
+  if (photo.empty() || !seeds.head) throw Error(ErrorKind::InvalidInput, "segmentation: no photograph or head");
+  const WorkRegion w = workRegion(photo, seeds, photoName);
+  const cv::Rect& roi = w.roi;
+  cv::Mat small, bgr;
+  cv::resize(wrap(photo)(roi), small, cv::Size(w.sw, w.sh), 0, 0, cv::INTER_AREA);
+  cv::cvtColor(small, bgr, cv::COLOR_RGBA2BGR);
+  cv::Mat core;
+  cv::Mat mask = seedMask(photo, seeds, w, core);
+  cv::Mat bgModel, fgModel;
+  try {
+    cv::grabCut(bgr, mask, cv::Rect(), bgModel, fgModel, seeds.quick ? 1 : 3, cv::GC_INIT_WITH_MASK);
+  } catch (const cv::Exception& e) {
+    throwFileError(ErrorKind::InvalidInput, photoName, std::string("segmentation failed: ") + e.what());
+  }
+  const cv::Mat person = keepPerson(mask, core);
+  // The silhouette scaled back up.
   cv::Mat full;
   cv::resize(person, full, roi.size(), 0, 0, cv::INTER_LINEAR);
   Image8 out(photo.width, photo.height, 0);
