@@ -15,7 +15,8 @@
 # scanned.
 #
 #   tools/sanitize.sh            ASan + UBSan, CPU and GPU tests
-#   tools/sanitize.sh thread     ThreadSanitizer, CPU tests (build-tsan/)
+#   tools/sanitize.sh thread     ThreadSanitizer, the threaded parts' CPU tests (build-tsan/;
+#                                TSAN_FILTER=GTEST_FILTER for others, '-InputMemory.*' for all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 MODE="${1:-address}"
@@ -42,9 +43,17 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
   export XDG_RUNTIME_DIR
 fi
 if [ "$MODE" = thread ]; then
+  # The suites of every part that runs threads of its own: the control
+  # channel's poll thread, the live session's speech queue and audio clock,
+  # recognition's parallel decoders, the video writer's encoder and the
+  # reader, the live tracker, the landmark model's loader, the maps' completion
+  # and the glTF's image encodes, the head cache, and the output sets' writers.
+  threaded='ControlChannel.*:ControlProtocol.*:SpeechSession.*:ManualSink.*:FapFeed.*:Gaze.*:Phrases.*'
+  threaded+=':Recognition.*:Media.*:VideoReader.*:Track.*:Landmarks.*:MapCompletion.*:GltfExport.*'
+  threaded+=':HeadCache.*:AtomicFile.*:OutputSet.*'
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp"
-  "$BUILD_DIR/tests/facestyler_unit_tests" --gtest_filter='-InputMemory.*' --gtest_brief=1
-  echo "sanitize: the CPU tests ran under ThreadSanitizer with no report"
+  "$BUILD_DIR/tests/facestyler_unit_tests" --gtest_filter="${TSAN_FILTER:-$threaded}" --gtest_brief=1
+  echo "sanitize: the threaded parts' tests ran under ThreadSanitizer with no report"
   exit 0
 fi
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:intercept_tls_get_addr=0"
