@@ -95,6 +95,7 @@ void writeVariant(const fs::path& path, const Variant& v, int w, int h) {
         }
       }
   std::vector<png_bytep> rows;
+  rows.reserve(data.size());
   for (auto& r : data) rows.push_back(r.data());
   std::FILE* f = std::fopen(path.c_str(), "wb");
   ASSERT_NE(f, nullptr);
@@ -215,9 +216,9 @@ TEST(PngCodec, AHugeHeaderIsRefusedBeforeDecoding) {
   std::vector<std::byte> bytes = encodePng(img, true, 1);
   // IHDR's width at bytes 16..19 to 20000, and its CRC made right again.
   const unsigned width = 20000;
-  for (int i = 0; i < 4; ++i) bytes[size_t(16 + i)] = std::byte(width >> (24 - 8 * i));
+  for (size_t i = 0; i < 4; ++i) bytes[16 + i] = std::byte(width >> (24 - 8 * i));
   const unsigned long crc = ::crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17);
-  for (int i = 0; i < 4; ++i) bytes[size_t(29 + i)] = std::byte(crc >> (24 - 8 * i));
+  for (size_t i = 0; i < 4; ++i) bytes[29 + i] = std::byte(crc >> (24 - 8 * i));
   std::string msg;
   EXPECT_EQ(errorKindOf([&] { decodeImage8(bytes, "wide.png"); }, &msg), ErrorKind::Limit);
   EXPECT_NE(msg.find("20000x4"), std::string::npos) << msg;

@@ -200,6 +200,7 @@ std::vector<fs::path> publishOutputSet(const fs::path& outDir, const OutputSetOp
     if (std::find(names.begin(), names.end(), n) == names.end() && isSymlink(outDir / n)) fs::remove(outDir / n, ec);
   removeLeftovers(outDir, options.prefix);
   std::vector<fs::path> written;
+  written.reserve(names.size());
   for (const std::string& n : names) written.push_back(outDir / n);
   return written;
 }
