@@ -32,11 +32,15 @@ float skinExtentAlong(const TriangleMesh& skin, const glm::vec3& centre, const g
   return extent;
 }
 
+glm::vec3 skullCentre(const GenericHead& head) {
+  auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
+  return {0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y), 0.5f * (P(11, 1).z + P(11, 6).z)};
+}
+
 std::array<glm::vec3, kHairPointCount> fitHairHemisphere(const GenericHead& head) {
   auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
   const glm::vec3 top = P(11, 5);
-  const glm::vec3 center(0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y),
-                         0.5f * (P(11, 1).z + P(11, 6).z));
+  const glm::vec3 center = skullCentre(head);
   const float ax = 0.5f * std::abs(P(10, 1).x - P(10, 2).x);
   const float az = 0.5f * std::abs(P(11, 1).z - P(11, 6).z);
   const float ay = top.y - center.y;

@@ -23,6 +23,11 @@ struct HairMesh {
 // (hair thickness over the top of the skull); no point lies inside the skin.
 std::array<glm::vec3, kHairPointCount> fitHairHemisphere(const GenericHead& head);
 
+// The skull's centre the hair is built around: between the ear tops (10.1,
+// 10.2) across and in height, halfway from the hairline (11.1) to the back of
+// the head (11.6) in depth.
+glm::vec3 skullCentre(const GenericHead& head);
+
 // How far the skin reaches along the unit `ray` from `centre` (its vertices
 // within a 12 mm tube round the ray): hair placed along the ray stays beyond it.
 float skinExtentAlong(const TriangleMesh& skin, const glm::vec3& centre, const glm::vec3& ray);

@@ -64,11 +64,6 @@ float periodic(const std::vector<std::pair<float, float>>& knots, float theta) {
   return knots.front().second;
 }
 
-glm::vec3 skullCentre(const GenericHead& head) {
-  auto P = [&](int g, int i) { return head.point({uint8_t(g), uint8_t(i)}); };
-  return {0.5f * (P(10, 1).x + P(10, 2).x), 0.5f * (P(10, 1).y + P(10, 2).y), 0.5f * (P(11, 1).z + P(11, 6).z)};
-}
-
 // The hairline as latitude over longitude, (theta, phi) knots sorted by theta.
 std::vector<std::pair<float, float>> hairline(const GenericHead& head, const glm::vec3& centre,
                                               const HairStyle& style) {

@@ -9,6 +9,8 @@
 
 namespace facestyler {
 
+using segment_detail::disc;
+
 Image8 segmentBody(const Image8& photo, const TriangleMesh& bust, const ViewProjection& view) {
   if (photo.empty() || bust.vertices.empty()) return {};
   const glm::vec2 size(float(photo.width), float(photo.height));
@@ -33,7 +35,6 @@ Image8 segmentBody(const Image8& photo, const TriangleMesh& bust, const ViewProj
   cv::cvtColor(small, bgr, cv::COLOR_RGBA2BGR);
   cv::resize(head(roi), headSmall, cv::Size(sw, sh), 0, 0, cv::INTER_NEAREST);
   cv::resize(full(roi), bustSmall, cv::Size(sw, sh), 0, 0, cv::INTER_NEAREST);
-  auto disc = [](int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); };
   cv::Mat mask(sh, sw, CV_8U, cv::Scalar(cv::GC_PR_BGD));
   cv::Mat probable;
   cv::dilate(bustSmall, probable, disc(std::max(1, sw / 30)));
@@ -127,7 +128,7 @@ Image8 removePerson(const Image8& photo, const Image8& mask, int maxSide) {
   cv::resize(rgb, smallRgb, ws, 0, 0, cv::INTER_AREA);
   cv::resize(hole, smallHole, ws, 0, 0, cv::INTER_NEAREST);
   const int grow = std::max(2, ws.width / 40);
-  cv::dilate(smallHole, smallHole, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * grow + 1, 2 * grow + 1)));
+  cv::dilate(smallHole, smallHole, disc(grow));
   cv::inpaint(smallRgb, smallHole, filled, 5.0, cv::INPAINT_TELEA);
   cv::Mat filledBig, holeBig, rgbOut;
   cv::resize(filled, filledBig, cv::Size(w, h), 0, 0, cv::INTER_LINEAR);

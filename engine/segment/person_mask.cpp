@@ -12,13 +12,12 @@
 namespace facestyler {
 namespace {
 
+using segment_detail::disc;
 using segment_detail::rasterizeMesh;
 
 cv::Mat wrap(const Image8& img) {
   return cv::Mat(img.height, img.width, CV_8UC4, const_cast<std::uint8_t*>(img.pixels.data()));
 }
-
-cv::Mat disc(int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); }
 
 // Where GrabCut looks: the head's outline at full size tells where, and the
 // region around it is worked on at a size of about 300 pixels a side (its
